@@ -1,0 +1,23 @@
+import { test, expect } from './fixtures.js';
+
+test('the home page loads from the real server and reports it healthy', async ({
+  page,
+  consoleErrors,
+}) => {
+  await page.goto('/');
+  await expect(page).toHaveTitle('Flagstick');
+  await expect(page.getByTestId('server-status')).toHaveText(/Server ok, version \d+\.\d+\.\d+/);
+  expect(consoleErrors).toEqual([]);
+});
+
+test('the browser offers WebGL 2 with float render targets', async ({ page }) => {
+  await page.goto('/');
+  const caps = await page.evaluate(() => {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    return {
+      webgl2: !!gl,
+      colorBufferFloat: !!gl?.getExtension('EXT_color_buffer_float'),
+    };
+  });
+  expect(caps).toEqual({ webgl2: true, colorBufferFloat: true });
+});

@@ -1,0 +1,59 @@
+import { spawnServer } from '../helpers/spawn-server.js';
+
+describe('npm start (server/index.js)', () => {
+  test('answers GET /healthz with 200 and JSON', async () => {
+    const server = await spawnServer();
+    try {
+      const res = await fetch(`${server.url}/healthz`);
+      expect(res.status).toBe(200);
+      expect(res.headers.get('content-type')).toMatch(/^application\/json/);
+      const body = await res.json();
+      expect(body.status).toBe('ok');
+      expect(typeof body.version).toBe('string');
+    } finally {
+      await server.stop();
+    }
+  });
+
+  test('serves the home page with a strict CSP and security headers', async () => {
+    const server = await spawnServer();
+    try {
+      const res = await fetch(`${server.url}/`);
+      expect(res.status).toBe(200);
+      expect(await res.text()).toContain('<title>Flagstick</title>');
+      const csp = res.headers.get('content-security-policy');
+      expect(csp).toContain("default-src 'self'");
+      expect(csp).not.toContain('unsafe-inline');
+      expect(res.headers.get('x-content-type-options')).toBe('nosniff');
+      expect(res.headers.get('x-powered-by')).toBeNull();
+    } finally {
+      await server.stop();
+    }
+  });
+
+  test('answers unknown paths with a JSON 404', async () => {
+    const server = await spawnServer();
+    try {
+      const res = await fetch(`${server.url}/no/such/thing`);
+      expect(res.status).toBe(404);
+      expect((await res.json()).error.code).toBe('NOT_FOUND');
+    } finally {
+      await server.stop();
+    }
+  });
+
+  test.each(['SIGTERM', 'SIGINT'])('shuts down cleanly on %s with exit code 0', async (signal) => {
+    const server = await spawnServer();
+    const code = await server.stop(signal);
+    expect(code).toBe(0);
+    expect(server.logs.map((l) => l.event)).toEqual(
+      expect.arrayContaining(['listening', 'shutdown', 'closed']),
+    );
+  });
+
+  test('exits with code 2 and names the variable for a bad PORT', async () => {
+    await expect(spawnServer({ PORT: 'nope' })).rejects.toThrow(
+      /code 2.*PORT: expected an integer/s,
+    );
+  });
+});
