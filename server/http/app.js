@@ -1,9 +1,15 @@
 /**
  * The HTTP application: static client, shared modules for the browser, health.
+ *
+ * The browser gets `shared/`, `shaders/` and three.js as plain files; pages map
+ * the bare specifiers with an inline import map:
+ *   { "imports": { "three": "/vendor/three/three.module.js",
+ *                  "three/addons/": "/vendor/three/addons/", "@shared/": "/shared/" } }
  */
 import express from 'express';
 import { fileURLToPath } from 'node:url';
-import { securityHeaders, pageCsp } from './security.js';
+import { securityHeaders, pageCsp, scriptHash } from './security.js';
+import { collectImportMaps } from './inline-scripts.js';
 
 const root = fileURLToPath(new URL('../../', import.meta.url));
 
@@ -14,7 +20,8 @@ const root = fileURLToPath(new URL('../../', import.meta.url));
 export function createApp({ version, startedAt }) {
   const app = express();
   app.disable('x-powered-by');
-  app.use(securityHeaders({ csp: pageCsp() }));
+  const importMapHashes = collectImportMaps(`${root}client`).map(scriptHash);
+  app.use(securityHeaders({ csp: pageCsp(importMapHashes) }));
 
   app.get('/healthz', (_req, res) => {
     res.json({ status: 'ok', version, uptimeS: Math.round((Date.now() - startedAt) / 1000) });
@@ -22,6 +29,11 @@ export function createApp({ version, startedAt }) {
 
   const statics = { index: 'index.html', fallthrough: true, maxAge: 0 };
   app.use('/shared', express.static(`${root}shared`, statics));
+  app.use('/shaders', express.static(`${root}shaders`, statics));
+  app.use(
+    '/vendor/three/addons',
+    express.static(`${root}node_modules/three/examples/jsm`, statics),
+  );
   app.use('/vendor/three', express.static(`${root}node_modules/three/build`, statics));
   app.use(express.static(`${root}client`, statics));
 

@@ -6,7 +6,11 @@ test('the home page loads from the real server and reports it healthy', async ({
 }) => {
   await page.goto('/');
   await expect(page).toHaveTitle('Flagstick');
-  await expect(page.getByTestId('server-status')).toHaveText(/Server ok, version \d+\.\d+\.\d+/);
+  const status = page.getByTestId('server-status');
+  await expect(status).toHaveText(/Server ok, version \d+\.\d+\.\d+/);
+  // The import map (allowed by its CSP hash) resolved both bare specifiers.
+  await expect(status).toHaveAttribute('data-three', /^\d+$/);
+  await expect(status).toHaveAttribute('data-shared', 'GlComputeError');
   expect(consoleErrors).toEqual([]);
 });
 
