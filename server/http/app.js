@@ -4,12 +4,14 @@
  * The browser gets `shared/`, `shaders/` and three.js as plain files; pages map
  * the bare specifiers with an inline import map:
  *   { "imports": { "three": "/vendor/three/three.module.js",
- *                  "three/addons/": "/vendor/three/addons/", "@shared/": "/shared/" } }
+ *                  "three/addons/": "/vendor/three/addons/", "@shared/": "/shared/",
+ *                  "svg-path-parser": "/vendor/svg-path-parser.js" } }
  */
 import express from 'express';
 import { fileURLToPath } from 'node:url';
 import { securityHeaders, pageCsp, scriptHash } from './security.js';
 import { collectImportMaps } from './inline-scripts.js';
+import { svgPathParserModule } from './vendor.js';
 
 const root = fileURLToPath(new URL('../../', import.meta.url));
 
@@ -25,6 +27,11 @@ export function createApp({ version, startedAt }) {
 
   app.get('/healthz', (_req, res) => {
     res.json({ status: 'ok', version, uptimeS: Math.round((Date.now() - startedAt) / 1000) });
+  });
+
+  const pathParser = svgPathParserModule();
+  app.get('/vendor/svg-path-parser.js', (_req, res) => {
+    res.type('text/javascript').send(pathParser);
   });
 
   const statics = { index: 'index.html', fallthrough: true, maxAge: 0 };

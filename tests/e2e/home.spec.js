@@ -25,3 +25,13 @@ test('the browser offers WebGL 2 with float render targets', async ({ page }) =>
   });
   expect(caps).toEqual({ webgl2: true, colorBufferFloat: true });
 });
+
+test('svg-path-parser loads in the browser as the same API Node sees', async ({ page }) => {
+  await page.goto('/');
+  const parsed = await page.evaluate(async () => {
+    const { default: pathParser } = await import('svg-path-parser');
+    return pathParser.parseSVG('M0 0l10 10z');
+  });
+  expect(parsed.map((c) => c.code)).toEqual(['M', 'l', 'Z']);
+  expect(parsed[1]).toMatchObject({ relative: true, x: 10, y: 10 });
+});
