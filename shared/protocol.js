@@ -1,0 +1,247 @@
+/**
+ * The wire vocabulary between a Flagstick client and the server: message types, the
+ * protocol version, error codes, close codes, limits, and the schema of every client
+ * message. One module for both sides (docs/protocol.md explains each message with an
+ * example and the order in which they flow).
+ *
+ * Transport: a WebSocket at `/ws`, one JSON object per text frame. Every message in both
+ * directions carries `v` (PROTOCOL_VERSION) and `type`.
+ */
+
+/** Bumped on any incompatible change of a message's fields or meaning. */
+export const PROTOCOL_VERSION = 1;
+
+/** The WebSocket path on the server. */
+export const WS_PATH = '/ws';
+
+/** Share links: `${origin}${SHARE_PATH_PREFIX}${code}` opens the client and joins the room. */
+export const SHARE_PATH_PREFIX = '/join/';
+
+/**
+ * Join codes: 6 characters from an alphabet without look-alikes (Crockford's: no 0/O,
+ * 1/I/L, and no U), 30^6 = 7.3e8 codes. Input is case-insensitive; the server answers
+ * upper case.
+ */
+export const JOIN_CODE_ALPHABET = '23456789ABCDEFGHJKMNPQRSTVWXYZ';
+export const JOIN_CODE_LENGTH = 6;
+
+/** Limits every client must respect (the server enforces each). */
+export const LIMITS = Object.freeze({
+  /** ws maxPayload: a larger frame closes the connection with 1009 (CLOSE.TOO_BIG). */
+  maxPayloadBytes: 16 * 1024,
+  /** More messages than this in any one second closes the connection with 4008. */
+  maxMessagesPerS: 20,
+  /** Player and spectator names, after trimming; control characters are rejected. */
+  nameMaxChars: 24,
+  /** Seats in a room; the server may be configured lower (MAX_PLAYERS). */
+  maxPlayers: 8,
+  /** Holes in one course. */
+  maxHoles: 36,
+  /** Options: strokes per hole. */
+  maxStrokesMin: 1,
+  maxStrokesMax: 20,
+  /** Options: hole time limit in seconds; 0 = none. */
+  holeTimeLimitSMax: 600,
+  /** Options: turn time limit in seconds (turn-based only); 0 = none. */
+  turnTimeLimitSMax: 300,
+  /** Opaque strings: reconnect tokens, level ids, request refs. */
+  tokenMaxChars: 64,
+  levelIdMaxChars: 64,
+  refMaxChars: 64,
+});
+
+/** Client → server message types. */
+export const CLIENT = Object.freeze({
+  CREATE: 'create',
+  JOIN: 'join',
+  RESUME: 'resume',
+  LEAVE: 'leave',
+  CONFIGURE: 'configure',
+  START: 'start',
+  SHOT: 'shot',
+  DESYNC: 'desync',
+  SYNC: 'sync',
+  PING: 'ping',
+});
+
+/** Server → client message types. */
+export const SERVER = Object.freeze({
+  WELCOME: 'welcome',
+  SNAPSHOT: 'snapshot',
+  PLAYER_JOINED: 'playerJoined',
+  PLAYER_LEFT: 'playerLeft',
+  PLAYER_CONNECTION: 'playerConnection',
+  SPECTATORS: 'spectators',
+  HOST_CHANGED: 'hostChanged',
+  OPTIONS: 'options',
+  HOLE_START: 'holeStart',
+  TURN: 'turn',
+  SHOT: 'shot',
+  SHOT_RESULT: 'shotResult',
+  HOLE_TIMER: 'holeTimer',
+  HOLE_END: 'holeEnd',
+  COURSE_END: 'courseEnd',
+  LEFT: 'left',
+  ERROR: 'error',
+  PONG: 'pong',
+});
+
+/** Room phases, in the order a game goes through them. */
+export const PHASE = Object.freeze({
+  LOBBY: 'lobby',
+  PLAYING: 'playing',
+  BETWEEN: 'between',
+  FINISHED: 'finished',
+});
+
+export const MODE = Object.freeze({ SIMULTANEOUS: 'simultaneous', TURNS: 'turns' });
+export const MODES = Object.freeze([MODE.SIMULTANEOUS, MODE.TURNS]);
+
+export const ROLE = Object.freeze({ PLAYER: 'player', SPECTATOR: 'spectator' });
+
+/** How a player's hole is going: null while still playing it. */
+export const HOLE_STATUS = Object.freeze({
+  HOLED: 'holed',
+  CAPPED: 'capped',
+  TIMEOUT: 'timeout',
+  MISSED: 'missed',
+});
+
+/** The shot outcomes of shared/physics, as carried by shotResult. */
+export const OUTCOMES = Object.freeze(['rest', 'holed', 'water', 'out', 'timeout']);
+
+/** Why a player left the room (playerLeft.reason). */
+export const LEAVE_REASON = Object.freeze({ LEFT: 'left', EXPIRED: 'expired' });
+
+/** Default room options (host may change them in the lobby). */
+export const DEFAULT_OPTIONS = Object.freeze({
+  mode: MODE.SIMULTANEOUS,
+  maxStrokes: 10,
+  holeTimeLimitS: 60,
+  turnTimeLimitS: 60,
+});
+
+/**
+ * Stable error codes of `error` messages. The connection stays open after every one of
+ * them; only the close codes below end a connection.
+ */
+export const ERROR = Object.freeze({
+  BAD_JSON: 'BAD_JSON',
+  BAD_MESSAGE: 'BAD_MESSAGE',
+  UNKNOWN_TYPE: 'UNKNOWN_TYPE',
+  UNSUPPORTED_VERSION: 'UNSUPPORTED_VERSION',
+  RATE_LIMITED: 'RATE_LIMITED',
+  NOT_IN_ROOM: 'NOT_IN_ROOM',
+  ALREADY_IN_ROOM: 'ALREADY_IN_ROOM',
+  ROOM_NOT_FOUND: 'ROOM_NOT_FOUND',
+  ROOM_FULL: 'ROOM_FULL',
+  SPECTATORS_FULL: 'SPECTATORS_FULL',
+  SERVER_FULL: 'SERVER_FULL',
+  TOKEN_INVALID: 'TOKEN_INVALID',
+  NOT_HOST: 'NOT_HOST',
+  NOT_A_PLAYER: 'NOT_A_PLAYER',
+  WRONG_PHASE: 'WRONG_PHASE',
+  BAD_OPTIONS: 'BAD_OPTIONS',
+  UNKNOWN_LEVEL: 'UNKNOWN_LEVEL',
+  NO_COURSE: 'NO_COURSE',
+  NOT_PLAYING: 'NOT_PLAYING',
+  HOLE_DONE: 'HOLE_DONE',
+  TIME_UP: 'TIME_UP',
+  NOT_YOUR_TURN: 'NOT_YOUR_TURN',
+  BALL_MOVING: 'BALL_MOVING',
+  SHOT_NOT_FINITE: 'SHOT_NOT_FINITE',
+  SHOT_OUT_OF_RANGE: 'SHOT_OUT_OF_RANGE',
+  SHOT_ZERO: 'SHOT_ZERO',
+  UNKNOWN_SHOT: 'UNKNOWN_SHOT',
+  INTERNAL: 'INTERNAL',
+});
+
+/** WebSocket close codes the server uses. */
+export const CLOSE = Object.freeze({
+  /** `leave` answered, or the client closed. */
+  NORMAL: 1000,
+  /** Server shutting down: reconnect later (rooms do not survive a restart). */
+  GOING_AWAY: 1001,
+  /** A frame above LIMITS.maxPayloadBytes (sent by the ws library). */
+  TOO_BIG: 1009,
+  /** Origin not allowed, or too many connections from one address. */
+  REFUSED: 4003,
+  /** More than LIMITS.maxMessagesPerS messages in one second. */
+  FLOODING: 4008,
+  /** The client read too slowly and the server's send buffer overflowed; resume to resync. */
+  SLOW_READER: 4009,
+  /** The same seat was resumed on another connection. */
+  REPLACED: 4010,
+  /** The room was disposed (server-side). */
+  ROOM_CLOSED: 4011,
+});
+
+/*
+ * Schemas of the client messages, as data. Each field is
+ *   { type: 'string' | 'number' | 'integer' | 'boolean' | 'object' | 'array',
+ *     required?, maxLength?, min?, max?, enum?, pattern?, items?, fields?, name? }
+ * `name: true` marks a display name: trimmed, 1 to LIMITS.nameMaxChars characters, no
+ * control characters.
+ * 'number' accepts any JSON number (including 1e999, which parses to Infinity: shot
+ * vectors are range-checked by the game, which names the problem precisely). Unknown
+ * fields are rejected so that typos fail loudly. `v`, `type` and the optional `ref` (echoed
+ * in an error answering the message) are common to all.
+ */
+const code = {
+  type: 'string',
+  required: true,
+  pattern: new RegExp(`^[${JOIN_CODE_ALPHABET}${JOIN_CODE_ALPHABET.toLowerCase()}]{6}$`),
+};
+const name = { type: 'string', required: true, name: true, maxLength: LIMITS.nameMaxChars };
+const levelId = { type: 'string', maxLength: LIMITS.levelIdMaxChars, pattern: /^[a-z0-9-]+$/ };
+
+export const CLIENT_SCHEMAS = Object.freeze({
+  [CLIENT.CREATE]: { name },
+  [CLIENT.JOIN]: { code, name, spectator: { type: 'boolean' } },
+  [CLIENT.RESUME]: { token: { type: 'string', required: true, maxLength: LIMITS.tokenMaxChars } },
+  [CLIENT.LEAVE]: {},
+  [CLIENT.CONFIGURE]: {
+    mode: { type: 'string', enum: MODES },
+    maxStrokes: { type: 'integer', min: LIMITS.maxStrokesMin, max: LIMITS.maxStrokesMax },
+    holeTimeLimitS: { type: 'integer', min: 0, max: LIMITS.holeTimeLimitSMax },
+    turnTimeLimitS: { type: 'integer', min: 0, max: LIMITS.turnTimeLimitSMax },
+    maxPlayers: { type: 'integer', min: 1, max: LIMITS.maxPlayers },
+    course: {
+      type: 'object',
+      fields: {
+        id: { type: 'string', maxLength: LIMITS.levelIdMaxChars, pattern: /^[a-z0-9-]+$/ },
+        holes: { type: 'array', maxLength: LIMITS.maxHoles, items: { ...levelId, required: true } },
+      },
+    },
+  },
+  [CLIENT.START]: {},
+  [CLIENT.SHOT]: {
+    vx: { type: 'number', required: true },
+    vy: { type: 'number', required: true },
+  },
+  [CLIENT.DESYNC]: {
+    shotId: { type: 'integer', required: true, min: 1 },
+    hash: { type: 'string', required: true, maxLength: 64 },
+    x: { type: 'number' },
+    y: { type: 'number' },
+  },
+  [CLIENT.SYNC]: {},
+  [CLIENT.PING]: { t: { type: 'number' } },
+});
+
+/**
+ * The one encoder: a message object with its version, as the text of one frame.
+ * @param {{ type: string } & Record<string, unknown>} message
+ * @returns {string}
+ */
+export function encodeMessage(message) {
+  return JSON.stringify({ v: PROTOCOL_VERSION, ...message });
+}
+
+/**
+ * Upper-cases a join code the way the server compares it.
+ * @param {string} text
+ */
+export function normalizeJoinCode(text) {
+  return text.trim().toUpperCase();
+}
