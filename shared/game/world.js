@@ -1,0 +1,82 @@
+/**
+ * The adapter from a loaded level (shared/level `loadLevel` output) to what a hole is
+ * played with: the physics world definition of shared/physics `createWorld`, the tee, the
+ * full-power shot speed and the time step. The server and every client call this same
+ * function, so they simulate with the same numbers.
+ */
+import { GAME_DEFAULTS } from './defaults.js';
+
+/**
+ * @typedef {object} LoadedLevel  (the subset of loadLevel's output used here)
+ * @property {[number, number, number, number]} viewBox
+ * @property {{ x: number, y: number, r: number }} ball
+ * @property {{ x: number, y: number, r: number }} cup
+ * @property {Array<{ id?: string, segments: Array<[number, number, number, number]> }>} walls
+ * @property {Array<{ kind: 'sand' | 'water', id?: string, polygon: Array<[number, number]> }>} zones
+ * @property {{ restitution?: number, rollDecel?: number }} [settings]
+ */
+
+/**
+ * @typedef {object} WorldDefinition  (the createWorld argument; scene units and seconds)
+ * @property {Array<[number, number, number, number]>} segments
+ * @property {number} radius
+ * @property {number} restitution
+ * @property {number} rollDecelPerS2
+ * @property {number} captureSpeed
+ * @property {{ x: number, y: number, r: number } | null} cup
+ * @property {Array<{ kind: 'sand' | 'water', polygon: Array<[number, number]> }>} zones
+ * @property {number} sandDecelMultiplier
+ * @property {{ minX: number, minY: number, maxX: number, maxY: number } | null} bounds
+ * @property {'swept' | 'discrete'} solver
+ */
+
+/**
+ * @typedef {object} HolePhysics
+ * @property {WorldDefinition} world
+ * @property {{ x: number, y: number }} tee
+ * @property {number} maxShotSpeed  scene units per second of a shot vector of length 1
+ * @property {number} dtS
+ * @property {number} maxTimeS
+ */
+
+/**
+ * Level settings override the defaults: `restitution` (unitless, 0 to 1) and `rollDecel`
+ * (ball radii per s², like the default; docs/levels.md). The level loader has range-checked
+ * them already.
+ * @param {LoadedLevel} level
+ * @param {Partial<typeof GAME_DEFAULTS>} [overrides]  server-wide defaults, for tests
+ * @returns {HolePhysics}
+ */
+export function holePhysics(level, overrides = {}) {
+  const defaults = { ...GAME_DEFAULTS, ...overrides };
+  const settings = level.settings ?? {};
+  const r = level.ball.r;
+  const [vx, vy, vw, vh] = level.viewBox;
+  const rollDecelRadii = settings.rollDecel ?? defaults.rollDecelRadiiPerS2;
+  /** @type {WorldDefinition} */
+  const world = {
+    segments: level.walls.flatMap((wall) =>
+      wall.segments.map((s) => /** @type {[number, number, number, number]} */ ([...s])),
+    ),
+    radius: r,
+    restitution: settings.restitution ?? defaults.restitution,
+    rollDecelPerS2: rollDecelRadii * r,
+    captureSpeed: defaults.captureSpeedRadiiPerS * r,
+    cup: { x: level.cup.x, y: level.cup.y, r: level.cup.r },
+    zones: level.zones.map((zone) => ({
+      kind: zone.kind,
+      polygon: zone.polygon.map((p) => /** @type {[number, number]} */ ([p[0], p[1]])),
+    })),
+    sandDecelMultiplier: defaults.sandDecelMultiplier,
+    // Leaving the drawing's viewBox ends the shot as "out" (a ball over a gap in the walls).
+    bounds: { minX: vx, minY: vy, maxX: vx + vw, maxY: vy + vh },
+    solver: defaults.solver,
+  };
+  return {
+    world,
+    tee: { x: level.ball.x, y: level.ball.y },
+    maxShotSpeed: defaults.maxShotSpeedRadiiPerS * r,
+    dtS: defaults.dtS,
+    maxTimeS: defaults.maxShotTimeS,
+  };
+}
