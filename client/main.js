@@ -1,19 +1,15 @@
-// Placeholder home page: shows that the client loaded, that the import map resolves
-// three and shared/, and that the server is healthy.
-import { REVISION } from 'three';
-import { GlComputeError } from '@shared/gpu/gl-compute.js';
+// Entry point of the page: starts the client and shows the server's health on the home
+// screen. three.js is not loaded here: only the flag banner needs it, in the game.
+import { PROTOCOL_VERSION } from '@shared/protocol.js';
+import { startApp } from './app.js';
+
+startApp();
+
 const status = document.getElementById('status');
-
-async function checkHealth() {
-  try {
-    const res = await fetch('/healthz');
-    const body = await res.json();
-    status.textContent = `Server ${body.status}, version ${body.version}`;
-    status.dataset.three = REVISION;
-    status.dataset.shared = GlComputeError.name;
-  } catch (err) {
-    status.textContent = `Server unreachable: ${err.message}`;
-  }
+if (status) {
+  status.dataset.protocol = String(PROTOCOL_VERSION);
+  fetch('/healthz')
+    .then((res) => res.json())
+    .then((body) => (status.textContent = `Server ${body.status}, version ${body.version}`))
+    .catch((err) => (status.textContent = `Server unreachable: ${err.message}`));
 }
-
-checkHealth();

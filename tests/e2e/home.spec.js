@@ -8,9 +8,28 @@ test('the home page loads from the real server and reports it healthy', async ({
   await expect(page).toHaveTitle('Flagstick');
   const status = page.getByTestId('server-status');
   await expect(status).toHaveText(/Server ok, version \d+\.\d+\.\d+/);
-  // The import map (allowed by its CSP hash) resolved both bare specifiers.
-  await expect(status).toHaveAttribute('data-three', /^\d+$/);
-  await expect(status).toHaveAttribute('data-shared', 'GlComputeError');
+  // The page's modules import shared/ through the import map (allowed by its CSP hash).
+  await expect(status).toHaveAttribute('data-protocol', /^\d+$/);
+  await expect(page.getByTestId('player-name')).toBeVisible();
+  await expect(page.getByTestId('create-room')).toBeVisible();
+  await expect(page.getByTestId('join-code')).toBeVisible();
+  await expect(page.getByTestId('join-button')).toBeVisible();
+  expect(consoleErrors).toEqual([]);
+});
+
+test('the import map resolves three and shared/ in the page', async ({ page, consoleErrors }) => {
+  await page.goto('/');
+  const resolved = await page.evaluate(async () => {
+    const three = await import('three');
+    const gpu = await import('@shared/gpu/gl-compute.js');
+    const protocol = await import('@shared/protocol.js');
+    return { three: three.REVISION, gpu: gpu.GlComputeError.name, ws: protocol.WS_PATH };
+  });
+  expect(resolved).toEqual({
+    three: expect.stringMatching(/^\d+$/),
+    gpu: 'GlComputeError',
+    ws: '/ws',
+  });
   expect(consoleErrors).toEqual([]);
 });
 
@@ -34,4 +53,18 @@ test('svg-path-parser loads in the browser as the same API Node sees', async ({ 
   });
   expect(parsed.map((c) => c.code)).toEqual(['M', 'l', 'Z']);
   expect(parsed[1]).toMatchObject({ relative: true, x: 10, y: 10 });
+});
+
+test('the home form says what is wrong with a missing name or a bad code', async ({
+  page,
+  consoleErrors,
+}) => {
+  await page.goto('/');
+  await page.getByTestId('create-room').click();
+  await expect(page.locator('#home-error')).toHaveText(/Enter your name/);
+  await page.getByTestId('player-name').fill('Ada');
+  await page.getByTestId('join-code').fill('abc');
+  await page.getByTestId('join-button').click();
+  await expect(page.locator('#home-error')).toHaveText(/6 letters and digits/);
+  expect(consoleErrors).toEqual([]);
 });

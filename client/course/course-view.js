@@ -1,0 +1,280 @@
+/**
+ * The course on screen: one <svg data-testid="course"> that fills its stage, holding
+ *   - the hole's artwork: the server's sanitized SVG, drawn as an <image>, so even a
+ *     sanitizer bug could not run script or load anything (SVG as an image is inert);
+ *   - the walls, drawn from the physics geometry on top, so what players see is what the
+ *     ball hits (a wall is the segment itself: the ball touches it at distance r);
+ *   - the cup's capture ring, the aim line, and every player's ball with a name label.
+ * Balls are positioned in scene units; labels, strokes and the small-ball halo are
+ * sized in screen pixels and follow the window size.
+ */
+import { s, clear } from '../ui/dom.js';
+import { fitCourse, screenToSceneDirection } from './layout.js';
+
+/** Screen sizes, in CSS pixels. */
+const LABEL_PX = 13;
+const WALL_MIN_PX = 1.6;
+const HALO_MIN_PX = 9;
+const AIM_MIN_PX = 60;
+
+/**
+ * @typedef {object} LevelGeometry  the shape of GET /api/levels/:id (= level-check --json)
+ * @property {string} name
+ * @property {[number, number, number, number]} viewBox
+ * @property {{ x: number, y: number, r: number }} ball
+ * @property {{ x: number, y: number, r: number }} cup
+ * @property {{ id: string, segments: number[][] }[]} walls
+ */
+
+/**
+ * @typedef {object} BallView
+ * @property {string} id     player id
+ * @property {string} name
+ * @property {string} color  CSS colour
+ * @property {boolean} [mine]
+ * @property {boolean} [holed]
+ * @property {boolean} [offline]
+ */
+
+/**
+ * @param {HTMLElement} stage
+ * @param {{ level: LevelGeometry, artworkUrl: string, label: string }} options
+ */
+export function createCourseView(stage, { level, artworkUrl, label }) {
+  const [vx, vy, vw, vh] = level.viewBox;
+  const r = level.ball.r;
+
+  const artwork = s('image', {
+    class: 'artwork',
+    href: artworkUrl,
+    x: vx,
+    y: vy,
+    width: vw,
+    height: vh,
+    preserveAspectRatio: 'xMidYMid meet',
+  });
+  const walls = s('g', { class: 'walls', 'aria-hidden': 'true' });
+  for (const wall of level.walls) {
+    const d = wall.segments.map(([x1, y1, x2, y2]) => `M${x1} ${y1}L${x2} ${y2}`).join('');
+    if (d) walls.append(s('path', { class: 'wall', d, 'data-wall': wall.id }));
+  }
+  const cupRing = s('circle', {
+    class: 'cup-ring',
+    cx: level.cup.x,
+    cy: level.cup.y,
+    r: level.cup.r,
+  });
+  const aimLine = s('line', { class: 'aim-line' });
+  const aimHead = s('path', { class: 'aim-head' });
+  const aim = s('g', { class: 'aim', visibility: 'hidden' }, aimLine, aimHead);
+  const balls = s('g', { class: 'balls' });
+  const scene = s('g', { class: 'scene' }, artwork, walls, cupRing, aim, balls);
+  const svg = s(
+    'svg',
+    {
+      class: 'course',
+      'data-testid': 'course',
+      role: 'application',
+      'aria-label': label,
+      'aria-roledescription': 'minigolf course',
+      tabindex: '0',
+      preserveAspectRatio: 'xMidYMid meet',
+    },
+    s('title', {}, label),
+    scene,
+  );
+  clear(stage).append(svg);
+
+  /** @type {Map<string, { group: SVGGElement, label: SVGGElement, view: BallView, x: number, y: number }>} */
+  const ballNodes = new Map();
+  let fit = fitCourse(level.viewBox, stage.clientWidth, stage.clientHeight);
+  /** @type {{ x: number, y: number, dirX: number, dirY: number, power: number } | null} */
+  let aimState = null;
+
+  function applyFit() {
+    fit = fitCourse(level.viewBox, stage.clientWidth, stage.clientHeight);
+    svg.setAttribute('viewBox', fit.displayViewBox.join(' '));
+    if (fit.transform) scene.setAttribute('transform', fit.transform);
+    else scene.removeAttribute('transform');
+    svg.dataset.rotated = String(fit.rotated);
+    const px = 1 / fit.scale; // one screen pixel in scene units
+    walls.setAttribute('stroke-width', String(Math.max(0.3 * r, WALL_MIN_PX * px)));
+    cupRing.setAttribute('stroke-width', String(Math.max(0.08 * r, px)));
+    aimLine.setAttribute('stroke-width', String(Math.max(0.25 * r, 2 * px)));
+    for (const node of ballNodes.values()) styleBall(node);
+    drawAim();
+  }
+
+  /** @param {{ group: SVGGElement, label: SVGGElement, view: BallView }} node */
+  function styleBall(node) {
+    const px = 1 / fit.scale;
+    const [halo, body] = /** @type {SVGCircleElement[]} */ ([
+      ...node.group.querySelectorAll('circle'),
+    ]);
+    const text = /** @type {SVGTextElement} */ (node.label.firstElementChild);
+    halo.setAttribute('r', String(Math.max(1.7 * r, HALO_MIN_PX * px)));
+    halo.setAttribute('stroke-width', String(Math.max(0.2 * r, 2 * px)));
+    body.setAttribute('stroke-width', String(Math.max(0.12 * r, 0.75 * px)));
+    text.setAttribute('font-size', String(LABEL_PX * px));
+    text.setAttribute('stroke-width', String(3 * px));
+    text.setAttribute('y', String(-Math.max(1.7 * r, HALO_MIN_PX * px) - 4 * px));
+    // Labels stay upright on a turned course.
+    if (fit.rotated) node.label.setAttribute('transform', 'rotate(-90)');
+    else node.label.removeAttribute('transform');
+  }
+
+  function drawAim() {
+    if (!aimState) {
+      aim.setAttribute('visibility', 'hidden');
+      return;
+    }
+    const { x, y, dirX, dirY, power } = aimState;
+    const px = 1 / fit.scale;
+    // Length grows with power, from the ball's edge to 12 radii (at least AIM_MIN_PX on screen).
+    const full = Math.max(12 * r, AIM_MIN_PX * px * 2.5);
+    const start = 1.4 * r;
+    const length = start + Math.max(0.02, power) * full;
+    const ex = x + dirX * length;
+    const ey = y + dirY * length;
+    aimLine.setAttribute('x1', String(x + dirX * start));
+    aimLine.setAttribute('y1', String(y + dirY * start));
+    aimLine.setAttribute('x2', String(ex));
+    aimLine.setAttribute('y2', String(ey));
+    aimLine.setAttribute(
+      'stroke-dasharray',
+      `${Math.max(0.6 * r, 5 * px)} ${Math.max(0.4 * r, 4 * px)}`,
+    );
+    const head = Math.max(1.2 * r, 9 * px);
+    const nx = -dirY;
+    const ny = dirX;
+    aimHead.setAttribute(
+      'd',
+      `M${ex + dirX * head} ${ey + dirY * head}L${ex + nx * head * 0.6} ${ey + ny * head * 0.6}` +
+        `L${ex - nx * head * 0.6} ${ey - ny * head * 0.6}Z`,
+    );
+    aim.setAttribute('visibility', 'visible');
+    aim.dataset.power = power.toFixed(3);
+  }
+
+  const resizeObserver = new ResizeObserver(() => applyFit());
+  resizeObserver.observe(stage);
+  applyFit();
+
+  return {
+    svg,
+    level,
+
+    /** The fit in force (scale = screen px per scene unit; rotated = quarter turn). */
+    get fit() {
+      return fit;
+    },
+
+    /**
+     * Creates, updates and removes balls to match `views`; positions are kept.
+     * @param {(BallView & { x: number, y: number })[]} views
+     */
+    setBalls(views) {
+      const seen = new Set();
+      for (const view of views) {
+        seen.add(view.id);
+        let node = ballNodes.get(view.id);
+        if (!node) {
+          const text = s('text', { class: 'label' });
+          const labelGroup = /** @type {SVGGElement} */ (s('g', { class: 'label-group' }, text));
+          const group = /** @type {SVGGElement} */ (
+            s(
+              'g',
+              { class: 'ball', 'data-testid': 'ball' },
+              s('circle', { class: 'halo', r: 1, fill: 'none' }),
+              s('circle', { class: 'body', r }),
+              labelGroup,
+            )
+          );
+          node = { group, label: labelGroup, view, x: view.x, y: view.y };
+          ballNodes.set(view.id, node);
+          balls.append(group);
+          styleBall(node);
+          this.setBallPosition(view.id, view.x, view.y);
+        }
+        node.view = view;
+        const [halo, body] = node.group.querySelectorAll('circle');
+        node.group.dataset.player = view.name;
+        node.group.dataset.playerId = view.id;
+        node.group.classList.toggle('mine', !!view.mine);
+        node.group.classList.toggle('holed', !!view.holed);
+        node.group.classList.toggle('offline', !!view.offline);
+        node.group.setAttribute('aria-label', `${view.name}'s ball`);
+        body.setAttribute('fill', view.color);
+        halo.setAttribute('stroke', view.color);
+        halo.setAttribute('stroke-opacity', view.mine ? '0.9' : '0.45');
+        node.label.firstElementChild.textContent = view.name;
+      }
+      for (const [id, node] of ballNodes) {
+        if (!seen.has(id)) {
+          node.group.remove();
+          ballNodes.delete(id);
+        }
+      }
+      // Own ball drawn last, on top.
+      for (const node of ballNodes.values()) if (node.view.mine) balls.append(node.group);
+    },
+
+    /**
+     * @param {string} id
+     * @param {number} x  scene units
+     * @param {number} y
+     */
+    setBallPosition(id, x, y) {
+      const node = ballNodes.get(id);
+      if (!node) return;
+      node.x = x;
+      node.y = y;
+      node.group.setAttribute('transform', `translate(${x} ${y})`);
+      node.group.dataset.x = String(x);
+      node.group.dataset.y = String(y);
+    },
+
+    /** @param {string} id */
+    ballPosition(id) {
+      const node = ballNodes.get(id);
+      return node ? { x: node.x, y: node.y } : null;
+    },
+
+    /** @param {{ x: number, y: number, dirX: number, dirY: number, power: number } | null} state */
+    setAim(state) {
+      aimState = state;
+      drawAim();
+    },
+
+    /**
+     * A screen-space direction (pixels, y down) as a unit direction in scene units.
+     * @param {number} dx
+     * @param {number} dy
+     */
+    sceneDirection(dx, dy) {
+      const d = screenToSceneDirection(dx, dy, fit.rotated);
+      const length = Math.sqrt(d.x * d.x + d.y * d.y);
+      return length > 0 ? { x: d.x / length, y: d.y / length } : { x: 0, y: 0 };
+    },
+
+    /**
+     * The screen position (client pixels) of a scene point, for tests and overlays.
+     * @param {number} x
+     * @param {number} y
+     */
+    toClient(x, y) {
+      const matrix = /** @type {SVGGElement} */ (scene).getScreenCTM();
+      if (!matrix) return { x: 0, y: 0 };
+      return {
+        x: matrix.a * x + matrix.c * y + matrix.e,
+        y: matrix.b * x + matrix.d * y + matrix.f,
+      };
+    },
+
+    dispose() {
+      resizeObserver.disconnect();
+      svg.remove();
+      ballNodes.clear();
+    },
+  };
+}

@@ -1,0 +1,191 @@
+/**
+ * The client's copy of the room, kept by applying server messages in order to the room
+ * snapshot (docs/protocol.md, "Room snapshot"). A pure reducer: no DOM, no sockets, no
+ * timers, so every message's effect is unit-tested. `welcome` and `snapshot` replace the
+ * whole state, so a reconnect or a `sync` always repairs whatever was missed.
+ *
+ * The state is mutated in place (it is one screen's model, never shared) and returned.
+ */
+import { SERVER, PHASE, MODE } from '@shared/protocol.js';
+
+/**
+ * @typedef {object} RoomState
+ * @property {{ id: string, role: string, name: string, token?: string } | null} you
+ * @property {any} room  the room snapshot, kept current
+ * @property {number} clockOffsetMs  server time minus local time (Date.now())
+ */
+
+/** @returns {RoomState} */
+export function createRoomState() {
+  return { you: null, room: null, clockOffsetMs: 0 };
+}
+
+/**
+ * @param {RoomState} state
+ * @param {string} playerId
+ */
+export function findPlayer(state, playerId) {
+  return state.room?.players.find((p) => p.id === playerId) ?? null;
+}
+
+/** @param {RoomState} state */
+export function me(state) {
+  return state.you ? findPlayer(state, state.you.id) : null;
+}
+
+/**
+ * Applies one server message. Returns the state; unknown types leave it unchanged.
+ * @param {RoomState} state
+ * @param {any} msg
+ * @param {number} [localNowMs]  Date.now() when it arrived (for the clock offset)
+ * @returns {RoomState}
+ */
+export function applyMessage(state, msg, localNowMs = Date.now()) {
+  switch (msg.type) {
+    case SERVER.WELCOME:
+      state.you = { ...msg.you };
+      state.room = structuredClone(msg.room);
+      if (typeof msg.serverTime === 'number') state.clockOffsetMs = msg.serverTime - localNowMs;
+      break;
+    case SERVER.SNAPSHOT:
+      state.room = structuredClone(msg.room);
+      if (typeof msg.room?.serverTime === 'number') {
+        state.clockOffsetMs = msg.room.serverTime - localNowMs;
+      }
+      break;
+  }
+  const room = state.room;
+  if (!room) return state;
+  switch (msg.type) {
+    case SERVER.PLAYER_JOINED: {
+      room.players = room.players.filter((p) => p.id !== msg.player.id);
+      room.players.push(structuredClone(msg.player));
+      room.players.sort((a, b) => a.seat - b.seat);
+      break;
+    }
+    case SERVER.PLAYER_LEFT:
+      room.players = room.players.filter((p) => p.id !== msg.playerId);
+      if (room.scoreboard) {
+        room.scoreboard.rows = room.scoreboard.rows.filter((r) => r.playerId !== msg.playerId);
+      }
+      break;
+    case SERVER.PLAYER_CONNECTION: {
+      const player = findPlayer(state, msg.playerId);
+      if (player) {
+        player.connected = msg.connected;
+        player.expiresAt = msg.expiresAt ?? null;
+      }
+      break;
+    }
+    case SERVER.SPECTATORS:
+      room.spectators = msg.count;
+      break;
+    case SERVER.HOST_CHANGED:
+      room.hostId = msg.hostId;
+      for (const p of room.players) p.host = p.id === msg.hostId;
+      break;
+    case SERVER.OPTIONS:
+      room.options = { ...msg.options };
+      if ('course' in msg) room.course = msg.course ? structuredClone(msg.course) : null;
+      break;
+    case SERVER.HOLE_START:
+      room.phase = PHASE.PLAYING;
+      room.hole = structuredClone(msg.hole);
+      room.players = structuredClone(msg.players).sort((a, b) => a.seat - b.seat);
+      room.turn = msg.turn ? { ...msg.turn } : null;
+      room.nextHoleAt = null;
+      if (msg.hole.index === 0) room.scoreboard = null;
+      break;
+    case SERVER.TURN:
+      room.turn = { playerId: msg.playerId, deadline: msg.deadline ?? null };
+      break;
+    case SERVER.SHOT: {
+      const player = findPlayer(state, msg.shot.playerId);
+      if (player) {
+        player.shot = { ...msg.shot };
+        player.ball = { ...msg.shot.start };
+        player.strokes = msg.shot.strokes;
+      }
+      break;
+    }
+    case SERVER.SHOT_RESULT: {
+      const player = findPlayer(state, msg.playerId);
+      if (player) {
+        if (!player.shot || player.shot.shotId === msg.shotId) player.shot = null;
+        player.ball = { ...msg.ball };
+        player.strokes = msg.strokes;
+        player.holeStatus = msg.holeStatus ?? null;
+      }
+      break;
+    }
+    case SERVER.HOLE_TIMER:
+      if (room.hole) room.hole.deadline = msg.deadline;
+      break;
+    case SERVER.HOLE_END: {
+      room.phase = PHASE.BETWEEN;
+      room.scoreboard = structuredClone(msg.scoreboard);
+      room.nextHoleAt = msg.nextHoleAt ?? null;
+      room.turn = null;
+      syncScores(room);
+      for (const result of msg.results ?? []) {
+        const player = room.players.find((p) => p.id === result.playerId);
+        if (player) {
+          player.strokes = result.strokes;
+          player.holeStatus = result.status;
+          player.shot = null;
+        }
+      }
+      break;
+    }
+    case SERVER.COURSE_END:
+      room.phase = PHASE.FINISHED;
+      room.scoreboard = structuredClone(msg.scoreboard);
+      room.nextHoleAt = null;
+      room.turn = null;
+      syncScores(room);
+      break;
+  }
+  return state;
+}
+
+/** Copies the scoreboard's per-hole scores onto the players. */
+function syncScores(room) {
+  for (const row of room.scoreboard?.rows ?? []) {
+    const player = room.players.find((p) => p.id === row.playerId);
+    if (player) {
+      player.scores = [...row.scores];
+      player.total = row.total;
+    }
+  }
+}
+
+/**
+ * Whether the local player may shoot now, and if not, why (for the HUD).
+ * @param {RoomState} state
+ * @param {{ moving?: boolean }} [local]  the local animation still rolling the ball
+ * @returns {{ ok: boolean, reason: string }}
+ */
+export function shootability(state, local = {}) {
+  const room = state.room;
+  const player = me(state);
+  if (!room || !player) return { ok: false, reason: 'spectating' };
+  if (room.phase !== PHASE.PLAYING) return { ok: false, reason: 'not-playing' };
+  if (player.holeStatus) return { ok: false, reason: player.holeStatus };
+  if (room.hole?.deadline && Date.now() + state.clockOffsetMs >= room.hole.deadline) {
+    return { ok: false, reason: 'time-up' };
+  }
+  if (player.shot || local.moving) return { ok: false, reason: 'moving' };
+  if (room.options?.mode === MODE.TURNS && room.turn?.playerId !== player.id) {
+    return { ok: false, reason: 'not-your-turn' };
+  }
+  return { ok: true, reason: 'ready' };
+}
+
+/**
+ * The server's clock now, from the local clock and the last measured offset.
+ * @param {RoomState} state
+ * @param {number} [localNowMs]
+ */
+export function serverNow(state, localNowMs = Date.now()) {
+  return localNowMs + state.clockOffsetMs;
+}

@@ -1,0 +1,121 @@
+/**
+ * The levels API over HTTP (docs/protocol.md, "HTTP endpoints a client uses"). Every
+ * function answers a value, never throws: a network failure becomes an error object
+ * with a message a player can read.
+ */
+
+/**
+ * @typedef {{ code: string, message: string, element: string | null }} ApiError
+ */
+
+/** @param {Response} res @returns {Promise<ApiError>} */
+async function errorOf(res) {
+  let body = null;
+  try {
+    body = await res.json();
+  } catch {
+    // Not JSON (a proxy's error page): described by the status below.
+  }
+  const err = body?.error;
+  if (err && typeof err.message === 'string') {
+    return {
+      code: String(err.code ?? `HTTP_${res.status}`),
+      message: err.message,
+      element: err.element ?? null,
+    };
+  }
+  const messages = {
+    403: 'Uploads are switched off on this server.',
+    413: 'The file is too large for this server.',
+    415: 'The server only takes SVG files.',
+    429: 'Too many uploads from here; wait a minute and try again.',
+  };
+  return {
+    code: `HTTP_${res.status}`,
+    message: messages[res.status] ?? `The server answered ${res.status} ${res.statusText}.`,
+    element: null,
+  };
+}
+
+/** @param {unknown} err @returns {ApiError} */
+function networkError(err) {
+  return {
+    code: 'NETWORK',
+    message: `Cannot reach the server (${err instanceof Error ? err.message : err}).`,
+    element: null,
+  };
+}
+
+/**
+ * @returns {Promise<{ ok: true, courses: Array<{ id: string, name: string, holes: string[] }>,
+ *   levels: Array<{ id: string, name: string, par: number | null, builtin: boolean, course?: string | null }> }
+ *   | { ok: false, error: ApiError }>}
+ */
+export async function listLevels() {
+  try {
+    const res = await fetch('/api/levels', { headers: { Accept: 'application/json' } });
+    if (!res.ok) return { ok: false, error: await errorOf(res) };
+    const body = await res.json();
+    return { ok: true, courses: body.courses ?? [], levels: body.levels ?? [] };
+  } catch (err) {
+    return { ok: false, error: networkError(err) };
+  }
+}
+
+/** @type {Map<string, Promise<any>>} */
+const levelCache = new Map();
+
+/**
+ * The geometry and settings of one level (cached: a level id names immutable content).
+ * @param {string} id
+ * @returns {Promise<any | null>}
+ */
+export function getLevel(id) {
+  if (!levelCache.has(id)) {
+    const request = fetch(`/api/levels/${encodeURIComponent(id)}`, {
+      headers: { Accept: 'application/json' },
+    })
+      .then((res) => (res.ok ? res.json() : null))
+      .catch(() => null);
+    levelCache.set(id, request);
+    request.then((level) => level === null && levelCache.delete(id));
+  }
+  return /** @type {Promise<any>} */ (levelCache.get(id));
+}
+
+/** @param {string} id */
+export function artworkUrl(id) {
+  return `/api/levels/${encodeURIComponent(id)}/svg`;
+}
+
+/**
+ * Uploads a hole's raw bytes.
+ * @param {Uint8Array} bytes
+ * @returns {Promise<{ ok: true, level: { id: string, name?: string, par?: number | null } }
+ *   | { ok: false, error: ApiError }>}
+ */
+export async function uploadLevel(bytes) {
+  try {
+    const res = await fetch('/api/levels', {
+      method: 'POST',
+      headers: { 'Content-Type': 'image/svg+xml', Accept: 'application/json' },
+      body: bytes,
+    });
+    if (!res.ok) return { ok: false, error: await errorOf(res) };
+    const body = await res.json();
+    const level = body.level ?? body;
+    if (typeof level.id !== 'string') {
+      return {
+        ok: false,
+        error: {
+          code: 'BAD_ANSWER',
+          message: 'The server answered without a level id.',
+          element: null,
+        },
+      };
+    }
+    return { ok: true, level };
+  } catch (err) {
+    return { ok: false, error: networkError(err) };
+  }
+}

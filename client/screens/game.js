@@ -1,0 +1,481 @@
+/**
+ * The game screen: the flag banner, the HUD (hole, strokes, whose turn, timers), the
+ * course with every ball, aiming, the toasts, and the scoreboard with the final results.
+ *
+ * Messages are handled strictly in order through one promise chain, because setting up a
+ * hole waits for the physics module: a `shot` that arrives while a hole is being set up
+ * is replayed once it is ready, never dropped or reordered.
+ */
+import { h, clear, byId } from '../ui/dom.js';
+import { showToast } from '../ui/toast.js';
+import { renderScoreboard } from '../ui/scoreboard.js';
+import { createCourseView } from '../course/course-view.js';
+import { attachAimController } from '../input/aim-controller.js';
+import { createBallMotion } from '../game/ball-motion.js';
+import { createHoleReplay } from '../game/replay.js';
+import { createFlagSlot } from '../game/flag-slot.js';
+import { shownScoreboard } from '../game/scoreboard-model.js';
+import { holeToastLines, shotOutcomeText, formatToPar } from '../game/results.js';
+import { me, findPlayer, shootability, serverNow } from '../game/room-state.js';
+import { secondsLeft, formatCountdown } from '../net/clock.js';
+import { getLevel, artworkUrl } from '../net/api.js';
+import { CLIENT, SERVER, PHASE, MODE } from '@shared/protocol.js';
+import { buildScoreboard, shotVelocity } from '@shared/game/index.js';
+
+/** How often the HUD's text (timers, turn) is refreshed, in ms. */
+const HUD_REFRESH_MS = 250;
+
+/**
+ * @param {object} deps
+ * @param {() => import('../game/room-state.js').RoomState} deps.getState
+ * @param {(msg: any) => number | null} deps.send
+ * @param {() => void} deps.onNewCourse  the host wants to pick another course (lobby)
+ * @param {() => void} deps.onLeave
+ */
+export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
+  const stage = byId('course-stage');
+  const hudHole = byId('hud-hole');
+  const hudPar = byId('hud-par');
+  const strokeCount = byId('stroke-count');
+  const hudTurn = byId('hud-turn');
+  const hudTimer = byId('hud-timer');
+  const power = /** @type {HTMLElement} */ (document.querySelector('.power'));
+  const powerFill = byId('power-fill');
+  const powerReadout = byId('power-readout');
+  const toasts = byId('toasts');
+  const panel = byId('scoreboard-panel');
+  const toggle = byId('toggle-scoreboard');
+  const table = /** @type {HTMLTableElement} */ (byId('scoreboard'));
+  const finalResults = byId('final-results');
+  const finalActions = byId('final-actions');
+  const rematch = /** @type {HTMLButtonElement} */ (byId('rematch'));
+  const newCourse = /** @type {HTMLButtonElement} */ (byId('back-to-lobby'));
+  const finalHint = byId('final-hint');
+  const flag = createFlagSlot(byId('flag-banner'));
+
+  /** @type {ReturnType<typeof createCourseView> | null} */
+  let view = null;
+  /** @type {ReturnType<typeof attachAimController> | null} */
+  let aim = null;
+  /** @type {ReturnType<typeof createBallMotion> | null} */
+  let motion = null;
+  /** Identifies the hole on screen: level, index and start time. */
+  let holeKey = '';
+  /** The local player's shot sent but not yet answered: its message ref. */
+  let pendingShotRef = /** @type {number | null} */ (null);
+  let queue = Promise.resolve();
+  let frame = 0;
+  let hudTimerId = 0;
+  let visible = false;
+  let lastPowerText = '';
+
+  toggle.addEventListener('click', () => setPanel(panel.hidden, true));
+  byId('close-scoreboard').addEventListener('click', () => setPanel(false, true));
+  panel.addEventListener('keydown', (event) => {
+    if (event.key === 'Escape') setPanel(false, true);
+  });
+  rematch.addEventListener('click', () => send({ type: CLIENT.START }));
+  newCourse.addEventListener('click', () => onNewCourse());
+
+  /** @param {boolean} open @param {boolean} [byUser] */
+  function setPanel(open, byUser = false) {
+    panel.hidden = !open;
+    toggle.setAttribute('aria-expanded', String(open));
+    if (open) renderBoard();
+    else if (byUser) view?.svg.focus({ preventScroll: true });
+  }
+
+  function renderBoard() {
+    const state = getState();
+    if (!state.room) return;
+    renderScoreboard(table, shownScoreboard(state.room, buildScoreboard), state.you?.id ?? null);
+    renderFinal();
+  }
+
+  function renderFinal() {
+    const { room, you } = getState();
+    const finished = room?.phase === PHASE.FINISHED;
+    finalResults.hidden = !finished;
+    finalActions.hidden = !finished;
+    if (!finished) return;
+    const rows = room.scoreboard?.rows ?? [];
+    const winners = rows.filter((row) => row.rank === 1);
+    clear(finalResults).append(
+      h(
+        'p',
+        { class: 'winner' },
+        winners.length === 0
+          ? 'Course complete.'
+          : winners.length === 1
+            ? `${winners[0].name} wins with ${winners[0].total} (${formatToPar(winners[0].toPar)})!`
+            : `A tie: ${winners.map((w) => w.name).join(' and ')} with ${winners[0].total}.`,
+      ),
+      h(
+        'ol',
+        {},
+        rows.map((row) =>
+          h(
+            'li',
+            { value: String(row.rank), 'data-player': row.name },
+            `${row.name}: ${row.total} (${formatToPar(row.toPar)})`,
+          ),
+        ),
+      ),
+    );
+    const host = !!you && room.hostId === you.id;
+    rematch.hidden = !host;
+    newCourse.hidden = !host;
+    const hostName = room.players.find((p) => p.id === room.hostId)?.name ?? 'The host';
+    finalHint.textContent = host
+      ? 'Play the same course again, or pick another one.'
+      : `${hostName} can start a rematch or pick a new course.`;
+  }
+
+  /** Runs `task` after every earlier message has been handled. */
+  function enqueue(task) {
+    queue = queue.then(task).catch((err) => {
+      console.error('Flagstick: could not handle a game message', err);
+    });
+    return queue;
+  }
+
+  /**
+   * Makes sure the course on screen is the room's current hole.
+   * @param {any} hole
+   * @param {any[]} players  the balls to place (holeStart's or the snapshot's)
+   * @param {number} [elapsedBaseMs]
+   */
+  async function setupHole(hole, players) {
+    const key = `${hole.levelId}#${hole.index}@${hole.startedAt}`;
+    if (key !== holeKey || !view) {
+      holeKey = key;
+      const replay = await createHoleReplay(hole);
+      if (holeKey !== key) return; // A newer hole started meanwhile.
+      aim?.dispose();
+      view?.dispose();
+      const bounds = hole.world.bounds;
+      const level = {
+        name: hole.name,
+        viewBox: bounds
+          ? [bounds.minX, bounds.minY, bounds.maxX - bounds.minX, bounds.maxY - bounds.minY]
+          : await viewBoxOf(hole),
+        ball: { x: hole.tee.x, y: hole.tee.y, r: hole.world.radius },
+        cup: hole.world.cup ?? { x: -1e6, y: -1e6, r: 0 },
+        // The walls drawn are the physics segments themselves: what you see is what you hit.
+        walls: [{ id: 'physics', segments: hole.world.segments }],
+      };
+      view = createCourseView(stage, {
+        level,
+        artworkUrl: artworkUrl(hole.levelId),
+        label: `Hole ${hole.index + 1} of ${hole.count}: ${hole.name}. Drag back anywhere to aim and release to shoot, or use the arrow keys to aim and hold space to charge.`,
+      });
+      motion = createBallMotion({
+        simulate: replay,
+        onMismatch: (report) => {
+          send({
+            type: CLIENT.DESYNC,
+            shotId: report.shotId,
+            hash: report.hash,
+            x: report.x,
+            y: report.y,
+          });
+          document.body.dataset.desyncs = String(Number(document.body.dataset.desyncs ?? 0) + 1);
+        },
+      });
+      aim = attachAimController(/** @type {any} */ (view), {
+        canShoot: () => canShoot(),
+        ballPosition: () => {
+          const mine = me(getState());
+          return mine ? (view?.ballPosition(mine.id) ?? mine.ball) : null;
+        },
+        defaultAngle: () => {
+          const mine = me(getState());
+          const cup = hole.world.cup;
+          if (!mine || !cup) return 0;
+          return Math.atan2(cup.y - mine.ball.y, cup.x - mine.ball.x);
+        },
+        onAim: showAim,
+        onShoot: shoot,
+        onRefused: () => {},
+      });
+      showBanner(hole);
+    }
+    motion?.reset(players, performance.now());
+    syncBalls();
+  }
+
+  async function viewBoxOf(hole) {
+    const level = await getLevel(hole.levelId);
+    return level?.viewBox ?? [0, 0, 1000, 1000];
+  }
+
+  async function showBanner(hole) {
+    const { room } = getState();
+    const courseName = room?.course?.name ?? hole.name;
+    const info = { holeNumber: hole.index + 1, courseName, wind: undefined };
+    const level = await getLevel(hole.levelId);
+    if (level?.settings?.wind !== undefined) info.wind = level.settings.wind;
+    if (holeKey.startsWith(`${hole.levelId}#${hole.index}@`)) await flag.show(info);
+  }
+
+  function canShoot() {
+    const state = getState();
+    const mine = me(state);
+    if (!mine || !motion) return false;
+    return shootability(state, { moving: motion.isMoving(mine.id) || pendingShotRef !== null }).ok;
+  }
+
+  /** @param {import('../input/aim-controller.js').AimState | null} state */
+  function showAim(state) {
+    view?.setAim(state);
+    const percent = state ? Math.round(state.power * 100) : 0;
+    power.classList.toggle('visible', !!state);
+    powerFill.style.width = `${percent}%`;
+    const text = state ? `Power ${percent}%` : '';
+    // Announce in steps of 10 % so a screen reader is not flooded while dragging.
+    const rounded = state ? `Power ${Math.round(percent / 10) * 10}%` : '';
+    if (rounded !== lastPowerText) {
+      lastPowerText = rounded;
+      powerReadout.textContent = rounded;
+    }
+    power.dataset.power = text;
+  }
+
+  /** @param {{ vx: number, vy: number }} vector */
+  function shoot(vector) {
+    const state = getState();
+    const mine = me(state);
+    const hole = state.room?.hole;
+    if (!mine || !hole || !motion || !canShoot()) return;
+    const ref = send({ type: CLIENT.SHOT, vx: vector.vx, vy: vector.vy });
+    if (ref === null) {
+      showToast(toasts, 'Not connected: the shot was not sent.', { kind: 'bad' });
+      return;
+    }
+    pendingShotRef = ref;
+    // The same multiplication the server does (shared/game), so the replay starts from
+    // the same numbers and this ball moves at once.
+    const velocity = shotVelocity(vector.vx, vector.vy, hole.maxShotSpeed);
+    motion.predict(mine.id, mine.ball, velocity, performance.now());
+    refreshHud();
+  }
+
+  function syncBalls() {
+    const { room, you } = getState();
+    if (!view || !room) return;
+    view.setBalls(
+      room.players.map((p) => {
+        const position = view?.ballPosition(p.id) ?? p.ball;
+        return {
+          id: p.id,
+          name: p.name,
+          color: p.color,
+          mine: p.id === you?.id,
+          holed: p.holeStatus === 'holed',
+          offline: !p.connected,
+          x: position.x,
+          y: position.y,
+        };
+      }),
+    );
+  }
+
+  function tick() {
+    frame = requestAnimationFrame(tick);
+    if (!view || !motion) return;
+    const positions = motion.frame(performance.now());
+    let anyMoving = false;
+    for (const [id, p] of positions) {
+      view.setBallPosition(id, p.x, p.y);
+      anyMoving ||= p.moving;
+    }
+    view.svg.dataset.moving = String(anyMoving);
+  }
+
+  function refreshHud() {
+    const state = getState();
+    const { room, you } = state;
+    if (!room) return;
+    const hole = room.hole;
+    const mine = me(state);
+    if (hole) {
+      hudHole.textContent = `Hole ${hole.index + 1}/${hole.count} · ${hole.name}`;
+      hudPar.textContent = typeof hole.par === 'number' ? ` Par ${hole.par}` : '';
+    }
+    strokeCount.textContent = mine ? String(mine.strokes) : '–';
+    const able = canShoot();
+    view?.svg.classList.toggle('cannot-shoot', !able);
+    if (view) view.svg.dataset.canShoot = String(able);
+    hudTurn.classList.toggle('mine', able);
+    hudTurn.textContent = turnText(state, able);
+
+    const now = serverNow(state);
+    let timer = '';
+    if (room.phase === PHASE.BETWEEN && room.nextHoleAt) {
+      timer = `Next hole in ${formatCountdown(secondsLeft(room.nextHoleAt, now))}`;
+    } else if (room.phase === PHASE.PLAYING && hole?.deadline) {
+      timer = `⏱ ${formatCountdown(secondsLeft(hole.deadline, now))} left`;
+    }
+    if (room.phase === PHASE.PLAYING && room.options?.mode === MODE.TURNS && room.turn?.deadline) {
+      const turnLeft = `Turn ${formatCountdown(secondsLeft(room.turn.deadline, now))}`;
+      timer = timer ? `${timer} · ${turnLeft}` : turnLeft;
+    }
+    hudTimer.hidden = !timer;
+    hudTimer.textContent = timer;
+    if (you?.role === 'spectator') strokeCount.textContent = '–';
+  }
+
+  function turnText(state, able) {
+    const { room, you } = state;
+    const mine = me(state);
+    if (!mine) return you?.role === 'spectator' ? 'Watching' : '';
+    if (room.phase === PHASE.BETWEEN) return 'Hole finished';
+    if (room.phase === PHASE.FINISHED) return 'Course finished';
+    if (mine.holeStatus === 'holed') return 'In the cup! Waiting for the others';
+    if (mine.holeStatus) return 'Done with this hole. Waiting for the others';
+    if (motion?.isMoving(mine.id) || pendingShotRef !== null) return 'Rolling…';
+    if (room.options?.mode === MODE.TURNS && room.turn?.playerId !== mine.id) {
+      const who = room.turn?.playerId ? findPlayer(state, room.turn.playerId)?.name : null;
+      return who ? `${who}’s turn` : 'Waiting for a player to come back';
+    }
+    if (able)
+      return room.options?.mode === MODE.TURNS
+        ? 'Your turn: drag back to shoot'
+        : 'Your shot: drag back to shoot';
+    return '';
+  }
+
+  /**
+   * Handles one server message, after the room state has taken it in.
+   * @param {any} msg
+   */
+  function handle(msg) {
+    return enqueue(async () => {
+      const state = getState();
+      const room = state.room;
+      const now = performance.now();
+      switch (msg.type) {
+        case SERVER.WELCOME:
+        case SERVER.SNAPSHOT: {
+          const snapshot = msg.room;
+          pendingShotRef = null;
+          // The same hole keeps its view; the balls are reset to the snapshot's.
+          if (snapshot.hole && snapshot.phase !== PHASE.LOBBY)
+            await setupHole(snapshot.hole, snapshot.players);
+          break;
+        }
+        case SERVER.HOLE_START:
+          pendingShotRef = null;
+          aim?.resetAim();
+          setPanel(false);
+          await setupHole(msg.hole, msg.players);
+          showToast(toasts, [
+            h('strong', {}, `Hole ${msg.hole.index + 1}`),
+            ` · ${msg.hole.name}${typeof msg.hole.par === 'number' ? ` · par ${msg.hole.par}` : ''}`,
+          ]);
+          view?.svg.focus({ preventScroll: true });
+          break;
+        case SERVER.SHOT:
+          if (msg.shot.playerId === state.you?.id) pendingShotRef = null;
+          if (room?.hole && msg.shot.hole === room.hole.index) motion?.shot(msg.shot, now);
+          aim?.cancel();
+          break;
+        case SERVER.SHOT_RESULT: {
+          motion?.result(msg);
+          if (msg.playerId === state.you?.id) {
+            const text = shotOutcomeText(msg.outcome, msg.strokes);
+            if (text) showToast(toasts, text, { kind: msg.outcome });
+            if (msg.holeStatus === 'capped')
+              showToast(toasts, `That is ${msg.strokes} strokes, the most a hole allows.`);
+          }
+          syncBalls();
+          break;
+        }
+        case SERVER.PLAYER_JOINED:
+          motion?.place(msg.player.id, msg.player.ball);
+          syncBalls();
+          break;
+        case SERVER.PLAYER_LEFT:
+          motion?.remove(msg.playerId);
+          syncBalls();
+          break;
+        case SERVER.PLAYER_CONNECTION:
+          syncBalls();
+          break;
+        case SERVER.HOLE_TIMER:
+          showToast(
+            toasts,
+            `Someone holed out: ${Math.round(msg.remainingMs / 1000)} s left to finish.`,
+          );
+          break;
+        case SERVER.HOLE_END: {
+          const names = new Map((room?.players ?? []).map((p) => [p.id, p.name]));
+          const par = msg.scoreboard?.holes?.[msg.index]?.par ?? null;
+          const lines = holeToastLines(msg.results ?? [], names, par);
+          showToast(
+            toasts,
+            [
+              h('strong', {}, `Hole ${msg.index + 1} done`),
+              ...lines.map((line) =>
+                h(
+                  'div',
+                  { 'data-player': line.name },
+                  `${line.name}: ${line.text} (${line.strokes})`,
+                ),
+              ),
+            ],
+            { durationMs: 5000, kind: 'hole-result' },
+          );
+          setPanel(true);
+          break;
+        }
+        case SERVER.COURSE_END:
+          setPanel(true);
+          break;
+        case SERVER.ERROR:
+          if (pendingShotRef !== null && msg.ref === pendingShotRef) {
+            pendingShotRef = null;
+            const mine = me(state);
+            if (mine) motion?.cancelPrediction(mine.id);
+            showToast(toasts, msg.message, { kind: 'bad' });
+          }
+          break;
+      }
+      if (!panel.hidden) renderBoard();
+      refreshHud();
+    });
+  }
+
+  return {
+    handle,
+    show() {
+      if (visible) return;
+      visible = true;
+      frame = requestAnimationFrame(tick);
+      hudTimerId = window.setInterval(refreshHud, HUD_REFRESH_MS);
+      const { room } = getState();
+      if (room?.phase === PHASE.FINISHED || room?.phase === PHASE.BETWEEN) setPanel(true);
+      refreshHud();
+    },
+    hide() {
+      visible = false;
+      cancelAnimationFrame(frame);
+      window.clearInterval(hudTimerId);
+      aim?.cancel();
+    },
+    /** Leaves the room's game: frees the course, the flag and the handlers. */
+    dispose() {
+      this.hide();
+      aim?.dispose();
+      view?.dispose();
+      flag.dispose();
+      aim = null;
+      view = null;
+      motion = null;
+      holeKey = '';
+      pendingShotRef = null;
+      setPanel(false);
+    },
+    onLeave,
+  };
+}

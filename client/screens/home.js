@@ -1,0 +1,159 @@
+/**
+ * The home screen: your name, then create a room or join one by its code. Opened from a
+ * share link, the code is filled in and, when the name is known from an earlier visit,
+ * the join happens at once.
+ */
+import { byId } from '../ui/dom.js';
+import {
+  JOIN_CODE_ALPHABET,
+  JOIN_CODE_LENGTH,
+  LIMITS,
+  normalizeJoinCode,
+} from '@shared/protocol.js';
+
+const CODE_PATTERN = new RegExp(`^[${JOIN_CODE_ALPHABET}]{${JOIN_CODE_LENGTH}}$`);
+// Names: what the server accepts (trimmed, 1 to 24 characters, no control characters).
+// eslint-disable-next-line no-control-regex
+const CONTROL = /[\u0000-\u001f\u007f-\u009f]/;
+
+/**
+ * @param {string} raw
+ * @returns {{ ok: true, name: string } | { ok: false, message: string }}
+ */
+export function checkName(raw) {
+  const name = raw.trim();
+  if (!name)
+    return { ok: false, message: 'Enter your name first: the others will see it on your ball.' };
+  if ([...name].length > LIMITS.nameMaxChars) {
+    return { ok: false, message: `A name may be at most ${LIMITS.nameMaxChars} characters.` };
+  }
+  if (CONTROL.test(name))
+    return { ok: false, message: 'A name may not contain control characters.' };
+  return { ok: true, name };
+}
+
+/**
+ * @param {string} raw
+ * @returns {{ ok: true, code: string } | { ok: false, message: string }}
+ */
+export function checkCode(raw) {
+  const code = normalizeJoinCode(raw).replace(/[\s-]/g, '');
+  if (!code)
+    return { ok: false, message: 'Enter the 6-character room code, or ask for the share link.' };
+  if (!CODE_PATTERN.test(code)) {
+    return {
+      ok: false,
+      message: `A room code is ${JOIN_CODE_LENGTH} letters and digits, like K7M2QX (no 0, 1, I, L, O or U).`,
+    };
+  }
+  return { ok: true, code };
+}
+
+/**
+ * @param {object} hooks
+ * @param {(name: string) => void} hooks.onCreate
+ * @param {(code: string, name: string) => void} hooks.onJoin
+ * @param {() => string} hooks.rememberedName
+ */
+export function createHomeScreen({ onCreate, onJoin, rememberedName }) {
+  const form = /** @type {HTMLFormElement} */ (byId('home-form'));
+  const nameInput = /** @type {HTMLInputElement} */ (byId('player-name'));
+  const codeInput = /** @type {HTMLInputElement} */ (byId('join-code'));
+  const createButton = /** @type {HTMLButtonElement} */ (byId('create-room'));
+  const joinButton = /** @type {HTMLButtonElement} */ (byId('join-button'));
+  const error = byId('home-error');
+  const hint = byId('home-join-hint');
+  let busy = false;
+
+  nameInput.maxLength = LIMITS.nameMaxChars;
+  codeInput.maxLength = JOIN_CODE_LENGTH + 2; // room for a pasted "K7M-2QX"
+  nameInput.value = rememberedName();
+
+  codeInput.addEventListener('input', () => {
+    const start = codeInput.selectionStart;
+    codeInput.value = codeInput.value.toUpperCase();
+    codeInput.setSelectionRange(start, start);
+  });
+  // Enter in the code field joins (the form's default button is "Create room").
+  codeInput.addEventListener('keydown', (event) => {
+    if (event.key === 'Enter') {
+      event.preventDefault();
+      join();
+    }
+  });
+  form.addEventListener('submit', (event) => {
+    event.preventDefault();
+    const submitter = /** @type {HTMLButtonElement | null} */ (
+      /** @type {SubmitEvent} */ (event).submitter
+    );
+    if (submitter === joinButton || (!submitter && codeInput.value.trim())) join();
+    else create();
+  });
+
+  function name() {
+    const checked = checkName(nameInput.value);
+    if (!checked.ok) {
+      setError(checked.message);
+      nameInput.focus();
+      return null;
+    }
+    return checked.name;
+  }
+
+  function create() {
+    if (busy) return;
+    const n = name();
+    if (n) onCreate(n);
+  }
+
+  function join() {
+    if (busy) return;
+    const n = name();
+    if (!n) return;
+    const checked = checkCode(codeInput.value);
+    if (!checked.ok) {
+      setError(checked.message);
+      codeInput.focus();
+      return;
+    }
+    onJoin(checked.code, n);
+  }
+
+  /** @param {string} text */
+  function setError(text) {
+    error.textContent = text;
+  }
+
+  return {
+    /**
+     * @param {{ code?: string | null, message?: string }} [options]  a code from a share link
+     */
+    show({ code = null, message = '' } = {}) {
+      setBusy(false);
+      setError(message);
+      if (code) {
+        codeInput.value = code;
+        hint.hidden = false;
+        hint.textContent = `Joining room ${code}: enter your name and press Join.`;
+        joinButton.textContent = `Join ${code}`;
+      } else {
+        hint.hidden = true;
+        joinButton.textContent = 'Join';
+      }
+      if (!nameInput.value) nameInput.value = rememberedName();
+      (nameInput.value ? (code ? joinButton : createButton) : nameInput).focus({
+        preventScroll: true,
+      });
+    },
+    /** @param {boolean} on  while a create or join is on its way */
+    setBusy,
+    setError,
+  };
+
+  /** @param {boolean} on */
+  function setBusy(on) {
+    busy = on;
+    createButton.disabled = on;
+    joinButton.disabled = on;
+  }
+}

@@ -1,0 +1,323 @@
+/**
+ * The lobby: the room code and share link, the players (host badge, who is away), the
+ * course picker (built-in courses, and uploaded holes with thumbnails, picked in the order
+ * to play), the options, and the start button. Only the host may change anything; the
+ * others see the host's choices as they are made (`options` messages).
+ */
+import { h, clear, byId } from '../ui/dom.js';
+import { listLevels, artworkUrl } from '../net/api.js';
+import { CLIENT, LIMITS, MODE } from '@shared/protocol.js';
+
+/** How often the list of uploaded holes is refreshed while the lobby is open. */
+const LEVELS_REFRESH_MS = 15_000;
+
+/**
+ * @param {object} deps
+ * @param {() => any} deps.getState   the RoomState (room-state.js)
+ * @param {(msg: any) => number | null} deps.send
+ * @param {() => void} deps.onLeave
+ */
+export function createLobbyScreen({ getState, send, onLeave }) {
+  const code = byId('room-code');
+  const shareLink = /** @type {HTMLInputElement} */ (byId('share-link'));
+  const copyButton = byId('copy-link');
+  const playerList = byId('player-list');
+  const playerCount = byId('player-count');
+  const picker = /** @type {HTMLFieldSetElement} */ (byId('course-picker'));
+  const builtins = byId('builtin-courses');
+  const uploadList = byId('upload-list');
+  const uploadsEmpty = byId('uploads-empty');
+  const summary = byId('custom-summary');
+  const form = /** @type {HTMLFormElement} */ (byId('options-form'));
+  const mode = /** @type {HTMLSelectElement} */ (byId('opt-mode'));
+  const maxStrokes = /** @type {HTMLInputElement} */ (byId('opt-max-strokes'));
+  const timeLimit = /** @type {HTMLInputElement} */ (byId('opt-time-limit'));
+  const turnLimit = /** @type {HTMLInputElement} */ (byId('opt-turn-limit'));
+  const turnLimitField = byId('opt-turn-limit-field');
+  const maxPlayers = /** @type {HTMLInputElement} */ (byId('opt-max-players'));
+  const errorLine = byId('lobby-error');
+  const start = /** @type {HTMLButtonElement} */ (byId('start-game'));
+  const startHint = byId('start-hint');
+
+  /** @type {{ courses: any[], levels: any[] }} */
+  let catalogue = { courses: [], levels: [] };
+  let refreshTimer = 0;
+  /** Holes the host has asked for but the server has not confirmed yet. */
+  let pendingHoles = /** @type {string[] | null} */ (null);
+
+  maxPlayers.max = String(LIMITS.maxPlayers);
+  maxStrokes.min = String(LIMITS.maxStrokesMin);
+  maxStrokes.max = String(LIMITS.maxStrokesMax);
+  timeLimit.max = String(LIMITS.holeTimeLimitSMax);
+  turnLimit.max = String(LIMITS.turnTimeLimitSMax);
+
+  copyButton.addEventListener('click', async () => {
+    try {
+      await navigator.clipboard.writeText(shareLink.value);
+      copyButton.textContent = 'Copied!';
+    } catch {
+      shareLink.select();
+      copyButton.textContent = 'Press Ctrl+C';
+    }
+    window.setTimeout(() => (copyButton.textContent = 'Copy link'), 1800);
+  });
+  shareLink.addEventListener('focus', () => shareLink.select());
+  byId('leave-room').addEventListener('click', () => onLeave());
+
+  form.addEventListener('submit', (event) => event.preventDefault());
+  mode.addEventListener('change', () => configure({ mode: mode.value }));
+  for (const [input, field, min, max] of /** @type {const} */ ([
+    [maxStrokes, 'maxStrokes', LIMITS.maxStrokesMin, LIMITS.maxStrokesMax],
+    [timeLimit, 'holeTimeLimitS', 0, LIMITS.holeTimeLimitSMax],
+    [turnLimit, 'turnTimeLimitS', 0, LIMITS.turnTimeLimitSMax],
+    [maxPlayers, 'maxPlayers', 1, LIMITS.maxPlayers],
+  ])) {
+    input.addEventListener('change', () => {
+      const value = Math.round(Number(input.value));
+      if (!Number.isFinite(value) || value < min || value > max) {
+        errorLine.textContent = `${input.labels?.[0]?.textContent?.trim() ?? field}: a whole number from ${min} to ${max}.`;
+        render();
+        return;
+      }
+      configure({ [field]: value });
+    });
+  }
+
+  start.addEventListener('click', () => {
+    errorLine.textContent = '';
+    send({ type: CLIENT.START });
+  });
+
+  /** @param {Record<string, unknown>} fields */
+  function configure(fields) {
+    errorLine.textContent = '';
+    send({ type: CLIENT.CONFIGURE, ...fields });
+  }
+
+  function isHost() {
+    const { you, room } = getState();
+    return !!you && !!room && room.hostId === you.id;
+  }
+
+  /** The hole ids of the custom course being built (null when a built-in course is picked). */
+  function customHoles() {
+    if (pendingHoles) return pendingHoles;
+    const course = getState().room?.course;
+    return course && course.id === null ? course.holes.map((hole) => hole.levelId) : null;
+  }
+
+  /** @param {string} levelId */
+  function toggleHole(levelId) {
+    const holes = [...(customHoles() ?? [])];
+    const at = holes.indexOf(levelId);
+    if (at >= 0) holes.splice(at, 1);
+    else if (holes.length < LIMITS.maxHoles) holes.push(levelId);
+    if (holes.length === 0) {
+      const first = catalogue.courses[0];
+      pendingHoles = null;
+      if (first) configure({ course: { id: first.id } });
+      return;
+    }
+    pendingHoles = holes;
+    configure({ course: { holes } });
+    render();
+  }
+
+  function renderPlayers(room, you) {
+    clear(playerList);
+    for (const player of room.players) {
+      const item = h(
+        'li',
+        {
+          class: player.connected ? null : 'offline',
+          'data-player': player.name,
+          'data-player-id': player.id,
+        },
+        h('span', { class: 'swatch', 'aria-hidden': 'true' }),
+        h('span', { class: 'player-name' }, player.name),
+        player.id === room.hostId
+          ? h('span', { class: 'badge host', 'data-testid': 'host-badge' }, 'Host')
+          : null,
+        you && player.id === you.id ? h('span', { class: 'badge' }, 'You') : null,
+        player.connected ? null : h('span', { class: 'badge' }, 'Away'),
+      );
+      setSwatch(item.querySelector('.swatch'), player.color);
+      playerList.append(item);
+    }
+    const seats = room.options?.maxPlayers ?? LIMITS.maxPlayers;
+    const watching = room.spectators ? `, ${room.spectators} watching` : '';
+    playerCount.textContent = `(${room.players.length}/${seats}${watching})`;
+  }
+
+  function renderCourses(room, host) {
+    const course = room.course;
+    const holes = customHoles();
+    clear(builtins);
+    for (const c of catalogue.courses) {
+      const id = `course-${c.id}`;
+      const input = /** @type {HTMLInputElement} */ (
+        h('input', { type: 'radio', name: 'course', id, value: c.id, 'data-course-id': c.id })
+      );
+      input.checked = !holes && course?.id === c.id;
+      input.addEventListener('change', () => {
+        pendingHoles = null;
+        if (input.checked) configure({ course: { id: c.id } });
+      });
+      builtins.append(
+        h(
+          'label',
+          { class: 'course-option', for: id },
+          input,
+          h(
+            'span',
+            {},
+            h('strong', {}, c.name),
+            h('span', { class: 'muted' }, ` · ${c.holes.length} holes`),
+          ),
+        ),
+      );
+    }
+    if (catalogue.courses.length === 0 && course && course.id) {
+      builtins.append(h('p', { class: 'muted' }, `${course.name}, ${course.holes.length} holes`));
+    }
+
+    const uploads = catalogue.levels.filter((level) => !level.builtin);
+    // A custom course may include uploads this list has not caught up with yet.
+    for (const id of holes ?? []) {
+      if (!uploads.some((u) => u.id === id)) {
+        const known = course?.holes.find((hole) => hole.levelId === id);
+        const builtin = catalogue.levels.find((l) => l.id === id);
+        uploads.push({
+          id,
+          name: known?.name ?? builtin?.name ?? id,
+          par: known?.par ?? builtin?.par ?? null,
+        });
+      }
+    }
+    uploadsEmpty.hidden = uploads.length > 0;
+    clear(uploadList);
+    for (const level of uploads) {
+      const order = holes ? holes.indexOf(level.id) : -1;
+      const button = h(
+        'button',
+        {
+          type: 'button',
+          class: 'hole-card',
+          'aria-pressed': String(order >= 0),
+          'data-level-id': level.id,
+          'data-level-name': level.name,
+          'aria-label': `${level.name}${typeof level.par === 'number' ? `, par ${level.par}` : ''}${order >= 0 ? `, hole ${order + 1} of the course` : ''}`,
+          disabled: !host,
+        },
+        h('img', {
+          src: artworkUrl(level.id),
+          alt: '',
+          loading: 'lazy',
+          width: '160',
+          height: '120',
+        }),
+        h('span', { class: 'hole-name' }, level.name),
+        h(
+          'span',
+          { class: 'muted' },
+          typeof level.par === 'number' ? `Par ${level.par}` : 'No par',
+        ),
+        order >= 0 ? h('span', { class: 'order', 'aria-hidden': 'true' }, String(order + 1)) : null,
+      );
+      button.addEventListener('click', () => toggleHole(level.id));
+      uploadList.append(h('li', {}, button));
+    }
+    clear(summary);
+    if (holes && holes.length) {
+      const names = holes.map((id) => uploads.find((u) => u.id === id)?.name ?? id);
+      const clearButton = h('button', { type: 'button', disabled: !host }, 'Clear');
+      clearButton.addEventListener('click', () => {
+        pendingHoles = null;
+        const first = catalogue.courses[0];
+        if (first) configure({ course: { id: first.id } });
+      });
+      summary.append(
+        `Custom course, ${holes.length} ${holes.length === 1 ? 'hole' : 'holes'}: ${names.join(' → ')}`,
+        clearButton,
+      );
+    } else if (course) {
+      summary.append(`Playing: ${course.name}, ${course.holes.length} holes.`);
+    }
+  }
+
+  function renderOptions(room, host) {
+    const options = room.options ?? {};
+    // Do not overwrite a field the host is typing in.
+    const active = document.activeElement;
+    if (active !== mode) mode.value = options.mode ?? MODE.SIMULTANEOUS;
+    if (active !== maxStrokes) maxStrokes.value = String(options.maxStrokes ?? 10);
+    if (active !== timeLimit) timeLimit.value = String(options.holeTimeLimitS ?? 0);
+    if (active !== turnLimit) turnLimit.value = String(options.turnTimeLimitS ?? 0);
+    if (active !== maxPlayers) maxPlayers.value = String(options.maxPlayers ?? LIMITS.maxPlayers);
+    turnLimitField.hidden = (options.mode ?? MODE.SIMULTANEOUS) !== MODE.TURNS;
+    for (const input of [mode, maxStrokes, timeLimit, turnLimit, maxPlayers])
+      input.disabled = !host;
+  }
+
+  function render() {
+    const { you, room } = getState();
+    if (!room) return;
+    const host = isHost();
+    code.textContent = room.code;
+    shareLink.value = room.shareUrl || `${location.origin}${room.sharePath}`;
+    renderPlayers(room, you);
+    picker.disabled = !host;
+    picker.setAttribute('aria-disabled', String(!host));
+    renderCourses(room, host);
+    renderOptions(room, host);
+    const hostName = room.players.find((p) => p.id === room.hostId)?.name ?? 'the host';
+    start.disabled = !host || !room.course;
+    start.textContent = room.phase === 'finished' ? 'Start the course' : 'Start game';
+    if (you?.role === 'spectator')
+      startHint.textContent = `You are watching. ${hostName} starts the game.`;
+    else if (!host) startHint.textContent = `${hostName} picks the course and starts the game.`;
+    else if (!room.course) startHint.textContent = 'Pick a course first.';
+    else
+      startHint.textContent = `${room.players.length} ${room.players.length === 1 ? 'player' : 'players'} ready.`;
+  }
+
+  async function refreshLevels() {
+    const answer = await listLevels();
+    if (!answer.ok) {
+      errorLine.textContent = answer.error.message;
+      return;
+    }
+    catalogue = { courses: answer.courses, levels: answer.levels };
+    render();
+  }
+
+  return {
+    render,
+    refreshLevels,
+    /** Called on `options` from the server: its course replaces any pending choice. */
+    confirmOptions() {
+      pendingHoles = null;
+      render();
+    },
+    /** @param {{ code: string, message: string }} error */
+    showError(error) {
+      pendingHoles = null;
+      errorLine.textContent = error.message;
+      render();
+    },
+    show() {
+      render();
+      refreshLevels();
+      window.clearInterval(refreshTimer);
+      refreshTimer = window.setInterval(refreshLevels, LEVELS_REFRESH_MS);
+    },
+    hide() {
+      window.clearInterval(refreshTimer);
+    },
+  };
+}
+
+/** Sets a swatch's colour through the CSSOM (the CSP allows no inline style attributes). */
+export function setSwatch(el, color) {
+  if (el && /^#[0-9a-f]{6}$/i.test(color ?? '')) el.style.setProperty('--swatch', color);
+}

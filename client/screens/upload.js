@@ -1,0 +1,395 @@
+/**
+ * The upload screen: a hole file, chosen or dropped, is checked right here with the same
+ * loader the server runs (shared/level, on the browser's DOMParser), previewed through
+ * the same allowlist sanitizer, and each problem is listed and marked next to the element
+ * it names. A file without errors is uploaded at once (POST /api/levels); the server's
+ * word is final, and its error, if any, is shown the same way.
+ *
+ * Nothing from the file is ever inserted as HTML: the preview is the sanitizer's output
+ * parsed as XML (an inert document: no script runs, nothing is fetched) and imported
+ * node by node; every message is a text node.
+ */
+import { h, s, clear, byId, SVG_NS } from '../ui/dom.js';
+import { uploadLevel } from '../net/api.js';
+
+/** The loader's raw-size limit, checked before reading a huge file into memory. */
+const MAX_BYTES = 512 * 1024;
+
+/**
+ * @typedef {{ code: string, message: string, element: string | null }} Problem
+ */
+
+/**
+ * @param {object} hooks
+ * @param {(level: { id: string, name: string }) => void} hooks.onUploaded
+ * @param {() => void} hooks.onFile  a file was chosen: the screen must be showing
+ */
+export function createUploadScreen({ onUploaded, onFile }) {
+  const input = /** @type {HTMLInputElement} */ (byId('upload-input'));
+  const dropZone = byId('drop-zone');
+  const screen = byId('screen-upload');
+  const stage = byId('preview-stage');
+  const list = byId('upload-problems');
+  const status = byId('upload-status');
+  const done = byId('upload-done');
+  let generation = 0;
+  /** @type {Promise<any> | null} */
+  let levelModule = null;
+
+  function loadLevelModule() {
+    levelModule ??= Promise.all([
+      import('@shared/level/index.js'),
+      import('@shared/level/xml-dom.js'),
+    ]).then(([level, xml]) => ({ ...level, parseXml: xml.parseXml }));
+    return levelModule;
+  }
+
+  input.addEventListener('change', () => {
+    const file = input.files?.[0];
+    if (file) check(file);
+  });
+
+  // Dropping works anywhere on the screen; the zone lights up while a file is over it.
+  let dragDepth = 0;
+  screen.addEventListener('dragenter', (event) => {
+    if (!hasFiles(event)) return;
+    event.preventDefault();
+    dragDepth++;
+    dropZone.classList.add('dragging');
+  });
+  screen.addEventListener('dragover', (event) => {
+    if (!hasFiles(event)) return;
+    event.preventDefault();
+    if (event.dataTransfer) event.dataTransfer.dropEffect = 'copy';
+  });
+  screen.addEventListener('dragleave', () => {
+    dragDepth = Math.max(0, dragDepth - 1);
+    if (dragDepth === 0) dropZone.classList.remove('dragging');
+  });
+  screen.addEventListener('drop', (event) => {
+    event.preventDefault();
+    dragDepth = 0;
+    dropZone.classList.remove('dragging');
+    const file = event.dataTransfer?.files?.[0];
+    if (file) check(file);
+  });
+
+  /** @param {DragEvent} event */
+  function hasFiles(event) {
+    return [...(event.dataTransfer?.types ?? [])].includes('Files');
+  }
+
+  /** @param {string} text @param {'ok' | 'bad' | ''} [kind] */
+  function setStatus(text, kind = '') {
+    status.textContent = text;
+    status.className = `upload-status ${kind}`;
+  }
+
+  /**
+   * Checks a file, previews it, and uploads it when it has no errors.
+   * @param {File} file
+   */
+  async function check(file) {
+    const mine = ++generation;
+    onFile();
+    done.hidden = true;
+    clear(list);
+    clear(stage);
+    if (file.size > MAX_BYTES) {
+      const kib = Math.ceil(file.size / 1024);
+      showProblems(
+        [
+          {
+            code: 'FILE_TOO_LARGE',
+            message: `${file.name} is ${kib} KiB; a hole may be at most 512 KiB. Fix: remove embedded images (File > Clean Up Document) or save as Optimized SVG.`,
+            element: null,
+          },
+        ],
+        [],
+      );
+      setStatus('This file is too large to be a hole.', 'bad');
+      return;
+    }
+    setStatus(`Checking ${file.name}…`);
+    let bytes;
+    try {
+      bytes = new Uint8Array(await file.arrayBuffer());
+    } catch (err) {
+      setStatus(`Could not read ${file.name}: ${err.message}`, 'bad');
+      return;
+    }
+    const { loadLevel, sanitizeSvg, parseXml } = await loadLevelModule();
+    if (mine !== generation) return;
+    const level = loadLevel(bytes, { parseXml, fileName: file.name });
+    let text = null;
+    try {
+      text = new TextDecoder('utf-8', { fatal: true }).decode(bytes);
+    } catch {
+      // Not UTF-8: the loader has said so; there is nothing to preview.
+    }
+    let markers = new Map();
+    if (text !== null) {
+      let safe = null;
+      try {
+        safe = sanitizeSvg(text, { parseXml });
+      } catch {
+        // Unparseable XML: the loader reported it; no preview.
+      }
+      if (safe) markers = drawPreview(safe, level);
+    }
+    showProblems(level.errors ?? [], level.warnings ?? [], markers);
+    if (!level.ok) {
+      const n = level.errors.length;
+      setStatus(
+        `${n} ${n === 1 ? 'problem' : 'problems'} to fix in ${file.name}. Fix them in Inkscape, save, and drop the file again.`,
+        'bad',
+      );
+      return;
+    }
+    setStatus(`${level.name || file.name} looks good. Uploading…`);
+    const answer = await uploadLevel(bytes);
+    if (mine !== generation) return;
+    if (!answer.ok) {
+      const err = answer.error;
+      showProblems([err], level.warnings ?? [], markers);
+      setStatus(`The server did not accept it: ${err.message}`, 'bad');
+      return;
+    }
+    const name = answer.level.name ?? level.name ?? file.name;
+    const par = answer.level.par ?? level.par;
+    setStatus(
+      `Uploaded “${name}”${typeof par === 'number' ? ` (par ${par})` : ''}. It is in the course picker now.`,
+      'ok',
+    );
+    done.hidden = false;
+    onUploaded({ id: answer.level.id, name });
+  }
+
+  /**
+   * Draws the sanitized artwork with the physics geometry on top, and finds where each
+   * named element is (in the artwork's user units) for its marker.
+   * @param {string} safeSvg
+   * @param {any} level
+   * @returns {Map<string, { x: number, y: number, width: number, height: number }>}
+   */
+  function drawPreview(safeSvg, level) {
+    const doc = new DOMParser().parseFromString(safeSvg, 'image/svg+xml');
+    const root = doc.documentElement;
+    if (root.namespaceURI !== SVG_NS || root.localName !== 'svg') return new Map();
+    const svg = /** @type {SVGSVGElement} */ (document.importNode(root, true));
+    svg.removeAttribute('width');
+    svg.removeAttribute('height');
+    svg.setAttribute('role', 'img');
+    svg.setAttribute('aria-label', `Preview of ${level.name || 'the hole'}`);
+    const vb = Array.isArray(level.viewBox) ? level.viewBox : null;
+    if (vb && !svg.getAttribute('viewBox')) svg.setAttribute('viewBox', vb.join(' '));
+    clear(stage).append(svg);
+
+    const overlay = s('g', { class: 'preview-overlay' });
+    const r = level.ball?.r ?? 1;
+    for (const wall of level.walls ?? []) {
+      const d = wall.segments.map(([x1, y1, x2, y2]) => `M${x1} ${y1}L${x2} ${y2}`).join('');
+      if (d) {
+        overlay.append(
+          s('path', {
+            d,
+            fill: 'none',
+            stroke: '#fff',
+            'stroke-width': 0.3 * r,
+            'stroke-linecap': 'round',
+            opacity: 0.85,
+          }),
+        );
+      }
+    }
+    if (level.ball)
+      overlay.append(
+        s('circle', {
+          cx: level.ball.x,
+          cy: level.ball.y,
+          r,
+          fill: '#fff',
+          stroke: '#000',
+          'stroke-width': 0.15 * r,
+        }),
+      );
+    svg.append(overlay);
+
+    /** @type {Map<string, { x: number, y: number, width: number, height: number }>} */
+    const boxes = new Map();
+    const ids = new Set(
+      [...(level.errors ?? []), ...(level.warnings ?? [])].map((p) => p.element).filter(Boolean),
+    );
+    const toRoot = overlay.getScreenCTM()?.inverse();
+    for (const id of ids) {
+      const box = elementBox(svg, id, toRoot) ?? geometryBox(level, id);
+      if (box) boxes.set(id, box);
+    }
+    return boxes;
+  }
+
+  /**
+   * The element's bounding box in the root's user units, or null when it is not drawn
+   * (removed by the sanitizer, hidden, or not a graphic).
+   */
+  function elementBox(svg, id, toRoot) {
+    const el = svg.querySelector(`[id="${CSS.escape(id)}"]`);
+    if (!el || !toRoot || typeof (/** @type {any} */ (el).getBBox) !== 'function') return null;
+    let bbox;
+    try {
+      bbox = /** @type {SVGGraphicsElement} */ (el).getBBox();
+    } catch {
+      return null;
+    }
+    const ctm = /** @type {SVGGraphicsElement} */ (el).getScreenCTM();
+    if (!ctm || (bbox.width === 0 && bbox.height === 0)) return null;
+    const m = toRoot.multiply(ctm);
+    const corners = [
+      [bbox.x, bbox.y],
+      [bbox.x + bbox.width, bbox.y],
+      [bbox.x, bbox.y + bbox.height],
+      [bbox.x + bbox.width, bbox.y + bbox.height],
+    ].map(([x, y]) => [m.a * x + m.c * y + m.e, m.b * x + m.d * y + m.f]);
+    return boundsOf(corners);
+  }
+
+  /** The box of a wall or zone the loader found, by its id. */
+  function geometryBox(level, id) {
+    const wall = (level.walls ?? []).find((w) => w.id === id);
+    if (wall)
+      return boundsOf(
+        wall.segments.flatMap(([a, b, c, d]) => [
+          [a, b],
+          [c, d],
+        ]),
+      );
+    const zone = (level.zones ?? []).find((z) => z.id === id);
+    if (zone) return boundsOf(zone.polygon);
+    return null;
+  }
+
+  /**
+   * Lists the problems, numbered, and marks each one that has a place in the preview.
+   * @param {Problem[]} errors
+   * @param {Problem[]} warnings
+   * @param {Map<string, { x: number, y: number, width: number, height: number }>} [boxes]
+   */
+  function showProblems(errors, warnings, boxes = new Map()) {
+    clear(list);
+    const svg = stage.querySelector('svg');
+    const overlay = svg?.querySelector('.preview-overlay');
+    const markerLayer = overlay ? s('g', { class: 'preview-markers' }) : null;
+    const scale = svg ? previewUnitsPerPixel(svg) : 1;
+    const all = [
+      ...errors.map((p) => ({ ...p, kind: 'error' })),
+      ...warnings.map((p) => ({ ...p, kind: 'warning' })),
+    ];
+    all.forEach((problem, i) => {
+      const n = i + 1;
+      const box = problem.element ? boxes.get(problem.element) : null;
+      const item = h(
+        'li',
+        {
+          class: problem.kind,
+          'data-code': problem.code,
+          'data-element': problem.element ?? '',
+          tabindex: '0',
+        },
+        h('span', { class: 'problem-number', 'aria-hidden': 'true' }, String(n)),
+        h(
+          'span',
+          { class: 'problem-message' },
+          h(
+            'span',
+            { class: 'visually-hidden' },
+            `${problem.kind === 'error' ? 'Error' : 'Warning'} ${n}: `,
+          ),
+          problem.message,
+        ),
+        h(
+          'span',
+          { class: 'problem-code' },
+          problem.code,
+          problem.element ? ` · element #${problem.element}` : '',
+          problem.element && !box ? ' (not shown in the preview)' : '',
+        ),
+      );
+      list.append(item);
+      if (box && markerLayer) {
+        const pad = 4 * scale;
+        const outline = s('rect', {
+          class: `preview-highlight ${problem.kind}`,
+          x: box.x - pad,
+          y: box.y - pad,
+          width: box.width + 2 * pad,
+          height: box.height + 2 * pad,
+          'data-element': problem.element,
+        });
+        const radius = 11 * scale;
+        const marker = s(
+          'g',
+          {
+            class: `preview-marker ${problem.kind}`,
+            transform: `translate(${box.x + box.width + pad} ${box.y - pad})`,
+            'data-element': problem.element,
+            'data-number': n,
+          },
+          s('circle', { r: radius, 'stroke-width': 2 * scale }),
+          s('text', { 'font-size': 13 * scale }, String(n)),
+        );
+        markerLayer.append(outline, marker);
+        const activate = (on) => outline.classList.toggle('active', on);
+        item.addEventListener('mouseenter', () => activate(true));
+        item.addEventListener('mouseleave', () => activate(false));
+        item.addEventListener('focus', () => activate(true));
+        item.addEventListener('blur', () => activate(false));
+      }
+    });
+    if (markerLayer && overlay) {
+      overlay.querySelector('.preview-markers')?.remove();
+      overlay.append(markerLayer);
+    }
+    if (all.length === 0 && svg) {
+      list.append(h('li', { class: 'ok' }, 'No problems found.'));
+    }
+  }
+
+  return {
+    /** Called when the screen is shown. */
+    show() {
+      input.focus({ preventScroll: true });
+    },
+    /** Clears the last result (a new visit starts fresh). */
+    reset() {
+      generation++;
+      input.value = '';
+      clear(list);
+      clear(stage);
+      setStatus('');
+      done.hidden = true;
+    },
+  };
+}
+
+/** @param {number[][]} points */
+function boundsOf(points) {
+  let minX = Infinity;
+  let minY = Infinity;
+  let maxX = -Infinity;
+  let maxY = -Infinity;
+  for (const [x, y] of points) {
+    minX = Math.min(minX, x);
+    minY = Math.min(minY, y);
+    maxX = Math.max(maxX, x);
+    maxY = Math.max(maxY, y);
+  }
+  if (!Number.isFinite(minX)) return null;
+  return { x: minX, y: minY, width: maxX - minX, height: maxY - minY };
+}
+
+/** How many of the preview's user units one screen pixel is, to size markers. */
+function previewUnitsPerPixel(svg) {
+  const m = svg.getScreenCTM();
+  const scale = m ? Math.sqrt(m.a * m.a + m.b * m.b) : 0;
+  return scale > 0 ? 1 / scale : 1;
+}

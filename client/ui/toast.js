@@ -1,0 +1,27 @@
+/**
+ * Toasts: short messages over the course that fade on their own. The container is an
+ * aria-live region, so screen readers hear each one.
+ */
+import { h } from './dom.js';
+
+const MAX_TOASTS = 3;
+
+/**
+ * @param {HTMLElement} container
+ * @param {unknown[] | string} content  text or nodes
+ * @param {{ durationMs?: number, kind?: string }} [options]
+ */
+export function showToast(container, content, { durationMs = 3500, kind = '' } = {}) {
+  const toast = h(
+    'div',
+    { class: `toast ${kind}`.trim(), 'data-testid': 'toast' },
+    ...[content].flat(),
+  );
+  container.append(toast);
+  while (container.children.length > MAX_TOASTS) container.firstElementChild?.remove();
+  window.setTimeout(() => {
+    toast.classList.add('leaving');
+    window.setTimeout(() => toast.remove(), 350);
+  }, durationMs);
+  return toast;
+}
