@@ -1,0 +1,31 @@
+import { mapShared } from './import-map.js';
+
+mapShared('protocol.js');
+const { checkName, checkCode } = await import('../../../client/screens/home.js');
+
+describe('the home form checks', () => {
+  test('names: trimmed, 1 to 24 characters, no control characters', () => {
+    expect(checkName('  Ada ')).toEqual({ ok: true, name: 'Ada' });
+    expect(checkName('   ')).toMatchObject({
+      ok: false,
+      message: expect.stringMatching(/Enter your name/),
+    });
+    expect(checkName('x'.repeat(25))).toMatchObject({
+      ok: false,
+      message: expect.stringMatching(/at most 24/),
+    });
+    expect(checkName('A\u0007da')).toMatchObject({ ok: false });
+    expect(checkName('Zoë 🏌')).toEqual({ ok: true, name: 'Zoë 🏌' });
+  });
+
+  test('codes: any case, pasted with a dash or spaces, only the unambiguous alphabet', () => {
+    expect(checkCode('k7m2qx')).toEqual({ ok: true, code: 'K7M2QX' });
+    expect(checkCode(' K7M-2QX ')).toEqual({ ok: true, code: 'K7M2QX' });
+    expect(checkCode('')).toMatchObject({ ok: false });
+    expect(checkCode('K7M2Q0')).toMatchObject({
+      ok: false,
+      message: expect.stringMatching(/no 0, 1, I, L, O or U/),
+    });
+    expect(checkCode('K7M2Q')).toMatchObject({ ok: false });
+  });
+});

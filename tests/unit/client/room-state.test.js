@@ -1,0 +1,246 @@
+import { mapShared } from './import-map.js';
+
+mapShared('protocol.js');
+const { createRoomState, applyMessage, me, findPlayer, shootability, serverNow } =
+  await import('../../../client/game/room-state.js');
+
+const player = (id, seat, extra = {}) => ({
+  id,
+  name: `P${seat}`,
+  color: '#ffffff',
+  seat,
+  host: seat === 0,
+  connected: true,
+  ball: { x: 10, y: 10 },
+  shot: null,
+  strokes: 0,
+  holeStatus: null,
+  scores: [null, null],
+  total: 0,
+  ...extra,
+});
+
+const hole = (index) => ({
+  index,
+  count: 2,
+  levelId: `l${index}`,
+  name: `Hole ${index}`,
+  par: 2,
+  startedAt: 1000,
+  deadline: null,
+  tee: { x: 10, y: 10 },
+  dtS: 1 / 120,
+  maxTimeS: 60,
+  maxShotSpeed: 100,
+  world: {},
+});
+
+function welcomed(phase = 'lobby', options = { mode: 'simultaneous' }) {
+  const state = createRoomState();
+  applyMessage(
+    state,
+    {
+      type: 'welcome',
+      you: { id: 'p1', role: 'player', name: 'P0', token: 't' },
+      room: {
+        code: 'K7M2QX',
+        phase,
+        hostId: 'p1',
+        options,
+        course: { id: 'classic', name: 'Classic', holes: [] },
+        players: [player('p1', 0), player('p2', 1)],
+        spectators: 0,
+        hole: phase === 'playing' ? hole(0) : null,
+        turn: null,
+        scoreboard: null,
+        nextHoleAt: null,
+      },
+      serverTime: 5000,
+    },
+    4000,
+  );
+  return state;
+}
+
+describe('room state', () => {
+  test('welcome sets who I am, the room, and the clock offset', () => {
+    const state = welcomed();
+    expect(state.you.id).toBe('p1');
+    expect(me(state).name).toBe('P0');
+    expect(state.clockOffsetMs).toBe(1000);
+    expect(serverNow(state, 4500)).toBe(5500);
+  });
+
+  test('players joining, leaving, dropping and the host passing on', () => {
+    const state = welcomed();
+    applyMessage(state, { type: 'playerJoined', player: player('p3', 2) });
+    expect(state.room.players.map((p) => p.id)).toEqual(['p1', 'p2', 'p3']);
+    applyMessage(state, {
+      type: 'playerConnection',
+      playerId: 'p2',
+      connected: false,
+      expiresAt: 9,
+    });
+    expect(findPlayer(state, 'p2')).toMatchObject({ connected: false, expiresAt: 9 });
+    applyMessage(state, { type: 'playerLeft', playerId: 'p1', reason: 'left' });
+    applyMessage(state, { type: 'hostChanged', hostId: 'p2' });
+    expect(state.room.hostId).toBe('p2');
+    expect(state.room.players.map((p) => [p.id, p.host])).toEqual([
+      ['p2', true],
+      ['p3', false],
+    ]);
+  });
+
+  test('options replace the options and the course', () => {
+    const state = welcomed();
+    const course = {
+      id: null,
+      name: 'Custom course',
+      holes: [{ levelId: 'u-1', name: 'Loop', par: 3 }],
+    };
+    applyMessage(state, { type: 'options', options: { mode: 'turns', maxStrokes: 8 }, course });
+    expect(state.room.options).toEqual({ mode: 'turns', maxStrokes: 8 });
+    expect(state.room.course).toEqual(course);
+    course.name = 'changed later';
+    expect(state.room.course.name).toBe('Custom course');
+  });
+
+  test('a shot, its result, the hole end and the course end', () => {
+    const state = welcomed();
+    applyMessage(state, {
+      type: 'holeStart',
+      hole: hole(0),
+      players: [player('p1', 0), player('p2', 1)],
+      turn: null,
+    });
+    expect(state.room.phase).toBe('playing');
+    const shot = {
+      shotId: 1,
+      playerId: 'p1',
+      hole: 0,
+      start: { x: 10, y: 10 },
+      velocity: { vx: 5, vy: 0 },
+      strokes: 1,
+    };
+    applyMessage(state, { type: 'shot', shot });
+    expect(me(state)).toMatchObject({ strokes: 1, shot: { shotId: 1 } });
+    applyMessage(state, {
+      type: 'shotResult',
+      shotId: 1,
+      playerId: 'p1',
+      outcome: 'holed',
+      ball: { x: 50, y: 10 },
+      strokes: 1,
+      holeStatus: 'holed',
+    });
+    expect(me(state)).toMatchObject({ shot: null, ball: { x: 50, y: 10 }, holeStatus: 'holed' });
+    applyMessage(state, { type: 'holeTimer', deadline: 99999, remainingMs: 60000 });
+    expect(state.room.hole.deadline).toBe(99999);
+    const scoreboard = {
+      holes: [
+        { index: 0, name: 'Hole 0', par: 2 },
+        { index: 1, name: 'Hole 1', par: 2 },
+      ],
+      rows: [
+        {
+          playerId: 'p1',
+          name: 'P0',
+          color: '#fff',
+          scores: [1, null],
+          statuses: ['holed', null],
+          total: 1,
+          toPar: -1,
+          rank: 1,
+        },
+        {
+          playerId: 'p2',
+          name: 'P1',
+          color: '#fff',
+          scores: [10, null],
+          statuses: ['capped', null],
+          total: 10,
+          toPar: 8,
+          rank: 2,
+        },
+      ],
+    };
+    applyMessage(state, {
+      type: 'holeEnd',
+      index: 0,
+      results: [{ playerId: 'p2', strokes: 10, status: 'capped' }],
+      scoreboard,
+      nextHoleAt: 12345,
+    });
+    expect(state.room).toMatchObject({ phase: 'between', nextHoleAt: 12345 });
+    expect(findPlayer(state, 'p2')).toMatchObject({
+      strokes: 10,
+      holeStatus: 'capped',
+      scores: [10, null],
+      total: 10,
+    });
+    applyMessage(state, { type: 'courseEnd', scoreboard });
+    expect(state.room.phase).toBe('finished');
+    expect(state.room.scoreboard.rows[0].playerId).toBe('p1');
+  });
+
+  test('a shot result for an older shot does not clear a newer shot in flight', () => {
+    const state = welcomed('playing');
+    applyMessage(state, {
+      type: 'shot',
+      shot: {
+        shotId: 5,
+        playerId: 'p1',
+        start: { x: 1, y: 1 },
+        velocity: { vx: 1, vy: 0 },
+        strokes: 2,
+      },
+    });
+    applyMessage(state, {
+      type: 'shotResult',
+      shotId: 4,
+      playerId: 'p1',
+      ball: { x: 2, y: 2 },
+      strokes: 2,
+      holeStatus: null,
+    });
+    expect(me(state).shot).toMatchObject({ shotId: 5 });
+  });
+
+  test('messages before any welcome change nothing', () => {
+    const state = createRoomState();
+    applyMessage(state, { type: 'playerJoined', player: player('p3', 2) });
+    expect(state.room).toBeNull();
+  });
+});
+
+describe('shootability', () => {
+  test('says why a shot is not allowed', () => {
+    expect(shootability(welcomed('lobby'))).toEqual({ ok: false, reason: 'not-playing' });
+    const state = welcomed('playing');
+    expect(shootability(state)).toEqual({ ok: true, reason: 'ready' });
+    expect(shootability(state, { moving: true })).toEqual({ ok: false, reason: 'moving' });
+    me(state).holeStatus = 'holed';
+    expect(shootability(state).reason).toBe('holed');
+  });
+
+  test('in turn-based mode only on my turn', () => {
+    const state = welcomed('playing', { mode: 'turns' });
+    applyMessage(state, { type: 'turn', playerId: 'p2', deadline: null });
+    expect(shootability(state)).toEqual({ ok: false, reason: 'not-your-turn' });
+    applyMessage(state, { type: 'turn', playerId: 'p1', deadline: null });
+    expect(shootability(state).ok).toBe(true);
+  });
+
+  test('not after the hole time limit has run out (server clock)', () => {
+    const state = welcomed('playing');
+    state.clockOffsetMs = 0;
+    state.room.hole.deadline = Date.now() - 1;
+    expect(shootability(state).reason).toBe('time-up');
+  });
+
+  test('a spectator never shoots', () => {
+    const state = welcomed('playing');
+    state.you = { id: 's1', role: 'spectator', name: 'S' };
+    expect(shootability(state)).toEqual({ ok: false, reason: 'spectating' });
+  });
+});
