@@ -1,0 +1,79 @@
+/**
+ * The small part of DOM Core the loader and the sanitizer use, so that any
+ * standard Document works (xmldom in Node, DOMParser in the browser): element
+ * children, namespace-aware attributes, text. Nothing SVG-DOM-specific (no
+ * getBBox, no getCTM): geometry is computed from the attributes alone.
+ */
+
+export const NS = Object.freeze({
+  svg: 'http://www.w3.org/2000/svg',
+  xlink: 'http://www.w3.org/1999/xlink',
+  xml: 'http://www.w3.org/XML/1998/namespace',
+  xmlns: 'http://www.w3.org/2000/xmlns/',
+  inkscape: 'http://www.inkscape.org/namespaces/inkscape',
+  sodipodi: 'http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd',
+  rdf: 'http://www.w3.org/1999/02/22-rdf-syntax-ns#',
+  dc: 'http://purl.org/dc/elements/1.1/',
+});
+
+const ELEMENT_NODE = 1;
+
+/**
+ * @param {Node} node
+ * @returns {Element[]}
+ */
+export function childElements(node) {
+  const out = [];
+  for (let child = node.firstChild; child; child = child.nextSibling) {
+    if (child.nodeType === ELEMENT_NODE) out.push(/** @type {Element} */ (child));
+  }
+  return out;
+}
+
+/**
+ * @param {Element} el
+ * @param {string} [localName]
+ */
+export function isSvg(el, localName) {
+  return el.namespaceURI === NS.svg && (localName === undefined || el.localName === localName);
+}
+
+/**
+ * Value of an attribute in no namespace (`ns` omitted) or in namespace `ns`,
+ * or null. Walks the attribute list rather than calling getAttributeNS, whose
+ * result for a missing attribute differs between DOM implementations.
+ * @param {Element} el
+ * @param {string} localName
+ * @param {string | null} [ns]
+ * @returns {string | null}
+ */
+export function attr(el, localName, ns = null) {
+  const list = el.attributes;
+  for (let i = 0; i < list.length; i += 1) {
+    const a = /** @type {Attr} */ (list.item(i));
+    if (a.localName === localName && (a.namespaceURI || null) === ns) return a.value;
+  }
+  return null;
+}
+
+/**
+ * Every attribute as { ns, localName, name, value }.
+ * @param {Element} el
+ */
+export function attributes(el) {
+  const out = [];
+  const list = el.attributes;
+  for (let i = 0; i < list.length; i += 1) {
+    const a = /** @type {Attr} */ (list.item(i));
+    out.push({ ns: a.namespaceURI || null, localName: a.localName, name: a.name, value: a.value });
+  }
+  return out;
+}
+
+/**
+ * The text inside an element (text and CDATA children, recursively).
+ * @param {Node} node
+ */
+export function textOf(node) {
+  return node.textContent ?? '';
+}

@@ -1,0 +1,41 @@
+/**
+ * Limits on what one level file may contain. They bound the work the loader
+ * does on hostile input (every check is linear in the file size) and are far
+ * above what a hand-drawn hole needs: the built-in holes use under 5 % of each.
+ */
+export const LIMITS = Object.freeze({
+  /** Raw file size, bytes (512 KiB), checked before anything is decoded or parsed. */
+  maxBytes: 512 * 1024,
+  /** Element nesting depth (the root <svg> is depth 1). */
+  maxDepth: 64,
+  /** Elements in the whole file. */
+  maxElements: 20000,
+  /** Wall segments plus zone vertices after flattening curves. */
+  maxSegments: 20000,
+  /** Characters in the `d` attribute of one gameplay path. */
+  maxPathChars: 100000,
+  /** Absolute value of every coordinate, in root user units, after transforms. */
+  maxCoordinate: 1e6,
+  /** Segments one curve or arc may flatten into. */
+  maxSegmentsPerCurve: 4096,
+});
+
+/** Curves and arcs are flattened to within this many ball radii (the issue asks for r/20 or less). */
+export const FLATTEN_TOLERANCE_RADII = 1 / 20;
+
+/**
+ * @param {Partial<typeof LIMITS>} [overrides]
+ * @returns {typeof LIMITS}
+ */
+export function resolveLimits(overrides) {
+  if (!overrides) return LIMITS;
+  const merged = { ...LIMITS };
+  for (const [key, value] of Object.entries(overrides)) {
+    if (!(key in LIMITS)) throw new TypeError(`unknown level limit "${key}"`);
+    if (typeof value !== 'number' || !(value > 0)) {
+      throw new TypeError(`level limit "${key}" must be a positive number`);
+    }
+    /** @type {Record<string, number>} */ (merged)[key] = value;
+  }
+  return Object.freeze(merged);
+}

@@ -1,0 +1,355 @@
+/**
+ * loadLevel: one SVG file to the level object (exactly `level-check --json`,
+ * plus `settings`). Never throws on bad input: every problem becomes an error
+ * or a warning with a stable code (problems.js).
+ *
+ *   raw checks ─► injected parseXml ─► DOM walk (parse.js) ─► settings
+ *     ─► tee/cup circles ─► walls and zones (shapes → path → flatten) ─► placement
+ *     ─► what the display sanitizer would remove (warnings)
+ */
+import { attr } from './dom.js';
+import { FLATTEN_TOLERANCE_RADII, resolveLimits } from './limits.js';
+import { KINDS, readDocument } from './parse.js';
+import { CODES, problem, quote } from './problems.js';
+import { checkRaw } from './raw.js';
+import { malformed, sanitizeDocument } from './sanitize.js';
+import { circleOf, outlineOf, reportedId, wallSegments, zonePolygons } from './scene.js';
+import { readSettings } from './settings.js';
+import { validatePlacement } from './validate.js';
+
+/** @typedef {import('./problems.js').Problem} Problem */
+/** @typedef {import('./settings.js').LevelSettings} LevelSettings */
+/**
+ * @typedef {{ ok: boolean, name: string, viewBox: number[] | null,
+ *   ball: { x: number, y: number, r: number } | null, cup: { x: number, y: number, r: number } | null,
+ *   walls: { id: string, segments: number[][] }[],
+ *   zones: { kind: 'sand' | 'water', id: string, polygon: number[][] }[],
+ *   par: number | null, errors: Problem[], warnings: Problem[], settings: LevelSettings }} Level
+ */
+
+const MAX_NAME_CHARS = 60;
+
+/** Layer names that look like a misspelt gameplay layer. */
+const SUSPICIOUS = new Map([
+  ['wall', 'walls'],
+  ['tees', 'tee'],
+  ['ball', 'tee'],
+  ['start', 'tee'],
+  ['cups', 'cup'],
+  ['hole', 'cup'],
+  ['bunker', 'sand'],
+  ['pond', 'water'],
+]);
+
+/**
+ * Levenshtein distance, capped at 2 (enough to spot a typo).
+ * @param {string} a
+ * @param {string} b
+ */
+function nearMiss(a, b) {
+  if (Math.abs(a.length - b.length) > 1) return false;
+  let prev = Array.from({ length: b.length + 1 }, (_, i) => i);
+  for (let i = 1; i <= a.length; i += 1) {
+    const cur = [i];
+    for (let j = 1; j <= b.length; j += 1) {
+      cur[j] = Math.min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] === b[j - 1] ? 0 : 1));
+    }
+    prev = cur;
+  }
+  return prev[b.length] === 1;
+}
+
+/**
+ * @param {unknown} input  the SVG file: a string, or bytes (Buffer, Uint8Array)
+ * @param {{ parseXml: (text: string) => Document, fileName?: string,
+ *   limits?: Partial<typeof import('./limits.js').LIMITS> }} options
+ * @returns {Level}
+ */
+export function loadLevel(input, options) {
+  if (!options || typeof options.parseXml !== 'function') {
+    throw new TypeError(
+      'loadLevel needs options.parseXml (shared/level/xml-xmldom.js or xml-dom.js)',
+    );
+  }
+  const limits = resolveLimits(options.limits);
+  const state = {
+    name: /** @type {string | null} */ (null),
+    viewBox: /** @type {number[] | null} */ (null),
+    ball: /** @type {{ x: number, y: number, r: number } | null} */ (null),
+    cup: /** @type {{ x: number, y: number, r: number } | null} */ (null),
+    walls: /** @type {Level['walls']} */ ([]),
+    zones: /** @type {Level['zones']} */ ([]),
+    par: /** @type {number | null} */ (null),
+    settings: /** @type {LevelSettings} */ ({}),
+    errors: /** @type {Problem[]} */ ([]),
+    warnings: /** @type {Problem[]} */ ([]),
+  };
+  try {
+    run(input, options.parseXml, limits, state);
+  } catch (err) {
+    // A bug, not bad input: still an answer, never a crash of the caller.
+    state.errors.push(
+      problem(
+        'INTERNAL_ERROR',
+        `The loader failed: ${quote(err instanceof Error ? err.message : String(err), 120)}.`,
+      ),
+    );
+  }
+  let name = state.name;
+  if (name === null) {
+    const base = (options.fileName ?? '').replace(/^.*[\\/]/, '').replace(/\.svg$/i, '');
+    name = base || 'Untitled hole';
+    if (state.errors.length === 0 || state.viewBox) {
+      state.warnings.push(
+        problem('NAME_MISSING', `The hole has no title, so it is called ${quote(name)}.`),
+      );
+    }
+  }
+  const chars = Array.from(name);
+  if (chars.length > MAX_NAME_CHARS) {
+    state.warnings.push(
+      problem(
+        'NAME_TOO_LONG',
+        `The title is ${chars.length} characters long; it is cut to ${MAX_NAME_CHARS}.`,
+      ),
+    );
+    name = `${chars.slice(0, MAX_NAME_CHARS - 1).join('')}…`;
+  }
+  for (const p of [...state.errors, ...state.warnings]) {
+    if (!CODES[p.code]) throw new Error(`unregistered problem code ${p.code}`);
+  }
+  return {
+    ok: state.errors.length === 0,
+    name,
+    viewBox: state.viewBox,
+    ball: state.ball,
+    cup: state.cup,
+    walls: state.walls,
+    zones: state.zones,
+    par: state.par,
+    errors: state.errors,
+    warnings: state.warnings,
+    settings: state.settings,
+  };
+}
+
+/**
+ * @param {unknown} input
+ * @param {(text: string) => Document} parseXml
+ * @param {typeof import('./limits.js').LIMITS} limits
+ * @param {any} state
+ */
+function run(input, parseXml, limits, state) {
+  const { errors, warnings } = state;
+  const raw = checkRaw(input, limits);
+  if ('problem' in raw) {
+    errors.push(raw.problem);
+    return;
+  }
+  let doc;
+  try {
+    doc = parseXml(raw.text);
+  } catch (err) {
+    errors.push(malformed(err));
+    return;
+  }
+  const read = readDocument(doc, limits);
+  state.viewBox = read.viewBox;
+  state.name = read.name;
+  errors.push(...read.errors);
+  warnings.push(...read.warnings);
+  if (
+    errors.some(
+      (e) => e.code === 'NOT_SVG' || e.code === 'TOO_DEEP' || e.code === 'TOO_MANY_ELEMENTS',
+    )
+  )
+    return;
+
+  const settings = readSettings(read.root);
+  state.par = settings.par;
+  state.settings = settings.settings;
+  errors.push(...settings.errors);
+  warnings.push(...settings.warnings);
+
+  // Layers.
+  const rootId = attr(read.root, 'id');
+  for (const kind of KINDS) {
+    const found = read.layers.filter((l) => l.kind === kind);
+    if (found.length === 0 && (kind === 'walls' || kind === 'tee' || kind === 'cup')) {
+      const labels = read.layers.map((l) => quote(l.label || '(unnamed)', 40));
+      errors.push(
+        problem(
+          'LAYER_MISSING',
+          `There is no layer named ${quote(kind)}. ${labels.length > 0 ? `Layers found: ${labels.slice(0, 12).join(', ')}${labels.length > 12 ? ', ...' : ''}.` : 'The file has no layers.'}`,
+          rootId,
+        ),
+      );
+    }
+    if (found.length > 1) {
+      warnings.push(
+        problem(
+          'LAYER_DUPLICATE',
+          `${found.length} layers are named ${quote(kind)}; their objects are combined.`,
+          found[1].id,
+        ),
+      );
+    }
+  }
+  for (const layer of read.layers) {
+    if (layer.kind) continue;
+    const meant =
+      SUSPICIOUS.get(layer.name) ?? KINDS.find((k) => k.length >= 4 && nearMiss(layer.name, k));
+    if (meant) {
+      warnings.push(
+        problem(
+          'LAYER_NAME_SUSPICIOUS',
+          `The layer ${quote(layer.label)} is treated as decoration; did you mean ${quote(meant)}?`,
+          layer.id,
+        ),
+      );
+    }
+  }
+
+  // Tee and cup.
+  /** @type {Record<string, string | null>} */
+  const circleIds = { tee: null, cup: null };
+  for (const kind of /** @type {const} */ (['tee', 'cup'])) {
+    const objects = read.objects.filter((o) => o.kind === kind);
+    const layer = read.layers.find((l) => l.kind === kind);
+    if (objects.length === 0) {
+      if (layer && !layer.hidden) {
+        errors.push(problem('LAYER_EMPTY', `The ${quote(kind)} layer has no circle.`, layer.id));
+      }
+      continue;
+    }
+    const circles = [];
+    for (const obj of objects) {
+      const c = circleOf(obj, limits);
+      if ('error' in c) errors.push(c.error);
+      else circles.push({ obj, circle: c.circle });
+    }
+    if (objects.length > 1) {
+      const ids = objects.map((o) => quote(o.id ?? o.el.localName)).join(', ');
+      errors.push(
+        problem(
+          'CIRCLE_MULTIPLE',
+          `The ${quote(kind)} layer has ${objects.length} objects (${ids}); it needs exactly one circle.`,
+          objects[1].id,
+        ),
+      );
+    } else if (circles.length === 1) {
+      if (kind === 'tee') state.ball = circles[0].circle;
+      else state.cup = circles[0].circle;
+      circleIds[kind] = circles[0].obj.id;
+    }
+  }
+
+  const viewBox = state.viewBox;
+  const tol = state.ball
+    ? state.ball.r * FLATTEN_TOLERANCE_RADII
+    : viewBox
+      ? Math.min(viewBox[2], viewBox[3]) / 2000
+      : 0.05;
+  const counters = new Map();
+  let budget = limits.maxSegments;
+  let overBudget = false;
+  /** @type {Map<string, number>} */
+  const idUses = new Map();
+
+  // Walls and zones.
+  for (const obj of read.objects) {
+    if (obj.kind === 'tee' || obj.kind === 'cup' || overBudget) continue;
+    if (obj.id) idUses.set(obj.id, (idUses.get(obj.id) ?? 0) + 1);
+    const outline = outlineOf(obj, tol, limits);
+    if ('error' in outline) {
+      errors.push(outline.error);
+      continue;
+    }
+    if (obj.kind === 'walls') {
+      const segments = wallSegments(outline.polylines);
+      if (segments.length === 0) {
+        warnings.push(
+          problem(
+            'SHAPE_DEGENERATE',
+            `${obj.describe} has no length (${outline.empty ?? 'all its points coincide'}), so it is not a wall.`,
+            obj.id,
+          ),
+        );
+        continue;
+      }
+      budget -= segments.length;
+      state.walls.push({ id: reportedId(obj, counters), segments });
+    } else {
+      if (outline.empty) {
+        errors.push(
+          problem(
+            'ZONE_DEGENERATE',
+            `${obj.describe} encloses no area (${outline.empty}).`,
+            obj.id,
+          ),
+        );
+        continue;
+      }
+      const zone = zonePolygons(obj, outline.polylines, tol / 100);
+      if ('error' in zone) {
+        errors.push(zone.error);
+        continue;
+      }
+      if (zone.warning) warnings.push(zone.warning);
+      const id = reportedId(obj, counters);
+      for (const polygon of zone.polygons) {
+        budget -= polygon.length;
+        state.zones.push({ kind: /** @type {'sand' | 'water'} */ (obj.kind), id, polygon });
+      }
+    }
+    if (budget < 0) {
+      overBudget = true;
+      errors.push(
+        problem(
+          'TOO_MANY_SEGMENTS',
+          `The walls and zones flatten to more than ${limits.maxSegments} segments (reached at ${obj.describe}).`,
+          obj.id,
+        ),
+      );
+    }
+  }
+  for (const [id, n] of idUses) {
+    if (n > 1)
+      warnings.push(
+        problem('DUPLICATE_ID', `${n} gameplay objects share the id ${quote(id)}.`, id),
+      );
+  }
+  const wallsLayer = read.layers.find((l) => l.kind === 'walls');
+  if (
+    wallsLayer &&
+    !read.layers.some((l) => l.kind === 'walls' && l.hidden) &&
+    state.walls.length === 0
+  ) {
+    if (
+      !errors.some((e) =>
+        read.objects.some((o) => o.kind === 'walls' && o.id !== null && o.id === e.element),
+      )
+    ) {
+      errors.push(problem('LAYER_EMPTY', 'The "walls" layer has no walls.', wallsLayer.id));
+    }
+  }
+
+  // Placement.
+  if (state.ball && state.cup && viewBox && !overBudget) {
+    const placement = validatePlacement({
+      viewBox,
+      ball: state.ball,
+      cup: state.cup,
+      walls: state.walls,
+      zones: state.zones,
+      teeId: circleIds.tee,
+      cupId: circleIds.cup,
+      reachability: errors.length === 0,
+    });
+    errors.push(...placement.errors);
+    warnings.push(...placement.warnings);
+  }
+
+  // What the display sanitizer removes.
+  warnings.push(...sanitizeDocument(doc).removed);
+}

@@ -1,0 +1,230 @@
+/**
+ * Problems (errors and warnings) the loader reports, with stable codes.
+ *
+ * Every problem is `{ code, message, element }`: `code` is one of CODES (stable,
+ * for programs), `message` is plain text for people, ending in "Fix: <hint>",
+ * and `element` is the id of the element at fault, or null.
+ *
+ * Messages are PLAIN TEXT and may contain text copied from the file (layer
+ * labels, ids, attribute values). They are never pre-escaped: whoever shows
+ * them must insert them as text (textContent, a text node, or an escaping
+ * template), never as HTML. Echoed text goes through `quote`, which only makes
+ * it readable (one line, bounded length, no control or bidi-override
+ * characters); it does not make it HTML and need not.
+ */
+
+/**
+ * Every code, with the hint that tells a designer how to fix it. docs/levels.md
+ * lists each one; a test keeps the two in step.
+ * @type {Readonly<Record<string, { hint: string }>>}
+ */
+export const CODES = Object.freeze({
+  // The raw file, before it is parsed.
+  INPUT_NOT_TEXT: { hint: 'Pass the file as a string, a Buffer or a Uint8Array.' },
+  FILE_TOO_LARGE: {
+    hint: 'Remove large embedded images and unused definitions (File > Clean Up Document), or save as Optimized SVG.',
+  },
+  NOT_UTF8: {
+    hint: 'Save the file again from Inkscape, which always writes UTF-8, or convert it to UTF-8 in a text editor.',
+  },
+  INVALID_CHARACTER: { hint: 'Delete the character in a text editor; XML does not allow it.' },
+  DOCTYPE_FORBIDDEN: {
+    hint: 'Delete the <!DOCTYPE ...> declaration (with any [...] block) in a text editor; SVG does not need it and Inkscape never writes one.',
+  },
+  PROCESSING_INSTRUCTION: {
+    hint: 'Delete it in a text editor; only the <?xml ...?> declaration at the very start is allowed.',
+  },
+  TOO_DEEP: { hint: 'Ungroup nested groups (select them, Object > Ungroup).' },
+  TOO_MANY_ELEMENTS: {
+    hint: 'Simplify the artwork: combine shapes (Path > Combine) and delete hidden or unused objects (File > Clean Up Document).',
+  },
+  XML_MALFORMED: {
+    hint: 'Open the file in Inkscape and save it again, or correct the reported line in a text editor.',
+  },
+  NOT_SVG: { hint: 'Save the hole from Inkscape as Inkscape SVG or Plain SVG.' },
+  VIEWBOX_INVALID: {
+    hint: 'Set the page size in File > Document Properties; Inkscape then writes a valid viewBox.',
+  },
+  ROOT_TRANSFORM_IGNORED: {
+    hint: 'Delete the transform attribute of the root svg node in the XML editor; move the layers instead.',
+  },
+
+  // Layers.
+  LAYER_MISSING: {
+    hint: 'Add the layer (Layer > Add Layer...) or rename an existing one (double-click its name in Layer > Layers and Objects).',
+  },
+  LAYER_DUPLICATE: { hint: 'Merge the layers or rename one of them.' },
+  LAYER_NAME_SUSPICIOUS: {
+    hint: 'Rename the layer to exactly walls, tee, cup, sand or water if it holds gameplay objects.',
+  },
+  LAYER_HIDDEN: {
+    hint: 'Show the layer (click its eye icon in Layer > Layers and Objects) or delete it.',
+  },
+  OBJECT_HIDDEN: {
+    hint: 'Show the object (Object > Unhide All, and set its opacity above 0) or delete it.',
+  },
+  LAYER_EMPTY: {
+    hint: 'Draw the objects in that layer: walls with the Pen, Rectangle or Ellipse tool; the tee and the cup as circles.',
+  },
+  CIRCLE_REQUIRED: {
+    hint: 'Draw it with the Ellipse tool while holding Ctrl, and move any other object to a decoration layer.',
+  },
+  CIRCLE_MULTIPLE: {
+    hint: 'Keep exactly one circle in the layer: delete the others or move them to a decoration layer.',
+  },
+  CIRCLE_DISTORTED: {
+    hint: 'Make it round again: remove the stretching transform in the XML editor, or redraw it with the Ellipse tool holding Ctrl.',
+  },
+  TEXT_IN_GAMEPLAY: {
+    hint: 'Convert the text to paths (Path > Object to Path) or move it to a decoration layer.',
+  },
+  CLONE_IN_GAMEPLAY: {
+    hint: 'Unlink the clone (Edit > Clone > Unlink Clone) or move it to a decoration layer.',
+  },
+  IMAGE_IN_GAMEPLAY: {
+    hint: 'Move the image to a decoration layer; to turn it into walls, trace it first (Path > Trace Bitmap).',
+  },
+  UNSUPPORTED_ELEMENT: {
+    hint: 'Gameplay layers may hold paths, rectangles, circles, ellipses, lines, polylines, polygons and groups of them; move it to a decoration layer.',
+  },
+  ZONE_NOT_CLOSED: {
+    hint: 'Close the outline: with the Node tool select its two end nodes and join them (Path > Join Selected Nodes), or redraw it ending on the first node.',
+  },
+  ZONE_DEGENERATE: { hint: 'Redraw it as a closed shape with at least three corners.' },
+  ZONE_MULTIPLE_OUTLINES: {
+    hint: 'Inner outlines are not holes: split the shape (Path > Break Apart) and draw each area separately.',
+  },
+  DUPLICATE_ID: {
+    hint: 'Give each object its own id (Object > Object Properties, or the XML editor).',
+  },
+
+  // Numbers, shapes and transforms.
+  NUMBER_INVALID: { hint: 'Use a plain number such as 12.5 (set it in the XML editor).' },
+  COORDINATE_OUT_OF_RANGE: {
+    hint: 'Keep every coordinate finite and below 1000000 in size: move the object onto the page and check its transforms.',
+  },
+  UNIT_UNSUPPORTED: { hint: 'Use plain numbers, or the units px, mm, cm, in, pt or pc.' },
+  PATH_INVALID: {
+    hint: 'Open the file in Inkscape and save it again, or correct the d attribute in the XML editor.',
+  },
+  PATH_TOO_LONG: { hint: 'Simplify the path (Path > Simplify) or split it into several paths.' },
+  POINTS_INVALID: { hint: 'Write points as pairs of numbers, e.g. points="0,0 10,0 10,10".' },
+  TRANSFORM_INVALID: {
+    hint: 'Correct the transform attribute in the XML editor, or remove it and place the object again.',
+  },
+  TRANSFORM_SINGULAR: {
+    hint: 'Remove the flattening transform (such as scale(0)) in the XML editor, or give the object a visible size.',
+  },
+  SHAPE_DEGENERATE: { hint: 'Give the shape a size, or delete it.' },
+  TOO_MANY_SEGMENTS: {
+    hint: 'Use fewer nodes: simplify curves (Path > Simplify) and delete decorative detail from the gameplay layers.',
+  },
+
+  // Placement of the tee and the cup.
+  OUTSIDE_VIEWBOX: {
+    hint: 'Move it inside the page border; File > Document Properties > Resize to content can grow the page.',
+  },
+  OVERLAPS_WALL: {
+    hint: 'Move it away from the wall: its edge must clear the wall line.',
+  },
+  CUP_TOO_SMALL: {
+    hint: 'Make the cup circle larger than the tee circle; 1.5 to 2 times its radius plays well.',
+  },
+  TEE_ON_CUP: { hint: 'Move the tee and the cup apart so their circles do not touch.' },
+  IN_WATER: { hint: 'Move it onto dry ground, outside every water shape.' },
+  COURSE_OPEN: {
+    hint: 'Close the gap in the walls near that point, or leave it open on purpose (a ball that leaves the page is out of bounds).',
+  },
+  CUP_UNREACHABLE: {
+    hint: 'Open a passage at least one ball diameter wide between the tee and the cup.',
+  },
+
+  // Level settings and the name.
+  SETTING_INVALID: {
+    hint: 'Set a plain number on the root svg node in the XML editor, e.g. data-par="3".',
+  },
+  SETTING_OUT_OF_RANGE: { hint: 'Use a value inside the range given in docs/levels.md.' },
+  SETTING_UNKNOWN: {
+    hint: 'Check the spelling; the settings are data-par, data-restitution, data-roll-decel and data-wind.',
+  },
+  NAME_MISSING: {
+    hint: 'Give the hole a title: File > Document Properties > Metadata > Title, or a <title> child of the root in the XML editor.',
+  },
+  NAME_TOO_LONG: { hint: 'Shorten the title to at most 60 characters.' },
+
+  // Content the display sanitizer removes (warnings: the level still loads).
+  SCRIPT_REMOVED: { hint: 'Delete the script; levels cannot run code.' },
+  EVENT_HANDLER_REMOVED: {
+    hint: 'Delete the on... attribute in the XML editor; levels cannot run code.',
+  },
+  LINK_REMOVED: {
+    hint: 'Delete the link (Object > Remove Link) or make it point inside the file (#id).',
+  },
+  EXTERNAL_REFERENCE_REMOVED: {
+    hint: 'Embed the resource instead of linking it (Extensions > Images > Embed Images), or refer only to ids inside the file, like url(#gradient1).',
+  },
+  FOREIGN_OBJECT_REMOVED: {
+    hint: 'Replace the embedded HTML with SVG shapes or text (flowed text: Text > Convert to Text).',
+  },
+  ANIMATION_REMOVED: { hint: 'Animations may change presentation attributes only, never links.' },
+  STYLE_IMPORT_REMOVED: {
+    hint: 'Copy the imported styles into the file, or set them with Object > Fill and Stroke.',
+  },
+  ELEMENT_REMOVED: { hint: 'Replace it with plain shapes, text or images embedded in the file.' },
+  ATTRIBUTE_REMOVED: {
+    hint: 'Use plain colours, numbers and url(#id) references in attributes and styles.',
+  },
+
+  INTERNAL_ERROR: {
+    hint: 'This is a bug in Flagstick: please report it with the file attached.',
+  },
+});
+
+/** @typedef {{ code: string, message: string, element: string | null }} Problem */
+
+/**
+ * @param {string} code  a key of CODES
+ * @param {string} what  what is wrong and where, one or more sentences
+ * @param {string | null} [element]  id of the element at fault
+ * @param {string} [hint]  a more specific fix than the code's default
+ * @returns {Problem}
+ */
+export function problem(code, what, element = null, hint) {
+  const entry = CODES[code];
+  if (!entry) throw new TypeError(`unknown problem code ${code}`);
+  return { code, message: `${what} Fix: ${hint ?? entry.hint}`, element: element ?? null };
+}
+
+/** Characters that must not reach a one-line message: controls, separators, bidi controls. */
+/* eslint-disable no-control-regex -- matching control characters is the point */
+const UNPRINTABLE =
+  /[\u0000-\u001f\u007f-\u009f\u2028\u2029\u200e\u200f\u202a-\u202e\u2066-\u2069]+/g;
+/* eslint-enable no-control-regex */
+
+/**
+ * Text from the file, quoted for a plain-text message: one line, at most
+ * `max` characters, control and bidi-override characters replaced by spaces.
+ * @param {string} text
+ * @param {number} [max]
+ */
+export function quote(text, max = 48) {
+  let clean = String(text).replace(UNPRINTABLE, ' ').replace(/\s+/g, ' ').trim();
+  const chars = Array.from(clean);
+  if (chars.length > max) clean = `${chars.slice(0, max - 1).join('')}…`;
+  return `"${clean}"`;
+}
+
+/**
+ * "line L, column C" of a character offset, for messages about the raw text.
+ * @param {string} text
+ * @param {number} offset
+ */
+export function lineOf(text, offset) {
+  let line = 1;
+  let lineStart = 0;
+  for (let i = text.indexOf('\n'); i !== -1 && i < offset; i = text.indexOf('\n', i + 1)) {
+    line += 1;
+    lineStart = i + 1;
+  }
+  return `line ${line}, column ${offset - lineStart + 1}`;
+}

@@ -1,0 +1,147 @@
+/**
+ * Level settings: data-* attributes on the root <svg>, set in Inkscape's XML
+ * editor. Each is range-checked; a bad one is an error naming the attribute
+ * and its range, and is left out of the result.
+ *
+ * | attribute          | result                          | unit, range                                   |
+ * | ------------------ | ------------------------------- | --------------------------------------------- |
+ * | data-par           | par                             | strokes, integer 1..20                        |
+ * | data-restitution   | settings.restitution            | k of eq. 4.8 of the thesis (v' = -k v), 0..1  |
+ * | data-roll-decel    | settings.rollDecel              | ball radii per s², 1..500                     |
+ * | data-wind          | settings.wind                   | "speed [direction]": m/s 0..30, degrees 0..360 |
+ *
+ * Wind direction is where the wind blows towards, clockwise from the +x axis
+ * of the page (0 = to the right, 90 = down the page), default 0.
+ */
+import { attr, attributes } from './dom.js';
+import { parseNumber, parseNumberList } from './numbers.js';
+import { problem, quote } from './problems.js';
+
+/** @typedef {import('./problems.js').Problem} Problem */
+/**
+ * @typedef {{ restitution?: number, rollDecel?: number,
+ *   wind?: { speedMps: number, directionDeg: number } }} LevelSettings
+ */
+
+export const SETTING_RANGES = Object.freeze({
+  par: { min: 1, max: 20 },
+  restitution: { min: 0, max: 1 },
+  rollDecel: { min: 1, max: 500 },
+  windSpeedMps: { min: 0, max: 30 },
+  windDirectionDeg: { min: 0, max: 360 },
+});
+
+const KNOWN = ['data-par', 'data-restitution', 'data-roll-decel', 'data-wind'];
+
+/**
+ * @param {Element} root
+ * @returns {{ par: number | null, settings: LevelSettings, errors: Problem[], warnings: Problem[] }}
+ */
+export function readSettings(root) {
+  const rootId = attr(root, 'id');
+  /** @type {Problem[]} */
+  const errors = [];
+  /** @type {Problem[]} */
+  const warnings = [];
+  /** @type {LevelSettings} */
+  const settings = {};
+  let par = null;
+
+  /**
+   * @param {string} name
+   * @param {string} text
+   * @param {{ min: number, max: number }} range
+   * @param {string} unit
+   * @param {boolean} [integer]
+   */
+  const number = (name, text, range, unit, integer = false) => {
+    const value = parseNumber(text);
+    if (Number.isNaN(value) || (integer && !Number.isInteger(value))) {
+      errors.push(
+        problem(
+          'SETTING_INVALID',
+          `${name}=${quote(text)} is not ${integer ? 'a whole number' : 'a number'}.`,
+          rootId,
+        ),
+      );
+      return null;
+    }
+    if (!(value >= range.min && value <= range.max)) {
+      errors.push(
+        problem(
+          'SETTING_OUT_OF_RANGE',
+          `${name}=${quote(text)} is out of range: it must be from ${range.min} to ${range.max}${unit}.`,
+          rootId,
+        ),
+      );
+      return null;
+    }
+    return value;
+  };
+
+  const parText = attr(root, 'data-par');
+  if (parText !== null) par = number('data-par', parText, SETTING_RANGES.par, ' strokes', true);
+
+  const restitution = attr(root, 'data-restitution');
+  if (restitution !== null) {
+    const k = number('data-restitution', restitution, SETTING_RANGES.restitution, '');
+    if (k !== null) settings.restitution = k;
+  }
+
+  const decel = attr(root, 'data-roll-decel');
+  if (decel !== null) {
+    const a = number(
+      'data-roll-decel',
+      decel,
+      SETTING_RANGES.rollDecel,
+      ' ball radii per second squared',
+    );
+    if (a !== null) settings.rollDecel = a;
+  }
+
+  const wind = attr(root, 'data-wind');
+  if (wind !== null) {
+    const parts = parseNumberList(wind);
+    if (!parts || parts.length < 1 || parts.length > 2) {
+      errors.push(
+        problem(
+          'SETTING_INVALID',
+          `data-wind=${quote(wind)} must be a speed in m/s, optionally followed by a direction in degrees, e.g. "6 45".`,
+          rootId,
+        ),
+      );
+    } else {
+      const speed = number(
+        'data-wind (speed)',
+        String(parts[0]),
+        SETTING_RANGES.windSpeedMps,
+        ' m/s',
+      );
+      const direction =
+        parts.length === 2
+          ? number(
+              'data-wind (direction)',
+              String(parts[1]),
+              SETTING_RANGES.windDirectionDeg,
+              ' degrees',
+            )
+          : 0;
+      if (speed !== null && direction !== null) {
+        settings.wind = { speedMps: speed, directionDeg: direction === 360 ? 0 : direction };
+      }
+    }
+  }
+
+  for (const a of attributes(root)) {
+    if (a.ns === null && a.localName.startsWith('data-') && !KNOWN.includes(a.localName)) {
+      warnings.push(
+        problem(
+          'SETTING_UNKNOWN',
+          `${quote(a.localName, 40)} is not a level setting and is ignored.`,
+          rootId,
+        ),
+      );
+    }
+  }
+  return { par, settings, errors, warnings };
+}
