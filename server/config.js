@@ -5,13 +5,41 @@
  * checked here, at the boundary; the rest of the server trusts the frozen result.
  * docs/hosting.md lists every variable.
  */
+import { resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { LIMITS } from '../shared/protocol.js';
+
+const repoRoot = fileURLToPath(new URL('../', import.meta.url));
 
 /**
  * @typedef {object} Config
- * @property {number} port             TCP port to listen on (0 = any free port).
- * @property {string} host             Interface to bind.
- * @property {string} logLevel         pino level: fatal, error, warn, info, debug, trace, silent.
- * @property {number} shutdownGraceMs  How long a graceful shutdown waits for open connections.
+ * @property {number} port               TCP port to listen on (0 = any free port).
+ * @property {string} host               Interface to bind.
+ * @property {string} logLevel           pino level: fatal, error, warn, info, debug, trace, silent.
+ * @property {number} shutdownGraceMs    How long a graceful shutdown waits for open connections.
+ * @property {string} dataDir            Uploaded levels live here (absolute path).
+ * @property {string} levelsDir          The built-in courses (absolute path).
+ * @property {string | null} publicUrl   Origin for share links, e.g. https://golf.example.org.
+ * @property {boolean} trustProxy        Take the client address from X-Forwarded-For.
+ * @property {number} maxPlayers         Seats per room, 1 to 8.
+ * @property {number} maxSpectators      Spectators per room.
+ * @property {number} maxRooms           Rooms per process.
+ * @property {number} reconnectGraceMs   How long a dropped player's seat is kept.
+ * @property {number} emptyRoomTtlMs     How long a room with no connection lives.
+ * @property {number} hostHandoverMs     How long a dropped host keeps the role.
+ * @property {number} betweenHolesMs     Pause between the end of a hole and the next.
+ * @property {number} wsMaxMessagesPerS  Flood limit per connection (close 4008 above).
+ * @property {number} wsHeartbeatMs      Ping interval; a peer silent for one interval is dropped.
+ * @property {number} wsSlowReaderBytes  Send buffer above which a connection is closed (4009).
+ * @property {number} wsMaxPerIp         Open connections per address (0 = no limit).
+ * @property {string[]} allowedOrigins   WebSocket Origins allowed (empty = any).
+ * @property {number} roomsPerIpPerMin   Rooms one address may create per minute (0 = no limit).
+ * @property {number} joinFailuresPerIpPerMin  Unknown join codes one address may try per minute.
+ * @property {boolean} uploadsEnabled    Whether POST /api/levels accepts uploads.
+ * @property {number} uploadMaxBytes     Largest level upload.
+ * @property {number} uploadsPerIpPerHour  Uploads per address per hour (0 = no limit).
+ * @property {number} maxStoredLevels    Uploads kept at most; further uploads get 507.
+ * @property {boolean} metricsEnabled    Whether GET /metrics answers.
  */
 
 const LOG_LEVELS = ['fatal', 'error', 'warn', 'info', 'debug', 'trace', 'silent'];
@@ -48,11 +76,45 @@ function integer(env, name, fallback, min, max) {
 }
 
 /**
+ * @param {Record<string, string | undefined>} env
+ * @param {string} name
+ * @param {boolean} fallback
+ */
+function boolean(env, name, fallback) {
+  const raw = env[name];
+  if (raw === undefined || raw.trim() === '') return fallback;
+  const text = raw.trim().toLowerCase();
+  if (['1', 'true', 'yes', 'on'].includes(text)) return true;
+  if (['0', 'false', 'no', 'off'].includes(text)) return false;
+  throw new ConfigError(name, `expected true or false, got "${raw}"`);
+}
+
+/**
+ * @param {Record<string, string | undefined>} env
+ * @param {string} name
+ */
+function origin(env, name) {
+  const raw = env[name]?.trim();
+  if (!raw) return null;
+  let url;
+  try {
+    url = new URL(raw);
+  } catch {
+    throw new ConfigError(name, `expected an absolute http(s) URL, got "${raw}"`);
+  }
+  if (url.protocol !== 'http:' && url.protocol !== 'https:') {
+    throw new ConfigError(name, `expected an http or https URL, got "${raw}"`);
+  }
+  return url.origin;
+}
+
+/**
  * Builds the configuration from an environment (normally `process.env`).
  * @param {Record<string, string | undefined>} env
+ * @param {{ cwd?: string }} [options]  relative directories resolve against cwd
  * @returns {Readonly<Config>}
  */
-export function loadConfig(env) {
+export function loadConfig(env, { cwd = process.cwd() } = {}) {
   const logLevel = (env.LOG_LEVEL ?? 'info').trim().toLowerCase();
   if (!LOG_LEVELS.includes(logLevel)) {
     throw new ConfigError(
@@ -60,10 +122,38 @@ export function loadConfig(env) {
       `must be one of ${LOG_LEVELS.join(', ')}, got "${logLevel}"`,
     );
   }
+  const allowedOrigins = (env.ALLOWED_ORIGINS ?? '')
+    .split(',')
+    .map((s) => s.trim())
+    .filter(Boolean)
+    .map((text) => origin({ ALLOWED_ORIGINS: text }, 'ALLOWED_ORIGINS'));
   return Object.freeze({
     port: integer(env, 'PORT', 3000, 0, 65535),
     host: (env.HOST ?? '0.0.0.0').trim() || '0.0.0.0',
     logLevel,
     shutdownGraceMs: integer(env, 'SHUTDOWN_GRACE_MS', 5000, 0, 600000),
+    dataDir: resolve(cwd, env.DATA_DIR?.trim() || 'data'),
+    levelsDir: resolve(cwd, env.LEVELS_DIR?.trim() || `${repoRoot}levels`),
+    publicUrl: origin(env, 'PUBLIC_URL'),
+    trustProxy: boolean(env, 'TRUST_PROXY', false),
+    maxPlayers: integer(env, 'MAX_PLAYERS', LIMITS.maxPlayers, 1, LIMITS.maxPlayers),
+    maxSpectators: integer(env, 'MAX_SPECTATORS', 16, 0, 1000),
+    maxRooms: integer(env, 'MAX_ROOMS', 10000, 1, 1000000),
+    reconnectGraceMs: integer(env, 'RECONNECT_GRACE_MS', 120000, 0, 86400000),
+    emptyRoomTtlMs: integer(env, 'EMPTY_ROOM_TTL_MS', 300000, 0, 86400000),
+    hostHandoverMs: integer(env, 'HOST_HANDOVER_MS', 10000, 0, 3600000),
+    betweenHolesMs: integer(env, 'BETWEEN_HOLES_MS', 5000, 0, 600000),
+    wsMaxMessagesPerS: integer(env, 'WS_MAX_MESSAGES_PER_S', LIMITS.maxMessagesPerS, 1, 100000),
+    wsHeartbeatMs: integer(env, 'WS_HEARTBEAT_MS', 30000, 100, 3600000),
+    wsSlowReaderBytes: integer(env, 'WS_SLOW_READER_BYTES', 1048576, 1024, 1073741824),
+    wsMaxPerIp: integer(env, 'WS_MAX_PER_IP', 64, 0, 1000000),
+    allowedOrigins: /** @type {string[]} */ (allowedOrigins),
+    roomsPerIpPerMin: integer(env, 'ROOMS_PER_IP_PER_MIN', 10, 0, 1000000),
+    joinFailuresPerIpPerMin: integer(env, 'JOIN_FAILURES_PER_IP_PER_MIN', 10, 0, 1000000),
+    uploadsEnabled: boolean(env, 'UPLOADS_ENABLED', true),
+    uploadMaxBytes: integer(env, 'UPLOAD_MAX_BYTES', 512 * 1024, 1024, 16 * 1024 * 1024),
+    uploadsPerIpPerHour: integer(env, 'UPLOADS_PER_IP_PER_HOUR', 30, 0, 1000000),
+    maxStoredLevels: integer(env, 'MAX_STORED_LEVELS', 10000, 1, 10000000),
+    metricsEnabled: boolean(env, 'METRICS_ENABLED', true),
   });
 }

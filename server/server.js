@@ -1,11 +1,17 @@
 /**
- * The server's lifecycle: build the HTTP app, listen, and close gracefully.
- * Process concerns (signals, exit codes) stay in index.js so tests can start and
- * stop many servers in one process.
+ * The server's lifecycle: open the level store, load the courses, build the HTTP app and
+ * the WebSocket endpoint, listen, and close gracefully. Process concerns (signals, exit
+ * codes) stay in index.js so tests can start and stop many servers in one process.
  */
 import http from 'node:http';
 import { readFileSync } from 'node:fs';
 import { createApp } from './http/app.js';
+import { createSocketServer } from './net/socket-server.js';
+import { Registry } from './game/registry.js';
+import { systemClock } from './game/clock.js';
+import { openFileLevelStore } from './store/file-level-store.js';
+import { createCatalog } from './levels/catalog.js';
+import { createServerMetrics } from './metrics.js';
 
 const { version } = JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8'));
 
@@ -13,16 +19,73 @@ const { version } = JSON.parse(readFileSync(new URL('../package.json', import.me
  * @typedef {object} RunningServer
  * @property {number} port         The port actually bound (useful with PORT=0).
  * @property {string} host
- * @property {() => Promise<void>} close  Stops accepting, waits for open requests up to the grace period.
+ * @property {() => Promise<void>} close  Closes sockets with 1001, stops accepting, waits for
+ *   open requests up to the grace period.
  */
 
 /**
- * @param {{ config: import('./config.js').Config, logger: import('pino').Logger }} deps
+ * @param {{ config: import('./config.js').Config, logger: import('pino').Logger,
+ *   store?: import('./store/level-store.js').LevelStore,
+ *   engines?: import('./levels/catalog.js').Engines & { simulateShot: Function } }} deps
+ *   `store` and `engines` default to the file store in DATA_DIR and shared/level + physics.
  * @returns {Promise<RunningServer>}
  */
-export async function startServer({ config, logger }) {
-  const app = createApp({ version, startedAt: Date.now() });
+export async function startServer({ config, logger, store, engines: injected }) {
+  const engines = injected ?? (await import('./levels/engines.js')).engines;
+  const levelStore = store ?? (await openFileLevelStore(config.dataDir, { log: logger }));
+  const catalog = await createCatalog({
+    levelsDir: config.levelsDir,
+    store: levelStore,
+    engines,
+    maxStoredLevels: config.maxStoredLevels,
+    log: logger,
+  });
+
+  /** @type {ReturnType<typeof createSocketServer> | null} */
+  let sockets = null;
+  /** @type {Registry | null} */
+  let registry = null;
+  const stats = () => registry?.stats() ?? { rooms: 0, players: 0, connected: 0, spectators: 0 };
+  const metrics = createServerMetrics({ stats, connections: () => sockets?.connectionCount ?? 0 });
+  registry = new Registry({
+    clock: systemClock,
+    limits: {
+      maxPlayers: config.maxPlayers,
+      maxSpectators: config.maxSpectators,
+      reconnectGraceMs: config.reconnectGraceMs,
+      emptyTtlMs: config.emptyRoomTtlMs,
+      hostHandoverMs: config.hostHandoverMs,
+      betweenHolesMs: config.betweenHolesMs,
+    },
+    maxRooms: config.maxRooms,
+    simulate: /** @type {any} */ (engines.simulateShot),
+    defaultCourse: () => catalog.defaultCourse(),
+    metrics: metrics.room,
+    log: logger,
+  });
+
+  const app = createApp({
+    version,
+    startedAt: Date.now(),
+    config,
+    catalog,
+    metrics,
+    logger,
+    stats: () => {
+      const s = stats();
+      return { rooms: s.rooms, players: s.players };
+    },
+  });
   const httpServer = http.createServer(app);
+  sockets = createSocketServer({
+    httpServer,
+    registry,
+    catalog,
+    config,
+    logger,
+    metrics: metrics.socket,
+    clock: systemClock,
+  });
 
   await new Promise((resolve, reject) => {
     httpServer.once('error', reject);
@@ -33,20 +96,24 @@ export async function startServer({ config, logger }) {
   });
   const address = httpServer.address();
   const port = typeof address === 'object' && address ? address.port : config.port;
-  logger.info({ event: 'listening', host: config.host, port, version }, 'Flagstick listening');
+  logger.info(
+    { event: 'listening', host: config.host, port, version, levels: catalog.listLevels().length },
+    'Flagstick listening',
+  );
 
   let closing = null;
   const close = () => {
-    closing ??= new Promise((resolve) => {
+    closing ??= (async () => {
       const force = setTimeout(() => httpServer.closeAllConnections(), config.shutdownGraceMs);
       force.unref();
-      httpServer.close(() => {
-        clearTimeout(force);
-        logger.info({ event: 'closed' }, 'Flagstick stopped');
-        resolve(undefined);
-      });
+      const httpClosed = new Promise((resolve) => httpServer.close(() => resolve(undefined)));
       httpServer.closeIdleConnections();
-    });
+      await sockets?.close(Math.min(2000, config.shutdownGraceMs));
+      registry?.disposeAll();
+      await httpClosed;
+      clearTimeout(force);
+      logger.info({ event: 'closed' }, 'Flagstick stopped');
+    })();
     return closing;
   };
   return { port, host: config.host, close };

@@ -1,5 +1,6 @@
 /**
- * The HTTP application: static client, shared modules for the browser, health.
+ * The HTTP application: static client, shared modules for the browser, share links,
+ * the levels API, health and metrics.
  *
  * The browser gets `shared/`, `shaders/` and three.js as plain files; pages map
  * the bare specifiers with an inline import map:
@@ -12,21 +13,66 @@ import { fileURLToPath } from 'node:url';
 import { securityHeaders, pageCsp, scriptHash } from './security.js';
 import { collectImportMaps } from './inline-scripts.js';
 import { svgPathParserModule } from './vendor.js';
+import { levelsApi } from './levels-api.js';
+import { SHARE_PATH_PREFIX, JOIN_CODE_ALPHABET, JOIN_CODE_LENGTH } from '../../shared/protocol.js';
 
 const root = fileURLToPath(new URL('../../', import.meta.url));
 
+const shareLink = new RegExp(
+  `^${SHARE_PATH_PREFIX}[${JOIN_CODE_ALPHABET}${JOIN_CODE_ALPHABET.toLowerCase()}]{${JOIN_CODE_LENGTH}}/?$`,
+);
+
 /**
- * @param {{ version: string, startedAt: number }} info
+ * @param {object} deps
+ * @param {string} deps.version
+ * @param {number} deps.startedAt
+ * @param {import('../config.js').Config} [deps.config]
+ * @param {any} [deps.catalog]        the level catalog; without it there is no levels API
+ * @param {any} [deps.metrics]        createServerMetrics() result
+ * @param {import('pino').Logger} [deps.logger]
+ * @param {() => { rooms: number, players: number }} [deps.stats]
  * @returns {import('express').Express}
  */
-export function createApp({ version, startedAt }) {
+export function createApp({ version, startedAt, config, catalog, metrics, logger, stats }) {
   const app = express();
   app.disable('x-powered-by');
+  if (config?.trustProxy) app.set('trust proxy', true);
   const importMapHashes = collectImportMaps(`${root}client`).map(scriptHash);
   app.use(securityHeaders({ csp: pageCsp(importMapHashes) }));
 
   app.get('/healthz', (_req, res) => {
-    res.json({ status: 'ok', version, uptimeS: Math.round((Date.now() - startedAt) / 1000) });
+    res.setHeader('Cache-Control', 'no-store');
+    res.json({
+      status: 'ok',
+      version,
+      uptimeS: Math.round((Date.now() - startedAt) / 1000),
+      ...(stats ? stats() : {}),
+    });
+  });
+
+  if (metrics && config?.metricsEnabled) {
+    app.get('/metrics', (_req, res) => {
+      res.setHeader('Cache-Control', 'no-store');
+      res.type('text/plain; version=0.0.4; charset=utf-8').send(metrics.registry.render());
+    });
+  }
+
+  if (catalog && config && logger) {
+    app.use(
+      levelsApi({
+        catalog,
+        config,
+        countUpload: (result) => metrics?.upload(result),
+        now: () => Date.now(),
+        clientIp: (req) => req.ip ?? req.socket.remoteAddress ?? 'unknown',
+        logger,
+      }),
+    );
+  }
+
+  // A share link opens the client, which reads the code from the path and joins.
+  app.get(shareLink, (_req, res) => {
+    res.sendFile(`${root}client/index.html`, { maxAge: 0 });
   });
 
   const pathParser = svgPathParserModule();
@@ -45,7 +91,23 @@ export function createApp({ version, startedAt }) {
   app.use(express.static(`${root}client`, statics));
 
   app.use((_req, res) => {
-    res.status(404).json({ error: { code: 'NOT_FOUND', message: 'no such resource' } });
+    res
+      .status(404)
+      .json({ error: { code: 'NOT_FOUND', message: 'no such resource', element: null } });
   });
+  // Malformed requests (bad URI encoding, ...) get a JSON answer too, never a stack trace.
+  app.use(
+    /** @type {import('express').ErrorRequestHandler} */ (err, _req, res, _next) => {
+      const status = Number(err.status ?? err.statusCode) || 500;
+      if (status >= 500) logger?.error({ event: 'http_error', err }, 'request failed');
+      res.status(status).json({
+        error: {
+          code: status >= 500 ? 'INTERNAL' : 'BAD_REQUEST',
+          message: status >= 500 ? 'internal error' : String(err.message ?? 'bad request'),
+          element: null,
+        },
+      });
+    },
+  );
   return app;
 }

@@ -2,12 +2,67 @@ import { loadConfig, ConfigError } from '../../server/config.js';
 
 describe('loadConfig', () => {
   test('gives the embedded defaults for an empty environment', () => {
-    expect(loadConfig({})).toEqual({
+    const config = loadConfig({}, { cwd: '/srv/golf' });
+    expect(config).toEqual({
       port: 3000,
       host: '0.0.0.0',
       logLevel: 'info',
       shutdownGraceMs: 5000,
+      dataDir: '/srv/golf/data',
+      levelsDir: expect.stringMatching(/levels$/),
+      publicUrl: null,
+      trustProxy: false,
+      maxPlayers: 8,
+      maxSpectators: 16,
+      maxRooms: 10000,
+      reconnectGraceMs: 120000,
+      emptyRoomTtlMs: 300000,
+      hostHandoverMs: 10000,
+      betweenHolesMs: 5000,
+      wsMaxMessagesPerS: 20,
+      wsHeartbeatMs: 30000,
+      wsSlowReaderBytes: 1048576,
+      wsMaxPerIp: 64,
+      allowedOrigins: [],
+      roomsPerIpPerMin: 10,
+      joinFailuresPerIpPerMin: 10,
+      uploadsEnabled: true,
+      uploadMaxBytes: 524288,
+      uploadsPerIpPerHour: 30,
+      maxStoredLevels: 10000,
+      metricsEnabled: true,
     });
+  });
+
+  test('every variable documented in docs/hosting.md is read, and every one read is documented', async () => {
+    const { readFileSync } = await import('node:fs');
+    const docs = readFileSync(new URL('../../docs/hosting.md', import.meta.url), 'utf8');
+    const source = readFileSync(new URL('../../server/config.js', import.meta.url), 'utf8');
+    const read = new Set(
+      [...source.matchAll(/\(env, '([A-Z_]+)'|env\.([A-Z_]+)/g)].map((m) => m[1] ?? m[2]),
+    );
+    const documented = new Set([...docs.matchAll(/^\| `([A-Z_]+)`/gm)].map((m) => m[1]));
+    expect([...read].sort()).toEqual([...documented].sort());
+  });
+
+  test('reads directories relative to the working directory, and the share-link origin', () => {
+    const config = loadConfig(
+      { DATA_DIR: 'var/golf', PUBLIC_URL: 'https://golf.example.org/some/path' },
+      { cwd: '/srv' },
+    );
+    expect(config.dataDir).toBe('/srv/var/golf');
+    expect(config.publicUrl).toBe('https://golf.example.org');
+  });
+
+  test('reads booleans and lists', () => {
+    const config = loadConfig({
+      UPLOADS_ENABLED: 'off',
+      TRUST_PROXY: 'yes',
+      ALLOWED_ORIGINS: 'https://a.example, http://b.example:8080',
+    });
+    expect(config.uploadsEnabled).toBe(false);
+    expect(config.trustProxy).toBe(true);
+    expect(config.allowedOrigins).toEqual(['https://a.example', 'http://b.example:8080']);
   });
 
   test('reads PORT and HOST', () => {
@@ -21,6 +76,12 @@ describe('loadConfig', () => {
     ['PORT', '70000', /PORT: must be between 0 and 65535/],
     ['PORT', '-1', /PORT: expected an integer/],
     ['LOG_LEVEL', 'loud', /LOG_LEVEL: must be one of/],
+    ['MAX_PLAYERS', '9', /MAX_PLAYERS: must be between 1 and 8/],
+    ['MAX_PLAYERS', '0', /MAX_PLAYERS: must be between 1 and 8/],
+    ['UPLOADS_ENABLED', 'maybe', /UPLOADS_ENABLED: expected true or false/],
+    ['PUBLIC_URL', 'golf.example.org', /PUBLIC_URL: expected an absolute/],
+    ['PUBLIC_URL', 'ftp://golf.example.org', /PUBLIC_URL: expected an http/],
+    ['ALLOWED_ORIGINS', 'nope', /ALLOWED_ORIGINS: expected an absolute/],
   ])('rejects %s=%s with an error naming the variable', (name, value, message) => {
     expect(() => loadConfig({ [name]: value })).toThrow(ConfigError);
     expect(() => loadConfig({ [name]: value })).toThrow(message);

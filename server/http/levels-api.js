@@ -1,0 +1,207 @@
+/**
+ * The levels API:
+ *   GET  /api/levels          built-in courses and every level, with name and par
+ *   GET  /api/levels/:id      the geometry (loadLevel output) and the physics it plays with
+ *   GET  /api/levels/:id/svg  the sanitized artwork, image/svg+xml under a sandboxing CSP
+ *   POST /api/levels          an upload: raw image/svg+xml, or multipart/form-data with a file
+ * Errors are `{ error: { code, message, element } }` (400 adds every `errors` and `warnings`).
+ */
+import express from 'express';
+import { holePhysics } from '../../shared/game/world.js';
+import { KeyedLimiter } from '../net/rate-limit.js';
+import { UploadError } from '../levels/catalog.js';
+import { boundaryOf, firstFilePart } from './multipart.js';
+
+const LEVEL_ID = /^[a-z0-9][a-z0-9-]{0,63}$/;
+
+/** Multipart framing (boundaries, part headers) on top of the file itself. */
+const MULTIPART_OVERHEAD_BYTES = 16 * 1024;
+
+/**
+ * The artwork can never run anything: no script, no plugin, no network, and `sandbox`
+ * gives it an opaque origin even when opened directly. Inline styles stay allowed, because
+ * Inkscape writes presentation as style attributes.
+ */
+export const SVG_CSP =
+  "default-src 'none'; style-src 'unsafe-inline'; img-src data:; font-src data:; sandbox";
+
+/**
+ * @param {import('express').Response} res
+ * @param {number} status
+ * @param {string} code
+ * @param {string} message
+ * @param {Record<string, unknown>} [extra]
+ */
+function sendError(res, status, code, message, extra = {}) {
+  const { element = null, ...rest } = extra;
+  res.status(status).json({ error: { code, message, element }, ...rest });
+}
+
+/**
+ * Reads the body up to `limit` bytes. A larger body is drained (so the client reads the
+ * answer instead of a reset connection) up to a hard cap, and reported as too large.
+ * @param {import('express').Request} req
+ * @param {number} limit
+ * @returns {Promise<Buffer | null>}  null when too large
+ */
+function readBody(req, limit) {
+  return new Promise((resolve, reject) => {
+    const hardCap = Math.max(limit * 8, 8 * 1024 * 1024);
+    /** @type {Buffer[]} */
+    const chunks = [];
+    let size = 0;
+    req.on('data', (chunk) => {
+      size += chunk.length;
+      if (size <= limit) chunks.push(chunk);
+      else if (size > hardCap) req.destroy();
+    });
+    req.on('end', () => resolve(size <= limit ? Buffer.concat(chunks) : null));
+    req.on('error', reject);
+    req.on('close', () => {
+      if (!req.complete) resolve(null);
+    });
+  });
+}
+
+/**
+ * @param {object} deps
+ * @param {Awaited<ReturnType<typeof import('../levels/catalog.js').createCatalog>>} deps.catalog
+ * @param {import('../config.js').Config} deps.config
+ * @param {(result: string) => void} deps.countUpload
+ * @param {() => number} deps.now
+ * @param {(req: import('express').Request) => string} deps.clientIp
+ * @param {import('pino').Logger} deps.logger
+ */
+export function levelsApi({ catalog, config, countUpload, now, clientIp, logger }) {
+  const router = express.Router();
+  const uploadLimiter = new KeyedLimiter({
+    capacity: config.uploadsPerIpPerHour,
+    refillPerS: config.uploadsPerIpPerHour / 3600,
+    now,
+  });
+
+  router.get('/api/levels', (_req, res) => {
+    res.json({ courses: catalog.courses(), levels: catalog.listLevels() });
+  });
+
+  router.get('/api/levels/:id', async (req, res) => {
+    const id = req.params.id;
+    const entry = LEVEL_ID.test(id) ? await catalog.getLevel(id) : null;
+    if (!entry) return sendError(res, 404, 'LEVEL_NOT_FOUND', `no level "${id.slice(0, 64)}"`);
+    const { level } = entry;
+    res.json({
+      id: entry.id,
+      builtin: entry.builtin,
+      course: entry.course,
+      ...level,
+      name: entry.name,
+      par: entry.par,
+      physics: holePhysics(level),
+    });
+  });
+
+  router.get('/api/levels/:id/svg', async (req, res) => {
+    const id = req.params.id;
+    const svg = LEVEL_ID.test(id) ? await catalog.sanitizedSvg(id) : null;
+    if (svg === null)
+      return sendError(res, 404, 'LEVEL_NOT_FOUND', `no level "${id.slice(0, 64)}"`);
+    res.setHeader('Content-Type', 'image/svg+xml; charset=utf-8');
+    res.setHeader('X-Content-Type-Options', 'nosniff');
+    res.setHeader('Content-Security-Policy', SVG_CSP);
+    res.setHeader('Content-Disposition', `inline; filename="${id}.svg"`);
+    res.send(svg);
+  });
+
+  router.post('/api/levels', async (req, res) => {
+    if (!config.uploadsEnabled) {
+      countUpload('disabled');
+      return sendError(res, 403, 'UPLOADS_DISABLED', 'this server does not accept uploads');
+    }
+    const allowed = uploadLimiter.take(clientIp(req));
+    if (!allowed.ok) {
+      countUpload('rate_limited');
+      res.setHeader('Retry-After', String(Math.ceil(allowed.retryAfterMs / 1000)));
+      return sendError(res, 429, 'RATE_LIMITED', 'too many uploads from this address', {
+        retryAfterMs: allowed.retryAfterMs,
+      });
+    }
+    const type = (req.headers['content-type'] ?? '').split(';')[0].trim().toLowerCase();
+    const multipart = type === 'multipart/form-data';
+    if (type !== 'image/svg+xml' && !multipart) {
+      countUpload('unsupported_type');
+      return sendError(
+        res,
+        415,
+        'UNSUPPORTED_MEDIA_TYPE',
+        `send the level as image/svg+xml or multipart/form-data, not "${type.slice(0, 60) || 'nothing'}"`,
+      );
+    }
+    const limit = config.uploadMaxBytes + (multipart ? MULTIPART_OVERHEAD_BYTES : 0);
+    const declared = Number(req.headers['content-length']);
+    const tooLarge = () => {
+      countUpload('too_large');
+      sendError(
+        res,
+        413,
+        'PAYLOAD_TOO_LARGE',
+        `a level may have at most ${config.uploadMaxBytes} bytes`,
+      );
+    };
+    let body =
+      Number.isFinite(declared) && declared > limit * 8 ? null : await readBody(req, limit);
+    if (body === null) return tooLarge();
+    if (multipart) {
+      const boundary = boundaryOf(String(req.headers['content-type']));
+      const part = boundary ? firstFilePart(body, boundary) : null;
+      if (!part) {
+        countUpload('invalid');
+        return sendError(
+          res,
+          400,
+          'MULTIPART_INVALID',
+          'the multipart body has no readable file part',
+        );
+      }
+      const svgLike =
+        part.contentType === 'image/svg+xml' ||
+        (part.filename ?? '').toLowerCase().endsWith('.svg');
+      if (!svgLike) {
+        countUpload('unsupported_type');
+        return sendError(
+          res,
+          415,
+          'UNSUPPORTED_MEDIA_TYPE',
+          `the file part must be an .svg file (image/svg+xml), not "${part.contentType ?? part.filename ?? 'unknown'}"`,
+        );
+      }
+      body = part.data;
+      if (body.length > config.uploadMaxBytes) return tooLarge();
+    }
+    try {
+      const stored = await catalog.upload(body);
+      countUpload(stored.created ? 'created' : 'duplicate');
+      res.status(stored.created ? 201 : 200).json({
+        id: stored.id,
+        name: stored.name,
+        par: stored.par,
+        duplicate: !stored.created,
+        warnings: stored.warnings,
+      });
+    } catch (err) {
+      if (err instanceof UploadError) {
+        countUpload('invalid');
+        const status = err.code === 'FILE_TOO_LARGE' ? 413 : err.status;
+        return sendError(res, status, err.code, err.message, {
+          element: err.element,
+          errors: err.errors,
+          warnings: err.warnings,
+        });
+      }
+      logger.error({ event: 'upload_failed', err }, 'upload failed');
+      countUpload('error');
+      sendError(res, 500, 'INTERNAL', 'the level could not be stored');
+    }
+  });
+
+  return router;
+}

@@ -1,0 +1,15 @@
+/**
+ * The real level loader and physics, as the catalog and rooms use them: shared/level with
+ * the @xmldom/xmldom parser (Node side), and shared/physics with its swept solver.
+ */
+import { loadLevel, sanitizeSvg } from '../../shared/level/index.js';
+import { parseXml } from '../../shared/level/xml-xmldom.js';
+import { createWorld, simulateShot } from '../../shared/physics/index.js';
+
+export const engines = Object.freeze({
+  loadLevel,
+  sanitizeSvg,
+  parseXml,
+  createWorld,
+  simulateShot,
+});

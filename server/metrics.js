@@ -1,0 +1,168 @@
+/**
+ * A minimal Prometheus registry: counters (optionally with one label), gauges read when
+ * scraped, and histograms, rendered in the text exposition format 0.0.4. Enough for
+ * /metrics without a dependency.
+ */
+
+/** @param {string} value */
+const escape = (value) => value.replace(/\\/g, '\\\\').replace(/\n/g, '\\n').replace(/"/g, '\\"');
+
+/** @param {number} n */
+const num = (n) => (Number.isFinite(n) ? String(n) : n > 0 ? '+Inf' : n < 0 ? '-Inf' : 'NaN');
+
+export class Metrics {
+  constructor() {
+    /** @type {Array<{ render: () => string }>} */
+    this.families = [];
+  }
+
+  /**
+   * @param {string} name
+   * @param {string} help
+   * @param {string} [label]  one label name; inc(value) then takes its value
+   */
+  counter(name, help, label) {
+    /** @type {Map<string, number>} */
+    const values = new Map();
+    if (!label) values.set('', 0);
+    this.families.push({
+      render: () => {
+        let out = `# HELP ${name} ${help}\n# TYPE ${name} counter\n`;
+        for (const [key, v] of values) {
+          out += `${name}${label ? `{${label}="${escape(key)}"}` : ''} ${num(v)}\n`;
+        }
+        return out;
+      },
+    });
+    return {
+      /** @param {string} [labelValue] */
+      inc(labelValue = '', by = 1) {
+        values.set(labelValue, (values.get(labelValue) ?? 0) + by);
+      },
+      /** @param {string} [labelValue] */
+      value: (labelValue = '') => values.get(labelValue) ?? 0,
+    };
+  }
+
+  /**
+   * @param {string} name
+   * @param {string} help
+   * @param {() => number} read  called at each scrape
+   */
+  gauge(name, help, read) {
+    this.families.push({
+      render: () => `# HELP ${name} ${help}\n# TYPE ${name} gauge\n${name} ${num(read())}\n`,
+    });
+  }
+
+  /**
+   * @param {string} name
+   * @param {string} help
+   * @param {number[]} buckets  upper bounds, ascending
+   */
+  histogram(name, help, buckets) {
+    const counts = new Array(buckets.length).fill(0);
+    let sum = 0;
+    let count = 0;
+    this.families.push({
+      render: () => {
+        let out = `# HELP ${name} ${help}\n# TYPE ${name} histogram\n`;
+        let cumulative = 0;
+        buckets.forEach((le, i) => {
+          cumulative += counts[i];
+          out += `${name}_bucket{le="${le}"} ${cumulative}\n`;
+        });
+        out += `${name}_bucket{le="+Inf"} ${count}\n${name}_sum ${num(sum)}\n${name}_count ${count}\n`;
+        return out;
+      },
+    });
+    return {
+      /** @param {number} value */
+      observe(value) {
+        const i = buckets.findIndex((le) => value <= le);
+        if (i >= 0) counts[i] += 1;
+        sum += value;
+        count += 1;
+      },
+      get count() {
+        return count;
+      },
+    };
+  }
+
+  render() {
+    return this.families.map((f) => f.render()).join('');
+  }
+}
+
+/**
+ * The server's metrics, wired to the registry and the socket server when they exist.
+ * @param {{ stats: () => { rooms: number, players: number, connected: number, spectators: number },
+ *   connections: () => number }} sources
+ */
+export function createServerMetrics(sources) {
+  const m = new Metrics();
+  m.gauge('flagstick_rooms', 'Rooms open.', () => sources.stats().rooms);
+  m.gauge(
+    'flagstick_players',
+    'Players seated (connected or within the reconnect grace).',
+    () => sources.stats().players,
+  );
+  m.gauge(
+    'flagstick_players_connected',
+    'Players with a live connection.',
+    () => sources.stats().connected,
+  );
+  m.gauge('flagstick_spectators', 'Spectators watching.', () => sources.stats().spectators);
+  m.gauge('flagstick_ws_connections', 'Open WebSocket connections.', () => sources.connections());
+  const shots = m.counter('flagstick_shots_total', 'Shots accepted and simulated.');
+  const rejected = m.counter(
+    'flagstick_shots_rejected_total',
+    'Shots refused, by error code.',
+    'code',
+  );
+  const simulation = m.histogram(
+    'flagstick_simulation_seconds',
+    'CPU time simulating one shot to its end.',
+    [0.0001, 0.00025, 0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1],
+  );
+  const mismatches = m.counter(
+    'flagstick_replay_mismatches_total',
+    'desync reports: a client replay whose final state hash differed from the server.',
+  );
+  const messages = m.counter('flagstick_ws_messages_total', 'Client messages received.');
+  const limited = m.counter(
+    'flagstick_ws_closed_total',
+    'Connections closed by a limit, by reason.',
+    'reason',
+  );
+  const uploads = m.counter('flagstick_level_uploads_total', 'Level uploads, by result.', 'result');
+  m.gauge(
+    'process_resident_memory_bytes',
+    'Resident memory size in bytes.',
+    () => process.memoryUsage().rss,
+  );
+  m.gauge('nodejs_heap_used_bytes', 'V8 heap used in bytes.', () => process.memoryUsage().heapUsed);
+  m.gauge('process_cpu_seconds_total', 'User and system CPU time spent in seconds.', () => {
+    const { user, system } = process.cpuUsage();
+    return (user + system) / 1e6;
+  });
+  return {
+    registry: m,
+    room: {
+      shotAccepted: () => shots.inc(),
+      /** @param {string} code */
+      shotRejected: (code) => rejected.inc(code),
+      /** @param {number} seconds */
+      simulated: (seconds) => simulation.observe(seconds),
+      replayMismatch: () => mismatches.inc(),
+    },
+    socket: {
+      /** @param {string} reason */
+      closedForLimit: (reason) => limited.inc(reason),
+      message: () => messages.inc(),
+    },
+    /** @param {string} result */
+    upload: (result) => uploads.inc(result),
+  };
+}

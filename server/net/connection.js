@@ -1,0 +1,99 @@
+/**
+ * One client socket as the game sees it: `send(text)` and `close(code, reason)`, with the
+ * limits a public server needs applied at the edge:
+ *  - flooding: more than LIMITS.maxMessagesPerS messages in a second closes with 4008;
+ *  - slow readers: when the bytes queued for the socket (ws `bufferedAmount`) pass the
+ *    limit, the connection is closed with 4009 instead of growing memory without bound;
+ *    the player's seat is kept and `resume` brings a fresh snapshot;
+ *  - heartbeat: a peer that has not answered the previous ping is terminated.
+ */
+import WebSocket from 'ws';
+import { CLOSE } from '../../shared/protocol.js';
+import { TokenBucket } from './rate-limit.js';
+
+/** A closing socket that does not finish its close handshake in this time is destroyed. */
+const CLOSE_TIMEOUT_MS = 2000;
+
+export class Connection {
+  /**
+   * @param {WebSocket} ws
+   * @param {object} options
+   * @param {string} options.ip
+   * @param {string | null} options.origin   scheme://host the client reached us at
+   * @param {number} options.maxMessagesPerS
+   * @param {number} options.slowReaderBytes
+   * @param {() => number} options.now
+   * @param {(conn: Connection, reason: string) => void} options.onLimit  flood or slow reader
+   */
+  constructor(ws, options) {
+    this.ws = ws;
+    this.ip = options.ip;
+    this.origin = options.origin;
+    this.slowReaderBytes = options.slowReaderBytes;
+    this.onLimit = options.onLimit;
+    // A bucket of N tokens refilled at N/s: never more than N messages in any second.
+    this.bucket = new TokenBucket({
+      capacity: options.maxMessagesPerS,
+      refillPerS: options.maxMessagesPerS,
+      now: options.now,
+    });
+    /** @type {import('../game/room.js').Room | null} */
+    this.room = null;
+    this.alive = true;
+    this.closing = false;
+    /** Messages are handled one after another, even when one waits for storage. */
+    this.queue = Promise.resolve();
+  }
+
+  /** @param {string} text  one encoded message */
+  send(text) {
+    if (this.closing || this.ws.readyState !== WebSocket.OPEN) return;
+    if (this.ws.bufferedAmount > this.slowReaderBytes) {
+      this.onLimit(this, 'slow_reader');
+      this.close(CLOSE.SLOW_READER, 'slow reader: resume to resync');
+      return;
+    }
+    this.ws.send(text);
+  }
+
+  /**
+   * @param {number} code
+   * @param {string} reason
+   */
+  close(code, reason) {
+    if (this.closing) return;
+    this.closing = true;
+    if (this.ws.readyState === WebSocket.OPEN || this.ws.readyState === WebSocket.CONNECTING) {
+      this.ws.close(code, reason);
+    }
+    // A peer that never reads never sees the close frame either.
+    const force = setTimeout(() => this.ws.terminate(), CLOSE_TIMEOUT_MS);
+    force.unref();
+    this.ws.once('close', () => clearTimeout(force));
+  }
+
+  /** Counts one incoming message; false (and the connection closing) when it floods. */
+  admit() {
+    if (this.closing) return false;
+    if (this.bucket.take()) return true;
+    this.onLimit(this, 'flooding');
+    this.close(CLOSE.FLOODING, 'flooding');
+    return false;
+  }
+
+  /** One heartbeat tick: false when the previous ping went unanswered. */
+  heartbeat() {
+    if (!this.alive) {
+      this.ws.terminate();
+      return false;
+    }
+    this.alive = false;
+    try {
+      this.ws.ping();
+    } catch {
+      this.ws.terminate();
+      return false;
+    }
+    return true;
+  }
+}

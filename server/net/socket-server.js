@@ -1,0 +1,379 @@
+/**
+ * The WebSocket endpoint at /ws: accepts connections, applies the edge limits (payload,
+ * flood, slow reader, heartbeat, origin, connections per address), checks every message
+ * against its schema and hands it to the registry or the connection's room. Errors become
+ * `error` messages with stable codes; the connection stays open.
+ */
+import { WebSocketServer } from 'ws';
+import {
+  WS_PATH,
+  LIMITS,
+  ERROR,
+  CLOSE,
+  SERVER,
+  encodeMessage,
+  normalizeJoinCode,
+} from '../../shared/protocol.js';
+import { GameError } from '../game/game-error.js';
+import { checkClientMessage } from './schema.js';
+import { KeyedLimiter } from './rate-limit.js';
+import { Connection } from './connection.js';
+
+/**
+ * @typedef {object} SocketMetrics
+ * @property {(reason: string) => void} closedForLimit   flooding, slow_reader, heartbeat
+ * @property {() => void} message
+ */
+
+/**
+ * @param {object} deps
+ * @param {import('node:http').Server} deps.httpServer
+ * @param {import('../game/registry.js').Registry} deps.registry
+ * @param {{ resolveCourse: (spec: { id?: string, holes?: string[] }) => Promise<any> }} deps.catalog
+ * @param {import('../config.js').Config} deps.config
+ * @param {import('pino').Logger} deps.logger
+ * @param {SocketMetrics} deps.metrics
+ * @param {{ now: () => number }} deps.clock
+ */
+export function createSocketServer({
+  httpServer,
+  registry,
+  catalog,
+  config,
+  logger,
+  metrics,
+  clock,
+}) {
+  const wss = new WebSocketServer({
+    noServer: true,
+    maxPayload: LIMITS.maxPayloadBytes,
+    perMessageDeflate: false,
+    clientTracking: false,
+  });
+  /** @type {Set<Connection>} */
+  const connections = new Set();
+  /** @type {Map<string, number>} */
+  const perIp = new Map();
+  const now = () => clock.now();
+  const roomLimiter = new KeyedLimiter({
+    capacity: config.roomsPerIpPerMin,
+    refillPerS: config.roomsPerIpPerMin / 60,
+    now,
+  });
+  // Only unknown codes are charged: a player who knows the code is never slowed down,
+  // a guesser gets joinFailuresPerIpPerMin tries a minute out of 7.3e8 codes.
+  const guessLimiter = new KeyedLimiter({
+    capacity: config.joinFailuresPerIpPerMin,
+    refillPerS: config.joinFailuresPerIpPerMin / 60,
+    now,
+  });
+  let shuttingDown = false;
+
+  httpServer.on('upgrade', (req, socket, head) => {
+    const path = (req.url ?? '').split('?')[0];
+    if (path !== WS_PATH || shuttingDown) {
+      socket.end(`HTTP/1.1 ${shuttingDown ? '503 Service Unavailable' : '404 Not Found'}\r\n\r\n`);
+      return;
+    }
+    socket.on('error', () => socket.destroy());
+    wss.handleUpgrade(req, socket, head, (ws) => accept(ws, req));
+  });
+
+  /**
+   * @param {import('ws').WebSocket} ws
+   * @param {import('node:http').IncomingMessage} req
+   */
+  function accept(ws, req) {
+    const ip = clientIp(req, config.trustProxy);
+    const conn = new Connection(ws, {
+      ip,
+      origin: shareOrigin(req, config),
+      maxMessagesPerS: config.wsMaxMessagesPerS,
+      slowReaderBytes: config.wsSlowReaderBytes,
+      now,
+      onLimit: (c, reason) => {
+        metrics.closedForLimit(reason);
+        logger.warn({ event: 'ws_limit', reason, ip: c.ip }, `connection closed: ${reason}`);
+      },
+    });
+    const origin = req.headers.origin;
+    if (config.allowedOrigins.length > 0 && !config.allowedOrigins.includes(origin ?? '')) {
+      conn.close(CLOSE.REFUSED, 'origin not allowed');
+      return;
+    }
+    const count = (perIp.get(ip) ?? 0) + 1;
+    if (config.wsMaxPerIp > 0 && count > config.wsMaxPerIp) {
+      conn.close(CLOSE.REFUSED, 'too many connections from this address');
+      return;
+    }
+    perIp.set(ip, count);
+    connections.add(conn);
+
+    const heartbeat = setInterval(() => {
+      if (!conn.heartbeat()) metrics.closedForLimit('heartbeat');
+    }, config.wsHeartbeatMs);
+    heartbeat.unref();
+    ws.on('pong', () => {
+      conn.alive = true;
+    });
+    ws.on('message', (data, isBinary) => onMessage(conn, data, isBinary));
+    ws.on('error', (err) => logger.debug({ event: 'ws_error', err, ip }, 'socket error'));
+    ws.on('close', (code) => {
+      clearInterval(heartbeat);
+      connections.delete(conn);
+      const left = (perIp.get(ip) ?? 1) - 1;
+      if (left > 0) perIp.set(ip, left);
+      else perIp.delete(ip);
+      const room = conn.room;
+      conn.room = null;
+      if (room) room.disconnect(conn);
+      logger.debug({ event: 'ws_closed', code, ip }, 'connection closed');
+    });
+  }
+
+  /**
+   * @param {Connection} conn
+   * @param {import('ws').RawData} data
+   * @param {boolean} isBinary
+   */
+  function onMessage(conn, data, isBinary) {
+    if (!conn.admit()) return;
+    metrics.message();
+    if (isBinary) {
+      return sendError(conn, ERROR.BAD_MESSAGE, 'binary frames are not part of the protocol');
+    }
+    let value;
+    try {
+      value = JSON.parse(data.toString());
+    } catch {
+      return sendError(conn, ERROR.BAD_JSON, 'the frame is not valid JSON');
+    }
+    const checked = checkClientMessage(value);
+    if (!checked.ok) {
+      return sendError(conn, checked.code, checked.message, { field: checked.field }, checked.ref);
+    }
+    enqueue(conn, checked.message);
+  }
+
+  /**
+   * Runs a connection's messages in order: at once when nothing is pending, else after the
+   * pending one (only `configure` with a course waits, for the level store).
+   * @param {Connection} conn
+   * @param {Record<string, any>} msg
+   */
+  function enqueue(conn, msg) {
+    if (conn.pending) {
+      track(
+        conn,
+        conn.pending.then(() => run(conn, msg)),
+      );
+      return;
+    }
+    const result = run(conn, msg);
+    if (result) track(conn, result);
+  }
+
+  /**
+   * @param {Connection} conn
+   * @param {Promise<void>} promise
+   */
+  function track(conn, promise) {
+    conn.pending = promise;
+    promise.then(() => {
+      if (conn.pending === promise) conn.pending = null;
+    });
+  }
+
+  /**
+   * @param {Connection} conn
+   * @param {Record<string, any>} msg
+   * @returns {Promise<void> | undefined}
+   */
+  function run(conn, msg) {
+    try {
+      const result = dispatch(conn, msg);
+      if (result) return result.catch((err) => fail(conn, err, msg));
+    } catch (err) {
+      fail(conn, err, msg);
+    }
+    return undefined;
+  }
+
+  /**
+   * @param {Connection} conn
+   * @param {Record<string, any>} msg
+   * @returns {Promise<void> | void}
+   */
+  function dispatch(conn, msg) {
+    const ref = msg.ref;
+    switch (msg.type) {
+      case 'ping':
+        conn.send(
+          encodeMessage({
+            type: SERVER.PONG,
+            ...(msg.t === undefined ? {} : { t: msg.t }),
+            serverTime: now(),
+            ...(ref === undefined ? {} : { ref }),
+          }),
+        );
+        return;
+      case 'create': {
+        notInRoom(conn);
+        const allowed = roomLimiter.take(conn.ip);
+        if (!allowed.ok) {
+          throw new GameError(ERROR.RATE_LIMITED, 'too many rooms created from this address', {
+            retryAfterMs: allowed.retryAfterMs,
+          });
+        }
+        const { room } = registry.create(
+          conn,
+          { name: msg.name },
+          { shareOrigin: conn.origin ?? undefined, ref },
+        );
+        conn.room = room;
+        return;
+      }
+      case 'join': {
+        notInRoom(conn);
+        const allowed = guessLimiter.check(conn.ip);
+        if (!allowed.ok) {
+          throw new GameError(ERROR.RATE_LIMITED, 'too many unknown room codes tried', {
+            retryAfterMs: allowed.retryAfterMs,
+          });
+        }
+        const code = normalizeJoinCode(msg.code);
+        const room = registry.get(code);
+        if (!room) {
+          guessLimiter.take(conn.ip);
+          throw new GameError(ERROR.ROOM_NOT_FOUND, `no room has the code ${code}`, {
+            field: 'code',
+          });
+        }
+        room.join(conn, { name: msg.name, spectator: msg.spectator === true }, ref);
+        conn.room = room;
+        return;
+      }
+      case 'resume': {
+        notInRoom(conn);
+        const room = registry.roomForToken(msg.token);
+        if (!room) throw new GameError(ERROR.TOKEN_INVALID, 'reconnect token unknown or expired');
+        room.resume(conn, msg.token, ref);
+        conn.room = room;
+        return;
+      }
+      case 'leave': {
+        const room = inRoom(conn);
+        room.leave(conn, ref);
+        conn.room = null;
+        conn.close(CLOSE.NORMAL, 'left');
+        return;
+      }
+      case 'configure': {
+        const room = inRoom(conn);
+        if (msg.course === undefined) return room.handle(conn, msg);
+        return catalog.resolveCourse(msg.course).then((course) => {
+          if (conn.room === room) room.handle(conn, { ...msg, course });
+        });
+      }
+      default:
+        return inRoom(conn).handle(conn, msg);
+    }
+  }
+
+  /** @param {Connection} conn */
+  function inRoom(conn) {
+    if (!conn.room) {
+      throw new GameError(ERROR.NOT_IN_ROOM, 'create, join or resume a room first');
+    }
+    return conn.room;
+  }
+
+  /** @param {Connection} conn */
+  function notInRoom(conn) {
+    if (conn.room) throw new GameError(ERROR.ALREADY_IN_ROOM, `already in room ${conn.room.code}`);
+  }
+
+  /**
+   * @param {Connection} conn
+   * @param {unknown} err
+   * @param {Record<string, any>} msg
+   */
+  function fail(conn, err, msg) {
+    if (err instanceof GameError) {
+      sendError(conn, err.code, err.message, err, msg.ref);
+      return;
+    }
+    logger.error({ event: 'message_failed', err, type: msg.type }, 'message handling failed');
+    sendError(conn, ERROR.INTERNAL, 'the server failed to handle this message', {}, msg.ref);
+  }
+
+  /**
+   * @param {Connection} conn
+   * @param {string} code
+   * @param {string} message
+   * @param {{ field?: string, retryAfterMs?: number }} [details]
+   * @param {unknown} [ref]
+   */
+  function sendError(conn, code, message, details = {}, ref) {
+    conn.send(
+      encodeMessage({
+        type: SERVER.ERROR,
+        code,
+        message,
+        ...(details.field ? { field: details.field } : {}),
+        ...(details.retryAfterMs ? { retryAfterMs: details.retryAfterMs } : {}),
+        ...(ref === undefined ? {} : { ref }),
+      }),
+    );
+  }
+
+  return {
+    get connectionCount() {
+      return connections.size;
+    },
+    /** Closes every connection with 1001 and waits (up to timeoutMs) for them to go. */
+    async close(timeoutMs = 2000) {
+      shuttingDown = true;
+      const closed = [...connections].map(
+        (conn) => new Promise((resolve) => conn.ws.once('close', resolve)),
+      );
+      for (const conn of connections) conn.close(CLOSE.GOING_AWAY, 'server shutting down');
+      await Promise.race([
+        Promise.all(closed),
+        new Promise((resolve) => setTimeout(resolve, timeoutMs).unref()),
+      ]);
+      for (const conn of connections) conn.ws.terminate();
+      wss.close();
+    },
+  };
+}
+
+/**
+ * The client's address: the socket's, or with TRUST_PROXY the first X-Forwarded-For hop.
+ * @param {import('node:http').IncomingMessage} req
+ * @param {boolean} trustProxy
+ */
+export function clientIp(req, trustProxy) {
+  if (trustProxy) {
+    const forwarded = req.headers['x-forwarded-for'];
+    const first = (Array.isArray(forwarded) ? forwarded[0] : forwarded)?.split(',')[0]?.trim();
+    if (first) return first;
+  }
+  return req.socket.remoteAddress ?? 'unknown';
+}
+
+/**
+ * The origin to build share links on: PUBLIC_URL, else the Host the client used (checked,
+ * so a forged header cannot inject markup into a link). Null when neither is usable.
+ * @param {import('node:http').IncomingMessage} req
+ * @param {import('../config.js').Config} config
+ */
+function shareOrigin(req, config) {
+  if (config.publicUrl) return config.publicUrl;
+  const host = req.headers.host;
+  if (!host || !/^[A-Za-z0-9.-]+(:\d{1,5})?$|^\[[0-9A-Fa-f:.]+\](:\d{1,5})?$/.test(host))
+    return null;
+  const forwardedProto = config.trustProxy ? req.headers['x-forwarded-proto'] : undefined;
+  const proto = forwardedProto === 'https' ? 'https' : 'http';
+  return `${proto}://${host}`;
+}
