@@ -1,0 +1,235 @@
+/**
+ * Broadphase: a static uniform grid over segments, each inflated by a radius.
+ *
+ * A segment is listed in every cell that its inflated region (all points within `inflate` of
+ * it) may overlap, so that the one cell containing a point lists every segment within
+ * `inflate` of that point. For the walls `inflate` = r + 2 tolLen: the cell under the ball's
+ * centre lists every wall the ball can touch, and walking the cells along the centre's path
+ * (a 2D DDA, Amanatides & Woo 1987) visits every wall the swept ball can hit, nearest cells
+ * first, so the walk stops as soon as a hit is found before the end of the current cell. The
+ * work per query depends on the local density of walls, not on their number.
+ *
+ * Layout (CSR): the items of cell c are cellItems[cellStart[c] .. cellStart[c + 1] - 1], in
+ * ascending item index (they are filled in index order), which is the fixed iteration order
+ * the seed's "first two lines" rule and every tie-break rely on. Cell (ix, iy) has index
+ * iy * nx + ix and covers [x0 + ix h, x0 + (ix + 1) h) x [y0 + iy h, y0 + (iy + 1) h).
+ */
+
+/**
+ * @typedef {{ x0: number, y0: number, h: number, invH: number, nx: number, ny: number,
+ *   cellStart: Int32Array, cellItems: Int32Array }} Grid
+ */
+
+/** Cells per item we aim for at most, and a floor for tiny worlds. */
+const CELLS_PER_ITEM = 4;
+const MIN_CELLS = 256;
+/** No axis gets more cells than this (a world that is a thin line of segments). */
+const MAX_AXIS_CELLS = 2048;
+/** Half the diagonal of a unit square, rounded up: the circumradius of a cell is SQRT1_2 h. */
+const HALF_DIAGONAL = 0.7072;
+
+/**
+ * @param {Float64Array} coords  x1 y1 x2 y2 per item
+ * @param {number} inflate  radius of the region around each item, scene units (> 0)
+ * @returns {Grid}
+ */
+export function buildGrid(coords, inflate) {
+  const count = coords.length / 4;
+  let minX = Infinity;
+  let minY = Infinity;
+  let maxX = -Infinity;
+  let maxY = -Infinity;
+  for (let i = 0; i < count; i++) {
+    const o = i * 4;
+    minX = Math.min(minX, coords[o], coords[o + 2]);
+    maxX = Math.max(maxX, coords[o], coords[o + 2]);
+    minY = Math.min(minY, coords[o + 1], coords[o + 3]);
+    maxY = Math.max(maxY, coords[o + 1], coords[o + 3]);
+  }
+  if (count === 0) {
+    return {
+      x0: 0,
+      y0: 0,
+      h: 1,
+      invH: 1,
+      nx: 0,
+      ny: 0,
+      cellStart: new Int32Array(1),
+      cellItems: new Int32Array(0),
+    };
+  }
+  const x0 = minX - inflate;
+  const y0 = minY - inflate;
+  const width = maxX + inflate - x0;
+  const height = maxY + inflate - y0;
+  // Cells about the size of the items' spacing, never smaller than an inflated region's
+  // diameter (else each item spans many cells) and never so many that memory grows faster
+  // than the item count.
+  const maxCells = CELLS_PER_ITEM * count + MIN_CELLS;
+  let h = Math.max(2 * inflate, Math.sqrt((width * height) / count));
+  h = Math.max(h, Math.sqrt((width * height) / maxCells), Math.max(width, height) / MAX_AXIS_CELLS);
+  const nx = Math.max(1, Math.ceil(width / h));
+  const ny = Math.max(1, Math.ceil(height / h));
+  const invH = 1 / h;
+  const reach = inflate + HALF_DIAGONAL * h;
+  const reach2 = reach * reach;
+
+  /**
+   * Calls visit(cell) for every cell whose circumscribed circle is within `inflate` of item i
+   * (conservative: a superset of the cells the inflated item overlaps).
+   * @param {number} i
+   * @param {(cell: number) => void} visit
+   */
+  const forEachCell = (i, visit) => {
+    const o = i * 4;
+    const ax = coords[o];
+    const ay = coords[o + 1];
+    const ex = coords[o + 2] - ax;
+    const ey = coords[o + 3] - ay;
+    const ee = ex * ex + ey * ey;
+    const ix0 = clampIndex(Math.floor((Math.min(ax, ax + ex) - inflate - x0) * invH), nx);
+    const ix1 = clampIndex(Math.floor((Math.max(ax, ax + ex) + inflate - x0) * invH), nx);
+    const iy0 = clampIndex(Math.floor((Math.min(ay, ay + ey) - inflate - y0) * invH), ny);
+    const iy1 = clampIndex(Math.floor((Math.max(ay, ay + ey) + inflate - y0) * invH), ny);
+    for (let iy = iy0; iy <= iy1; iy++) {
+      for (let ix = ix0; ix <= ix1; ix++) {
+        const cx = x0 + (ix + 0.5) * h - ax;
+        const cy = y0 + (iy + 0.5) * h - ay;
+        let t = ee > 0 ? (cx * ex + cy * ey) / ee : 0;
+        t = t < 0 ? 0 : t > 1 ? 1 : t;
+        const dx = cx - t * ex;
+        const dy = cy - t * ey;
+        if (dx * dx + dy * dy <= reach2) visit(iy * nx + ix);
+      }
+    }
+  };
+
+  const cellStart = new Int32Array(nx * ny + 1);
+  for (let i = 0; i < count; i++) forEachCell(i, (cell) => cellStart[cell + 1]++);
+  for (let c = 0; c < nx * ny; c++) cellStart[c + 1] += cellStart[c];
+  const cellItems = new Int32Array(cellStart[nx * ny]);
+  const fill = cellStart.slice(0, nx * ny);
+  for (let i = 0; i < count; i++) forEachCell(i, (cell) => (cellItems[fill[cell]++] = i));
+  return { x0, y0, h, invH, nx, ny, cellStart, cellItems };
+}
+
+/**
+ * @param {number} i
+ * @param {number} n
+ */
+function clampIndex(i, n) {
+  return i < 0 ? 0 : i >= n ? n - 1 : i;
+}
+
+/**
+ * The cell containing (x, y), or -1 outside the grid.
+ * @param {Grid} grid
+ * @param {number} x
+ * @param {number} y
+ */
+export function cellAt(grid, x, y) {
+  const fx = (x - grid.x0) * grid.invH;
+  const fy = (y - grid.y0) * grid.invH;
+  if (!(fx >= 0 && fy >= 0 && fx < grid.nx && fy < grid.ny)) return -1;
+  return Math.floor(fy) * grid.nx + Math.floor(fx);
+}
+
+/**
+ * Ray walk state, one Float64Array(RAY_STRIDE) per walker (preallocated by the world):
+ *   0 ix  1 iy  2 stepX  3 stepY   current cell and walk direction
+ *   4 tMaxX  5 tMaxY               ray parameter at the next x / y cell boundary
+ *   6 tDeltaX  7 tDeltaY           ray parameter per cell along x / y
+ *   8 end                          last ray parameter inside the grid and the query
+ *   9 entry                        ray parameter where the next cell to return is entered
+ *  10 cellEntry  11 cellExit       set by rayNext: the span of the cell it returned
+ *  12 done                         1 when the walk is over
+ * Ray parameters are distances along the unit direction (scene units).
+ */
+export const RAY_STRIDE = 13;
+
+/**
+ * Starts a walk along p + u s, 0 <= s <= sMax (|u| = 1).
+ * @param {Grid} grid
+ * @param {Float64Array} it
+ * @param {number} px
+ * @param {number} py
+ * @param {number} ux
+ * @param {number} uy
+ * @param {number} sMax
+ */
+export function rayBegin(grid, it, px, py, ux, uy, sMax) {
+  it[12] = 1;
+  if (grid.nx === 0) return;
+  const x1 = grid.x0 + grid.nx * grid.h;
+  const y1 = grid.y0 + grid.ny * grid.h;
+  // Clip [0, sMax] to the grid's box (slab method).
+  let t0 = 0;
+  let t1 = sMax;
+  if (ux !== 0) {
+    const inv = 1 / ux;
+    const ta = (grid.x0 - px) * inv;
+    const tb = (x1 - px) * inv;
+    t0 = Math.max(t0, Math.min(ta, tb));
+    t1 = Math.min(t1, Math.max(ta, tb));
+  } else if (px < grid.x0 || px >= x1) return;
+  if (uy !== 0) {
+    const inv = 1 / uy;
+    const ta = (grid.y0 - py) * inv;
+    const tb = (y1 - py) * inv;
+    t0 = Math.max(t0, Math.min(ta, tb));
+    t1 = Math.min(t1, Math.max(ta, tb));
+  } else if (py < grid.y0 || py >= y1) return;
+  if (!(t0 <= t1)) return;
+  const ix = clampIndex(Math.floor((px + ux * t0 - grid.x0) * grid.invH), grid.nx);
+  const iy = clampIndex(Math.floor((py + uy * t0 - grid.y0) * grid.invH), grid.ny);
+  it[0] = ix;
+  it[1] = iy;
+  it[2] = ux > 0 ? 1 : ux < 0 ? -1 : 0;
+  it[3] = uy > 0 ? 1 : uy < 0 ? -1 : 0;
+  it[4] =
+    ux > 0
+      ? (grid.x0 + (ix + 1) * grid.h - px) / ux
+      : ux < 0
+        ? (grid.x0 + ix * grid.h - px) / ux
+        : Infinity;
+  it[5] =
+    uy > 0
+      ? (grid.y0 + (iy + 1) * grid.h - py) / uy
+      : uy < 0
+        ? (grid.y0 + iy * grid.h - py) / uy
+        : Infinity;
+  it[6] = ux !== 0 ? grid.h / Math.abs(ux) : Infinity;
+  it[7] = uy !== 0 ? grid.h / Math.abs(uy) : Infinity;
+  it[8] = t1;
+  it[9] = t0;
+  it[12] = 0;
+}
+
+/**
+ * The next cell along the walk (nearest first), or -1 when it is over; its span of ray
+ * parameters is left in it[10] .. it[11].
+ * @param {Grid} grid
+ * @param {Float64Array} it
+ */
+export function rayNext(grid, it) {
+  if (it[12] !== 0) return -1;
+  const ix = it[0];
+  const iy = it[1];
+  const exit = Math.min(it[4], it[5], it[8]);
+  it[10] = it[9];
+  it[11] = exit;
+  if (exit >= it[8]) {
+    it[12] = 1;
+  } else if (it[4] < it[5]) {
+    it[0] = ix + it[2];
+    it[9] = it[4];
+    it[4] += it[6];
+    if (it[0] < 0 || it[0] >= grid.nx) it[12] = 1;
+  } else {
+    it[1] = iy + it[3];
+    it[9] = it[5];
+    it[5] += it[7];
+    if (it[1] < 0 || it[1] >= grid.ny) it[12] = 1;
+  }
+  return iy * grid.nx + ix;
+}

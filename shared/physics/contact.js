@@ -1,0 +1,158 @@
+/**
+ * Contact response of the swept solver: every wall feature the ball touches at the contact
+ * point takes part, so corners, wedges and slots are one impact, not a chain of re-hits.
+ *
+ * Frictionless impact against immovable walls (thesis eq. 4.8: v' = -k v along the normal,
+ * the tangential part kept). With several features touching at once, with unit normals n_i
+ * pointing towards the ball, the admissible velocities form the cone C = { v : v . n_i >= 0 }.
+ * The impact is split into compression and restitution (Poisson's hypothesis):
+ *   compression  v_c = the projection of v onto C (the perfectly inelastic outcome),
+ *   restitution  v'  = v_c + k (v_c - v).
+ * For one feature this is exactly v' = v - (1 + k)(v . n) n, the seed's eq. 4.11/4.13, and
+ * for two perpendicular walls hit at once it gives v' = -k v. Because a projection onto a
+ * convex cone satisfies v_c . (v - v_c) = 0, |v'|^2 = |v_c|^2 + k^2 |v - v_c|^2: energy is
+ * kept exactly for k = 1 and lost otherwise, and v' is admissible for every touching feature
+ * that v approached. In 2D the projection is v itself, its projection onto one of the lines
+ * v . n_i = 0, or 0, whichever admissible candidate is nearest v.
+ */
+import { cellAt } from './broadphase.js';
+import { capNormalValid, faceTouchSide } from './capsule.js';
+import { SEG_STRIDE } from './geometry.js';
+import { DIR_TOL } from './tolerance.js';
+
+/** At most this many touching features take part in one impact (the rest are ignored). */
+export const MAX_TOUCHING = 16;
+
+/**
+ * Collects the unit normals of every feature touching the ball at (px, py) into `out`
+ * (2 doubles each), starting with the feature that was hit, whose normal the caller gives.
+ * Feature ids: face of segment i is i; circle of vertex v is segCount + v.
+ * @param {import('./world.js').World} w
+ * @param {number} px
+ * @param {number} py
+ * @param {number} hitFeature
+ * @param {number} hitNx
+ * @param {number} hitNy
+ * @param {Float64Array} out
+ * @returns {number} the number of normals written
+ */
+export function gatherTouching(w, px, py, hitFeature, hitNx, hitNy, out) {
+  out[0] = hitNx;
+  out[1] = hitNy;
+  let count = 1;
+  const cell = cellAt(w.wallGrid, px, py);
+  if (cell < 0) return count;
+  const { seg, segVert, vertXY, vertCap, segCount } = w.walls;
+  const r = w.radius;
+  const tolLen = w.tolLen;
+  const reach = r + tolLen;
+  const vertStamp = w.scratch.vertStamp;
+  const stamp = nextStamp(w);
+  if (hitFeature >= segCount) vertStamp[hitFeature - segCount] = stamp;
+  const { cellStart, cellItems } = w.wallGrid;
+  for (let k = cellStart[cell], end = cellStart[cell + 1]; k < end && count < MAX_TOUCHING; k++) {
+    const i = cellItems[k];
+    if (i !== hitFeature) {
+      const side = faceTouchSide(seg, i, r, tolLen, px, py);
+      if (side !== 0) {
+        out[2 * count] = side * seg[i * SEG_STRIDE + 4];
+        out[2 * count + 1] = side * seg[i * SEG_STRIDE + 5];
+        count++;
+      }
+    }
+    for (let e = 0; e < 2 && count < MAX_TOUCHING; e++) {
+      const v = segVert[2 * i + e];
+      if (vertStamp[v] === stamp || vertCap[v] === 0) continue;
+      vertStamp[v] = stamp;
+      const mx = px - vertXY[2 * v];
+      const my = py - vertXY[2 * v + 1];
+      const dist = Math.sqrt(mx * mx + my * my);
+      if (dist > reach || dist === 0) continue;
+      const nx = mx / dist;
+      const ny = my / dist;
+      if (!capNormalValid(w.walls, v, nx, ny, w.coneTol)) continue;
+      out[2 * count] = nx;
+      out[2 * count + 1] = ny;
+      count++;
+    }
+  }
+  return count;
+}
+
+/**
+ * A fresh stamp for the world's visited-marks (segments, vertices, zone edges); resets the marks when the
+ * 32-bit counter wraps, so a stale mark can never equal a live stamp.
+ * @param {import('./world.js').World} w
+ */
+export function nextStamp(w) {
+  const s = w.scratch;
+  s.stamp = (s.stamp + 1) >>> 0;
+  if (s.stamp === 0) {
+    s.segStamp.fill(0);
+    s.vertStamp.fill(0);
+    s.edgeStamp.fill(0);
+    s.stamp = 1;
+  }
+  return s.stamp;
+}
+
+/**
+ * The impact law above, for a ball moving along the unit direction (ux, uy) at speed s.
+ * Writes the new direction and the factor on the speed into out[0..2]: the new speed is
+ * s * out[2] (out[2] is exactly 1 for k = 1, so elastic bounces keep the speed bit-exact).
+ * @param {Float64Array} normals  unit normals, 2 doubles each
+ * @param {number} count
+ * @param {number} ux
+ * @param {number} uy
+ * @param {number} k  restitution in [0, 1]
+ * @param {Float64Array} out
+ */
+export function resolveImpact(normals, count, ux, uy, k, out) {
+  let cx = ux;
+  let cy = uy;
+  if (!admissible(normals, count, ux, uy)) {
+    // Nearest admissible candidate among the projections onto the lines v . n_i = 0 (the
+    // distance to candidate i is |u . n_i|); none admissible means the apex, 0.
+    cx = 0;
+    cy = 0;
+    let best = Infinity;
+    for (let i = 0; i < count; i++) {
+      const un = ux * normals[2 * i] + uy * normals[2 * i + 1];
+      if (un >= -DIR_TOL) continue;
+      const qx = ux - un * normals[2 * i];
+      const qy = uy - un * normals[2 * i + 1];
+      if (un * un < best && admissible(normals, count, qx, qy)) {
+        best = un * un;
+        cx = qx;
+        cy = qy;
+      }
+    }
+  }
+  const jx = cx - ux;
+  const jy = cy - uy;
+  const vx = cx + k * jx;
+  const vy = cy + k * jy;
+  const norm = Math.sqrt(vx * vx + vy * vy);
+  if (norm === 0) {
+    out[0] = ux;
+    out[1] = uy;
+    out[2] = 0;
+    return;
+  }
+  out[0] = vx / norm;
+  out[1] = vy / norm;
+  out[2] = k === 1 ? 1 : Math.sqrt(cx * cx + cy * cy + k * k * (jx * jx + jy * jy));
+}
+
+/**
+ * @param {Float64Array} normals
+ * @param {number} count
+ * @param {number} vx
+ * @param {number} vy
+ */
+function admissible(normals, count, vx, vy) {
+  for (let i = 0; i < count; i++) {
+    if (vx * normals[2 * i] + vy * normals[2 * i + 1] < -DIR_TOL) return false;
+  }
+  return true;
+}

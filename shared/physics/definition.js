@@ -1,0 +1,274 @@
+/**
+ * The world definition: its documented defaults, and the one check at the boundary.
+ *
+ * `normalizeDefinition` checks everything createWorld is given, fills in the defaults, and
+ * returns clean typed data; nothing past it checks again. An invalid field throws a
+ * PhysicsDefinitionError naming it (`segments[3][2]`, `cup.r`, ...).
+ */
+import { PhysicsDefinitionError } from './errors.js';
+
+export const SOLVERS = Object.freeze(['swept', 'discrete']);
+export const ZONE_KINDS = Object.freeze(['sand', 'water']);
+
+/**
+ * Defaults of the optional fields, with their units. `segments` and `radius` are required.
+ * The game derives its own defaults in ball radii and passes them explicitly; these only
+ * keep a bare definition (a test, the CLI) meaningful.
+ */
+export const DEFAULTS = Object.freeze({
+  /** k, dimensionless: the normal velocity is reversed and scaled by k at every contact. */
+  restitution: 0.8,
+  /** a, scene units / s^2: 0 means the ball never slows down on its own. */
+  rollDecelPerS2: 0,
+  /** scene units / s: the cup captures a ball whose speed is at most this. */
+  captureSpeed: 0,
+  /** Multiplier of a while the ball's centre is inside a sand zone (dimensionless). */
+  sandDecelMultiplier: 4,
+  /** 'swept' (exact continuous collision) or 'discrete' (the seed's algorithm). */
+  solver: 'swept',
+});
+
+/**
+ * @typedef {{ x: number, y: number, r: number }} Cup
+ * @typedef {{ minX: number, minY: number, maxX: number, maxY: number }} Bounds
+ * @typedef {{ kind: 'sand' | 'water', polygon: Float64Array }} Zone  polygon: x0 y0 x1 y1 ...
+ * @typedef {{
+ *   segments: Float64Array, droppedZeroLength: number, droppedDuplicate: number,
+ *   radius: number, restitution: number, rollDecelPerS2: number, captureSpeed: number,
+ *   cup: Cup | null, zones: Zone[], sandDecelMultiplier: number, bounds: Bounds | null,
+ *   solver: 'swept' | 'discrete' }} Definition
+ */
+
+/**
+ * @param {unknown} value
+ * @param {string} field
+ * @param {{ min?: number, max?: number, above?: number }} [range]
+ * @returns {number}
+ */
+export function finiteNumber(value, field, range = {}) {
+  if (typeof value !== 'number' || !Number.isFinite(value)) {
+    throw new PhysicsDefinitionError(field, `must be a finite number (got ${describe(value)})`);
+  }
+  if (range.above !== undefined && !(value > range.above)) {
+    throw new PhysicsDefinitionError(field, `must be greater than ${range.above} (got ${value})`);
+  }
+  if (range.min !== undefined && value < range.min) {
+    throw new PhysicsDefinitionError(field, `must be at least ${range.min} (got ${value})`);
+  }
+  if (range.max !== undefined && value > range.max) {
+    throw new PhysicsDefinitionError(field, `must be at most ${range.max} (got ${value})`);
+  }
+  // Normalize -0 to 0 so that equal geometry is bit-equal (dedupe keys, hashes).
+  return value + 0;
+}
+
+/** @param {unknown} value */
+function describe(value) {
+  if (typeof value === 'number') return String(value);
+  if (value === null) return 'null';
+  if (Array.isArray(value)) return 'an array';
+  if (typeof value === 'string') return `the string ${JSON.stringify(value.slice(0, 40))}`;
+  return typeof value;
+}
+
+/**
+ * @param {unknown} value
+ * @param {string} field
+ * @returns {Record<string, unknown>}
+ */
+function object(value, field) {
+  if (typeof value !== 'object' || value === null || Array.isArray(value)) {
+    throw new PhysicsDefinitionError(field, `must be an object (got ${describe(value)})`);
+  }
+  return /** @type {Record<string, unknown>} */ (value);
+}
+
+/**
+ * @param {unknown} value
+ * @param {string} field
+ * @returns {unknown[]}
+ */
+function array(value, field) {
+  if (!Array.isArray(value)) {
+    throw new PhysicsDefinitionError(field, `must be an array (got ${describe(value)})`);
+  }
+  return value;
+}
+
+/**
+ * @param {Record<string, unknown>} def
+ * @param {string} key
+ * @param {unknown} fallback
+ */
+function optional(def, key, fallback) {
+  return def[key] === undefined ? fallback : def[key];
+}
+
+/**
+ * Checks the walls and drops the degenerate ones: zero-length segments, and duplicates (the
+ * same two endpoints in either order), keeping the first occurrence so indices stay in input
+ * order. Overlapping collinear pieces are kept: they are harmless to both solvers.
+ * @param {unknown} value
+ */
+function normalizeSegments(value) {
+  const list = array(value, 'segments');
+  const out = new Float64Array(list.length * 4);
+  const seen = new Set();
+  let kept = 0;
+  let zeroLength = 0;
+  let duplicate = 0;
+  for (let i = 0; i < list.length; i++) {
+    const field = `segments[${i}]`;
+    const seg = array(list[i], field);
+    if (seg.length !== 4) {
+      throw new PhysicsDefinitionError(field, `must be [x1, y1, x2, y2] (got ${seg.length} items)`);
+    }
+    const x1 = finiteNumber(seg[0], `${field}[0]`);
+    const y1 = finiteNumber(seg[1], `${field}[1]`);
+    const x2 = finiteNumber(seg[2], `${field}[2]`);
+    const y2 = finiteNumber(seg[3], `${field}[3]`);
+    if (x1 === x2 && y1 === y2) {
+      zeroLength++;
+      continue;
+    }
+    const forward = x1 < x2 || (x1 === x2 && y1 < y2);
+    const key = forward ? `${x1},${y1},${x2},${y2}` : `${x2},${y2},${x1},${y1}`;
+    if (seen.has(key)) {
+      duplicate++;
+      continue;
+    }
+    seen.add(key);
+    out.set([x1, y1, x2, y2], kept * 4);
+    kept++;
+  }
+  return {
+    segments: out.slice(0, kept * 4),
+    droppedZeroLength: zeroLength,
+    droppedDuplicate: duplicate,
+  };
+}
+
+/**
+ * @param {unknown} value
+ * @returns {Zone[]}
+ */
+function normalizeZones(value) {
+  const list = array(value, 'zones');
+  return list.map((item, z) => {
+    const field = `zones[${z}]`;
+    const zone = object(item, field);
+    if (!ZONE_KINDS.includes(/** @type {string} */ (zone.kind))) {
+      throw new PhysicsDefinitionError(
+        `${field}.kind`,
+        `must be one of ${ZONE_KINDS.map((k) => `"${k}"`).join(', ')} (got ${describe(zone.kind)})`,
+      );
+    }
+    const points = array(zone.polygon, `${field}.polygon`);
+    /** @type {number[]} */
+    const coords = [];
+    for (let p = 0; p < points.length; p++) {
+      const pf = `${field}.polygon[${p}]`;
+      const point = array(points[p], pf);
+      if (point.length !== 2) {
+        throw new PhysicsDefinitionError(pf, `must be [x, y] (got ${point.length} items)`);
+      }
+      const x = finiteNumber(point[0], `${pf}[0]`);
+      const y = finiteNumber(point[1], `${pf}[1]`);
+      const n = coords.length;
+      // Repeated points (including a closing copy of the first) add zero-length edges only.
+      if (n >= 2 && coords[n - 2] === x && coords[n - 1] === y) continue;
+      coords.push(x, y);
+    }
+    if (coords.length >= 4 && coords[0] === coords.at(-2) && coords[1] === coords.at(-1)) {
+      coords.length -= 2;
+    }
+    if (coords.length < 6) {
+      throw new PhysicsDefinitionError(`${field}.polygon`, 'must have at least 3 distinct points');
+    }
+    return {
+      kind: /** @type {'sand' | 'water'} */ (zone.kind),
+      polygon: Float64Array.from(coords),
+    };
+  });
+}
+
+/**
+ * @param {unknown} input  the createWorld argument
+ * @returns {Definition}
+ */
+export function normalizeDefinition(input) {
+  const def = object(input, 'definition');
+  if (def.segments === undefined) {
+    throw new PhysicsDefinitionError('segments', 'is required (an array of [x1, y1, x2, y2])');
+  }
+  if (def.radius === undefined) {
+    throw new PhysicsDefinitionError('radius', 'is required (the ball radius, scene units)');
+  }
+  const walls = normalizeSegments(def.segments);
+  const radius = finiteNumber(def.radius, 'radius', { above: 0 });
+  const restitution = finiteNumber(
+    optional(def, 'restitution', DEFAULTS.restitution),
+    'restitution',
+    { min: 0, max: 1 },
+  );
+  const rollDecelPerS2 = finiteNumber(
+    optional(def, 'rollDecelPerS2', DEFAULTS.rollDecelPerS2),
+    'rollDecelPerS2',
+    { min: 0 },
+  );
+  const captureSpeed = finiteNumber(
+    optional(def, 'captureSpeed', DEFAULTS.captureSpeed),
+    'captureSpeed',
+    { min: 0 },
+  );
+  const sandDecelMultiplier = finiteNumber(
+    optional(def, 'sandDecelMultiplier', DEFAULTS.sandDecelMultiplier),
+    'sandDecelMultiplier',
+    { min: 0 },
+  );
+
+  /** @type {Cup | null} */
+  let cup = null;
+  if (def.cup !== undefined && def.cup !== null) {
+    const c = object(def.cup, 'cup');
+    cup = {
+      x: finiteNumber(c.x, 'cup.x'),
+      y: finiteNumber(c.y, 'cup.y'),
+      r: finiteNumber(c.r, 'cup.r', { above: 0 }),
+    };
+  }
+
+  /** @type {Bounds | null} */
+  let bounds = null;
+  if (def.bounds !== undefined && def.bounds !== null) {
+    const b = object(def.bounds, 'bounds');
+    const minX = finiteNumber(b.minX, 'bounds.minX');
+    const minY = finiteNumber(b.minY, 'bounds.minY');
+    const maxX = finiteNumber(b.maxX, 'bounds.maxX', { above: minX });
+    const maxY = finiteNumber(b.maxY, 'bounds.maxY', { above: minY });
+    bounds = { minX, minY, maxX, maxY };
+  }
+
+  const zones = def.zones === undefined || def.zones === null ? [] : normalizeZones(def.zones);
+
+  const solver = optional(def, 'solver', DEFAULTS.solver);
+  if (!SOLVERS.includes(/** @type {string} */ (solver))) {
+    throw new PhysicsDefinitionError(
+      'solver',
+      `must be "swept" or "discrete" (got ${describe(solver)})`,
+    );
+  }
+
+  return {
+    ...walls,
+    radius,
+    restitution,
+    rollDecelPerS2,
+    captureSpeed,
+    cup,
+    zones,
+    sandDecelMultiplier,
+    bounds,
+    solver: /** @type {'swept' | 'discrete'} */ (solver),
+  };
+}

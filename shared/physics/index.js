@@ -1,0 +1,15 @@
+/**
+ * shared/physics: one ball against static walls, deterministic, in the level's own units.
+ * The server (authority) and the client (replay) use only this module. See docs/physics.md.
+ *
+ *   const world = createWorld({ segments, radius, restitution, rollDecelPerS2, captureSpeed,
+ *                               cup, zones, sandDecelMultiplier, bounds, solver });
+ *   const result = simulateShot(world, { x, y, vx, vy }, { dtS, maxTimeS, record });
+ *   result.hash === hashState(result);
+ */
+export { createWorld } from './world.js';
+export { simulateShot, MAX_STEPS } from './shot.js';
+export { hashState } from './hash.js';
+export { PhysicsDefinitionError } from './errors.js';
+export { DEFAULTS, SOLVERS, ZONE_KINDS } from './definition.js';
+export { OUTCOMES } from './state.js';

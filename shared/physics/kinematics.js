@@ -1,0 +1,45 @@
+/**
+ * Free flight between events, exact for the model's constant rolling deceleration.
+ *
+ * The ball moves along a fixed unit direction u; its speed falls at a constant a (scene
+ * units / s^2) until it is 0, after which it stays at rest. With s0 the speed at the start:
+ *   speed     v(t) = s0 - a t                       for 0 <= t <= s0 / a
+ *   distance  s(t) = s0 t - a t^2 / 2
+ *   stopping  t_stop = s0 / a,  s_stop = s0^2 / (2 a)
+ * Both solvers use these for the motion itself, so the solvers differ only in how they find
+ * and resolve contacts, and the swept solver's results do not depend on dt.
+ */
+
+/**
+ * @param {number} s0  speed, units/s
+ * @param {number} a  deceleration, units/s^2 (>= 0)
+ * @returns {number} seconds until the speed reaches 0 (Infinity when a = 0)
+ */
+export function stopTimeS(s0, a) {
+  return a > 0 ? s0 / a : Infinity;
+}
+
+/**
+ * Distance covered in tS seconds; only valid for tS <= stopTimeS(s0, a).
+ * @param {number} s0
+ * @param {number} a
+ * @param {number} tS
+ */
+export function distanceIn(s0, a, tS) {
+  return tS * (s0 - 0.5 * a * tS);
+}
+
+/**
+ * Time to cover sigma (<= the stopping distance): the root of s0 t - a t^2 / 2 = sigma,
+ * t = (s0 - sqrt(s0^2 - 2 a sigma)) / a, written as 2 sigma / (s0 + sqrt(s0^2 - 2 a sigma))
+ * so that it has no cancellation for small a sigma and also holds for a = 0 (t = sigma / s0).
+ * The radicand is clamped at 0: at the stopping distance it is 0 up to rounding.
+ * @param {number} s0
+ * @param {number} a
+ * @param {number} sigma
+ */
+export function timeToCover(s0, a, sigma) {
+  if (sigma <= 0) return 0;
+  const radicand = s0 * s0 - 2 * a * sigma;
+  return (2 * sigma) / (s0 + Math.sqrt(radicand > 0 ? radicand : 0));
+}

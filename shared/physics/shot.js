@@ -1,0 +1,185 @@
+/**
+ * A shot: one ball, from a start position and velocity, stepped with a fixed dt and an
+ * integer tick until it rests, is holed, lands in water, leaves the bounds, or runs out of
+ * time. The shot time at the start of step n is n * dtS (never a running sum), so the clock
+ * is the same in every engine.
+ */
+import { PhysicsDefinitionError } from './errors.js';
+import { finiteNumber } from './definition.js';
+import { insideCup, nearZoneEdge, outsideBounds, ZONE_WATER, zoneAt } from './events.js';
+import { hashState } from './hash.js';
+import { stepDiscrete } from './solver-discrete.js';
+import { stepSwept } from './solver-swept.js';
+import {
+  EVENT_T,
+  HOLED,
+  IN_WATER,
+  LIMITED,
+  MOVING,
+  OUT_OF_BOUNDS,
+  OUTCOMES,
+  RESTING,
+  SPEED,
+  UX,
+  UY,
+  X,
+  Y,
+  ZONE,
+  ZONE_STALE,
+} from './state.js';
+import { REL_TOL } from './tolerance.js';
+
+/** Most steps one shot may take (2^22: an hour of play at 1/960 s), so a bad request ends. */
+export const MAX_STEPS = 4194304;
+
+/**
+ * @typedef {{ x: number, y: number, vx: number, vy: number }} Shot
+ * @typedef {{ dtS: number, maxTimeS: number, record?: boolean }} ShotOptions
+ * @typedef {{ t: number, x: number, y: number }} Contact
+ * @typedef {{
+ *   x: number, y: number, vx: number, vy: number, t: number, steps: number,
+ *   atRest: boolean, holed: boolean,
+ *   outcome: 'rest' | 'holed' | 'water' | 'out' | 'timeout',
+ *   restTime: number | null, contacts: Contact[], trajectory?: Float64Array,
+ *   limitedSteps: number, hash: string }} ShotResult
+ */
+
+/**
+ * Steps needed to cover maxTimeS: the least n with n dtS >= maxTimeS, where a ratio within
+ * REL_TOL of an integer is that integer (10 s at dt = 1/120 is 1200 steps, although
+ * 10 / (1/120) evaluates to 1200.0000000000002).
+ * @param {number} maxTimeS
+ * @param {number} dtS
+ */
+export function stepsFor(maxTimeS, dtS) {
+  return Math.ceil((maxTimeS / dtS) * (1 - REL_TOL));
+}
+
+/**
+ * Simulates one shot to its end. See docs/physics.md for the result's fields.
+ * @param {import('./world.js').World} world  from createWorld
+ * @param {Shot} shot  start position (scene units) and velocity (units/s)
+ * @param {ShotOptions} options  dtS: step, seconds; maxTimeS: time limit, seconds;
+ *   record: also return the trajectory, [t, x, y] per step from step 0
+ * @returns {ShotResult}
+ */
+export function simulateShot(world, shot, options) {
+  if (typeof world !== 'object' || world === null || !world.scratch || !world.walls) {
+    throw new PhysicsDefinitionError('world', 'must be a world made by createWorld');
+  }
+  if (typeof shot !== 'object' || shot === null) {
+    throw new PhysicsDefinitionError('shot', 'must be an object { x, y, vx, vy }');
+  }
+  if (typeof options !== 'object' || options === null) {
+    throw new PhysicsDefinitionError('options', 'must be an object { dtS, maxTimeS, record }');
+  }
+  const x0 = finiteNumber(shot.x, 'shot.x');
+  const y0 = finiteNumber(shot.y, 'shot.y');
+  const vx0 = finiteNumber(shot.vx, 'shot.vx');
+  const vy0 = finiteNumber(shot.vy, 'shot.vy');
+  const dtS = finiteNumber(options.dtS, 'options.dtS', { above: 0 });
+  const maxTimeS = finiteNumber(options.maxTimeS, 'options.maxTimeS', { min: 0 });
+  if (options.record !== undefined && typeof options.record !== 'boolean') {
+    throw new PhysicsDefinitionError('options.record', 'must be true or false');
+  }
+  const record = options.record === true;
+  const speed0 = Math.sqrt(vx0 * vx0 + vy0 * vy0);
+  if (!Number.isFinite(speed0)) {
+    throw new PhysicsDefinitionError('shot', `speed must be finite (got |v| = ${speed0})`);
+  }
+  const maxSteps = stepsFor(maxTimeS, dtS);
+  if (!(maxSteps <= MAX_STEPS)) {
+    throw new PhysicsDefinitionError(
+      'options.maxTimeS',
+      `needs ${maxSteps} steps of ${dtS} s; at most ${MAX_STEPS} are allowed`,
+    );
+  }
+
+  const st = world.scratch.state;
+  st.fill(0);
+  st[X] = x0;
+  st[Y] = y0;
+  st[SPEED] = speed0;
+  st[UX] = speed0 > 0 ? vx0 / speed0 : 1;
+  st[UY] = speed0 > 0 ? vy0 / speed0 : 0;
+  world.scratch.contactCount = 0;
+
+  const step = world.solver === 'swept' ? stepSwept : stepDiscrete;
+  let code = startEvent(world, st);
+  let tick = 0;
+  let trajectory = record ? new Float64Array(3 * Math.min(maxSteps + 1, 4096)) : null;
+  if (trajectory) {
+    trajectory[1] = x0;
+    trajectory[2] = y0;
+  }
+  while (code === MOVING && tick < maxSteps) {
+    code = step(world, st, dtS, tick * dtS);
+    tick++;
+    if (trajectory) {
+      if (3 * tick + 3 > trajectory.length) {
+        const grown = new Float64Array(Math.min(2 * trajectory.length, 3 * (maxSteps + 1)));
+        grown.set(trajectory);
+        trajectory = grown;
+      }
+      trajectory[3 * tick] = tick * dtS;
+      trajectory[3 * tick + 1] = st[X];
+      trajectory[3 * tick + 2] = st[Y];
+    }
+  }
+
+  const s = st[SPEED];
+  const sc = world.scratch;
+  /** @type {Contact[]} */
+  const contacts = new Array(sc.contactCount);
+  for (let c = 0; c < sc.contactCount; c++) {
+    contacts[c] = { t: sc.contacts[3 * c], x: sc.contacts[3 * c + 1], y: sc.contacts[3 * c + 2] };
+  }
+  const atRest = code === RESTING || code === HOLED;
+  /** @type {ShotResult} */
+  const result = {
+    x: st[X],
+    y: st[Y],
+    vx: s === 0 ? 0 : st[UX] * s,
+    vy: s === 0 ? 0 : st[UY] * s,
+    t: tick * dtS,
+    steps: tick,
+    atRest,
+    holed: code === HOLED,
+    outcome: /** @type {ShotResult['outcome']} */ (OUTCOMES[code]),
+    restTime: atRest ? st[EVENT_T] : null,
+    contacts,
+    limitedSteps: st[LIMITED],
+    hash: '',
+  };
+  if (trajectory) result.trajectory = trajectory.slice(0, 3 * tick + 3);
+  result.hash = hashState(result);
+  return result;
+}
+
+/**
+ * What is already decided at t = 0: outside the bounds, in water, at rest (in the cup or
+ * not), or slow enough to be holed where it stands.
+ * @param {import('./world.js').World} w
+ * @param {Float64Array} st
+ */
+function startEvent(w, st) {
+  const x = st[X];
+  const y = st[Y];
+  const s = st[SPEED];
+  if (w.bounds !== null && outsideBounds(w.bounds, x, y)) return OUT_OF_BOUNDS;
+  const zg = w.zoneGeometry;
+  if (zg !== null) {
+    if (s > 0 && w.solver === 'swept' && nearZoneEdge(zg, w.tolLen, x, y)) {
+      // Starting on a zone edge: the first piece decides, looking along the direction.
+      st[ZONE_STALE] = 1;
+    } else {
+      st[ZONE] = zoneAt(zg, x, y);
+      if (st[ZONE] === ZONE_WATER) return IN_WATER;
+    }
+  }
+  if (w.cup !== null && s <= w.captureSpeed && insideCup(w.cup, x, y)) {
+    st[SPEED] = 0;
+    return HOLED;
+  }
+  return s === 0 ? RESTING : MOVING;
+}

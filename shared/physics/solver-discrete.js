@@ -1,0 +1,250 @@
+/**
+ * Solver "discrete": the seed's algorithm (thesis chapter 4), faithfully, as the baseline.
+ *
+ * One step of dt:
+ * 1. Move. The ball covers s0 dt - a dt^2 / 2 along its direction, or stops on the way
+ *    (kinematics.js). The seed leaves the integrator open ("external acceleration"); using
+ *    the exact one in both solvers means they differ only in how they handle walls.
+ * 2. Detect, at the END of the step (4.3). For each segment, in index order, the signed
+ *    distance of the centre from its line is d = a x + b y + c (eq. 4.6, with the normalized
+ *    a, b of eq. 4.4 and c = -a x1 - b y1, eq. 4.5 with its typo corrected). If |d| < r:
+ *    - Type A: the foot of the perpendicular from the centre lies within the segment; the
+ *      collision line is the segment's own line.
+ *    - Type B: otherwise, if the (nearer) endpoint is within r of the centre, the collision
+ *      line is the line through that endpoint perpendicular to the centre-endpoint direction
+ *      (Fig. 16): n = (centre - endpoint) / |centre - endpoint|, d = |centre - endpoint|.
+ *    Collisions whose lines coincide are one collision (4.5, Fig. 18: e.g. the shared vertex of
+ *    a corner); the search stops once 2 different lines are found.
+ * 3. Order (Fig. 19). Going back along the velocity from the end position, the centre crossed
+ *    the parallel to line i at distance r (penetration r - |d_i|, closing at w_i = -sign(d_i)
+ *    v . n_i) a time (r - |d_i|) / w_i ago; the line crossed longer ago is resolved first.
+ *    A line not being approached (w_i <= 0) was already penetrated: it comes first.
+ * 4. Resolve each line in that order (4.4), with d recomputed after the previous correction:
+ *    p = d - r sign(d), position correction -p (1 + k) n (eq. 4.12, 4.14) and velocity
+ *    correction -(v . n)(1 + k) n (eq. 4.11, 4.13), n = (a, b) (eq. 4.10). Eq. 4.9 prints
+ *    p = (r - |d|) sign(d), which with eq. 4.12 would push the ball into the wall; the sign
+ *    used here is the one that pushes it out by (1 + k) times the penetration, a second typo
+ *    like eq. 4.5's. The velocity correction is applied only to a velocity that approaches
+ *    the line (an impact, eq. 4.8), so a ball already leaving is not turned back into it.
+ * 5. Events at the end of the step: leaving the bounds, water, the cup (centre inside and
+ *    speed at most the capture speed), and the sand membership for the next step.
+ *
+ * Its known limits are the seed's own (4.6): a fast ball can pass through a thin wall or
+ * skip a "tight" contact, and the Type B line built at the end of the step bends endpoint
+ * bounces by an error that grows with dt and speed. docs/bench/physics.md measures them.
+ */
+import { cellAt } from './broadphase.js';
+import { insideCup, outsideBounds, ZONE_SAND, ZONE_WATER, zoneAt } from './events.js';
+import { SEG_STRIDE } from './geometry.js';
+import { distanceIn } from './kinematics.js';
+import {
+  EVENT_T,
+  HOLED,
+  IN_WATER,
+  MOVING,
+  OUT_OF_BOUNDS,
+  recordContact,
+  RESTING,
+  SPEED,
+  UX,
+  UY,
+  X,
+  Y,
+  ZONE,
+} from './state.js';
+import { DIR_TOL } from './tolerance.js';
+
+/**
+ * Collision lines found in one step: LINE_STRIDE doubles per line, at most 2 lines:
+ *   0 a  1 b  2 c   the collision line (unit normal (a, b))
+ *   3 d             signed distance of the centre at detection
+ */
+const LINE_STRIDE = 4;
+
+/**
+ * Whether (a, b, c) is already among the first `count` lines, in either orientation.
+ * Normals that agree within DIR_TOL and offsets within tolLen are the same line: collinear
+ * segments computed from different endpoints differ only by rounding.
+ * @param {Float64Array} lines
+ * @param {number} count
+ * @param {number} a
+ * @param {number} b
+ * @param {number} c
+ * @param {number} tolLen
+ */
+function knownLine(lines, count, a, b, c, tolLen) {
+  for (let l = 0; l < count; l++) {
+    const o = l * LINE_STRIDE;
+    const la = lines[o];
+    const lb = lines[o + 1];
+    const lc = lines[o + 2];
+    const same =
+      Math.abs(la - a) <= DIR_TOL && Math.abs(lb - b) <= DIR_TOL && Math.abs(lc - c) <= tolLen;
+    const opposite =
+      Math.abs(la + a) <= DIR_TOL && Math.abs(lb + b) <= DIR_TOL && Math.abs(lc + c) <= tolLen;
+    if (same || opposite) return true;
+  }
+  return false;
+}
+
+/**
+ * Step 2: the collision lines at the ball's end position; returns how many (0, 1 or 2).
+ * @param {import('./world.js').World} w
+ * @param {number} x
+ * @param {number} y
+ * @param {Float64Array} lines
+ */
+export function findCollisionLines(w, x, y, lines) {
+  const cell = cellAt(w.wallGrid, x, y);
+  if (cell < 0) return 0;
+  const seg = w.walls.seg;
+  const r = w.radius;
+  const { cellStart, cellItems } = w.wallGrid;
+  let count = 0;
+  for (let k = cellStart[cell], end = cellStart[cell + 1]; k < end; k++) {
+    const o = cellItems[k] * SEG_STRIDE;
+    let a = seg[o + 4];
+    let b = seg[o + 5];
+    let c = seg[o + 6];
+    let d = a * x + b * y + c;
+    if (!(Math.abs(d) < r)) continue;
+    const lambda = seg[o + 7] * (x - seg[o]) + seg[o + 8] * (y - seg[o + 1]);
+    if (lambda < 0 || lambda > seg[o + 9]) {
+      // Type B with the endpoint on the foot point's side (the nearer one).
+      const ex = lambda < 0 ? seg[o] : seg[o + 2];
+      const ey = lambda < 0 ? seg[o + 1] : seg[o + 3];
+      const dx = x - ex;
+      const dy = y - ey;
+      const dist = Math.sqrt(dx * dx + dy * dy);
+      if (!(dist < r) || dist === 0) continue;
+      a = dx / dist;
+      b = dy / dist;
+      c = -a * ex - b * ey;
+      d = dist;
+    }
+    if (knownLine(lines, count, a, b, c, w.tolLen)) continue;
+    const l = count * LINE_STRIDE;
+    lines[l] = a;
+    lines[l + 1] = b;
+    lines[l + 2] = c;
+    lines[l + 3] = d;
+    if (++count === 2) break;
+  }
+  return count;
+}
+
+/**
+ * Advances the ball by one step of dtS seconds.
+ * @param {import('./world.js').World} w
+ * @param {Float64Array} st  ball state (state.js)
+ * @param {number} dtS
+ * @param {number} tStartS  shot time at the start of the step, seconds
+ * @returns {number} MOVING, or the event that ended the shot (state.js)
+ */
+export function stepDiscrete(w, st, dtS, tStartS) {
+  const s0 = st[SPEED];
+  if (s0 === 0) {
+    st[EVENT_T] = tStartS;
+    return RESTING;
+  }
+  const r = w.radius;
+  const k = w.restitution;
+  const a = w.rollDecelPerS2 * (st[ZONE] === ZONE_SAND ? w.sandDecelMultiplier : 1);
+  const tEnd = tStartS + dtS;
+
+  // 1. Move.
+  let s;
+  let speed;
+  let stoppedAt = -1;
+  if (a > 0 && dtS * a >= s0) {
+    s = (0.5 * s0 * s0) / a;
+    speed = 0;
+    stoppedAt = tStartS + s0 / a;
+  } else {
+    s = distanceIn(s0, a, dtS);
+    speed = s0 - a * dtS;
+  }
+  let x = st[X] + st[UX] * s;
+  let y = st[Y] + st[UY] * s;
+  let vx = st[UX] * speed;
+  let vy = st[UY] * speed;
+
+  // 2. Detect.
+  const lines = w.scratch.lines;
+  const count = findCollisionLines(w, x, y, lines);
+
+  // 3. Order: the line whose parallel was crossed longer ago first.
+  let first = 0;
+  if (count === 2) {
+    const back0 = timeSinceCrossing(lines, 0, r, vx, vy);
+    const back1 = timeSinceCrossing(lines, 1, r, vx, vy);
+    if (back1 > back0) first = 1;
+  }
+
+  // 4. Resolve.
+  for (let n = 0; n < count; n++) {
+    const o = (n === 0 ? first : 1 - first) * LINE_STRIDE;
+    const la = lines[o];
+    const lb = lines[o + 1];
+    const d = la * x + lb * y + lines[o + 2];
+    if (!(Math.abs(d) < r)) continue;
+    recordContact(w, tEnd, x, y);
+    const sign = d >= 0 ? 1 : -1;
+    const p = d - r * sign;
+    x -= p * (1 + k) * la;
+    y -= p * (1 + k) * lb;
+    const vn = vx * la + vy * lb;
+    if (sign * vn < 0) {
+      vx -= vn * (1 + k) * la;
+      vy -= vn * (1 + k) * lb;
+    }
+  }
+
+  st[X] = x;
+  st[Y] = y;
+  const s1 = Math.sqrt(vx * vx + vy * vy);
+  st[SPEED] = s1;
+  if (s1 > 0) {
+    st[UX] = vx / s1;
+    st[UY] = vy / s1;
+  }
+
+  // 5. Events at the end of the step.
+  if (w.bounds !== null && outsideBounds(w.bounds, x, y)) {
+    st[EVENT_T] = tEnd;
+    return OUT_OF_BOUNDS;
+  }
+  if (w.zoneGeometry !== null) {
+    st[ZONE] = zoneAt(w.zoneGeometry, x, y);
+    if (st[ZONE] === ZONE_WATER) {
+      st[EVENT_T] = tEnd;
+      return IN_WATER;
+    }
+  }
+  if (w.cup !== null && s1 <= w.captureSpeed && insideCup(w.cup, x, y)) {
+    st[SPEED] = 0;
+    st[EVENT_T] = s1 === 0 && stoppedAt >= 0 ? stoppedAt : tEnd;
+    return HOLED;
+  }
+  if (s1 === 0) {
+    st[EVENT_T] = stoppedAt >= 0 ? stoppedAt : tEnd;
+    return RESTING;
+  }
+  return MOVING;
+}
+
+/**
+ * (r - |d|) / w for line l: how long ago the centre crossed the line's parallel at distance r,
+ * Infinity when the line is not being approached.
+ * @param {Float64Array} lines
+ * @param {number} l
+ * @param {number} r
+ * @param {number} vx
+ * @param {number} vy
+ */
+function timeSinceCrossing(lines, l, r, vx, vy) {
+  const o = l * LINE_STRIDE;
+  const d = lines[o + 3];
+  const closing = -(d >= 0 ? 1 : -1) * (vx * lines[o] + vy * lines[o + 1]);
+  return closing > 0 ? (r - Math.abs(d)) / closing : Infinity;
+}

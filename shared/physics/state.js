@@ -1,0 +1,56 @@
+/**
+ * The state of one ball during a shot, and what a step reports. Both solvers read and write
+ * the same layout, so the shot loop (shot.js) and the hash treat them alike.
+ *
+ * Ball state, one Float64Array(STATE_LENGTH) per shot:
+ *   X, Y        centre, scene units
+ *   UX, UY      unit direction of motion (kept when the ball stops)
+ *   SPEED       units/s, >= 0. Direction and speed are kept apart so that an elastic bounce
+ *               (k = 1, no deceleration) leaves the speed bit-exact.
+ *   EVENT_T     seconds since the shot started: when the shot's ending event happened
+ *   ZONE        zone kind under the centre for the current piece of path (events.js)
+ *   ZONE_STALE  1 when the zone membership must be decided again before moving on
+ *   LIMITED     number of steps whose work budget ran out (solver-swept.js)
+ */
+export const X = 0;
+export const Y = 1;
+export const UX = 2;
+export const UY = 3;
+export const SPEED = 4;
+export const EVENT_T = 5;
+export const ZONE = 6;
+export const ZONE_STALE = 7;
+export const LIMITED = 8;
+export const STATE_LENGTH = 9;
+
+/** What a step returns: the ball moves on, or the shot ended during the step. */
+export const MOVING = 0;
+export const RESTING = 1;
+export const HOLED = 2;
+export const IN_WATER = 3;
+export const OUT_OF_BOUNDS = 4;
+
+/** Outcome names, indexed by the codes above (MOVING at the end of the shot is a timeout). */
+export const OUTCOMES = Object.freeze(['timeout', 'rest', 'holed', 'water', 'out']);
+
+/**
+ * Appends a wall contact (time, centre) to the world's contact buffer, growing it by doubling
+ * (an allocation per doubling, never per step).
+ * @param {import('./world.js').World} w
+ * @param {number} tS
+ * @param {number} x
+ * @param {number} y
+ */
+export function recordContact(w, tS, x, y) {
+  const s = w.scratch;
+  if (3 * s.contactCount + 3 > s.contacts.length) {
+    const grown = new Float64Array(2 * s.contacts.length);
+    grown.set(s.contacts);
+    s.contacts = grown;
+  }
+  const o = 3 * s.contactCount;
+  s.contacts[o] = tS;
+  s.contacts[o + 1] = x;
+  s.contacts[o + 2] = y;
+  s.contactCount++;
+}

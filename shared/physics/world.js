@@ -1,0 +1,101 @@
+/**
+ * A world: one level's static scene, checked and precomputed once, plus the scratch memory
+ * every shot in it reuses (so no step allocates). Worlds hold no global state; a server can
+ * keep one per room and simulate any number of shots in it, one at a time.
+ */
+import { buildGrid } from './broadphase.js';
+import { RAY_STRIDE } from './broadphase.js';
+import { MAX_TOUCHING } from './contact.js';
+import { normalizeDefinition } from './definition.js';
+import { buildZones } from './events.js';
+import { buildWallGeometry, maxAbs } from './geometry.js';
+import { STATE_LENGTH } from './state.js';
+import { lengthTolerance } from './tolerance.js';
+
+/**
+ * @typedef {{
+ *   stamp: number, segStamp: Uint32Array, vertStamp: Uint32Array, edgeStamp: Uint32Array,
+ *   ray: Float64Array, zoneOut: Float64Array, hitFeature: number, hitNormal: Float64Array,
+ *   normals: Float64Array, impact: Float64Array, lines: Float64Array,
+ *   contacts: Float64Array, contactCount: number, state: Float64Array }} Scratch
+ *   contacts: t x y per wall contact of the current shot (state.js, recordContact)
+ *
+ * @typedef {{
+ *   solver: 'swept' | 'discrete', radius: number, restitution: number,
+ *   rollDecelPerS2: number, captureSpeed: number, sandDecelMultiplier: number,
+ *   cup: import('./definition.js').Cup | null, bounds: import('./definition.js').Bounds | null,
+ *   zones: import('./definition.js').Zone[], segments: Float64Array, segmentCount: number,
+ *   droppedSegments: { zeroLength: number, duplicate: number },
+ *   scale: number, tolLen: number, coneTol: number,
+ *   walls: import('./geometry.js').WallGeometry, wallGrid: import('./broadphase.js').Grid,
+ *   zoneGeometry: import('./events.js').ZoneGeometry | null, scratch: Scratch }} World
+ *   segments:  the walls as kept (x1 y1 x2 y2 each): what the client should draw
+ *   scale:     largest absolute coordinate of the geometry, or the radius (tolerance.js)
+ *   tolLen:    the length tolerance, scene units; coneTol = tolLen / radius
+ */
+
+/**
+ * Builds a world from a definition (see docs/physics.md and contracts):
+ * { segments, radius, restitution?, rollDecelPerS2?, captureSpeed?, cup?, zones?,
+ *   sandDecelMultiplier?, bounds?, solver? }. Zero-length and duplicate segments are dropped
+ * (counted in droppedSegments). Throws a PhysicsDefinitionError naming an invalid field.
+ * @param {object} definition
+ * @returns {World}
+ */
+export function createWorld(definition) {
+  const def = normalizeDefinition(definition);
+  let scale = Math.max(def.radius, maxAbs(def.segments));
+  for (const zone of def.zones) scale = Math.max(scale, maxAbs(zone.polygon));
+  if (def.cup) scale = Math.max(scale, Math.abs(def.cup.x), Math.abs(def.cup.y), def.cup.r);
+  if (def.bounds) {
+    const b = def.bounds;
+    scale = Math.max(scale, Math.abs(b.minX), Math.abs(b.minY), Math.abs(b.maxX), Math.abs(b.maxY));
+  }
+  const tolLen = lengthTolerance(scale);
+  const coneTol = tolLen / def.radius;
+  const walls = buildWallGeometry(def.segments, coneTol);
+  // Inflated by r plus a margin, so the cell under the centre lists every wall within
+  // r + tolLen of it even after the rounding of the grid walk.
+  const wallGrid = buildGrid(def.segments, def.radius + 2 * tolLen);
+  const zoneGeometry = def.zones.length > 0 ? buildZones(def.zones, tolLen) : null;
+
+  /** @type {Scratch} */
+  const scratch = {
+    stamp: 0,
+    segStamp: new Uint32Array(walls.segCount),
+    vertStamp: new Uint32Array(walls.vertCount),
+    edgeStamp: new Uint32Array(zoneGeometry ? zoneGeometry.edge.length / 4 : 0),
+    ray: new Float64Array(RAY_STRIDE),
+    zoneOut: new Float64Array(2),
+    hitFeature: -1,
+    hitNormal: new Float64Array(2),
+    normals: new Float64Array(2 * MAX_TOUCHING),
+    impact: new Float64Array(3),
+    lines: new Float64Array(8),
+    contacts: new Float64Array(3 * 64),
+    contactCount: 0,
+    state: new Float64Array(STATE_LENGTH),
+  };
+
+  return {
+    solver: def.solver,
+    radius: def.radius,
+    restitution: def.restitution,
+    rollDecelPerS2: def.rollDecelPerS2,
+    captureSpeed: def.captureSpeed,
+    sandDecelMultiplier: def.sandDecelMultiplier,
+    cup: def.cup,
+    bounds: def.bounds,
+    zones: def.zones,
+    segments: def.segments,
+    segmentCount: walls.segCount,
+    droppedSegments: { zeroLength: def.droppedZeroLength, duplicate: def.droppedDuplicate },
+    scale,
+    tolLen,
+    coneTol,
+    walls,
+    wallGrid,
+    zoneGeometry,
+    scratch,
+  };
+}
