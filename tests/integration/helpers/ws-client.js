@@ -49,13 +49,15 @@ export async function connect(url, options = {}) {
       ws.send(raw);
     },
     /**
-     * The next message (after the ones already taken by `next`) of this type that matches.
-     * @param {string} type
+     * The next message (after the ones already taken by `next`) of this type (or one of
+     * these types) that matches.
+     * @param {string | string[]} type
      * @param {(m: any) => boolean} [match]
      * @param {number} [timeoutMs]
      */
     next(type, match = () => true, timeoutMs = 5000) {
-      const test = (m) => m.type === type && match(m);
+      const types = Array.isArray(type) ? type : [type];
+      const test = (m) => types.includes(m.type) && match(m);
       for (let i = cursor; i < messages.length; i += 1) {
         if (test(messages[i])) {
           cursor = i + 1;

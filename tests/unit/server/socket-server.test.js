@@ -110,9 +110,7 @@ describe('the WebSocket endpoint', () => {
     a.send({ type: 'join', code: room.code, name: 'A' });
     b.send({ type: 'join', code: room.code, name: 'B' });
     const answers = await Promise.all(
-      [a, b].map((c) =>
-        Promise.race([c.next('welcome'), c.next('error')]).then((m) => m.type + (m.code ?? '')),
-      ),
+      [a, b].map((c) => c.next(['welcome', 'error']).then((m) => m.type + (m.code ?? ''))),
     );
     expect(answers.sort()).toEqual(['errorROOM_FULL', 'welcome']);
     await Promise.all([host.close(), a.close(), b.close()]);
