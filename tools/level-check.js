@@ -1,0 +1,143 @@
+#!/usr/bin/env node
+/**
+ * level-check: validates one hole (an Inkscape SVG file) the way the server
+ * will, and prints what the loader found.
+ *
+ *   node tools/level-check.js FILE.svg [--json]
+ *
+ * Exit codes: 0 valid, 1 invalid, 2 usage (bad arguments, unreadable file).
+ * Without --json: a readable summary, then every error and warning.
+ * With --json: one object on stdout,
+ *   { ok, name, viewBox, ball, cup, walls, zones, par, errors, warnings }
+ * with coordinates in root user units after all transforms (docs/levels.md).
+ */
+import { readFileSync, realpathSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { loadLevel } from '../shared/level/index.js';
+import { parseXml } from '../shared/level/xml-xmldom.js';
+
+const USAGE = `Usage: node tools/level-check.js FILE.svg [--json]
+
+Checks one hole drawn in Inkscape and prints what the game will see.
+  --json      print one JSON object instead of the readable report
+  -h, --help  show this help
+
+Exit codes: 0 the hole is valid, 1 it is invalid, 2 usage error.
+The level format is described in docs/levels.md.
+`;
+
+/** The keys of the --json object, in order (the CLI contract). */
+const JSON_KEYS = [
+  'ok',
+  'name',
+  'viewBox',
+  'ball',
+  'cup',
+  'walls',
+  'zones',
+  'par',
+  'errors',
+  'warnings',
+];
+
+/**
+ * Text from the file goes to a terminal: no escape sequences or other controls.
+ * @param {unknown} value
+ */
+function printable(value) {
+  // eslint-disable-next-line no-control-regex
+  return String(value).replace(/[\u0000-\u001f\u007f-\u009f\u202a-\u202e\u2066-\u2069]/g, '?');
+}
+
+/**
+ * @param {string[]} argv
+ * @returns {{ file: string, json: boolean } | { help: true } | { usage: string }}
+ */
+export function parseArgs(argv) {
+  let json = false;
+  const files = [];
+  for (const arg of argv) {
+    if (arg === '--json') json = true;
+    else if (arg === '-h' || arg === '--help') return { help: true };
+    else if (arg.startsWith('-') && arg !== '-') return { usage: `unknown option ${arg}` };
+    else files.push(arg);
+  }
+  if (files.length === 0) return { usage: 'no file given' };
+  if (files.length > 1) return { usage: `one file at a time (got ${files.length})` };
+  return { file: files[0], json };
+}
+
+/**
+ * @param {import('../shared/level/load.js').Level} level
+ * @param {string} file
+ */
+export function report(level, file) {
+  const lines = [];
+  const n = (count, word) => `${count} ${word}${count === 1 ? '' : 's'}`;
+  if (level.ok) {
+    lines.push(
+      `${printable(file)}: valid: "${printable(level.name)}"${level.par === null ? '' : `, par ${level.par}`}`,
+    );
+    const segments = level.walls.reduce((sum, w) => sum + w.segments.length, 0);
+    const sand = level.zones.filter((z) => z.kind === 'sand').length;
+    const water = level.zones.length - sand;
+    lines.push(`  page    viewBox ${level.viewBox?.join(' ')}`);
+    lines.push(`  tee     (${level.ball?.x}, ${level.ball?.y}), ball radius ${level.ball?.r}`);
+    lines.push(`  cup     (${level.cup?.x}, ${level.cup?.y}), radius ${level.cup?.r}`);
+    lines.push(`  walls   ${n(level.walls.length, 'wall')}, ${n(segments, 'segment')}`);
+    lines.push(`  zones   ${sand} sand, ${water} water`);
+    const s = level.settings;
+    const parts = [];
+    if (s.restitution !== undefined) parts.push(`restitution ${s.restitution}`);
+    if (s.rollDecel !== undefined) parts.push(`roll deceleration ${s.rollDecel} ball radii/s²`);
+    if (s.wind) parts.push(`wind ${s.wind.speedMps} m/s towards ${s.wind.directionDeg}°`);
+    lines.push(`  settings ${parts.length > 0 ? parts.join(', ') : 'game defaults'}`);
+  } else {
+    lines.push(
+      `${printable(file)}: INVALID: ${n(level.errors.length, 'error')}, ${n(level.warnings.length, 'warning')}`,
+    );
+  }
+  const item = (kind, p) =>
+    `  ${kind} ${p.code}${p.element === null ? '' : ` [${printable(p.element)}]`}: ${printable(p.message)}`;
+  for (const p of level.errors) lines.push(item('error', p));
+  for (const p of level.warnings) lines.push(item('warning', p));
+  return `${lines.join('\n')}\n`;
+}
+
+/**
+ * @param {string[]} argv
+ * @param {{ stdout: (s: string) => void, stderr: (s: string) => void }} io
+ * @returns {number} exit code
+ */
+export function main(argv, io) {
+  const args = parseArgs(argv);
+  if ('help' in args) {
+    io.stdout(USAGE);
+    return 0;
+  }
+  if ('usage' in args) {
+    io.stderr(`level-check: ${args.usage}\n\n${USAGE}`);
+    return 2;
+  }
+  let bytes;
+  try {
+    bytes = readFileSync(args.file);
+  } catch (err) {
+    io.stderr(`level-check: cannot read ${printable(args.file)}: ${printable(err.message)}\n`);
+    return 2;
+  }
+  const level = loadLevel(bytes, { parseXml, fileName: args.file });
+  if (args.json) {
+    const out = Object.fromEntries(JSON_KEYS.map((key) => [key, level[key]]));
+    io.stdout(`${JSON.stringify(out)}\n`);
+  } else io.stdout(report(level, args.file));
+  return level.ok ? 0 : 1;
+}
+
+const invoked = process.argv[1] ? realpathSync(process.argv[1]) : '';
+if (invoked === fileURLToPath(import.meta.url)) {
+  process.exitCode = main(process.argv.slice(2), {
+    stdout: (s) => process.stdout.write(s),
+    stderr: (s) => process.stderr.write(s),
+  });
+}
