@@ -1,4 +1,16 @@
-import { spawnServer } from '../helpers/spawn-server.js';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { spawnServer as spawn } from '../helpers/spawn-server.js';
+
+// Each server gets its own data directory, never the repository's ./data.
+const dirs = [];
+const spawnServer = (env = {}) => {
+  const dir = mkdtempSync(join(tmpdir(), 'flagstick-server-'));
+  dirs.push(dir);
+  return spawn({ DATA_DIR: dir, ...env });
+};
+afterAll(() => dirs.forEach((dir) => rmSync(dir, { recursive: true, force: true })));
 
 describe('npm start (server/index.js)', () => {
   test('answers GET /healthz with 200 and JSON', async () => {
@@ -10,6 +22,41 @@ describe('npm start (server/index.js)', () => {
       const body = await res.json();
       expect(body.status).toBe('ok');
       expect(typeof body.version).toBe('string');
+    } finally {
+      await server.stop();
+    }
+  });
+
+  test('answers GET /metrics in Prometheus text with the game counters', async () => {
+    const server = await spawnServer();
+    try {
+      const res = await fetch(`${server.url}/metrics`);
+      expect(res.status).toBe(200);
+      expect(res.headers.get('content-type')).toMatch(/^text\/plain; version=0\.0\.4/);
+      const text = await res.text();
+      for (const name of [
+        'flagstick_rooms',
+        'flagstick_players',
+        'flagstick_shots_total',
+        'flagstick_simulation_seconds_count',
+        'flagstick_replay_mismatches_total',
+      ]) {
+        expect(text).toMatch(new RegExp(`^# TYPE ${name.replace(/_count$/, '')} `, 'm'));
+      }
+    } finally {
+      await server.stop();
+    }
+  });
+
+  test('puts the security headers on every response, API and errors included', async () => {
+    const server = await spawnServer();
+    try {
+      for (const path of ['/healthz', '/api/levels', '/no/such/thing', '/join/K7M2QX']) {
+        const res = await fetch(`${server.url}${path}`);
+        expect([path, res.headers.get('x-content-type-options')]).toEqual([path, 'nosniff']);
+        expect(res.headers.get('x-frame-options')).toBe('DENY');
+        expect(res.headers.get('content-security-policy')).toContain("frame-ancestors 'none'");
+      }
     } finally {
       await server.stop();
     }

@@ -12,7 +12,8 @@ import { createWorld, simulateShot } from '../../../shared/physics/index.js';
 export const FIXTURE_LEVELS = fileURLToPath(new URL('../fixtures/levels/', import.meta.url));
 
 /**
- * The real server (`node server/index.js`) on the fixture course (2 holes: "Straight",
+ * The real server (`node server/index.js`) on the fixture course (2 short holes with a
+ * fast-stopping green, data-roll-decel 120: "Straight",
  * then "Pond" with water above the line from tee to cup), with a fresh data directory.
  * @param {Record<string, string>} [env]
  * @param {{ dataDir?: string }} [options]  reuse a data directory (restarts)

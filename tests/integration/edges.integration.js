@@ -1,0 +1,114 @@
+/**
+ * The socket's edge limits against the real server process: malformed, oversized and
+ * flooding messages, two joins at the same instant, and a slow reader.
+ */
+import { connect, ask } from './helpers/ws-client.js';
+import { startGameServer } from './helpers/game.js';
+import { holeSvg, zigzag } from './helpers/svg.js';
+
+let server;
+beforeAll(async () => {
+  server = await startGameServer({ WS_SLOW_READER_BYTES: '262144' });
+});
+afterAll(() => server.stop());
+
+async function metric(line) {
+  const text = await (await fetch(`${server.url}/metrics`)).text();
+  const found = text.split('\n').find((l) => l.startsWith(`${line} `));
+  return found ? Number(found.split(' ')[1]) : 0;
+}
+
+test('malformed messages are answered with stable codes on a connection that stays open', async () => {
+  const c = await connect(server.url);
+  const cases = [
+    ['{"v":1,"type":"join"', 'BAD_JSON'],
+    ['"just a string"', 'BAD_JSON'],
+    ['{"v":"1","type":"ping"}', 'UNSUPPORTED_VERSION'],
+    ['{"v":1,"type":"fly"}', 'UNKNOWN_TYPE'],
+    ['{"v":1,"type":"join","code":"K7M2QX"}', 'BAD_MESSAGE'],
+    ['{"v":1,"type":"configure","maxStrokes":99}', 'BAD_MESSAGE'],
+    ['{"v":1,"type":"start"}', 'NOT_IN_ROOM'],
+  ];
+  for (const [raw, code] of cases) {
+    c.sendRaw(raw);
+    expect([raw, (await c.next('error')).code]).toEqual([raw, code]);
+  }
+  c.send({ type: 'configure', maxStrokes: 99, ref: 'opt' });
+  expect(await c.next('error')).toMatchObject({
+    code: 'BAD_MESSAGE',
+    field: 'maxStrokes',
+    message: 'maxStrokes: at most 20',
+    ref: 'opt',
+  });
+  expect((await ask(c, { type: 'create', name: 'Still here' }, 'welcome')).type).toBe('welcome');
+  await c.close();
+});
+
+test('an oversized frame closes the connection with 1009; the seat can be resumed', async () => {
+  const c = await connect(server.url);
+  const { you } = await ask(c, { type: 'create', name: 'Big' }, 'welcome');
+  c.sendRaw('x'.repeat(16 * 1024 + 1));
+  expect((await c.closed).code).toBe(1009);
+  const back = await connect(server.url);
+  expect((await ask(back, { type: 'resume', token: you.token }, 'welcome')).you.id).toBe(you.id);
+  await back.close();
+});
+
+test('a flood closes the connection with 4008', async () => {
+  const before = await metric('flagstick_ws_closed_total{reason="flooding"}');
+  const c = await connect(server.url);
+  for (let i = 0; i < 50; i += 1) c.send({ type: 'ping', t: i });
+  expect((await c.closed).code).toBe(4008);
+  expect(c.all('pong').length).toBeLessThanOrEqual(20);
+  expect(await metric('flagstick_ws_closed_total{reason="flooding"}')).toBe(before + 1);
+});
+
+test('two players joining at the same instant get different seats; the last seat goes to one', async () => {
+  const host = await connect(server.url);
+  const { room } = await ask(host, { type: 'create', name: 'Host' }, 'welcome');
+  await ask(host, { type: 'configure', maxPlayers: 3 }, 'options');
+  const clients = await Promise.all([0, 1, 2].map(() => connect(server.url)));
+  // One write each, back to back: the server sees them in the same tick.
+  for (const c of clients) c.send({ type: 'join', code: room.code, name: 'Twin' });
+  const answers = await Promise.all(clients.map((c) => c.next(['welcome', 'error'])));
+  const welcomes = answers.filter((a) => a.type === 'welcome');
+  expect(welcomes).toHaveLength(2);
+  expect(answers.filter((a) => a.type === 'error').map((a) => a.code)).toEqual(['ROOM_FULL']);
+  const seats = welcomes.map((w) => w.room.players.find((p) => p.id === w.you.id).seat);
+  expect(seats.sort()).toEqual([1, 2]);
+  expect(welcomes.map((w) => w.you.name).sort()).toEqual(['Twin', 'Twin (2)']);
+  const snapshot = await ask(host, { type: 'sync' }, 'snapshot');
+  expect(snapshot.room.players.map((p) => p.seat)).toEqual([0, 1, 2]);
+  await Promise.all([host, ...clients].map((c) => c.close()));
+});
+
+test('a slow reader is cut off at its buffer limit while the room plays on for the others', async () => {
+  // A hole with 3000 wall segments: every snapshot carries ~150 KB of world.
+  const res = await fetch(`${server.url}/api/levels`, {
+    method: 'POST',
+    headers: { 'content-type': 'image/svg+xml' },
+    body: holeSvg({ title: 'Zigzag', extraWalls: zigzag(3000) }),
+  });
+  expect(res.status).toBe(201);
+  const { id } = await res.json();
+  const slow = await connect(server.url);
+  const { room } = await ask(slow, { type: 'create', name: 'Slow' }, 'welcome');
+  await ask(slow, { type: 'configure', course: { holes: [id] } }, 'options');
+  const quick = await connect(server.url);
+  await ask(quick, { type: 'join', code: room.code, name: 'Quick' }, 'welcome');
+  await ask(slow, { type: 'start' }, 'holeStart');
+  slow.ws.pause(); // stops reading; the kernel buffers fill, then the server's queue grows
+  const before = await metric('flagstick_ws_closed_total{reason="slow_reader"}');
+  // 15 snapshots a second (under the flood limit): about 1 MB/s that nobody reads.
+  for (let round = 0; round < 20; round += 1) {
+    for (let i = 0; i < 15; i += 1) slow.send({ type: 'sync' });
+    await new Promise((r) => setTimeout(r, 1000));
+    if ((await metric('flagstick_ws_closed_total{reason="slow_reader"}')) > before) break;
+  }
+  expect(await metric('flagstick_ws_closed_total{reason="slow_reader"}')).toBe(before + 1);
+  expect((await quick.next('playerConnection')).connected).toBe(false);
+  expect((await ask(quick, { type: 'shot', vx: 0.2, vy: 0 }, 'shot')).type).toBe('shot');
+  slow.ws.resume();
+  await slow.closed;
+  await quick.close();
+}, 30000);
