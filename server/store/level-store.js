@@ -36,7 +36,10 @@ export function createMemoryLevelStore() {
   /** @type {LevelStore} */
   const store = {
     kind: 'memory',
-    list: () => [...levels.values()].map((l) => ({ ...l.meta })),
+    list: () =>
+      [...levels.values()]
+        .map((l) => ({ ...l.meta }))
+        .sort((a, b) => a.createdAt.localeCompare(b.createdAt) || a.id.localeCompare(b.id)),
     has: (id) => levels.has(id),
     get: async (id) => levels.get(id) ?? null,
     put: async (meta, svg) => {

@@ -2,6 +2,7 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { spawnServer as spawn } from '../helpers/spawn-server.js';
+import { connect, ask } from './helpers/ws-client.js';
 
 // Each server gets its own data directory, never the repository's ./data.
 const dirs = [];
@@ -96,6 +97,15 @@ describe('npm start (server/index.js)', () => {
     expect(server.logs.map((l) => l.event)).toEqual(
       expect.arrayContaining(['listening', 'shutdown', 'closed']),
     );
+  });
+
+  test('closes game sockets with 1001 on shutdown and still exits with 0', async () => {
+    const server = await spawnServer();
+    const client = await connect(server.url);
+    await ask(client, { type: 'create', name: 'Ada' }, 'welcome');
+    const [code, closed] = await Promise.all([server.stop('SIGTERM'), client.closed]);
+    expect(code).toBe(0);
+    expect(closed.code).toBe(1001);
   });
 
   test('exits with code 2 and names the variable for a bad PORT', async () => {
