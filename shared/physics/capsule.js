@@ -56,13 +56,12 @@ export function faceToi(seg, i, r, tolLen, px, py, ux, uy, sMax) {
  * |m + u s|^2 = r^2, s^2 + 2 (m.u) s + |m|^2 - r^2 = 0. The path's miss distance from the
  * vertex, h = |m x u|, gives the discriminant without cancellation as (r - h)(r + h), and the
  * entry root is taken as (|m|^2 - r^2) / (-(m.u) + sqrt(disc)), which is stable near contact.
- * A path whose miss distance is within tolLen of r grazes the circle: tangent, no contact.
- * (The deflection of a true graze that shallow would be below sqrt(2 tolLen / r) rad; it is
- * the one place where the swept solver trades exactness for robustness, docs/physics.md.)
+ * The test is exact (a path missing by less than r is a contact, however shallow); the one
+ * tangency that is structural rather than chance, a ball sliding along a face past that
+ * face's own vertex, is recognised by the caller (slidesAlongIncidentFace).
  * @param {number} vx
  * @param {number} vy
  * @param {number} r
- * @param {number} tolLen
  * @param {number} px
  * @param {number} py
  * @param {number} ux
@@ -70,17 +69,55 @@ export function faceToi(seg, i, r, tolLen, px, py, ux, uy, sMax) {
  * @param {number} sMax
  * @returns {number} distance to the contact, or NO_HIT
  */
-export function capToi(vx, vy, r, tolLen, px, py, ux, uy, sMax) {
+export function capToi(vx, vy, r, px, py, ux, uy, sMax) {
   const mx = px - vx;
   const my = py - vy;
   const mu = mx * ux + my * uy;
   if (mu >= 0) return NO_HIT;
+  const mm = mx * mx + my * my;
+  const c = mm - r * r;
+  if (c <= 0) {
+    // Touching (or inside by rounding): a contact now if the ball closes on the vertex
+    // faster than DIR_TOL, i.e. -(u . m) / |m| > DIR_TOL; a tangent velocity (what a k = 0
+    // impact on this circle leaves) slides off it.
+    return mu * mu > DIR_TOL * DIR_TOL * mm ? 0 : NO_HIT;
+  }
   const h = Math.abs(mx * uy - my * ux);
-  if (h >= r - tolLen) return NO_HIT;
-  const c = mx * mx + my * my - r * r;
-  if (c <= 0) return 0;
-  const s = c / (Math.sqrt((r - h) * (r + h)) - mu);
+  if (h >= r) return NO_HIT;
+  // The closing rate at the contact point is sqrt(disc) / r; at or below DIR_TOL the path is
+  // tangent (this only differs from h >= r by far less than the rounding of disc).
+  const disc = (r - h) * (r + h);
+  if (disc <= DIR_TOL * DIR_TOL * r * r) return NO_HIT;
+  const s = c / (Math.sqrt(disc) - mu);
   return s <= sMax ? s : NO_HIT;
+}
+
+/**
+ * Whether the ball at p, moving along u, slides along a face that ends at vertex v: it
+ * touches that face's line (gap within tolLen) and moves parallel to it (|u . n| <= DIR_TOL).
+ * Then its path is tangent to the vertex circle in exact arithmetic (the circle and the face
+ * meet there with the same tangent), so any contact the rounded numbers would report with
+ * the circle is spurious: at a free end or a convex join the ball rolls straight on.
+ * @param {import('./geometry.js').WallGeometry} walls
+ * @param {number} v
+ * @param {number} r
+ * @param {number} tolLen
+ * @param {number} px
+ * @param {number} py
+ * @param {number} ux
+ * @param {number} uy
+ */
+export function slidesAlongIncidentFace(walls, v, r, tolLen, px, py, ux, uy) {
+  const seg = walls.seg;
+  for (let j = walls.vertDirStart[v], end = walls.vertDirStart[v + 1]; j < end; j++) {
+    const o = walls.vertSeg[j] * SEG_STRIDE;
+    const a = seg[o + 4];
+    const b = seg[o + 5];
+    if (Math.abs(a * ux + b * uy) > DIR_TOL) continue;
+    const d = a * px + b * py + seg[o + 6];
+    if (Math.abs(Math.abs(d) - r) <= tolLen) return true;
+  }
+  return false;
 }
 
 /**

@@ -28,11 +28,12 @@ export const SEG_STRIDE = 10;
  * @typedef {{
  *   segCount: number, seg: Float64Array, segVert: Int32Array,
  *   vertCount: number, vertXY: Float64Array, vertDirStart: Int32Array, vertDir: Float64Array,
- *   vertCap: Uint8Array }} WallGeometry
+ *   vertSeg: Int32Array, vertCap: Uint8Array }} WallGeometry
  *   segVert:   2 vertex indices per segment (start, end)
  *   vertXY:    x y per vertex
  *   vertDir:   unit directions t_j from a vertex into each incident segment, 2 doubles each;
  *              those of vertex v are entries vertDirStart[v] .. vertDirStart[v + 1] - 1
+ *   vertSeg:   the incident segment of each of those entries
  *   vertCap:   1 when the vertex circle can be touched, 0 when it is dropped (straight join)
  */
 
@@ -52,14 +53,17 @@ export function buildWallGeometry(segments, coneTol) {
   const xy = [];
   /** @type {number[][]} */
   const incident = [];
+  /** @type {number[][]} */
+  const incidentSeg = [];
 
   /**
    * @param {number} x
    * @param {number} y
    * @param {number} tx
    * @param {number} ty
+   * @param {number} i  the segment
    */
-  const vertex = (x, y, tx, ty) => {
+  const vertex = (x, y, tx, ty, i) => {
     const key = `${x},${y}`;
     let v = vertexOf.get(key);
     if (v === undefined) {
@@ -67,8 +71,10 @@ export function buildWallGeometry(segments, coneTol) {
       vertexOf.set(key, v);
       xy.push(x, y);
       incident.push([]);
+      incidentSeg.push([]);
     }
     incident[v].push(tx, ty);
+    incidentSeg[v].push(i);
     return v;
   };
 
@@ -94,8 +100,8 @@ export function buildWallGeometry(segments, coneTol) {
     seg[o + 7] = -b;
     seg[o + 8] = a;
     seg[o + 9] = len;
-    segVert[i * 2] = vertex(x1, y1, -b, a);
-    segVert[i * 2 + 1] = vertex(x2, y2, b, -a);
+    segVert[i * 2] = vertex(x1, y1, -b, a, i);
+    segVert[i * 2 + 1] = vertex(x2, y2, b, -a, i);
   }
 
   const vertCount = xy.length / 2;
@@ -103,10 +109,12 @@ export function buildWallGeometry(segments, coneTol) {
   for (let v = 0; v < vertCount; v++)
     vertDirStart[v + 1] = vertDirStart[v] + incident[v].length / 2;
   const vertDir = new Float64Array(vertDirStart[vertCount] * 2);
+  const vertSeg = new Int32Array(vertDirStart[vertCount]);
   const vertCap = new Uint8Array(vertCount);
   for (let v = 0; v < vertCount; v++) {
     const dirs = incident[v];
     vertDir.set(dirs, vertDirStart[v] * 2);
+    vertSeg.set(incidentSeg[v], vertDirStart[v]);
     vertCap[v] = straightJoin(dirs, coneTol) ? 0 : 1;
   }
 
@@ -118,6 +126,7 @@ export function buildWallGeometry(segments, coneTol) {
     vertXY: Float64Array.from(xy),
     vertDirStart,
     vertDir,
+    vertSeg,
     vertCap,
   };
 }

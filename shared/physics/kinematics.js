@@ -10,6 +10,21 @@
  * and resolve contacts, and the swept solver's results do not depend on dt.
  */
 
+import { REL_TOL } from './tolerance.js';
+
+/**
+ * Whether a ball at speed s0 under deceleration a stops within tS seconds. A stop that falls
+ * within a relative REL_TOL of the end of the interval counts as within it: the speed left
+ * over would be rounding noise of the speed itself (tolerance.js), and the ball would
+ * otherwise crawl a rounding-sized distance into one more step.
+ * @param {number} s0  units/s
+ * @param {number} a  units/s^2
+ * @param {number} tS  seconds
+ */
+export function stopsWithin(s0, a, tS) {
+  return a > 0 && tS * a >= s0 * (1 - REL_TOL);
+}
+
 /**
  * @param {number} s0  speed, units/s
  * @param {number} a  deceleration, units/s^2 (>= 0)

@@ -11,6 +11,7 @@ import { hashState } from './hash.js';
 import { stepDiscrete } from './solver-discrete.js';
 import { stepSwept } from './solver-swept.js';
 import {
+  AA,
   EVENT_T,
   HOLED,
   IN_WATER,
@@ -102,6 +103,8 @@ export function simulateShot(world, shot, options) {
   st[SPEED] = speed0;
   st[UX] = speed0 > 0 ? vx0 / speed0 : 1;
   st[UY] = speed0 > 0 ? vy0 / speed0 : 0;
+  // No anchor yet: the first step anchors the free flight at t = 0 (AA never equals NaN).
+  st[AA] = NaN;
   world.scratch.contactCount = 0;
 
   const step = world.solver === 'swept' ? stepSwept : stepDiscrete;
@@ -113,7 +116,7 @@ export function simulateShot(world, shot, options) {
     trajectory[2] = y0;
   }
   while (code === MOVING && tick < maxSteps) {
-    code = step(world, st, dtS, tick * dtS);
+    code = step(world, st, tick * dtS, (tick + 1) * dtS);
     tick++;
     if (trajectory) {
       if (3 * tick + 3 > trajectory.length) {

@@ -36,8 +36,14 @@
 import { cellAt } from './broadphase.js';
 import { insideCup, outsideBounds, ZONE_SAND, ZONE_WATER, zoneAt } from './events.js';
 import { SEG_STRIDE } from './geometry.js';
-import { distanceIn } from './kinematics.js';
+import { distanceIn, stopsWithin } from './kinematics.js';
 import {
+  anchor,
+  AA,
+  AS,
+  AT,
+  AX,
+  AY,
   EVENT_T,
   HOLED,
   IN_WATER,
@@ -134,40 +140,43 @@ export function findCollisionLines(w, x, y, lines) {
 }
 
 /**
- * Advances the ball by one step of dtS seconds.
+ * Advances the ball by one step, from tStartS to tEndS (shot time, seconds).
  * @param {import('./world.js').World} w
  * @param {Float64Array} st  ball state (state.js)
- * @param {number} dtS
- * @param {number} tStartS  shot time at the start of the step, seconds
+ * @param {number} tStartS
+ * @param {number} tEndS
  * @returns {number} MOVING, or the event that ended the shot (state.js)
  */
-export function stepDiscrete(w, st, dtS, tStartS) {
-  const s0 = st[SPEED];
-  if (s0 === 0) {
+export function stepDiscrete(w, st, tStartS, tEndS) {
+  if (st[SPEED] === 0) {
     st[EVENT_T] = tStartS;
     return RESTING;
   }
   const r = w.radius;
   const k = w.restitution;
   const a = w.rollDecelPerS2 * (st[ZONE] === ZONE_SAND ? w.sandDecelMultiplier : 1);
-  const tEnd = tStartS + dtS;
+  if (a !== st[AA]) anchor(st, tStartS, a);
+  const ux = st[UX];
+  const uy = st[UY];
 
-  // 1. Move.
+  // 1. Move: free flight from the anchor (state.js) to the end of the step, or to the stop.
+  const tA = st[AT];
+  const sA = st[AS];
   let s;
   let speed;
   let stoppedAt = -1;
-  if (a > 0 && dtS * a >= s0) {
-    s = (0.5 * s0 * s0) / a;
+  if (stopsWithin(sA, a, tEndS - tA)) {
+    s = (0.5 * sA * sA) / a;
     speed = 0;
-    stoppedAt = tStartS + s0 / a;
+    stoppedAt = Math.min(tEndS, tA + sA / a);
   } else {
-    s = distanceIn(s0, a, dtS);
-    speed = s0 - a * dtS;
+    s = distanceIn(sA, a, tEndS - tA);
+    speed = sA - a * (tEndS - tA);
   }
-  let x = st[X] + st[UX] * s;
-  let y = st[Y] + st[UY] * s;
-  let vx = st[UX] * speed;
-  let vy = st[UY] * speed;
+  let x = st[AX] + ux * s;
+  let y = st[AY] + uy * s;
+  let vx = ux * speed;
+  let vy = uy * speed;
 
   // 2. Detect.
   const lines = w.scratch.lines;
@@ -182,13 +191,16 @@ export function stepDiscrete(w, st, dtS, tStartS) {
   }
 
   // 4. Resolve.
+  let resolved = false;
+  let turned = false;
   for (let n = 0; n < count; n++) {
     const o = (n === 0 ? first : 1 - first) * LINE_STRIDE;
     const la = lines[o];
     const lb = lines[o + 1];
     const d = la * x + lb * y + lines[o + 2];
     if (!(Math.abs(d) < r)) continue;
-    recordContact(w, tEnd, x, y);
+    recordContact(w, tEndS, x, y);
+    resolved = true;
     const sign = d >= 0 ? 1 : -1;
     const p = d - r * sign;
     x -= p * (1 + k) * la;
@@ -197,37 +209,48 @@ export function stepDiscrete(w, st, dtS, tStartS) {
     if (sign * vn < 0) {
       vx -= vn * (1 + k) * la;
       vy -= vn * (1 + k) * lb;
+      turned = true;
     }
   }
 
   st[X] = x;
   st[Y] = y;
-  const s1 = Math.sqrt(vx * vx + vy * vy);
-  st[SPEED] = s1;
-  if (s1 > 0) {
-    st[UX] = vx / s1;
-    st[UY] = vy / s1;
+  let s1 = speed;
+  if (turned) {
+    // Back to direction and speed. For k = 1 eq. 4.11 is a reflection, which keeps |v|
+    // exactly; keeping the speed bit-exact stops rounding from drifting the energy.
+    const norm = Math.sqrt(vx * vx + vy * vy);
+    s1 = k === 1 ? speed : norm;
+    if (norm > 0) {
+      st[UX] = vx / norm;
+      st[UY] = vy / norm;
+    } else {
+      s1 = 0;
+    }
   }
+  st[SPEED] = s1;
+  // A correction moved the ball off its free-flight line: start a new one here.
+  if (resolved) anchor(st, tEndS, a);
 
   // 5. Events at the end of the step.
   if (w.bounds !== null && outsideBounds(w.bounds, x, y)) {
-    st[EVENT_T] = tEnd;
+    st[EVENT_T] = tEndS;
     return OUT_OF_BOUNDS;
   }
   if (w.zoneGeometry !== null) {
     st[ZONE] = zoneAt(w.zoneGeometry, x, y);
     if (st[ZONE] === ZONE_WATER) {
-      st[EVENT_T] = tEnd;
+      st[EVENT_T] = tEndS;
       return IN_WATER;
     }
   }
   if (w.cup !== null && s1 <= w.captureSpeed && insideCup(w.cup, x, y)) {
     st[SPEED] = 0;
-    st[EVENT_T] = s1 === 0 && stoppedAt >= 0 ? stoppedAt : tEnd;
+    st[EVENT_T] = s1 === 0 && stoppedAt >= 0 ? stoppedAt : tEndS;
     return HOLED;
   }
   if (s1 === 0) {
-    st[EVENT_T] = stoppedAt >= 0 ? stoppedAt : tEnd;
+    st[EVENT_T] = stoppedAt >= 0 && !resolved ? stoppedAt : tEndS;
     return RESTING;
   }
   return MOVING;

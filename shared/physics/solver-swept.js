@@ -18,10 +18,10 @@
  * remaining time where it is (counted in the result as a limited step). The ball only ever
  * moves to the first contact, so neither limit can make it penetrate a wall.
  */
-import { capNormalValid, capToi, faceToi, NO_HIT } from './capsule.js';
+import { capNormalValid, capToi, faceToi, NO_HIT, slidesAlongIncidentFace } from './capsule.js';
 import { gatherTouching, nextStamp, resolveImpact } from './contact.js';
 import { SEG_STRIDE } from './geometry.js';
-import { distanceIn, timeToCover } from './kinematics.js';
+import { distanceIn, stopsWithin, timeToCover } from './kinematics.js';
 import { rayBegin, rayNext } from './broadphase.js';
 import {
   boundsExitDistance,
@@ -33,6 +33,12 @@ import {
   zoneCrossings,
 } from './events.js';
 import {
+  anchor,
+  AA,
+  AS,
+  AT,
+  AX,
+  AY,
   EVENT_T,
   HOLED,
   IN_WATER,
@@ -115,10 +121,11 @@ export function nearestWallHit(w, px, py, ux, uy, sMax) {
         if (vertCap[v] === 0) continue;
         const vx = vertXY[2 * v];
         const vy = vertXY[2 * v + 1];
-        const sCap = capToi(vx, vy, r, tolLen, px, py, ux, uy, best < sMax ? best : sMax);
+        const sCap = capToi(vx, vy, r, px, py, ux, uy, best < sMax ? best : sMax);
         if (sCap === NO_HIT || sCap > best || (sCap === best && segCount + v > bestFeature)) {
           continue;
         }
+        if (slidesAlongIncidentFace(w.walls, v, r, tolLen, px, py, ux, uy)) continue;
         // Normal at the contact point: from the vertex to the centre at that moment.
         const mx = px + ux * sCap - vx;
         const my = py + uy * sCap - vy;
@@ -141,31 +148,31 @@ export function nearestWallHit(w, px, py, ux, uy, sMax) {
 }
 
 /**
- * Advances the ball by one step of dtS seconds.
+ * Advances the ball by one step, from tStartS to tEndS (shot time, seconds).
  * @param {import('./world.js').World} w
  * @param {Float64Array} st  ball state (state.js)
- * @param {number} dtS
- * @param {number} tStartS  shot time at the start of the step, seconds
+ * @param {number} tStartS
+ * @param {number} tEndS
  * @returns {number} MOVING, or the event that ended the shot (state.js)
  */
-export function stepSwept(w, st, dtS, tStartS) {
+export function stepSwept(w, st, tStartS, tEndS) {
   const sc = w.scratch;
   const zg = w.zoneGeometry;
   const tolLen = w.tolLen;
-  let tau = dtS;
+  let t = tStartS;
   let k = w.restitution;
   let contacts = 0;
   for (let piece = 0; piece < MAX_PIECES; piece++) {
     const px = st[X];
     const py = st[Y];
     const s0 = st[SPEED];
-    const tNow = tStartS + (dtS - tau);
     if (s0 === 0) {
-      st[EVENT_T] = tNow;
+      st[EVENT_T] = t;
       return w.cup !== null && insideCup(w.cup, px, py) ? HOLED : RESTING;
     }
     const ux = st[UX];
     const uy = st[UY];
+    const tau = tEndS - t;
 
     // Zones: decide the membership of this piece if it may have changed, and find the next
     // crossing within the distance the ball can cover in the time left (at the smallest
@@ -173,8 +180,7 @@ export function stepSwept(w, st, dtS, tStartS) {
     let sZone = Infinity;
     if (zg !== null) {
       const aMin = w.rollDecelPerS2 * Math.min(1, w.sandDecelMultiplier);
-      const reach =
-        aMin > 0 && tau * aMin >= s0 ? (0.5 * s0 * s0) / aMin : distanceIn(s0, aMin, tau);
+      const reach = stopsWithin(s0, aMin, tau) ? (0.5 * s0 * s0) / aMin : distanceIn(s0, aMin, tau);
       zoneCrossings(
         zg,
         sc.ray,
@@ -197,23 +203,29 @@ export function stepSwept(w, st, dtS, tStartS) {
         st[ZONE] = zoneAt(zg, px + ux * probe, py + uy * probe);
         st[ZONE_STALE] = 0;
         if (st[ZONE] === ZONE_WATER) {
-          st[EVENT_T] = tNow;
+          st[EVENT_T] = t;
           return IN_WATER;
         }
       }
     }
     const a = w.rollDecelPerS2 * (st[ZONE] === ZONE_SAND ? w.sandDecelMultiplier : 1);
+    if (a !== st[AA]) anchor(st, t, a);
+    // Free flight is measured from the anchor (state.js): sigma0 covered so far.
+    const tA = st[AT];
+    const sA = st[AS];
+    const sigma0 = distanceIn(sA, a, t - tA);
 
     // The nearest event along the piece; on exact ties the later check loses.
     let s;
     let end;
-    if (a > 0 && tau * a >= s0) {
-      s = (0.5 * s0 * s0) / a;
+    if (stopsWithin(sA, a, tEndS - tA)) {
+      s = (0.5 * sA * sA) / a - sigma0;
       end = STOP;
     } else {
-      s = distanceIn(s0, a, tau);
+      s = distanceIn(sA, a, tEndS - tA) - sigma0;
       end = END_OF_STEP;
     }
+    if (s < 0) s = 0;
     if (sZone < s) {
       s = sZone;
       end = ZONE_CROSSING;
@@ -238,33 +250,38 @@ export function stepSwept(w, st, dtS, tStartS) {
       }
     }
 
-    // Advance exactly to it.
-    let dtPiece;
-    if (end === END_OF_STEP) dtPiece = tau;
-    else if (end === STOP) dtPiece = s0 / a;
-    else dtPiece = Math.min(tau, timeToCover(s0, a, s));
-    st[X] = px + ux * s;
-    st[Y] = py + uy * s;
-    const s1 = end === STOP ? 0 : s0 - a * dtPiece;
+    // Advance exactly to it, from the anchor.
+    let sTotal;
+    if (end === END_OF_STEP) {
+      t = tEndS;
+      sTotal = distanceIn(sA, a, tEndS - tA);
+    } else if (end === STOP) {
+      t = Math.min(tEndS, tA + sA / a);
+      sTotal = (0.5 * sA * sA) / a;
+    } else {
+      sTotal = sigma0 + s;
+      t = Math.min(tEndS, tA + timeToCover(sA, a, sTotal));
+    }
+    st[X] = st[AX] + ux * sTotal;
+    st[Y] = st[AY] + uy * sTotal;
+    const s1 = end === STOP ? 0 : sA - a * (t - tA);
     st[SPEED] = s1 > 0 ? s1 : 0;
-    tau = end === END_OF_STEP ? 0 : Math.max(0, tau - dtPiece);
-    const tEvent = tStartS + (dtS - tau);
 
     switch (end) {
       case END_OF_STEP:
         return MOVING;
       case STOP:
-        st[EVENT_T] = tEvent;
+        st[EVENT_T] = t;
         return RESTING;
       case ZONE_CROSSING:
         st[ZONE_STALE] = 1;
         break;
       case LEAVE_BOUNDS:
-        st[EVENT_T] = tEvent;
+        st[EVENT_T] = t;
         return OUT_OF_BOUNDS;
       case CUP:
         st[SPEED] = 0;
-        st[EVENT_T] = tEvent;
+        st[EVENT_T] = t;
         return HOLED;
       default: {
         // WALL: every feature touching the ball here takes part in one impact.
@@ -281,14 +298,18 @@ export function stepSwept(w, st, dtS, tStartS) {
         st[UX] = sc.impact[0];
         st[UY] = sc.impact[1];
         st[SPEED] *= sc.impact[2];
-        recordContact(w, tEvent, st[X], st[Y]);
+        anchor(st, t, a);
+        recordContact(w, t, st[X], st[Y]);
         if (++contacts >= MAX_ELASTIC_CONTACTS) k = 0;
         // The direction changed: a zone edge under the contact point must be re-decided.
         if (zg !== null) st[ZONE_STALE] = 1;
       }
     }
-    if (tau === 0) return MOVING;
+    if (t >= tEndS) return MOVING;
   }
+  // Out of work: the ball waits where it is for the rest of the step, so its free flight
+  // starts again from here at the end of the step.
   st[LIMITED]++;
+  anchor(st, tEndS, st[AA]);
   return MOVING;
 }

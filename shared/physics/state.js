@@ -3,7 +3,7 @@
  * the same layout, so the shot loop (shot.js) and the hash treat them alike.
  *
  * Ball state, one Float64Array(STATE_LENGTH) per shot:
- *   X, Y        centre, scene units
+ *   X, Y        centre, scene units, at the end of the last step (or the last event)
  *   UX, UY      unit direction of motion (kept when the ball stops)
  *   SPEED       units/s, >= 0. Direction and speed are kept apart so that an elastic bounce
  *               (k = 1, no deceleration) leaves the speed bit-exact.
@@ -11,6 +11,10 @@
  *   ZONE        zone kind under the centre for the current piece of path (events.js)
  *   ZONE_STALE  1 when the zone membership must be decided again before moving on
  *   LIMITED     number of steps whose work budget ran out (solver-swept.js)
+ *   AX, AY, AS, AT, AA   the anchor: position, speed, time and deceleration at the last
+ *               event (a contact, a zone change, the start). Free flight is evaluated from
+ *               the anchor, p(t) = A + u s(t - AT) and v(t) = AS - AA (t - AT), in one
+ *               rounding, so positions do not accumulate a rounding error per step.
  */
 export const X = 0;
 export const Y = 1;
@@ -21,7 +25,26 @@ export const EVENT_T = 5;
 export const ZONE = 6;
 export const ZONE_STALE = 7;
 export const LIMITED = 8;
-export const STATE_LENGTH = 9;
+export const AX = 9;
+export const AY = 10;
+export const AS = 11;
+export const AT = 12;
+export const AA = 13;
+export const STATE_LENGTH = 14;
+
+/**
+ * Makes the current position, speed and time (and deceleration a) the new anchor.
+ * @param {Float64Array} st
+ * @param {number} tS
+ * @param {number} a
+ */
+export function anchor(st, tS, a) {
+  st[AX] = st[X];
+  st[AY] = st[Y];
+  st[AS] = st[SPEED];
+  st[AT] = tS;
+  st[AA] = a;
+}
 
 /** What a step returns: the ball moves on, or the shot ended during the step. */
 export const MOVING = 0;

@@ -12,9 +12,10 @@
  * to (1e-9 of the course size), so nothing it hides is visible in the results.
  *
  * - Length tolerance `tolLen = S * REL_TOL` (scene units): two distances closer than this are
- *   equal. A path that passes within tolLen of a vertex circle grazes it (no contact); the
- *   ball "touches" a wall when its gap is at most tolLen; endpoints of a face are extended by
- *   tolLen so faces and vertex circles overlap instead of leaving a seam.
+ *   equal. The ball "touches" a wall when its gap is at most tolLen (which walls take part in
+ *   an impact, whether it slides along a face); endpoints of a face are extended by tolLen so
+ *   faces and vertex circles overlap instead of leaving a seam; zone crossings within tolLen
+ *   of the start of a piece of path are the one it starts on.
  * - Direction tolerance DIR_TOL = REL_TOL (dimensionless, a cosine): a unit direction whose
  *   component along a unit normal is at most DIR_TOL is tangent to it. The deflection such a
  *   graze would have caused is below 2 * (1 + k) * 2^-40 rad, i.e. < 4e-12 rad, and the

@@ -1,0 +1,191 @@
+/**
+ * The exact event-driven reference for bench/physics.js (and a cross-check in the tests):
+ * the model of docs/physics.md solved from event to event with no time step at all, written
+ * independently of shared/physics and as plainly as possible: every wall, every zone edge,
+ * every event tested by brute force with textbook formulas, no grid, no tolerances beyond
+ * skipping the feature just left. It is slow and only handles what the bench scenes contain
+ * (no sliding contact, no exactly simultaneous contacts), which is why it is not the solver.
+ */
+
+/**
+ * @param {{ segments: number[][], radius: number, restitution: number, rollDecelPerS2: number,
+ *   captureSpeed?: number, cup?: { x: number, y: number, r: number } | null,
+ *   zones?: { kind: string, polygon: number[][] }[], sandDecelMultiplier?: number }} def
+ * @param {{ x: number, y: number, vx: number, vy: number }} shot
+ * @param {{ maxTimeS: number, maxEvents?: number }} options
+ */
+export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
+  const r = def.radius;
+  const k = def.restitution;
+  const zones = def.zones ?? [];
+  const sandMult = def.sandDecelMultiplier ?? 4;
+  const scale = Math.max(r, ...def.segments.flat().map(Math.abs));
+  const eps = 1e-12 * scale;
+  let px = shot.x;
+  let py = shot.y;
+  let vx = shot.vx;
+  let vy = shot.vy;
+  let t = 0;
+  const contacts = [];
+  const finish = (outcome) => ({ outcome, x: px, y: py, vx, vy, t, contacts });
+  for (let event = 0; event < maxEvents; event++) {
+    const s0 = Math.hypot(vx, vy);
+    if (s0 === 0) return finish(inCup(def, px, py) ? 'holed' : 'rest');
+    const ux = vx / s0;
+    const uy = vy / s0;
+
+    // Zone crossings along the whole ray; membership at the midpoint of the first interval.
+    const crossings = [];
+    for (const zone of zones) {
+      const poly = zone.polygon;
+      for (let i = 0; i < poly.length; i++) {
+        const [ax, ay] = poly[i];
+        const [bx, by] = poly[(i + 1) % poly.length];
+        const s = raySegment(px, py, ux, uy, ax, ay, bx, by);
+        if (s !== null && s > eps) crossings.push(s);
+      }
+    }
+    const firstCrossing = crossings.length ? Math.min(...crossings) : Infinity;
+    const probe = Number.isFinite(firstCrossing) ? firstCrossing / 2 : 1;
+    const kinds = zones
+      .filter((z) => pointInPolygon(z.polygon, px + ux * probe, py + uy * probe))
+      .map((z) => z.kind);
+    if (kinds.includes('water')) return finish('water');
+    const a = def.rollDecelPerS2 * (kinds.includes('sand') ? sandMult : 1);
+
+    // Candidate events, as distances along the ray.
+    const timeLeft = maxTimeS - t;
+    const sStop = a > 0 ? (s0 * s0) / (2 * a) : Infinity;
+    const sTime = a > 0 && timeLeft >= s0 / a ? sStop : s0 * timeLeft - 0.5 * a * timeLeft ** 2;
+    let best = Math.min(sStop, sTime);
+    let kind = best === sStop ? 'stop' : 'time';
+    if (firstCrossing < best) {
+      best = firstCrossing;
+      kind = 'zone';
+    }
+    let normal = null;
+    for (const [x1, y1, x2, y2] of def.segments) {
+      const len = Math.hypot(x2 - x1, y2 - y1);
+      const tx = (x2 - x1) / len;
+      const ty = (y2 - y1) / len;
+      for (const side of [1, -1]) {
+        // Face: the line offset by r on this side; the ball must approach it.
+        const nx = -ty * side;
+        const ny = tx * side;
+        const closing = -(ux * nx + uy * ny);
+        if (closing <= 0) continue;
+        const gap = (px - x1) * nx + (py - y1) * ny - r;
+        if (gap < -eps) continue;
+        const s = gap / closing;
+        const lambda = (px + ux * s - x1) * tx + (py + uy * s - y1) * ty;
+        if (lambda < 0 || lambda > len) continue;
+        if (s > eps && s < best) {
+          best = s;
+          kind = 'wall';
+          normal = [nx, ny];
+        }
+      }
+      for (const [ex, ey] of [
+        [x1, y1],
+        [x2, y2],
+      ]) {
+        const mx = px - ex;
+        const my = py - ey;
+        const b = mx * ux + my * uy;
+        const c = mx * mx + my * my - r * r;
+        const disc = b * b - c;
+        if (b >= 0 || disc <= 0) continue;
+        const s = -b - Math.sqrt(disc);
+        if (s > eps && s < best) {
+          best = s;
+          kind = 'wall';
+          normal = [(mx + ux * s) / r, (my + uy * s) / r];
+        }
+      }
+    }
+    if (def.cup) {
+      const sCup = cupDistance(def, px, py, ux, uy, s0, a);
+      if (sCup <= best) {
+        best = sCup;
+        kind = 'cup';
+      }
+    }
+
+    // Advance.
+    const dt =
+      kind === 'stop'
+        ? s0 / a
+        : kind === 'time'
+          ? timeLeft
+          : a > 0
+            ? (s0 - Math.sqrt(Math.max(0, s0 * s0 - 2 * a * best))) / a
+            : best / s0;
+    px += ux * best;
+    py += uy * best;
+    t += dt;
+    const s1 = kind === 'stop' ? 0 : Math.max(0, s0 - a * dt);
+    vx = ux * s1;
+    vy = uy * s1;
+    if (kind === 'stop') return finish(inCup(def, px, py) ? 'holed' : 'rest');
+    if (kind === 'time') return finish('timeout');
+    if (kind === 'cup') {
+      vx = 0;
+      vy = 0;
+      return finish('holed');
+    }
+    if (kind === 'wall') {
+      const [nx, ny] = /** @type {number[]} */ (normal);
+      const vn = vx * nx + vy * ny;
+      vx -= (1 + k) * vn * nx;
+      vy -= (1 + k) * vn * ny;
+      contacts.push({ t, x: px, y: py, vx, vy });
+    }
+  }
+  return finish('events');
+}
+
+/** Distance along the ray to the segment (a point crossing), or null. */
+function raySegment(px, py, ux, uy, ax, ay, bx, by) {
+  const ex = bx - ax;
+  const ey = by - ay;
+  const denom = ux * ey - uy * ex;
+  if (denom === 0) return null;
+  const qx = ax - px;
+  const qy = ay - py;
+  const s = (qx * ey - qy * ex) / denom;
+  const l = (qx * uy - qy * ux) / denom;
+  return l >= 0 && l <= 1 ? s : null;
+}
+
+function pointInPolygon(poly, x, y) {
+  let inside = false;
+  for (let i = 0, j = poly.length - 1; i < poly.length; j = i++) {
+    const [xi, yi] = poly[i];
+    const [xj, yj] = poly[j];
+    if (yi > y !== yj > y && x < xi + ((y - yi) * (xj - xi)) / (yj - yi)) inside = !inside;
+  }
+  return inside;
+}
+
+function inCup(def, x, y) {
+  return !!def.cup && Math.hypot(x - def.cup.x, y - def.cup.y) <= def.cup.r;
+}
+
+function cupDistance(def, px, py, ux, uy, s0, a) {
+  const cup = def.cup;
+  const mx = px - cup.x;
+  const my = py - cup.y;
+  const b = mx * ux + my * uy;
+  const disc = b * b - (mx * mx + my * my - cup.r * cup.r);
+  if (disc < 0) return Infinity;
+  const sIn = Math.max(0, -b - Math.sqrt(disc));
+  const sOut = -b + Math.sqrt(disc);
+  if (sOut < 0) return Infinity;
+  const cap = def.captureSpeed ?? 0;
+  let s = sIn;
+  if (s0 > cap) {
+    if (!(a > 0)) return Infinity;
+    s = Math.max(s, (s0 * s0 - cap * cap) / (2 * a));
+  }
+  return s <= sOut ? s : Infinity;
+}
