@@ -12,8 +12,12 @@ export const LIMITS = Object.freeze({
   maxElements: 20000,
   /** Wall segments plus zone vertices after flattening curves. */
   maxSegments: 20000,
-  /** Characters in the `d` attribute of one gameplay path. */
-  maxPathChars: 100000,
+  /**
+   * Characters of path data (`d`) in the gameplay layers, all paths together.
+   * svg-path-parser reads about 3 µs per character, so this bounds tokenizing to
+   * a fraction of a second; decoration paths are never tokenized.
+   */
+  maxPathChars: 65536,
   /** Absolute value of every coordinate, in root user units, after transforms. */
   maxCoordinate: 1e6,
   /** Segments one curve or arc may flatten into. */

@@ -217,7 +217,7 @@ function run(input, parseXml, limits, state) {
     const objects = read.objects.filter((o) => o.kind === kind);
     const layer = read.layers.find((l) => l.kind === kind);
     if (objects.length === 0) {
-      if (layer && !layer.hidden) {
+      if (layer && !layer.hidden && !read.rejected.has(kind)) {
         errors.push(problem('LAYER_EMPTY', `The ${quote(kind)} layer has no circle.`, layer.id));
       }
       continue;
@@ -253,6 +253,8 @@ function run(input, parseXml, limits, state) {
   const counters = new Map();
   let budget = limits.maxSegments;
   let overBudget = false;
+  let wallRejected = false;
+  let pathChars = 0;
   /** @type {Map<string, number>} */
   const idUses = new Map();
 
@@ -260,9 +262,24 @@ function run(input, parseXml, limits, state) {
   for (const obj of read.objects) {
     if (obj.kind === 'tee' || obj.kind === 'cup' || overBudget) continue;
     if (obj.id) idUses.set(obj.id, (idUses.get(obj.id) ?? 0) + 1);
+    if (obj.el.localName === 'path') {
+      pathChars += (attr(obj.el, 'd') ?? '').length;
+      if (pathChars > limits.maxPathChars) {
+        overBudget = true;
+        errors.push(
+          problem(
+            'PATH_TOO_LONG',
+            `The gameplay paths hold more than ${limits.maxPathChars} characters of path data together (reached at ${obj.describe}).`,
+            obj.id,
+          ),
+        );
+        continue;
+      }
+    }
     const outline = outlineOf(obj, tol, limits);
     if ('error' in outline) {
       errors.push(outline.error);
+      if (obj.kind === 'walls') wallRejected = true;
       continue;
     }
     if (obj.kind === 'walls') {
@@ -320,18 +337,15 @@ function run(input, parseXml, limits, state) {
       );
   }
   const wallsLayer = read.layers.find((l) => l.kind === 'walls');
+  const wallsHidden = read.layers.some((l) => l.kind === 'walls' && l.hidden);
   if (
     wallsLayer &&
-    !read.layers.some((l) => l.kind === 'walls' && l.hidden) &&
+    !wallsHidden &&
+    !wallRejected &&
+    !read.rejected.has('walls') &&
     state.walls.length === 0
   ) {
-    if (
-      !errors.some((e) =>
-        read.objects.some((o) => o.kind === 'walls' && o.id !== null && o.id === e.element),
-      )
-    ) {
-      errors.push(problem('LAYER_EMPTY', 'The "walls" layer has no walls.', wallsLayer.id));
-    }
+    errors.push(problem('LAYER_EMPTY', 'The "walls" layer has no walls.', wallsLayer.id));
   }
 
   // Placement.

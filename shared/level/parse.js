@@ -77,7 +77,10 @@ export function readDocument(doc, limits) {
   const layers = [];
   /** @type {GameplayObject[]} */
   const objects = [];
+  /** Gameplay kinds with an object that was rejected by an error (so the layer is not "empty"). */
+  const rejected = new Set();
   const result = {
+    rejected,
     root,
     errors,
     warnings,
@@ -133,7 +136,7 @@ export function readDocument(doc, limits) {
     const key = `${layer.name}/${el.localName}`;
     const n = (seen.get(key) ?? 0) + 1;
     seen.set(key, n);
-    return `the ${ordinal(n)} ${el.localName} without an id in layer ${quote(layer.label)}`;
+    return `the ${ordinal(n)} ${el.localName} without an id`;
   };
 
   /**
@@ -222,10 +225,16 @@ export function readDocument(doc, limits) {
       return;
     }
     if (layer.hidden) return; // reported once, for the layer
+    const kind = layer.kind;
+    /** @param {Problem} p */
+    const reject = (p) => {
+      rejected.add(kind);
+      errors.push(p);
+    };
 
     if (layer.el !== el) {
       if (here.hidden && here.hidden.el === el) {
-        errors.push(
+        reject(
           problem(
             'OBJECT_HIDDEN',
             `${capital(describe(el, layer))} in layer ${quote(layer.label)} is hidden (${here.hidden.reason}).`,
@@ -236,6 +245,7 @@ export function readDocument(doc, limits) {
       }
       if (ownTransformBad) {
         reportBadTransform(here, errors, id);
+        rejected.add(kind);
         return;
       }
     }
@@ -244,7 +254,7 @@ export function readDocument(doc, limits) {
       return;
     }
     if (here.visibility !== 'visible') {
-      errors.push(
+      reject(
         problem(
           'OBJECT_HIDDEN',
           `${capital(describe(el, layer))} in layer ${quote(layer.label)} is hidden (visibility:${here.visibility}).`,
@@ -255,13 +265,13 @@ export function readDocument(doc, limits) {
     }
     const where = `${capital(describe(el, layer))} in layer ${quote(layer.label)}`;
     if (name === 'text' || name === 'flowRoot') {
-      errors.push(
+      reject(
         problem('TEXT_IN_GAMEPLAY', `${where} is text; text cannot be a gameplay object.`, id),
       );
       return;
     }
     if (name === 'use') {
-      errors.push(
+      reject(
         problem(
           'CLONE_IN_GAMEPLAY',
           `${where} is a clone (<use>); clones cannot be gameplay objects.`,
@@ -271,7 +281,7 @@ export function readDocument(doc, limits) {
       return;
     }
     if (name === 'image') {
-      errors.push(
+      reject(
         problem(
           'IMAGE_IN_GAMEPLAY',
           `${where} is an image; images cannot be gameplay objects.`,
@@ -281,7 +291,7 @@ export function readDocument(doc, limits) {
       return;
     }
     if (!SHAPES.includes(name)) {
-      errors.push(
+      reject(
         problem(
           'UNSUPPORTED_ELEMENT',
           `${where} is a <${name}>, which cannot be a gameplay object.`,
@@ -294,7 +304,7 @@ export function readDocument(doc, limits) {
       const at = here.singularAt;
       if (reportedSingular.has(at)) return;
       reportedSingular.add(at);
-      errors.push(
+      reject(
         problem(
           'TRANSFORM_SINGULAR',
           `${where} is squashed flat by the transform ${quote(attr(at, 'transform') ?? '', 40)}${at === el ? '' : ` of ${quote(attr(at, 'id') ?? at.localName)}`}.`,

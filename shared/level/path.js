@@ -2,9 +2,9 @@
  * Path data (the `d` attribute) to absolute drawing primitives, per subpath.
  *
  * svg-path-parser tokenizes (it expands implicit repeats: "m0 0 10 0" is
- * moveto + lineto), and this module absolutizes, because the package's own
- * makeAbsolute mishandles "m" after "z", the first "m" of later subpaths and
- * the reflected control points of S and T. Rules are SVG 2 §9.3:
+ * moveto + lineto), and this module absolutizes: the package's makeAbsolute
+ * mutates its input and leaves S and T without the control points they
+ * reflect, so every rule lives here, in one place. Rules are SVG 2 §9.3:
  *  - relative coordinates are relative to the current point at the start of the command;
  *  - after Z the current point is the subpath's start, and a command other than
  *    M starts a new subpath there;

@@ -152,10 +152,11 @@ export function shapeGeometry(el, limits) {
       const parsed = parsePathData(d);
       if ('error' in parsed) {
         const near = d.slice(parsed.offset, parsed.offset + 16);
+        const where = near.trim() === '' ? 'at the end' : `near ${quote(near, 16)}`;
         return {
           error: {
             code: 'PATH_INVALID',
-            what: `Its path data is invalid at character ${parsed.offset + 1} (near ${quote(near, 16)}): ${parsed.error}.`,
+            what: `Its path data is invalid at character ${parsed.offset + 1} (${where}): ${parsed.error}.`,
           },
         };
       }

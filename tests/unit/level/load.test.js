@@ -1,0 +1,680 @@
+import { readFileSync } from 'node:fs';
+import { CODES } from '../../../shared/level/index.js';
+import { allSegments, errorCodes, hole, layer, load, warningCodes } from './svg.js';
+
+const fixture = (name) => readFileSync(new URL(`../../fixtures/levels/${name}`, import.meta.url));
+
+describe('a valid hole', () => {
+  const level = load(hole());
+
+  test('loads with the exact shape of the level-check --json object plus settings', () => {
+    expect(Object.keys(level)).toEqual([
+      'ok',
+      'name',
+      'viewBox',
+      'ball',
+      'cup',
+      'walls',
+      'zones',
+      'par',
+      'errors',
+      'warnings',
+      'settings',
+    ]);
+    expect(level.ok).toBe(true);
+    expect(level.errors).toEqual([]);
+    expect(level.warnings).toEqual([]);
+    expect(level.name).toBe('Test hole');
+    expect(level.viewBox).toEqual([0, 0, 400, 200]);
+    expect(level.ball).toEqual({ x: 50, y: 100, r: 5 });
+    expect(level.cup).toEqual({ x: 350, y: 100, r: 8 });
+    expect(level.par).toBeNull();
+    expect(level.settings).toEqual({});
+  });
+
+  test('turns a rectangle wall into its four sides, keeping the element id', () => {
+    expect(level.walls).toEqual([
+      {
+        id: 'border',
+        segments: [
+          [10, 10, 390, 10],
+          [390, 10, 390, 190],
+          [390, 190, 10, 190],
+          [10, 190, 10, 10],
+        ],
+      },
+    ]);
+  });
+
+  test('accepts the file as bytes (Buffer and Uint8Array) with the same result', () => {
+    const text = hole();
+    expect(load(Buffer.from(text, 'utf8'))).toEqual(level);
+    expect(load(new TextEncoder().encode(text))).toEqual(level);
+  });
+
+  test('never throws, even for input that is not text', () => {
+    for (const input of [null, undefined, 42, {}, [], true]) {
+      const bad = load(input);
+      expect(bad.ok).toBe(false);
+      expect(errorCodes(bad)).toEqual(['INPUT_NOT_TEXT']);
+    }
+  });
+
+  test('requires an injected parseXml', async () => {
+    const { loadLevel } = await import('../../../shared/level/index.js');
+    expect(() => loadLevel(hole(), {})).toThrow(/parseXml/);
+  });
+});
+
+describe('layers', () => {
+  test('are matched by inkscape:label through the namespace URI, whatever the prefix', () => {
+    const text = hole({ walls: null })
+      .replace('<svg ', '<svg xmlns:ink="http://www.inkscape.org/namespaces/inkscape" ')
+      .replace(
+        '</svg>',
+        '<g ink:groupmode="layer" ink:label="walls"><rect id="w" x="10" y="10" width="380" height="180"/></g></svg>',
+      );
+    const level = load(text);
+    expect(level.ok).toBe(true);
+    expect(level.walls.map((w) => w.id)).toEqual(['w']);
+  });
+
+  test('ignore a label attribute in another namespace', () => {
+    const text = hole({ walls: null }).replace(
+      '</svg>',
+      '<g xmlns:x="urn:x" x:label="walls" inkscape:groupmode="layer" id="deco"><rect id="w" x="10" y="10" width="380" height="180"/></g></svg>',
+    );
+    expect(errorCodes(load(text))).toContain('LAYER_MISSING');
+  });
+
+  test('match labels trimmed and case-insensitively', () => {
+    const text = hole()
+      .replace('inkscape:label="walls"', 'inkscape:label="  WaLLs\t"')
+      .replace('inkscape:label="tee"', 'inkscape:label="Tee"')
+      .replace('inkscape:label="cup"', 'inkscape:label=" CUP "');
+    expect(load(text).ok).toBe(true);
+  });
+
+  test('fall back to the <g> id in Plain SVG without Inkscape attributes', () => {
+    const level = load(fixture('plain.svg'));
+    expect(level.errors).toEqual([]);
+    expect(level.ball).toEqual({ x: 60, y: 100, r: 6 });
+    expect(level.cup).toEqual({ x: 330, y: 100, r: 10 });
+    expect(level.walls.map((w) => w.id)).toEqual(['outer', 'walls/line[1]']);
+    expect(level.zones).toEqual([
+      {
+        kind: 'sand',
+        id: 'bunker',
+        polygon: [
+          [180, 40],
+          [220, 40],
+          [220, 70],
+          [180, 70],
+        ],
+      },
+    ]);
+  });
+
+  test('decide by the nearest layer: a decoration sublayer inside walls adds no walls', () => {
+    const walls = `<rect id="border" x="10" y="10" width="380" height="180"/>${layer('flowers', '<circle id="f" cx="200" cy="30" r="4"/>')}`;
+    const level = load(hole({ walls }));
+    expect(level.ok).toBe(true);
+    expect(level.walls.map((w) => w.id)).toEqual(['border']);
+  });
+
+  test('find gameplay sublayers inside decoration layers, with the parent transform', () => {
+    const inner = layer('walls', '<rect id="border" x="0" y="0" width="380" height="180"/>');
+    const level = load(
+      hole({ walls: null, layers: layer('Course', inner, 'transform="translate(10,10)"') }),
+    );
+    expect(level.ok).toBe(true);
+    expect(allSegments(level)[0]).toEqual([10, 10, 390, 10]);
+  });
+
+  test('report a missing walls, tee or cup layer, listing the layers that exist', () => {
+    const level = load(hole({ walls: null, layers: layer('Background', '') }));
+    expect(level.ok).toBe(false);
+    const missing = level.errors.find((e) => e.code === 'LAYER_MISSING');
+    expect(missing.message).toMatch(/no layer named "walls"/);
+    expect(missing.message).toMatch(/Layers found: "tee", "cup", "Background"/);
+    expect(missing.message).toMatch(/Fix: Add the layer \(Layer > Add Layer/);
+    expect(errorCodes(load(hole({ tee: null })))).toEqual(['LAYER_MISSING']);
+    expect(errorCodes(load(hole({ cup: null })))).toEqual(['LAYER_MISSING']);
+  });
+
+  test('treat sand and water as optional', () => {
+    expect(load(hole()).zones).toEqual([]);
+  });
+
+  test('combine duplicate gameplay layers with a warning', () => {
+    const extra = layer(
+      'walls',
+      '<line id="extra" x1="200" y1="10" x2="200" y2="60"/>',
+      'id="layer-walls-2"',
+    );
+    const level = load(hole({ layers: extra }));
+    expect(level.ok).toBe(true);
+    expect(level.walls.map((w) => w.id)).toEqual(['border', 'extra']);
+    expect(level.warnings.find((w) => w.code === 'LAYER_DUPLICATE')).toMatchObject({
+      element: 'layer-walls-2',
+    });
+  });
+
+  test('warn when a decoration layer name looks like a misspelt gameplay layer', () => {
+    const level = load(hole({ layers: layer('Wals', '', 'id="oops"') }));
+    expect(level.warnings).toContainEqual(
+      expect.objectContaining({ code: 'LAYER_NAME_SUSPICIOUS', element: 'oops' }),
+    );
+    expect(warningCodes(load(hole({ layers: layer('Background', '') })))).toEqual([]);
+  });
+});
+
+describe('hidden gameplay objects are errors', () => {
+  test('a hidden gameplay layer (Inkscape writes display:none)', () => {
+    const text = hole().replace('id="layer-tee"', 'id="layer-tee" style="display:none"');
+    const level = load(text);
+    expect(level.errors).toEqual([
+      expect.objectContaining({ code: 'LAYER_HIDDEN', element: 'layer-tee' }),
+    ]);
+    expect(level.errors[0].message).toMatch(/"tee" layer is hidden \(display:none\)/);
+  });
+
+  test('a layer hidden by an ancestor group', () => {
+    const inner = layer(
+      'walls',
+      '<rect id="border" x="10" y="10" width="380" height="180"/>',
+      'id="w"',
+    );
+    const text = hole({ walls: null, layers: `<g id="outer" display="none">${inner}</g>` });
+    expect(load(text).errors).toEqual([
+      expect.objectContaining({ code: 'LAYER_HIDDEN', element: 'w' }),
+    ]);
+  });
+
+  test.each([
+    ['style="display:none"', 'display:none'],
+    ['style="opacity:0"', 'opacity:0'],
+    ['opacity="0"', 'opacity:0'],
+    ['visibility="hidden"', 'visibility:hidden'],
+    ['style="visibility:collapse"', 'visibility:collapse'],
+  ])('an object hidden by %s', (attrs, reason) => {
+    const walls = `<rect id="border" x="10" y="10" width="380" height="180"/><line id="ghost" x1="200" y1="10" x2="200" y2="80" ${attrs}/>`;
+    const level = load(hole({ walls }));
+    expect(level.errors).toEqual([
+      expect.objectContaining({ code: 'OBJECT_HIDDEN', element: 'ghost' }),
+    ]);
+    expect(level.errors[0].message).toContain(reason);
+  });
+
+  test('but an object that makes itself visible inside a visibility:hidden group is fine', () => {
+    const walls = `<g visibility="hidden"><rect id="border" x="10" y="10" width="380" height="180" visibility="visible"/></g>`;
+    expect(load(hole({ walls })).ok).toBe(true);
+  });
+
+  test('and a style declaration beats the presentation attribute', () => {
+    const walls = `<rect id="border" x="10" y="10" width="380" height="180" display="none" style="display:inline"/>`;
+    expect(load(hole({ walls })).ok).toBe(true);
+  });
+});
+
+describe('elements in gameplay layers', () => {
+  test.each([
+    ['<text id="t" x="100" y="100">Hi</text>', 'TEXT_IN_GAMEPLAY', /Path > Object to Path/],
+    ['<flowRoot id="t"/>', 'TEXT_IN_GAMEPLAY', /Path > Object to Path/],
+    ['<use id="t" href="#border"/>', 'CLONE_IN_GAMEPLAY', /Edit > Clone > Unlink Clone/],
+    [
+      '<image id="t" href="data:image/png;base64,AAAA" width="5" height="5"/>',
+      'IMAGE_IN_GAMEPLAY',
+      /Trace Bitmap/,
+    ],
+    ['<foreignObject id="t"/>', 'UNSUPPORTED_ELEMENT', /decoration layer/],
+    ['<switch id="t"/>', 'UNSUPPORTED_ELEMENT', /decoration layer/],
+  ])('%s is rejected with a hint', (element, code, hint) => {
+    const level = load(
+      hole({ walls: `${'<rect id="border" x="10" y="10" width="380" height="180"/>'}${element}` }),
+    );
+    expect(level.errors).toEqual([expect.objectContaining({ code, element: 't' })]);
+    expect(level.errors[0].message).toMatch(hint);
+  });
+
+  test('text, clones and images are fine in decoration layers', () => {
+    const deco = layer(
+      'Art',
+      '<text x="5" y="5">Hole 1</text><use href="#border"/><image href="x.png"/>',
+    );
+    expect(errorCodes(load(hole({ layers: deco })))).toEqual([]);
+  });
+
+  test('defs, metadata and editor data inside gameplay layers are ignored', () => {
+    const walls = `<defs><circle id="d" r="3"/></defs><title>x</title><rect id="border" x="10" y="10" width="380" height="180"/><sodipodi:namedview/>`;
+    expect(load(hole({ walls })).walls.map((w) => w.id)).toEqual(['border']);
+  });
+
+  test('groups inside gameplay layers are walked, with their transforms', () => {
+    const walls = `<g transform="translate(10,10)"><g transform="scale(2)"><rect id="border" x="0" y="0" width="190" height="90"/></g></g>`;
+    expect(allSegments(load(hole({ walls })))).toEqual([
+      [10, 10, 390, 10],
+      [390, 10, 390, 190],
+      [390, 190, 10, 190],
+      [10, 190, 10, 10],
+    ]);
+  });
+});
+
+describe('the tee and the cup', () => {
+  test('the tee circle gives the start and the ball radius, after transforms', () => {
+    const tee =
+      '<g transform="translate(20,0) rotate(90 50 100)"><circle id="tee" cx="50" cy="100" r="2.5" transform="scale(2)" /></g>';
+    const level = load(hole({ tee: tee.replace('cx="50" cy="100"', 'cx="25" cy="50"') }));
+    expect(level.errors).toEqual([]);
+    expect(level.ball).toEqual({ x: 70, y: 100, r: 5 });
+  });
+
+  test('an ellipse with equal radii and an old Inkscape arc path count as circles', () => {
+    expect(load(hole({ tee: '<ellipse id="tee" cx="50" cy="100" rx="5" ry="5"/>' })).ball).toEqual({
+      x: 50,
+      y: 100,
+      r: 5,
+    });
+    const arc =
+      '<path id="tee" sodipodi:type="arc" sodipodi:cx="50" sodipodi:cy="100" sodipodi:rx="5" sodipodi:ry="5" d="m 55,100 a 5,5 0 1 1 -10,0 5,5 0 1 1 10,0 z"/>';
+    expect(load(hole({ tee: arc })).ball).toEqual({ x: 50, y: 100, r: 5 });
+  });
+
+  test('circle lengths may carry absolute units', () => {
+    const level = load(hole({ tee: '<circle id="tee" cx="50px" cy="100" r="1mm"/>' }));
+    expect(level.ball.r).toBeCloseTo(96 / 25.4, 6);
+  });
+
+  test.each([
+    ['<rect id="t" x="45" y="95" width="10" height="10"/>', 'CIRCLE_REQUIRED'],
+    ['<ellipse id="t" cx="50" cy="100" rx="5" ry="3"/>', 'CIRCLE_REQUIRED'],
+    ['<circle id="t" cx="50" cy="100" r="5" transform="scale(2,1)"/>', 'CIRCLE_DISTORTED'],
+    ['<circle id="t" cx="50" cy="100" r="5" transform="skewX(10)"/>', 'CIRCLE_DISTORTED'],
+    ['<circle id="t" cx="50" cy="100" r="0"/>', 'SHAPE_DEGENERATE'],
+    ['<circle id="t" cx="50" cy="100" r="5%"/>', 'UNIT_UNSUPPORTED'],
+    ['<circle id="t" cx="fifty" cy="100" r="5"/>', 'NUMBER_INVALID'],
+  ])('%s in the tee layer is %s', (tee, code) => {
+    const level = load(hole({ tee }));
+    expect(level.errors).toEqual([expect.objectContaining({ code, element: 't' })]);
+    expect(level.ball).toBeNull();
+  });
+
+  test('exactly one circle per layer', () => {
+    const level = load(
+      hole({
+        cup: `${'<circle id="c1" cx="350" cy="100" r="8"/>'}<circle id="c2" cx="300" cy="100" r="8"/>`,
+      }),
+    );
+    expect(level.errors).toEqual([
+      expect.objectContaining({ code: 'CIRCLE_MULTIPLE', element: 'c2' }),
+    ]);
+    expect(errorCodes(load(hole({ cup: '' })))).toEqual(['LAYER_EMPTY']);
+  });
+});
+
+describe('placement', () => {
+  test('the tee and the cup must lie inside the viewBox', () => {
+    const level = load(hole({ tee: '<circle id="tee" cx="3" cy="100" r="5"/>' }));
+    expect(errorCodes(level)).toContain('OUTSIDE_VIEWBOX');
+    expect(level.errors.find((e) => e.code === 'OUTSIDE_VIEWBOX').element).toBe('tee');
+  });
+
+  test('and must not overlap a wall', () => {
+    const walls = `${'<rect id="border" x="10" y="10" width="380" height="180"/>'}<line id="fence" x1="354" y1="10" x2="354" y2="150"/>`;
+    const level = load(hole({ walls }));
+    expect(level.errors).toEqual([
+      expect.objectContaining({ code: 'OVERLAPS_WALL', element: 'cup' }),
+    ]);
+    expect(level.errors[0].message).toMatch(/overlaps the wall "fence"/);
+    expect(
+      load(hole({ tee: '<circle id="tee" cx="14" cy="100" r="5"/>' })).errors[0],
+    ).toMatchObject({
+      code: 'OVERLAPS_WALL',
+      element: 'tee',
+    });
+  });
+
+  test('the cup must be larger than the ball', () => {
+    const level = load(hole({ cup: '<circle id="cup" cx="350" cy="100" r="5"/>' }));
+    expect(level.errors).toEqual([
+      expect.objectContaining({ code: 'CUP_TOO_SMALL', element: 'cup' }),
+    ]);
+  });
+
+  test('the tee and the cup must not overlap', () => {
+    const level = load(hole({ cup: '<circle id="cup" cx="60" cy="100" r="8"/>' }));
+    expect(errorCodes(level)).toEqual(['TEE_ON_CUP']);
+  });
+
+  test('neither may sit in water', () => {
+    const water = layer('water', '<circle id="lake" cx="350" cy="100" r="30"/>');
+    const level = load(hole({ layers: water }));
+    expect(level.errors).toEqual([expect.objectContaining({ code: 'IN_WATER', element: 'cup' })]);
+  });
+
+  test('a gap in the walls that lets the ball off the page is a warning', () => {
+    const walls = '<polyline id="u" points="10,10 10,190 390,190 390,10"/>';
+    const level = load(hole({ walls }));
+    expect(level.ok).toBe(true);
+    expect(level.warnings).toEqual([expect.objectContaining({ code: 'COURSE_OPEN' })]);
+  });
+
+  test('a gap narrower than the ball is no gap', () => {
+    const walls = '<polyline id="u" points="10,15 10,190 390,190 390,10 15,10"/>';
+    expect(warningCodes(load(hole({ walls })))).toEqual([]);
+  });
+
+  test('a cup walled off from the tee is a warning', () => {
+    const walls = `${'<rect id="border" x="10" y="10" width="380" height="180"/>'}<line id="dam" x1="300" y1="10" x2="300" y2="190"/>`;
+    const level = load(hole({ walls }));
+    expect(level.ok).toBe(true);
+    expect(level.warnings).toEqual([
+      expect.objectContaining({ code: 'CUP_UNREACHABLE', element: 'cup' }),
+    ]);
+  });
+});
+
+describe('walls', () => {
+  test('collinear chains merge, zero-length pieces are dropped, ids are kept per element', () => {
+    const walls = `<path id="a" d="M 10 10 L 100 10 L 100 10 L 200 10 h 100 50 40 V 190 H 10 z"/><line id="dot" x1="5" y1="5" x2="5" y2="5"/>`;
+    const level = load(hole({ walls }));
+    expect(level.walls).toEqual([
+      {
+        id: 'a',
+        segments: [
+          [10, 10, 390, 10],
+          [390, 10, 390, 190],
+          [390, 190, 10, 190],
+          [10, 190, 10, 10],
+        ],
+      },
+    ]);
+    expect(level.warnings).toEqual([
+      expect.objectContaining({ code: 'SHAPE_DEGENERATE', element: 'dot' }),
+    ]);
+  });
+
+  test('a closed outline drawn from the middle of a side still has one segment per side', () => {
+    const walls = '<polygon id="p" points="200,10 390,10 390,190 10,190 10,10"/>';
+    expect(load(hole({ walls })).walls[0].segments).toEqual([
+      [390, 10, 390, 190],
+      [390, 190, 10, 190],
+      [10, 190, 10, 10],
+      [10, 10, 390, 10],
+    ]);
+  });
+
+  test('a reversal is not merged: it is two segments', () => {
+    const walls = `${'<rect id="border" x="10" y="10" width="380" height="180"/>'}<polyline id="spike" points="200,190 200,120 200,150"/>`;
+    expect(load(hole({ walls })).walls[1].segments).toEqual([
+      [200, 190, 200, 120],
+      [200, 120, 200, 150],
+    ]);
+  });
+
+  test('elements without an id get a name that cannot clash with an id', () => {
+    const walls =
+      '<rect x="10" y="10" width="380" height="180"/><line x1="200" y1="10" x2="200" y2="50"/><line x1="250" y1="10" x2="250" y2="50"/>';
+    expect(load(hole({ walls })).walls.map((w) => w.id)).toEqual([
+      'walls/rect[1]',
+      'walls/line[1]',
+      'walls/line[2]',
+    ]);
+  });
+
+  test('errors about elements without an id describe them instead', () => {
+    const walls = `${WALLS_OK}<line x1="200" y1="10" x2="200" y2="50" style="display:none"/>`;
+    const error = load(hole({ walls })).errors[0];
+    expect(error).toMatchObject({ code: 'OBJECT_HIDDEN', element: null });
+    expect(error.message).toMatch(/the 1st line without an id in layer "walls"/i);
+  });
+
+  test('rect corners follow SVG 2: rx alone rounds both ways, and is clamped to half the size', () => {
+    const one = load(
+      hole({ walls: '<rect id="r" x="10" y="10" width="380" height="180" rx="20"/>' }),
+    );
+    const both = load(
+      hole({ walls: '<rect id="r" x="10" y="10" width="380" height="180" rx="20" ry="20"/>' }),
+    );
+    expect(one.walls).toEqual(both.walls);
+    const clamped = load(
+      hole({ walls: '<rect id="r" x="10" y="10" width="380" height="180" rx="500" ry="500"/>' }),
+    );
+    const ellipse = load(hole({ walls: '<ellipse id="r" cx="200" cy="100" rx="190" ry="90"/>' }));
+    const xs = allSegments(clamped).flatMap((s) => [s[0], s[2]]);
+    expect(Math.min(...xs)).toBeCloseTo(10, 6);
+    expect(Math.max(...xs)).toBeCloseTo(390, 6);
+    expect(allSegments(ellipse).length).toBeGreaterThan(16);
+  });
+
+  test('every segment is finite and inside the page it was drawn on', () => {
+    const level = load(hole({ walls: '<circle id="c" cx="200" cy="100" r="95"/>' }));
+    for (const s of allSegments(level)) {
+      for (const v of s) expect(Number.isFinite(v)).toBe(true);
+    }
+  });
+
+  test('an empty walls layer is an error', () => {
+    expect(errorCodes(load(hole({ walls: '' })))).toEqual(['LAYER_EMPTY']);
+  });
+
+  test('too many segments after flattening is an error', () => {
+    const level = load(hole(), { limits: { maxSegments: 3 } });
+    expect(errorCodes(level)).toEqual(['TOO_MANY_SEGMENTS']);
+  });
+});
+
+const WALLS_OK = '<rect id="border" x="10" y="10" width="380" height="180"/>';
+
+describe('zones', () => {
+  test('closed shapes become polygons with their kind and id', () => {
+    const sand = layer('sand', '<rect id="s" x="100" y="20" width="40" height="30"/>');
+    const water = layer('water', '<path id="w" d="m 200,150 40,0 0,20 -40,0 z"/>');
+    const level = load(hole({ layers: sand + water }));
+    expect(level.errors).toEqual([]);
+    expect(level.zones).toEqual([
+      {
+        kind: 'sand',
+        id: 's',
+        polygon: [
+          [100, 20],
+          [140, 20],
+          [140, 50],
+          [100, 50],
+        ],
+      },
+      {
+        kind: 'water',
+        id: 'w',
+        polygon: [
+          [200, 150],
+          [240, 150],
+          [240, 170],
+          [200, 170],
+        ],
+      },
+    ]);
+  });
+
+  test('an outline whose last point meets its first counts as closed', () => {
+    const water = layer('water', '<polyline id="w" points="200,150 240,150 240,170 200,150"/>');
+    expect(load(hole({ layers: water })).zones[0].polygon).toEqual([
+      [200, 150],
+      [240, 150],
+      [240, 170],
+    ]);
+  });
+
+  test('an open outline is an error with a hint', () => {
+    const water = layer('water', '<polyline id="w" points="200,150 240,150 240,170"/>');
+    const level = load(hole({ layers: water }));
+    expect(level.errors).toEqual([
+      expect.objectContaining({ code: 'ZONE_NOT_CLOSED', element: 'w' }),
+    ]);
+    expect(level.errors[0].message).toMatch(/Join Selected Nodes/);
+  });
+
+  test('a line, or a shape with no area, is an error', () => {
+    expect(
+      errorCodes(
+        load(hole({ layers: layer('sand', '<line id="l" x1="1" y1="1" x2="9" y2="9"/>') })),
+      ),
+    ).toEqual(['ZONE_NOT_CLOSED']);
+    expect(
+      errorCodes(
+        load(hole({ layers: layer('sand', '<polygon id="l" points="100,20 120,20 140,20"/>') })),
+      ),
+    ).toEqual(['ZONE_DEGENERATE']);
+    expect(
+      errorCodes(
+        load(hole({ layers: layer('sand', '<rect id="l" x="1" y="1" width="0" height="9"/>') })),
+      ),
+    ).toEqual(['ZONE_DEGENERATE']);
+  });
+
+  test('a path with several outlines gives several zones and a warning', () => {
+    const sand = layer('sand', '<path id="s" d="M100,20h20v20h-20z M200,20h20v20h-20z"/>');
+    const level = load(hole({ layers: sand }));
+    expect(level.zones.map((z) => z.id)).toEqual(['s', 's']);
+    expect(warningCodes(level)).toEqual(['ZONE_MULTIPLE_OUTLINES']);
+  });
+
+  test('curved zones are flattened too', () => {
+    const level = load(
+      hole({ layers: layer('water', '<ellipse id="e" cx="200" cy="100" rx="40" ry="20"/>') }),
+    );
+    expect(level.zones[0].polygon.length).toBeGreaterThan(12);
+  });
+});
+
+describe('settings and name', () => {
+  test('data-* attributes on the root become par and settings', () => {
+    const level = load(
+      hole({ root: 'data-par="3" data-restitution="0.75" data-roll-decel="40" data-wind="6 45"' }),
+    );
+    expect(level.par).toBe(3);
+    expect(level.settings).toEqual({
+      restitution: 0.75,
+      rollDecel: 40,
+      wind: { speedMps: 6, directionDeg: 45 },
+    });
+  });
+
+  test('wind direction defaults to 0 and 360 means 0', () => {
+    expect(load(hole({ root: 'data-wind="6"' })).settings.wind).toEqual({
+      speedMps: 6,
+      directionDeg: 0,
+    });
+    expect(load(hole({ root: 'data-wind="6 360"' })).settings.wind).toEqual({
+      speedMps: 6,
+      directionDeg: 0,
+    });
+  });
+
+  test.each([
+    ['data-par="0"', 'SETTING_OUT_OF_RANGE', /from 1 to 20 strokes/],
+    ['data-par="21"', 'SETTING_OUT_OF_RANGE', /from 1 to 20/],
+    ['data-par="2.5"', 'SETTING_INVALID', /whole number/],
+    ['data-par="three"', 'SETTING_INVALID', /not a whole number/],
+    ['data-restitution="1.5"', 'SETTING_OUT_OF_RANGE', /from 0 to 1/],
+    ['data-restitution="-0.1"', 'SETTING_OUT_OF_RANGE', /from 0 to 1/],
+    ['data-restitution="NaN"', 'SETTING_INVALID', /not a number/],
+    ['data-roll-decel="0"', 'SETTING_OUT_OF_RANGE', /from 1 to 500 ball radii per second squared/],
+    ['data-roll-decel="1e999"', 'SETTING_OUT_OF_RANGE', /from 1 to 500/],
+    ['data-wind="31"', 'SETTING_OUT_OF_RANGE', /from 0 to 30 m\/s/],
+    ['data-wind="5 400"', 'SETTING_OUT_OF_RANGE', /from 0 to 360 degrees/],
+    ['data-wind="strong"', 'SETTING_INVALID', /speed in m\/s/],
+    ['data-wind="1 2 3"', 'SETTING_INVALID', /speed in m\/s/],
+  ])('%s is %s', (attr, code, message) => {
+    const level = load(hole({ root: attr }));
+    expect(level.errors).toEqual([expect.objectContaining({ code, element: 'svg1' })]);
+    expect(level.errors[0].message).toMatch(message);
+    expect(level.errors[0].message).toMatch(/Fix: /);
+    expect(level.settings).toEqual({});
+  });
+
+  test('unknown data-* attributes are warnings', () => {
+    const level = load(hole({ root: 'data-rolldecel="3"' }));
+    expect(level.ok).toBe(true);
+    expect(level.warnings).toEqual([expect.objectContaining({ code: 'SETTING_UNKNOWN' })]);
+  });
+
+  test('the name comes from <title>, then the Dublin Core title, then the file name', () => {
+    expect(load(hole({ title: '  Windy\n  Corner ' })).name).toBe('Windy Corner');
+    const meta =
+      '<metadata><rdf:RDF xmlns:rdf="http://www.w3.org/1999/02/22-rdf-syntax-ns#" xmlns:cc="http://creativecommons.org/ns#" xmlns:dc="http://purl.org/dc/elements/1.1/"><cc:Work><dc:title>From metadata</dc:title></cc:Work></rdf:RDF></metadata>';
+    expect(load(hole({ title: null, layers: meta })).name).toBe('From metadata');
+    const unnamed = load(hole({ title: null }), { fileName: 'levels/my-hole.svg' });
+    expect(unnamed.name).toBe('my-hole');
+    expect(unnamed.warnings).toEqual([expect.objectContaining({ code: 'NAME_MISSING' })]);
+  });
+
+  test('a very long title is cut with a warning', () => {
+    const level = load(hole({ title: 'x'.repeat(100) }));
+    expect(Array.from(level.name)).toHaveLength(60);
+    expect(warningCodes(level)).toEqual(['NAME_TOO_LONG']);
+  });
+});
+
+describe('documents', () => {
+  test('an mm document with viewBox scaling reports viewBox user units', () => {
+    const level = load(fixture('mm.svg'));
+    expect(level.errors).toEqual([]);
+    expect(level.viewBox).toEqual([0, 0, 200, 100]);
+    expect(level.ball).toEqual({ x: 20, y: 50, r: 2 });
+    expect(level.cup).toEqual({ x: 180, y: 50, r: 3.5 });
+    expect(level.walls[0].segments[0]).toEqual([5, 5, 195, 5]);
+  });
+
+  test('without a viewBox, width and height in absolute units give the page in px', () => {
+    const text = hole({ viewBox: 'x' }).replace('viewBox="x"', 'width="400" height="200px"');
+    expect(load(text).viewBox).toEqual([0, 0, 400, 200]);
+    const mm = hole({ viewBox: 'x' }).replace('viewBox="x"', 'width="100mm" height="50mm"');
+    expect(load(mm).viewBox[2]).toBeCloseTo(377.952756, 5);
+  });
+
+  test.each(['0 0 0 100', '0 0 400', 'a b c d', '0 0 -4 5', '0 0 1e999 5'])(
+    'viewBox="%s" is invalid',
+    (vb) => {
+      expect(errorCodes(load(hole({ viewBox: vb })))).toContain('VIEWBOX_INVALID');
+    },
+  );
+
+  test('no viewBox and no absolute size is an error', () => {
+    const level = load(hole({ viewBox: 'x' }).replace('viewBox="x"', 'width="100%"'));
+    expect(errorCodes(level)).toContain('VIEWBOX_INVALID');
+  });
+
+  test('a transform on the root is ignored with a warning', () => {
+    const level = load(hole({ root: 'transform="scale(2)"' }));
+    expect(level.walls[0].segments[0]).toEqual([10, 10, 390, 10]);
+    expect(warningCodes(level)).toEqual(['ROOT_TRANSFORM_IGNORED']);
+  });
+
+  test('a root that is not SVG is an error', () => {
+    expect(errorCodes(load('<html xmlns="http://www.w3.org/1999/xhtml"/>'))).toEqual(['NOT_SVG']);
+    const noNs = load('<svg viewBox="0 0 1 1"/>');
+    expect(errorCodes(noNs)).toEqual(['NOT_SVG']);
+    expect(noNs.errors[0].message).toMatch(/xmlns="http:\/\/www.w3.org\/2000\/svg"/);
+  });
+});
+
+describe('problems', () => {
+  test('every code is registered with a hint, and every message ends with "Fix: <hint>"', () => {
+    for (const [code, { hint }] of Object.entries(CODES)) {
+      expect(code).toMatch(/^[A-Z][A-Z0-9_]+$/);
+      expect(hint.length).toBeGreaterThan(10);
+    }
+    const level = load(
+      hole({ root: 'data-par="0"', tee: '<rect id="t" x="1" y="1" width="2" height="2"/>' }),
+    );
+    for (const p of [...level.errors, ...level.warnings]) expect(p.message).toMatch(/ Fix: \S/);
+  });
+
+  test('docs/levels.md explains every code', () => {
+    const docs = readFileSync(new URL('../../../docs/levels.md', import.meta.url), 'utf8');
+    const missing = Object.keys(CODES).filter((code) => !docs.includes(`\`${code}\``));
+    expect(missing).toEqual([]);
+  });
+});
