@@ -16,6 +16,15 @@ export const NS = Object.freeze({
   dc: 'http://purl.org/dc/elements/1.1/',
 });
 
+/**
+ * The namespace the browser adapter (xml-dom.js) gives SVG elements instead of
+ * the real one, so that DOMParser builds plain, inert XML elements: a real SVG
+ * element's style attribute is applied on parse, which a page's CSP reports as
+ * a violation for every styled object in the file. The loader and the
+ * sanitizer treat both namespaces as SVG; the sanitizer always writes the real one.
+ */
+export const INERT_SVG_NS = 'urn:x-flagstick:inert-svg';
+
 const ELEMENT_NODE = 1;
 
 /**
@@ -35,7 +44,11 @@ export function childElements(node) {
  * @param {string} [localName]
  */
 export function isSvg(el, localName) {
-  return el.namespaceURI === NS.svg && (localName === undefined || el.localName === localName);
+  const ns = el.namespaceURI;
+  return (
+    (ns === NS.svg || ns === INERT_SVG_NS) &&
+    (localName === undefined || el.localName === localName)
+  );
 }
 
 /**
