@@ -1,8 +1,9 @@
 /**
  * A minimal Prometheus registry: counters (optionally with one label), gauges read when
- * scraped, and histograms, rendered in the text exposition format 0.0.4. Enough for
+ * scraped, histograms and summaries, rendered in the text exposition format 0.0.4. Enough for
  * /metrics without a dependency.
  */
+import { monitorEventLoopDelay } from 'node:perf_hooks';
 
 /** @param {string} value */
 const escape = (value) => value.replace(/\\/g, '\\\\').replace(/\n/g, '\\n').replace(/"/g, '\\"');
@@ -90,6 +91,22 @@ export class Metrics {
     };
   }
 
+  /**
+   * @param {string} name
+   * @param {string} help
+   * @param {number[]} quantiles  e.g. [0.5, 0.99, 1]
+   * @param {(q: number) => number} read  called at each scrape
+   */
+  summary(name, help, quantiles, read) {
+    this.families.push({
+      render: () => {
+        let out = `# HELP ${name} ${help}\n# TYPE ${name} summary\n`;
+        for (const q of quantiles) out += `${name}{quantile="${q}"} ${num(read(q))}\n`;
+        return out;
+      },
+    });
+  }
+
   render() {
     return this.families.map((f) => f.render()).join('');
   }
@@ -143,6 +160,18 @@ export function createServerMetrics(sources) {
     () => process.memoryUsage().rss,
   );
   m.gauge('nodejs_heap_used_bytes', 'V8 heap used in bytes.', () => process.memoryUsage().heapUsed);
+  // Event-loop delay: how late timers fire, i.e. how long any message may wait to be
+  // handled. Percentiles over the current minute (the histogram restarts every 60 s).
+  const loopDelay = monitorEventLoopDelay({ resolution: 10 });
+  loopDelay.enable();
+  setInterval(() => loopDelay.reset(), 60_000).unref();
+  m.summary(
+    'nodejs_eventloop_delay_seconds',
+    'Event-loop delay over the current minute.',
+    [0.5, 0.99, 1],
+    (q) =>
+      loopDelay.count === 0 ? 0 : (q === 1 ? loopDelay.max : loopDelay.percentile(q * 100)) / 1e9,
+  );
   m.gauge('process_cpu_seconds_total', 'User and system CPU time spent in seconds.', () => {
     const { user, system } = process.cpuUsage();
     return (user + system) / 1e6;
