@@ -205,6 +205,8 @@ export class Room {
     if (this.phase !== PHASE.PLAYING && this.hole) {
       player.status = player.statuses[this.holeIndex] ?? null;
       player.strokes = player.scores[this.holeIndex] ?? 0;
+    } else if (this.hole?.timeUp) {
+      this.#timeOut(player); // too late for this hole: it ends when the rolling balls stop
     }
     this.players.set(player.id, player);
     this.tokens.set(token, player);

@@ -275,6 +275,28 @@ describe('Room: a simultaneous game', () => {
     expect(late.last('courseEnd').scoreboard.rows.map((r) => r.total)).toEqual([2, 11]);
   });
 
+  test('a player joining after the hole time ran out waits for the next hole', () => {
+    const { room, conns, clock } = seated(2);
+    room.handle(conns[0], { type: 'configure', holeTimeLimitS: 10 });
+    room.handle(conns[0], { type: 'start' });
+    room.handle(conns[0], FULL);
+    clock.advance(2000 + 9000);
+    room.handle(conns[1], FULL); // still rolling at the deadline
+    clock.advance(1500);
+    const late = fakeConnection();
+    room.join(late, { name: 'late' });
+    expect(late.last('welcome').room.players[2]).toMatchObject({
+      holeStatus: 'timeout',
+      strokes: 10,
+    });
+    clock.advance(500);
+    expect(late.last('holeEnd').results.map((r) => r.status)).toEqual([
+      'holed',
+      'holed',
+      'timeout',
+    ]);
+  });
+
   test('a room whose players all leave goes back to the lobby', () => {
     const { room, conns } = seated(1);
     room.handle(conns[0], { type: 'start' });
