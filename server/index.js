@@ -40,9 +40,10 @@ try {
   const server = await startServer({ config, logger });
   closeServer = server.close;
 } catch (err) {
+  // A busy port, an unreadable DATA_DIR, a broken install: say which, then exit 1.
   logger.fatal(
-    { event: 'listen_failed', err, host: config.host, port: config.port },
-    'cannot listen',
+    { event: 'start_failed', err, host: config.host, port: config.port },
+    `cannot start: ${err instanceof Error ? err.message : String(err)}`,
   );
   process.exit(1);
 }
