@@ -6,7 +6,10 @@
 // vector A = 1/2 e1 x e2 (eq. 3.13) feels
 //   F = 1/2 rho C |v|^2 (A . n_w) n = [1/2 rho C |v| (A . v) / |A|] A      (eq. 3.15)
 // so F is along the normal, vanishes when the wind is parallel to the cloth, and is
-// 1/2 rho C v^2 |A| when it is perpendicular. Output xyz: the force of the face [N].
+// 1/2 rho C v^2 |A| when it is perpendicular. |v| in the bracket is capped at uSpeedCap
+// (shared/flag/wind.js aeroSpeedCap: beyond any wind and flag motion the parameters
+// allow), which keeps the damping the drag adds within the stability bound.
+// Output xyz: the force of the face [N].
 // Twin: facesKernel in shared/flag/cpu.js (same operations, same order).
 precision highp float;
 
@@ -15,6 +18,7 @@ uniform sampler2D uVelocity; // particles: xyz [m/s]
 uniform vec2 uGrid;          // particles: cols, rows
 uniform vec3 uWind;          // wind at the time of this stage [m/s]
 uniform float uAero;         // 1/2 rho C [kg/m^3]
+uniform float uSpeedCap;     // largest relative air speed used [m/s]
 
 vec3 particle(sampler2D field, vec2 cell) {
   return texture2D(field, (cell + 0.5) / uGrid).xyz;
@@ -39,7 +43,7 @@ void main() {
   vec3 v11 = particle(uVelocity, cell + vec2(1.0, 1.0));
 
   vec3 vRel = uWind - (((v00 + v10) + v01) + v11) * 0.25;
-  float speed = sqrt(dot(vRel, vRel));
+  float speed = min(sqrt(dot(vRel, vRel)), uSpeedCap);
   vec3 e10 = p10 - p00;
   vec3 e11 = p11 - p00;
   vec3 e01 = p01 - p00;

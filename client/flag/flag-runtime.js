@@ -8,7 +8,7 @@ import { DataTexture, FloatType, NearestFilter, RGBAFormat } from 'three';
 import { createCpuBackend } from '@shared/flag/cpu-backend.js';
 import { loadFlagShaders } from '@shared/flag/shaders.js';
 import { FlagSimulation } from '@shared/flag/simulation.js';
-import { checkStep, MAX_SUBSTEPS, planFrame } from '@shared/flag/stability.js';
+import { checkStep, MAX_SUBSTEPS, planAutoFrame } from '@shared/flag/stability.js';
 import { createThreeBackend } from './three-backend.js';
 
 /** Loads every flag shader from the server's /shaders/ (the files in shaders/). */
@@ -102,29 +102,16 @@ export class FlagRuntime {
         stable: check.stable,
       };
     }
-    const own = planFrame(this.integrator, this.params, frameDtS);
-    if (own.stable) {
-      return {
-        integrator: this.integrator,
-        substeps: own.substeps,
-        stepS: own.stepS,
-        simulatedS: own.dtS,
-        criticalStepS: own.criticalStepS,
-        slowMotion: own.slowMotion,
-        stable: true,
-      };
-    }
-    const nsv = planFrame('nsv', this.params, frameDtS);
+    const auto = planAutoFrame(this.integrator, this.params, frameDtS);
     return {
-      integrator: 'nsv',
-      substeps: nsv.substeps,
-      stepS: nsv.stepS,
-      simulatedS: nsv.dtS,
-      criticalStepS: own.criticalStepS,
-      slowMotion: nsv.slowMotion,
+      integrator: auto.integrator,
+      substeps: auto.substeps,
+      stepS: auto.stepS,
+      simulatedS: auto.dtS,
+      criticalStepS: auto.criticalStepS,
+      slowMotion: auto.slowMotion,
       stable: true,
-      fallback:
-        'explicit Euler is unstable without damping in every spring group, whatever the step: auto runs NSV',
+      fallback: auto.fallback,
     };
   }
 

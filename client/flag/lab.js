@@ -75,7 +75,8 @@ function settingsFromQuery(query) {
   s.stepMode = pick('step', ['auto', 'fixed'], s.stepMode);
   s.dtMs = num('dtMs', LAB_LIMITS.dtS.min * 1000, LAB_LIMITS.dtS.max * 1000) ?? s.dtMs;
   for (const group of SPRING_GROUPS) {
-    const k = num(`${group}.k`, LAB_LIMITS.stiffnessNPerM.min, LAB_LIMITS.stiffnessNPerM.max);
+    const kLimits = LAB_LIMITS.stiffnessNPerM[group];
+    const k = num(`${group}.k`, kLimits.min, kLimits.max);
     const c = num(`${group}.c`, LAB_LIMITS.dampingNsPerM.min, LAB_LIMITS.dampingNsPerM.max);
     if (k !== null) s.springs[group].stiffnessNPerM = k;
     if (c !== null) s.springs[group].dampingNsPerM = c;
@@ -188,7 +189,7 @@ function readForm(previous) {
   s.stepMode = mode?.value ?? 'auto';
   s.dtMs = readNumber('dtMs', LAB_LIMITS.dtS.min * 1000, LAB_LIMITS.dtS.max * 1000, s.dtMs);
   for (const group of SPRING_GROUPS) {
-    const k = LAB_LIMITS.stiffnessNPerM;
+    const k = LAB_LIMITS.stiffnessNPerM[group];
     const c = LAB_LIMITS.dampingNsPerM;
     s.springs[group].stiffnessNPerM = readNumber(
       `${group}.k`,

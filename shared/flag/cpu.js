@@ -10,13 +10,16 @@
  * No kernel allocates; module-level scratch holds the running sums.
  */
 
-const fround = Math.fround;
+// Captured once: a global lookup of `Math` per call is slow in some hosts (Jest's vm
+// contexts make it a hundred times slower than a local binding).
+const { fround, sqrt, max, min } = Math;
 
 /**
  * @typedef {object} KernelUniforms
  * @property {number[]} uGrid        cols, rows
  * @property {number[]} [uWind]      faces: wind at the stage time [m/s]
  * @property {number} [uAero]        faces: 1/2 rho C [kg/m^3]
+ * @property {number} [uSpeedCap]    faces: largest relative air speed used [m/s]
  * @property {number[]} [uRest]      accel: dx, dy, diagonal [m]
  * @property {number[]} [uStructural] accel: stiffness [N/m], damping [N s/m]
  * @property {number[]} [uShear]
@@ -29,7 +32,8 @@ const fround = Math.fround;
 
 /**
  * Wind force on every face (cloth-faces.frag; eqs. 3.13-3.15 with the relative air
- * velocity). Output: (cols - 1) x (rows - 1) texels, xyz [N].
+ * velocity, its speed capped at uSpeedCap, wind.js aeroSpeedCap). Output:
+ * (cols - 1) x (rows - 1) texels, xyz [N].
  * @param {Float32Array} out
  * @param {Float32Array} pos
  * @param {Float32Array} vel
@@ -43,6 +47,7 @@ export function facesKernel(out, pos, vel, u) {
   const wy = fround(wind[1]);
   const wz = fround(wind[2]);
   const aero = fround(/** @type {number} */ (u.uAero));
+  const speedCap = fround(/** @type {number} */ (u.uSpeedCap));
   const faceCols = cols - 1;
   for (let fj = 0; fj < rows - 1; fj += 1) {
     for (let fi = 0; fi < faceCols; fi += 1) {
@@ -53,7 +58,7 @@ export function facesKernel(out, pos, vel, u) {
       const rx = wx - (vel[o00] + vel[o10] + vel[o01] + vel[o11]) * 0.25;
       const ry = wy - (vel[o00 + 1] + vel[o10 + 1] + vel[o01 + 1] + vel[o11 + 1]) * 0.25;
       const rz = wz - (vel[o00 + 2] + vel[o10 + 2] + vel[o01 + 2] + vel[o11 + 2]) * 0.25;
-      const speed = Math.sqrt(rx * rx + ry * ry + rz * rz);
+      const speed = min(sqrt(rx * rx + ry * ry + rz * rz), speedCap);
       const ax = pos[o10] - pos[o00];
       const ay = pos[o10 + 1] - pos[o00 + 1];
       const az = pos[o10 + 2] - pos[o00 + 2];
@@ -89,7 +94,7 @@ export function facesKernel(out, pos, vel, u) {
  * @param {number} speed @param {number} aero
  */
 function triangleScale(ax, ay, az, rx, ry, rz, speed, aero) {
-  const area = Math.sqrt(ax * ax + ay * ay + az * az);
+  const area = sqrt(ax * ax + ay * ay + az * az);
   if (area === 0) return 0;
   return (aero * speed * (ax * rx + ay * ry + az * rz)) / area;
 }
@@ -111,7 +116,7 @@ function addSpring(pos, vel, o1, i2, j2, cols, rows, restLength, stiffness, damp
   const dx = pos[o2] - pos[o1];
   const dy = pos[o2 + 1] - pos[o1 + 1];
   const dz = pos[o2 + 2] - pos[o1 + 2];
-  const len = Math.sqrt(dx * dx + dy * dy + dz * dz);
+  const len = sqrt(dx * dx + dy * dy + dz * dz);
   if (len === 0) return;
   const nx = dx / len;
   const ny = dy / len;
@@ -256,11 +261,11 @@ export function normalsKernel(out, pos, u) {
   const cols = u.uGrid[0];
   const rows = u.uGrid[1];
   for (let j = 0; j < rows; j += 1) {
-    const jUp = 4 * Math.max(j - 1, 0) * cols;
-    const jDown = 4 * Math.min(j + 1, rows - 1) * cols;
+    const jUp = 4 * max(j - 1, 0) * cols;
+    const jDown = 4 * min(j + 1, rows - 1) * cols;
     for (let i = 0; i < cols; i += 1) {
-      const left = 4 * (j * cols + Math.max(i - 1, 0));
-      const right = 4 * (j * cols + Math.min(i + 1, cols - 1));
+      const left = 4 * (j * cols + max(i - 1, 0));
+      const right = 4 * (j * cols + min(i + 1, cols - 1));
       const up = jUp + 4 * i;
       const down = jDown + 4 * i;
       const ax = pos[right] - pos[left];
@@ -272,7 +277,7 @@ export function normalsKernel(out, pos, u) {
       const nx = ay * bz - az * by;
       const ny = az * bx - ax * bz;
       const nz = ax * by - ay * bx;
-      const len = Math.sqrt(nx * nx + ny * ny + nz * nz);
+      const len = sqrt(nx * nx + ny * ny + nz * nz);
       const o = 4 * (j * cols + i);
       if (len > 0) {
         out[o] = nx / len;

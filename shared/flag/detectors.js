@@ -1,13 +1,22 @@
 /**
  * Detectors for a simulation that has gone wrong, run on a state read back from any
  * backend: a non-finite number anywhere (the end of every explosion), and strain, the
- * largest |l / l0 - 1| over all springs (the start of one: a stable flag stretches a
- * few per cent, an unstable one much more long before it overflows).
+ * largest |l / l0 - 1| over all springs (the start of one: a flag in a fair wind
+ * stretches a few per cent, an unstable one without bound, well before it overflows).
  */
 import { restLengths, SPRING_OFFSETS } from './grid.js';
 
-/** Strain beyond which a flag is taken to have blown up: a spring at twice its length. */
-export const BLOW_UP_STRAIN = 1;
+// Local bindings for the loops (a global lookup per call is slow in some hosts).
+const { sqrt, abs } = Math;
+const { isFinite, isNaN } = Number;
+
+/**
+ * Strain beyond which a flag is taken to have blown up: a spring at five times its rest
+ * length. Real stretch stays well below it even at the lab's extremes (a flag hung from
+ * one corner in 37 m/s gusts reaches about 3, with any step size), while an unstable
+ * integrator grows exponentially and crosses it a few steps before it overflows.
+ */
+export const BLOW_UP_STRAIN = 4;
 
 /**
  * Index of the first non-finite float (NaN or +-Infinity), or -1.
@@ -15,7 +24,7 @@ export const BLOW_UP_STRAIN = 1;
  */
 export function firstNonFinite(values) {
   for (let k = 0; k < values.length; k += 1) {
-    if (!Number.isFinite(values[k])) return k;
+    if (!isFinite(values[k])) return k;
   }
   return -1;
 }
@@ -39,13 +48,13 @@ export function maxStrain(position, params) {
       for (let i = 0; i + di < cols; i += 1) {
         const o1 = 4 * (j * cols + i);
         const o2 = 4 * (j2 * cols + i + di);
-        const len = Math.sqrt(
+        const len = sqrt(
           (position[o2] - position[o1]) ** 2 +
             (position[o2 + 1] - position[o1 + 1]) ** 2 +
             (position[o2 + 2] - position[o1 + 2]) ** 2,
         );
-        const strain = Math.abs(len / l0 - 1);
-        if (Number.isNaN(strain)) return { strain: NaN, i, j, group };
+        const strain = abs(len / l0 - 1);
+        if (isNaN(strain)) return { strain: NaN, i, j, group };
         if (strain > worst.strain) worst = { strain, i, j, group };
       }
     }

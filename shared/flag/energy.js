@@ -6,6 +6,8 @@
  */
 import { restLengths, SPRING_OFFSETS } from './grid.js';
 
+const { sqrt } = Math; // a local binding for the loop
+
 /**
  * @param {Float32Array} position  grid.js layout (w: inverse mass)
  * @param {Float32Array} velocity
@@ -36,7 +38,7 @@ export function mechanicalEnergy(position, velocity, params) {
       for (let i = 0; i + di < cols; i += 1) {
         const o1 = 4 * (j * cols + i);
         const o2 = 4 * (j2 * cols + i + di);
-        const len = Math.sqrt(
+        const len = sqrt(
           (position[o2] - position[o1]) ** 2 +
             (position[o2 + 1] - position[o1 + 1]) ** 2 +
             (position[o2 + 2] - position[o1 + 2]) ** 2,

@@ -92,7 +92,13 @@ export const DEFAULT_PARAMS = Object.freeze({
 export const LAB_LIMITS = Object.freeze({
   cols: { min: 4, max: 128 },
   rows: { min: 4, max: 128 },
-  stiffnessNPerM: { min: 0, max: 4000 },
+  // Below 100 N/m a structural grid cannot hold the strongest gusts (37 m/s): it
+  // stretches to several times its size, which no step size cures.
+  stiffnessNPerM: {
+    structural: { min: 100, max: 4000 },
+    shear: { min: 0, max: 4000 },
+    bend: { min: 0, max: 4000 },
+  },
   dampingNsPerM: { min: 0, max: 1 },
   windSpeedMPerS: { min: 0, max: 25 },
   gust: { min: 0, max: 1 },

@@ -8,6 +8,7 @@
  * One evaluation of the model (f of eq. 3.16) is two passes: `faces` (the wind force of
  * every face) then `accel` (springs, dampers, the faces' shares, gravity, drag).
  */
+import { aeroSpeedCap } from './wind.js';
 
 /** Shader file of each kernel; all of them use shaders/quad.vert. */
 export const KERNEL_SHADERS = Object.freeze({
@@ -142,5 +143,6 @@ export function sceneUniforms(params, rest) {
     uAirDamping: params.airDampingPerS,
     // Eq. 3.15's constants merged into one, as the seed does: 1/2 rho C.
     uAero: 0.5 * params.airDensityKgPerM3 * params.dragCoefficient,
+    uSpeedCap: aeroSpeedCap(params),
   };
 }

@@ -27,7 +27,7 @@
  */
 import { particleMassKg, restLengths, SPRING_OFFSETS } from './grid.js';
 import { SPRING_GROUPS } from './params.js';
-import { maxWindSpeed } from './wind.js';
+import { aeroSpeedCap } from './wind.js';
 
 /**
  * Fraction of the critical step that `auto` uses: the margin covers the geometric
@@ -125,6 +125,7 @@ export const CRITICAL_STEP = {
  * @param {'stiffnessNPerM' | 'dampingNsPerM'} field
  */
 function latticeMaximum(params, field) {
+  const { cos, sqrt, min, max, PI } = Math; // local bindings for the scan
   const [dx, dy] = restLengths(params);
   const springs = SPRING_OFFSETS.map(({ group, di, dj }) => {
     const x = di * dx;
@@ -146,12 +147,12 @@ function latticeMaximum(params, field) {
     let b = 0;
     let d = 0;
     for (const s of springs) {
-      const weight = 2 * s.c * (1 - Math.cos(qx * s.di + qy * s.dj));
+      const weight = 2 * s.c * (1 - cos(qx * s.di + qy * s.dj));
       a += weight * s.xx;
       b += weight * s.xy;
       d += weight * s.yy;
     }
-    return (a + d) / 2 + Math.sqrt(((a - d) / 2) ** 2 + b * b);
+    return (a + d) / 2 + sqrt(((a - d) / 2) ** 2 + b * b);
   };
   // D(q) is even and 2 pi periodic, and the lattice is symmetric under j -> -j, so
   // q in [0, pi]^2 covers every wave; a coarse scan then a fine one around the best.
@@ -161,39 +162,61 @@ function latticeMaximum(params, field) {
   let bestY = 0;
   for (let a = 0; a <= n; a += 1) {
     for (let b = 0; b <= n; b += 1) {
-      const value = top((Math.PI * a) / n, (Math.PI * b) / n);
+      const value = top((PI * a) / n, (PI * b) / n);
       if (value > best) [best, bestX, bestY] = [value, a, b];
     }
   }
-  const step = Math.PI / n;
+  const step = PI / n;
   for (let a = -10; a <= 10; a += 1) {
     for (let b = -10; b <= 10; b += 1) {
-      const qx = Math.min(Math.PI, Math.max(0, bestX * step + (a * step) / 10));
-      const qy = Math.min(Math.PI, Math.max(0, bestY * step + (b * step) / 10));
-      best = Math.max(best, top(qx, qy));
+      const qx = min(PI, max(0, bestX * step + (a * step) / 10));
+      const qy = min(PI, max(0, bestY * step + (b * step) / 10));
+      best = max(best, top(qx, qy));
     }
   }
   return best;
 }
 
+/** @type {WeakMap<object, ReturnType<typeof computeModalEstimates>>} */
+const estimates = new WeakMap();
+
 /**
- * The modal estimates that bound every integrator's step on this flag.
+ * The modal estimates that bound every integrator's step on this flag, computed once
+ * per parameters object (the lab plans every frame).
  * @param {import('./params.js').FlagParams} params
- * @returns {{ omegaMax: number, gammaMax: number, gammaSprings: number, gammaAir: number, gammaAero: number, minDampingRatioS: number }}
- *   omegaMax [rad/s]; gamma* [1/s]; minDampingRatioS = min over stiff groups of c/k [s]
  */
 export function modalEstimates(params) {
+  let found = estimates.get(params);
+  if (!found) {
+    found = computeModalEstimates(params);
+    estimates.set(params, found);
+  }
+  return found;
+}
+
+/**
+ * @param {import('./params.js').FlagParams} params
+ * @returns {{ omegaMax: number, omegaAero: number, gammaMax: number, gammaSprings: number, gammaAir: number, gammaAero: number, minDampingRatioS: number }}
+ *   omegaMax [rad/s]; gamma* [1/s]; minDampingRatioS = min over stiff groups of c/k [s]
+ */
+function computeModalEstimates(params) {
   const mass = particleMassKg(params);
-  const omegaMax = Math.sqrt(latticeMaximum(params, 'stiffnessNPerM') / mass);
   const gammaSprings = latticeMaximum(params, 'dampingNsPerM') / mass;
   // Relative wind v on a face of area A: the normal force 1/2 rho C |v| (A . v) has
   // derivative up to rho C |v| A per unit of face velocity; a particle carries a quarter
   // of four faces and a quarter of their velocity, so on a smooth mode its damping rate
-  // is rho C |v| A / m. |v| allows the flag to move at half the wind speed plus 1 m/s.
+  // is rho C |v| A / m, with |v| at most the kernel's cap (wind.js aeroSpeedCap).
+  // The same force turns with the face: a corner moved by dx tilts its faces by about
+  // dx / l, so the wind adds a stiffness of up to 4 (1/2 rho C v^2 A) / l per particle
+  // (four faces, a quarter of each, four corners each), which matters for soft cloth in
+  // a strong wind.
   const [dx, dy] = restLengths(params);
-  const relativeSpeed = 1.5 * maxWindSpeed(params) + 1;
-  const gammaAero =
-    (params.airDensityKgPerM3 * params.dragCoefficient * relativeSpeed * dx * dy) / mass;
+  const area = dx * dy;
+  const speedCap = aeroSpeedCap(params);
+  const rhoC = params.airDensityKgPerM3 * params.dragCoefficient;
+  const gammaAero = (rhoC * speedCap * area) / mass;
+  const omegaAero2 = (2 * rhoC * speedCap * speedCap * area) / (Math.min(dx, dy) * mass);
+  const omegaMax = Math.sqrt(latticeMaximum(params, 'stiffnessNPerM') / mass + omegaAero2);
   const gammaAir = params.airDampingPerS;
   let minDampingRatioS = Infinity;
   for (const group of SPRING_GROUPS) {
@@ -203,6 +226,7 @@ export function modalEstimates(params) {
   }
   return {
     omegaMax,
+    omegaAero: Math.sqrt(omegaAero2),
     gammaMax: gammaSprings + gammaAir + gammaAero,
     gammaSprings,
     gammaAir,
@@ -274,6 +298,28 @@ export function planFrame(integrator, params, frameDtS, { maxSubsteps = MAX_SUBS
     criticalStepS,
     stable: true,
     slowMotion: true,
+  };
+}
+
+/**
+ * `auto` mode for one frame: the chosen integrator with planFrame's substeps, unless
+ * no step can make it stable (explicit Euler with an undamped spring group); then the
+ * frame runs symplectic Euler instead and says why, so the flag never explodes.
+ * @param {'euler' | 'nsv' | 'rk4'} integrator
+ * @param {import('./params.js').FlagParams} params
+ * @param {number} frameDtS
+ * @param {{ maxSubsteps?: number }} [options]
+ */
+export function planAutoFrame(integrator, params, frameDtS, options) {
+  const own = planFrame(integrator, params, frameDtS, options);
+  if (own.stable) return { ...own, integrator, fallback: '' };
+  const nsv = planFrame('nsv', params, frameDtS, options);
+  return {
+    ...nsv,
+    criticalStepS: own.criticalStepS,
+    integrator: /** @type {'euler' | 'nsv' | 'rk4'} */ ('nsv'),
+    fallback:
+      'explicit Euler is unstable without damping in every spring group, whatever the step: auto runs NSV',
   };
 }
 

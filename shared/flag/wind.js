@@ -4,9 +4,13 @@
  * Gusts are seeded value noise in time (a hash of the integer lattice, smoothly
  * interpolated), so equal seeds give equal runs on every backend: the wind vector is
  * computed here once per stage and handed to the face kernel as a uniform. Three
- * independent channels vary the speed (by up to +-gust), the heading about the vertical
- * (by up to +-0.6 gust rad) and add an updraft (up to +-0.2 gust of the speed).
+ * independent channels vary the speed (by up to +-gust/2, so a gust of 1 peaks at 1.5
+ * times the mean, a strong real gust factor), the heading about the vertical (by up to
+ * +-0.6 gust rad) and add an updraft (up to +-0.2 gust of the speed).
  */
+
+/** Largest relative speed change of a gust of strength 1. */
+const GUST_SPEED_SWING = 0.5;
 
 /**
  * A 32-bit integer hash (Chris Wellons' lowbias32), mapped to [-1, 1].
@@ -59,7 +63,7 @@ export function windAt({ windMPerS, gust, gustPeriodS, gustSeed }, tS, out = [0,
     return out;
   }
   const x = tS / gustPeriodS;
-  const speedFactor = Math.max(0, 1 + gust * gustNoise(gustSeed * 3 + 1, x));
+  const speedFactor = 1 + GUST_SPEED_SWING * gust * gustNoise(gustSeed * 3 + 1, x);
   const heading = 0.6 * gust * gustNoise(gustSeed * 3 + 2, x);
   const updraft = 0.2 * gust * gustNoise(gustSeed * 3 + 3, x);
   const c = Math.cos(heading);
@@ -78,5 +82,18 @@ export function windAt({ windMPerS, gust, gustPeriodS, gustSeed }, tS, out = [0,
  */
 export function maxWindSpeed({ windMPerS, gust }) {
   const speed = Math.sqrt(windMPerS[0] ** 2 + windMPerS[1] ** 2 + windMPerS[2] ** 2);
-  return speed * Math.sqrt((1 + gust) ** 2 + (0.2 * gust) ** 2);
+  return speed * Math.sqrt((1 + GUST_SPEED_SWING * gust) ** 2 + (0.2 * gust) ** 2);
+}
+
+/**
+ * The largest relative air speed the face kernel uses [m/s] (uSpeedCap). The drag of
+ * eq. 3.15 grows with |v|, and with it the damping rate an explicit step must resolve;
+ * a corner whipping faster than any wind and flag motion the parameters allow would
+ * otherwise outrun the stability bound. Capping |v| there (the wind's top speed 1.5
+ * times over plus 5 m/s of flag motion) keeps the bound an upper bound and changes
+ * nothing below it.
+ * @param {{ windMPerS: number[], gust: number }} params
+ */
+export function aeroSpeedCap(params) {
+  return 1.5 * maxWindSpeed(params) + 5;
 }
