@@ -135,6 +135,32 @@ export function cellAt(grid, x, y) {
 }
 
 /**
+ * A path query, one Float64Array(QUERY_LENGTH) per world (scratch): the straight piece of
+ * path p + u s, 0 <= s <= sMax (|u| = 1), that the swept solver asks about, and the slots its
+ * helpers read and write. Doubles travel through it rather than through arguments and return
+ * values so that no call in a step allocates, in any engine (V8 boxes a double that crosses
+ * a call it does not inline).
+ *   Q_PX Q_PY  start of the path     Q_UX Q_UY  unit direction     Q_SMAX  length queried
+ *   Q_SPEED    speed at the start, units/s   Q_DECEL  deceleration on it, units/s^2
+ *   Q_RESULT   a distance written back by the helper asked
+ *   Q_LIMIT    the distance a time-of-impact test looks up to; Q_TOI its answer
+ *   Q_AT_X Q_AT_Y  a point asked about (zone membership)
+ */
+export const Q_PX = 0;
+export const Q_PY = 1;
+export const Q_UX = 2;
+export const Q_UY = 3;
+export const Q_SMAX = 4;
+export const Q_SPEED = 5;
+export const Q_DECEL = 6;
+export const Q_RESULT = 7;
+export const Q_LIMIT = 8;
+export const Q_TOI = 9;
+export const Q_AT_X = 10;
+export const Q_AT_Y = 11;
+export const QUERY_LENGTH = 12;
+
+/**
  * Ray walk state, one Float64Array(RAY_STRIDE) per walker (preallocated by the world):
  *   0 ix  1 iy  2 stepX  3 stepY   current cell and walk direction
  *   4 tMaxX  5 tMaxY               ray parameter at the next x / y cell boundary
@@ -148,18 +174,19 @@ export function cellAt(grid, x, y) {
 export const RAY_STRIDE = 13;
 
 /**
- * Starts a walk along p + u s, 0 <= s <= sMax (|u| = 1).
+ * Starts a walk along the query's path p + u s, 0 <= s <= sMax.
  * @param {Grid} grid
  * @param {Float64Array} it
- * @param {number} px
- * @param {number} py
- * @param {number} ux
- * @param {number} uy
- * @param {number} sMax
+ * @param {Float64Array} q  path query (Q_PX .. Q_SMAX)
  */
-export function rayBegin(grid, it, px, py, ux, uy, sMax) {
+export function rayBegin(grid, it, q) {
   it[12] = 1;
   if (grid.nx === 0) return;
+  const px = q[Q_PX];
+  const py = q[Q_PY];
+  const ux = q[Q_UX];
+  const uy = q[Q_UY];
+  const sMax = q[Q_SMAX];
   const x1 = grid.x0 + grid.nx * grid.h;
   const y1 = grid.y0 + grid.ny * grid.h;
   // Clip [0, sMax] to the grid's box (slab method).
@@ -180,26 +207,38 @@ export function rayBegin(grid, it, px, py, ux, uy, sMax) {
     t1 = Math.min(t1, Math.max(ta, tb));
   } else if (py < grid.y0 || py >= y1) return;
   if (!(t0 <= t1)) return;
-  const ix = clampIndex(Math.floor((px + ux * t0 - grid.x0) * grid.invH), grid.nx);
-  const iy = clampIndex(Math.floor((py + uy * t0 - grid.y0) * grid.invH), grid.ny);
+  // Math.min/max keep these doubles throughout (no mixed integer/double values to box).
+  const ix = Math.min(grid.nx - 1, Math.max(0, Math.floor((px + ux * t0 - grid.x0) * grid.invH)));
+  const iy = Math.min(grid.ny - 1, Math.max(0, Math.floor((py + uy * t0 - grid.y0) * grid.invH)));
   it[0] = ix;
   it[1] = iy;
-  it[2] = ux > 0 ? 1 : ux < 0 ? -1 : 0;
-  it[3] = uy > 0 ? 1 : uy < 0 ? -1 : 0;
-  it[4] =
-    ux > 0
-      ? (grid.x0 + (ix + 1) * grid.h - px) / ux
-      : ux < 0
-        ? (grid.x0 + ix * grid.h - px) / ux
-        : Infinity;
-  it[5] =
-    uy > 0
-      ? (grid.y0 + (iy + 1) * grid.h - py) / uy
-      : uy < 0
-        ? (grid.y0 + iy * grid.h - py) / uy
-        : Infinity;
-  it[6] = ux !== 0 ? grid.h / Math.abs(ux) : Infinity;
-  it[7] = uy !== 0 ? grid.h / Math.abs(uy) : Infinity;
+  // Axis by axis: the step, the parameter of the next boundary and the parameter per cell
+  // (Infinity along an axis the ray does not move on). Written as plain stores: V8 boxes a
+  // `cond ? double : Infinity` expression, which would allocate on every query.
+  it[2] = 0;
+  it[4] = Infinity;
+  it[6] = Infinity;
+  if (ux > 0) {
+    it[2] = 1;
+    it[4] = (grid.x0 + (ix + 1) * grid.h - px) / ux;
+    it[6] = grid.h / ux;
+  } else if (ux < 0) {
+    it[2] = -1;
+    it[4] = (grid.x0 + ix * grid.h - px) / ux;
+    it[6] = -grid.h / ux;
+  }
+  it[3] = 0;
+  it[5] = Infinity;
+  it[7] = Infinity;
+  if (uy > 0) {
+    it[3] = 1;
+    it[5] = (grid.y0 + (iy + 1) * grid.h - py) / uy;
+    it[7] = grid.h / uy;
+  } else if (uy < 0) {
+    it[3] = -1;
+    it[5] = (grid.y0 + iy * grid.h - py) / uy;
+    it[7] = -grid.h / uy;
+  }
   it[8] = t1;
   it[9] = t0;
   it[12] = 0;

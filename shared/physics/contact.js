@@ -18,27 +18,28 @@
 import { cellAt } from './broadphase.js';
 import { capNormalValid, faceTouchSide } from './capsule.js';
 import { SEG_STRIDE } from './geometry.js';
+import { X, Y } from './state.js';
 import { DIR_TOL } from './tolerance.js';
 
 /** At most this many touching features take part in one impact (the rest are ignored). */
 export const MAX_TOUCHING = 16;
 
 /**
- * Collects the unit normals of every feature touching the ball at (px, py) into `out`
- * (2 doubles each), starting with the feature that was hit, whose normal the caller gives.
- * Feature ids: face of segment i is i; circle of vertex v is segCount + v.
+ * Collects into the world's scratch.normals (2 doubles each) the unit normals of every
+ * feature touching the ball at its position, starting with the feature just hit (scratch
+ * hitFeature and hitNormal, from the solver's query). Feature ids: face of segment i is i;
+ * circle of vertex v is segCount + v.
  * @param {import('./world.js').World} w
- * @param {number} px
- * @param {number} py
- * @param {number} hitFeature
- * @param {number} hitNx
- * @param {number} hitNy
- * @param {Float64Array} out
+ * @param {Float64Array} st  ball state (state.js)
  * @returns {number} the number of normals written
  */
-export function gatherTouching(w, px, py, hitFeature, hitNx, hitNy, out) {
-  out[0] = hitNx;
-  out[1] = hitNy;
+export function gatherTouching(w, st) {
+  const out = w.scratch.normals;
+  const px = st[X];
+  const py = st[Y];
+  const hitFeature = w.scratch.hitFeature;
+  out[0] = w.scratch.hitNormal[0];
+  out[1] = w.scratch.hitNormal[1];
   let count = 1;
   const cell = cellAt(w.wallGrid, px, py);
   if (cell < 0) return count;
@@ -68,26 +69,26 @@ export function gatherTouching(w, px, py, hitFeature, hitNx, hitNy, out) {
       const my = py - vertXY[2 * v + 1];
       const dist = Math.sqrt(mx * mx + my * my);
       if (dist > reach || dist === 0) continue;
-      const nx = mx / dist;
-      const ny = my / dist;
-      if (!capNormalValid(w.walls, v, nx, ny, w.coneTol)) continue;
-      out[2 * count] = nx;
-      out[2 * count + 1] = ny;
-      count++;
+      out[2 * count] = mx / dist;
+      out[2 * count + 1] = my / dist;
+      if (capNormalValid(w, v, out, count)) count++;
     }
   }
   return count;
 }
 
+/** Stamps stay below 2^30 so they remain small integers (no boxing) in every engine. */
+const STAMP_LIMIT = 0x3fffffff;
+
 /**
- * A fresh stamp for the world's visited-marks (segments, vertices, zone edges); resets the marks when the
- * 32-bit counter wraps, so a stale mark can never equal a live stamp.
+ * A fresh stamp for the world's visited-marks (segments, vertices, zone edges); clears the
+ * marks when the counter reaches STAMP_LIMIT, so a stale mark can never equal a live stamp.
  * @param {import('./world.js').World} w
  */
 export function nextStamp(w) {
   const s = w.scratch;
-  s.stamp = (s.stamp + 1) >>> 0;
-  if (s.stamp === 0) {
+  s.stamp++;
+  if (s.stamp >= STAMP_LIMIT) {
     s.segStamp.fill(0);
     s.vertStamp.fill(0);
     s.edgeStamp.fill(0);
@@ -97,17 +98,20 @@ export function nextStamp(w) {
 }
 
 /**
- * The impact law above, for a ball moving along the unit direction (ux, uy) at speed s.
- * Writes the new direction and the factor on the speed into out[0..2]: the new speed is
- * s * out[2] (out[2] is exactly 1 for k = 1, so elastic bounces keep the speed bit-exact).
+ * The impact law above, for a ball moving along a unit direction at some speed s.
+ * In: io[0], io[1] the direction, io[2] the restitution k in [0, 1]. Out: io[0], io[1] the
+ * new direction, io[2] the factor on the speed: the new speed is s * io[2] (exactly 1 for
+ * k = 1, so elastic bounces keep the speed bit-exact). Doubles go in and out through io so
+ * that the call allocates nothing (state.js).
  * @param {Float64Array} normals  unit normals, 2 doubles each
  * @param {number} count
- * @param {number} ux
- * @param {number} uy
- * @param {number} k  restitution in [0, 1]
- * @param {Float64Array} out
+ * @param {Float64Array} io
  */
-export function resolveImpact(normals, count, ux, uy, k, out) {
+export function resolveImpact(normals, count, io) {
+  const ux = io[0];
+  const uy = io[1];
+  const k = io[2];
+  const out = io;
   let cx = ux;
   let cy = uy;
   if (!admissible(normals, count, ux, uy)) {

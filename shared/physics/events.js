@@ -16,7 +16,22 @@
  * - Bounds: leaving the rectangle (the centre strictly outside it) ends the shot; the exit
  *   point is where the path meets the rectangle.
  */
-import { buildGrid, cellAt, rayBegin, rayNext } from './broadphase.js';
+import {
+  buildGrid,
+  cellAt,
+  Q_AT_X,
+  Q_AT_Y,
+  Q_DECEL,
+  Q_PX,
+  Q_PY,
+  Q_RESULT,
+  Q_SMAX,
+  Q_SPEED,
+  Q_UX,
+  Q_UY,
+  rayBegin,
+  rayNext,
+} from './broadphase.js';
 
 export const ZONE_SAND = 1;
 export const ZONE_WATER = 2;
@@ -97,13 +112,15 @@ export function insideZone(zg, z, x, y) {
 }
 
 /**
- * Which zones contain (x, y): returns ZONE_WATER if any water zone does, else ZONE_SAND if
- * any sand zone does, else 0 (water ends the shot, so it wins where zones overlap).
+ * Which zones contain the point (q[Q_AT_X], q[Q_AT_Y]): returns ZONE_WATER if any water zone
+ * does, else ZONE_SAND if any sand zone does, else 0 (water ends the shot, so it wins where
+ * zones overlap).
  * @param {ZoneGeometry} zg
- * @param {number} x
- * @param {number} y
+ * @param {Float64Array} q  path query (broadphase.js)
  */
-export function zoneAt(zg, x, y) {
+export function zoneAt(zg, q) {
+  const x = q[Q_AT_X];
+  const y = q[Q_AT_Y];
   let found = 0;
   for (let z = 0; z < zg.count; z++) {
     if (insideZone(zg, z, x, y)) {
@@ -115,7 +132,7 @@ export function zoneAt(zg, x, y) {
 }
 
 /**
- * Zone edges crossed by the path p + u s, 0 <= s <= sMax. Writes into out:
+ * Zone edges crossed by the query's path p + u s, 0 <= s <= sMax. Writes into out:
  *   out[0]  the nearest crossing beyond tolLen (Infinity if none within sMax)
  *   out[1]  1 if some edge is crossed within tolLen of p (the path starts on an edge)
  * An edge (A, B) is crossed at s where p + u s = A + l (B - A): with e = B - A and q = A - p,
@@ -125,20 +142,22 @@ export function zoneAt(zg, x, y) {
  * @param {Float64Array} it  ray walk state (broadphase.js)
  * @param {Uint32Array} edgeStamp
  * @param {number} stamp
- * @param {number} tolLen
- * @param {number} px
- * @param {number} py
- * @param {number} ux
- * @param {number} uy
- * @param {number} sMax
+ * @param {{ tolLen: number }} w  the world (for its length tolerance)
+ * @param {Float64Array} q  path query (broadphase.js)
  * @param {Float64Array} out
  */
-export function zoneCrossings(zg, it, edgeStamp, stamp, tolLen, px, py, ux, uy, sMax, out) {
+export function zoneCrossings(zg, it, edgeStamp, stamp, w, q, out) {
+  const tolLen = w.tolLen;
   let first = Infinity;
   let onEdge = 0;
   const grid = zg.grid;
   const edge = zg.edge;
-  rayBegin(grid, it, px, py, ux, uy, sMax);
+  const px = q[Q_PX];
+  const py = q[Q_PY];
+  const ux = q[Q_UX];
+  const uy = q[Q_UY];
+  const sMax = q[Q_SMAX];
+  rayBegin(grid, it, q);
   let cell;
   while ((cell = rayNext(grid, it)) >= 0) {
     if (it[10] > first) break;
@@ -192,50 +211,61 @@ export function nearZoneEdge(zg, tolLen, x, y) {
 }
 
 /**
- * Distance along p + u s at which the ball is holed, or Infinity: see the cup rule above.
- * The chord uses the miss distance h = |m x u| (m = p - cup), as the vertex circles do.
- * @param {import('./definition.js').Cup} cup
- * @param {number} captureSpeed
- * @param {number} px
- * @param {number} py
- * @param {number} ux
- * @param {number} uy
- * @param {number} s0  speed at p, units/s
- * @param {number} a  deceleration on this piece, units/s^2
+ * Distance along the query's path at which the ball is holed, or Infinity, into
+ * q[Q_RESULT]: see the cup rule above. Reads the speed and deceleration of the piece from
+ * q[Q_SPEED] and q[Q_DECEL]. The chord uses the miss distance h = |m x u| (m = p - cup), as
+ * the vertex circles do.
+ * @param {{ cup: import('./definition.js').Cup | null, captureSpeed: number }} w  the world
+ * @param {Float64Array} q  path query (broadphase.js)
  */
-export function cupDistance(cup, captureSpeed, px, py, ux, uy, s0, a) {
-  const mx = px - cup.x;
-  const my = py - cup.y;
+export function cupDistance(w, q) {
+  q[Q_RESULT] = Infinity;
+  const cup = w.cup;
+  if (cup === null) return;
+  const captureSpeed = w.captureSpeed;
+  const ux = q[Q_UX];
+  const uy = q[Q_UY];
+  const mx = q[Q_PX] - cup.x;
+  const my = q[Q_PY] - cup.y;
   const h = Math.abs(mx * uy - my * ux);
-  if (h > cup.r) return Infinity;
+  if (h > cup.r) return;
   const mu = mx * ux + my * uy;
   const half = Math.sqrt((cup.r - h) * (cup.r + h));
   const sOut = half - mu;
-  if (sOut < 0) return Infinity;
+  if (sOut < 0) return;
   let s = -mu - half;
   if (s < 0) s = 0;
+  const s0 = q[Q_SPEED];
+  const a = q[Q_DECEL];
   if (s0 > captureSpeed) {
-    if (!(a > 0)) return Infinity;
+    if (!(a > 0)) return;
     const sCapture = (s0 * s0 - captureSpeed * captureSpeed) / (2 * a);
     if (sCapture > s) s = sCapture;
   }
-  return s <= sOut ? s : Infinity;
+  if (s <= sOut) q[Q_RESULT] = s;
 }
 
 /**
- * Distance along p + u s at which the centre leaves the bounds (0 if it is already outside,
- * Infinity if the path never leaves them).
+ * Distance along the query's path at which the centre leaves the bounds (0 if it is already
+ * outside, Infinity if the path never leaves them), into q[Q_RESULT].
  * @param {import('./definition.js').Bounds} b
- * @param {number} px
- * @param {number} py
- * @param {number} ux
- * @param {number} uy
+ * @param {Float64Array} q  path query (broadphase.js)
  */
-export function boundsExitDistance(b, px, py, ux, uy) {
-  if (px < b.minX || px > b.maxX || py < b.minY || py > b.maxY) return 0;
-  const sx = ux > 0 ? (b.maxX - px) / ux : ux < 0 ? (b.minX - px) / ux : Infinity;
-  const sy = uy > 0 ? (b.maxY - py) / uy : uy < 0 ? (b.minY - py) / uy : Infinity;
-  return Math.min(sx, sy);
+export function boundsExitDistance(b, q) {
+  const px = q[Q_PX];
+  const py = q[Q_PY];
+  const ux = q[Q_UX];
+  const uy = q[Q_UY];
+  if (px < b.minX || px > b.maxX || py < b.minY || py > b.maxY) {
+    q[Q_RESULT] = 0;
+    return;
+  }
+  // Plain stores rather than `cond ? double : Infinity`, which V8 boxes (broadphase.js).
+  q[Q_RESULT] = Infinity;
+  if (ux > 0) q[Q_RESULT] = (b.maxX - px) / ux;
+  else if (ux < 0) q[Q_RESULT] = (b.minX - px) / ux;
+  if (uy > 0) q[Q_RESULT] = Math.min(q[Q_RESULT], (b.maxY - py) / uy);
+  else if (uy < 0) q[Q_RESULT] = Math.min(q[Q_RESULT], (b.minY - py) / uy);
 }
 
 /**

@@ -26,15 +26,6 @@ export function stopsWithin(s0, a, tS) {
 }
 
 /**
- * @param {number} s0  speed, units/s
- * @param {number} a  deceleration, units/s^2 (>= 0)
- * @returns {number} seconds until the speed reaches 0 (Infinity when a = 0)
- */
-export function stopTimeS(s0, a) {
-  return a > 0 ? s0 / a : Infinity;
-}
-
-/**
  * Distance covered in tS seconds; only valid for tS <= stopTimeS(s0, a).
  * @param {number} s0
  * @param {number} a

@@ -4,6 +4,7 @@
  * time. The shot time at the start of step n is n * dtS (never a running sum), so the clock
  * is the same in every engine.
  */
+import { Q_AT_X, Q_AT_Y } from './broadphase.js';
 import { PhysicsDefinitionError } from './errors.js';
 import { finiteNumber } from './definition.js';
 import { insideCup, nearZoneEdge, outsideBounds, ZONE_WATER, zoneAt } from './events.js';
@@ -12,6 +13,7 @@ import { stepDiscrete } from './solver-discrete.js';
 import { stepSwept } from './solver-swept.js';
 import {
   AA,
+  DT,
   EVENT_T,
   HOLED,
   IN_WATER,
@@ -105,6 +107,7 @@ export function simulateShot(world, shot, options) {
   st[UY] = speed0 > 0 ? vy0 / speed0 : 0;
   // No anchor yet: the first step anchors the free flight at t = 0 (AA never equals NaN).
   st[AA] = NaN;
+  st[DT] = dtS;
   world.scratch.contactCount = 0;
 
   const step = world.solver === 'swept' ? stepSwept : stepDiscrete;
@@ -116,7 +119,7 @@ export function simulateShot(world, shot, options) {
     trajectory[2] = y0;
   }
   while (code === MOVING && tick < maxSteps) {
-    code = step(world, st, tick * dtS, (tick + 1) * dtS);
+    code = step(world, st, tick);
     tick++;
     if (trajectory) {
       if (3 * tick + 3 > trajectory.length) {
@@ -176,7 +179,9 @@ function startEvent(w, st) {
       // Starting on a zone edge: the first piece decides, looking along the direction.
       st[ZONE_STALE] = 1;
     } else {
-      st[ZONE] = zoneAt(zg, x, y);
+      w.scratch.query[Q_AT_X] = x;
+      w.scratch.query[Q_AT_Y] = y;
+      st[ZONE] = zoneAt(zg, w.scratch.query);
       if (st[ZONE] === ZONE_WATER) return IN_WATER;
     }
   }

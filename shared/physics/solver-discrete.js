@@ -33,13 +33,15 @@
  * skip a "tight" contact, and the Type B line built at the end of the step bends endpoint
  * bounces by an error that grows with dt and speed. docs/bench/physics.md measures them.
  */
-import { cellAt } from './broadphase.js';
+import { cellAt, Q_AT_X, Q_AT_Y, Q_PX, Q_PY } from './broadphase.js';
 import { insideCup, outsideBounds, ZONE_SAND, ZONE_WATER, zoneAt } from './events.js';
 import { SEG_STRIDE } from './geometry.js';
 import { distanceIn, stopsWithin } from './kinematics.js';
 import {
   anchor,
+  T_NOW,
   AA,
+  DT,
   AS,
   AT,
   AX,
@@ -94,13 +96,14 @@ function knownLine(lines, count, a, b, c, tolLen) {
 }
 
 /**
- * Step 2: the collision lines at the ball's end position; returns how many (0, 1 or 2).
+ * Step 2: the collision lines at the ball's end position (query slots Q_PX, Q_PY,
+ * broadphase.js), into `lines`; returns how many (0, 1 or 2).
  * @param {import('./world.js').World} w
- * @param {number} x
- * @param {number} y
  * @param {Float64Array} lines
  */
-export function findCollisionLines(w, x, y, lines) {
+export function findCollisionLines(w, lines) {
+  const x = w.scratch.query[Q_PX];
+  const y = w.scratch.query[Q_PY];
   const cell = cellAt(w.wallGrid, x, y);
   if (cell < 0) return 0;
   const seg = w.walls.seg;
@@ -140,14 +143,17 @@ export function findCollisionLines(w, x, y, lines) {
 }
 
 /**
- * Advances the ball by one step, from tStartS to tEndS (shot time, seconds).
+ * Advances the ball by step number `tick`, from tick dt to (tick + 1) dt (shot time), with
+ * dt = st[DT] seconds.
  * @param {import('./world.js').World} w
  * @param {Float64Array} st  ball state (state.js)
- * @param {number} tStartS
- * @param {number} tEndS
+ * @param {number} tick
  * @returns {number} MOVING, or the event that ended the shot (state.js)
  */
-export function stepDiscrete(w, st, tStartS, tEndS) {
+export function stepDiscrete(w, st, tick) {
+  const dtS = st[DT];
+  const tStartS = tick * dtS;
+  const tEndS = (tick + 1) * dtS;
   if (st[SPEED] === 0) {
     st[EVENT_T] = tStartS;
     return RESTING;
@@ -155,7 +161,11 @@ export function stepDiscrete(w, st, tStartS, tEndS) {
   const r = w.radius;
   const k = w.restitution;
   const a = w.rollDecelPerS2 * (st[ZONE] === ZONE_SAND ? w.sandDecelMultiplier : 1);
-  if (a !== st[AA]) anchor(st, tStartS, a);
+  if (a !== st[AA]) {
+    st[T_NOW] = tStartS;
+    st[AA] = a;
+    anchor(st);
+  }
   const ux = st[UX];
   const uy = st[UY];
 
@@ -180,7 +190,9 @@ export function stepDiscrete(w, st, tStartS, tEndS) {
 
   // 2. Detect.
   const lines = w.scratch.lines;
-  const count = findCollisionLines(w, x, y, lines);
+  w.scratch.query[Q_PX] = x;
+  w.scratch.query[Q_PY] = y;
+  const count = findCollisionLines(w, lines);
 
   // 3. Order: the line whose parallel was crossed longer ago first.
   let first = 0;
@@ -199,7 +211,10 @@ export function stepDiscrete(w, st, tStartS, tEndS) {
     const lb = lines[o + 1];
     const d = la * x + lb * y + lines[o + 2];
     if (!(Math.abs(d) < r)) continue;
-    recordContact(w, tEndS, x, y);
+    st[X] = x;
+    st[Y] = y;
+    st[T_NOW] = tEndS;
+    recordContact(w, st);
     resolved = true;
     const sign = d >= 0 ? 1 : -1;
     const p = d - r * sign;
@@ -230,7 +245,10 @@ export function stepDiscrete(w, st, tStartS, tEndS) {
   }
   st[SPEED] = s1;
   // A correction moved the ball off its free-flight line: start a new one here.
-  if (resolved) anchor(st, tEndS, a);
+  if (resolved) {
+    st[T_NOW] = tEndS;
+    anchor(st);
+  }
 
   // 5. Events at the end of the step.
   if (w.bounds !== null && outsideBounds(w.bounds, x, y)) {
@@ -238,7 +256,9 @@ export function stepDiscrete(w, st, tStartS, tEndS) {
     return OUT_OF_BOUNDS;
   }
   if (w.zoneGeometry !== null) {
-    st[ZONE] = zoneAt(w.zoneGeometry, x, y);
+    w.scratch.query[Q_AT_X] = x;
+    w.scratch.query[Q_AT_Y] = y;
+    st[ZONE] = zoneAt(w.zoneGeometry, w.scratch.query);
     if (st[ZONE] === ZONE_WATER) {
       st[EVENT_T] = tEndS;
       return IN_WATER;

@@ -18,11 +18,26 @@
  * remaining time where it is (counted in the result as a limited step). The ball only ever
  * moves to the first contact, so neither limit can make it penetrate a wall.
  */
-import { capNormalValid, capToi, faceToi, NO_HIT, slidesAlongIncidentFace } from './capsule.js';
+import { capNormalValid, capToi, faceToi, slidesAlongIncidentFace } from './capsule.js';
 import { gatherTouching, nextStamp, resolveImpact } from './contact.js';
 import { SEG_STRIDE } from './geometry.js';
 import { distanceIn, stopsWithin, timeToCover } from './kinematics.js';
-import { rayBegin, rayNext } from './broadphase.js';
+import {
+  Q_AT_X,
+  Q_AT_Y,
+  Q_DECEL,
+  Q_LIMIT,
+  Q_PX,
+  Q_PY,
+  Q_RESULT,
+  Q_SMAX,
+  Q_SPEED,
+  Q_TOI,
+  Q_UX,
+  Q_UY,
+  rayBegin,
+  rayNext,
+} from './broadphase.js';
 import {
   boundsExitDistance,
   cupDistance,
@@ -34,7 +49,9 @@ import {
 } from './events.js';
 import {
   anchor,
+  T_NOW,
   AA,
+  DT,
   AS,
   AT,
   AX,
@@ -70,99 +87,97 @@ const WALL = 4;
 const CUP = 5;
 
 /**
- * Nearest wall contact along p + u s, 0 <= s <= sMax, over the cells the path crosses.
- * Ties go to the lower feature id (faces before vertex circles), so the result does not
- * depend on the order cells are visited. Leaves the feature and its contact normal in the
+ * Nearest wall contact along the query's path p + u s, 0 <= s <= sMax (broadphase.js), over
+ * the cells the path crosses. Ties go to the lower feature id (faces before vertex circles),
+ * so the result does not depend on the order cells are visited. Writes the distance to the
+ * contact (Infinity if none) into q[Q_RESULT] and the feature and its contact normal into the
  * world's scratch (hitFeature, hitNormal).
  * @param {import('./world.js').World} w
- * @param {number} px
- * @param {number} py
- * @param {number} ux
- * @param {number} uy
- * @param {number} sMax
- * @returns {number} the distance to the contact, or Infinity
  */
-export function nearestWallHit(w, px, py, ux, uy, sMax) {
+export function nearestWallHit(w) {
   const sc = w.scratch;
   const grid = w.wallGrid;
   const it = sc.ray;
+  const q = sc.query;
+  const hitNormal = sc.hitNormal;
+  const capNormal = sc.capNormal;
   const { seg, segVert, vertXY, vertCap, segCount } = w.walls;
-  const r = w.radius;
-  const tolLen = w.tolLen;
   const segStamp = sc.segStamp;
   const vertStamp = sc.vertStamp;
   const stamp = nextStamp(w);
-  let best = Infinity;
+  // The best contact so far lives in q[Q_RESULT] and hitNormal rather than in locals: doubles
+  // carried around a loop across calls would be boxed.
+  q[Q_RESULT] = Infinity;
   let bestFeature = -1;
-  let bestNx = 0;
-  let bestNy = 0;
-  rayBegin(grid, it, px, py, ux, uy, sMax);
+  rayBegin(grid, it, q);
   let cell;
   while ((cell = rayNext(grid, it)) >= 0) {
-    if (it[10] > best) break;
+    if (it[10] > q[Q_RESULT]) break;
     for (let k = grid.cellStart[cell], end = grid.cellStart[cell + 1]; k < end; k++) {
       const i = grid.cellItems[k];
       if (segStamp[i] === stamp) continue;
       segStamp[i] = stamp;
-      const limit = best < sMax ? best : sMax;
-      const sFace = faceToi(seg, i, r, tolLen, px, py, ux, uy, limit);
-      if (sFace !== NO_HIT && (sFace < best || (sFace === best && i < bestFeature))) {
+      q[Q_LIMIT] = Math.min(q[Q_RESULT], q[Q_SMAX]);
+      if (
+        faceToi(w, i, q) &&
+        (q[Q_TOI] < q[Q_RESULT] || (q[Q_TOI] === q[Q_RESULT] && i < bestFeature))
+      ) {
         const o = i * SEG_STRIDE;
-        const side = seg[o + 4] * px + seg[o + 5] * py + seg[o + 6] >= 0 ? 1 : -1;
-        best = sFace;
+        const side = seg[o + 4] * q[Q_PX] + seg[o + 5] * q[Q_PY] + seg[o + 6] >= 0 ? 1 : -1;
+        q[Q_RESULT] = q[Q_TOI];
         bestFeature = i;
-        bestNx = side * seg[o + 4];
-        bestNy = side * seg[o + 5];
+        hitNormal[0] = side * seg[o + 4];
+        hitNormal[1] = side * seg[o + 5];
       }
       for (let e = 0; e < 2; e++) {
         const v = segVert[2 * i + e];
         if (vertStamp[v] === stamp) continue;
         vertStamp[v] = stamp;
         if (vertCap[v] === 0) continue;
-        const vx = vertXY[2 * v];
-        const vy = vertXY[2 * v + 1];
-        const sCap = capToi(vx, vy, r, px, py, ux, uy, best < sMax ? best : sMax);
-        if (sCap === NO_HIT || sCap > best || (sCap === best && segCount + v > bestFeature)) {
+        q[Q_LIMIT] = Math.min(q[Q_RESULT], q[Q_SMAX]);
+        if (!capToi(w, v, q)) continue;
+        if (q[Q_TOI] > q[Q_RESULT] || (q[Q_TOI] === q[Q_RESULT] && segCount + v > bestFeature)) {
           continue;
         }
-        if (slidesAlongIncidentFace(w.walls, v, r, tolLen, px, py, ux, uy)) continue;
+        if (slidesAlongIncidentFace(w, v, q)) continue;
         // Normal at the contact point: from the vertex to the centre at that moment.
-        const mx = px + ux * sCap - vx;
-        const my = py + uy * sCap - vy;
+        const mx = q[Q_PX] + q[Q_UX] * q[Q_TOI] - vertXY[2 * v];
+        const my = q[Q_PY] + q[Q_UY] * q[Q_TOI] - vertXY[2 * v + 1];
         const m = Math.sqrt(mx * mx + my * my);
-        const nx = m > 0 ? mx / m : -ux;
-        const ny = m > 0 ? my / m : -uy;
-        if (!capNormalValid(w.walls, v, nx, ny, w.coneTol)) continue;
-        best = sCap;
+        capNormal[0] = m > 0 ? mx / m : -q[Q_UX];
+        capNormal[1] = m > 0 ? my / m : -q[Q_UY];
+        if (!capNormalValid(w, v, capNormal, 0)) continue;
+        q[Q_RESULT] = q[Q_TOI];
         bestFeature = segCount + v;
-        bestNx = nx;
-        bestNy = ny;
+        hitNormal[0] = capNormal[0];
+        hitNormal[1] = capNormal[1];
       }
     }
-    if (it[11] >= best) break;
+    if (it[11] >= q[Q_RESULT]) break;
   }
   sc.hitFeature = bestFeature;
-  sc.hitNormal[0] = bestNx;
-  sc.hitNormal[1] = bestNy;
-  return best;
 }
 
 /**
- * Advances the ball by one step, from tStartS to tEndS (shot time, seconds).
+ * Advances the ball by step number `tick`, from tick dt to (tick + 1) dt (shot time), with
+ * dt = st[DT] seconds.
  * @param {import('./world.js').World} w
  * @param {Float64Array} st  ball state (state.js)
- * @param {number} tStartS
- * @param {number} tEndS
+ * @param {number} tick
  * @returns {number} MOVING, or the event that ended the shot (state.js)
  */
-export function stepSwept(w, st, tStartS, tEndS) {
+export function stepSwept(w, st, tick) {
+  const dtS = st[DT];
   const sc = w.scratch;
+  const q = sc.query;
   const zg = w.zoneGeometry;
   const tolLen = w.tolLen;
-  let t = tStartS;
-  let k = w.restitution;
+  const tEndS = (tick + 1) * dtS;
+  // The clock lives in st[T_NOW], not in a local carried around the loop (state.js).
+  st[T_NOW] = tick * dtS;
   let contacts = 0;
   for (let piece = 0; piece < MAX_PIECES; piece++) {
+    const t = st[T_NOW];
     const px = st[X];
     const py = st[Y];
     const s0 = st[SPEED];
@@ -173,6 +188,10 @@ export function stepSwept(w, st, tStartS, tEndS) {
     const ux = st[UX];
     const uy = st[UY];
     const tau = tEndS - t;
+    q[Q_PX] = px;
+    q[Q_PY] = py;
+    q[Q_UX] = ux;
+    q[Q_UY] = uy;
 
     // Zones: decide the membership of this piece if it may have changed, and find the next
     // crossing within the distance the ball can cover in the time left (at the smallest
@@ -181,26 +200,17 @@ export function stepSwept(w, st, tStartS, tEndS) {
     if (zg !== null) {
       const aMin = w.rollDecelPerS2 * Math.min(1, w.sandDecelMultiplier);
       const reach = stopsWithin(s0, aMin, tau) ? (0.5 * s0 * s0) / aMin : distanceIn(s0, aMin, tau);
-      zoneCrossings(
-        zg,
-        sc.ray,
-        sc.edgeStamp,
-        nextStamp(w),
-        tolLen,
-        px,
-        py,
-        ux,
-        uy,
-        reach,
-        sc.zoneOut,
-      );
+      q[Q_SMAX] = reach;
+      zoneCrossings(zg, sc.ray, sc.edgeStamp, nextStamp(w), w, q, sc.zoneOut);
       sZone = sc.zoneOut[0];
       if (st[ZONE_STALE] !== 0 || sc.zoneOut[1] !== 0) {
         // A probe strictly between the crossings the piece starts on (within tolLen) and the
         // next one: never on an edge.
         const far = Math.min(sZone, Math.max(reach, 4 * tolLen));
         const probe = tolLen + 0.5 * (far - tolLen);
-        st[ZONE] = zoneAt(zg, px + ux * probe, py + uy * probe);
+        q[Q_AT_X] = px + ux * probe;
+        q[Q_AT_Y] = py + uy * probe;
+        st[ZONE] = zoneAt(zg, q);
         st[ZONE_STALE] = 0;
         if (st[ZONE] === ZONE_WATER) {
           st[EVENT_T] = t;
@@ -209,7 +219,10 @@ export function stepSwept(w, st, tStartS, tEndS) {
       }
     }
     const a = w.rollDecelPerS2 * (st[ZONE] === ZONE_SAND ? w.sandDecelMultiplier : 1);
-    if (a !== st[AA]) anchor(st, t, a);
+    if (a !== st[AA]) {
+      st[AA] = a;
+      anchor(st);
+    }
     // Free flight is measured from the anchor (state.js): sigma0 covered so far.
     const tA = st[AT];
     const sA = st[AS];
@@ -231,85 +244,87 @@ export function stepSwept(w, st, tStartS, tEndS) {
       end = ZONE_CROSSING;
     }
     if (w.bounds !== null) {
-      const sOut = boundsExitDistance(w.bounds, px, py, ux, uy);
-      if (sOut < s) {
-        s = sOut;
+      boundsExitDistance(w.bounds, q);
+      if (q[Q_RESULT] < s) {
+        s = q[Q_RESULT];
         end = LEAVE_BOUNDS;
       }
     }
-    const sWall = nearestWallHit(w, px, py, ux, uy, s);
-    if (sWall < s) {
-      s = sWall;
+    q[Q_SMAX] = s;
+    nearestWallHit(w);
+    if (q[Q_RESULT] < s) {
+      s = q[Q_RESULT];
       end = WALL;
     }
     if (w.cup !== null) {
-      const sCup = cupDistance(w.cup, w.captureSpeed, px, py, ux, uy, s0, a);
-      if (sCup <= s) {
-        s = sCup;
+      q[Q_SPEED] = s0;
+      q[Q_DECEL] = a;
+      cupDistance(w, q);
+      if (q[Q_RESULT] <= s) {
+        s = q[Q_RESULT];
         end = CUP;
       }
     }
 
     // Advance exactly to it, from the anchor.
     let sTotal;
+    let tEvent;
     if (end === END_OF_STEP) {
-      t = tEndS;
+      tEvent = tEndS;
       sTotal = distanceIn(sA, a, tEndS - tA);
     } else if (end === STOP) {
-      t = Math.min(tEndS, tA + sA / a);
+      tEvent = Math.min(tEndS, tA + sA / a);
       sTotal = (0.5 * sA * sA) / a;
     } else {
       sTotal = sigma0 + s;
-      t = Math.min(tEndS, tA + timeToCover(sA, a, sTotal));
+      tEvent = Math.min(tEndS, tA + timeToCover(sA, a, sTotal));
     }
+    st[T_NOW] = tEvent;
     st[X] = st[AX] + ux * sTotal;
     st[Y] = st[AY] + uy * sTotal;
-    const s1 = end === STOP ? 0 : sA - a * (t - tA);
+    const s1 = end === STOP ? 0 : sA - a * (tEvent - tA);
     st[SPEED] = s1 > 0 ? s1 : 0;
 
     switch (end) {
       case END_OF_STEP:
         return MOVING;
       case STOP:
-        st[EVENT_T] = t;
+        st[EVENT_T] = tEvent;
         return RESTING;
       case ZONE_CROSSING:
         st[ZONE_STALE] = 1;
         break;
       case LEAVE_BOUNDS:
-        st[EVENT_T] = t;
+        st[EVENT_T] = tEvent;
         return OUT_OF_BOUNDS;
       case CUP:
         st[SPEED] = 0;
-        st[EVENT_T] = t;
+        st[EVENT_T] = tEvent;
         return HOLED;
       default: {
         // WALL: every feature touching the ball here takes part in one impact.
-        const n = gatherTouching(
-          w,
-          st[X],
-          st[Y],
-          sc.hitFeature,
-          sc.hitNormal[0],
-          sc.hitNormal[1],
-          sc.normals,
-        );
-        resolveImpact(sc.normals, n, ux, uy, k, sc.impact);
-        st[UX] = sc.impact[0];
-        st[UY] = sc.impact[1];
-        st[SPEED] *= sc.impact[2];
-        anchor(st, t, a);
-        recordContact(w, t, st[X], st[Y]);
-        if (++contacts >= MAX_ELASTIC_CONTACTS) k = 0;
+        const n = gatherTouching(w, st);
+        const io = sc.impact;
+        io[0] = ux;
+        io[1] = uy;
+        io[2] = contacts < MAX_ELASTIC_CONTACTS ? w.restitution : 0;
+        resolveImpact(sc.normals, n, io);
+        st[UX] = io[0];
+        st[UY] = io[1];
+        st[SPEED] *= io[2];
+        anchor(st);
+        recordContact(w, st);
+        contacts++;
         // The direction changed: a zone edge under the contact point must be re-decided.
         if (zg !== null) st[ZONE_STALE] = 1;
       }
     }
-    if (t >= tEndS) return MOVING;
+    if (tEvent >= tEndS) return MOVING;
   }
   // Out of work: the ball waits where it is for the rest of the step, so its free flight
   // starts again from here at the end of the step.
   st[LIMITED]++;
-  anchor(st, tEndS, st[AA]);
+  st[T_NOW] = tEndS;
+  anchor(st);
   return MOVING;
 }

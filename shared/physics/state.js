@@ -11,6 +11,11 @@
  *   ZONE        zone kind under the centre for the current piece of path (events.js)
  *   ZONE_STALE  1 when the zone membership must be decided again before moving on
  *   LIMITED     number of steps whose work budget ran out (solver-swept.js)
+ *   DT          the step, seconds
+ *   T_NOW       shot time of the current position, seconds (set by the solver before it
+ *               anchors or records a contact)
+ *   Doubles are handed to helpers through this array, never as arguments: V8 boxes a double
+ *   that crosses a call it does not inline, and a step must not allocate.
  *   AX, AY, AS, AT, AA   the anchor: position, speed, time and deceleration at the last
  *               event (a contact, a zone change, the start). Free flight is evaluated from
  *               the anchor, p(t) = A + u s(t - AT) and v(t) = AS - AA (t - AT), in one
@@ -30,20 +35,20 @@ export const AY = 10;
 export const AS = 11;
 export const AT = 12;
 export const AA = 13;
-export const STATE_LENGTH = 14;
+export const DT = 14;
+export const T_NOW = 15;
+export const STATE_LENGTH = 16;
 
 /**
- * Makes the current position, speed and time (and deceleration a) the new anchor.
+ * Makes the current position, speed and time (st[T_NOW]) the new anchor; the caller sets the
+ * deceleration st[AA] that goes with it.
  * @param {Float64Array} st
- * @param {number} tS
- * @param {number} a
  */
-export function anchor(st, tS, a) {
+export function anchor(st) {
   st[AX] = st[X];
   st[AY] = st[Y];
   st[AS] = st[SPEED];
-  st[AT] = tS;
-  st[AA] = a;
+  st[AT] = st[T_NOW];
 }
 
 /** What a step returns: the ball moves on, or the shot ended during the step. */
@@ -57,14 +62,12 @@ export const OUT_OF_BOUNDS = 4;
 export const OUTCOMES = Object.freeze(['timeout', 'rest', 'holed', 'water', 'out']);
 
 /**
- * Appends a wall contact (time, centre) to the world's contact buffer, growing it by doubling
- * (an allocation per doubling, never per step).
+ * Appends a wall contact to the world's contact buffer: the time st[T_NOW] and the centre
+ * (st[X], st[Y]). The buffer grows by doubling (an allocation per doubling, never per step).
  * @param {import('./world.js').World} w
- * @param {number} tS
- * @param {number} x
- * @param {number} y
+ * @param {Float64Array} st
  */
-export function recordContact(w, tS, x, y) {
+export function recordContact(w, st) {
   const s = w.scratch;
   if (3 * s.contactCount + 3 > s.contacts.length) {
     const grown = new Float64Array(2 * s.contacts.length);
@@ -72,8 +75,8 @@ export function recordContact(w, tS, x, y) {
     s.contacts = grown;
   }
   const o = 3 * s.contactCount;
-  s.contacts[o] = tS;
-  s.contacts[o + 1] = x;
-  s.contacts[o + 2] = y;
+  s.contacts[o] = st[T_NOW];
+  s.contacts[o + 1] = st[X];
+  s.contacts[o + 2] = st[Y];
   s.contactCount++;
 }

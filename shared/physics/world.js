@@ -4,7 +4,7 @@
  * keep one per room and simulate any number of shots in it, one at a time.
  */
 import { buildGrid } from './broadphase.js';
-import { RAY_STRIDE } from './broadphase.js';
+import { QUERY_LENGTH, RAY_STRIDE } from './broadphase.js';
 import { MAX_TOUCHING } from './contact.js';
 import { normalizeDefinition } from './definition.js';
 import { buildZones } from './events.js';
@@ -15,7 +15,8 @@ import { lengthTolerance } from './tolerance.js';
 /**
  * @typedef {{
  *   stamp: number, segStamp: Uint32Array, vertStamp: Uint32Array, edgeStamp: Uint32Array,
- *   ray: Float64Array, zoneOut: Float64Array, hitFeature: number, hitNormal: Float64Array,
+ *   ray: Float64Array, query: Float64Array, zoneOut: Float64Array, hitFeature: number,
+ *   hitNormal: Float64Array, capNormal: Float64Array,
  *   normals: Float64Array, impact: Float64Array, lines: Float64Array,
  *   contacts: Float64Array, contactCount: number, state: Float64Array }} Scratch
  *   contacts: t x y per wall contact of the current shot (state.js, recordContact)
@@ -66,9 +67,11 @@ export function createWorld(definition) {
     vertStamp: new Uint32Array(walls.vertCount),
     edgeStamp: new Uint32Array(zoneGeometry ? zoneGeometry.edge.length / 4 : 0),
     ray: new Float64Array(RAY_STRIDE),
+    query: new Float64Array(QUERY_LENGTH),
     zoneOut: new Float64Array(2),
     hitFeature: -1,
     hitNormal: new Float64Array(2),
+    capNormal: new Float64Array(2),
     normals: new Float64Array(2 * MAX_TOUCHING),
     impact: new Float64Array(3),
     lines: new Float64Array(8),
