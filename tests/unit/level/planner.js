@@ -1,0 +1,114 @@
+/**
+ * A shot planner for the finishability test (finishable.test.js), with the
+ * game's own physics: shared/game holePhysics (GAME_DEFAULTS in ball radii,
+ * overridden by the level's settings) and the swept solver, as the server plays.
+ *
+ * Greedy over a fan of shots: DIRECTIONS × POWERS, plus AIMED_POWERS aimed
+ * straight at the cup. A holed shot ends the search; water and out of bounds
+ * are never chosen (each costs a penalty stroke); otherwise the shot whose
+ * resting place is closest to the cup *around the walls* wins, that distance
+ * being breadth-first steps on the level's reachability grid
+ * (shared/level/reach.js), so the planner does not try to putt through a wall.
+ */
+import { holePhysics } from '../../../shared/game/index.js';
+import { buildGrid, cellOf, flood } from '../../../shared/level/reach.js';
+import { createWorld, simulateShot } from '../../../shared/physics/index.js';
+
+export const DIRECTIONS = 72;
+export const POWERS = 12;
+export const AIMED_POWERS = 40;
+
+/**
+ * A function (from, [vx, vy]) -> simulateShot result, for shot vectors of
+ * length ≤ 1 as a player sends them.
+ * @param {object} level  loadLevel output
+ */
+export function shooter(level) {
+  const hole = holePhysics(level);
+  const world = createWorld(hole.world);
+  return {
+    tee: hole.tee,
+    shoot: (from, [vx, vy]) =>
+      simulateShot(
+        world,
+        { x: from.x, y: from.y, vx: vx * hole.maxShotSpeed, vy: vy * hole.maxShotSpeed },
+        { dtS: hole.dtS, maxTimeS: hole.maxTimeS },
+      ),
+  };
+}
+
+/** Grid steps from the cup to a point, around the walls. */
+function distanceToCup(level) {
+  const grid = buildGrid(
+    level.walls.flatMap((w) => w.segments),
+    level.viewBox,
+    level.ball.r,
+  );
+  const { steps } = flood(grid, level.cup.x, level.cup.y);
+  const around = [
+    0,
+    -1,
+    1,
+    -grid.nx,
+    grid.nx,
+    -grid.nx - 1,
+    -grid.nx + 1,
+    grid.nx - 1,
+    grid.nx + 1,
+  ];
+  return (x, y) => {
+    const c = cellOf(grid, x, y);
+    let best = Infinity;
+    // A ball at rest against a wall sits in a cell the grid calls blocked: look next door.
+    for (const d of around) {
+      if (c + d >= 0 && c + d < steps.length && steps[c + d] >= 0)
+        best = Math.min(best, steps[c + d]);
+    }
+    return best;
+  };
+}
+
+/** The fan of shot vectors from a point. */
+function fan(from, cup) {
+  const shots = [];
+  for (let a = 0; a < DIRECTIONS; a += 1) {
+    const t = (2 * Math.PI * a) / DIRECTIONS;
+    for (let p = 1; p <= POWERS; p += 1)
+      shots.push([(Math.cos(t) * p) / POWERS, (Math.sin(t) * p) / POWERS]);
+  }
+  const dx = cup.x - from.x;
+  const dy = cup.y - from.y;
+  const d = Math.hypot(dx, dy);
+  for (let p = 1; p <= AIMED_POWERS; p += 1) {
+    shots.push([((dx / d) * p) / AIMED_POWERS, ((dy / d) * p) / AIMED_POWERS]);
+  }
+  return shots;
+}
+
+/**
+ * @param {object} level  loadLevel output
+ * @param {number} maxStrokes
+ * @returns {{ holed: boolean, shots: number[][], simulated: number }}
+ */
+export function plan(level, maxStrokes) {
+  const { tee, shoot } = shooter(level);
+  const cost = distanceToCup(level);
+  let at = { ...tee };
+  const shots = [];
+  let simulated = 0;
+  while (shots.length < maxStrokes) {
+    let best = null;
+    for (const shot of fan(at, level.cup)) {
+      const r = shoot(at, shot);
+      simulated += 1;
+      if (r.outcome === 'holed') return { holed: true, shots: [...shots, shot], simulated };
+      if (r.outcome === 'water' || r.outcome === 'out') continue;
+      const c = cost(r.x, r.y);
+      if (!best || c < best.c) best = { c, shot, x: r.x, y: r.y };
+    }
+    if (!best) break;
+    shots.push(best.shot);
+    at = { x: best.x, y: best.y };
+  }
+  return { holed: false, shots, simulated };
+}
