@@ -42,9 +42,9 @@ describe.each(['euler', 'nsv', 'rk4'])('%s on the GPU', (integrator) => {
     expect(errors[0]).toBeLessThanOrEqual(1e-4);
     expect(errors[1]).toBeLessThanOrEqual(1e-4);
     // and the flag did move: parity of a frozen flag would prove nothing
-    expect(
-      maxAbsDifference(cpu.readPositions(), twins(flag, p, integrator).cpu.readPositions()),
-    ).toBeGreaterThan(1e-4);
+    expect(maxAbsDifference(cpu.readPositions(), restState(p).position) / restM).toBeGreaterThan(
+      1e-3,
+    );
     gpu.dispose();
   });
 });
