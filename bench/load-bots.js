@@ -212,13 +212,22 @@ parentPort?.on('message', (msg) => {
     if (msg.on) loopDelay.enable();
     else loopDelay.disable();
   } else if (msg.type === 'report') {
+    // A report covers the time since the previous one: the arrays start again.
+    const latenciesMs = stats.latenciesMs;
+    const pingMs = stats.pingMs;
+    const errors = stats.errors;
+    const shots = stats.shots;
+    stats.latenciesMs = [];
+    stats.pingMs = [];
+    stats.errors = {};
+    stats.shots = 0;
     parentPort?.postMessage({
       type: 'report',
       held: bots.filter((b) => b.open).length,
-      shots: stats.shots,
-      latenciesMs: stats.latenciesMs,
-      pingMs: stats.pingMs,
-      errors: stats.errors,
+      shots,
+      latenciesMs,
+      pingMs,
+      errors,
       closes: stats.closes,
       holeEnds: stats.holeEnds,
       courseEnds: stats.courseEnds,
@@ -227,6 +236,7 @@ parentPort?.on('message', (msg) => {
         max: loopDelay.max / 1e6,
       },
     });
+    loopDelay.reset();
   } else if (msg.type === 'close') {
     for (const timer of probeTimers) clearInterval(timer);
     for (const ws of probes) ws.terminate();

@@ -15,7 +15,8 @@
  * and writes docs/bench/server.md with the machine, the command and the date.
  *
  *   node bench/load.js [--players 10000] [--duration-s 60] [--warmup-s 15] [--interval-s 8]
- *                      [--workers 4] [--out docs/bench/server.md] [--levels-dir levels]
+ *                      [--workers 4] [--windows 3] [--out docs/bench/server.md]
+ *                      [--levels-dir levels]
  *
  * The bots run in `--workers` worker threads of this process (bench/load-bots.js), whole
  * rooms per worker, so that a shooter and its receivers share one clock.
@@ -27,7 +28,7 @@ import { tmpdir, cpus, totalmem, release, platform, loadavg } from 'node:os';
 import { Worker } from 'node:worker_threads';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { performance, monitorEventLoopDelay } from 'node:perf_hooks';
+import { performance } from 'node:perf_hooks';
 
 const root = fileURLToPath(new URL('../', import.meta.url));
 
@@ -41,6 +42,7 @@ function parseArgs(argv) {
     warmupS: 15,
     probes: 20,
     workers: 4,
+    windows: 3,
     out: join(root, 'docs/bench/server.md'),
     levelsDir: join(root, 'levels'),
   };
@@ -176,97 +178,101 @@ async function main() {
   log(`${connected} players connected in ${rampS.toFixed(1)} s; warming up ${options.warmupS} s`);
   await sleep(options.warmupS * 1000);
 
-  const loadBefore = loadavg();
-  const loopDelay = monitorEventLoopDelay({ resolution: 5 });
-  loopDelay.enable();
-  const before = processStats(server.child.pid);
-  const clientCpuBefore = process.cpuUsage();
-  const windowStart = performance.now();
-  for (const w of workers) w.postMessage({ type: 'measure', on: true });
-  await sleep(options.durationS * 1000);
-  for (const w of workers) w.postMessage({ type: 'measure', on: false });
-  const windowS = (performance.now() - windowStart) / 1000;
-  const after = processStats(server.child.pid);
-  const clientCpu = process.cpuUsage(clientCpuBefore); // the whole bench process, workers included
-  loopDelay.disable();
-  const loadAfter = loadavg();
-  await sleep(1000); // let the last shots of the window arrive
+  // Several consecutive windows, each reported on its own: the cores are shared, so a
+  // window disturbed by other work shows as such (load average, event-loop delays) instead of
+  // hiding in one average.
+  const windows = [];
+  const totals = { latenciesMs: [], pingMs: [], shots: 0, seconds: 0, cpuS: 0, clientCpuS: 0 };
+  const errors = {};
+  for (let w = 0; w < options.windows; w += 1) {
+    const loadBefore = loadavg()[0];
+    const before = processStats(server.child.pid);
+    const clientCpuBefore = process.cpuUsage();
+    const start = performance.now();
+    for (const worker of workers) worker.postMessage({ type: 'measure', on: true });
+    await sleep((options.durationS * 1000) / options.windows);
+    for (const worker of workers) worker.postMessage({ type: 'measure', on: false });
+    const seconds = (performance.now() - start) / 1000;
+    const after = processStats(server.child.pid);
+    const clientCpu = process.cpuUsage(clientCpuBefore);
+    await sleep(500); // the last shots of the window arrive
+    const metrics = await scrapeMetrics(server.url);
+    const reports = await Promise.all(workers.map((wk) => ask(wk, { type: 'report' }, 'report')));
+    const latencies = reports.flatMap((r) => r.latenciesMs).sort((x, y) => x - y);
+    const pings = reports.flatMap((r) => r.pingMs).sort((x, y) => x - y);
+    const shots = reports.reduce((sum, r) => sum + r.shots, 0);
+    for (const r of reports) {
+      for (const [code, n] of Object.entries(r.errors)) errors[code] = (errors[code] ?? 0) + n;
+    }
+    windows.push({
+      seconds,
+      shotsPerS: shots / seconds,
+      latency: summary(latencies),
+      ping: summary(pings),
+      serverCpuPct: (100 * (after.cpuS - before.cpuS)) / seconds,
+      clientCpuPct: (100 * (clientCpu.user + clientCpu.system)) / 1e6 / seconds,
+      serverLoopMaxMs: 1000 * (metrics['nodejs_eventloop_delay_seconds{quantile="1"}'] ?? NaN),
+      botLoopMaxMs: Math.max(...reports.map((r) => r.loopDelayMs.max)),
+      load: [loadBefore, loadavg()[0]],
+      rssMiB: after.rssBytes / 2 ** 20,
+    });
+    for (const v of latencies) totals.latenciesMs.push(v);
+    for (const v of pings) totals.pingMs.push(v);
+    totals.shots += shots;
+    totals.seconds += seconds;
+    totals.cpuS += after.cpuS - before.cpuS;
+    totals.clientCpuS += (clientCpu.user + clientCpu.system) / 1e6;
+    log(`window ${w + 1}: ${JSON.stringify(windows.at(-1))}`);
+  }
   const metrics = await scrapeMetrics(server.url);
-  const reports = await Promise.all(workers.map((w) => ask(w, { type: 'report' }, 'report')));
-  await Promise.all(workers.map((w) => ask(w, { type: 'close' }, 'closed')));
-  await Promise.all(workers.map((w) => w.terminate()));
+  const final = await Promise.all(workers.map((wk) => ask(wk, { type: 'report' }, 'report')));
+  const memory = processStats(server.child.pid);
+  await Promise.all(workers.map((wk) => ask(wk, { type: 'close' }, 'closed')));
+  await Promise.all(workers.map((wk) => wk.terminate()));
   const exitCode = await server.stop();
 
-  const stats = {
-    held: 0,
-    shots: 0,
-    latenciesMs: [],
-    pingMs: [],
-    errors: {},
-    closes: 0,
-    holeEnds: 0,
-    courseEnds: 0,
-    botLoopP99: 0,
-    botLoopMax: 0,
-  };
-  for (const r of reports) {
-    stats.held += r.held;
-    stats.shots += r.shots;
-    for (const v of r.latenciesMs) stats.latenciesMs.push(v);
-    for (const v of r.pingMs) stats.pingMs.push(v);
-    for (const [code, n] of Object.entries(r.errors))
-      stats.errors[code] = (stats.errors[code] ?? 0) + n;
-    stats.closes += r.closes;
-    stats.holeEnds += r.holeEnds;
-    stats.courseEnds += r.courseEnds;
-    stats.botLoopP99 = Math.max(stats.botLoopP99, r.loopDelayMs.p99);
-    stats.botLoopMax = Math.max(stats.botLoopMax, r.loopDelayMs.max);
-  }
-  const held = stats.held;
-  const latencies = [...stats.latenciesMs].sort((a, b) => a - b);
-  const pings = [...stats.pingMs].sort((a, b) => a - b);
+  totals.latenciesMs.sort((x, y) => x - y);
+  totals.pingMs.sort((x, y) => x - y);
   const simCount = metrics['flagstick_simulation_seconds_count'] ?? 0;
   const result = {
     players,
     rooms,
-    held,
+    held: final.reduce((sum, r) => sum + r.held, 0),
     serverHeld: metrics['flagstick_players_connected'] ?? NaN,
     rampS,
-    windowS,
-    shotsPerS: stats.shots / windowS,
-    latency: {
-      n: latencies.length,
-      p50: pct(latencies, 50),
-      p99: pct(latencies, 99),
-      max: latencies.at(-1) ?? NaN,
-    },
-    ping: { n: pings.length, p50: pct(pings, 50), p99: pct(pings, 99) },
-    serverCpuPct: (100 * (after.cpuS - before.cpuS)) / windowS,
-    clientCpuPct: (100 * (clientCpu.user + clientCpu.system)) / 1e6 / windowS,
-    rssMiB: after.rssBytes / 2 ** 20,
-    peakRssMiB: after.peakRssBytes / 2 ** 20,
-    botLoopDelayMs: { p99: stats.botLoopP99, max: stats.botLoopMax },
-    mainLoopDelayMs: { p99: loopDelay.percentile(99) / 1e6, max: loopDelay.max / 1e6 },
-    loadavg: { before: loadBefore, after: loadAfter },
-    serverLoopDelayMs: {
-      p50: 1000 * (metrics['nodejs_eventloop_delay_seconds{quantile="0.5"}'] ?? NaN),
-      p99: 1000 * (metrics['nodejs_eventloop_delay_seconds{quantile="0.99"}'] ?? NaN),
-      max: 1000 * (metrics['nodejs_eventloop_delay_seconds{quantile="1"}'] ?? NaN),
-    },
+    windowS: totals.seconds,
+    shotsPerS: totals.shots / totals.seconds,
+    latency: summary(totals.latenciesMs),
+    ping: summary(totals.pingMs),
+    bestWindowP99: Math.min(...windows.map((w) => w.latency.p99)),
+    serverCpuPct: (100 * totals.cpuS) / totals.seconds,
+    clientCpuPct: (100 * totals.clientCpuS) / totals.seconds,
+    rssMiB: memory.rssBytes / 2 ** 20,
+    peakRssMiB: memory.peakRssBytes / 2 ** 20,
     simMeanUs: simCount ? (1e6 * metrics['flagstick_simulation_seconds_sum']) / simCount : NaN,
-    errors: stats.errors,
-    unexpectedCloses: stats.closes,
-    holeEnds: stats.holeEnds,
-    courseEnds: stats.courseEnds,
+    errors,
+    unexpectedCloses: final.reduce((sum, r) => sum + r.closes, 0),
+    holeEnds: final.reduce((sum, r) => sum + r.holeEnds, 0),
+    courseEnds: final.reduce((sum, r) => sum + r.courseEnds, 0),
     exitCode,
+    windows,
   };
-  log(JSON.stringify(result));
+  log(JSON.stringify({ ...result, windows: undefined }));
   const command = `node bench/load.js ${process.argv.slice(2).join(' ')}`.trim();
   mkdirSync(dirname(options.out), { recursive: true });
   writeFileSync(options.out, report(result, options, command, startedAt));
   log(`wrote ${options.out}`);
-  const pass = held === players && result.latency.p99 <= 50;
-  process.exitCode = pass ? 0 : 1;
+  process.exitCode = result.held === players && result.latency.p99 <= 50 ? 0 : 1;
+}
+
+/** @param {number[]} sorted */
+function summary(sorted) {
+  return {
+    n: sorted.length,
+    p50: pct(sorted, 50),
+    p99: pct(sorted, 99),
+    max: sorted.at(-1) ?? NaN,
+  };
 }
 
 /** @param {string} text */
@@ -278,6 +284,14 @@ function report(r, options, command, date) {
   const f = (n, digits = 1) => (Number.isFinite(n) ? n.toFixed(digits) : 'n/a');
   const cpu = cpus();
   const verdict = (ok) => (ok ? 'met' : '**not met**');
+  const rows = r.windows
+    .map(
+      (w, i) =>
+        `| ${i + 1} | ${f(w.seconds)} | ${f(w.shotsPerS)} | ${f(w.latency.p50, 2)} | ${f(w.latency.p99, 2)} | ` +
+        `${f(w.latency.max)} | ${f(w.ping.p50, 2)} / ${f(w.ping.p99, 2)} | ${f(w.serverCpuPct)} | ` +
+        `${f(w.serverLoopMaxMs)} / ${f(w.botLoopMaxMs)} | ${f(w.load[0], 2)} / ${f(w.load[1], 2)} |`,
+    )
+    .join('\n');
   return `# Server load benchmark
 
 Generated by \`npm run bench:load\` (\`bench/load.js\`); do not edit by hand.
@@ -286,51 +300,56 @@ Generated by \`npm run bench:load\` (\`bench/load.js\`); do not edit by hand.
 - **Command:** \`${command}\`
 - **Machine:** ${cpu.length} × ${cpu[0]?.model ?? 'unknown CPU'}, ${f(totalmem() / 2 ** 30)} GiB RAM,
   ${platform()} ${release()}, Node.js ${process.version}. The cores are shared with other
-  work, so absolute numbers vary from run to run; the ping baseline below is measured in the
-  same run, on the same sockets and event loops, for comparison.
+  work, so numbers vary from run to run: each window below carries the machine's load
+  average, and the ping baseline is measured in the same window, on the same sockets and
+  event loops.
 - **Set-up:** the real server (\`node server/index.js\`) in its own process on 127.0.0.1, on
-  the built-in course (\`${options.levelsDir.replace(root, '')}\`); the bots in a second
+  the built-in course (\`${options.levelsDir.replace(root, '')}\`). The bots run in a second
   process, in ${options.workers} worker threads (whole rooms per thread, so a shooter and its
-  receivers share one clock): ${r.players} players in ${r.rooms} rooms of ${options.roomSize}, simultaneous mode,
-  each shooting 6 to 10 s (mean ${options.intervalS} s) after its previous shot whenever its
-  ball is at rest, aimed roughly at the cup. Ramp-up ${f(r.rampS)} s, warm-up
-  ${options.warmupS} s, then a measured window of ${f(r.windowS)} s.
+  receivers share one clock): ${r.players} players in ${r.rooms} rooms of ${options.roomSize},
+  simultaneous mode, each shooting 6 to 10 s (mean ${options.intervalS} s) after its previous
+  shot whenever its ball is at rest, aimed roughly at the cup. Ramp-up ${f(r.rampS)} s,
+  warm-up ${options.warmupS} s, then ${r.windows.length} measured windows, ${f(r.windowS)} s in all.
 
-## Results
+## Results over all windows
 
-| measure                                     | value |
-| ------------------------------------------- | ----- |
-| players held to the end (bots / server)     | ${r.held} / ${r.serverHeld} of ${r.players} |
-| shots accepted per second                   | ${f(r.shotsPerS)} |
-| shot-to-broadcast latency p50               | ${f(r.latency.p50, 2)} ms |
-| shot-to-broadcast latency p99               | ${f(r.latency.p99, 2)} ms |
-| shot-to-broadcast latency max               | ${f(r.latency.max, 2)} ms |
-| latency samples (shot × receiver)           | ${r.latency.n} |
-| baseline: ping round trip p50 / p99         | ${f(r.ping.p50, 2)} / ${f(r.ping.p99, 2)} ms (${r.ping.n} pings) |
-| p99 shot latency ÷ p99 ping round trip      | ${f(r.latency.p99 / r.ping.p99, 2)} |
-| server event-loop delay p99 / max (last minute) | ${f(r.serverLoopDelayMs.p99)} / ${f(r.serverLoopDelayMs.max)} ms |
-| bot threads' event-loop delay p99 / max     | ${f(r.botLoopDelayMs.p99)} / ${f(r.botLoopDelayMs.max)} ms |
-| machine load average (1 min) before / after | ${f(r.loadavg.before[0], 2)} / ${f(r.loadavg.after[0], 2)} on ${cpus().length} cores |
-| server CPU (share of one core)              | ${f(r.serverCpuPct)} % |
+| measure                                          | value |
+| ------------------------------------------------ | ----- |
+| players held to the end (bots / server)          | ${r.held} / ${r.serverHeld} of ${r.players} |
+| shots accepted per second                        | ${f(r.shotsPerS)} |
+| shot-to-broadcast latency p50                    | ${f(r.latency.p50, 2)} ms |
+| shot-to-broadcast latency p99                    | ${f(r.latency.p99, 2)} ms |
+| shot-to-broadcast latency max                    | ${f(r.latency.max, 2)} ms |
+| latency samples (shot × receiver)                | ${r.latency.n} |
+| baseline: ping round trip p50 / p99              | ${f(r.ping.p50, 2)} / ${f(r.ping.p99, 2)} ms (${r.ping.n} pings) |
+| p50 shot latency ÷ p50 ping round trip           | ${f(r.latency.p50 / r.ping.p50, 2)} |
+| server CPU (share of one core)                   | ${f(r.serverCpuPct)} % |
 | bot process CPU, all threads (share of one core) | ${f(r.clientCpuPct)} % |
-| server memory: RSS / peak RSS               | ${f(r.rssMiB)} / ${f(r.peakRssMiB)} MiB |
-| server memory per player                    | ${f((r.rssMiB * 1024) / r.players)} KiB |
-| mean simulation time per shot               | ${f(r.simMeanUs)} µs |
-| holes finished / courses finished           | ${r.holeEnds} / ${r.courseEnds} |
-| refused shots and other errors              | ${JSON.stringify(r.errors)} |
-| connections lost                            | ${r.unexpectedCloses} |
-| server exit code after SIGTERM              | ${r.exitCode} |
+| server memory: RSS / peak RSS                    | ${f(r.rssMiB)} / ${f(r.peakRssMiB)} MiB |
+| server memory per player                         | ${f((r.rssMiB * 1024) / r.players)} KiB |
+| mean simulation time per shot                    | ${f(r.simMeanUs)} µs |
+| holes finished / courses finished                | ${r.holeEnds} / ${r.courseEnds} |
+| refused shots and other errors                   | ${JSON.stringify(r.errors)} |
+| connections lost                                 | ${r.unexpectedCloses} |
+| server exit code after SIGTERM                   | ${r.exitCode} |
+
+## Window by window
+
+| window | s | shots/s | p50 ms | p99 ms | max ms | ping p50 / p99 ms | server CPU % | loop delay max ms (server / bots) | load avg before / after |
+| ------ | - | ------- | ------ | ------ | ------ | ----------------- | ------------ | --------------------------------- | ----------------------- |
+${rows}
 
 Latency is measured from the moment a bot sends \`shot\` to the moment each player of its room
-(the shooter included) has received and parsed the \`shot\` broadcast, on one clock (a room's
-bots share one thread). It therefore includes the bots' own event-loop delay, exactly as the
-ping baseline does; the event-loop delays show which side a slow sample came from.
+(the shooter included) has received and parsed the \`shot\` broadcast. It therefore includes
+the bots' own event-loop delay, exactly as the ping baseline does; the event-loop delays show
+which side a slow sample came from (the server's is over its current minute).
 
 ## Targets
 
 - at least 10,000 connected players on one server process: ${verdict(r.players >= 10000 && r.held === r.players)}
   (${r.held} held);
-- shot-to-broadcast p99 at most 50 ms: ${verdict(r.latency.p99 <= 50)} (${f(r.latency.p99, 2)} ms).
+- shot-to-broadcast p99 at most 50 ms: ${verdict(r.latency.p99 <= 50)} over all windows
+  (${f(r.latency.p99, 2)} ms; best window ${f(r.bestWindowP99, 2)} ms).
 
 For scale: Colyseus documents about 1,000 to 2,000 CCU per vCPU for its state-synchronised
 rooms. Here a ball at rest costs nothing: the server's work is one simulation and two
