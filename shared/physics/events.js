@@ -13,8 +13,8 @@
  *   solver ends a path piece exactly where the centre crosses a zone edge, and decides the
  *   membership of the next piece at a probe point strictly between crossings, never on an
  *   edge; crossings within tolLen of the piece's start are the one it starts on.
- * - Bounds: leaving the rectangle (the centre strictly outside it) ends the shot; the exit
- *   point is where the path meets the rectangle.
+ * - Bounds: leaving the rectangle (the centre more than tolLen outside it) ends the shot; the
+ *   exit point is where the path meets the rectangle.
  */
 import {
   buildGrid,
@@ -269,12 +269,18 @@ export function boundsExitDistance(b, q) {
 }
 
 /**
- * @param {import('./definition.js').Bounds} b
- * @param {number} x
- * @param {number} y
+ * Whether (q[Q_AT_X], q[Q_AT_Y]) is more than tolLen outside the bounds (on the line, within
+ * rounding, is still inside).
+ * @param {{ bounds: import('./definition.js').Bounds | null, tolLen: number }} w  the world
+ * @param {Float64Array} q  path query (broadphase.js)
  */
-export function outsideBounds(b, x, y) {
-  return x < b.minX || x > b.maxX || y < b.minY || y > b.maxY;
+export function outsideBounds(w, q) {
+  const b = w.bounds;
+  if (b === null) return false;
+  const x = q[Q_AT_X];
+  const y = q[Q_AT_Y];
+  const tol = w.tolLen;
+  return x < b.minX - tol || x > b.maxX + tol || y < b.minY - tol || y > b.maxY + tol;
 }
 
 /**

@@ -172,15 +172,15 @@ function startEvent(w, st) {
   const x = st[X];
   const y = st[Y];
   const s = st[SPEED];
-  if (w.bounds !== null && outsideBounds(w.bounds, x, y)) return OUT_OF_BOUNDS;
+  w.scratch.query[Q_AT_X] = x;
+  w.scratch.query[Q_AT_Y] = y;
+  if (outsideBounds(w, w.scratch.query)) return OUT_OF_BOUNDS;
   const zg = w.zoneGeometry;
   if (zg !== null) {
     if (s > 0 && w.solver === 'swept' && nearZoneEdge(zg, w.tolLen, x, y)) {
       // Starting on a zone edge: the first piece decides, looking along the direction.
       st[ZONE_STALE] = 1;
     } else {
-      w.scratch.query[Q_AT_X] = x;
-      w.scratch.query[Q_AT_Y] = y;
       st[ZONE] = zoneAt(zg, w.scratch.query);
       if (st[ZONE] === ZONE_WATER) return IN_WATER;
     }

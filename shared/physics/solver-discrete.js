@@ -251,13 +251,13 @@ export function stepDiscrete(w, st, tick) {
   }
 
   // 5. Events at the end of the step.
-  if (w.bounds !== null && outsideBounds(w.bounds, x, y)) {
+  w.scratch.query[Q_AT_X] = x;
+  w.scratch.query[Q_AT_Y] = y;
+  if (outsideBounds(w, w.scratch.query)) {
     st[EVENT_T] = tEndS;
     return OUT_OF_BOUNDS;
   }
   if (w.zoneGeometry !== null) {
-    w.scratch.query[Q_AT_X] = x;
-    w.scratch.query[Q_AT_Y] = y;
     st[ZONE] = zoneAt(w.zoneGeometry, w.scratch.query);
     if (st[ZONE] === ZONE_WATER) {
       st[EVENT_T] = tEndS;

@@ -245,7 +245,8 @@ export function stepSwept(w, st, tick) {
     }
     if (w.bounds !== null) {
       boundsExitDistance(w.bounds, q);
-      if (q[Q_RESULT] < s) {
+      // Leaving means going more than tolLen beyond: a ball that stops on the line rests.
+      if (q[Q_RESULT] < s - tolLen) {
         s = q[Q_RESULT];
         end = LEAVE_BOUNDS;
       }
