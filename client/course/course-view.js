@@ -226,7 +226,8 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
      */
     setBallPosition(id, x, y) {
       const node = ballNodes.get(id);
-      if (!node) return;
+      // Called every frame for every ball: touch the DOM only when the ball moved.
+      if (!node || (node.x === x && node.y === y && node.group.hasAttribute('transform'))) return;
       node.x = x;
       node.y = y;
       node.group.setAttribute('transform', `translate(${x} ${y})`);

@@ -293,6 +293,7 @@ async function main() {
       next.backend !== settings.backend;
     const previous = settings;
     settings = next;
+    blowUpUntil = 0; // a new configuration starts with a clean slate
     const query = queryFromSettings(settings).toString();
     history.replaceState(null, '', `${location.pathname}${query ? `?${query}` : ''}`);
     writeForm(settings);

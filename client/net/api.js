@@ -8,13 +8,19 @@
  * @typedef {{ code: string, message: string, element: string | null }} ApiError
  */
 
-/** @param {Response} res @returns {Promise<ApiError>} */
-async function errorOf(res) {
-  let body = null;
-  try {
-    body = await res.json();
-  } catch {
-    // Not JSON (a proxy's error page): described by the status below.
+/**
+ * @param {Response} res
+ * @param {any} [parsed]  the body, when already read
+ * @returns {Promise<ApiError>}
+ */
+async function errorOf(res, parsed) {
+  let body = parsed ?? null;
+  if (parsed === undefined) {
+    try {
+      body = await res.json();
+    } catch {
+      // Not JSON (a proxy's error page): described by the status below.
+    }
   }
   const err = body?.error;
   if (err && typeof err.message === 'string') {
@@ -89,10 +95,11 @@ export function artworkUrl(id) {
 }
 
 /**
- * Uploads a hole's raw bytes.
+ * Uploads a hole's raw bytes. A rejection carries every problem the server's loader found.
  * @param {Uint8Array} bytes
- * @returns {Promise<{ ok: true, level: { id: string, name?: string, par?: number | null } }
- *   | { ok: false, error: ApiError }>}
+ * @returns {Promise<{ ok: true, level: { id: string, name?: string, par?: number | null,
+ *     duplicate?: boolean, warnings?: ApiError[] } }
+ *   | { ok: false, error: ApiError, errors?: ApiError[], warnings?: ApiError[] }>}
  */
 export async function uploadLevel(bytes) {
   try {
@@ -101,10 +108,22 @@ export async function uploadLevel(bytes) {
       headers: { 'Content-Type': 'image/svg+xml', Accept: 'application/json' },
       body: bytes,
     });
-    if (!res.ok) return { ok: false, error: await errorOf(res) };
-    const body = await res.json();
-    const level = body.level ?? body;
-    if (typeof level.id !== 'string') {
+    let body = null;
+    try {
+      body = await res.json();
+    } catch {
+      // Described by the status.
+    }
+    if (!res.ok) {
+      return {
+        ok: false,
+        error: await errorOf(res, body),
+        errors: Array.isArray(body?.errors) ? body.errors : undefined,
+        warnings: Array.isArray(body?.warnings) ? body.warnings : undefined,
+      };
+    }
+    const level = body?.level ?? body;
+    if (typeof level?.id !== 'string') {
       return {
         ok: false,
         error: {

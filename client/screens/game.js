@@ -22,6 +22,15 @@ import { getLevel, artworkUrl } from '../net/api.js';
 import { CLIENT, SERVER, PHASE, MODE } from '@shared/protocol.js';
 import { buildScoreboard, shotVelocity } from '@shared/game/index.js';
 
+/**
+ * Sets an element's text only when it changed (the HUD refreshes four times a second).
+ * @param {HTMLElement} el
+ * @param {string} text
+ */
+function setText(el, text) {
+  if (el.textContent !== text) el.textContent = text;
+}
+
 /** How often the HUD's text (timers, turn) is refreshed, in ms. */
 const HUD_REFRESH_MS = 250;
 
@@ -289,7 +298,8 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
       view.setBallPosition(id, p.x, p.y);
       anyMoving ||= p.moving;
     }
-    view.svg.dataset.moving = String(anyMoving);
+    const moving = String(anyMoving);
+    if (view.svg.dataset.moving !== moving) view.svg.dataset.moving = moving;
   }
 
   function refreshHud() {
@@ -299,30 +309,31 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
     const hole = room.hole;
     const mine = me(state);
     if (hole) {
-      hudHole.textContent = `Hole ${hole.index + 1}/${hole.count} · ${hole.name}`;
-      hudPar.textContent = typeof hole.par === 'number' ? ` Par ${hole.par}` : '';
+      setText(hudHole, `Hole ${hole.index + 1}/${hole.count} · ${hole.name}`);
+      setText(hudPar, typeof hole.par === 'number' ? ` Par ${hole.par}` : '');
     }
-    strokeCount.textContent = mine ? String(mine.strokes) : '–';
+    setText(strokeCount, mine && you?.role !== 'spectator' ? String(mine.strokes) : '–');
     const able = canShoot();
-    view?.svg.classList.toggle('cannot-shoot', !able);
-    if (view) view.svg.dataset.canShoot = String(able);
+    if (view) {
+      view.svg.classList.toggle('cannot-shoot', !able);
+      if (view.svg.dataset.canShoot !== String(able)) view.svg.dataset.canShoot = String(able);
+    }
     hudTurn.classList.toggle('mine', able);
-    hudTurn.textContent = turnText(state, able);
+    setText(hudTurn, turnText(state, able));
 
     const now = serverNow(state);
     let timer = '';
     if (room.phase === PHASE.BETWEEN && room.nextHoleAt) {
       timer = `Next hole in ${formatCountdown(secondsLeft(room.nextHoleAt, now))}`;
     } else if (room.phase === PHASE.PLAYING && hole?.deadline) {
-      timer = `⏱ ${formatCountdown(secondsLeft(hole.deadline, now))} left`;
+      timer = `Time left ${formatCountdown(secondsLeft(hole.deadline, now))}`;
     }
     if (room.phase === PHASE.PLAYING && room.options?.mode === MODE.TURNS && room.turn?.deadline) {
       const turnLeft = `Turn ${formatCountdown(secondsLeft(room.turn.deadline, now))}`;
       timer = timer ? `${timer} · ${turnLeft}` : turnLeft;
     }
-    hudTimer.hidden = !timer;
-    hudTimer.textContent = timer;
-    if (you?.role === 'spectator') strokeCount.textContent = '–';
+    if (hudTimer.hidden !== !timer) hudTimer.hidden = !timer;
+    setText(hudTimer, timer);
   }
 
   function turnText(state, able) {
@@ -402,12 +413,21 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
         case SERVER.PLAYER_CONNECTION:
           syncBalls();
           break;
-        case SERVER.HOLE_TIMER:
-          showToast(
-            toasts,
-            `Someone holed out: ${Math.round(msg.remainingMs / 1000)} s left to finish.`,
-          );
+        case SERVER.HOLE_TIMER: {
+          // Only worth saying to someone who still has to finish, or is waiting for others.
+          const left = (room?.players ?? []).filter((p) => !p.holeStatus);
+          const seconds = Math.round(msg.remainingMs / 1000);
+          const mine = me(state);
+          if (left.length > 0 && mine) {
+            showToast(
+              toasts,
+              mine.holeStatus
+                ? `The others have ${seconds} s to finish.`
+                : `Someone holed out: ${seconds} s left to finish.`,
+            );
+          }
           break;
+        }
         case SERVER.HOLE_END: {
           const names = new Map((room?.players ?? []).map((p) => [p.id, p.name]));
           const par = msg.scoreboard?.holes?.[msg.index]?.par ?? null;

@@ -10,7 +10,11 @@
  * node by node; every message is a text node.
  */
 import { h, s, clear, byId, SVG_NS } from '../ui/dom.js';
-import { uploadLevel } from '../net/api.js';
+import { INERT_SVG_NS } from '@shared/level/dom.js';
+import { uploadLevel, artworkUrl } from '../net/api.js';
+
+/** Prefix of the ids in the preview's measuring copy of the artwork. */
+const MEASURE_ID_PREFIX = 'measure-';
 
 /** The loader's raw-size limit, checked before reading a huge file into memory. */
 const MAX_BYTES = 512 * 1024;
@@ -33,9 +37,12 @@ export function createUploadScreen({ onUploaded, onFile }) {
   const status = byId('upload-status');
   const done = byId('upload-done');
   let generation = 0;
+  /** The blob: URL of the preview picture, revoked when replaced. */
+  let previewUrl = '';
   /** @type {Promise<any> | null} */
   let levelModule = null;
 
+  // Loaded on first use, so the other screens never pay for the level loader.
   function loadLevelModule() {
     levelModule ??= Promise.all([
       import('@shared/level/index.js'),
@@ -135,7 +142,7 @@ export function createUploadScreen({ onUploaded, onFile }) {
       } catch {
         // Unparseable XML: the loader reported it; no preview.
       }
-      if (safe) markers = drawPreview(safe, level);
+      if (safe) markers = drawPreview(safe, level, parseXml);
     }
     showProblems(level.errors ?? [], level.warnings ?? [], markers);
     if (!level.ok) {
@@ -149,16 +156,22 @@ export function createUploadScreen({ onUploaded, onFile }) {
     setStatus(`${level.name || file.name} looks good. Uploading…`);
     const answer = await uploadLevel(bytes);
     if (mine !== generation) return;
+    // The server's loader has the last word: its problems replace the ones found here.
     if (!answer.ok) {
       const err = answer.error;
-      showProblems([err], level.warnings ?? [], markers);
+      const errors = answer.errors?.length ? answer.errors : [err];
+      showProblems(errors, answer.warnings ?? level.warnings ?? [], markers);
       setStatus(`The server did not accept it: ${err.message}`, 'bad');
       return;
     }
+    showProblems([], answer.level.warnings ?? level.warnings ?? [], markers);
+    const picture = /** @type {HTMLImageElement | null} */ (stage.querySelector('img.preview-art'));
+    if (picture) picture.src = artworkUrl(answer.level.id);
     const name = answer.level.name ?? level.name ?? file.name;
     const par = answer.level.par ?? level.par;
+    const again = answer.level.duplicate ? ' (it was uploaded before)' : '';
     setStatus(
-      `Uploaded “${name}”${typeof par === 'number' ? ` (par ${par})` : ''}. It is in the course picker now.`,
+      `Uploaded “${name}”${typeof par === 'number' ? ` (par ${par})` : ''}${again}. It is in the course picker now.`,
       'ok',
     );
     done.hidden = false;
@@ -166,54 +179,87 @@ export function createUploadScreen({ onUploaded, onFile }) {
   }
 
   /**
-   * Draws the sanitized artwork with the physics geometry on top, and finds where each
-   * named element is (in the artwork's user units) for its marker.
+   * Draws the sanitized artwork with the physics geometry and the markers on top, and
+   * finds where each named element is (in the artwork's user units) for its marker.
+   *
+   * The picture is the sanitized SVG as an <img> (blob: URL): an image runs nothing and
+   * fetches nothing, and its own styles apply inside it, where the page's CSP (no inline
+   * style) does not reach. Over it lies an inline <svg> with the same viewBox holding the
+   * walls, the tee and the markers, and an invisible copy of the artwork's shapes
+   * (without any style) used only to measure where each element is.
    * @param {string} safeSvg
    * @param {any} level
+   * @param {(text: string) => Document} parseXml  shared/level's browser parser
    * @returns {Map<string, { x: number, y: number, width: number, height: number }>}
    */
-  function drawPreview(safeSvg, level) {
-    const doc = new DOMParser().parseFromString(safeSvg, 'image/svg+xml');
+  function drawPreview(safeSvg, level, parseXml) {
+    let doc;
+    try {
+      doc = parseXml(safeSvg);
+    } catch {
+      return new Map();
+    }
     const root = doc.documentElement;
-    if (root.namespaceURI !== SVG_NS || root.localName !== 'svg') return new Map();
-    const svg = /** @type {SVGSVGElement} */ (document.importNode(root, true));
-    svg.removeAttribute('width');
-    svg.removeAttribute('height');
-    svg.setAttribute('role', 'img');
-    svg.setAttribute('aria-label', `Preview of ${level.name || 'the hole'}`);
-    const vb = Array.isArray(level.viewBox) ? level.viewBox : null;
-    if (vb && !svg.getAttribute('viewBox')) svg.setAttribute('viewBox', vb.join(' '));
-    clear(stage).append(svg);
+    if (!isSvgElement(root) || root.localName !== 'svg') return new Map();
+    const viewBox = Array.isArray(level.viewBox)
+      ? level.viewBox
+      : (root.getAttribute('viewBox') ?? '0 0 100 100')
+          .trim()
+          .split(/[\s,]+/)
+          .map(Number);
+    const [, , vw, vh] = viewBox;
 
-    const overlay = s('g', { class: 'preview-overlay' });
+    if (previewUrl) URL.revokeObjectURL(previewUrl);
+    previewUrl = URL.createObjectURL(new Blob([safeSvg], { type: 'image/svg+xml' }));
+    const picture = h('img', {
+      class: 'preview-art',
+      src: previewUrl,
+      alt: `Preview of ${level.name || 'the hole'}`,
+    });
+    const measure = s('g', {
+      class: 'preview-measure',
+      visibility: 'hidden',
+      'aria-hidden': 'true',
+    });
+    for (const child of root.childNodes) {
+      const copy = inertCopy(child);
+      if (copy) measure.append(copy);
+    }
+    const geometry = s('g', { class: 'preview-geometry' });
+    const overlay = s(
+      'svg',
+      {
+        class: 'preview-overlay',
+        viewBox: viewBox.join(' '),
+        preserveAspectRatio: root.getAttribute('preserveAspectRatio') ?? 'xMidYMid meet',
+        'aria-hidden': 'true',
+      },
+      measure,
+      geometry,
+    );
+    const box = h('div', { class: 'preview-box' }, picture, overlay);
+    if (vw > 0 && vh > 0) {
+      box.style.aspectRatio = `${vw} / ${vh}`;
+      box.style.setProperty('--ratio', String(vw / vh));
+    }
+    clear(stage).append(box);
+
     const r = level.ball?.r ?? 1;
     for (const wall of level.walls ?? []) {
       const d = wall.segments.map(([x1, y1, x2, y2]) => `M${x1} ${y1}L${x2} ${y2}`).join('');
-      if (d) {
-        overlay.append(
-          s('path', {
-            d,
-            fill: 'none',
-            stroke: '#fff',
-            'stroke-width': 0.3 * r,
-            'stroke-linecap': 'round',
-            opacity: 0.85,
-          }),
-        );
-      }
+      if (d) geometry.append(s('path', { class: 'preview-wall', d, 'stroke-width': 0.3 * r }));
     }
-    if (level.ball)
-      overlay.append(
+    if (level.ball) {
+      geometry.append(
         s('circle', {
+          class: 'preview-ball',
           cx: level.ball.x,
           cy: level.ball.y,
           r,
-          fill: '#fff',
-          stroke: '#000',
           'stroke-width': 0.15 * r,
         }),
       );
-    svg.append(overlay);
+    }
 
     /** @type {Map<string, { x: number, y: number, width: number, height: number }>} */
     const boxes = new Map();
@@ -221,19 +267,54 @@ export function createUploadScreen({ onUploaded, onFile }) {
       [...(level.errors ?? []), ...(level.warnings ?? [])].map((p) => p.element).filter(Boolean),
     );
     const toRoot = overlay.getScreenCTM()?.inverse();
+    const rootId = root.getAttribute('id');
     for (const id of ids) {
-      const box = elementBox(svg, id, toRoot) ?? geometryBox(level, id);
-      if (box) boxes.set(id, box);
+      const found =
+        id === rootId
+          ? { x: viewBox[0], y: viewBox[1], width: vw, height: vh }
+          : (elementBox(measure, id, toRoot) ?? geometryBox(level, id));
+      if (found) boxes.set(id, found);
     }
     return boxes;
+  }
+
+  /**
+   * A copy of a node of the sanitized artwork for measuring only, in the real SVG
+   * namespace (shared/level's parser reads SVG in an inert namespace, so that the page's
+   * CSP reports no inline style): elements and their geometry attributes, without style
+   * attributes or <style>, which the CSP forbids inline and which do not move a shape.
+   * @param {Node} node
+   * @returns {Element | null}
+   */
+  function inertCopy(node) {
+    if (node.nodeType !== 1) return null;
+    const el = /** @type {Element} */ (node);
+    if (!isSvgElement(el) || el.localName === 'style') return null;
+    const copy = document.createElementNS(SVG_NS, el.localName);
+    for (const attr of el.attributes) {
+      if (attr.name === 'style' || attr.name.startsWith('on')) continue;
+      // Ids (and the local references to them, which <use> needs) are prefixed, so the
+      // copy can never take an id the page uses.
+      let value = attr.value;
+      if (attr.localName === 'id') value = MEASURE_ID_PREFIX + value;
+      else if (attr.localName === 'href' && value.startsWith('#'))
+        value = `#${MEASURE_ID_PREFIX}${value.slice(1)}`;
+      else value = value.replace(/url\(\s*(["']?)#/g, `url($1#${MEASURE_ID_PREFIX}`);
+      copy.setAttributeNS(attr.namespaceURI, attr.name, value);
+    }
+    for (const child of el.childNodes) {
+      const inner = inertCopy(child);
+      if (inner) copy.append(inner);
+    }
+    return copy;
   }
 
   /**
    * The element's bounding box in the root's user units, or null when it is not drawn
    * (removed by the sanitizer, hidden, or not a graphic).
    */
-  function elementBox(svg, id, toRoot) {
-    const el = svg.querySelector(`[id="${CSS.escape(id)}"]`);
+  function elementBox(container, id, toRoot) {
+    const el = container.querySelector(`[id="${CSS.escape(MEASURE_ID_PREFIX + id)}"]`);
     if (!el || !toRoot || typeof (/** @type {any} */ (el).getBBox) !== 'function') return null;
     let bbox;
     try {
@@ -276,10 +357,11 @@ export function createUploadScreen({ onUploaded, onFile }) {
    */
   function showProblems(errors, warnings, boxes = new Map()) {
     clear(list);
-    const svg = stage.querySelector('svg');
-    const overlay = svg?.querySelector('.preview-overlay');
+    const overlay = /** @type {SVGSVGElement | null} */ (
+      stage.querySelector('svg.preview-overlay')
+    );
     const markerLayer = overlay ? s('g', { class: 'preview-markers' }) : null;
-    const scale = svg ? previewUnitsPerPixel(svg) : 1;
+    const scale = overlay ? previewUnitsPerPixel(overlay) : 1;
     const all = [
       ...errors.map((p) => ({ ...p, kind: 'error' })),
       ...warnings.map((p) => ({ ...p, kind: 'warning' })),
@@ -349,7 +431,7 @@ export function createUploadScreen({ onUploaded, onFile }) {
       overlay.querySelector('.preview-markers')?.remove();
       overlay.append(markerLayer);
     }
-    if (all.length === 0 && svg) {
+    if (all.length === 0 && overlay) {
       list.append(h('li', { class: 'ok' }, 'No problems found.'));
     }
   }
@@ -369,6 +451,15 @@ export function createUploadScreen({ onUploaded, onFile }) {
       done.hidden = true;
     },
   };
+}
+
+/**
+ * An element of the SVG namespace, as shared/level's browser parser gives it (inert) or
+ * as the page has it.
+ * @param {Element} el
+ */
+function isSvgElement(el) {
+  return el.namespaceURI === SVG_NS || el.namespaceURI === INERT_SVG_NS;
 }
 
 /** @param {number[][]} points */

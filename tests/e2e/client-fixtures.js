@@ -1,0 +1,287 @@
+/**
+ * Fixtures and helpers for the client's end-to-end suite (tests/e2e/client-*.spec.js).
+ *
+ * `server` here is the real server with an operator's configuration suited to a test run:
+ * its own temporary data directory (uploads never touch ./data), a short pause between
+ * holes, and room/upload rate limits that a suite creating a dozen rooms stays under. These
+ * are ordinary environment variables (docs/hosting.md), not test hooks.
+ */
+import { test as base, expect } from '@playwright/test';
+import { mkdtempSync, rmSync, readFileSync, mkdirSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import WebSocket from 'ws';
+import { spawnServer } from '../helpers/spawn-server.js';
+import { loadLevel } from '../../shared/level/index.js';
+import { parseXml } from '../../shared/level/xml-xmldom.js';
+import { holePhysics } from '../../shared/game/index.js';
+import { createWorld, simulateShot } from '../../shared/physics/index.js';
+import { DEAD_ZONE_PX, maxDragForViewport } from '../../client/input/aim.js';
+
+export const FIXTURES = fileURLToPath(new URL('../fixtures/client/', import.meta.url));
+export const SCREENSHOTS = fileURLToPath(new URL('../../docs/screenshots/', import.meta.url));
+
+export const test = base.extend({
+  server: [
+    // eslint-disable-next-line no-empty-pattern
+    async ({}, use) => {
+      const dataDir = mkdtempSync(join(tmpdir(), 'flagstick-e2e-'));
+      const server = await spawnServer({
+        DATA_DIR: dataDir,
+        BETWEEN_HOLES_MS: '1200',
+        ROOMS_PER_IP_PER_MIN: '200',
+        UPLOADS_PER_IP_PER_HOUR: '500',
+      }).catch(async (err) => {
+        rmSync(dataDir, { recursive: true, force: true });
+        throw err;
+      });
+      await use(server);
+      await server.stop();
+      rmSync(dataDir, { recursive: true, force: true });
+    },
+    { scope: 'worker' },
+  ],
+  baseURL: async ({ server }, use) => use(server.url),
+  consoleErrors: async ({ page }, use) => {
+    await use(collectErrors(page));
+  },
+});
+
+export { expect };
+
+/**
+ * Collects console errors and uncaught errors of a page, and fails on any dialog
+ * (alert, confirm, prompt): the client never opens one, so a dialog means script from a
+ * level ran.
+ * @param {import('@playwright/test').Page} page
+ */
+export function collectErrors(page) {
+  const errors = [];
+  page.on('console', (msg) => msg.type() === 'error' && errors.push(msg.text()));
+  page.on('pageerror', (err) => errors.push(err.message));
+  page.on('dialog', async (dialog) => {
+    errors.push(`dialog: ${dialog.type()} ${dialog.message()}`);
+    await dialog.dismiss().catch(() => {});
+  });
+  return errors;
+}
+
+/** @param {string} name */
+export function fixture(name) {
+  return join(FIXTURES, name);
+}
+
+/**
+ * Uploads a hole through the levels API, as any client would.
+ * @param {string} baseUrl
+ * @param {string} name  a file in tests/fixtures/client/
+ * @returns {Promise<string>} the level id
+ */
+export async function uploadFixture(baseUrl, name) {
+  const res = await fetch(`${baseUrl}/api/levels`, {
+    method: 'POST',
+    headers: { 'Content-Type': 'image/svg+xml' },
+    body: readFileSync(fixture(name)),
+  });
+  const body = await res.json();
+  if (res.status !== 201 && res.status !== 200) {
+    throw new Error(`upload of ${name} answered ${res.status}: ${JSON.stringify(body)}`);
+  }
+  return body.id ?? body.level?.id;
+}
+
+/**
+ * A shot that holes out in one from the tee, found with the same level loader, game rules
+ * and physics the server uses: the straight line at the cup, at the power in the middle of
+ * the widest range of powers that hole out, checked to still hole out half a degree off
+ * line either side (so rounding a drag to whole pixels cannot miss).
+ * @param {string} name  a file in tests/fixtures/client/
+ * @returns {{ dirX: number, dirY: number, power: number, level: any }}
+ */
+export function holeInOne(name) {
+  const level = loadLevel(readFileSync(fixture(name), 'utf8'), { parseXml, fileName: name });
+  if (!level.ok) throw new Error(`${name} is not a valid level: ${JSON.stringify(level.errors)}`);
+  const hole = holePhysics(level);
+  const world = createWorld(hole.world);
+  const holes = (dirX, dirY, power) =>
+    simulateShot(
+      world,
+      { ...hole.tee, vx: dirX * power * hole.maxShotSpeed, vy: dirY * power * hole.maxShotSpeed },
+      { dtS: hole.dtS, maxTimeS: hole.maxTimeS },
+    ).outcome === 'holed';
+  const dx = level.cup.x - hole.tee.x;
+  const dy = level.cup.y - hole.tee.y;
+  const length = Math.hypot(dx, dy);
+  const angle = Math.atan2(dy, dx);
+  const tolerance = (0.5 * Math.PI) / 180;
+  const ok = (power) =>
+    [-tolerance, 0, tolerance].every((d) => holes(Math.cos(angle + d), Math.sin(angle + d), power));
+  let best = null;
+  let runStart = null;
+  for (let i = 1; i <= 201; i++) {
+    const power = i / 200;
+    const good = i <= 200 && ok(power);
+    if (good && runStart === null) runStart = power;
+    if (!good && runStart !== null) {
+      const run = { from: runStart, to: power - 1 / 200 };
+      if (!best || run.to - run.from > best.to - best.from) best = run;
+      runStart = null;
+    }
+  }
+  if (!best) throw new Error(`no straight shot holes out in one on ${name}`);
+  return { dirX: dx / length, dirY: dy / length, power: (best.from + best.to) / 2, level };
+}
+
+/**
+ * A weak shot that certainly stays on the green without holing: straight at the cup at
+ * a low power, checked with the physics.
+ * @param {string} name
+ */
+export function shortPutt(name) {
+  const shot = holeInOne(name);
+  return { ...shot, power: shot.power * 0.35 };
+}
+
+/**
+ * Where and how far to drag for a shot, in the page's CSS pixels: drag back, opposite to
+ * the shot, from the middle of the course (client/input/aim.js: power rises from 0 at
+ * the dead zone to 1 at maxDragPx). A turned course (phone held upright) turns the drag.
+ * @param {import('@playwright/test').Page} page
+ * @param {{ dirX: number, dirY: number, power: number }} shot  scene direction, power
+ */
+export async function dragFor(page, shot) {
+  const course = page.getByTestId('course');
+  const box = await course.boundingBox();
+  if (!box) throw new Error('the course is not on screen');
+  const rotated = (await course.getAttribute('data-rotated')) === 'true';
+  const viewport = page.viewportSize() ?? { width: 1000, height: 700 };
+  const maxDragPx = maxDragForViewport(viewport.width, viewport.height);
+  // Scene to screen: rotate(90) maps (x, y) to (-y, x).
+  const sx = rotated ? -shot.dirY : shot.dirX;
+  const sy = rotated ? shot.dirX : shot.dirY;
+  const lengthPx = DEAD_ZONE_PX + shot.power * (maxDragPx - DEAD_ZONE_PX);
+  const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  return { from, to: { x: from.x - sx * lengthPx, y: from.y - sy * lengthPx } };
+}
+
+/**
+ * Shoots with a real mouse drag once the page lets this player shoot.
+ * @param {import('@playwright/test').Page} page
+ * @param {{ dirX: number, dirY: number, power: number }} shot
+ * @param {{ beforeRelease?: () => Promise<void> }} [options]  runs with the drag held
+ */
+export async function dragShot(page, shot, { beforeRelease = async () => {} } = {}) {
+  const course = page.getByTestId('course');
+  await expect(course).toHaveAttribute('data-can-shoot', 'true');
+  const { from, to } = await dragFor(page, shot);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  const steps = 8;
+  for (let i = 1; i <= steps; i++) {
+    await page.mouse.move(
+      from.x + ((to.x - from.x) * i) / steps,
+      from.y + ((to.y - from.y) * i) / steps,
+    );
+  }
+  await beforeRelease();
+  await page.mouse.up();
+}
+
+/**
+ * Creates a room from the home page; returns its code.
+ * @param {import('@playwright/test').Page} page
+ * @param {string} name
+ */
+export async function createRoom(page, name) {
+  await page.goto('/');
+  await page.getByTestId('player-name').fill(name);
+  await page.getByTestId('create-room').click();
+  const code = page.getByTestId('room-code');
+  await expect(code).toHaveText(/^[2-9A-HJKMNP-TV-Z]{6}$/);
+  return (await code.textContent()) ?? '';
+}
+
+/**
+ * Picks uploaded holes in the lobby's course picker, in order (host only).
+ * @param {import('@playwright/test').Page} page
+ * @param {string[]} levelIds
+ */
+export async function pickHoles(page, levelIds) {
+  const picker = page.getByTestId('course-picker');
+  for (const [i, id] of levelIds.entries()) {
+    const card = picker.locator(`[data-level-id="${id}"]`);
+    await expect(card).toBeVisible();
+    await card.click();
+    await expect(card).toHaveAttribute('aria-pressed', 'true');
+    await expect(card.locator('.order')).toHaveText(String(i + 1));
+  }
+}
+
+/**
+ * Reads a scoreboard table as { playerName: [scores per hole] }, plus the par row.
+ * @param {import('@playwright/test').Page} page
+ */
+export async function readScoreboard(page) {
+  return page.getByTestId('scoreboard').evaluate((table) => {
+    const par = [...table.querySelectorAll('thead .par-row td[data-hole]')].map((td) =>
+      td.textContent === '–' ? null : Number(td.textContent),
+    );
+    const rows = {};
+    for (const tr of table.querySelectorAll('tbody tr')) {
+      rows[tr.getAttribute('data-player')] = {
+        scores: [...tr.querySelectorAll('td[data-hole]')].map((td) =>
+          td.textContent === '' ? null : Number(td.textContent),
+        ),
+        total: Number(tr.querySelector('td.total')?.textContent),
+      };
+    }
+    return { par, rows };
+  });
+}
+
+/**
+ * A spectator on the real protocol: joins by code and records every message, so a test
+ * can compare what the pages show with what the server decided.
+ * @param {string} baseUrl
+ * @param {string} code
+ */
+export async function spectate(baseUrl, code) {
+  const ws = new WebSocket(`${baseUrl.replace(/^http/, 'ws')}/ws`, { origin: baseUrl });
+  const messages = [];
+  ws.on('message', (data) => messages.push(JSON.parse(String(data))));
+  await new Promise((resolve, reject) => {
+    ws.once('open', resolve);
+    ws.once('error', reject);
+  });
+  ws.send(JSON.stringify({ v: 1, type: 'join', code, name: 'Referee', spectator: true }));
+  const waitFor = async (type, timeoutMs = 30_000) => {
+    const started = Date.now();
+    while (Date.now() - started < timeoutMs) {
+      const found = messages.find((m) => m.type === type);
+      if (found) return found;
+      await new Promise((r) => setTimeout(r, 50));
+    }
+    throw new Error(
+      `the spectator got no ${type} in ${timeoutMs} ms; got ${messages.map((m) => m.type)}`,
+    );
+  };
+  await waitFor('welcome', 5000);
+  return { messages, waitFor, close: () => ws.close() };
+}
+
+/**
+ * Saves a screenshot for the README (docs/screenshots/NAME.png).
+ * @param {import('@playwright/test').Page} page
+ * @param {string} name
+ * @param {{ fullPage?: boolean }} [options]
+ */
+export async function saveScreenshot(page, name, { fullPage = false } = {}) {
+  mkdirSync(SCREENSHOTS, { recursive: true });
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.screenshot({
+    path: join(SCREENSHOTS, `${name}.png`),
+    animations: 'disabled',
+    fullPage,
+  });
+}

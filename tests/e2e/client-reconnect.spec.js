@@ -1,0 +1,106 @@
+/**
+ * End to end: a reload in the middle of a hole, and a dropped network connection, both
+ * bring the player back into the same seat with the same strokes and ball.
+ */
+import {
+  test,
+  expect,
+  collectErrors,
+  uploadFixture,
+  shortPutt,
+  dragShot,
+  createRoom,
+  pickHoles,
+} from './client-fixtures.js';
+
+test('a reload mid-hole returns the same seat, strokes and ball', async ({ browser, server }) => {
+  const id = await uploadFixture(server.url, 'e2e-straight.svg');
+  const putt = shortPutt('e2e-straight.svg');
+  const viewport = { width: 1000, height: 650 };
+  const adaContext = await browser.newContext({ viewport });
+  const graceContext = await browser.newContext({ viewport });
+  const ada = await adaContext.newPage();
+  const grace = await graceContext.newPage();
+  const adaErrors = collectErrors(ada);
+  const graceErrors = collectErrors(grace);
+
+  const code = await createRoom(ada, 'Ada');
+  await grace.goto(`/join/${code}`);
+  await grace.getByTestId('player-name').fill('Grace');
+  await grace.getByTestId('join-button').click();
+  await expect(ada.getByTestId('player-list').locator('li')).toHaveCount(2);
+  await pickHoles(ada, [id]);
+  await ada.getByTestId('start-game').click();
+
+  // Grace putts short: one stroke, her ball rests on the green.
+  await dragShot(grace, putt);
+  await expect(grace.getByTestId('stroke-count')).toHaveText('1');
+  const graceBall = grace.locator('[data-testid="ball"][data-player="Grace"]');
+  await expect(grace.getByTestId('course')).toHaveAttribute('data-moving', 'false');
+  await expect(grace.getByTestId('course')).toHaveAttribute('data-can-shoot', 'true');
+  const seat = await graceBall.getAttribute('data-player-id');
+  const x = Number(await graceBall.getAttribute('data-x'));
+  const y = Number(await graceBall.getAttribute('data-y'));
+  expect(x).toBeGreaterThan(putt.level.ball.x);
+
+  await grace.reload();
+  await expect(grace.getByTestId('course')).toBeVisible();
+  await expect(grace).toHaveURL(new RegExp(`/join/${code}$`));
+  await expect(grace.getByTestId('stroke-count')).toHaveText('1');
+  await expect(graceBall).toHaveAttribute('data-player-id', seat ?? '');
+  expect(Number(await graceBall.getAttribute('data-x'))).toBe(x);
+  expect(Number(await graceBall.getAttribute('data-y'))).toBe(y);
+  // Still two seats: the reload took the old one back rather than joining again.
+  await expect(grace.getByTestId('ball')).toHaveCount(2);
+  await expect(ada.getByTestId('ball')).toHaveCount(2);
+  await expect(ada.locator('[data-testid="ball"][data-player="Grace"]')).not.toHaveClass(/offline/);
+
+  // And Grace plays on from there.
+  await dragShot(grace, putt);
+  await expect(grace.getByTestId('stroke-count')).toHaveText('2');
+
+  expect(adaErrors).toEqual([]);
+  expect(graceErrors).toEqual([]);
+  await adaContext.close();
+  await graceContext.close();
+});
+
+test('a dropped connection reconnects by itself into the same seat', async ({
+  browser,
+  server,
+}) => {
+  const id = await uploadFixture(server.url, 'e2e-straight.svg');
+  const putt = shortPutt('e2e-straight.svg');
+  const context = await browser.newContext({ viewport: { width: 1000, height: 650 } });
+  const page = await context.newPage();
+  const errors = collectErrors(page);
+  // Every socket goes through this route, so the test can cut the line like a failing Wi-Fi.
+  const sockets = [];
+  await page.routeWebSocket(/\/ws$/, (ws) => {
+    const upstream = ws.connectToServer();
+    sockets.push({ ws, upstream });
+  });
+
+  await createRoom(page, 'Ada');
+  await pickHoles(page, [id]);
+  await page.getByTestId('start-game').click();
+  await dragShot(page, putt);
+  await expect(page.getByTestId('stroke-count')).toHaveText('1');
+  await expect(page.getByTestId('course')).toHaveAttribute('data-can-shoot', 'true');
+  const ball = page.locator('[data-testid="ball"][data-player="Ada"]');
+  const x = await ball.getAttribute('data-x');
+
+  const [{ ws, upstream }] = sockets.splice(0);
+  // A browser sees a real drop as 1006, which a script cannot send; 4000 is as unexpected.
+  await ws.close({ code: 4000, reason: 'network drop' });
+  await upstream.close();
+  await expect(page.locator('#connection-banner')).toBeVisible();
+  await expect(page.locator('#connection-banner')).toBeHidden();
+  expect(sockets.length).toBeGreaterThan(0);
+  await expect(page.getByTestId('stroke-count')).toHaveText('1');
+  await expect(ball).toHaveAttribute('data-x', x ?? '');
+  await dragShot(page, putt);
+  await expect(page.getByTestId('stroke-count')).toHaveText('2');
+  expect(errors).toEqual([]);
+  await context.close();
+});

@@ -1,0 +1,114 @@
+/**
+ * End to end: uploading holes through the client. A custom Inkscape hole is checked in
+ * the browser, accepted by the server, appears in the course picker with its thumbnail,
+ * and is played. A hostile hole (a script, event handlers, a javascript: link, an
+ * external image) runs nothing anywhere it is shown, and every removal is reported next
+ * to the element it names.
+ */
+import {
+  test,
+  expect,
+  collectErrors,
+  fixture,
+  holeInOne,
+  dragShot,
+  createRoom,
+  saveScreenshot,
+} from './client-fixtures.js';
+
+test('a custom Inkscape hole is uploaded, appears in the picker and is played', async ({
+  page,
+  consoleErrors,
+}) => {
+  await page.setViewportSize({ width: 1000, height: 650 });
+  await createRoom(page, 'Ada');
+  await page.locator('#lobby-upload-link').click();
+  await expect(page.locator('#screen-upload')).toBeVisible();
+  await page.getByTestId('upload-input').setInputFiles(fixture('custom-inkscape.svg'));
+  await expect(page.locator('#upload-status')).toHaveText(/Uploaded “Banana Bend” \(par 3\)/);
+  // The preview shows the artwork and says there is nothing to fix.
+  await expect(page.getByTestId('upload-preview').locator('svg')).toBeVisible();
+  await expect(page.getByTestId('upload-errors').locator('li')).toHaveText(['No problems found.']);
+
+  await page.locator('#upload-to-lobby').click();
+  const card = page.getByTestId('course-picker').locator('[data-level-name="Banana Bend"]');
+  await expect(card).toBeVisible();
+  // The thumbnail is the server's sanitized artwork, and it loaded.
+  const thumb = card.locator('img');
+  await expect.poll(() => thumb.evaluate((img) => img.complete && img.naturalWidth > 0)).toBe(true);
+  await card.click();
+  await expect(card).toHaveAttribute('aria-pressed', 'true');
+  await page.getByTestId('start-game').click();
+
+  await expect(page.getByTestId('course')).toBeVisible();
+  await expect(page.getByTestId('hole-number')).toHaveText(/^Hole 1\/1 · Banana Bend/);
+  // The walls drawn are the physics geometry: the outer box, the curve and the arc.
+  const wallPath = await page.locator('[data-testid="course"] .wall').getAttribute('d');
+  expect((wallPath ?? '').split('M').length - 1).toBeGreaterThan(8);
+  await dragShot(page, holeInOne('custom-inkscape.svg'));
+  await expect(page.getByTestId('final-results')).toBeVisible();
+  await expect(page.getByTestId('final-results')).toContainText('Ada wins with 1');
+  expect(consoleErrors).toEqual([]);
+});
+
+test('a hostile hole runs no script anywhere, and each removal is shown by its element', async ({
+  page,
+}) => {
+  const errors = collectErrors(page); // also fails on any alert/confirm/prompt
+  await page.setViewportSize({ width: 1000, height: 650 });
+  await page.goto('/#/upload');
+  await expect(page.locator('#screen-upload')).toBeVisible();
+  await page.getByTestId('upload-input').setInputFiles(fixture('hostile.svg'));
+
+  const problems = page.getByTestId('upload-errors').locator('li');
+  await expect(problems.filter({ hasText: 'A <script> element was removed' })).toHaveCount(1);
+  await expect(problems.filter({ hasText: 'onload' })).toHaveCount(1);
+  await expect(problems.filter({ hasText: 'javascript:' })).toHaveCount(1);
+  await expect(page.locator('#upload-problems li[data-code="SCRIPT_REMOVED"]')).toHaveAttribute(
+    'data-element',
+    'evil-script',
+  );
+  // Problems whose element is still drawn are marked next to it in the preview.
+  const preview = page.getByTestId('upload-preview');
+  await expect(preview.locator('.preview-marker[data-element="evil-link"]')).toHaveCount(1);
+  await expect(preview.locator('.preview-marker[data-element="border"]')).toHaveCount(1);
+  await expect(preview.locator('.preview-marker[data-element="tee"]')).toHaveCount(1);
+  // The preview holds nothing that could run or fetch.
+  const dangerous = await preview.evaluate((root) => {
+    const found = [];
+    for (const el of root.querySelectorAll('*')) {
+      if (['script', 'foreignObject', 'iframe', 'object', 'embed'].includes(el.localName)) {
+        found.push(el.localName);
+      }
+      for (const attr of el.attributes) {
+        if (/^on/i.test(attr.name)) found.push(`${el.localName}@${attr.name}`);
+        if (/^\s*javascript:/i.test(attr.value)) found.push(`${el.localName}@${attr.name}=js`);
+        if (/^\s*https?:/i.test(attr.value) && /href$/i.test(attr.name)) found.push('external');
+      }
+    }
+    return found;
+  });
+  expect(dangerous).toEqual([]);
+  await saveScreenshot(page, 'upload');
+
+  // The stripped hole is playable; hovering and clicking where the handlers were does nothing.
+  await expect(page.locator('#upload-status')).toHaveText(/Uploaded “Hostile”/);
+  // The link's bait sits in the middle of the hole: clicking it (and hovering where the
+  // tee's handler was) does nothing.
+  await preview.locator('.preview-box').click();
+  await preview.locator('.preview-box').hover({ position: { x: 10, y: 10 } });
+  await page.goto('/');
+  await page.getByTestId('player-name').fill('Mallory');
+  await page.getByTestId('create-room').click();
+  const card = page.getByTestId('course-picker').locator('[data-level-name="Hostile"]');
+  await card.click();
+  await page.getByTestId('start-game').click();
+  await expect(page.getByTestId('course')).toBeVisible();
+  await expect(page.getByTestId('course').locator('image.artwork')).toHaveAttribute(
+    'href',
+    /\/svg$/,
+  );
+  await page.getByTestId('course').hover();
+  await page.waitForTimeout(300);
+  expect(errors).toEqual([]);
+});
