@@ -242,19 +242,20 @@ export function scanText(text, limits) {
  * @param {number} from
  */
 function tagEnd(text, from) {
-  let i = from;
+  TAG_STOP.lastIndex = from;
   for (;;) {
-    const gt = text.indexOf('>', i);
-    if (gt === -1) return -1;
-    const dq = text.indexOf('"', i);
-    const sq = text.indexOf("'", i);
-    const q = dq === -1 ? sq : sq === -1 ? dq : Math.min(dq, sq);
-    if (q === -1 || q > gt) return gt;
-    const close = text.indexOf(text.charAt(q), q + 1);
+    const stop = TAG_STOP.exec(text);
+    if (!stop) return -1;
+    if (stop[0] === '>') return stop.index;
+    // A quoted attribute value: skip to its closing quote.
+    const close = text.indexOf(stop[0], stop.index + 1);
     if (close === -1) return -1;
-    i = close + 1;
+    TAG_STOP.lastIndex = close + 1;
   }
 }
+
+/** What ends or interrupts a start tag: its ">" or an opening quote. */
+const TAG_STOP = /[>"']/g;
 
 /**
  * Everything that happens before parsing.

@@ -16,6 +16,8 @@ const CELLS_PER_RADIUS = 2;
 const MAX_CELLS = 1_000_000;
 /** A free cell's clearance from walls, in ball radii (< 1: a ball touching a wall is not stuck). */
 const CLEARANCE_RADII = 0.9;
+/** Most samples along the walls; beyond it (walls far longer than any hole's) there is no check. */
+const MAX_SAMPLES = 200_000;
 
 /**
  * @typedef {{ x0: number, y0: number, cell: number, nx: number, ny: number,
@@ -26,7 +28,8 @@ const CLEARANCE_RADII = 0.9;
  * @param {number[][]} segments  [x1, y1, x2, y2] in root units
  * @param {number[]} viewBox
  * @param {number} radius  ball radius
- * @returns {Grid | null}  null when the page is too large for a grid finer than the ball
+ * @returns {Grid | null}  null when the page is too large for a grid finer than the ball,
+ *   or the walls too long to rasterize quickly
  */
 export function buildGrid(segments, viewBox, radius) {
   const [x0, y0, w, h] = viewBox;
@@ -35,18 +38,32 @@ export function buildGrid(segments, viewBox, radius) {
   if (!(cell > 0) || cell > radius) return null;
   const nx = Math.ceil(w / cell);
   const ny = Math.ceil(h / cell);
-  const blocked = new Uint8Array(nx * ny);
   const clear = CLEARANCE_RADII * radius;
+  // Each segment is visited in samples half a cell apart; around each sample, the cells
+  // whose centres can lie within `clear` of the segment get the exact distance test.
+  // The work is proportional to the walls' total length, bounded by MAX_SAMPLES.
+  const spacing = cell / 2;
+  let samples = 0;
+  for (const s of segments)
+    samples += Math.ceil(Math.hypot(s[2] - s[0], s[3] - s[1]) / spacing) + 1;
+  if (samples > MAX_SAMPLES) return null;
+  const blocked = new Uint8Array(nx * ny);
+  const reach = clear + spacing / 2 + cell;
   for (const s of segments) {
-    const i0 = Math.max(0, Math.floor((Math.min(s[0], s[2]) - clear - x0) / cell));
-    const i1 = Math.min(nx - 1, Math.floor((Math.max(s[0], s[2]) + clear - x0) / cell));
-    const j0 = Math.max(0, Math.floor((Math.min(s[1], s[3]) - clear - y0) / cell));
-    const j1 = Math.min(ny - 1, Math.floor((Math.max(s[1], s[3]) + clear - y0) / cell));
-    for (let j = j0; j <= j1; j += 1) {
-      const cy = y0 + (j + 0.5) * cell;
-      for (let i = i0; i <= i1; i += 1) {
-        if (blocked[j * nx + i]) continue;
-        if (distanceToSegment(x0 + (i + 0.5) * cell, cy, s) < clear) blocked[j * nx + i] = 1;
+    const n = Math.ceil(Math.hypot(s[2] - s[0], s[3] - s[1]) / spacing);
+    for (let k = 0; k <= n; k += 1) {
+      const px = s[0] + ((s[2] - s[0]) * k) / Math.max(n, 1);
+      const py = s[1] + ((s[3] - s[1]) * k) / Math.max(n, 1);
+      const i0 = Math.max(0, Math.floor((px - reach - x0) / cell));
+      const i1 = Math.min(nx - 1, Math.floor((px + reach - x0) / cell));
+      const j0 = Math.max(0, Math.floor((py - reach - y0) / cell));
+      const j1 = Math.min(ny - 1, Math.floor((py + reach - y0) / cell));
+      for (let j = j0; j <= j1; j += 1) {
+        const cy = y0 + (j + 0.5) * cell;
+        for (let i = i0; i <= i1; i += 1) {
+          if (blocked[j * nx + i]) continue;
+          if (distanceToSegment(x0 + (i + 0.5) * cell, cy, s) < clear) blocked[j * nx + i] = 1;
+        }
       }
     }
   }
