@@ -303,8 +303,10 @@ export function planFrame(integrator, params, frameDtS, { maxSubsteps = MAX_SUBS
 
 /**
  * `auto` mode for one frame: the chosen integrator with planFrame's substeps, unless
- * no step can make it stable (explicit Euler with an undamped spring group); then the
- * frame runs symplectic Euler instead and says why, so the flag never explodes.
+ * explicit Euler cannot do the frame: no step is stable (an undamped spring group and no
+ * air drag), or it would need more than `maxSubsteps` (its step is bounded by c/k, not
+ * by the frequency). Then the frame runs symplectic Euler, the cheapest stable choice,
+ * and `fallback` says why, so the flag never explodes and never freezes.
  * @param {'euler' | 'nsv' | 'rk4'} integrator
  * @param {import('./params.js').FlagParams} params
  * @param {number} frameDtS
@@ -312,14 +314,19 @@ export function planFrame(integrator, params, frameDtS, { maxSubsteps = MAX_SUBS
  */
 export function planAutoFrame(integrator, params, frameDtS, options) {
   const own = planFrame(integrator, params, frameDtS, options);
-  if (own.stable) return { ...own, integrator, fallback: '' };
+  if (integrator !== 'euler' || (own.stable && !own.slowMotion)) {
+    return { ...own, integrator, fallback: '' };
+  }
   const nsv = planFrame('nsv', params, frameDtS, options);
+  if (own.stable && nsv.slowMotion) return { ...own, integrator, fallback: '' };
+  const needed = Math.ceil(frameDtS / (STEP_SAFETY * own.criticalStepS));
   return {
     ...nsv,
     criticalStepS: own.criticalStepS,
     integrator: /** @type {'euler' | 'nsv' | 'rk4'} */ ('nsv'),
-    fallback:
-      'explicit Euler is unstable without damping in every spring group, whatever the step: auto runs NSV',
+    fallback: own.stable
+      ? `explicit Euler would need ${needed} substeps a frame (its step is bounded by c/k, ${(own.criticalStepS * 1000).toPrecision(2)} ms here): auto runs NSV`
+      : 'explicit Euler is unstable without damping in every spring group, whatever the step: auto runs NSV',
   };
 }
 

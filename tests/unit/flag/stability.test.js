@@ -163,6 +163,18 @@ describe('auto: substeps from the stability bound', () => {
     expect(planAutoFrame('nsv', p, 1 / 60).fallback).toBe('');
   });
 
+  test('explicit Euler that would need more than MAX_SUBSTEPS a frame runs NSV instead of freezing', () => {
+    // Undamped springs leave only the air drag: h <= 0.2 / w^2, a few nanoseconds.
+    const weak = params({ springs: { structural: { dampingNsPerM: 0 } } });
+    expect(criticalStep('euler', weak)).toBeGreaterThan(0);
+    expect(planFrame('euler', weak, 1 / 60).slowMotion).toBe(true);
+    const auto = planAutoFrame('euler', weak, 1 / 60);
+    expect(auto).toMatchObject({ integrator: 'nsv', slowMotion: false });
+    expect(auto.fallback).toMatch(/explicit Euler would need \d+ substeps a frame/);
+    // With its dampers explicit Euler runs itself, at c/k.
+    expect(planAutoFrame('euler', p, 1 / 60)).toMatchObject({ integrator: 'euler', fallback: '' });
+  });
+
   test('checkStep flags a fixed step beyond the critical one', () => {
     const h = criticalStep('nsv', p);
     expect(checkStep('nsv', p, 0.9 * h)).toMatchObject({ stable: true });
