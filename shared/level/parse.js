@@ -59,7 +59,7 @@ const ordinal = (n) => ORDINAL[n - 1] ?? `${n}th`;
 /**
  * @typedef {{ ctm: Matrix, layer: Layer | null, depth: number,
  *   hidden: { reason: string, el: Element } | null,
- *   visibility: string, visibilityFrom: Element | null,
+ *   visibility: string,
  *   badTransform: Element | null, transformError?: string, singularAt: Element | null }} Context
  */
 
@@ -182,10 +182,7 @@ export function readDocument(doc, limits) {
     const hides = hiddenBy(el);
     if (hides && !here.hidden) here.hidden = { reason: hides, el };
     const visibility = visibilityOf(el, ctx.visibility);
-    if (visibility !== ctx.visibility) {
-      here.visibility = visibility;
-      here.visibilityFrom = el;
-    }
+    here.visibility = visibility;
 
     if (name === 'g' && isLayerCandidate(el, root)) {
       const label = (attr(el, 'label', NS.inkscape) ?? id ?? '').trim();
@@ -331,7 +328,6 @@ export function readDocument(doc, limits) {
     depth: 2,
     hidden: null,
     visibility: visibilityOf(root, 'visible'),
-    visibilityFrom: null,
     badTransform: null,
     singularAt: null,
   };

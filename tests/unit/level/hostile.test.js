@@ -8,6 +8,7 @@
 import { jest } from '@jest/globals';
 import { LevelSanitizeError, loadLevel, sanitizeSvg } from '../../../shared/level/index.js';
 import { parseXml } from '../../../shared/level/xml-xmldom.js';
+import { HOSTILE } from '../../fixtures/levels/hostile.js';
 import { errorCodes, hole, layer, load, warningCodes } from './svg.js';
 
 const SVG_OPEN = '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10">';
@@ -333,4 +334,28 @@ describe('text echoed back in messages', () => {
       'id="&quot;&gt;&lt;script&gt;alert(1)&lt;/script&gt;"',
     );
   });
+});
+
+describe('the shared hostile fixtures (tests/fixtures/levels/hostile.js, also for benchmarks)', () => {
+  test.each(HOSTILE.map((c) => [c.name, c]))(
+    '%s: the expected error, or stripped with a warning',
+    (_name, c) => {
+      const text = c.text();
+      const level = load(text);
+      if (c.error) {
+        expect(level.ok).toBe(false);
+        expect(level.errors[0].code).toBe(c.error);
+      } else {
+        expect(level.errors).toEqual([]);
+        if (c.warning) expect(warningCodes(level)).toContain(c.warning);
+      }
+      let svg = null;
+      try {
+        svg = sanitized(text);
+      } catch (err) {
+        expect(err).toBeInstanceOf(LevelSanitizeError);
+      }
+      if (svg !== null) expect(svg).not.toMatch(/javascript:|evil\.example|<script|onload=/i);
+    },
+  );
 });
