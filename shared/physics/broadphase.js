@@ -15,6 +15,10 @@
  * iy * nx + ix and covers [x0 + ix h, x0 + (ix + 1) h) x [y0 + iy h, y0 + (iy + 1) h).
  */
 
+// The only Math functions used here (docs/physics.md, determinism), bound once: a global
+// lookup per call is slow in VM contexts such as the test runner's.
+const { floor, max, min, sqrt } = Math;
+
 /**
  * @typedef {{ x0: number, y0: number, h: number, invH: number, nx: number, ny: number,
  *   cellStart: Int32Array, cellItems: Int32Array }} Grid
@@ -41,10 +45,10 @@ export function buildGrid(coords, inflate) {
   let maxY = -Infinity;
   for (let i = 0; i < count; i++) {
     const o = i * 4;
-    minX = Math.min(minX, coords[o], coords[o + 2]);
-    maxX = Math.max(maxX, coords[o], coords[o + 2]);
-    minY = Math.min(minY, coords[o + 1], coords[o + 3]);
-    maxY = Math.max(maxY, coords[o + 1], coords[o + 3]);
+    minX = min(minX, coords[o], coords[o + 2]);
+    maxX = max(maxX, coords[o], coords[o + 2]);
+    minY = min(minY, coords[o + 1], coords[o + 3]);
+    maxY = max(maxY, coords[o + 1], coords[o + 3]);
   }
   if (count === 0) {
     return {
@@ -66,10 +70,10 @@ export function buildGrid(coords, inflate) {
   // diameter (else each item spans many cells) and never so many that memory grows faster
   // than the item count.
   const maxCells = CELLS_PER_ITEM * count + MIN_CELLS;
-  let h = Math.max(2 * inflate, Math.sqrt((width * height) / count));
-  h = Math.max(h, Math.sqrt((width * height) / maxCells), Math.max(width, height) / MAX_AXIS_CELLS);
-  const nx = Math.max(1, Math.ceil(width / h));
-  const ny = Math.max(1, Math.ceil(height / h));
+  let h = max(2 * inflate, sqrt((width * height) / count));
+  h = max(h, sqrt((width * height) / maxCells), max(width, height) / MAX_AXIS_CELLS);
+  const nx = max(1, Math.ceil(width / h));
+  const ny = max(1, Math.ceil(height / h));
   const invH = 1 / h;
   const reach = inflate + HALF_DIAGONAL * h;
   const reach2 = reach * reach;
@@ -87,10 +91,10 @@ export function buildGrid(coords, inflate) {
     const ex = coords[o + 2] - ax;
     const ey = coords[o + 3] - ay;
     const ee = ex * ex + ey * ey;
-    const ix0 = clampIndex(Math.floor((Math.min(ax, ax + ex) - inflate - x0) * invH), nx);
-    const ix1 = clampIndex(Math.floor((Math.max(ax, ax + ex) + inflate - x0) * invH), nx);
-    const iy0 = clampIndex(Math.floor((Math.min(ay, ay + ey) - inflate - y0) * invH), ny);
-    const iy1 = clampIndex(Math.floor((Math.max(ay, ay + ey) + inflate - y0) * invH), ny);
+    const ix0 = clampIndex(floor((min(ax, ax + ex) - inflate - x0) * invH), nx);
+    const ix1 = clampIndex(floor((max(ax, ax + ex) + inflate - x0) * invH), nx);
+    const iy0 = clampIndex(floor((min(ay, ay + ey) - inflate - y0) * invH), ny);
+    const iy1 = clampIndex(floor((max(ay, ay + ey) + inflate - y0) * invH), ny);
     for (let iy = iy0; iy <= iy1; iy++) {
       for (let ix = ix0; ix <= ix1; ix++) {
         const cx = x0 + (ix + 0.5) * h - ax;
@@ -131,7 +135,7 @@ export function cellAt(grid, x, y) {
   const fx = (x - grid.x0) * grid.invH;
   const fy = (y - grid.y0) * grid.invH;
   if (!(fx >= 0 && fy >= 0 && fx < grid.nx && fy < grid.ny)) return -1;
-  return Math.floor(fy) * grid.nx + Math.floor(fx);
+  return floor(fy) * grid.nx + floor(fx);
 }
 
 /**
@@ -196,20 +200,20 @@ export function rayBegin(grid, it, q) {
     const inv = 1 / ux;
     const ta = (grid.x0 - px) * inv;
     const tb = (x1 - px) * inv;
-    t0 = Math.max(t0, Math.min(ta, tb));
-    t1 = Math.min(t1, Math.max(ta, tb));
+    t0 = max(t0, min(ta, tb));
+    t1 = min(t1, max(ta, tb));
   } else if (px < grid.x0 || px >= x1) return;
   if (uy !== 0) {
     const inv = 1 / uy;
     const ta = (grid.y0 - py) * inv;
     const tb = (y1 - py) * inv;
-    t0 = Math.max(t0, Math.min(ta, tb));
-    t1 = Math.min(t1, Math.max(ta, tb));
+    t0 = max(t0, min(ta, tb));
+    t1 = min(t1, max(ta, tb));
   } else if (py < grid.y0 || py >= y1) return;
   if (!(t0 <= t1)) return;
   // Math.min/max keep these doubles throughout (no mixed integer/double values to box).
-  const ix = Math.min(grid.nx - 1, Math.max(0, Math.floor((px + ux * t0 - grid.x0) * grid.invH)));
-  const iy = Math.min(grid.ny - 1, Math.max(0, Math.floor((py + uy * t0 - grid.y0) * grid.invH)));
+  const ix = min(grid.nx - 1, max(0, floor((px + ux * t0 - grid.x0) * grid.invH)));
+  const iy = min(grid.ny - 1, max(0, floor((py + uy * t0 - grid.y0) * grid.invH)));
   it[0] = ix;
   it[1] = iy;
   // Axis by axis: the step, the parameter of the next boundary and the parameter per cell
@@ -254,7 +258,7 @@ export function rayNext(grid, it) {
   if (it[12] !== 0) return -1;
   const ix = it[0];
   const iy = it[1];
-  const exit = Math.min(it[4], it[5], it[8]);
+  const exit = min(it[4], it[5], it[8]);
   it[10] = it[9];
   it[11] = exit;
   if (exit >= it[8]) {

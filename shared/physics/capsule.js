@@ -14,6 +14,10 @@ import { Q_LIMIT, Q_PX, Q_PY, Q_TOI, Q_UX, Q_UY } from './broadphase.js';
 import { SEG_STRIDE } from './geometry.js';
 import { DIR_TOL } from './tolerance.js';
 
+// The only Math functions used here (docs/physics.md, determinism), bound once: a global
+// lookup per call is slow in VM contexts such as the test runner's.
+const { abs, sqrt } = Math;
+
 /**
  * Face of segment i, for the query's path (broadphase.js: Q_PX .. Q_UY) up to q[Q_LIMIT].
  * With d0 = a px + b py + c the signed distance of the centre from the line (eq. 4.6) and the
@@ -83,13 +87,13 @@ export function capToi(w, v, q) {
     q[Q_TOI] = 0;
     return true;
   }
-  const h = Math.abs(mx * uy - my * ux);
+  const h = abs(mx * uy - my * ux);
   if (h >= r) return false;
   // The closing rate at the contact point is sqrt(disc) / r; at or below DIR_TOL the path is
   // tangent (this only differs from h >= r by far less than the rounding of disc).
   const disc = (r - h) * (r + h);
   if (disc <= DIR_TOL * DIR_TOL * r * r) return false;
-  const s = c / (Math.sqrt(disc) - mu);
+  const s = c / (sqrt(disc) - mu);
   if (s > q[Q_LIMIT]) return false;
   q[Q_TOI] = s;
   return true;
@@ -113,9 +117,9 @@ export function slidesAlongIncidentFace(w, v, q) {
     const o = walls.vertSeg[j] * SEG_STRIDE;
     const a = seg[o + 4];
     const b = seg[o + 5];
-    if (Math.abs(a * q[Q_UX] + b * q[Q_UY]) > DIR_TOL) continue;
+    if (abs(a * q[Q_UX] + b * q[Q_UY]) > DIR_TOL) continue;
     const d = a * q[Q_PX] + b * q[Q_PY] + seg[o + 6];
-    if (Math.abs(Math.abs(d) - w.radius) <= w.tolLen) return true;
+    if (abs(abs(d) - w.radius) <= w.tolLen) return true;
   }
   return false;
 }
@@ -154,7 +158,7 @@ export function capNormalValid(w, v, normals, j) {
 export function faceTouchSide(seg, i, r, tolLen, px, py) {
   const o = i * SEG_STRIDE;
   const d = seg[o + 4] * px + seg[o + 5] * py + seg[o + 6];
-  if (Math.abs(d) > r + tolLen) return 0;
+  if (abs(d) > r + tolLen) return 0;
   const lambda = seg[o + 7] * (px - seg[o]) + seg[o + 8] * (py - seg[o + 1]);
   if (lambda < -tolLen || lambda > seg[o + 9] + tolLen) return 0;
   return d >= 0 ? 1 : -1;

@@ -21,6 +21,10 @@ import { SEG_STRIDE } from './geometry.js';
 import { X, Y } from './state.js';
 import { DIR_TOL } from './tolerance.js';
 
+// The only Math functions used here (docs/physics.md, determinism), bound once: a global
+// lookup per call is slow in VM contexts such as the test runner's.
+const { sqrt } = Math;
+
 /** At most this many touching features take part in one impact (the rest are ignored). */
 export const MAX_TOUCHING = 16;
 
@@ -67,7 +71,7 @@ export function gatherTouching(w, st) {
       vertStamp[v] = stamp;
       const mx = px - vertXY[2 * v];
       const my = py - vertXY[2 * v + 1];
-      const dist = Math.sqrt(mx * mx + my * my);
+      const dist = sqrt(mx * mx + my * my);
       if (dist > reach || dist === 0) continue;
       out[2 * count] = mx / dist;
       out[2 * count + 1] = my / dist;
@@ -136,7 +140,7 @@ export function resolveImpact(normals, count, io) {
   const jy = cy - uy;
   const vx = cx + k * jx;
   const vy = cy + k * jy;
-  const norm = Math.sqrt(vx * vx + vy * vy);
+  const norm = sqrt(vx * vx + vy * vy);
   if (norm === 0) {
     out[0] = ux;
     out[1] = uy;
@@ -145,7 +149,7 @@ export function resolveImpact(normals, count, io) {
   }
   out[0] = vx / norm;
   out[1] = vy / norm;
-  out[2] = k === 1 ? 1 : Math.sqrt(cx * cx + cy * cy + k * k * (jx * jx + jy * jy));
+  out[2] = k === 1 ? 1 : sqrt(cx * cx + cy * cy + k * k * (jx * jx + jy * jy));
 }
 
 /**

@@ -33,6 +33,10 @@ import {
   rayNext,
 } from './broadphase.js';
 
+// The only Math functions used here (docs/physics.md, determinism), bound once: a global
+// lookup per call is slow in VM contexts such as the test runner's.
+const { abs, max, min, sqrt } = Math;
+
 export const ZONE_SAND = 1;
 export const ZONE_WATER = 2;
 
@@ -76,10 +80,10 @@ export function buildZones(zones, tolLen) {
       edge[4 * e + 1] = poly[2 * p + 1];
       edge[4 * e + 2] = poly[2 * q];
       edge[4 * e + 3] = poly[2 * q + 1];
-      minX = Math.min(minX, poly[2 * p]);
-      maxX = Math.max(maxX, poly[2 * p]);
-      minY = Math.min(minY, poly[2 * p + 1]);
-      maxY = Math.max(maxY, poly[2 * p + 1]);
+      minX = min(minX, poly[2 * p]);
+      maxX = max(maxX, poly[2 * p]);
+      minY = min(minY, poly[2 * p + 1]);
+      maxY = max(maxY, poly[2 * p + 1]);
       e++;
     }
     box.set([minX, minY, maxX, maxY], 4 * z);
@@ -173,7 +177,7 @@ export function zoneCrossings(zg, it, edgeStamp, stamp, w, q, out) {
       const qy = edge[4 * e + 1] - py;
       const s = (qx * ey - qy * ex) / denom;
       const l = (qx * uy - qy * ux) / denom;
-      const eps = tolLen / Math.sqrt(ex * ex + ey * ey);
+      const eps = tolLen / sqrt(ex * ex + ey * ey);
       if (l < -eps || l > 1 + eps || s < -tolLen || s > sMax) continue;
       if (s <= tolLen) onEdge = 1;
       else if (s < first) first = s;
@@ -227,10 +231,10 @@ export function cupDistance(w, q) {
   const uy = q[Q_UY];
   const mx = q[Q_PX] - cup.x;
   const my = q[Q_PY] - cup.y;
-  const h = Math.abs(mx * uy - my * ux);
+  const h = abs(mx * uy - my * ux);
   if (h > cup.r) return;
   const mu = mx * ux + my * uy;
-  const half = Math.sqrt((cup.r - h) * (cup.r + h));
+  const half = sqrt((cup.r - h) * (cup.r + h));
   const sOut = half - mu;
   if (sOut < 0) return;
   let s = -mu - half;
@@ -264,8 +268,8 @@ export function boundsExitDistance(b, q) {
   q[Q_RESULT] = Infinity;
   if (ux > 0) q[Q_RESULT] = (b.maxX - px) / ux;
   else if (ux < 0) q[Q_RESULT] = (b.minX - px) / ux;
-  if (uy > 0) q[Q_RESULT] = Math.min(q[Q_RESULT], (b.maxY - py) / uy);
-  else if (uy < 0) q[Q_RESULT] = Math.min(q[Q_RESULT], (b.minY - py) / uy);
+  if (uy > 0) q[Q_RESULT] = min(q[Q_RESULT], (b.maxY - py) / uy);
+  else if (uy < 0) q[Q_RESULT] = min(q[Q_RESULT], (b.minY - py) / uy);
 }
 
 /**

@@ -12,6 +12,10 @@
 
 import { REL_TOL } from './tolerance.js';
 
+// The only Math functions used here (docs/physics.md, determinism), bound once: a global
+// lookup per call is slow in VM contexts such as the test runner's.
+const { sqrt } = Math;
+
 /**
  * Whether a ball at speed s0 under deceleration a stops within tS seconds. A stop that falls
  * within a relative REL_TOL of the end of the interval counts as within it: the speed left
@@ -47,5 +51,5 @@ export function distanceIn(s0, a, tS) {
 export function timeToCover(s0, a, sigma) {
   if (sigma <= 0) return 0;
   const radicand = s0 * s0 - 2 * a * sigma;
-  return (2 * sigma) / (s0 + Math.sqrt(radicand > 0 ? radicand : 0));
+  return (2 * sigma) / (s0 + sqrt(radicand > 0 ? radicand : 0));
 }

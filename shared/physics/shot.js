@@ -32,6 +32,10 @@ import {
 } from './state.js';
 import { REL_TOL } from './tolerance.js';
 
+// The only Math functions used here (docs/physics.md, determinism), bound once: a global
+// lookup per call is slow in VM contexts such as the test runner's.
+const { min, sqrt } = Math;
+
 /** Most steps one shot may take (2^22: an hour of play at 1/960 s), so a bad request ends. */
 export const MAX_STEPS = 4194304;
 
@@ -86,7 +90,7 @@ export function simulateShot(world, shot, options) {
     throw new PhysicsDefinitionError('options.record', 'must be true or false');
   }
   const record = options.record === true;
-  const speed0 = Math.sqrt(vx0 * vx0 + vy0 * vy0);
+  const speed0 = sqrt(vx0 * vx0 + vy0 * vy0);
   if (!Number.isFinite(speed0)) {
     throw new PhysicsDefinitionError('shot', `speed must be finite (got |v| = ${speed0})`);
   }
@@ -113,7 +117,7 @@ export function simulateShot(world, shot, options) {
   const step = world.solver === 'swept' ? stepSwept : stepDiscrete;
   let code = startEvent(world, st);
   let tick = 0;
-  let trajectory = record ? new Float64Array(3 * Math.min(maxSteps + 1, 4096)) : null;
+  let trajectory = record ? new Float64Array(3 * min(maxSteps + 1, 4096)) : null;
   if (trajectory) {
     trajectory[1] = x0;
     trajectory[2] = y0;
@@ -123,7 +127,7 @@ export function simulateShot(world, shot, options) {
     tick++;
     if (trajectory) {
       if (3 * tick + 3 > trajectory.length) {
-        const grown = new Float64Array(Math.min(2 * trajectory.length, 3 * (maxSteps + 1)));
+        const grown = new Float64Array(min(2 * trajectory.length, 3 * (maxSteps + 1)));
         grown.set(trajectory);
         trajectory = grown;
       }

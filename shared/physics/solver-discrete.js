@@ -62,6 +62,10 @@ import {
 } from './state.js';
 import { DIR_TOL } from './tolerance.js';
 
+// The only Math functions used here (docs/physics.md, determinism), bound once: a global
+// lookup per call is slow in VM contexts such as the test runner's.
+const { abs, min, sqrt } = Math;
+
 /**
  * Collision lines found in one step: LINE_STRIDE doubles per line, at most 2 lines:
  *   0 a  1 b  2 c   the collision line (unit normal (a, b))
@@ -86,10 +90,8 @@ function knownLine(lines, count, a, b, c, tolLen) {
     const la = lines[o];
     const lb = lines[o + 1];
     const lc = lines[o + 2];
-    const same =
-      Math.abs(la - a) <= DIR_TOL && Math.abs(lb - b) <= DIR_TOL && Math.abs(lc - c) <= tolLen;
-    const opposite =
-      Math.abs(la + a) <= DIR_TOL && Math.abs(lb + b) <= DIR_TOL && Math.abs(lc + c) <= tolLen;
+    const same = abs(la - a) <= DIR_TOL && abs(lb - b) <= DIR_TOL && abs(lc - c) <= tolLen;
+    const opposite = abs(la + a) <= DIR_TOL && abs(lb + b) <= DIR_TOL && abs(lc + c) <= tolLen;
     if (same || opposite) return true;
   }
   return false;
@@ -116,7 +118,7 @@ export function findCollisionLines(w, lines) {
     let b = seg[o + 5];
     let c = seg[o + 6];
     let d = a * x + b * y + c;
-    if (!(Math.abs(d) < r)) continue;
+    if (!(abs(d) < r)) continue;
     const lambda = seg[o + 7] * (x - seg[o]) + seg[o + 8] * (y - seg[o + 1]);
     if (lambda < 0 || lambda > seg[o + 9]) {
       // Type B with the endpoint on the foot point's side (the nearer one).
@@ -124,7 +126,7 @@ export function findCollisionLines(w, lines) {
       const ey = lambda < 0 ? seg[o + 1] : seg[o + 3];
       const dx = x - ex;
       const dy = y - ey;
-      const dist = Math.sqrt(dx * dx + dy * dy);
+      const dist = sqrt(dx * dx + dy * dy);
       if (!(dist < r) || dist === 0) continue;
       a = dx / dist;
       b = dy / dist;
@@ -178,7 +180,7 @@ export function stepDiscrete(w, st, tick) {
   if (stopsWithin(sA, a, tEndS - tA)) {
     s = (0.5 * sA * sA) / a;
     speed = 0;
-    stoppedAt = Math.min(tEndS, tA + sA / a);
+    stoppedAt = min(tEndS, tA + sA / a);
   } else {
     s = distanceIn(sA, a, tEndS - tA);
     speed = sA - a * (tEndS - tA);
@@ -210,7 +212,7 @@ export function stepDiscrete(w, st, tick) {
     const la = lines[o];
     const lb = lines[o + 1];
     const d = la * x + lb * y + lines[o + 2];
-    if (!(Math.abs(d) < r)) continue;
+    if (!(abs(d) < r)) continue;
     st[X] = x;
     st[Y] = y;
     st[T_NOW] = tEndS;
@@ -234,7 +236,7 @@ export function stepDiscrete(w, st, tick) {
   if (turned) {
     // Back to direction and speed. For k = 1 eq. 4.11 is a reflection, which keeps |v|
     // exactly; keeping the speed bit-exact stops rounding from drifting the energy.
-    const norm = Math.sqrt(vx * vx + vy * vy);
+    const norm = sqrt(vx * vx + vy * vy);
     s1 = k === 1 ? speed : norm;
     if (norm > 0) {
       st[UX] = vx / norm;
@@ -289,5 +291,5 @@ function timeSinceCrossing(lines, l, r, vx, vy) {
   const o = l * LINE_STRIDE;
   const d = lines[o + 3];
   const closing = -(d >= 0 ? 1 : -1) * (vx * lines[o] + vy * lines[o + 1]);
-  return closing > 0 ? (r - Math.abs(d)) / closing : Infinity;
+  return closing > 0 ? (r - abs(d)) / closing : Infinity;
 }

@@ -73,6 +73,10 @@ import {
   ZONE_STALE,
 } from './state.js';
 
+// The only Math functions used here (docs/physics.md, determinism), bound once: a global
+// lookup per call is slow in VM contexts such as the test runner's.
+const { max, min, sqrt } = Math;
+
 /** Contacts per step resolved with the world's restitution; later ones use k = 0. */
 export const MAX_ELASTIC_CONTACTS = 64;
 /** Pieces of path per step before the step gives up its remaining time. */
@@ -117,7 +121,7 @@ export function nearestWallHit(w) {
       const i = grid.cellItems[k];
       if (segStamp[i] === stamp) continue;
       segStamp[i] = stamp;
-      q[Q_LIMIT] = Math.min(q[Q_RESULT], q[Q_SMAX]);
+      q[Q_LIMIT] = min(q[Q_RESULT], q[Q_SMAX]);
       if (
         faceToi(w, i, q) &&
         (q[Q_TOI] < q[Q_RESULT] || (q[Q_TOI] === q[Q_RESULT] && i < bestFeature))
@@ -134,7 +138,7 @@ export function nearestWallHit(w) {
         if (vertStamp[v] === stamp) continue;
         vertStamp[v] = stamp;
         if (vertCap[v] === 0) continue;
-        q[Q_LIMIT] = Math.min(q[Q_RESULT], q[Q_SMAX]);
+        q[Q_LIMIT] = min(q[Q_RESULT], q[Q_SMAX]);
         if (!capToi(w, v, q)) continue;
         if (q[Q_TOI] > q[Q_RESULT] || (q[Q_TOI] === q[Q_RESULT] && segCount + v > bestFeature)) {
           continue;
@@ -143,7 +147,7 @@ export function nearestWallHit(w) {
         // Normal at the contact point: from the vertex to the centre at that moment.
         const mx = q[Q_PX] + q[Q_UX] * q[Q_TOI] - vertXY[2 * v];
         const my = q[Q_PY] + q[Q_UY] * q[Q_TOI] - vertXY[2 * v + 1];
-        const m = Math.sqrt(mx * mx + my * my);
+        const m = sqrt(mx * mx + my * my);
         capNormal[0] = m > 0 ? mx / m : -q[Q_UX];
         capNormal[1] = m > 0 ? my / m : -q[Q_UY];
         if (!capNormalValid(w, v, capNormal, 0)) continue;
@@ -198,7 +202,7 @@ export function stepSwept(w, st, tick) {
     // deceleration any zone gives).
     let sZone = Infinity;
     if (zg !== null) {
-      const aMin = w.rollDecelPerS2 * Math.min(1, w.sandDecelMultiplier);
+      const aMin = w.rollDecelPerS2 * min(1, w.sandDecelMultiplier);
       const reach = stopsWithin(s0, aMin, tau) ? (0.5 * s0 * s0) / aMin : distanceIn(s0, aMin, tau);
       q[Q_SMAX] = reach;
       zoneCrossings(zg, sc.ray, sc.edgeStamp, nextStamp(w), w, q, sc.zoneOut);
@@ -206,7 +210,7 @@ export function stepSwept(w, st, tick) {
       if (st[ZONE_STALE] !== 0 || sc.zoneOut[1] !== 0) {
         // A probe strictly between the crossings the piece starts on (within tolLen) and the
         // next one: never on an edge.
-        const far = Math.min(sZone, Math.max(reach, 4 * tolLen));
+        const far = min(sZone, max(reach, 4 * tolLen));
         const probe = tolLen + 0.5 * (far - tolLen);
         q[Q_AT_X] = px + ux * probe;
         q[Q_AT_Y] = py + uy * probe;
@@ -274,11 +278,11 @@ export function stepSwept(w, st, tick) {
       tEvent = tEndS;
       sTotal = distanceIn(sA, a, tEndS - tA);
     } else if (end === STOP) {
-      tEvent = Math.min(tEndS, tA + sA / a);
+      tEvent = min(tEndS, tA + sA / a);
       sTotal = (0.5 * sA * sA) / a;
     } else {
       sTotal = sigma0 + s;
-      tEvent = Math.min(tEndS, tA + timeToCover(sA, a, sTotal));
+      tEvent = min(tEndS, tA + timeToCover(sA, a, sTotal));
     }
     st[T_NOW] = tEvent;
     st[X] = st[AX] + ux * sTotal;

@@ -1,0 +1,148 @@
+/**
+ * tools/simulate.js: the exact CLI contract of issue 3, run as a real child process.
+ */
+import { spawnSync } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
+import { createWorld, simulateShot } from '../../../shared/physics/index.js';
+import { rectangle } from './helpers.js';
+
+const cli = fileURLToPath(new URL('../../../tools/simulate.js', import.meta.url));
+
+/** @param {string} input */
+function run(input) {
+  const child = spawnSync(process.execPath, [cli], { input, encoding: 'utf8', timeout: 20000 });
+  return { code: child.status, stdout: child.stdout, stderr: child.stderr };
+}
+
+const scenario = {
+  solver: 'swept',
+  dt: 0.008333333333333333,
+  radius: 5,
+  restitution: 0.8,
+  rollDecel: 40,
+  captureSpeed: 0,
+  cup: { x: 0, y: 0, r: 8 },
+  segments: rectangle(-100, -100, 100, 100),
+  ball: { x: 50, y: 20, vx: -300, vy: 140 },
+  duration: 10,
+  record: false,
+};
+
+describe('node tools/simulate.js < scenario.json', () => {
+  test('prints one JSON object with exactly the contract fields', () => {
+    const { code, stdout, stderr } = run(JSON.stringify(scenario));
+    expect(code).toBe(0);
+    expect(stderr).toBe('');
+    expect(stdout.trim().split('\n')).toHaveLength(1);
+    const out = JSON.parse(stdout);
+    expect(Object.keys(out)).toEqual([
+      'x',
+      'y',
+      'vx',
+      'vy',
+      't',
+      'steps',
+      'atRest',
+      'holed',
+      'restTime',
+      'contacts',
+    ]);
+    expect(out.contacts.length).toBeGreaterThan(0);
+    for (const c of out.contacts) expect(Object.keys(c)).toEqual(['t', 'x', 'y']);
+  });
+
+  test('gives the numbers shared/physics gives, bit for bit', () => {
+    const out = JSON.parse(run(JSON.stringify(scenario)).stdout);
+    const world = createWorld({
+      segments: scenario.segments,
+      radius: 5,
+      restitution: 0.8,
+      rollDecelPerS2: 40,
+      captureSpeed: 0,
+      cup: scenario.cup,
+    });
+    const result = simulateShot(world, scenario.ball, { dtS: scenario.dt, maxTimeS: 10 });
+    expect(out).toEqual({
+      x: result.x,
+      y: result.y,
+      vx: result.vx,
+      vy: result.vy,
+      t: result.t,
+      steps: result.steps,
+      atRest: result.atRest,
+      holed: result.holed,
+      restTime: result.restTime,
+      contacts: result.contacts,
+    });
+    expect(out.atRest).toBe(true);
+    expect(out.steps * scenario.dt).toBeCloseTo(out.t, 12);
+  });
+
+  test('record: true adds the trajectory, one [t, x, y] row per step from step 0', () => {
+    const out = JSON.parse(run(JSON.stringify({ ...scenario, record: true })).stdout);
+    expect(out.trajectory).toHaveLength(out.steps + 1);
+    expect(out.trajectory[0]).toEqual([0, 50, 20]);
+    expect(out.trajectory.at(-1)).toEqual([out.t, out.x, out.y]);
+    expect(out.trajectory[1][0]).toBe(scenario.dt);
+  });
+
+  test('solver defaults to swept; discrete is the seed algorithm', () => {
+    const { solver: _omit, ...noSolver } = scenario;
+    const swept = JSON.parse(run(JSON.stringify(noSolver)).stdout);
+    expect(swept).toEqual(JSON.parse(run(JSON.stringify(scenario)).stdout));
+    const discrete = JSON.parse(run(JSON.stringify({ ...scenario, solver: 'discrete' })).stdout);
+    expect(discrete.x).not.toBe(swept.x);
+  });
+
+  test('holed is reported with the cup and capture speed', () => {
+    const out = JSON.parse(
+      run(JSON.stringify({ ...scenario, captureSpeed: 50, ball: { x: 50, y: 0, vx: -70, vy: 0 } }))
+        .stdout,
+    );
+    expect(out).toMatchObject({ holed: true, atRest: true, x: 8 });
+  });
+
+  test.each([
+    [{ ...scenario, radius: -5 }, 'radius'],
+    [{ ...scenario, dt: 0 }, 'dt'],
+    [{ ...scenario, rollDecel: undefined }, 'rollDecel'],
+    [{ ...scenario, duration: undefined }, 'duration'],
+    [{ ...scenario, ball: { x: 0, y: 0, vx: 1 } }, 'ball.vy'],
+    [{ ...scenario, ball: { ...scenario.ball, vx: 'fast' } }, 'ball.vx'],
+    [{ ...scenario, segments: [[0, 0, 1]] }, 'segments[0]'],
+    [{ ...scenario, cup: { x: 0, y: 0, r: -1 } }, 'cup.r'],
+    [{ ...scenario, solver: 'rk4' }, 'solver'],
+    [{ ...scenario, record: 1 }, 'record'],
+  ])('a bad scenario exits 2 with one line naming the field (%#: %s)', (bad, field) => {
+    const { code, stdout, stderr } = run(JSON.stringify(bad));
+    expect(code).toBe(2);
+    expect(stdout).toBe('');
+    const lines = stderr.trim().split('\n');
+    expect(lines).toHaveLength(1);
+    expect(lines[0]).toContain(`${field}:`);
+  });
+
+  test('a literal NaN is named by its field, not reported as bad JSON', () => {
+    const text = JSON.stringify(scenario).replace('"radius":5', '"radius":NaN');
+    const { code, stderr } = run(text);
+    expect(code).toBe(2);
+    expect(stderr.trim()).toBe(
+      'simulate: invalid scenario: radius: must be a finite number (got NaN)',
+    );
+    const nested = run(JSON.stringify(scenario).replace('"vx":-300', '"vx":-Infinity'));
+    expect(nested.code).toBe(2);
+    expect(nested.stderr).toContain('ball.vx: must be a finite number (got -Infinity)');
+  });
+
+  test('invalid JSON and empty input exit 2', () => {
+    expect(run('{"dt": 0.01,').code).toBe(2);
+    expect(run('').code).toBe(2);
+    expect(run('[1, 2]').code).toBe(2);
+  });
+
+  test('an unknown field is ignored with a warning', () => {
+    const { code, stderr } = run(JSON.stringify({ ...scenario, wind: 3 }));
+    expect(code).toBe(0);
+    expect(stderr.trim()).toBe('simulate: warning: unknown field "wind" ignored');
+  });
+});
