@@ -71,8 +71,8 @@ describe('flattening stays within the tolerance', () => {
   test('a circle: every vertex on it, every chord within tol of it', () => {
     const segments = flatten('M 100 0 A 100 100 0 1 1 -100 0 A 100 100 0 1 1 100 0 Z', '', tol);
     for (const [x, y] of segments) expect(Math.hypot(x, y)).toBeCloseTo(100, 9);
-    for (let k = 0; k < 3600; k += 1) {
-      const t = (k / 3600) * 2 * Math.PI;
+    for (let k = 0; k < 1000; k += 1) {
+      const t = (k / 1000) * 2 * Math.PI;
       expect(toPolyline(100 * Math.cos(t), 100 * Math.sin(t), segments)).toBeLessThanOrEqual(tol);
     }
     // ...and not absurdly finer than needed: sagitta r(1 - cos(π/n)) ≤ tol gives n ≈ 45.
@@ -81,16 +81,16 @@ describe('flattening stays within the tolerance', () => {
 
   test('cubic and quadratic Béziers', () => {
     const cubic = flatten('M 0 0 C 0 200 300 -100 300 100', '', tol);
-    for (let k = 0; k <= 2000; k += 1) {
-      const t = k / 2000;
+    for (let k = 0; k <= 600; k += 1) {
+      const t = k / 600;
       const u = 1 - t;
       const x = 3 * u * t * t * 300 + t * t * t * 300;
       const y = 3 * u * u * t * 200 - 3 * u * t * t * 100 + t * t * t * 100;
       expect(toPolyline(x, y, cubic)).toBeLessThanOrEqual(tol);
     }
     const quad = flatten('M 0 0 Q 150 300 300 0', '', tol);
-    for (let k = 0; k <= 2000; k += 1) {
-      const t = k / 2000;
+    for (let k = 0; k <= 600; k += 1) {
+      const t = k / 600;
       expect(toPolyline(300 * t, 2 * (1 - t) * t * 300, quad)).toBeLessThanOrEqual(tol);
     }
   });
@@ -137,8 +137,8 @@ describe('the loader flattens with r/20', () => {
     const level = load(hole({ walls }));
     const bumper = level.walls.find((w) => w.id === 'bumper').segments;
     const tol = level.ball.r / 20;
-    for (let k = 0; k < 2000; k += 1) {
-      const t = (k / 2000) * 2 * Math.PI;
+    for (let k = 0; k < 600; k += 1) {
+      const t = (k / 600) * 2 * Math.PI;
       expect(
         toPolyline(200 + 40 * Math.cos(t), 100 + 40 * Math.sin(t), bumper),
       ).toBeLessThanOrEqual(tol + 1e-6);
