@@ -13,6 +13,21 @@ import { h, s, clear, byId, SVG_NS } from '../ui/dom.js';
 import { INERT_SVG_NS } from '@shared/level/dom.js';
 import { uploadLevel, artworkUrl } from '../net/api.js';
 
+/** Style properties that change where a shape is or how big it is (text, mostly). */
+const GEOMETRY_PROPERTIES = new Set([
+  'display',
+  'font-size',
+  'font-family',
+  'font-weight',
+  'font-style',
+  'font-stretch',
+  'letter-spacing',
+  'word-spacing',
+  'text-anchor',
+  'dominant-baseline',
+  'writing-mode',
+]);
+
 /** Prefix of the ids in the preview's measuring copy of the artwork. */
 const MEASURE_ID_PREFIX = 'measure-';
 
@@ -292,7 +307,19 @@ export function createUploadScreen({ onUploaded, onFile }) {
     if (!isSvgElement(el) || el.localName === 'style') return null;
     const copy = document.createElementNS(SVG_NS, el.localName);
     for (const attr of el.attributes) {
-      if (attr.name === 'style' || attr.name.startsWith('on')) continue;
+      if (attr.name.startsWith('on')) continue;
+      if (attr.name === 'style') {
+        // Only what moves or sizes a shape, as presentation attributes.
+        for (const declaration of attr.value.split(';')) {
+          const colon = declaration.indexOf(':');
+          const property = declaration.slice(0, colon).trim().toLowerCase();
+          const value = declaration.slice(colon + 1).trim();
+          if (colon > 0 && GEOMETRY_PROPERTIES.has(property) && !/[<>"\\]|url\(/i.test(value)) {
+            copy.setAttribute(property, value);
+          }
+        }
+        continue;
+      }
       // Ids (and the local references to them, which <use> needs) are prefixed, so the
       // copy can never take an id the page uses.
       let value = attr.value;
@@ -303,6 +330,10 @@ export function createUploadScreen({ onUploaded, onFile }) {
       copy.setAttributeNS(attr.namespaceURI, attr.name, value);
     }
     for (const child of el.childNodes) {
+      if (child.nodeType === 3 || child.nodeType === 4) {
+        copy.append(document.createTextNode(child.nodeValue ?? ''));
+        continue;
+      }
       const inner = inertCopy(child);
       if (inner) copy.append(inner);
     }
@@ -408,11 +439,18 @@ export function createUploadScreen({ onUploaded, onFile }) {
           'data-element': problem.element,
         });
         const radius = 11 * scale;
+        // Top right of the element, kept inside the hole so that a marker for the whole
+        // document (or an element at the edge) is not cut off.
+        const vb = overlay?.viewBox.baseVal;
+        const clampX = (x) =>
+          vb ? Math.min(vb.x + vb.width - radius, Math.max(vb.x + radius, x)) : x;
+        const clampY = (y) =>
+          vb ? Math.min(vb.y + vb.height - radius, Math.max(vb.y + radius, y)) : y;
         const marker = s(
           'g',
           {
             class: `preview-marker ${problem.kind}`,
-            transform: `translate(${box.x + box.width + pad} ${box.y - pad})`,
+            transform: `translate(${clampX(box.x + box.width + pad)} ${clampY(box.y - pad)})`,
             'data-element': problem.element,
             'data-number': n,
           },

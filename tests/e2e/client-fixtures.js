@@ -67,6 +67,24 @@ export function collectErrors(page) {
   return errors;
 }
 
+/**
+ * Makes a browser context behave like a device without WebGL (old phones, locked-down
+ * browsers, GPU blocklists): canvas.getContext('webgl'/'webgl2') answers null, so the
+ * flag banner must fall back to its static picture. It also spares the shared CI machine
+ * a second software-rendered cloth in the two-player tests.
+ * @param {import('@playwright/test').BrowserContext} context
+ */
+export async function withoutWebGL(context) {
+  await context.addInitScript(() => {
+    const original = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function getContext(type, ...rest) {
+      if (/^(webgl2?|experimental-webgl)$/.test(String(type))) return null;
+      return original.call(this, type, ...rest);
+    };
+  });
+  return context;
+}
+
 /** @param {string} name */
 export function fixture(name) {
   return join(FIXTURES, name);

@@ -15,6 +15,7 @@ import {
   readScoreboard,
   spectate,
   saveScreenshot,
+  withoutWebGL,
 } from './client-fixtures.js';
 
 const HOLES = ['e2e-straight.svg', 'e2e-diagonal.svg'];
@@ -29,7 +30,9 @@ test('two players create a room, join by link and play a 2-hole course to the en
 
   const viewport = { width: 1000, height: 650 };
   const adaContext = await browser.newContext({ viewport });
-  const graceContext = await browser.newContext({ viewport });
+  // Grace's browser has no WebGL: she gets the static banner (and the CI machine renders
+  // one software cloth, not two).
+  const graceContext = await withoutWebGL(await browser.newContext({ viewport }));
   const ada = await adaContext.newPage();
   const grace = await graceContext.newPage();
   const adaErrors = collectErrors(ada);
@@ -65,6 +68,10 @@ test('two players create a room, join by link and play a 2-hole course to the en
   await ada.getByTestId('start-game').click();
 
   for (const [hole, shot] of shots.entries()) {
+    if (hole === 0) {
+      await expect(ada.getByTestId('flag-canvas')).toHaveAttribute('data-mode', /^gpu-/);
+      await expect(grace.getByTestId('flag-canvas')).toHaveAttribute('data-mode', 'static');
+    }
     for (const page of [ada, grace]) {
       await expect(page.getByTestId('hole-number')).toHaveText(new RegExp(`^Hole ${hole + 1}/2`));
       await expect(page.getByTestId('course')).toBeVisible();

@@ -11,14 +11,18 @@ import {
   dragShot,
   createRoom,
   pickHoles,
+  withoutWebGL,
 } from './client-fixtures.js';
 
-test('a reload mid-hole returns the same seat, strokes and ball', async ({ browser, server }) => {
+test('a reload mid-hole, in turn-based mode, returns the same seat, strokes, ball and turn', async ({
+  browser,
+  server,
+}) => {
   const id = await uploadFixture(server.url, 'e2e-straight.svg');
   const putt = shortPutt('e2e-straight.svg');
   const viewport = { width: 1000, height: 650 };
-  const adaContext = await browser.newContext({ viewport });
-  const graceContext = await browser.newContext({ viewport });
+  const adaContext = await withoutWebGL(await browser.newContext({ viewport }));
+  const graceContext = await withoutWebGL(await browser.newContext({ viewport }));
   const ada = await adaContext.newPage();
   const grace = await graceContext.newPage();
   const adaErrors = collectErrors(ada);
@@ -29,15 +33,25 @@ test('a reload mid-hole returns the same seat, strokes and ball', async ({ brows
   await grace.getByTestId('player-name').fill('Grace');
   await grace.getByTestId('join-button').click();
   await expect(ada.getByTestId('player-list').locator('li')).toHaveCount(2);
+  await ada.getByTestId('option-mode').selectOption('turns');
+  await expect(grace.getByTestId('option-mode')).toHaveValue('turns');
   await pickHoles(ada, [id]);
   await ada.getByTestId('start-game').click();
 
-  // Grace putts short: one stroke, her ball rests on the green.
+  // Seat order: Ada first. Grace cannot shoot and is told whose turn it is.
+  await expect(ada.getByTestId('turn')).toHaveText(/Your turn/);
+  await expect(grace.getByTestId('turn')).toHaveText('Ada’s turn');
+  await expect(grace.getByTestId('course')).toHaveAttribute('data-can-shoot', 'false');
+  await dragShot(ada, putt);
+  await expect(ada.getByTestId('stroke-count')).toHaveText('1');
+
+  // Grace's turn: she putts short, one stroke, her ball rests on the green.
+  await expect(grace.getByTestId('turn')).toHaveText(/Your turn/);
   await dragShot(grace, putt);
   await expect(grace.getByTestId('stroke-count')).toHaveText('1');
+  await expect(ada.getByTestId('turn')).toHaveText(/Your turn/);
   const graceBall = grace.locator('[data-testid="ball"][data-player="Grace"]');
   await expect(grace.getByTestId('course')).toHaveAttribute('data-moving', 'false');
-  await expect(grace.getByTestId('course')).toHaveAttribute('data-can-shoot', 'true');
   const seat = await graceBall.getAttribute('data-player-id');
   const x = Number(await graceBall.getAttribute('data-x'));
   const y = Number(await graceBall.getAttribute('data-y'));
@@ -47,6 +61,7 @@ test('a reload mid-hole returns the same seat, strokes and ball', async ({ brows
   await expect(grace.getByTestId('course')).toBeVisible();
   await expect(grace).toHaveURL(new RegExp(`/join/${code}$`));
   await expect(grace.getByTestId('stroke-count')).toHaveText('1');
+  await expect(grace.getByTestId('turn')).toHaveText('Ada’s turn');
   await expect(graceBall).toHaveAttribute('data-player-id', seat ?? '');
   expect(Number(await graceBall.getAttribute('data-x'))).toBe(x);
   expect(Number(await graceBall.getAttribute('data-y'))).toBe(y);
@@ -55,7 +70,9 @@ test('a reload mid-hole returns the same seat, strokes and ball', async ({ brows
   await expect(ada.getByTestId('ball')).toHaveCount(2);
   await expect(ada.locator('[data-testid="ball"][data-player="Grace"]')).not.toHaveClass(/offline/);
 
-  // And Grace plays on from there.
+  // And the game goes on from there, turn by turn.
+  await dragShot(ada, putt);
+  await expect(ada.getByTestId('stroke-count')).toHaveText('2');
   await dragShot(grace, putt);
   await expect(grace.getByTestId('stroke-count')).toHaveText('2');
 
@@ -71,7 +88,9 @@ test('a dropped connection reconnects by itself into the same seat', async ({
 }) => {
   const id = await uploadFixture(server.url, 'e2e-straight.svg');
   const putt = shortPutt('e2e-straight.svg');
-  const context = await browser.newContext({ viewport: { width: 1000, height: 650 } });
+  const context = await withoutWebGL(
+    await browser.newContext({ viewport: { width: 1000, height: 650 } }),
+  );
   const page = await context.newPage();
   const errors = collectErrors(page);
   // Every socket goes through this route, so the test can cut the line like a failing Wi-Fi.

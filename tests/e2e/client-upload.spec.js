@@ -5,6 +5,7 @@
  * external image) runs nothing anywhere it is shown, and every removal is reported next
  * to the element it names.
  */
+import { readFileSync } from 'node:fs';
 import {
   test,
   expect,
@@ -89,7 +90,6 @@ test('a hostile hole runs no script anywhere, and each removal is shown by its e
     return found;
   });
   expect(dangerous).toEqual([]);
-  await saveScreenshot(page, 'upload');
 
   // The stripped hole is playable; hovering and clicking where the handlers were does nothing.
   await expect(page.locator('#upload-status')).toHaveText(/Uploaded “Hostile”/);
@@ -111,4 +111,49 @@ test('a hostile hole runs no script anywhere, and each removal is shown by its e
   await page.getByTestId('course').hover();
   await page.waitForTimeout(300);
   expect(errors).toEqual([]);
+});
+
+test('a hole with mistakes, dropped on the page, shows each error by its element and is not uploaded', async ({
+  page,
+  server,
+  consoleErrors,
+}) => {
+  await page.setViewportSize({ width: 1000, height: 650 });
+  await page.goto('/#/upload');
+  const text = readFileSync(fixture('broken.svg'), 'utf8');
+  const dataTransfer = await page.evaluateHandle((svg) => {
+    const transfer = new DataTransfer();
+    transfer.items.add(new File([svg], 'broken.svg', { type: 'image/svg+xml' }));
+    return transfer;
+  }, text);
+  await page.dispatchEvent('#drop-zone', 'dragenter', { dataTransfer });
+  await expect(page.locator('#drop-zone')).toHaveClass(/dragging/);
+  await page.dispatchEvent('#drop-zone', 'dragover', { dataTransfer });
+  await page.dispatchEvent('#drop-zone', 'drop', { dataTransfer });
+  await expect(page.locator('#drop-zone')).not.toHaveClass(/dragging/);
+
+  await expect(page.locator('#upload-status')).toHaveText(/2 problems to fix in broken\.svg/);
+  const problems = page.getByTestId('upload-errors').locator('li.error');
+  await expect(problems).toHaveCount(2);
+  await expect(problems.nth(0)).toHaveAttribute('data-code', 'TEXT_IN_GAMEPLAY');
+  await expect(problems.nth(0)).toContainText('Path > Object to Path');
+  await expect(problems.nth(1)).toHaveAttribute('data-code', 'LAYER_MISSING');
+  // Each marker is drawn next to its element: the text's marker at the text, the missing
+  // layer's (which names the document) around the whole hole.
+  const preview = page.getByTestId('upload-preview');
+  const textMarker = preview.locator('.preview-marker[data-element="label"]');
+  await expect(textMarker).toHaveAttribute('data-number', '1');
+  const outline = await preview.locator('.preview-highlight[data-element="label"]').boundingBox();
+  const overlay = await preview.locator('.preview-overlay').boundingBox();
+  if (!outline || !overlay) throw new Error('no marker outline drawn');
+  // The text sits at x 200..260, y 140..165 of a 300 x 200 hole.
+  expect((outline.x - overlay.x) / overlay.width).toBeGreaterThan(0.6);
+  expect((outline.y - overlay.y) / overlay.height).toBeGreaterThan(0.6);
+  await expect(preview.locator('.preview-marker[data-element="svg1"]')).toHaveCount(1);
+  await expect(page.locator('#upload-done')).toBeHidden();
+  await saveScreenshot(page, 'upload');
+
+  const listed = await (await fetch(`${server.url}/api/levels`)).json();
+  expect(listed.levels.map((level) => level.name)).not.toContain('Oops');
+  expect(consoleErrors).toEqual([]);
 });
