@@ -7,6 +7,9 @@
  * (no sliding contact, no exactly simultaneous contacts), which is why it is not the solver.
  */
 
+// Bound once: a global lookup per call is slow in VM contexts such as the test runner's.
+const { abs, hypot, max, min, sqrt } = Math;
+
 /**
  * @param {{ segments: number[][], radius: number, restitution: number, rollDecelPerS2: number,
  *   captureSpeed?: number, cup?: { x: number, y: number, r: number } | null,
@@ -19,7 +22,7 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
   const k = def.restitution;
   const zones = def.zones ?? [];
   const sandMult = def.sandDecelMultiplier ?? 4;
-  const scale = Math.max(r, ...def.segments.flat().map(Math.abs));
+  const scale = max(r, ...def.segments.flat().map((v) => abs(v)));
   const eps = 1e-12 * scale;
   let px = shot.x;
   let py = shot.y;
@@ -29,7 +32,7 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
   const contacts = [];
   const finish = (outcome) => ({ outcome, x: px, y: py, vx, vy, t, contacts });
   for (let event = 0; event < maxEvents; event++) {
-    const s0 = Math.hypot(vx, vy);
+    const s0 = hypot(vx, vy);
     if (s0 === 0) return finish(inCup(def, px, py) ? 'holed' : 'rest');
     const ux = vx / s0;
     const uy = vy / s0;
@@ -45,7 +48,7 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
         if (s !== null && s > eps) crossings.push(s);
       }
     }
-    const firstCrossing = crossings.length ? Math.min(...crossings) : Infinity;
+    const firstCrossing = crossings.length ? min(...crossings) : Infinity;
     const probe = Number.isFinite(firstCrossing) ? firstCrossing / 2 : 1;
     const kinds = zones
       .filter((z) => pointInPolygon(z.polygon, px + ux * probe, py + uy * probe))
@@ -57,7 +60,7 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
     const timeLeft = maxTimeS - t;
     const sStop = a > 0 ? (s0 * s0) / (2 * a) : Infinity;
     const sTime = a > 0 && timeLeft >= s0 / a ? sStop : s0 * timeLeft - 0.5 * a * timeLeft ** 2;
-    let best = Math.min(sStop, sTime);
+    let best = min(sStop, sTime);
     let kind = best === sStop ? 'stop' : 'time';
     if (firstCrossing < best) {
       best = firstCrossing;
@@ -65,7 +68,7 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
     }
     let normal = null;
     for (const [x1, y1, x2, y2] of def.segments) {
-      const len = Math.hypot(x2 - x1, y2 - y1);
+      const len = hypot(x2 - x1, y2 - y1);
       const tx = (x2 - x1) / len;
       const ty = (y2 - y1) / len;
       for (const side of [1, -1]) {
@@ -95,7 +98,7 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
         const c = mx * mx + my * my - r * r;
         const disc = b * b - c;
         if (b >= 0 || disc <= 0) continue;
-        const s = -b - Math.sqrt(disc);
+        const s = -b - sqrt(disc);
         if (s > eps && s < best) {
           best = s;
           kind = 'wall';
@@ -118,12 +121,12 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
         : kind === 'time'
           ? timeLeft
           : a > 0
-            ? (s0 - Math.sqrt(Math.max(0, s0 * s0 - 2 * a * best))) / a
+            ? (s0 - sqrt(max(0, s0 * s0 - 2 * a * best))) / a
             : best / s0;
     px += ux * best;
     py += uy * best;
     t += dt;
-    const s1 = kind === 'stop' ? 0 : Math.max(0, s0 - a * dt);
+    const s1 = kind === 'stop' ? 0 : max(0, s0 - a * dt);
     vx = ux * s1;
     vy = uy * s1;
     if (kind === 'stop') return finish(inCup(def, px, py) ? 'holed' : 'rest');
@@ -168,7 +171,7 @@ function pointInPolygon(poly, x, y) {
 }
 
 function inCup(def, x, y) {
-  return !!def.cup && Math.hypot(x - def.cup.x, y - def.cup.y) <= def.cup.r;
+  return !!def.cup && hypot(x - def.cup.x, y - def.cup.y) <= def.cup.r;
 }
 
 function cupDistance(def, px, py, ux, uy, s0, a) {
@@ -178,14 +181,14 @@ function cupDistance(def, px, py, ux, uy, s0, a) {
   const b = mx * ux + my * uy;
   const disc = b * b - (mx * mx + my * my - cup.r * cup.r);
   if (disc < 0) return Infinity;
-  const sIn = Math.max(0, -b - Math.sqrt(disc));
-  const sOut = -b + Math.sqrt(disc);
+  const sIn = max(0, -b - sqrt(disc));
+  const sOut = -b + sqrt(disc);
   if (sOut < 0) return Infinity;
   const cap = def.captureSpeed ?? 0;
   let s = sIn;
   if (s0 > cap) {
     if (!(a > 0)) return Infinity;
-    s = Math.max(s, (s0 * s0 - cap * cap) / (2 * a));
+    s = max(s, (s0 * s0 - cap * cap) / (2 * a));
   }
   return s <= sOut ? s : Infinity;
 }

@@ -14,6 +14,7 @@
  * the seed's "first two lines" rule and every tie-break rely on. Cell (ix, iy) has index
  * iy * nx + ix and covers [x0 + ix h, x0 + (ix + 1) h) x [y0 + iy h, y0 + (iy + 1) h).
  */
+import { NEVER } from './kinematics.js';
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.
@@ -220,8 +221,8 @@ export function rayBegin(grid, it, q) {
   // (Infinity along an axis the ray does not move on). Written as plain stores: V8 boxes a
   // `cond ? double : Infinity` expression, which would allocate on every query.
   it[2] = 0;
-  it[4] = Infinity;
-  it[6] = Infinity;
+  it[4] = NEVER;
+  it[6] = NEVER;
   if (ux > 0) {
     it[2] = 1;
     it[4] = (grid.x0 + (ix + 1) * grid.h - px) / ux;
@@ -232,8 +233,8 @@ export function rayBegin(grid, it, q) {
     it[6] = -grid.h / ux;
   }
   it[3] = 0;
-  it[5] = Infinity;
-  it[7] = Infinity;
+  it[5] = NEVER;
+  it[7] = NEVER;
   if (uy > 0) {
     it[3] = 1;
     it[5] = (grid.y0 + (iy + 1) * grid.h - py) / uy;

@@ -32,6 +32,7 @@ import {
   rayBegin,
   rayNext,
 } from './broadphase.js';
+import { NEVER } from './kinematics.js';
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.
@@ -152,7 +153,7 @@ export function zoneAt(zg, q) {
  */
 export function zoneCrossings(zg, it, edgeStamp, stamp, w, q, out) {
   const tolLen = w.tolLen;
-  let first = Infinity;
+  let first = NEVER;
   let onEdge = 0;
   const grid = zg.grid;
   const edge = zg.edge;
@@ -223,7 +224,7 @@ export function nearZoneEdge(zg, tolLen, x, y) {
  * @param {Float64Array} q  path query (broadphase.js)
  */
 export function cupDistance(w, q) {
-  q[Q_RESULT] = Infinity;
+  q[Q_RESULT] = NEVER;
   const cup = w.cup;
   if (cup === null) return;
   const captureSpeed = w.captureSpeed;
@@ -265,7 +266,7 @@ export function boundsExitDistance(b, q) {
     return;
   }
   // Plain stores rather than `cond ? double : Infinity`, which V8 boxes (broadphase.js).
-  q[Q_RESULT] = Infinity;
+  q[Q_RESULT] = NEVER;
   if (ux > 0) q[Q_RESULT] = (b.maxX - px) / ux;
   else if (ux < 0) q[Q_RESULT] = (b.minX - px) / ux;
   if (uy > 0) q[Q_RESULT] = min(q[Q_RESULT], (b.maxY - py) / uy);

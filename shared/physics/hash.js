@@ -8,6 +8,9 @@
  * bytes, and the result is their 16 hex digits. Any difference in any bit of any field
  * changes it; Math.imul keeps the arithmetic exact in every engine.
  */
+// Bound once: a global lookup per call is slow in VM contexts such as the test runner's.
+const { imul } = Math;
+
 const OUTCOME_INDEX = Object.freeze({ timeout: 0, rest: 1, holed: 2, water: 3, out: 4 });
 
 const bytes = new Uint8Array(72);
@@ -39,8 +42,8 @@ export function hashState(state) {
   let h1 = 0x811c9dc5;
   let h2 = 0x01000193 ^ 0x9e3779b9;
   for (let i = 0; i < bytes.length; i++) {
-    h1 = Math.imul(h1 ^ bytes[i], 0x01000193);
-    h2 = Math.imul(h2 ^ bytes[i], 0x01000193);
+    h1 = imul(h1 ^ bytes[i], 0x01000193);
+    h2 = imul(h2 ^ bytes[i], 0x01000193);
   }
   return hex8(h1) + hex8(h2);
 }

@@ -12,6 +12,13 @@
 
 import { REL_TOL } from './tolerance.js';
 
+/**
+ * A distance or time that is never reached ("no such event on this path"). It is the global
+ * Infinity, read once: a global lookup per use is slow in VM contexts such as the test
+ * runner's, where it would dominate a step.
+ */
+export const NEVER = Infinity;
+
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.
 const { sqrt } = Math;

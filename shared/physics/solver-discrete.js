@@ -36,7 +36,7 @@
 import { cellAt, Q_AT_X, Q_AT_Y, Q_PX, Q_PY } from './broadphase.js';
 import { insideCup, outsideBounds, ZONE_SAND, ZONE_WATER, zoneAt } from './events.js';
 import { SEG_STRIDE } from './geometry.js';
-import { distanceIn, stopsWithin } from './kinematics.js';
+import { distanceIn, NEVER, stopsWithin } from './kinematics.js';
 import {
   anchor,
   T_NOW,
@@ -291,5 +291,5 @@ function timeSinceCrossing(lines, l, r, vx, vy) {
   const o = l * LINE_STRIDE;
   const d = lines[o + 3];
   const closing = -(d >= 0 ? 1 : -1) * (vx * lines[o] + vy * lines[o + 1]);
-  return closing > 0 ? (r - abs(d)) / closing : Infinity;
+  return closing > 0 ? (r - abs(d)) / closing : NEVER;
 }

@@ -21,7 +21,7 @@
 import { capNormalValid, capToi, faceToi, slidesAlongIncidentFace } from './capsule.js';
 import { gatherTouching, nextStamp, resolveImpact } from './contact.js';
 import { SEG_STRIDE } from './geometry.js';
-import { distanceIn, stopsWithin, timeToCover } from './kinematics.js';
+import { distanceIn, NEVER, stopsWithin, timeToCover } from './kinematics.js';
 import {
   Q_AT_X,
   Q_AT_Y,
@@ -111,7 +111,7 @@ export function nearestWallHit(w) {
   const stamp = nextStamp(w);
   // The best contact so far lives in q[Q_RESULT] and hitNormal rather than in locals: doubles
   // carried around a loop across calls would be boxed.
-  q[Q_RESULT] = Infinity;
+  q[Q_RESULT] = NEVER;
   let bestFeature = -1;
   rayBegin(grid, it, q);
   let cell;
@@ -200,7 +200,7 @@ export function stepSwept(w, st, tick) {
     // Zones: decide the membership of this piece if it may have changed, and find the next
     // crossing within the distance the ball can cover in the time left (at the smallest
     // deceleration any zone gives).
-    let sZone = Infinity;
+    let sZone = NEVER;
     if (zg !== null) {
       const aMin = w.rollDecelPerS2 * min(1, w.sandDecelMultiplier);
       const reach = stopsWithin(s0, aMin, tau) ? (0.5 * s0 * s0) / aMin : distanceIn(s0, aMin, tau);

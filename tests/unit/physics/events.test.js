@@ -100,7 +100,8 @@ describe('sand', () => {
 
   test('the default sand multiplier is documented and applied', () => {
     expect(DEFAULTS.sandDecelMultiplier).toBe(4);
-    const { sandDecelMultiplier: _omit, ...withDefault } = def;
+    const withDefault = { ...def };
+    delete withDefault.sandDecelMultiplier;
     const result = shoot(withDefault, { x: 0, y: 0, vx: 120, vy: 0 });
     expect(rel(result.x, 120)).toBeLessThan(1e-13);
   });

@@ -87,7 +87,8 @@ describe('node tools/simulate.js < scenario.json', () => {
   });
 
   test('solver defaults to swept; discrete is the seed algorithm', () => {
-    const { solver: _omit, ...noSolver } = scenario;
+    const noSolver = { ...scenario };
+    delete noSolver.solver;
     const swept = JSON.parse(run(JSON.stringify(noSolver)).stdout);
     expect(swept).toEqual(JSON.parse(run(JSON.stringify(scenario)).stdout));
     const discrete = JSON.parse(run(JSON.stringify({ ...scenario, solver: 'discrete' })).stdout);
