@@ -1,0 +1,47 @@
+/**
+ * Determinism across engines (issue 3): Chromium, importing shared/physics from the real
+ * server exactly as the client does, reproduces the golden hashes recorded in Node
+ * (tests/fixtures/physics/golden.json) for every shot of every case.
+ */
+import { test, expect } from './fixtures.js';
+import { goldenRunner, loadGolden, runnerInput } from '../fixtures/physics/golden.js';
+
+const golden = loadGolden();
+
+for (const c of golden.cases) {
+  test(`Chromium reproduces the golden hashes of ${c.name}, bit for bit`, async ({
+    page,
+    consoleErrors,
+  }) => {
+    await page.goto('/');
+    const input = { moduleUrl: '/shared/physics/index.js', ...runnerInput(golden, c) };
+    const { hashes, digest } = await page.evaluate(goldenRunner, input);
+    expect(hashes).toHaveLength(c.hashes.length);
+    const first = hashes.findIndex((h, i) => h !== c.hashes[i]);
+    expect({ firstDifferentShot: first, digest }).toEqual({
+      firstDifferentShot: -1,
+      digest: c.digest,
+    });
+    expect(consoleErrors).toEqual([]);
+  });
+}
+
+test('the page runs shared/physics as served, with the same tool-facing API', async ({ page }) => {
+  await page.goto('/');
+  const api = await page.evaluate(async () => {
+    const physics = await import('/shared/physics/index.js');
+    const world = physics.createWorld({ segments: [[0, 0, 100, 0]], radius: 5 });
+    let error = null;
+    try {
+      physics.createWorld({ segments: [], radius: -1 });
+    } catch (err) {
+      error = { name: err.name, field: err.field };
+    }
+    return { exports: Object.keys(physics).sort(), solver: world.solver, error };
+  });
+  expect(api.exports).toEqual(
+    expect.arrayContaining(['createWorld', 'hashState', 'PhysicsDefinitionError', 'simulateShot']),
+  );
+  expect(api.solver).toBe('swept');
+  expect(api.error).toEqual({ name: 'PhysicsDefinitionError', field: 'radius' });
+});
