@@ -85,6 +85,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
   });
   rematch.addEventListener('click', () => send({ type: CLIENT.START }));
   newCourse.addEventListener('click', () => onNewCourse());
+  byId('leave-game').addEventListener('click', () => onLeave());
 
   /** @param {boolean} open @param {boolean} [byUser] */
   function setPanel(open, byUser = false) {
@@ -496,6 +497,5 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
       pendingShotRef = null;
       setPanel(false);
     },
-    onLeave,
   };
 }

@@ -34,6 +34,7 @@ export function createLobbyScreen({ getState, send, onLeave }) {
   const timeLimit = /** @type {HTMLInputElement} */ (byId('opt-time-limit'));
   const turnLimit = /** @type {HTMLInputElement} */ (byId('opt-turn-limit'));
   const turnLimitField = byId('opt-turn-limit-field');
+  const modeHelp = byId('opt-mode-help');
   const maxPlayers = /** @type {HTMLInputElement} */ (byId('opt-max-players'));
   const errorLine = byId('lobby-error');
   const start = /** @type {HTMLButtonElement} */ (byId('start-game'));
@@ -170,9 +171,22 @@ export function createLobbyScreen({ getState, send, onLeave }) {
           input,
           h(
             'span',
-            {},
+            { class: 'course-text' },
             h('strong', {}, c.name),
             h('span', { class: 'muted' }, ` · ${c.holes.length} holes`),
+            h(
+              'span',
+              { class: 'course-strip', 'aria-hidden': 'true' },
+              c.holes.map((levelId) =>
+                h('img', {
+                  src: artworkUrl(levelId),
+                  alt: '',
+                  loading: 'lazy',
+                  width: '48',
+                  height: '36',
+                }),
+              ),
+            ),
           ),
         ),
       );
@@ -254,7 +268,11 @@ export function createLobbyScreen({ getState, send, onLeave }) {
     if (active !== timeLimit) timeLimit.value = String(options.holeTimeLimitS ?? 0);
     if (active !== turnLimit) turnLimit.value = String(options.turnTimeLimitS ?? 0);
     if (active !== maxPlayers) maxPlayers.value = String(options.maxPlayers ?? LIMITS.maxPlayers);
-    turnLimitField.hidden = (options.mode ?? MODE.SIMULTANEOUS) !== MODE.TURNS;
+    const turns = (options.mode ?? MODE.SIMULTANEOUS) === MODE.TURNS;
+    turnLimitField.hidden = !turns;
+    modeHelp.textContent = turns
+      ? 'One shot at a time, in seat order.'
+      : 'Everyone shoots whenever their own ball rests.';
     for (const input of [mode, maxStrokes, timeLimit, turnLimit, maxPlayers])
       input.disabled = !host;
   }

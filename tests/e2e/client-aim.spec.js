@@ -41,7 +41,7 @@ async function aimAngleDeg(course) {
   return (Math.atan2(y2 - y1, x2 - x1) * 180) / Math.PI;
 }
 
-test('arrows turn the aim and space charges and shoots', async ({ game }) => {
+test('arrows turn the aim, space charges and shoots, Escape cancels', async ({ game }) => {
   const { page, course, errors } = game;
   await course.focus();
   // The first arrow shows the aim where the cup is (straight right), then turns it.
@@ -60,7 +60,15 @@ test('arrows turn the aim and space charges and shoots', async ({ game }) => {
   await page.keyboard.press('Shift+ArrowRight');
   expect(await aimAngleDeg(course)).toBeCloseTo(3, 6);
 
-  // Hold space: the meter climbs; Escape would cancel, release shoots.
+  // Escape cancels a charge: no stroke.
+  await page.keyboard.down(' ');
+  await expect(page.locator('.power')).toHaveClass(/visible/);
+  await page.keyboard.press('Escape');
+  await page.keyboard.up(' ');
+  await expect(page.locator('.power')).not.toHaveClass(/visible/);
+  await expect(page.getByTestId('stroke-count')).toHaveText('0');
+
+  // Hold space: the meter climbs; releasing shoots.
   await page.keyboard.down(' ');
   await expect(page.locator('.power')).toHaveClass(/visible/);
   await expect
@@ -73,19 +81,6 @@ test('arrows turn the aim and space charges and shoots', async ({ game }) => {
   const ball = page.locator('[data-testid="ball"][data-player="Ada"]');
   await expect.poll(async () => Number(await ball.getAttribute('data-x'))).toBeGreaterThan(80);
   expect(Number(await ball.getAttribute('data-y'))).toBeGreaterThan(100);
-  expect(errors).toEqual([]);
-});
-
-test('Escape cancels a charge', async ({ game }) => {
-  const { page, course, errors } = game;
-  await course.focus();
-  await page.keyboard.down(' ');
-  await expect(page.locator('.power')).toHaveClass(/visible/);
-  await page.keyboard.press('Escape');
-  await page.keyboard.up(' ');
-  await expect(page.locator('.power')).not.toHaveClass(/visible/);
-  await page.waitForTimeout(200);
-  await expect(page.getByTestId('stroke-count')).toHaveText('0');
   expect(errors).toEqual([]);
 });
 
