@@ -5,8 +5,14 @@
  */
 import { CPU_KERNELS } from './cpu.js';
 
-/** @returns {import('./simulation.js').FlagBackend} */
-export function createCpuBackend() {
+/**
+ * @param {{ arrayType?: Float32ArrayConstructor | Float64ArrayConstructor }} [options]
+ *   Float64Array keeps the state in double precision: a reference free of float32
+ *   rounding (the benchmark's tiny-step RK4, whose increments would round away in
+ *   float32). Uniforms are still rounded to float32, so the model is the same.
+ * @returns {import('./simulation.js').FlagBackend}
+ */
+export function createCpuBackend({ arrayType = Float32Array } = {}) {
   /** @type {Map<string, Float32Array>} */
   const textures = new Map();
   /** Per pass, sampler name -> array: refilled on every run, never reallocated. */
@@ -26,7 +32,7 @@ export function createCpuBackend() {
       textures.clear();
       for (const { name, faces } of layout) {
         const texels = faces ? (cols - 1) * (rows - 1) : cols * rows;
-        textures.set(name, new Float32Array(texels * 4));
+        textures.set(name, /** @type {Float32Array} */ (new arrayType(texels * 4)));
       }
     },
     write(name, data) {
@@ -40,7 +46,7 @@ export function createCpuBackend() {
     },
     read(name, out) {
       const source = texture(name);
-      const result = out ?? new Float32Array(source.length);
+      const result = out ?? /** @type {Float32Array} */ (new arrayType(source.length));
       result.set(source);
       return result;
     },

@@ -1,22 +1,15 @@
 /**
  * Scenes and measurements shared by the flag's unit tests. Every scene runs the real
- * pass lists on the CPU reference (shared/flag), never a stand-in integrator.
+ * pass lists on the CPU reference (shared/flag), never a stand-in integrator. The
+ * critical-step measurement is bench/flag.js's own (bench/flag-measure.js).
  */
+export { QUIET, bisect, flagEnergyGrows, nudgedRest } from '../../../bench/flag-measure.js';
+import { QUIET } from '../../../bench/flag-measure.js';
 import { createCpuBackend } from '../../../shared/flag/cpu-backend.js';
 import { checkState } from '../../../shared/flag/detectors.js';
-import { mechanicalEnergy } from '../../../shared/flag/energy.js';
 import { restState } from '../../../shared/flag/grid.js';
 import { resolveParams } from '../../../shared/flag/params.js';
 import { FlagSimulation } from '../../../shared/flag/simulation.js';
-
-/** No wind, no drag, no gravity: only what a test switches on acts. */
-export const QUIET = Object.freeze({
-  windMPerS: [0, 0, 0],
-  gust: 0,
-  airDampingPerS: 0,
-  dragCoefficient: 0,
-  gravityMPerS2: [0, 0, 0],
-});
 
 /** @param {Record<string, unknown>} overrides */
 export function params(overrides = {}) {
@@ -91,38 +84,6 @@ export function springStaysBounded(scene, integrator, h, steps = 2000) {
 }
 
 /**
- * Bisection on a step size between a stable `lo` and an unstable `hi`.
- * @param {(h: number) => boolean} stable
- * @param {number} lo @param {number} hi @param {number} [iterations]
- */
-export function bisect(stable, lo, hi, iterations = 20) {
-  if (!stable(lo)) throw new Error(`bisection: the lower bound ${lo} is not stable`);
-  if (stable(hi)) throw new Error(`bisection: the upper bound ${hi} is stable`);
-  for (let k = 0; k < iterations; k += 1) {
-    const mid = (lo + hi) / 2;
-    if (stable(mid)) lo = mid;
-    else hi = mid;
-  }
-  return (lo + hi) / 2;
-}
-
-/**
- * A flag at rest in still air without gravity (an equilibrium), nudged by a seeded
- * random displacement of `nudgeM` per coordinate, so that every mode starts small.
- * @param {import('../../../shared/flag/params.js').FlagParams} p
- */
-export function nudgedRest(p, nudgeM = 1e-4, seed = 7) {
-  const state = restState(p);
-  let x = seed;
-  for (let k = 0; k < state.position.length; k += 1) {
-    if (k % 4 === 3 || state.position[k - (k % 4) + 3] === 0) continue;
-    x = (Math.imul(x, 1103515245) + 12345) >>> 0;
-    state.position[k] += (x / 2 ** 32 - 0.5) * 2 * nudgeM;
-  }
-  return state;
-}
-
-/**
  * Runs `steps` steps of `h` and reports whether the flag stayed sound: finite, and
  * strained less than `strainLimit` at every check.
  * @param {import('../../../shared/flag/params.js').FlagParams} p
@@ -146,24 +107,4 @@ export function flagStaysSound(
     }
   }
   return true;
-}
-
-/**
- * Whether the flag's energy after `steps` steps of `h` exceeds its start. At rest in
- * still air without gravity the dampers can only take energy out, so growth is the
- * integrator's instability; it shows long before anything blows up, which resolves the
- * critical step of a slow instability (explicit Euler's) to a few per cent.
- * @param {import('../../../shared/flag/params.js').FlagParams} p
- * @param {'euler' | 'nsv' | 'rk4'} integrator
- * @param {number} h @param {number} steps
- * @param {{ position: Float32Array, velocity: Float32Array }} state
- */
-export function flagEnergyGrows(p, integrator, h, steps, state) {
-  const sim = cpuSim(p, integrator);
-  sim.reset(state);
-  const start = mechanicalEnergy(state.position, state.velocity, p).total;
-  for (let s = 0; s < steps; s += 1) sim.step(h);
-  const end = sim.readState();
-  const energy = mechanicalEnergy(end.position, end.velocity, p).total;
-  return !(energy <= start);
 }
