@@ -153,7 +153,6 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
    * Makes sure the course on screen is the room's current hole.
    * @param {any} hole
    * @param {any[]} players  the balls to place (holeStart's or the snapshot's)
-   * @param {number} [elapsedBaseMs]
    */
   async function setupHole(hole, players) {
     const key = `${hole.levelId}#${hole.index}@${hole.startedAt}`;

@@ -99,9 +99,10 @@ test('two players create a room, join by link and play a 2-hole course to the en
     await dragShot(grace, shot);
     await expect(grace.getByTestId('stroke-count')).toHaveText('1');
     if (hole === 0) {
-      // The hole's result arrives as a toast, and the scoreboard opens between holes.
+      // Between holes the scoreboard opens (until the next hole starts), and the hole's
+      // result arrives as a toast (which stays a few seconds).
+      await expect(ada.getByTestId('scoreboard')).toBeVisible({ timeout: 10_000 });
       await expect(ada.getByTestId('toast').filter({ hasText: 'Hole 1 done' })).toBeVisible();
-      await expect(ada.getByTestId('scoreboard')).toBeVisible();
     }
   }
 

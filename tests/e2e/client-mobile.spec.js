@@ -70,6 +70,9 @@ test('aiming by touch on a phone shoots where the finger pulled back from', asyn
 
   // Landscape: the same hole is drawn upright and fits between the banner and the bottom.
   await page.getByTestId('rematch').tap();
+  await expect(page.getByTestId('final-results')).toBeHidden();
+  await expect(page.getByTestId('stroke-count')).toHaveText('0');
+  await expect(course).toHaveAttribute('data-can-shoot', 'true');
   await page.setViewportSize({ width: 844, height: 390 });
   await expect(course).toHaveAttribute('data-rotated', 'false');
   const box = await course.boundingBox();

@@ -109,11 +109,21 @@ test('a dropped connection reconnects by itself into the same seat', async ({
   const ball = page.locator('[data-testid="ball"][data-player="Ada"]');
   const x = await ball.getAttribute('data-x');
 
+  await page.evaluate(() => {
+    const banner = document.getElementById('connection-banner');
+    new MutationObserver(() => {
+      if (banner && !banner.hidden && /Reconnecting/.test(banner.textContent ?? '')) {
+        window.__bannerSeen = true;
+      }
+    }).observe(banner, { attributes: true, childList: true, characterData: true, subtree: true });
+  });
   const [{ ws, upstream }] = sockets.splice(0);
   // A browser sees a real drop as 1006, which a script cannot send; 4000 is as unexpected.
   await ws.close({ code: 4000, reason: 'network drop' });
   await upstream.close();
-  await expect(page.locator('#connection-banner')).toBeVisible();
+  // The banner says so while the client reconnects (recorded as it happens: it may
+  // show for only a quarter of a second).
+  await expect.poll(() => page.evaluate(() => window.__bannerSeen)).toBe(true);
   await expect(page.locator('#connection-banner')).toBeHidden();
   expect(sockets.length).toBeGreaterThan(0);
   await expect(page.getByTestId('stroke-count')).toHaveText('1');

@@ -49,6 +49,10 @@ test('a custom Inkscape hole is uploaded, appears in the picker and is played', 
   await dragShot(page, holeInOne('custom-inkscape.svg'));
   await expect(page.getByTestId('final-results')).toBeVisible();
   await expect(page.getByTestId('final-results')).toContainText('Ada wins with 1');
+  // "New course" takes the host back to the lobby to pick another one.
+  await page.getByTestId('back-to-lobby').click();
+  await expect(page.getByTestId('course-picker')).toBeVisible();
+  await expect(page.getByTestId('start-game')).toHaveText('Start the course');
   expect(consoleErrors).toEqual([]);
 });
 
