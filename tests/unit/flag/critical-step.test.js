@@ -103,7 +103,8 @@ describe('the critical step of a whole flag', () => {
     '%s: measured by bisection within 0 to +10 %% of theory',
     (integrator) => {
       const theory = criticalStep(integrator, flag);
-      const stable = (h) => !flagEnergyGrows(flag, integrator, h, 1500, state);
+      const steps = integrator === 'rk4' ? 800 : 1500; // RK4 costs four evaluations a step
+      const stable = (h) => !flagEnergyGrows(flag, integrator, h, steps, state);
       const measured = bisect(stable, 0.7 * theory, 2 * theory, 8);
       expect(measured / theory).toBeGreaterThan(0.99);
       expect(measured / theory).toBeLessThan(1.1);

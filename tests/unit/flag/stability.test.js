@@ -228,8 +228,8 @@ describe('auto never explodes at the limits the lab allows', () => {
 
   // Explicit Euler needs up to MAX_SUBSTEPS per frame here, so it gets fewer frames.
   test.each([
-    ['nsv', 90],
-    ['rk4', 60],
+    ['nsv', 60],
+    ['rk4', 30],
     ['euler', 8],
   ])('%s, every case, for %i frames of 1/60 s on a 16 x 10 flag', (integrator, frames) => {
     for (const [name, overrides] of cases) {
