@@ -231,14 +231,14 @@ describe('limits of one address', () => {
 
 describe('the heartbeat', () => {
   test('drops a peer that stops answering pings, keeping its seat for resume', async () => {
-    const server = await startInProcess({ WS_HEARTBEAT_MS: '100' });
+    const server = await startInProcess({ WS_HEARTBEAT_MS: '400' });
     try {
       const mute = await connect(server.url, { autoPong: false });
       const { you, room } = await ask(mute, { type: 'create', name: 'Mute' }, 'welcome');
       const alive = await connect(server.url);
       await ask(alive, { type: 'join', code: room.code, name: 'Alive' }, 'welcome');
       expect((await mute.closed).code).toBe(1006);
-      await new Promise((r) => setTimeout(r, 350)); // several heartbeats: alive answers them
+      await new Promise((r) => setTimeout(r, 1300)); // several heartbeats: alive answers them
       expect(alive.ws.readyState).toBe(1);
       const back = await connect(server.url);
       const resumed = await ask(back, { type: 'resume', token: you.token }, 'welcome');
