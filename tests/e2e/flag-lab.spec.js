@@ -92,6 +92,7 @@ test('K steps on the GPU, read back, match the in-page CPU oracle for every inte
 }) => {
   await page.goto('/flag/');
   await expect(page.getByTestId('flag-status')).toHaveAttribute('data-mode', 'gpu-float');
+  await page.getByRole('button', { name: 'Pause' }).click(); // the lab's own flag waits
   const errors = await page.evaluate(async () => {
     const { WebGLRenderer } = await import('three');
     const { createThreeBackend } = await import('/flag/three-backend.js');
@@ -134,8 +135,6 @@ test('K steps on the GPU, read back, match the in-page CPU oracle for every inte
       }
       let moved = 0;
       const now = cpu.readPositions();
-      const rest = createCpuBackend();
-      rest.allocate([{ name: 'pos', faces: false }], p);
       const start = new FlagSimulation(createCpuBackend(), p, { integrator }).readPositions();
       for (let i = 0; i < now.length; i += 1) moved = Math.max(moved, Math.abs(now[i] - start[i]));
       result[integrator] = { after1: worst[0], after100: worst[1], moved: moved / restM };
@@ -157,6 +156,7 @@ test('the half-float fallback runs the same passes, within its precision of the 
   await page.goto('/flag/?backend=gpu-half');
   await expect(page.getByTestId('flag-status')).toHaveAttribute('data-mode', 'gpu-half');
   await expect(page.getByTestId('flag-notice')).toContainText('Half-float');
+  await page.getByRole('button', { name: 'Pause' }).click();
   const error = await page.evaluate(async () => {
     const { WebGLRenderer } = await import('three');
     const { createThreeBackend } = await import('/flag/three-backend.js');
