@@ -131,6 +131,14 @@ test('two players create a room, join by link and play a 2-hole course to the en
     [1, 1],
   ]);
 
+  // Every replay in both browsers matched the server's simulation bit for bit: no page
+  // snapped a ball, and the server counted no desync report.
+  for (const page of [ada, grace]) {
+    expect(await page.evaluate(() => document.body.dataset.desyncs ?? '0')).toBe('0');
+  }
+  const metrics = await (await fetch(`${server.url}/metrics`)).text();
+  expect(metrics).toMatch(/^flagstick_replay_mismatches_total 0$/m);
+
   // Rematch: the host starts the same course again; both are back on hole 1.
   await ada.getByTestId('rematch').click();
   for (const page of [ada, grace]) {
