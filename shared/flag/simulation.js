@@ -59,10 +59,15 @@ export class FlagSimulation {
   #normalsUniforms = {};
 
   /** Builds the per-pass uniform objects once; a step only updates their dynamic values. */
-  #prepare() {
+  #prepareUniforms() {
     const scene = sceneUniforms(this.params, restLengths(this.params));
     this.#passes = PASS_LISTS[this.integrator].map((pass) => ({ pass, uniforms: { ...scene } }));
     this.#normalsUniforms = { uGrid: scene.uGrid };
+  }
+
+  /** Uniforms and the integrator's textures. */
+  #prepare() {
+    this.#prepareUniforms();
     this.backend.allocate(textureLayout(this.integrator), this.params);
   }
 
@@ -87,21 +92,20 @@ export class FlagSimulation {
     if (params.cols !== old.cols || params.rows !== old.rows) {
       throw new RangeError('a new grid size needs a new FlagSimulation');
     }
-    const state = this.readState();
     this.params = params;
-    this.#prepare();
+    this.#prepareUniforms(); // same grid, same textures: only the uniforms change
     if (params.massKg !== old.massKg || params.pins !== old.pins) {
-      // Inverse masses live in position.w: take them from the new rest state.
+      // Inverse masses live in position.w: take them from the new rest state, and stop
+      // the particles that are pinned now.
+      const state = this.readState();
       const rest = restState(params);
       for (let o = 3; o < state.position.length; o += 4) state.position[o] = rest.position[o];
       for (let o = 0; o < state.velocity.length; o += 4) {
         if (rest.position[o + 3] === 0) state.velocity.fill(0, o, o + 3);
       }
+      this.backend.write('pos', state.position);
+      this.backend.write('vel', state.velocity);
     }
-    const { timeS, steps } = this;
-    this.reset(state);
-    this.timeS = timeS;
-    this.steps = steps;
   }
 
   /**
