@@ -13,6 +13,12 @@
  * ascending item index (they are filled in index order), which is the fixed iteration order
  * the seed's "first two lines" rule and every tie-break rely on. Cell (ix, iy) has index
  * iy * nx + ix and covers [x0 + ix h, x0 + (ix + 1) h) x [y0 + iy h, y0 + (iy + 1) h).
+ *
+ * Free space: clear[c] is the Chebyshev distance, in cells, from cell c to the nearest cell
+ * that lists an item (0 for such a cell; 65535 when there is none). Every cell closer than
+ * that is empty, so from any point of c the disc of radius (clear[c] - 1) h
+ * holds no point within `inflate` of an item: a piece of path no longer than that, starting
+ * in c, meets nothing, and the query is skipped. In open play that is most steps.
  */
 import { NEVER } from './kinematics.js';
 
@@ -22,12 +28,12 @@ const { floor, max, min, sqrt } = Math;
 
 /**
  * @typedef {{ x0: number, y0: number, h: number, invH: number, nx: number, ny: number,
- *   cellStart: Int32Array, cellItems: Int32Array }} Grid
+ *   cellStart: Int32Array, cellItems: Int32Array, clear: Uint16Array }} Grid
  */
 
-/** Cells per item we aim for at most, and a floor for tiny worlds. */
+/** Cells per item we aim for at most, and a floor for small worlds. */
 const CELLS_PER_ITEM = 4;
-const MIN_CELLS = 256;
+const MIN_CELLS = 4096;
 /** No axis gets more cells than this (a world that is a thin line of segments). */
 const MAX_AXIS_CELLS = 2048;
 /** Half the diagonal of a unit square, rounded up: the circumradius of a cell is SQRT1_2 h. */
@@ -61,6 +67,7 @@ export function buildGrid(coords, inflate) {
       ny: 0,
       cellStart: new Int32Array(1),
       cellItems: new Int32Array(0),
+      clear: new Uint16Array(0),
     };
   }
   const x0 = minX - inflate;
@@ -71,43 +78,29 @@ export function buildGrid(coords, inflate) {
   // diameter (else each item spans many cells) and never so many that memory grows faster
   // than the item count.
   const maxCells = CELLS_PER_ITEM * count + MIN_CELLS;
-  let h = max(2 * inflate, sqrt((width * height) / count));
+  // Cells one inflated diameter across (larger only when the cell count demands it): smaller
+  // and each item spans many cells; larger and the free space near walls is not seen as free
+  // (measured: bench/physics.js).
+  let h = min(max(2 * inflate, sqrt((width * height) / count)), 2 * inflate);
   h = max(h, sqrt((width * height) / maxCells), max(width, height) / MAX_AXIS_CELLS);
   const nx = max(1, Math.ceil(width / h));
   const ny = max(1, Math.ceil(height / h));
   const invH = 1 / h;
-  const reach = inflate + HALF_DIAGONAL * h;
-  const reach2 = reach * reach;
-
+  const shape = { x0, y0, h, invH, nx, ny };
   /**
-   * Calls visit(cell) for every cell whose circumscribed circle is within `inflate` of item i
-   * (conservative: a superset of the cells the inflated item overlaps).
    * @param {number} i
    * @param {(cell: number) => void} visit
    */
-  const forEachCell = (i, visit) => {
-    const o = i * 4;
-    const ax = coords[o];
-    const ay = coords[o + 1];
-    const ex = coords[o + 2] - ax;
-    const ey = coords[o + 3] - ay;
-    const ee = ex * ex + ey * ey;
-    const ix0 = clampIndex(floor((min(ax, ax + ex) - inflate - x0) * invH), nx);
-    const ix1 = clampIndex(floor((max(ax, ax + ex) + inflate - x0) * invH), nx);
-    const iy0 = clampIndex(floor((min(ay, ay + ey) - inflate - y0) * invH), ny);
-    const iy1 = clampIndex(floor((max(ay, ay + ey) + inflate - y0) * invH), ny);
-    for (let iy = iy0; iy <= iy1; iy++) {
-      for (let ix = ix0; ix <= ix1; ix++) {
-        const cx = x0 + (ix + 0.5) * h - ax;
-        const cy = y0 + (iy + 0.5) * h - ay;
-        let t = ee > 0 ? (cx * ex + cy * ey) / ee : 0;
-        t = t < 0 ? 0 : t > 1 ? 1 : t;
-        const dx = cx - t * ex;
-        const dy = cy - t * ey;
-        if (dx * dx + dy * dy <= reach2) visit(iy * nx + ix);
-      }
-    }
-  };
+  const forEachCell = (i, visit) =>
+    cellsNear(
+      shape,
+      coords[4 * i],
+      coords[4 * i + 1],
+      coords[4 * i + 2],
+      coords[4 * i + 3],
+      inflate,
+      visit,
+    );
 
   const cellStart = new Int32Array(nx * ny + 1);
   for (let i = 0; i < count; i++) forEachCell(i, (cell) => cellStart[cell + 1]++);
@@ -115,7 +108,127 @@ export function buildGrid(coords, inflate) {
   const cellItems = new Int32Array(cellStart[nx * ny]);
   const fill = cellStart.slice(0, nx * ny);
   for (let i = 0; i < count; i++) forEachCell(i, (cell) => (cellItems[fill[cell]++] = i));
-  return { x0, y0, h, invH, nx, ny, cellStart, cellItems };
+  const occupied = new Uint8Array(nx * ny);
+  for (let c = 0; c < nx * ny; c++) occupied[c] = cellStart[c + 1] > cellStart[c] ? 1 : 0;
+  const clear = clearance(occupied, nx, ny, false);
+  return { x0, y0, h, invH, nx, ny, cellStart, cellItems, clear };
+}
+
+/**
+ * Calls visit(cell) for every cell of the grid whose circumscribed circle comes within
+ * `inflate` of the segment (a, b) (a point when a = b): conservative, a superset of the cells
+ * that the points within `inflate` of it overlap.
+ * @param {{ x0: number, y0: number, h: number, invH: number, nx: number, ny: number }} g
+ * @param {number} ax
+ * @param {number} ay
+ * @param {number} bx
+ * @param {number} by
+ * @param {number} inflate
+ * @param {(cell: number) => void} visit
+ */
+function cellsNear(g, ax, ay, bx, by, inflate, visit) {
+  const { x0, y0, h, invH, nx, ny } = g;
+  const reach = inflate + HALF_DIAGONAL * h;
+  const reach2 = reach * reach;
+  const ex = bx - ax;
+  const ey = by - ay;
+  const ee = ex * ex + ey * ey;
+  const ix0 = clampIndex(floor((min(ax, bx) - reach - x0) * invH), nx);
+  const ix1 = clampIndex(floor((max(ax, bx) + reach - x0) * invH), nx);
+  const iy0 = clampIndex(floor((min(ay, by) - reach - y0) * invH), ny);
+  const iy1 = clampIndex(floor((max(ay, by) + reach - y0) * invH), ny);
+  for (let iy = iy0; iy <= iy1; iy++) {
+    for (let ix = ix0; ix <= ix1; ix++) {
+      const cx = x0 + (ix + 0.5) * h - ax;
+      const cy = y0 + (iy + 0.5) * h - ay;
+      let t = ee > 0 ? (cx * ex + cy * ey) / ee : 0;
+      t = t < 0 ? 0 : t > 1 ? 1 : t;
+      const dx = cx - t * ex;
+      const dy = cy - t * ey;
+      if (dx * dx + dy * dy <= reach2) visit(iy * nx + ix);
+    }
+  }
+}
+
+/**
+ * A clearance field over the grid's cells (the same meaning as Grid.clear) for the grid's
+ * items together with other things a path may meet: each group is a list of segments (x1 y1
+ * x2 y2; a point when both ends are equal) that counts within its own `inflate`. Everything
+ * outside the grid counts as occupied, since the grid's cells cannot vouch for it.
+ * @param {Grid} grid
+ * @param {{ coords: ArrayLike<number>, inflate: number }[]} groups
+ * @returns {Uint16Array}
+ */
+export function clearanceWith(grid, groups) {
+  const { nx, ny, cellStart } = grid;
+  const occupied = new Uint8Array(nx * ny);
+  for (let c = 0; c < nx * ny; c++) occupied[c] = cellStart[c + 1] > cellStart[c] ? 1 : 0;
+  for (const { coords, inflate } of groups) {
+    for (let i = 0; i + 3 < coords.length; i += 4) {
+      cellsNear(grid, coords[i], coords[i + 1], coords[i + 2], coords[i + 3], inflate, (cell) => {
+        occupied[cell] = 1;
+      });
+    }
+  }
+  return clearance(occupied, nx, ny, true);
+}
+
+/** Largest value of Grid.clear: "no item anywhere". */
+const CLEAR_MAX = 65535;
+
+/**
+ * The clear[] field (see above): a two-pass chamfer transform with unit weights over the 8
+ * neighbours, which gives the Chebyshev distance exactly.
+ * @param {Uint8Array} occupied  1 per cell that holds something
+ * @param {number} nx
+ * @param {number} ny
+ * @param {boolean} outsideOccupied  whether the cells beyond the grid count as occupied
+ */
+function clearance(occupied, nx, ny, outsideOccupied) {
+  const clear = new Uint16Array(nx * ny);
+  for (let c = 0; c < nx * ny; c++) clear[c] = occupied[c] ? 0 : CLEAR_MAX;
+  const outside = outsideOccupied ? 0 : CLEAR_MAX;
+  /** @param {number} c @param {number} ix @param {number} iy */
+  const relax = (c, ix, iy) => {
+    const inside = ix >= 0 && ix < nx && iy >= 0 && iy < ny;
+    const d = inside ? clear[iy * nx + ix] : outside;
+    if (d + 1 < clear[c]) clear[c] = d + 1;
+  };
+  for (let iy = 0; iy < ny; iy++) {
+    for (let ix = 0; ix < nx; ix++) {
+      const c = iy * nx + ix;
+      relax(c, ix - 1, iy - 1);
+      relax(c, ix, iy - 1);
+      relax(c, ix + 1, iy - 1);
+      relax(c, ix - 1, iy);
+    }
+  }
+  for (let iy = ny - 1; iy >= 0; iy--) {
+    for (let ix = nx - 1; ix >= 0; ix--) {
+      const c = iy * nx + ix;
+      relax(c, ix + 1, iy + 1);
+      relax(c, ix, iy + 1);
+      relax(c, ix - 1, iy + 1);
+      relax(c, ix + 1, iy);
+    }
+  }
+  return clear;
+}
+
+/**
+ * Whether the query's path (q[Q_PX], q[Q_PY]) + u s, 0 <= s <= q[Q_SMAX], lies entirely in
+ * the free space of a clearance field over the grid's cells (grid.clear, or one made by
+ * clearanceWith), so that nothing it counts can be met on it. False outside the grid.
+ * @param {Grid} grid
+ * @param {Uint16Array} clear
+ * @param {Float64Array} q  path query
+ */
+export function pathIsFree(grid, clear, q) {
+  if (grid.nx === 0) return true;
+  const cell = cellAt(grid, q[Q_PX], q[Q_PY]);
+  if (cell < 0) return false;
+  const k = clear[cell];
+  return k === CLEAR_MAX || q[Q_SMAX] <= (k - 1) * grid.h;
 }
 
 /**
@@ -194,20 +307,20 @@ export function rayBegin(grid, it, q) {
   const sMax = q[Q_SMAX];
   const x1 = grid.x0 + grid.nx * grid.h;
   const y1 = grid.y0 + grid.ny * grid.h;
-  // Clip [0, sMax] to the grid's box (slab method).
+  // Clip [0, sMax] to the grid's box (slab method), with one division per axis.
+  const invUx = ux !== 0 ? 1 / ux : 0;
+  const invUy = uy !== 0 ? 1 / uy : 0;
   let t0 = 0;
   let t1 = sMax;
   if (ux !== 0) {
-    const inv = 1 / ux;
-    const ta = (grid.x0 - px) * inv;
-    const tb = (x1 - px) * inv;
+    const ta = (grid.x0 - px) * invUx;
+    const tb = (x1 - px) * invUx;
     t0 = max(t0, min(ta, tb));
     t1 = min(t1, max(ta, tb));
   } else if (px < grid.x0 || px >= x1) return;
   if (uy !== 0) {
-    const inv = 1 / uy;
-    const ta = (grid.y0 - py) * inv;
-    const tb = (y1 - py) * inv;
+    const ta = (grid.y0 - py) * invUy;
+    const tb = (y1 - py) * invUy;
     t0 = max(t0, min(ta, tb));
     t1 = min(t1, max(ta, tb));
   } else if (py < grid.y0 || py >= y1) return;
@@ -225,24 +338,24 @@ export function rayBegin(grid, it, q) {
   it[6] = NEVER;
   if (ux > 0) {
     it[2] = 1;
-    it[4] = (grid.x0 + (ix + 1) * grid.h - px) / ux;
-    it[6] = grid.h / ux;
+    it[4] = (grid.x0 + (ix + 1) * grid.h - px) * invUx;
+    it[6] = grid.h * invUx;
   } else if (ux < 0) {
     it[2] = -1;
-    it[4] = (grid.x0 + ix * grid.h - px) / ux;
-    it[6] = -grid.h / ux;
+    it[4] = (grid.x0 + ix * grid.h - px) * invUx;
+    it[6] = -grid.h * invUx;
   }
   it[3] = 0;
   it[5] = NEVER;
   it[7] = NEVER;
   if (uy > 0) {
     it[3] = 1;
-    it[5] = (grid.y0 + (iy + 1) * grid.h - py) / uy;
-    it[7] = grid.h / uy;
+    it[5] = (grid.y0 + (iy + 1) * grid.h - py) * invUy;
+    it[7] = grid.h * invUy;
   } else if (uy < 0) {
     it[3] = -1;
-    it[5] = (grid.y0 + iy * grid.h - py) / uy;
-    it[7] = -grid.h / uy;
+    it[5] = (grid.y0 + iy * grid.h - py) * invUy;
+    it[7] = -grid.h * invUy;
   }
   it[8] = t1;
   it[9] = t0;

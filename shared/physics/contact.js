@@ -20,7 +20,6 @@ import { capNormalValid, faceTouchSide } from './capsule.js';
 import { SEG_STRIDE } from './geometry.js';
 import { X, Y } from './state.js';
 import { DIR_TOL } from './tolerance.js';
-import { NEVER } from './kinematics.js';
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.
@@ -124,7 +123,9 @@ export function resolveImpact(normals, count, io) {
     // distance to candidate i is |u . n_i|); none admissible means the apex, 0.
     cx = 0;
     cy = 0;
-    let best = NEVER;
+    // Squared distances of unit vectors are at most 4: 4 is "none yet" (a literal, so the
+    // engine keeps this double unboxed).
+    let best = 4;
     for (let i = 0; i < count; i++) {
       const un = ux * normals[2 * i] + uy * normals[2 * i + 1];
       if (un >= -DIR_TOL) continue;

@@ -19,6 +19,7 @@
 import {
   buildGrid,
   cellAt,
+  pathIsFree,
   Q_AT_X,
   Q_AT_Y,
   Q_DECEL,
@@ -153,8 +154,6 @@ export function zoneAt(zg, q) {
  */
 export function zoneCrossings(zg, it, edgeStamp, stamp, w, q, out) {
   const tolLen = w.tolLen;
-  let first = NEVER;
-  let onEdge = 0;
   const grid = zg.grid;
   const edge = zg.edge;
   const px = q[Q_PX];
@@ -162,10 +161,15 @@ export function zoneCrossings(zg, it, edgeStamp, stamp, w, q, out) {
   const ux = q[Q_UX];
   const uy = q[Q_UY];
   const sMax = q[Q_SMAX];
+  // The nearest crossing so far is kept in out[0], not in a local: a double that starts as
+  // NEVER and is then assigned computed values would be boxed by the engine.
+  out[0] = NEVER;
+  out[1] = 0;
+  if (pathIsFree(grid, grid.clear, q)) return;
   rayBegin(grid, it, q);
   let cell;
   while ((cell = rayNext(grid, it)) >= 0) {
-    if (it[10] > first) break;
+    if (it[10] > out[0]) break;
     for (let k = grid.cellStart[cell], end = grid.cellStart[cell + 1]; k < end; k++) {
       const e = grid.cellItems[k];
       if (edgeStamp[e] === stamp) continue;
@@ -180,13 +184,11 @@ export function zoneCrossings(zg, it, edgeStamp, stamp, w, q, out) {
       const l = (qx * uy - qy * ux) / denom;
       const eps = tolLen / sqrt(ex * ex + ey * ey);
       if (l < -eps || l > 1 + eps || s < -tolLen || s > sMax) continue;
-      if (s <= tolLen) onEdge = 1;
-      else if (s < first) first = s;
+      if (s <= tolLen) out[1] = 1;
+      else if (s < out[0]) out[0] = s;
     }
-    if (it[11] >= first) break;
+    if (it[11] >= out[0]) break;
   }
-  out[0] = first;
-  out[1] = onEdge;
 }
 
 /**

@@ -35,6 +35,7 @@ import {
   Q_TOI,
   Q_UX,
   Q_UY,
+  pathIsFree,
   rayBegin,
   rayNext,
 } from './broadphase.js';
@@ -106,12 +107,15 @@ export function nearestWallHit(w) {
   const hitNormal = sc.hitNormal;
   const capNormal = sc.capNormal;
   const { seg, segVert, vertXY, vertCap, segCount } = w.walls;
+  const r = w.radius;
   const segStamp = sc.segStamp;
   const vertStamp = sc.vertStamp;
-  const stamp = nextStamp(w);
   // The best contact so far lives in q[Q_RESULT] and hitNormal rather than in locals: doubles
   // carried around a loop across calls would be boxed.
   q[Q_RESULT] = NEVER;
+  sc.hitFeature = -1;
+  if (pathIsFree(grid, grid.clear, q)) return;
+  const stamp = nextStamp(w);
   let bestFeature = -1;
   rayBegin(grid, it, q);
   let cell;
@@ -122,12 +126,18 @@ export function nearestWallHit(w) {
       if (segStamp[i] === stamp) continue;
       segStamp[i] = stamp;
       q[Q_LIMIT] = min(q[Q_RESULT], q[Q_SMAX]);
+      // A path that stays more than r from the segment's line on one side, from its start to
+      // the query's limit, meets neither its face nor its vertex circles (both lie within r of
+      // the line): the common case, settled with two dot products.
+      const o = i * SEG_STRIDE;
+      const d0 = seg[o + 4] * q[Q_PX] + seg[o + 5] * q[Q_PY] + seg[o + 6];
+      const d1 = d0 + (seg[o + 4] * q[Q_UX] + seg[o + 5] * q[Q_UY]) * q[Q_LIMIT];
+      if ((d0 > r && d1 > r) || (d0 < -r && d1 < -r)) continue;
       if (
         faceToi(w, i, q) &&
         (q[Q_TOI] < q[Q_RESULT] || (q[Q_TOI] === q[Q_RESULT] && i < bestFeature))
       ) {
-        const o = i * SEG_STRIDE;
-        const side = seg[o + 4] * q[Q_PX] + seg[o + 5] * q[Q_PY] + seg[o + 6] >= 0 ? 1 : -1;
+        const side = d0 >= 0 ? 1 : -1;
         q[Q_RESULT] = q[Q_TOI];
         bestFeature = i;
         hitNormal[0] = side * seg[o + 4];
@@ -197,29 +207,30 @@ export function stepSwept(w, st, tick) {
     q[Q_UX] = ux;
     q[Q_UY] = uy;
 
-    // Zones: decide the membership of this piece if it may have changed, and find the next
+    // Zones, when the membership may have changed: decide it for this piece, and find the next
     // crossing within the distance the ball can cover in the time left (at the smallest
     // deceleration any zone gives).
-    let sZone = NEVER;
-    if (zg !== null) {
+    // The next zone crossing lives in zoneOut[0] (events.js), not in a local that would start
+    // as NEVER: such a double is boxed by the engine.
+    sc.zoneOut[0] = NEVER;
+    let zonesQueried = false;
+    if (zg !== null && st[ZONE_STALE] !== 0) {
       const aMin = w.rollDecelPerS2 * min(1, w.sandDecelMultiplier);
       const reach = stopsWithin(s0, aMin, tau) ? (0.5 * s0 * s0) / aMin : distanceIn(s0, aMin, tau);
       q[Q_SMAX] = reach;
       zoneCrossings(zg, sc.ray, sc.edgeStamp, nextStamp(w), w, q, sc.zoneOut);
-      sZone = sc.zoneOut[0];
-      if (st[ZONE_STALE] !== 0 || sc.zoneOut[1] !== 0) {
-        // A probe strictly between the crossings the piece starts on (within tolLen) and the
-        // next one: never on an edge.
-        const far = min(sZone, max(reach, 4 * tolLen));
-        const probe = tolLen + 0.5 * (far - tolLen);
-        q[Q_AT_X] = px + ux * probe;
-        q[Q_AT_Y] = py + uy * probe;
-        st[ZONE] = zoneAt(zg, q);
-        st[ZONE_STALE] = 0;
-        if (st[ZONE] === ZONE_WATER) {
-          st[EVENT_T] = t;
-          return IN_WATER;
-        }
+      zonesQueried = true;
+      // A probe strictly between the crossings the piece starts on (within tolLen) and the
+      // next one: never on an edge.
+      const far = min(sc.zoneOut[0], max(reach, 4 * tolLen));
+      const probe = tolLen + 0.5 * (far - tolLen);
+      q[Q_AT_X] = px + ux * probe;
+      q[Q_AT_Y] = py + uy * probe;
+      st[ZONE] = zoneAt(zg, q);
+      st[ZONE_STALE] = 0;
+      if (st[ZONE] === ZONE_WATER) {
+        st[EVENT_T] = t;
+        return IN_WATER;
       }
     }
     const a = w.rollDecelPerS2 * (st[ZONE] === ZONE_SAND ? w.sandDecelMultiplier : 1);
@@ -235,39 +246,54 @@ export function stepSwept(w, st, tick) {
     // The nearest event along the piece; on exact ties the later check loses.
     let s;
     let end;
+    // From the anchor to the end of this step, or to the stop within it.
+    let sEnd;
     if (stopsWithin(sA, a, tEndS - tA)) {
-      s = (0.5 * sA * sA) / a - sigma0;
+      sEnd = (0.5 * sA * sA) / a;
       end = STOP;
     } else {
-      s = distanceIn(sA, a, tEndS - tA) - sigma0;
+      sEnd = distanceIn(sA, a, tEndS - tA);
       end = END_OF_STEP;
     }
+    s = sEnd - sigma0;
     if (s < 0) s = 0;
-    if (sZone < s) {
-      s = sZone;
-      end = ZONE_CROSSING;
-    }
-    if (w.bounds !== null) {
-      boundsExitDistance(w.bounds, q);
-      // Leaving means going more than tolLen beyond: a ball that stops on the line rests.
-      if (q[Q_RESULT] < s - tolLen) {
-        s = q[Q_RESULT];
-        end = LEAVE_BOUNDS;
-      }
-    }
     q[Q_SMAX] = s;
-    nearestWallHit(w);
-    if (q[Q_RESULT] < s) {
-      s = q[Q_RESULT];
-      end = WALL;
-    }
-    if (w.cup !== null) {
-      q[Q_SPEED] = s0;
-      q[Q_DECEL] = a;
-      cupDistance(w, q);
-      if (q[Q_RESULT] <= s) {
+    // The whole piece in free space (no wall, zone edge, cup or bound near it): no event.
+    if (w.eventClear === null || !pathIsFree(w.wallGrid, w.eventClear, q)) {
+      if (zg !== null && !zonesQueried) {
+        zoneCrossings(zg, sc.ray, sc.edgeStamp, nextStamp(w), w, q, sc.zoneOut);
+        if (sc.zoneOut[1] !== 0) {
+          // The piece starts on a zone edge: decide the membership first (above).
+          st[ZONE_STALE] = 1;
+          continue;
+        }
+      }
+      if (sc.zoneOut[0] < s) {
+        s = sc.zoneOut[0];
+        end = ZONE_CROSSING;
+      }
+      if (w.bounds !== null) {
+        boundsExitDistance(w.bounds, q);
+        // Leaving means going more than tolLen beyond: a ball that stops on the line rests.
+        if (q[Q_RESULT] < s - tolLen) {
+          s = q[Q_RESULT];
+          end = LEAVE_BOUNDS;
+        }
+      }
+      q[Q_SMAX] = s;
+      nearestWallHit(w);
+      if (q[Q_RESULT] < s) {
         s = q[Q_RESULT];
-        end = CUP;
+        end = WALL;
+      }
+      if (w.cup !== null) {
+        q[Q_SPEED] = s0;
+        q[Q_DECEL] = a;
+        cupDistance(w, q);
+        if (q[Q_RESULT] <= s) {
+          s = q[Q_RESULT];
+          end = CUP;
+        }
       }
     }
 
@@ -276,10 +302,10 @@ export function stepSwept(w, st, tick) {
     let tEvent;
     if (end === END_OF_STEP) {
       tEvent = tEndS;
-      sTotal = distanceIn(sA, a, tEndS - tA);
+      sTotal = sEnd;
     } else if (end === STOP) {
       tEvent = min(tEndS, tA + sA / a);
-      sTotal = (0.5 * sA * sA) / a;
+      sTotal = sEnd;
     } else {
       sTotal = sigma0 + s;
       tEvent = min(tEndS, tA + timeToCover(sA, a, sTotal));

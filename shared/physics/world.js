@@ -3,8 +3,7 @@
  * every shot in it reuses (so no step allocates). Worlds hold no global state; a server can
  * keep one per room and simulate any number of shots in it, one at a time.
  */
-import { buildGrid } from './broadphase.js';
-import { QUERY_LENGTH, RAY_STRIDE } from './broadphase.js';
+import { buildGrid, clearanceWith, QUERY_LENGTH, RAY_STRIDE } from './broadphase.js';
 import { MAX_TOUCHING } from './contact.js';
 import { normalizeDefinition } from './definition.js';
 import { buildZones } from './events.js';
@@ -29,10 +28,12 @@ import { lengthTolerance } from './tolerance.js';
  *   droppedSegments: { zeroLength: number, duplicate: number },
  *   scale: number, tolLen: number, coneTol: number,
  *   walls: import('./geometry.js').WallGeometry, wallGrid: import('./broadphase.js').Grid,
+ *   eventClear: Uint16Array | null,
  *   zoneGeometry: import('./events.js').ZoneGeometry | null, scratch: Scratch }} World
  *   segments:  the walls as kept (x1 y1 x2 y2 each): what the client should draw
  *   scale:     largest absolute coordinate of the geometry, or the radius (tolerance.js)
  *   tolLen:    the length tolerance, scene units; coneTol = tolLen / radius
+ *   eventClear: clearance of the wall grid's cells from walls, zone edges, cup and bounds
  */
 
 /**
@@ -59,6 +60,40 @@ export function createWorld(definition) {
   // r + tolLen of it even after the rounding of the grid walk.
   const wallGrid = buildGrid(def.segments, def.radius + 2 * tolLen);
   const zoneGeometry = def.zones.length > 0 ? buildZones(def.zones, tolLen) : null;
+  // Free space for the swept solver's fast path: the cells of the wall grid that are far from
+  // every wall, zone edge, the cup and the bounds' edges (broadphase.js, clearanceWith).
+  /** @type {{ coords: ArrayLike<number>, inflate: number }[]} */
+  const events = [];
+  if (zoneGeometry) events.push({ coords: zoneGeometry.edge, inflate: 2 * tolLen });
+  if (def.cup) {
+    const { x, y, r } = def.cup;
+    events.push({ coords: [x, y, x, y], inflate: r + 2 * tolLen });
+  }
+  if (def.bounds) {
+    const { minX, minY, maxX, maxY } = def.bounds;
+    events.push({
+      coords: [
+        minX,
+        minY,
+        maxX,
+        minY,
+        maxX,
+        minY,
+        maxX,
+        maxY,
+        maxX,
+        maxY,
+        minX,
+        maxY,
+        minX,
+        maxY,
+        minX,
+        minY,
+      ],
+      inflate: 2 * tolLen,
+    });
+  }
+  const eventClear = walls.segCount > 0 ? clearanceWith(wallGrid, events) : null;
 
   /** @type {Scratch} */
   const scratch = {
@@ -98,6 +133,7 @@ export function createWorld(definition) {
     coneTol,
     walls,
     wallGrid,
+    eventClear,
     zoneGeometry,
     scratch,
   };

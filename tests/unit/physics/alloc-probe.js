@@ -1,6 +1,6 @@
 /**
- * Child process for allocation.test.js: runs one long shot twice (the first to warm the JIT
- * up on exactly the paths the second takes) and prints markers around the second, so that
+ * Child process for allocation.test.js: runs one long shot after warming the JIT up on exactly
+ * the paths it takes, and prints markers around it, so that
  * `node --trace-gc` output between them shows every garbage collection the stepping caused.
  *   node --max-semi-space-size=1 --trace-gc alloc-probe.js <swept|discrete> <steps>
  */
@@ -23,7 +23,9 @@ const world = createWorld(
 );
 const dtS = 1 / 960;
 const shot = { x: scene.ball.x, y: scene.ball.y, vx: 300, vy: 170 };
-simulateShot(world, shot, { dtS, maxTimeS: (steps / 4) * dtS });
+// Two warm-up shots: the first collects type feedback (a branch first taken before the
+// engine allocated feedback for the function deoptimizes once, in the second).
+for (let i = 0; i < 2; i++) simulateShot(world, shot, { dtS, maxTimeS: (steps / 4) * dtS });
 console.log('PROBE-BEGIN');
 const result = simulateShot(world, shot, { dtS, maxTimeS: steps * dtS });
 console.log('PROBE-END');
