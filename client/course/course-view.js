@@ -85,9 +85,10 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
   );
   clear(stage).append(svg);
 
-  /** @type {Map<string, { group: SVGGElement, label: SVGGElement, view: BallView, x: number, y: number }>} */
+  /** @type {Map<string, { group: SVGGElement, label: SVGGElement, view: BallView, x: number, y: number, stack?: number }>} */
   const ballNodes = new Map();
   let fit = fitCourse(level.viewBox, stage.clientWidth, stage.clientHeight);
+  let labelsDirty = true;
   /** @type {{ x: number, y: number, dirX: number, dirY: number, power: number } | null} */
   let aimState = null;
 
@@ -102,10 +103,40 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
     cupRing.setAttribute('stroke-width', String(Math.max(0.08 * r, px)));
     aimLine.setAttribute('stroke-width', String(Math.max(0.25 * r, 2 * px)));
     for (const node of ballNodes.values()) styleBall(node);
+    labelsDirty = true;
     drawAim();
   }
 
-  /** @param {{ group: SVGGElement, label: SVGGElement, view: BallView }} node */
+  /**
+   * How far above the ball centre a label sits, in scene units, for the `stack`-th of
+   * several balls close together (the tee, or two balls resting side by side): labels
+   * stack upwards instead of printing over one another.
+   * @param {number} stack
+   */
+  function labelOffset(stack) {
+    const px = 1 / fit.scale;
+    return -Math.max(1.7 * r, HALO_MIN_PX * px) - 4 * px - stack * (LABEL_PX + 2) * px;
+  }
+
+  /** Stacks the labels of balls that are closer than a label's width on screen. */
+  function layoutLabels() {
+    labelsDirty = false;
+    const nodes = [...ballNodes.values()].filter((n) => !n.view.holed);
+    const near = (LABEL_PX * 4) / fit.scale;
+    nodes.forEach((node, i) => {
+      let stack = 0;
+      for (let j = 0; j < i; j++) {
+        const other = nodes[j];
+        if (Math.abs(other.x - node.x) < near && Math.abs(other.y - node.y) < near) stack++;
+      }
+      if (node.stack !== stack) {
+        node.stack = stack;
+        node.label.firstElementChild?.setAttribute('y', String(labelOffset(stack)));
+      }
+    });
+  }
+
+  /** @param {{ group: SVGGElement, label: SVGGElement, view: BallView, stack?: number }} node */
   function styleBall(node) {
     const px = 1 / fit.scale;
     const [halo, body] = /** @type {SVGCircleElement[]} */ ([
@@ -117,7 +148,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
     body.setAttribute('stroke-width', String(Math.max(0.12 * r, 0.75 * px)));
     text.setAttribute('font-size', String(LABEL_PX * px));
     text.setAttribute('stroke-width', String(3 * px));
-    text.setAttribute('y', String(-Math.max(1.7 * r, HALO_MIN_PX * px) - 4 * px));
+    text.setAttribute('y', String(labelOffset(node.stack ?? 0)));
     // Labels stay upright on a turned course.
     if (fit.rotated) node.label.setAttribute('transform', 'rotate(-90)');
     else node.label.removeAttribute('transform');
@@ -217,6 +248,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
       }
       // Own ball drawn last, on top.
       for (const node of ballNodes.values()) if (node.view.mine) balls.append(node.group);
+      labelsDirty = true;
     },
 
     /**
@@ -233,6 +265,12 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
       node.group.setAttribute('transform', `translate(${x} ${y})`);
       node.group.dataset.x = String(x);
       node.group.dataset.y = String(y);
+      labelsDirty = true;
+    },
+
+    /** Re-stacks the labels if a ball moved since the last call (once per frame). */
+    layoutLabels() {
+      if (labelsDirty) layoutLabels();
     },
 
     /** @param {string} id */

@@ -158,6 +158,8 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
     const key = `${hole.levelId}#${hole.index}@${hole.startedAt}`;
     if (key !== holeKey || !view) {
       holeKey = key;
+      // The level's settings (the banner's wind) are fetched while the physics loads.
+      const levelInfo = getLevel(hole.levelId);
       const replay = await createHoleReplay(hole);
       if (holeKey !== key) return; // A newer hole started meanwhile.
       aim?.dispose();
@@ -207,7 +209,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
         onShoot: shoot,
         onRefused: () => {},
       });
-      showBanner(hole);
+      showBanner(hole, levelInfo);
     }
     motion?.reset(players, performance.now());
     syncBalls();
@@ -218,11 +220,15 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
     return level?.viewBox ?? [0, 0, 1000, 1000];
   }
 
-  async function showBanner(hole) {
+  /**
+   * @param {any} hole
+   * @param {Promise<any>} levelInfo  GET /api/levels/:id (for settings.wind)
+   */
+  async function showBanner(hole, levelInfo) {
     const { room } = getState();
     const courseName = room?.course?.name ?? hole.name;
     const info = { holeNumber: hole.index + 1, courseName, wind: undefined };
-    const level = await getLevel(hole.levelId);
+    const level = await levelInfo;
     if (level?.settings?.wind !== undefined) info.wind = level.settings.wind;
     if (holeKey.startsWith(`${hole.levelId}#${hole.index}@`)) await flag.show(info);
   }
@@ -298,6 +304,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
       view.setBallPosition(id, p.x, p.y);
       anyMoving ||= p.moving;
     }
+    view.layoutLabels();
     const moving = String(anyMoving);
     if (view.svg.dataset.moving !== moving) view.svg.dataset.moving = moving;
   }

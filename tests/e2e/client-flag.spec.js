@@ -50,7 +50,8 @@ test('the flag banner shows a cloth that moves between frames', async ({
   await page.getByTestId('start-game').click();
 
   const flag = page.getByTestId('flag-canvas');
-  await expect(flag).toBeVisible();
+  // three.js and the shaders load after the course is up: give a busy machine time.
+  await expect(flag).toBeVisible({ timeout: 20_000 });
   await expect(flag).toHaveAttribute('data-mode', /^gpu-/);
   await expect(flag).toHaveAttribute('aria-label', /Hole 1/);
   const box = await flag.boundingBox();

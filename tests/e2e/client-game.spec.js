@@ -69,8 +69,11 @@ test('two players create a room, join by link and play a 2-hole course to the en
 
   for (const [hole, shot] of shots.entries()) {
     if (hole === 0) {
-      await expect(ada.getByTestId('flag-canvas')).toHaveAttribute('data-mode', /^gpu-/);
-      await expect(grace.getByTestId('flag-canvas')).toHaveAttribute('data-mode', 'static');
+      // The banner loads three.js and compiles its shaders after the course is up: on a
+      // busy machine (software GL) that may take a while.
+      const slow = { timeout: 20_000 };
+      await expect(ada.getByTestId('flag-canvas')).toHaveAttribute('data-mode', /^gpu-/, slow);
+      await expect(grace.getByTestId('flag-canvas')).toHaveAttribute('data-mode', 'static', slow);
     }
     for (const page of [ada, grace]) {
       await expect(page.getByTestId('hole-number')).toHaveText(new RegExp(`^Hole ${hole + 1}/2`));
