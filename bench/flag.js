@@ -307,6 +307,15 @@ async function throughput() {
 // ---------------------------------------------------------------- the report
 
 /**
+ * The smallest and largest measured / theory over every integrator and stiffness.
+ * @param {Record<string, { theoryS: number, measuredS: number }[]>} rows
+ */
+function ratioRange(rows) {
+  const ratios = Object.values(rows).flatMap((r) => r.map((x) => x.measuredS / x.theoryS));
+  return `${Math.min(...ratios).toFixed(3)} and ${Math.max(...ratios).toFixed(3)}`;
+}
+
+/**
  * Sentences on the work-precision rows: the observed order from the first halving, and
  * the smallest error and where it is.
  * @param {Record<string, { h: number, error: number }[]>} rows
@@ -419,9 +428,10 @@ async function main() {
         ' |',
     ),
     '',
-    'Measured over theory stays at or slightly above 1: the estimate is an upper bound on',
-    'the frequency (hence a lower bound on the step) and a tight one, so `auto` is safe',
-    'and spends few substeps more than the flag needs. Explicit Euler falls as 1/k (its',
+    `Measured over theory lies between ${ratioRange(critical.rows)}, within the bisection's resolution of 1:`,
+    'the estimate is an upper bound on the frequency (hence a lower bound on the step) and',
+    'a tight one, so `auto` is safe and spends few substeps more than the flag needs.',
+    'Explicit Euler falls as 1/k (its',
     'limit is the damper-to-spring ratio c/k); NSV and RK4 as 1/sqrt(k), RK4 at about',
     '1.4 times the NSV step (2 sqrt(2) against 2) for four times the work.',
     '',

@@ -247,6 +247,8 @@ async function main() {
   /** A blow-up message stays up this long after the reset it caused [ms]. */
   let blowUpUntil = 0;
   let blowUpText = '';
+  /** What the notice says about the backend (half-float, CPU), beside the slow motion note. */
+  let backendNote = '';
 
   function build() {
     runtime?.dispose();
@@ -274,14 +276,13 @@ async function main() {
         ? ` (${settings.backend} unavailable)`
         : '') +
       ` · ${support.renderer}`;
-    show(
-      notice,
+    backendNote =
       mode === 'gpu-half'
         ? 'Half-float targets: positions keep 11 significant bits (about 1 mm here), so the cloth moves in visible steps.'
         : mode === 'cpu'
           ? 'CPU reference: the same model in JavaScript, drawn by WebGL 2.'
-          : '',
-    );
+          : '';
+    show(notice, backendNote);
   }
 
   /** @param {Settings} next */
@@ -416,12 +417,10 @@ async function main() {
       if (now < blowUpUntil) text = text ? `${blowUpText} ${text}` : blowUpText;
       show(warning, text);
       warning.dataset.unstable = String(!!plan && !plan.stable);
-      if (plan?.slowMotion && settings.stepMode === 'auto') {
-        show(
-          notice,
-          `Slow motion: this flag needs more substeps than a frame allows; it runs at ${Math.round((100 * plan.simulatedS) / Math.max(frameDtS, 1e-6))} % of real time.`,
-        );
-      }
+      const slowNote = plan?.slowMotion
+        ? `Slow motion: this flag needs more substeps than a frame allows; it runs at ${Math.round((100 * plan.simulatedS) / Math.max(frameDtS, 1e-6))} % of real time.`
+        : '';
+      show(notice, [backendNote, slowNote].filter(Boolean).join(' '));
     }
     requestAnimationFrame(tick);
   }
