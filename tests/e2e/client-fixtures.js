@@ -9,7 +9,7 @@
 import { test as base, expect } from '@playwright/test';
 import { mkdtempSync, rmSync, readFileSync, mkdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import WebSocket from 'ws';
 import { spawnServer } from '../helpers/spawn-server.js';
@@ -20,7 +20,14 @@ import { createWorld, simulateShot } from '../../shared/physics/index.js';
 import { DEAD_ZONE_PX, maxDragForViewport } from '../../client/input/aim.js';
 
 export const FIXTURES = fileURLToPath(new URL('../fixtures/client/', import.meta.url));
-export const SCREENSHOTS = fileURLToPath(new URL('../../docs/screenshots/', import.meta.url));
+/**
+ * Screenshots of every screen are this suite's artifacts, in test-results/screenshots/.
+ * `npm run screenshots` runs the suite with SCREENSHOT_DIR=docs/screenshots to refresh the
+ * pictures the README shows, so an ordinary test run leaves the checkout clean.
+ */
+export const SCREENSHOTS = process.env.SCREENSHOT_DIR
+  ? resolve(process.env.SCREENSHOT_DIR)
+  : fileURLToPath(new URL('../../test-results/screenshots/', import.meta.url));
 
 export const test = base.extend({
   server: [

@@ -15,6 +15,12 @@ const entry = fileURLToPath(new URL('../../server/index.js', import.meta.url));
  *   logs: object[], stop: (signal?: NodeJS.Signals) => Promise<number | null> }>}
  */
 export function spawnServer(env = {}, { timeoutMs = 15000 } = {}) {
+  // Start-up is detected from the `listening` log line, which is logged at info.
+  if (env.LOG_LEVEL && !['info', 'debug', 'trace'].includes(env.LOG_LEVEL)) {
+    throw new Error(
+      `spawnServer needs LOG_LEVEL info or lower to see "listening", got ${env.LOG_LEVEL}`,
+    );
+  }
   const child = spawn(process.execPath, [entry], {
     env: { ...process.env, PORT: '0', HOST: '127.0.0.1', LOG_LEVEL: 'info', ...env },
     stdio: ['ignore', 'pipe', 'pipe'],
