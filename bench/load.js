@@ -20,6 +20,9 @@
  *
  * The bots run in `--workers` worker threads of this process (bench/load-bots.js), whole
  * rooms per worker, so that a shooter and its receivers share one clock.
+ *
+ * Diagnostics: BENCH_SERVER_NODE_ARGS (e.g. "--trace-gc") are passed to the server's node,
+ * and BENCH_SERVER_STDOUT=1 shows the server's output.
  */
 import { spawn } from 'node:child_process';
 import { readFileSync, writeFileSync, mkdtempSync, rmSync, mkdirSync } from 'node:fs';
