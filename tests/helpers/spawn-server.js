@@ -1,9 +1,13 @@
 /**
  * Starts the real server (`node server/index.js`) as a child process on a free
  * port and resolves once it logs that it is listening. Shared by the integration
- * and browser suites.
+ * and browser suites. Without a DATA_DIR it gets a fresh temporary one, removed when
+ * it exits, so tests never write into the checkout.
  */
 import { spawn } from 'node:child_process';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const entry = fileURLToPath(new URL('../../server/index.js', import.meta.url));
@@ -21,14 +25,27 @@ export function spawnServer(env = {}, { timeoutMs = 15000 } = {}) {
       `spawnServer needs LOG_LEVEL info or lower to see "listening", got ${env.LOG_LEVEL}`,
     );
   }
+  const ownDataDir = env.DATA_DIR ? null : mkdtempSync(join(tmpdir(), 'flagstick-data-'));
   const child = spawn(process.execPath, [entry], {
-    env: { ...process.env, PORT: '0', HOST: '127.0.0.1', LOG_LEVEL: 'info', ...env },
+    env: {
+      ...process.env,
+      PORT: '0',
+      HOST: '127.0.0.1',
+      LOG_LEVEL: 'info',
+      ...(ownDataDir ? { DATA_DIR: ownDataDir } : {}),
+      ...env,
+    },
     stdio: ['ignore', 'pipe', 'pipe'],
   });
   const logs = [];
   let stderr = '';
   child.stderr.on('data', (chunk) => (stderr += chunk));
-  const exited = new Promise((resolve) => child.once('close', (code) => resolve(code)));
+  const exited = new Promise((resolve) =>
+    child.once('close', (code) => {
+      if (ownDataDir) rmSync(ownDataDir, { recursive: true, force: true });
+      resolve(code);
+    }),
+  );
 
   return new Promise((resolve, reject) => {
     const timer = setTimeout(() => {
