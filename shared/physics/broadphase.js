@@ -14,11 +14,8 @@
  * the seed's "first two lines" rule and every tie-break rely on. Cell (ix, iy) has index
  * iy * nx + ix and covers [x0 + ix h, x0 + (ix + 1) h) x [y0 + iy h, y0 + (iy + 1) h).
  *
- * Free space: clear[c] is the Chebyshev distance, in cells, from cell c to the nearest cell
- * that lists an item (0 for such a cell; 65535 when there is none). Every cell closer than
- * that is empty, so from any point of c the disc of radius (clear[c] - 1) h
- * holds no point within `inflate` of an item: a piece of path no longer than that, starting
- * in c, meets nothing, and the query is skipped. In open play that is most steps.
+ * Over the same cells, free-space.js tells how far a path may go from a cell and meet
+ * nothing, so that most queries are never made.
  */
 import { NEVER } from './kinematics.js';
 
@@ -28,7 +25,7 @@ const { floor, max, min, sqrt } = Math;
 
 /**
  * @typedef {{ x0: number, y0: number, h: number, invH: number, nx: number, ny: number,
- *   cellStart: Int32Array, cellItems: Int32Array, clear: Uint16Array }} Grid
+ *   cellStart: Int32Array, cellItems: Int32Array }} Grid
  */
 
 /** Cells per item we aim for at most, and a floor for small worlds. */
@@ -42,9 +39,10 @@ const HALF_DIAGONAL = 0.7072;
 /**
  * @param {Float64Array} coords  x1 y1 x2 y2 per item
  * @param {number} inflate  radius of the region around each item, scene units (> 0)
+ * @param {number} [cellsPerDiameter]  cells across one inflated diameter (default 1)
  * @returns {Grid}
  */
-export function buildGrid(coords, inflate) {
+export function buildGrid(coords, inflate, cellsPerDiameter = 1) {
   const count = coords.length / 4;
   let minX = Infinity;
   let minY = Infinity;
@@ -67,21 +65,17 @@ export function buildGrid(coords, inflate) {
       ny: 0,
       cellStart: new Int32Array(1),
       cellItems: new Int32Array(0),
-      clear: new Uint16Array(0),
     };
   }
   const x0 = minX - inflate;
   const y0 = minY - inflate;
   const width = maxX + inflate - x0;
   const height = maxY + inflate - y0;
-  // Cells about the size of the items' spacing, never smaller than an inflated region's
-  // diameter (else each item spans many cells) and never so many that memory grows faster
-  // than the item count.
-  const maxCells = CELLS_PER_ITEM * count + MIN_CELLS;
-  // Cells one inflated diameter across (larger only when the cell count demands it): smaller
-  // and each item spans many cells; larger and the free space near walls is not seen as free
-  // (measured: bench/physics.js).
-  let h = min(max(2 * inflate, sqrt((width * height) / count)), 2 * inflate);
+  // Cells an inflated diameter across by default (larger only when the cell count demands it,
+  // so memory never grows faster than the item count): smaller and each item spans many
+  // cells, larger and the walk meets more items per cell (measured: bench/physics.js).
+  const maxCells = cellsPerDiameter * cellsPerDiameter * (CELLS_PER_ITEM * count + MIN_CELLS);
+  let h = (2 * inflate) / cellsPerDiameter;
   h = max(h, sqrt((width * height) / maxCells), max(width, height) / MAX_AXIS_CELLS);
   const nx = max(1, Math.ceil(width / h));
   const ny = max(1, Math.ceil(height / h));
@@ -108,10 +102,7 @@ export function buildGrid(coords, inflate) {
   const cellItems = new Int32Array(cellStart[nx * ny]);
   const fill = cellStart.slice(0, nx * ny);
   for (let i = 0; i < count; i++) forEachCell(i, (cell) => (cellItems[fill[cell]++] = i));
-  const occupied = new Uint8Array(nx * ny);
-  for (let c = 0; c < nx * ny; c++) occupied[c] = cellStart[c + 1] > cellStart[c] ? 1 : 0;
-  const clear = clearance(occupied, nx, ny, false);
-  return { x0, y0, h, invH, nx, ny, cellStart, cellItems, clear };
+  return { x0, y0, h, invH, nx, ny, cellStart, cellItems };
 }
 
 /**
@@ -126,7 +117,7 @@ export function buildGrid(coords, inflate) {
  * @param {number} inflate
  * @param {(cell: number) => void} visit
  */
-function cellsNear(g, ax, ay, bx, by, inflate, visit) {
+export function cellsNear(g, ax, ay, bx, by, inflate, visit) {
   const { x0, y0, h, invH, nx, ny } = g;
   const reach = inflate + HALF_DIAGONAL * h;
   const reach2 = reach * reach;
@@ -148,87 +139,6 @@ function cellsNear(g, ax, ay, bx, by, inflate, visit) {
       if (dx * dx + dy * dy <= reach2) visit(iy * nx + ix);
     }
   }
-}
-
-/**
- * A clearance field over the grid's cells (the same meaning as Grid.clear) for the grid's
- * items together with other things a path may meet: each group is a list of segments (x1 y1
- * x2 y2; a point when both ends are equal) that counts within its own `inflate`. Everything
- * outside the grid counts as occupied, since the grid's cells cannot vouch for it.
- * @param {Grid} grid
- * @param {{ coords: ArrayLike<number>, inflate: number }[]} groups
- * @returns {Uint16Array}
- */
-export function clearanceWith(grid, groups) {
-  const { nx, ny, cellStart } = grid;
-  const occupied = new Uint8Array(nx * ny);
-  for (let c = 0; c < nx * ny; c++) occupied[c] = cellStart[c + 1] > cellStart[c] ? 1 : 0;
-  for (const { coords, inflate } of groups) {
-    for (let i = 0; i + 3 < coords.length; i += 4) {
-      cellsNear(grid, coords[i], coords[i + 1], coords[i + 2], coords[i + 3], inflate, (cell) => {
-        occupied[cell] = 1;
-      });
-    }
-  }
-  return clearance(occupied, nx, ny, true);
-}
-
-/** Largest value of Grid.clear: "no item anywhere". */
-const CLEAR_MAX = 65535;
-
-/**
- * The clear[] field (see above): a two-pass chamfer transform with unit weights over the 8
- * neighbours, which gives the Chebyshev distance exactly.
- * @param {Uint8Array} occupied  1 per cell that holds something
- * @param {number} nx
- * @param {number} ny
- * @param {boolean} outsideOccupied  whether the cells beyond the grid count as occupied
- */
-function clearance(occupied, nx, ny, outsideOccupied) {
-  const clear = new Uint16Array(nx * ny);
-  for (let c = 0; c < nx * ny; c++) clear[c] = occupied[c] ? 0 : CLEAR_MAX;
-  const outside = outsideOccupied ? 0 : CLEAR_MAX;
-  /** @param {number} c @param {number} ix @param {number} iy */
-  const relax = (c, ix, iy) => {
-    const inside = ix >= 0 && ix < nx && iy >= 0 && iy < ny;
-    const d = inside ? clear[iy * nx + ix] : outside;
-    if (d + 1 < clear[c]) clear[c] = d + 1;
-  };
-  for (let iy = 0; iy < ny; iy++) {
-    for (let ix = 0; ix < nx; ix++) {
-      const c = iy * nx + ix;
-      relax(c, ix - 1, iy - 1);
-      relax(c, ix, iy - 1);
-      relax(c, ix + 1, iy - 1);
-      relax(c, ix - 1, iy);
-    }
-  }
-  for (let iy = ny - 1; iy >= 0; iy--) {
-    for (let ix = nx - 1; ix >= 0; ix--) {
-      const c = iy * nx + ix;
-      relax(c, ix + 1, iy + 1);
-      relax(c, ix, iy + 1);
-      relax(c, ix - 1, iy + 1);
-      relax(c, ix + 1, iy);
-    }
-  }
-  return clear;
-}
-
-/**
- * Whether the query's path (q[Q_PX], q[Q_PY]) + u s, 0 <= s <= q[Q_SMAX], lies entirely in
- * the free space of a clearance field over the grid's cells (grid.clear, or one made by
- * clearanceWith), so that nothing it counts can be met on it. False outside the grid.
- * @param {Grid} grid
- * @param {Uint16Array} clear
- * @param {Float64Array} q  path query
- */
-export function pathIsFree(grid, clear, q) {
-  if (grid.nx === 0) return true;
-  const cell = cellAt(grid, q[Q_PX], q[Q_PY]);
-  if (cell < 0) return false;
-  const k = clear[cell];
-  return k === CLEAR_MAX || q[Q_SMAX] <= (k - 1) * grid.h;
 }
 
 /**
@@ -307,24 +217,27 @@ export function rayBegin(grid, it, q) {
   const sMax = q[Q_SMAX];
   const x1 = grid.x0 + grid.nx * grid.h;
   const y1 = grid.y0 + grid.ny * grid.h;
-  // Clip [0, sMax] to the grid's box (slab method), with one division per axis.
+  // Clip [0, sMax] to the grid's box (slab method), with one division per axis; a start
+  // inside the box needs no clipping (the walk ends when it leaves the grid).
   const invUx = ux !== 0 ? 1 / ux : 0;
   const invUy = uy !== 0 ? 1 / uy : 0;
   let t0 = 0;
   let t1 = sMax;
-  if (ux !== 0) {
-    const ta = (grid.x0 - px) * invUx;
-    const tb = (x1 - px) * invUx;
-    t0 = max(t0, min(ta, tb));
-    t1 = min(t1, max(ta, tb));
-  } else if (px < grid.x0 || px >= x1) return;
-  if (uy !== 0) {
-    const ta = (grid.y0 - py) * invUy;
-    const tb = (y1 - py) * invUy;
-    t0 = max(t0, min(ta, tb));
-    t1 = min(t1, max(ta, tb));
-  } else if (py < grid.y0 || py >= y1) return;
-  if (!(t0 <= t1)) return;
+  if (!(px >= grid.x0 && px < x1 && py >= grid.y0 && py < y1)) {
+    if (ux !== 0) {
+      const ta = (grid.x0 - px) * invUx;
+      const tb = (x1 - px) * invUx;
+      t0 = max(t0, min(ta, tb));
+      t1 = min(t1, max(ta, tb));
+    } else if (px < grid.x0 || px >= x1) return;
+    if (uy !== 0) {
+      const ta = (grid.y0 - py) * invUy;
+      const tb = (y1 - py) * invUy;
+      t0 = max(t0, min(ta, tb));
+      t1 = min(t1, max(ta, tb));
+    } else if (py < grid.y0 || py >= y1) return;
+    if (!(t0 <= t1)) return;
+  }
   // Math.min/max keep these doubles throughout (no mixed integer/double values to box).
   const ix = min(grid.nx - 1, max(0, floor((px + ux * t0 - grid.x0) * grid.invH)));
   const iy = min(grid.ny - 1, max(0, floor((py + uy * t0 - grid.y0) * grid.invH)));

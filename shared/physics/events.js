@@ -19,7 +19,6 @@
 import {
   buildGrid,
   cellAt,
-  pathIsFree,
   Q_AT_X,
   Q_AT_Y,
   Q_DECEL,
@@ -33,6 +32,7 @@ import {
   rayBegin,
   rayNext,
 } from './broadphase.js';
+import { freeDistances, pathIsFree } from './free-space.js';
 import { NEVER } from './kinematics.js';
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
@@ -49,8 +49,9 @@ export const ZONE_WATER = 2;
  *   start:  edges of zone z are start[z] .. start[z + 1] - 1
  *   box:    minX minY maxX maxY per zone
  *   grid:   the edges in a broadphase grid (inflated by tolLen only: they are crossed, not hit)
+ *   free:   free distance of the grid's cells from the edges (free-space.js)
  * @typedef {{ count: number, kind: Uint8Array, edge: Float64Array, start: Int32Array,
- *   box: Float64Array, grid: import('./broadphase.js').Grid }} ZoneGeometry
+ *   box: Float64Array, grid: import('./broadphase.js').Grid, free: Float64Array }} ZoneGeometry
  */
 
 /**
@@ -91,7 +92,9 @@ export function buildZones(zones, tolLen) {
     box.set([minX, minY, maxX, maxY], 4 * z);
   }
   start[count] = e;
-  return { count, kind, edge, start, box, grid: buildGrid(edge, 2 * tolLen) };
+  const grid = buildGrid(edge, 2 * tolLen);
+  const free = freeDistances(grid, [{ coords: edge, inflate: 2 * tolLen }], false);
+  return { count, kind, edge, start, box, grid, free };
 }
 
 /**
@@ -165,7 +168,7 @@ export function zoneCrossings(zg, it, edgeStamp, stamp, w, q, out) {
   // NEVER and is then assigned computed values would be boxed by the engine.
   out[0] = NEVER;
   out[1] = 0;
-  if (pathIsFree(grid, grid.clear, q)) return;
+  if (pathIsFree(grid, zg.free, q)) return;
   rayBegin(grid, it, q);
   let cell;
   while ((cell = rayNext(grid, it)) >= 0) {

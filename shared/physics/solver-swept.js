@@ -35,10 +35,10 @@ import {
   Q_TOI,
   Q_UX,
   Q_UY,
-  pathIsFree,
   rayBegin,
   rayNext,
 } from './broadphase.js';
+import { pathIsFree } from './free-space.js';
 import {
   boundsExitDistance,
   cupDistance,
@@ -76,7 +76,7 @@ import {
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.
-const { max, min, sqrt } = Math;
+const { floor, max, min, sqrt } = Math;
 
 /** Contacts per step resolved with the world's restitution; later ones use k = 0. */
 export const MAX_ELASTIC_CONTACTS = 64;
@@ -97,79 +97,115 @@ const CUP = 5;
  * so the result does not depend on the order cells are visited. Writes the distance to the
  * contact (Infinity if none) into q[Q_RESULT] and the feature and its contact normal into the
  * world's scratch (hitFeature, hitNormal).
+ *
+ * A path in free space (free-space.js) meets nothing. A short path (its bounding box at most
+ * SHORT_CELLS cells across) has the cells of its box tested, which is cheaper than walking
+ * them; a longer one is walked in order (the DDA), stopping after the cell in which a contact
+ * is found.
  * @param {import('./world.js').World} w
  */
 export function nearestWallHit(w) {
   const sc = w.scratch;
   const grid = w.wallGrid;
-  const it = sc.ray;
   const q = sc.query;
+  // The best contact so far lives in q[Q_RESULT], hitFeature and hitNormal rather than in
+  // locals: doubles carried around a loop across calls would be boxed.
+  q[Q_RESULT] = NEVER;
+  sc.hitFeature = -1;
+  if (pathIsFree(w.freeGrid, w.wallFree, q)) return;
+  const stamp = nextStamp(w);
+  const ex = q[Q_PX] + q[Q_UX] * q[Q_SMAX];
+  const ey = q[Q_PY] + q[Q_UY] * q[Q_SMAX];
+  const ix0 = max(0, floor((min(q[Q_PX], ex) - grid.x0) * grid.invH));
+  const ix1 = min(grid.nx - 1, floor((max(q[Q_PX], ex) - grid.x0) * grid.invH));
+  const iy0 = max(0, floor((min(q[Q_PY], ey) - grid.y0) * grid.invH));
+  const iy1 = min(grid.ny - 1, floor((max(q[Q_PY], ey) - grid.y0) * grid.invH));
+  if (ix1 - ix0 < SHORT_CELLS && iy1 - iy0 < SHORT_CELLS) {
+    for (let iy = iy0; iy <= iy1; iy++) {
+      for (let ix = ix0; ix <= ix1; ix++) wallCell(w, iy * grid.nx + ix, stamp);
+    }
+    return;
+  }
+  const it = sc.ray;
+  rayBegin(grid, it, q);
+  let cell;
+  while ((cell = rayNext(grid, it)) >= 0) {
+    if (it[10] > q[Q_RESULT]) break;
+    wallCell(w, cell, stamp);
+    if (it[11] >= q[Q_RESULT]) break;
+  }
+}
+
+/** Paths whose bounding box spans fewer cells than this per axis test the box's cells. */
+const SHORT_CELLS = 3;
+
+/**
+ * Tests the walls of one cell against the query's path, keeping the best contact (see
+ * nearestWallHit); walls and vertices already tested in this query (stamp) are skipped.
+ * @param {import('./world.js').World} w
+ * @param {number} cell
+ * @param {number} stamp
+ */
+function wallCell(w, cell, stamp) {
+  const sc = w.scratch;
+  const q = sc.query;
+  const grid = w.wallGrid;
   const hitNormal = sc.hitNormal;
   const capNormal = sc.capNormal;
   const { seg, segVert, vertXY, vertCap, segCount } = w.walls;
   const r = w.radius;
   const segStamp = sc.segStamp;
   const vertStamp = sc.vertStamp;
-  // The best contact so far lives in q[Q_RESULT] and hitNormal rather than in locals: doubles
-  // carried around a loop across calls would be boxed.
-  q[Q_RESULT] = NEVER;
-  sc.hitFeature = -1;
-  if (pathIsFree(grid, grid.clear, q)) return;
-  const stamp = nextStamp(w);
-  let bestFeature = -1;
-  rayBegin(grid, it, q);
-  let cell;
-  while ((cell = rayNext(grid, it)) >= 0) {
-    if (it[10] > q[Q_RESULT]) break;
-    for (let k = grid.cellStart[cell], end = grid.cellStart[cell + 1]; k < end; k++) {
-      const i = grid.cellItems[k];
-      if (segStamp[i] === stamp) continue;
-      segStamp[i] = stamp;
-      q[Q_LIMIT] = min(q[Q_RESULT], q[Q_SMAX]);
-      // A path that stays more than r from the segment's line on one side, from its start to
-      // the query's limit, meets neither its face nor its vertex circles (both lie within r of
-      // the line): the common case, settled with two dot products.
-      const o = i * SEG_STRIDE;
-      const d0 = seg[o + 4] * q[Q_PX] + seg[o + 5] * q[Q_PY] + seg[o + 6];
-      const d1 = d0 + (seg[o + 4] * q[Q_UX] + seg[o + 5] * q[Q_UY]) * q[Q_LIMIT];
-      if ((d0 > r && d1 > r) || (d0 < -r && d1 < -r)) continue;
-      if (
-        faceToi(w, i, q) &&
-        (q[Q_TOI] < q[Q_RESULT] || (q[Q_TOI] === q[Q_RESULT] && i < bestFeature))
-      ) {
-        const side = d0 >= 0 ? 1 : -1;
-        q[Q_RESULT] = q[Q_TOI];
-        bestFeature = i;
-        hitNormal[0] = side * seg[o + 4];
-        hitNormal[1] = side * seg[o + 5];
-      }
-      for (let e = 0; e < 2; e++) {
-        const v = segVert[2 * i + e];
-        if (vertStamp[v] === stamp) continue;
-        vertStamp[v] = stamp;
-        if (vertCap[v] === 0) continue;
-        q[Q_LIMIT] = min(q[Q_RESULT], q[Q_SMAX]);
-        if (!capToi(w, v, q)) continue;
-        if (q[Q_TOI] > q[Q_RESULT] || (q[Q_TOI] === q[Q_RESULT] && segCount + v > bestFeature)) {
-          continue;
-        }
-        if (slidesAlongIncidentFace(w, v, q)) continue;
-        // Normal at the contact point: from the vertex to the centre at that moment.
-        const mx = q[Q_PX] + q[Q_UX] * q[Q_TOI] - vertXY[2 * v];
-        const my = q[Q_PY] + q[Q_UY] * q[Q_TOI] - vertXY[2 * v + 1];
-        const m = sqrt(mx * mx + my * my);
-        capNormal[0] = m > 0 ? mx / m : -q[Q_UX];
-        capNormal[1] = m > 0 ? my / m : -q[Q_UY];
-        if (!capNormalValid(w, v, capNormal, 0)) continue;
-        q[Q_RESULT] = q[Q_TOI];
-        bestFeature = segCount + v;
-        hitNormal[0] = capNormal[0];
-        hitNormal[1] = capNormal[1];
-      }
+  for (let k = grid.cellStart[cell], end = grid.cellStart[cell + 1]; k < end; k++) {
+    const i = grid.cellItems[k];
+    if (segStamp[i] === stamp) continue;
+    segStamp[i] = stamp;
+    q[Q_LIMIT] = min(q[Q_RESULT], q[Q_SMAX]);
+    // A path that stays more than r from the segment's line on one side, from its start to
+    // the query's limit, meets neither its face nor its vertex circles (both lie within r of
+    // the line): the common case, settled with two dot products.
+    const o = i * SEG_STRIDE;
+    const d0 = seg[o + 4] * q[Q_PX] + seg[o + 5] * q[Q_PY] + seg[o + 6];
+    const d1 = d0 + (seg[o + 4] * q[Q_UX] + seg[o + 5] * q[Q_UY]) * q[Q_LIMIT];
+    if ((d0 > r && d1 > r) || (d0 < -r && d1 < -r)) continue;
+    if (
+      faceToi(w, i, q) &&
+      (q[Q_TOI] < q[Q_RESULT] || (q[Q_TOI] === q[Q_RESULT] && i < sc.hitFeature))
+    ) {
+      const side = d0 >= 0 ? 1 : -1;
+      q[Q_RESULT] = q[Q_TOI];
+      sc.hitFeature = i;
+      hitNormal[0] = side * seg[o + 4];
+      hitNormal[1] = side * seg[o + 5];
     }
-    if (it[11] >= q[Q_RESULT]) break;
+    for (let e = 0; e < 2; e++) {
+      const v = segVert[2 * i + e];
+      if (vertStamp[v] === stamp) continue;
+      vertStamp[v] = stamp;
+      if (vertCap[v] === 0) continue;
+      q[Q_LIMIT] = min(q[Q_RESULT], q[Q_SMAX]);
+      if (!capToi(w, v, q)) continue;
+      const feature = segCount + v;
+      if (
+        q[Q_TOI] > q[Q_RESULT] ||
+        (q[Q_TOI] === q[Q_RESULT] && sc.hitFeature >= 0 && feature > sc.hitFeature)
+      ) {
+        continue;
+      }
+      if (slidesAlongIncidentFace(w, v, q)) continue;
+      // Normal at the contact point: from the vertex to the centre at that moment.
+      const mx = q[Q_PX] + q[Q_UX] * q[Q_TOI] - vertXY[2 * v];
+      const my = q[Q_PY] + q[Q_UY] * q[Q_TOI] - vertXY[2 * v + 1];
+      const m = sqrt(mx * mx + my * my);
+      capNormal[0] = m > 0 ? mx / m : -q[Q_UX];
+      capNormal[1] = m > 0 ? my / m : -q[Q_UY];
+      if (!capNormalValid(w, v, capNormal, 0)) continue;
+      q[Q_RESULT] = q[Q_TOI];
+      sc.hitFeature = feature;
+      hitNormal[0] = capNormal[0];
+      hitNormal[1] = capNormal[1];
+    }
   }
-  sc.hitFeature = bestFeature;
 }
 
 /**
@@ -259,7 +295,7 @@ export function stepSwept(w, st, tick) {
     if (s < 0) s = 0;
     q[Q_SMAX] = s;
     // The whole piece in free space (no wall, zone edge, cup or bound near it): no event.
-    if (w.eventClear === null || !pathIsFree(w.wallGrid, w.eventClear, q)) {
+    if (w.eventFree === null || !pathIsFree(w.freeGrid, w.eventFree, q)) {
       if (zg !== null && !zonesQueried) {
         zoneCrossings(zg, sc.ray, sc.edgeStamp, nextStamp(w), w, q, sc.zoneOut);
         if (sc.zoneOut[1] !== 0) {

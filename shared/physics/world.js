@@ -3,13 +3,18 @@
  * every shot in it reuses (so no step allocates). Worlds hold no global state; a server can
  * keep one per room and simulate any number of shots in it, one at a time.
  */
-import { buildGrid, clearanceWith, QUERY_LENGTH, RAY_STRIDE } from './broadphase.js';
+import { buildGrid, QUERY_LENGTH, RAY_STRIDE } from './broadphase.js';
+import { freeDistances } from './free-space.js';
 import { MAX_TOUCHING } from './contact.js';
 import { normalizeDefinition } from './definition.js';
 import { buildZones } from './events.js';
 import { buildWallGeometry, maxAbs } from './geometry.js';
 import { STATE_LENGTH } from './state.js';
 import { lengthTolerance } from './tolerance.js';
+
+/** Cells across one inflated ball diameter (2 r): of the wall grid, and of the free-space grid. */
+const WALK_CELLS_PER_DIAMETER = 1;
+const FREE_CELLS_PER_DIAMETER = 2;
 
 /**
  * @typedef {{
@@ -28,12 +33,15 @@ import { lengthTolerance } from './tolerance.js';
  *   droppedSegments: { zeroLength: number, duplicate: number },
  *   scale: number, tolLen: number, coneTol: number,
  *   walls: import('./geometry.js').WallGeometry, wallGrid: import('./broadphase.js').Grid,
- *   eventClear: Uint16Array | null,
+ *   freeGrid: import('./broadphase.js').Grid, wallFree: Float64Array,
+ *   eventFree: Float64Array | null,
  *   zoneGeometry: import('./events.js').ZoneGeometry | null, scratch: Scratch }} World
  *   segments:  the walls as kept (x1 y1 x2 y2 each): what the client should draw
  *   scale:     largest absolute coordinate of the geometry, or the radius (tolerance.js)
  *   tolLen:    the length tolerance, scene units; coneTol = tolLen / radius
- *   eventClear: clearance of the wall grid's cells from walls, zone edges, cup and bounds
+ *   freeGrid:  the cells over which free space is known (finer than the wall grid's)
+ *   wallFree:  free distance of freeGrid's cells from the walls (free-space.js)
+ *   eventFree: the same from walls, zone edges, cup and bounds (null without walls)
  */
 
 /**
@@ -58,12 +66,18 @@ export function createWorld(definition) {
   const walls = buildWallGeometry(def.segments, coneTol);
   // Inflated by r plus a margin, so the cell under the centre lists every wall within
   // r + tolLen of it even after the rounding of the grid walk.
-  const wallGrid = buildGrid(def.segments, def.radius + 2 * tolLen);
+  const wallGrid = buildGrid(def.segments, def.radius + 2 * tolLen, WALK_CELLS_PER_DIAMETER);
+  // Free space is tracked on a finer grid than the walk's: the finer, the closer to the walls
+  // a piece of path is still known to be free.
+  const freeGrid = buildGrid(def.segments, def.radius + 2 * tolLen, FREE_CELLS_PER_DIAMETER);
   const zoneGeometry = def.zones.length > 0 ? buildZones(def.zones, tolLen) : null;
-  // Free space for the swept solver's fast path: the cells of the wall grid that are far from
-  // every wall, zone edge, the cup and the bounds' edges (broadphase.js, clearanceWith).
+  // Free space (free-space.js) over the wall grid's cells: from the walls alone, for the
+  // wall query; and from everything a piece of path can meet (walls, zone edges, the cup, the
+  // bounds' edges), for the swept solver's fast path.
+  const wallReach = { coords: def.segments, inflate: def.radius + 2 * tolLen };
+  const wallFree = freeDistances(freeGrid, [wallReach], false);
   /** @type {{ coords: ArrayLike<number>, inflate: number }[]} */
-  const events = [];
+  const events = [wallReach];
   if (zoneGeometry) events.push({ coords: zoneGeometry.edge, inflate: 2 * tolLen });
   if (def.cup) {
     const { x, y, r } = def.cup;
@@ -71,29 +85,12 @@ export function createWorld(definition) {
   }
   if (def.bounds) {
     const { minX, minY, maxX, maxY } = def.bounds;
-    events.push({
-      coords: [
-        minX,
-        minY,
-        maxX,
-        minY,
-        maxX,
-        minY,
-        maxX,
-        maxY,
-        maxX,
-        maxY,
-        minX,
-        maxY,
-        minX,
-        maxY,
-        minX,
-        minY,
-      ],
-      inflate: 2 * tolLen,
-    });
+    const corners = [minX, minY, maxX, minY, maxX, maxY, minX, maxY, minX, minY];
+    const edges = [];
+    for (let i = 0; i < 8; i += 2) edges.push(...corners.slice(i, i + 4));
+    events.push({ coords: edges, inflate: 2 * tolLen });
   }
-  const eventClear = walls.segCount > 0 ? clearanceWith(wallGrid, events) : null;
+  const eventFree = walls.segCount > 0 ? freeDistances(freeGrid, events, true) : null;
 
   /** @type {Scratch} */
   const scratch = {
@@ -133,7 +130,9 @@ export function createWorld(definition) {
     coneTol,
     walls,
     wallGrid,
-    eventClear,
+    freeGrid,
+    wallFree,
+    eventFree,
     zoneGeometry,
     scratch,
   };

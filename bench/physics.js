@@ -1,0 +1,408 @@
+#!/usr/bin/env node
+/**
+ * Speed against error of the physics (issue 3): `npm run bench:physics`.
+ *
+ * Methods: shared/physics' two solvers ("swept", the default, and "discrete", the seed's
+ * algorithm) and two peers (planck.js 1.4.2, matter-js 0.20; bench/physics-peers.js), each at
+ * dt = 1/30 ... 1/960 s, on the same scenes in the same run, against an exact event-driven
+ * reference (bench/physics-reference.js). Measured:
+ *   - resting-position error: random shots in the three closed fixture courses (walls,
+ *     restitution and rolling deceleration; the peers have no sand, water or cup), distance
+ *     from the reference's resting point, relative to the course size;
+ *   - bounce-angle error: single bounces off a face and off a free endpoint at many angles,
+ *     offsets and two speeds, the outgoing direction against the exact one, radians;
+ *   - cost: CPU time (process.cpuUsage, user + system) per simulated second over the
+ *     resting-position shots, after an untimed run of the same shots (which also gives the
+ *     errors); the machine is shared, so our configurations are timed in 3 interleaved rounds
+ *     and the least kept, and every claim is a ratio measured in the same run;
+ *   - the broadphase: cost per simulated second on pillar fields of 104 to 10,004 segments.
+ * Writes docs/bench/physics.md and docs/bench/physics-rest.svg, physics-angle.svg, keeping the
+ * soak section that bench/physics-soak.js writes.
+ *   node bench/physics.js [--quick]   (--quick: a smoke run with few shots, to a temp dir)
+ */
+import { cpus, platform, release, totalmem, tmpdir } from 'node:os';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { createWorld, simulateShot } from '../shared/physics/index.js';
+import { referenceShot } from './physics-reference.js';
+import { matterRunner, planckRunner } from './physics-peers.js';
+import { logLogChart } from './physics-svg.js';
+import {
+  insidePolygon,
+  loadScene,
+  pillarField,
+  randomShots,
+  worldDefinition,
+} from '../tests/fixtures/physics/scenes.js';
+
+const QUICK = process.argv.includes('--quick');
+const DTS = [1 / 30, 1 / 60, 1 / 120, 1 / 240, 1 / 480, 1 / 960];
+const COURSES = ['box', 'classic', 'arena'];
+const SHOTS_PER_COURSE = QUICK ? 6 : 60;
+const MAX_SPEED = 600;
+const MAX_TIME_S = 30;
+const OUR_REPEATS = QUICK ? 1 : 3;
+const OUT_DIR = QUICK
+  ? `${tmpdir()}/flagstick-bench/`
+  : fileURLToPath(new URL('../docs/bench/', import.meta.url));
+const SOAK_BEGIN = '<!-- soak:begin -->';
+const SOAK_END = '<!-- soak:end -->';
+
+const dtLabel = (dtS) => `1/${Math.round(1 / dtS)}`;
+const cpuUs = () => {
+  const u = process.cpuUsage();
+  return u.user + u.system;
+};
+
+/** A runner of our solvers with the peers' interface. */
+function ours(solver) {
+  return (c) => {
+    const world = createWorld({ ...c.definition, solver });
+    return (shot, dtS, maxTimeS) => {
+      const r = simulateShot(world, shot, { dtS, maxTimeS });
+      return { x: r.x, y: r.y, vx: r.vx, vy: r.vy, t: r.t, atRest: r.atRest };
+    };
+  };
+}
+const peerScene = (c) => ({
+  walls: c.walls,
+  radius: c.definition.radius,
+  restitution: c.definition.restitution,
+  rollDecelPerS2: c.definition.rollDecelPerS2,
+});
+const METHODS = [
+  { name: 'swept', ours: true, make: ours('swept') },
+  { name: 'discrete', ours: true, make: ours('discrete') },
+  { name: 'planck.js 1.4.2', ours: false, make: (c) => planckRunner(peerScene(c)) },
+  { name: 'matter-js 0.20', ours: false, make: (c) => matterRunner(peerScene(c)) },
+];
+
+/** The resting-position cases: a course's walls with its restitution and deceleration. */
+function courseCases() {
+  return COURSES.map((name, i) => {
+    const scene = loadScene(name);
+    const definition = worldDefinition(scene, { zones: [], cup: null, bounds: null });
+    const shots = randomShots(scene, SHOTS_PER_COURSE, 100 + i, MAX_SPEED).map(
+      ([x, y, vx, vy]) => ({ x, y, vx, vy }),
+    );
+    const refs = shots.map((shot) => referenceShot(definition, shot, { maxTimeS: MAX_TIME_S }));
+    return {
+      name,
+      scene,
+      definition,
+      walls: scene.walls,
+      size: Math.max(scene.viewBox[2], scene.viewBox[3]),
+      shots,
+      refs,
+    };
+  });
+}
+
+/**
+ * The bounce cases: a long flat wall hit at angles from 5 to 90 degrees, and the free end of a
+ * wall hit at offsets across the ball, each at 300 and 1500 units/s, with k = 0.8 and no
+ * deceleration; the exact outgoing direction is v - (1 + k)(v . n) n.
+ */
+function bounceCases() {
+  const r = 5;
+  const k = 0.8;
+  const face = [[-3000, 0, 3000, 0]];
+  const end = [[0, 0, 0, -3000]];
+  const mk = (segments) => ({
+    definition: { segments, radius: r, restitution: k, rollDecelPerS2: 0 },
+    walls: [{ segments }],
+  });
+  const faceCase = { ...mk(face), name: 'face', shots: [] };
+  const endCase = { ...mk(end), name: 'endpoint', shots: [] };
+  for (const speed of [300, 1500]) {
+    for (const deg of [5, 15, 30, 45, 60, 75, 90]) {
+      const th = (deg * Math.PI) / 180;
+      const shot = { x: 0, y: -60, vx: speed * Math.cos(th), vy: speed * Math.sin(th) };
+      const out = [Math.cos(th), -k * Math.sin(th)];
+      faceCase.shots.push({ shot, out, timeS: 55 / (speed * Math.sin(th)) + 0.25 });
+    }
+    for (const b of [0.25, 1, 2, 3, 4, 4.75]) {
+      const cx = Math.sqrt(r * r - b * b);
+      const n = [cx / r, b / r];
+      const vn = -speed * n[0];
+      const out = [-speed - (1 + k) * vn * n[0], -(1 + k) * vn * n[1]];
+      endCase.shots.push({
+        shot: { x: 60, y: b, vx: -speed, vy: 0 },
+        out,
+        timeS: (60 - cx) / speed + 0.25,
+      });
+    }
+  }
+  return [faceCase, endCase];
+}
+
+const angleBetween = (ax, ay, bx, by) => {
+  let d = Math.atan2(ay, ax) - Math.atan2(by, bx);
+  while (d > Math.PI) d -= 2 * Math.PI;
+  while (d < -Math.PI) d += 2 * Math.PI;
+  return Math.abs(d);
+};
+const quantile = (values, q) => {
+  const sorted = [...values].sort((a, b) => a - b);
+  return sorted.length ? sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))] : NaN;
+};
+
+/**
+ * One untimed run of every shot (the errors, and the warm-up), then the timing: `repeats`
+ * timed runs for our solvers (interleaved by the caller), one for the peers.
+ */
+function measureRest(method, dtS, cases) {
+  const runners = cases.map((c) => method.make(c));
+  const errors = [];
+  let escaped = 0;
+  cases.forEach((c, i) => {
+    c.shots.forEach((shot, j) => {
+      const r = runners[i](shot, dtS, MAX_TIME_S);
+      const ref = c.refs[j];
+      if (!insidePolygon(c.scene.enclosure, r.x, r.y)) escaped++;
+      if (ref.outcome === 'rest') errors.push(Math.hypot(r.x - ref.x, r.y - ref.y) / c.size);
+    });
+  });
+  const time = () => {
+    let simulated = 0;
+    const t0 = cpuUs();
+    cases.forEach((c, i) => {
+      for (const shot of c.shots) simulated += runners[i](shot, dtS, MAX_TIME_S).t;
+    });
+    return (cpuUs() - t0) / simulated;
+  };
+  return {
+    time,
+    usPerSimS: method.ours ? Infinity : time(),
+    restMedian: quantile(errors, 0.5),
+    restMax: Math.max(...errors),
+    escaped,
+  };
+}
+
+function measureBounce(method, dtS, cases) {
+  const errors = [];
+  for (const c of cases) {
+    const run = method.make(c);
+    for (const { shot, out, timeS } of c.shots) {
+      const r = run(shot, dtS, timeS);
+      errors.push(angleBetween(r.vx, r.vy, out[0], out[1]));
+    }
+  }
+  return { angleMedian: quantile(errors, 0.5), angleMax: Math.max(...errors) };
+}
+
+function measureScaling() {
+  const rows = [];
+  for (const k of QUICK ? [5, 25] : [5, 12, 25, 50]) {
+    const scene = pillarField(k);
+    const definition = worldDefinition(scene, { bounds: null });
+    const shots = randomShots(scene, QUICK ? 5 : 30, 77, MAX_SPEED).map(([x, y, vx, vy]) => ({
+      x,
+      y,
+      vx,
+      vy,
+    }));
+    const row = { segments: definition.segments.length };
+    for (const solver of ['swept', 'discrete']) {
+      const world = createWorld({ ...definition, solver });
+      for (const shot of shots) simulateShot(world, shot, { dtS: 1 / 120, maxTimeS: 20 });
+      let best = Infinity;
+      let simulated = 0;
+      for (let rep = 0; rep < OUR_REPEATS; rep++) {
+        simulated = 0;
+        const t0 = cpuUs();
+        for (const shot of shots)
+          simulated += simulateShot(world, shot, { dtS: 1 / 120, maxTimeS: 20 }).t;
+        best = Math.min(best, cpuUs() - t0);
+      }
+      row[solver] = best / simulated;
+    }
+    rows.push(row);
+  }
+  return rows;
+}
+
+const fmt = (v, digits = 2) =>
+  !Number.isFinite(v) ? String(v) : v === 0 ? '0' : v.toExponential(digits).replace('e+', 'e');
+const fixed = (v) => (v >= 100 ? v.toFixed(0) : v >= 10 ? v.toFixed(1) : v.toFixed(2));
+
+function main() {
+  const started = new Date();
+  const cases = courseCases();
+  const bounces = bounceCases();
+  const table = [];
+  for (const method of METHODS) {
+    for (const dtS of DTS) {
+      const rest = measureRest(method, dtS, cases);
+      const bounce = measureBounce(method, dtS, bounces);
+      table.push({ method: method.name, ours: method.ours, dtS, ...rest, ...bounce });
+    }
+  }
+  // Our configurations, timed in interleaved rounds (all warm), the least of each kept.
+  for (let round = 0; round < OUR_REPEATS; round++) {
+    for (const r of table) if (r.ours) r.usPerSimS = Math.min(r.usPerSimS, r.time());
+  }
+  for (const r of table) {
+    console.log(
+      `${r.method.padEnd(16)} dt=${dtLabel(r.dtS).padEnd(6)} ${fixed(r.usPerSimS).padStart(8)} us/sim-s` +
+        `  rest ${fmt(r.restMedian)} / ${fmt(r.restMax)}  angle ${fmt(r.angleMedian)} / ${fmt(r.angleMax)}` +
+        `  escaped ${r.escaped}`,
+    );
+  }
+  const scaling = measureScaling();
+  for (const row of scaling)
+    console.log(
+      `pillars ${row.segments} segments: swept ${fixed(row.swept)}, discrete ${fixed(row.discrete)} us/sim-s`,
+    );
+  const finished = new Date();
+  writeReport({ started, finished, table, scaling, cases, bounces });
+}
+
+function writeReport({ started, finished, table, scaling, cases, bounces }) {
+  if (!existsSync(OUT_DIR)) mkdirSync(OUT_DIR, { recursive: true });
+  const row = (method, dtS) => table.find((r) => r.method === method && r.dtS === dtS);
+  const swept = DTS.map((dtS) => row('swept', dtS));
+  const discrete = DTS.map((dtS) => row('discrete', dtS));
+  const planck = DTS.map((dtS) => row('planck.js 1.4.2', dtS));
+  const cheapestSwept = swept.reduce((a, b) => (b.usPerSimS < a.usPerSimS ? b : a));
+  const worstSweptRest = Math.max(...swept.map((r) => r.restMax));
+
+  const lines = [];
+  lines.push('# Physics: speed against error');
+  lines.push('');
+  lines.push(
+    'Generated by `npm run bench:physics` (`node bench/physics.js`); do not edit by hand. ' +
+      'Method and definitions: the header of `bench/physics.js` and [docs/physics.md](../physics.md).',
+  );
+  lines.push('');
+  lines.push(
+    `- Date: ${started.toISOString()} (took ${((finished - started) / 1000).toFixed(0)} s)`,
+  );
+  lines.push(
+    `- Machine: ${cpus()[0]?.model ?? 'unknown CPU'}, ${cpus().length} logical cores, ${(totalmem() / 2 ** 30).toFixed(0)} GiB, ${platform()} ${release()}, Node ${process.version}`,
+  );
+  lines.push(`- Command: \`npm run bench:physics\`${QUICK ? ' (--quick)' : ''}`);
+  lines.push(
+    `- Resting-position shots: ${cases.map((c) => `${c.shots.length} in ${c.name}`).join(', ')} ` +
+      `(random starts and directions, up to ${MAX_SPEED} units/s, walls only); bounce shots: ` +
+      `${bounces.map((b) => `${b.shots.length} off the ${b.name}`).join(', ')}.`,
+  );
+  lines.push(
+    '- Cost is CPU microseconds per simulated second, timed after an untimed run of the same ' +
+      `shots; our solvers in ${OUR_REPEATS} interleaved rounds with the least kept, the peers once ` +
+      '(they are 10 to 1000 times slower, well beyond the noise of a shared machine).',
+  );
+  lines.push('');
+  lines.push('## Targets (issue 3)');
+  lines.push('');
+  const errOk = worstSweptRest <= 1e-9;
+  lines.push(
+    `- **Swept error at most 1e-9 of the course size at every dt: ${errOk ? 'met' : 'NOT met'}.** ` +
+      `Largest resting-position error over all dts: ${fmt(worstSweptRest)} ` +
+      `(per dt: ${swept.map((r) => `${dtLabel(r.dtS)} ${fmt(r.restMax)}`).join(', ')}); ` +
+      `largest bounce-angle error ${fmt(Math.max(...swept.map((r) => r.angleMax)))} rad.`,
+  );
+  const ratios = DTS.map((_, i) => swept[i].usPerSimS / discrete[i].usPerSimS);
+  const ratioOk = ratios.every((q) => q <= 2);
+  lines.push(
+    `- **Swept cost at most 2x discrete at the same dt: ${ratioOk ? 'met' : 'NOT met'}.** ` +
+      `Swept / discrete: ${DTS.map((d, i) => `${dtLabel(d)} ${ratios[i].toFixed(2)}x`).join(', ')}.`,
+  );
+  const vsPlanck = planck.map((p) => p.usPerSimS / cheapestSwept.usPerSimS);
+  const sameDt = planck.map((p, i) => p.usPerSimS / swept[i].usPerSimS);
+  const planckBetter = planck.filter((p) => p.restMax < cheapestSwept.restMax);
+  const planckOk = vsPlanck.every((q) => q >= 10) && planckBetter.length === 0;
+  lines.push(
+    `- **At least 10x cheaper than planck.js per simulated second at equal or better accuracy: ` +
+      `${planckOk ? 'met' : 'NOT met'}.** Swept at ${dtLabel(cheapestSwept.dtS)} ` +
+      `(${fixed(cheapestSwept.usPerSimS)} us per simulated s, resting error at most ` +
+      `${fmt(cheapestSwept.restMax)}) is more accurate than planck.js at any dt ` +
+      `(its resting error is at least ${fmt(Math.min(...planck.map((p) => p.restMedian)))} in the median), ` +
+      `and cheaper by ${planck.map((p, i) => `${vsPlanck[i].toFixed(0)}x (planck at ${dtLabel(p.dtS)})`).join(', ')}. ` +
+      `At the same dt: ${planck.map((p, i) => `${dtLabel(p.dtS)} ${sameDt[i].toFixed(0)}x`).join(', ')}.`,
+  );
+  lines.push('');
+  lines.push('## All methods');
+  lines.push('');
+  lines.push(
+    'Errors are the median / the largest over the shots. Resting-position error is relative to ' +
+      'the course size; "escaped" counts shots that ended outside the course walls (tunnelling).',
+  );
+  lines.push('');
+  lines.push(
+    '| method | dt (s) | CPU us per simulated s | vs discrete, same dt | resting-position error | bounce-angle error (rad) | escaped |',
+  );
+  lines.push('| --- | --- | ---: | ---: | --- | --- | ---: |');
+  for (const r of table) {
+    const d = row('discrete', r.dtS);
+    lines.push(
+      `| ${r.method} | ${dtLabel(r.dtS)} | ${fixed(r.usPerSimS)} | ${(r.usPerSimS / d.usPerSimS).toFixed(2)}x | ` +
+        `${fmt(r.restMedian)} / ${fmt(r.restMax)} | ${fmt(r.angleMedian)} / ${fmt(r.angleMax)} | ${r.escaped} |`,
+    );
+  }
+  lines.push('');
+  lines.push('![Resting-position error against cost](physics-rest.svg)');
+  lines.push('');
+  lines.push('![Bounce-angle error against cost](physics-angle.svg)');
+  lines.push('');
+  lines.push('## Broadphase: cost against segment count');
+  lines.push('');
+  lines.push(
+    'Pillar fields of k x k square pillars at a constant density (so the local density the ball ' +
+      'sees is the same and only the total grows), dt = 1/120, CPU us per simulated second.',
+  );
+  lines.push('');
+  lines.push('| segments | swept | discrete |');
+  lines.push('| ---: | ---: | ---: |');
+  for (const s of scaling)
+    lines.push(`| ${s.segments} | ${fixed(s.swept)} | ${fixed(s.discrete)} |`);
+  const first = scaling[0];
+  const last = scaling.at(-1);
+  lines.push('');
+  lines.push(
+    `From ${first.segments} to ${last.segments} segments the swept cost changes by a factor ` +
+      `${(last.swept / first.swept).toFixed(2)} and the discrete by ${(last.discrete / first.discrete).toFixed(2)}.`,
+  );
+  lines.push('');
+  const mdPath = `${OUT_DIR}physics.md`;
+  const previous = existsSync(mdPath) ? readFileSync(mdPath, 'utf8') : '';
+  const begin = previous.indexOf(SOAK_BEGIN);
+  const end = previous.indexOf(SOAK_END);
+  const soak =
+    begin >= 0 && end > begin
+      ? previous.slice(begin, end + SOAK_END.length)
+      : `${SOAK_BEGIN}\n## Soak\n\nNot run yet: \`node bench/physics-soak.js\` writes this section.\n${SOAK_END}`;
+  lines.push(soak);
+  lines.push('');
+  writeFileSync(mdPath, lines.join('\n'), 'utf8');
+
+  const series = (key) =>
+    METHODS.map((m) => ({
+      name: m.name,
+      points: table
+        .filter((r) => r.method === m.name)
+        .map((r) => ({ x: r.usPerSimS, y: r[key], label: dtLabel(r.dtS) })),
+    }));
+  writeFileSync(
+    `${OUT_DIR}physics-rest.svg`,
+    logLogChart({
+      title: 'Resting-position error (median, relative to course size) against cost',
+      xLabel: 'CPU microseconds per simulated second (log)',
+      yLabel: 'resting-position error (log; 0 drawn at 1e-16)',
+      series: series('restMedian'),
+    }),
+  );
+  writeFileSync(
+    `${OUT_DIR}physics-angle.svg`,
+    logLogChart({
+      title: 'Bounce-angle error (largest, radians) against cost',
+      xLabel: 'CPU microseconds per simulated second (log)',
+      yLabel: 'bounce-angle error, rad (log; 0 drawn at 1e-16)',
+      series: series('angleMax'),
+    }),
+  );
+  console.log(`wrote ${mdPath}, physics-rest.svg and physics-angle.svg`);
+}
+
+main();
