@@ -155,11 +155,14 @@ function measureRest(method, dtS, cases) {
   const runners = cases.map((c) => method.make(c));
   const errors = [];
   let escaped = 0;
+  /** Per case, the shots that ended inside the course. */
+  const kept = cases.map(() => /** @type {number[]} */ ([]));
   cases.forEach((c, i) => {
     c.shots.forEach((shot, j) => {
       const r = runners[i](shot, dtS, MAX_TIME_S);
       const ref = c.refs[j];
       if (!insidePolygon(c.scene.enclosure, r.x, r.y)) escaped++;
+      else kept[i].push(j);
       if (ref.outcome === 'rest') errors.push(Math.hypot(r.x - ref.x, r.y - ref.y) / c.size);
     });
   });
@@ -173,6 +176,7 @@ function measureRest(method, dtS, cases) {
   };
   return {
     time,
+    kept,
     usPerSimS: method.ours ? Infinity : time(),
     restMedian: quantile(errors, 0.5),
     restMax: Math.max(...errors),
@@ -239,9 +243,25 @@ function main() {
       table.push({ method: method.name, ours: method.ours, dtS, ...rest, ...bounce });
     }
   }
-  // Our configurations, timed in interleaved rounds (all warm), the least of each kept.
+  // Our configurations, timed in interleaved rounds (all warm), the least of each kept. Also
+  // both solvers on only the shots the discrete solver kept inside the course: where it lets
+  // balls tunnel out, they fly free and cheaply, which flatters its cost.
+  const subsets = DTS.map((dtS) => {
+    const kept = table.find((r) => r.method === 'discrete' && r.dtS === dtS).kept;
+    const subset = cases.map((c, i) => ({ ...c, shots: kept[i].map((j) => c.shots[j]) }));
+    return {
+      dtS,
+      shots: kept.reduce((n, k) => n + k.length, 0),
+      swept: measureRest(METHODS[0], dtS, subset),
+      discrete: measureRest(METHODS[1], dtS, subset),
+    };
+  });
   for (let round = 0; round < OUR_REPEATS; round++) {
     for (const r of table) if (r.ours) r.usPerSimS = Math.min(r.usPerSimS, r.time());
+    for (const s of subsets) {
+      s.swept.usPerSimS = Math.min(s.swept.usPerSimS, s.swept.time());
+      s.discrete.usPerSimS = Math.min(s.discrete.usPerSimS, s.discrete.time());
+    }
   }
   for (const r of table) {
     console.log(
@@ -250,16 +270,22 @@ function main() {
         `  escaped ${r.escaped}`,
     );
   }
+  for (const s of subsets) {
+    console.log(
+      `kept by discrete at ${dtLabel(s.dtS)}: ${s.shots} shots, swept ${fixed(s.swept.usPerSimS)}, ` +
+        `discrete ${fixed(s.discrete.usPerSimS)} us/sim-s`,
+    );
+  }
   const scaling = measureScaling();
   for (const row of scaling)
     console.log(
       `pillars ${row.segments} segments: swept ${fixed(row.swept)}, discrete ${fixed(row.discrete)} us/sim-s`,
     );
   const finished = new Date();
-  writeReport({ started, finished, table, scaling, cases, bounces });
+  writeReport({ started, finished, table, subsets, scaling, cases, bounces });
 }
 
-function writeReport({ started, finished, table, scaling, cases, bounces }) {
+function writeReport({ started, finished, table, subsets, scaling, cases, bounces }) {
   if (!existsSync(OUT_DIR)) mkdirSync(OUT_DIR, { recursive: true });
   const row = (method, dtS) => table.find((r) => r.method === method && r.dtS === dtS);
   const swept = DTS.map((dtS) => row('swept', dtS));
@@ -304,10 +330,14 @@ function writeReport({ started, finished, table, scaling, cases, bounces }) {
       `largest bounce-angle error ${fmt(Math.max(...swept.map((r) => r.angleMax)))} rad.`,
   );
   const ratios = DTS.map((_, i) => swept[i].usPerSimS / discrete[i].usPerSimS);
+  const keptRatios = subsets.map((s) => s.swept.usPerSimS / s.discrete.usPerSimS);
   const ratioOk = ratios.every((q) => q <= 2);
   lines.push(
     `- **Swept cost at most 2x discrete at the same dt: ${ratioOk ? 'met' : 'NOT met'}.** ` +
-      `Swept / discrete: ${DTS.map((d, i) => `${dtLabel(d)} ${ratios[i].toFixed(2)}x`).join(', ')}.`,
+      `Swept / discrete over all the shots: ${DTS.map((d, i) => `${dtLabel(d)} ${ratios[i].toFixed(2)}x`).join(', ')}. ` +
+      'Over only the shots the discrete solver keeps inside the course (at coarse steps it lets ' +
+      'balls tunnel out, and a ball flying free outside costs it almost nothing): ' +
+      `${subsets.map((s, i) => `${dtLabel(s.dtS)} ${keptRatios[i].toFixed(2)}x (${s.shots} shots)`).join(', ')}.`,
   );
   const vsPlanck = planck.map((p) => p.usPerSimS / cheapestSwept.usPerSimS);
   const sameDt = planck.map((p, i) => p.usPerSimS / swept[i].usPerSimS);

@@ -23,7 +23,7 @@ import { DIR_TOL } from './tolerance.js';
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.
-const { sqrt } = Math;
+const { abs, sqrt } = Math;
 
 /** At most this many touching features take part in one impact (the rest are ignored). */
 export const MAX_TOUCHING = 16;
@@ -57,6 +57,10 @@ export function gatherTouching(w, st) {
   const { cellStart, cellItems } = w.wallGrid;
   for (let k = cellStart[cell], end = cellStart[cell + 1]; k < end && count < MAX_TOUCHING; k++) {
     const i = cellItems[k];
+    // Farther than the reach from the segment's line: neither its face nor its vertex circles
+    // (which lie on the line) can touch.
+    const o = i * SEG_STRIDE;
+    if (abs(seg[o + 4] * px + seg[o + 5] * py + seg[o + 6]) > reach) continue;
     if (i !== hitFeature) {
       const side = faceTouchSide(seg, i, r, tolLen, px, py);
       if (side !== 0) {
