@@ -3,43 +3,9 @@
  * the static banner when WebGL 2 is missing or asked for, update() and dispose().
  */
 import { test, expect } from './fixtures.js';
+import { pixelStats } from './pixels.js';
 
 test.use({ viewport: { width: 960, height: 600 } });
-
-/** Distinct colours of one screenshot and the share of pixels that differ in a second. */
-async function pixels(page, pngs) {
-  return page.evaluate(
-    async (images) => {
-      const decode = async (b64) => {
-        const img = new Image();
-        img.src = `data:image/png;base64,${b64}`;
-        await img.decode();
-        const canvas = document.createElement('canvas');
-        canvas.width = img.width;
-        canvas.height = img.height;
-        const ctx = canvas.getContext('2d');
-        ctx.drawImage(img, 0, 0);
-        return ctx.getImageData(0, 0, img.width, img.height).data;
-      };
-      const [a, b] = await Promise.all(images.map(decode));
-      const colours = new Set();
-      for (let k = 0; k < a.length; k += 4 * 5)
-        colours.add((a[k] << 16) | (a[k + 1] << 8) | a[k + 2]);
-      let changed = 0;
-      if (b) {
-        for (let k = 0; k < a.length; k += 4) {
-          if (
-            Math.abs(a[k] - b[k]) + Math.abs(a[k + 1] - b[k + 1]) + Math.abs(a[k + 2] - b[k + 2]) >
-            24
-          )
-            changed += 1;
-        }
-      }
-      return { colours: colours.size, changedShare: b ? changed / (a.length / 4) : 0 };
-    },
-    pngs.map((png) => png.toString('base64')),
-  );
-}
 
 test('the banner is a GPU cloth with the hole and the course on it, drawn and animated', async ({
   page,
@@ -54,7 +20,7 @@ test('the banner is a GPU cloth with the hole and the course on it, drawn and an
   const first = await canvas.screenshot();
   await page.waitForTimeout(700);
   const second = await canvas.screenshot();
-  const stats = await pixels(page, [first, second]);
+  const stats = await pixelStats(page, [first, second], { stride: 5 });
   expect(stats.colours).toBeGreaterThan(30);
   expect(stats.changedShare).toBeGreaterThan(0.002);
   expect(consoleErrors).toEqual([]);
@@ -66,7 +32,9 @@ test('?mode=static draws the static banner: not blank, and still', async ({ page
   await expect(canvas).toHaveAttribute('data-mode', 'static');
   const first = await canvas.screenshot();
   await page.waitForTimeout(400);
-  const stats = await pixels(page, [first, await canvas.screenshot()]);
+  const stats = await pixelStats(page, [first, await canvas.screenshot()], {
+    stride: 5,
+  });
   expect(stats.colours).toBeGreaterThan(10);
   expect(stats.changedShare).toBe(0);
 });
@@ -84,7 +52,7 @@ test('without WebGL 2 the banner falls back to the static one, with no error', a
   await page.goto('/flag/banner.html?hole=5');
   const canvas = page.getByTestId('flag-canvas');
   await expect(canvas).toHaveAttribute('data-mode', 'static');
-  const stats = await pixels(page, [await canvas.screenshot()]);
+  const stats = await pixelStats(page, [await canvas.screenshot()], { stride: 5 });
   expect(stats.colours).toBeGreaterThan(10);
   expect(consoleErrors).toEqual([]);
 });

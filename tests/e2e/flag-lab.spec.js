@@ -4,48 +4,10 @@
  * the in-page CPU oracle, an animated canvas, the controls and the instability warning.
  */
 import { test, expect } from './fixtures.js';
+import { pixelStats } from './pixels.js';
 
 // SwiftShader draws on the CPU: a modest viewport keeps every frame cheap.
 test.use({ viewport: { width: 960, height: 600 } });
-
-/**
- * Pixel statistics of a PNG (a Playwright screenshot), decoded by the page itself.
- * @param {import('@playwright/test').Page} page
- * @param {Buffer[]} pngs  one or two screenshots
- */
-async function pixels(page, pngs) {
-  return page.evaluate(
-    async (images) => {
-      const decode = async (b64) => {
-        const img = new Image();
-        img.src = `data:image/png;base64,${b64}`;
-        await img.decode();
-        const canvas = document.createElement('canvas');
-        canvas.width = img.width;
-        canvas.height = img.height;
-        const ctx = canvas.getContext('2d');
-        ctx.drawImage(img, 0, 0);
-        return ctx.getImageData(0, 0, img.width, img.height).data;
-      };
-      const [a, b] = await Promise.all(images.map(decode));
-      const colours = new Set();
-      for (let k = 0; k < a.length; k += 4 * 7)
-        colours.add((a[k] << 16) | (a[k + 1] << 8) | a[k + 2]);
-      let changed = 0;
-      if (b) {
-        for (let k = 0; k < a.length; k += 4) {
-          if (
-            Math.abs(a[k] - b[k]) + Math.abs(a[k + 1] - b[k + 1]) + Math.abs(a[k + 2] - b[k + 2]) >
-            24
-          )
-            changed += 1;
-        }
-      }
-      return { colours: colours.size, changedShare: b ? changed / (a.length / 4) : 0 };
-    },
-    pngs.map((png) => png.toString('base64')),
-  );
-}
 
 /** Waits until the lab has drawn `frames` more frames. */
 async function framesPass(page, frames) {
@@ -199,7 +161,7 @@ test('the canvas is drawn and animated, on the GPU and on the CPU fallback', asy
     const first = await canvas.screenshot();
     await framesPass(page, 8);
     const second = await canvas.screenshot();
-    const stats = await pixels(page, [first, second]);
+    const stats = await pixelStats(page, [first, second], { stride: 7 });
     expect(stats.colours).toBeGreaterThan(50); // cloth, text, pole, background: not blank
     expect(stats.changedShare).toBeGreaterThan(0.003); // it moves
   }
@@ -218,7 +180,9 @@ test('the controls drive the simulation: integrator, grid, and the energy plot',
   await page.getByLabel('Columns').press('Tab');
   await expect(page).toHaveURL(/cols=16/);
   await framesPass(page, 6);
-  const plot = await pixels(page, [await page.getByTestId('flag-energy-plot').screenshot()]);
+  const plot = await pixelStats(page, [await page.getByTestId('flag-energy-plot').screenshot()], {
+    stride: 7,
+  });
   expect(plot.colours).toBeGreaterThan(5);
   // Out-of-range input is refused, not applied.
   await page.getByLabel('Rows').fill('1000');
