@@ -1,27 +1,36 @@
 /**
  * Determinism across engines (issue 3): Chromium, importing shared/physics from the real
  * server exactly as the client does, reproduces the golden hashes recorded in Node
- * (tests/fixtures/physics/golden.json) for every shot of every case.
+ * (tests/fixtures/physics/golden.json) for every shot of every case: the fixture courses one
+ * test each, the nine built-in holes in one.
  */
 import { test, expect } from './fixtures.js';
 import { goldenRunner, loadGolden, runnerInput } from '../fixtures/physics/golden.js';
 
 const golden = loadGolden();
+const builtin = golden.cases.filter((c) => c.scene.startsWith('builtin-'));
+const groups = [
+  ...golden.cases.filter((c) => !builtin.includes(c)).map((c) => [c.name, [c]]),
+  ['the built-in course (9 holes)', builtin],
+];
 
-for (const c of golden.cases) {
-  test(`Chromium reproduces the golden hashes of ${c.name}, bit for bit`, async ({
+for (const [title, cases] of groups) {
+  test(`Chromium reproduces the golden hashes of ${title}, bit for bit`, async ({
     page,
     consoleErrors,
   }) => {
     await page.goto('/');
-    const input = { moduleUrl: '/shared/physics/index.js', ...runnerInput(golden, c) };
-    const { hashes, digest } = await page.evaluate(goldenRunner, input);
-    expect(hashes).toHaveLength(c.hashes.length);
-    const first = hashes.findIndex((h, i) => h !== c.hashes[i]);
-    expect({ firstDifferentShot: first, digest }).toEqual({
-      firstDifferentShot: -1,
-      digest: c.digest,
-    });
+    for (const c of cases) {
+      const input = { moduleUrl: '/shared/physics/index.js', ...runnerInput(golden, c) };
+      const { hashes, digest } = await page.evaluate(goldenRunner, input);
+      expect(hashes).toHaveLength(c.hashes.length);
+      const first = hashes.findIndex((h, i) => h !== c.hashes[i]);
+      expect({ case: c.name, firstDifferentShot: first, digest }).toEqual({
+        case: c.name,
+        firstDifferentShot: -1,
+        digest: c.digest,
+      });
+    }
     expect(consoleErrors).toEqual([]);
   });
 }

@@ -1,6 +1,6 @@
 /**
- * Determinism (issue 3): 1,000 recorded random shots per case, on the fixture courses, give
- * exactly the recorded final-state hashes. tests/e2e/physics-golden.spec.js checks the same
+ * Determinism (issue 3): recorded random shots (1,000 per fixture course case, 1,008 from the
+ * tees of the nine built-in holes) give exactly the recorded final-state hashes. tests/e2e/physics-golden.spec.js checks the same
  * hashes in Chromium, so Node and the browser agree bit for bit.
  */
 import {
@@ -14,12 +14,15 @@ import { createWorld, hashState, simulateShot } from '../../../shared/physics/in
 const golden = loadGolden();
 
 describe('golden hashes', () => {
-  test('cover at least 1,000 recorded shots in each case', () => {
-    expect(golden.cases.length).toBeGreaterThanOrEqual(3);
-    for (const c of golden.cases) {
-      expect(golden.shots[c.shots].length).toBeGreaterThanOrEqual(1000);
-      expect(c.hashes).toHaveLength(golden.shots[c.shots].length);
-    }
+  test('cover 1,000 recorded shots per fixture course and 1,000 on the built-in holes', () => {
+    const builtin = golden.cases.filter((c) => c.scene.startsWith('builtin-'));
+    const fixtures = golden.cases.filter((c) => !c.scene.startsWith('builtin-'));
+    expect(fixtures.length).toBeGreaterThanOrEqual(3);
+    expect(builtin.length).toBe(9);
+    for (const c of golden.cases) expect(c.hashes).toHaveLength(golden.shots[c.shots].length);
+    for (const c of fixtures) expect(golden.shots[c.shots].length).toBeGreaterThanOrEqual(1000);
+    const onBuiltin = builtin.reduce((n, c) => n + golden.shots[c.shots].length, 0);
+    expect(onBuiltin).toBeGreaterThanOrEqual(1000);
   });
 
   test.each(golden.cases.map((c) => [c.name, c]))(
