@@ -1,9 +1,10 @@
 import js from '@eslint/js';
 import globals from 'globals';
 import prettier from 'eslint-config-prettier';
+import { builtinModules } from 'node:module';
 
 /** Node built-ins that shared/ must not import: it runs unchanged in the browser. */
-const nodeBuiltins = ['node:*', 'fs', 'path', 'os', 'crypto', 'url', 'http', 'util', 'events'];
+const nodeBuiltins = ['node:*', ...builtinModules];
 
 export default [
   {

@@ -13,7 +13,9 @@ set -eu
 
 cd "$(dirname "$0")/.."
 
-PACKAGES="chromium xvfb xauth fonts-liberation libxi-dev libglu1-mesa-dev libglew-dev pkg-config"
+# chromium: the browser suite. xvfb, xauth: an X server for headless-gl. fonts-liberation:
+# text in screenshots and on the flag. The rest builds headless-gl (node-gyp compiles ANGLE).
+PACKAGES="chromium xvfb xauth fonts-liberation libxi-dev libglu1-mesa-dev libglew-dev pkg-config python3 make g++"
 
 missing=""
 for pkg in $PACKAGES; do
