@@ -11,9 +11,9 @@
  *   { ok, name, viewBox, ball, cup, walls, zones, par, errors, warnings }
  * with coordinates in root user units after all transforms (docs/levels.md).
  */
-import { readFileSync, realpathSync } from 'node:fs';
+import { closeSync, fstatSync, openSync, readSync, realpathSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { loadLevel } from '../shared/level/index.js';
+import { LIMITS, loadLevel } from '../shared/level/index.js';
 import { parseXml } from '../shared/level/xml-xmldom.js';
 
 const USAGE = `Usage: node tools/level-check.js FILE.svg [--json]
@@ -105,6 +105,35 @@ export function report(level, file) {
 }
 
 /**
+ * The first `maxBytes + 1` bytes of a file at most, and its size: enough to tell that a file is
+ * over the limit without reading the rest. Works the same on regular files, pipes and devices
+ * (`/dev/zero` never ends; a pipe has no size), where reading the whole file could exhaust
+ * memory. `totalBytes` is the file's size when the file is larger than what was read: the size
+ * on disk for a regular file, Infinity when it is unknown.
+ * @param {string} file
+ * @param {number} maxBytes
+ * @returns {{ bytes: Buffer, totalBytes: number }}
+ */
+export function readAtMost(file, maxBytes) {
+  const fd = openSync(file, 'r');
+  try {
+    const stat = fstatSync(fd);
+    const buffer = Buffer.allocUnsafe(maxBytes + 1);
+    let length = 0;
+    while (length < buffer.length) {
+      const n = readSync(fd, buffer, length, buffer.length - length, null);
+      if (n === 0) break;
+      length += n;
+    }
+    const more = length > maxBytes;
+    const totalBytes = !more ? length : stat.isFile() ? Math.max(stat.size, length) : Infinity;
+    return { bytes: buffer.subarray(0, length), totalBytes };
+  } finally {
+    closeSync(fd);
+  }
+}
+
+/**
  * @param {string[]} argv
  * @param {{ stdout: (s: string) => void, stderr: (s: string) => void }} io
  * @returns {number} exit code
@@ -119,14 +148,18 @@ export function main(argv, io) {
     io.stderr(`level-check: ${args.usage}\n\n${USAGE}`);
     return 2;
   }
-  let bytes;
+  let read;
   try {
-    bytes = readFileSync(args.file);
+    read = readAtMost(args.file, LIMITS.maxBytes);
   } catch (err) {
     io.stderr(`level-check: cannot read ${printable(args.file)}: ${printable(err.message)}\n`);
     return 2;
   }
-  const level = loadLevel(bytes, { parseXml, fileName: args.file });
+  const level = loadLevel(read.bytes, {
+    parseXml,
+    fileName: args.file,
+    totalBytes: read.totalBytes,
+  });
   if (args.json) {
     const out = Object.fromEntries(JSON_KEYS.map((key) => [key, level[key]]));
     io.stdout(`${JSON.stringify(out)}\n`);

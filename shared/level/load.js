@@ -62,7 +62,10 @@ function nearMiss(a, b) {
 /**
  * @param {unknown} input  the SVG file: a string, or bytes (Buffer, Uint8Array)
  * @param {{ parseXml: (text: string) => Document, fileName?: string,
- *   limits?: Partial<typeof import('./limits.js').LIMITS> }} options
+ *   limits?: Partial<typeof import('./limits.js').LIMITS>, totalBytes?: number }} options
+ *   totalBytes: the whole file's size in bytes when `input` holds only its beginning (a reader
+ *   that stops after limits.maxBytes + 1 bytes, as tools/level-check.js does); Infinity when it
+ *   is unknown (a pipe, a device)
  * @returns {Level}
  */
 export function loadLevel(input, options) {
@@ -70,6 +73,10 @@ export function loadLevel(input, options) {
     throw new TypeError(
       'loadLevel needs options.parseXml (shared/level/xml-xmldom.js or xml-dom.js)',
     );
+  }
+  const { totalBytes } = options;
+  if (totalBytes !== undefined && !(typeof totalBytes === 'number' && totalBytes >= 0)) {
+    throw new TypeError('loadLevel: options.totalBytes must be a size in bytes, or Infinity');
   }
   const limits = resolveLimits(options.limits);
   const state = {
@@ -85,7 +92,7 @@ export function loadLevel(input, options) {
     warnings: /** @type {Problem[]} */ ([]),
   };
   try {
-    run(input, options.parseXml, limits, state);
+    run(input, options.parseXml, limits, state, totalBytes);
   } catch (err) {
     // A bug, not bad input: still an answer, never a crash of the caller.
     state.errors.push(
@@ -138,10 +145,11 @@ export function loadLevel(input, options) {
  * @param {(text: string) => Document} parseXml
  * @param {typeof import('./limits.js').LIMITS} limits
  * @param {any} state
+ * @param {number | undefined} totalBytes
  */
-function run(input, parseXml, limits, state) {
+function run(input, parseXml, limits, state, totalBytes) {
   const { errors, warnings } = state;
-  const raw = checkRaw(input, limits);
+  const raw = checkRaw(input, limits, totalBytes);
   if ('problem' in raw) {
     errors.push(raw.problem);
     return;

@@ -70,16 +70,26 @@ function utf8Length(text) {
  */
 function tooLarge(bytes, max) {
   const kb = (n) => `${Math.ceil(n / 1024)} KB`;
-  return problem('FILE_TOO_LARGE', `The file is ${kb(bytes)}; the limit is ${kb(max)}.`);
+  return problem(
+    'FILE_TOO_LARGE',
+    Number.isFinite(bytes)
+      ? `The file is ${kb(bytes)}; the limit is ${kb(max)}.`
+      : `The file is larger than the limit of ${kb(max)} (it was read no further).`,
+  );
 }
 
 /**
  * Decodes the input to text with the checks that need the bytes.
  * @param {unknown} input  string, or bytes (Uint8Array, which includes Node's Buffer)
  * @param {{ maxBytes: number }} limits
+ * @param {number} [totalBytes]  the whole file's size when `input` is only its beginning
+ *   (a reader that stops after maxBytes + 1 bytes); Infinity when unknown (a pipe, a device)
  * @returns {{ text: string } | { problem: Problem }}
  */
-export function decodeInput(input, limits) {
+export function decodeInput(input, limits, totalBytes) {
+  if (totalBytes !== undefined && totalBytes > limits.maxBytes) {
+    return { problem: tooLarge(totalBytes, limits.maxBytes) };
+  }
   if (typeof input === 'string') {
     // A string longer than the limit in UTF-16 units is longer in UTF-8 bytes too.
     if (input.length > limits.maxBytes) return { problem: tooLarge(input.length, limits.maxBytes) };
@@ -261,10 +271,11 @@ const TAG_STOP = /[>"']/g;
  * Everything that happens before parsing.
  * @param {unknown} input
  * @param {{ maxBytes: number, maxDepth: number, maxElements: number }} limits
+ * @param {number} [totalBytes]  see decodeInput
  * @returns {{ text: string } | { problem: Problem }}
  */
-export function checkRaw(input, limits) {
-  const decoded = decodeInput(input, limits);
+export function checkRaw(input, limits, totalBytes) {
+  const decoded = decodeInput(input, limits, totalBytes);
   if ('problem' in decoded) return decoded;
   const found = scanText(decoded.text, limits);
   return found ? { problem: found } : decoded;

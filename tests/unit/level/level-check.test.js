@@ -1,8 +1,10 @@
-import { spawnSync } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { LIMITS } from '../../../shared/level/index.js';
+import { readAtMost } from '../../../tools/level-check.js';
 import { hole } from './svg.js';
 
 const cli = fileURLToPath(new URL('../../../tools/level-check.js', import.meta.url));
@@ -131,6 +133,66 @@ describe('node tools/level-check.js FILE.svg [--json]', () => {
     expect(r.status).toBe(2);
     expect(r.stdout).toBe('');
     expect(r.stderr).toMatch(message);
+  });
+
+  test('a device that never ends (/dev/zero) is too large after 512 KB, not read to the end', () => {
+    // Reading the whole of /dev/zero first would never finish (or run out of memory).
+    const r = run('/dev/zero', '--json');
+    expect(r.status).toBe(1);
+    const out = JSON.parse(r.stdout);
+    expect(out.ok).toBe(false);
+    expect(out.errors).toEqual([
+      expect.objectContaining({ code: 'FILE_TOO_LARGE', element: null }),
+    ]);
+    expect(out.errors[0].message).toMatch(/larger than the limit of 512 KB/);
+  });
+
+  test('a regular file over the limit: only limit + 1 bytes are read, and its size is reported', () => {
+    const big = file(
+      'big.svg',
+      hole({ layers: `<desc>${'x'.repeat(3 * LIMITS.maxBytes)}</desc>` }),
+    );
+    const read = readAtMost(big, LIMITS.maxBytes);
+    expect(read.bytes.length).toBe(LIMITS.maxBytes + 1);
+    expect(read.totalBytes).toBeGreaterThan(3 * LIMITS.maxBytes);
+    const r = run(big);
+    expect(r.status).toBe(1);
+    expect(r.stdout).toMatch(/error FILE_TOO_LARGE: The file is 15\d\d KB; the limit is 512 KB\./);
+    // A file within the limit is read whole.
+    const small = readAtMost(firstHole, LIMITS.maxBytes);
+    expect(small.totalBytes).toBe(small.bytes.length);
+    expect(small.bytes.toString('utf8')).toMatch(/<\/svg>\s*$/);
+  });
+
+  test.each([
+    ['a valid hole', () => hole(), 0, /valid: "Test hole"/],
+    [
+      '600 KB',
+      () => 'x'.repeat(600 * 1024),
+      1,
+      /FILE_TOO_LARGE: The file is larger than the limit/,
+    ],
+  ])('a named pipe holding %s is read like a file', async (_what, content, status, output) => {
+    const fifo = join(dir, `fifo-${status}`);
+    expect(spawnSync('mkfifo', [fifo]).status).toBe(0);
+    // cat writes into the pipe from its own process (it blocks until the checker opens it, and
+    // dies of SIGPIPE if the checker stops reading early).
+    const feeder = spawn('sh', ['-c', 'cat > "$1"', 'sh', fifo], {
+      stdio: ['pipe', 'ignore', 'ignore'],
+    });
+    feeder.stdin.on('error', () => {});
+    feeder.stdin.end(content());
+    const r = await new Promise((resolve) => {
+      const child = spawn(process.execPath, [cli, fifo], { stdio: ['ignore', 'pipe', 'ignore'] });
+      let stdout = '';
+      child.stdout.on('data', (d) => {
+        stdout += d;
+      });
+      child.once('exit', (code) => resolve({ status: code, stdout }));
+    });
+    feeder.kill();
+    expect(r.status).toBe(status);
+    expect(r.stdout).toMatch(output);
   });
 
   test('--help prints the usage and exits 0', () => {

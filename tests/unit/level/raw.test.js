@@ -83,6 +83,19 @@ describe('size', () => {
     const level = load('x'.repeat(600 * 1024));
     expect(level.errors[0].message).toMatch(/The file is 600 KB; the limit is 512 KB/);
   });
+
+  test('a reader that stopped after the limit passes the whole size (or Infinity) as totalBytes', () => {
+    const head = Buffer.from(hole()).subarray(0, 100);
+    const known = load(head, { totalBytes: 2048 * 1024 });
+    expect(errorCodes(known)).toEqual(['FILE_TOO_LARGE']);
+    expect(known.errors[0].message).toMatch(/The file is 2048 KB; the limit is 512 KB/);
+    const unknown = load(head, { totalBytes: Infinity });
+    expect(unknown.errors[0].message).toMatch(/larger than the limit of 512 KB/);
+    // A size within the limit changes nothing: the bytes themselves are checked.
+    expect(load(Buffer.from(hole()), { totalBytes: 5000 }).ok).toBe(true);
+    expect(() => load(head, { totalBytes: -1 })).toThrow(/totalBytes/);
+    expect(() => load(head, { totalBytes: '2 MB' })).toThrow(/totalBytes/);
+  });
 });
 
 describe('characters, declarations and processing instructions', () => {
