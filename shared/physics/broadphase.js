@@ -17,7 +17,12 @@
  * Over the same cells, free-space.js tells how far a path may go from a cell and meet
  * nothing, so that most queries are never made.
  */
-import { NEVER } from './kinematics.js';
+import * as kinematicsConstants from './kinematics.js';
+
+// Constants are bound here once as module-local constants: V8 compiles those into the
+// code, but reads an imported binding from its module cell at every use, and a step
+// uses dozens (docs/physics.md, "Speed").
+const { NEVER } = kinematicsConstants;
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.
@@ -163,12 +168,14 @@ export function cellAt(grid, x, y) {
 }
 
 /**
- * A path query, one Float64Array(QUERY_LENGTH) per world (scratch): the straight piece of
- * path p + u s, 0 <= s <= sMax (|u| = 1), that the swept solver asks about, and the slots its
- * helpers read and write. Doubles travel through it rather than through arguments and return
- * values so that no call in a step allocates, in any engine (V8 boxes a double that crosses
- * a call it does not inline).
- *   Q_PX Q_PY  start of the path     Q_UX Q_UY  unit direction     Q_SMAX  length queried
+ * A path query, one Float64Array(QUERY_LENGTH) per use (world scratch): the straight piece
+ * of path p + u s, sMin <= s <= sMax (|u| = 1), that the swept solver asks about, and the
+ * slots its helpers read and write. Doubles travel through it rather than through arguments
+ * and return values so that no call in a step allocates, in any engine (V8 boxes a double
+ * that crosses a call it does not inline).
+ *   Q_PX Q_PY  origin of the path    Q_UX Q_UY  unit direction
+ *   Q_SMIN Q_SMAX  the part of the path queried, as distances from the origin (a ray walk
+ *              and the wall query start at sMin; the other helpers take sMin = 0)
  *   Q_SPEED    speed at the start, units/s   Q_DECEL  deceleration on it, units/s^2
  *   Q_RESULT   a distance written back by the helper asked
  *   Q_LIMIT    the distance a time-of-impact test looks up to; Q_TOI its answer
@@ -186,7 +193,8 @@ export const Q_LIMIT = 8;
 export const Q_TOI = 9;
 export const Q_AT_X = 10;
 export const Q_AT_Y = 11;
-export const QUERY_LENGTH = 12;
+export const Q_SMIN = 12;
+export const QUERY_LENGTH = 13;
 
 /**
  * Ray walk state, one Float64Array(RAY_STRIDE) per walker (preallocated by the world):
@@ -202,10 +210,10 @@ export const QUERY_LENGTH = 12;
 export const RAY_STRIDE = 13;
 
 /**
- * Starts a walk along the query's path p + u s, 0 <= s <= sMax.
+ * Starts a walk along the query's path p + u s, sMin <= s <= sMax.
  * @param {Grid} grid
  * @param {Float64Array} it
- * @param {Float64Array} q  path query (Q_PX .. Q_SMAX)
+ * @param {Float64Array} q  path query (Q_PX .. Q_SMAX, Q_SMIN)
  */
 export function rayBegin(grid, it, q) {
   it[12] = 1;
@@ -217,13 +225,15 @@ export function rayBegin(grid, it, q) {
   const sMax = q[Q_SMAX];
   const x1 = grid.x0 + grid.nx * grid.h;
   const y1 = grid.y0 + grid.ny * grid.h;
-  // Clip [0, sMax] to the grid's box (slab method), with one division per axis; a start
+  // Clip [sMin, sMax] to the grid's box (slab method), with one division per axis; a start
   // inside the box needs no clipping (the walk ends when it leaves the grid).
   const invUx = ux !== 0 ? 1 / ux : 0;
   const invUy = uy !== 0 ? 1 / uy : 0;
-  let t0 = 0;
+  let t0 = q[Q_SMIN];
   let t1 = sMax;
-  if (!(px >= grid.x0 && px < x1 && py >= grid.y0 && py < y1)) {
+  const sx = px + ux * t0;
+  const sy = py + uy * t0;
+  if (!(sx >= grid.x0 && sx < x1 && sy >= grid.y0 && sy < y1)) {
     if (ux !== 0) {
       const ta = (grid.x0 - px) * invUx;
       const tb = (x1 - px) * invUx;

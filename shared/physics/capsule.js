@@ -10,9 +10,16 @@
  * nothing, and pass their doubles through the world's path query (broadphase.js) rather than
  * as arguments; tolerances come from tolerance.js.
  */
-import { Q_LIMIT, Q_PX, Q_PY, Q_TOI, Q_UX, Q_UY } from './broadphase.js';
-import { SEG_STRIDE } from './geometry.js';
-import { DIR_TOL } from './tolerance.js';
+import * as queryLayout from './broadphase.js';
+import * as geometryLayout from './geometry.js';
+import * as tolerances from './tolerance.js';
+
+// Constants are bound here once as module-local constants: V8 compiles those into the
+// code, but reads an imported binding from its module cell at every use, and a step
+// uses dozens (docs/physics.md, "Speed").
+const { Q_LIMIT, Q_PX, Q_PY, Q_TOI, Q_UX, Q_UY } = queryLayout;
+const { SEG_STRIDE } = geometryLayout;
+const { DIR_TOL } = tolerances;
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.

@@ -17,9 +17,16 @@
  */
 import { cellAt } from './broadphase.js';
 import { capNormalValid, faceTouchSide } from './capsule.js';
-import { SEG_STRIDE } from './geometry.js';
-import { X, Y } from './state.js';
-import { DIR_TOL } from './tolerance.js';
+import * as geometryLayout from './geometry.js';
+import * as stateLayout from './state.js';
+import * as tolerances from './tolerance.js';
+
+// Constants are bound here once as module-local constants: V8 compiles those into the
+// code, but reads an imported binding from its module cell at every use, and a step
+// uses dozens (docs/physics.md, "Speed").
+const { SEG_STRIDE } = geometryLayout;
+const { X, Y } = stateLayout;
+const { DIR_TOL } = tolerances;
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.

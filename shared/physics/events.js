@@ -16,24 +16,16 @@
  * - Bounds: leaving the rectangle (the centre more than tolLen outside it) ends the shot; the
  *   exit point is where the path meets the rectangle.
  */
-import {
-  buildGrid,
-  cellAt,
-  Q_AT_X,
-  Q_AT_Y,
-  Q_DECEL,
-  Q_PX,
-  Q_PY,
-  Q_RESULT,
-  Q_SMAX,
-  Q_SPEED,
-  Q_UX,
-  Q_UY,
-  rayBegin,
-  rayNext,
-} from './broadphase.js';
+import { buildGrid, cellAt, rayBegin, rayNext } from './broadphase.js';
+import * as queryLayout from './broadphase.js';
 import { freeDistances, pathIsFree } from './free-space.js';
-import { NEVER } from './kinematics.js';
+import * as kinematicsConstants from './kinematics.js';
+
+// Constants are bound here once as module-local constants: V8 compiles those into the
+// code, but reads an imported binding from its module cell at every use, and a step
+// uses dozens (docs/physics.md, "Speed").
+const { Q_AT_X, Q_AT_Y, Q_DECEL, Q_PX, Q_PY, Q_RESULT, Q_SMAX, Q_SPEED, Q_UX, Q_UY } = queryLayout;
+const { NEVER } = kinematicsConstants;
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.

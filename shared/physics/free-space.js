@@ -18,8 +18,15 @@
  * and exact within NEAR_CELLS cells of the obstacles, where it matters. Beyond the grid, where
  * its cells cannot vouch for anything, the caller may count the grid's edge as an obstacle.
  */
-import { cellAt, cellsNear, Q_PX, Q_PY, Q_SMAX } from './broadphase.js';
-import { NEVER } from './kinematics.js';
+import { cellAt, cellsNear } from './broadphase.js';
+import * as queryLayout from './broadphase.js';
+import * as kinematicsConstants from './kinematics.js';
+
+// Constants are bound here once as module-local constants: V8 compiles those into the
+// code, but reads an imported binding from its module cell at every use, and a step
+// uses dozens (docs/physics.md, "Speed").
+const { Q_AT_X, Q_AT_Y, Q_PX, Q_PY, Q_RESULT, Q_SMAX, Q_SMIN } = queryLayout;
+const { NEVER } = kinematicsConstants;
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.
@@ -136,6 +143,33 @@ function segmentDistance(ax, ay, bx, by, x, y) {
   const dx = x - ax - t * ex;
   const dy = y - ay - t * ey;
   return sqrt(dx * dx + dy * dy);
+}
+
+/**
+ * The free distance at the query's start (q[Q_PX], q[Q_PY]) into q[Q_RESULT]: a straight
+ * piece of path from there no longer than that meets nothing; -1 outside the grid, whose
+ * cells cannot vouch for anything there.
+ * @param {import('./broadphase.js').Grid} grid
+ * @param {Float64Array} free  from freeDistances over this grid
+ * @param {Float64Array} q  path query (broadphase.js)
+ */
+export function freeDistanceAt(grid, free, q) {
+  const cell = cellAt(grid, q[Q_PX], q[Q_PY]);
+  q[Q_RESULT] = -1;
+  if (cell >= 0) q[Q_RESULT] = free[cell];
+}
+
+/**
+ * Whether a straight piece of path of length q[Q_SMAX] - q[Q_SMIN] from the point (q[Q_AT_X],
+ * q[Q_AT_Y]) lies in free space: the point is in a cell of the grid whose free distance is
+ * at least that long. False outside the grid.
+ * @param {import('./broadphase.js').Grid} grid
+ * @param {Float64Array} free  from freeDistances over this grid
+ * @param {Float64Array} q  path query (broadphase.js)
+ */
+export function pointIsFree(grid, free, q) {
+  const cell = cellAt(grid, q[Q_AT_X], q[Q_AT_Y]);
+  return cell >= 0 && q[Q_SMAX] - q[Q_SMIN] <= free[cell];
 }
 
 /**

@@ -10,7 +10,7 @@
  * and resolve contacts, and the swept solver's results do not depend on dt.
  */
 
-import { REL_TOL } from './tolerance.js';
+import * as tolerances from './tolerance.js';
 
 /**
  * A distance or time that is never reached ("no such event on this path"). It is the global
@@ -18,6 +18,11 @@ import { REL_TOL } from './tolerance.js';
  * runner's, where it would dominate a step.
  */
 export const NEVER = Infinity;
+
+// Constants are bound here once as module-local constants: V8 compiles those into the
+// code, but reads an imported binding from its module cell at every use, and a step
+// uses dozens (docs/physics.md, "Speed").
+const { REL_TOL } = tolerances;
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.

@@ -10,6 +10,13 @@
  * handles it, and starts the next piece with the time left in the step. Nothing is rounded to
  * the step, so the results do not depend on dt beyond floating-point rounding.
  *
+ * Between events the ball moves along one line from its anchor (state.js), and what is found
+ * out about that line is kept until it changes (newLine): how far it runs through free space
+ * (FREE_TO) and where it first meets a wall (WALL_CLEAR, WALL_HIT, wallsAhead). Walls are
+ * tested from the anchor, so a contact's distance along the line is the same whichever step
+ * asks; a step that lies in known territory needs no query at all, and a line of flight costs
+ * about one wall query however many steps it takes.
+ *
  * Bounded work: a step resolves at most MAX_ELASTIC_CONTACTS contacts with the world's
  * restitution; later contacts in the same step are perfectly inelastic (k = 0), which ends
  * the endless bouncing of a perfectly elastic ball in a slot barely wider than itself, or
@@ -20,9 +27,23 @@
  */
 import { capNormalValid, capToi, faceToi, slidesAlongIncidentFace } from './capsule.js';
 import { gatherTouching, nextStamp, resolveImpact } from './contact.js';
-import { SEG_STRIDE } from './geometry.js';
-import { distanceIn, NEVER, stopsWithin, timeToCover } from './kinematics.js';
-import {
+import * as geometryLayout from './geometry.js';
+import { distanceIn, stopsWithin, timeToCover } from './kinematics.js';
+import * as kinematicsConstants from './kinematics.js';
+import { rayBegin, rayNext } from './broadphase.js';
+import { freeDistanceAt, pointIsFree } from './free-space.js';
+import * as queryLayout from './broadphase.js';
+import { boundsExitDistance, cupDistance, insideCup, zoneAt, zoneCrossings } from './events.js';
+import * as eventCodes from './events.js';
+import { anchor, recordContact } from './state.js';
+import * as stateLayout from './state.js';
+
+// Constants are bound here once as module-local constants: V8 compiles those into the
+// code, but reads an imported binding from its module cell at every use, and a step
+// uses dozens (docs/physics.md, "Speed").
+const { SEG_STRIDE } = geometryLayout;
+const { NEVER } = kinematicsConstants;
+const {
   Q_AT_X,
   Q_AT_Y,
   Q_DECEL,
@@ -35,44 +56,35 @@ import {
   Q_TOI,
   Q_UX,
   Q_UY,
-  rayBegin,
-  rayNext,
-} from './broadphase.js';
-import { pathIsFree } from './free-space.js';
-import {
-  boundsExitDistance,
-  cupDistance,
-  insideCup,
-  ZONE_SAND,
-  ZONE_WATER,
-  zoneAt,
-  zoneCrossings,
-} from './events.js';
-import {
-  anchor,
-  T_NOW,
+  Q_SMIN,
+} = queryLayout;
+const { ZONE_SAND, ZONE_WATER } = eventCodes;
+const {
   AA,
-  DT,
   AS,
   AT,
   AX,
   AY,
+  DT,
   EVENT_T,
   HOLED,
   IN_WATER,
   LIMITED,
   MOVING,
   OUT_OF_BOUNDS,
-  recordContact,
   RESTING,
   SPEED,
+  T_NOW,
   UX,
   UY,
   X,
   Y,
   ZONE,
   ZONE_STALE,
-} from './state.js';
+  FREE_TO,
+  WALL_CLEAR,
+  WALL_HIT,
+} = stateLayout;
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.
@@ -92,13 +104,15 @@ const WALL = 4;
 const CUP = 5;
 
 /**
- * Nearest wall contact along the query's path p + u s, 0 <= s <= sMax (broadphase.js), over
- * the cells the path crosses. Ties go to the lower feature id (faces before vertex circles),
+ * Nearest wall contact along the wall query's path (scratch.wallQuery, broadphase.js): the
+ * ray p + u s from the origin p, over the part sMin <= s <= sMax, through the cells that part
+ * crosses. Every feature is tested from the origin, so a feature's distance does not depend on
+ * which part is asked about. Ties go to the lower feature id (faces before vertex circles),
  * so the result does not depend on the order cells are visited. Writes the distance to the
- * contact (Infinity if none) into q[Q_RESULT] and the feature and its contact normal into the
- * world's scratch (hitFeature, hitNormal).
+ * contact from the origin (Infinity if none) into q[Q_RESULT] and the feature and its contact
+ * normal into the world's scratch (hitFeature, hitNormal).
  *
- * A path in free space (free-space.js) meets nothing. A short path (its bounding box at most
+ * A part in free space (free-space.js) meets nothing. A short part (its bounding box at most
  * SHORT_CELLS cells across) has the cells of its box tested, which is cheaper than walking
  * them; a longer one is walked in order (the DDA), stopping after the cell in which a contact
  * is found.
@@ -107,22 +121,29 @@ const CUP = 5;
 export function nearestWallHit(w) {
   const sc = w.scratch;
   const grid = w.wallGrid;
-  const q = sc.query;
+  const q = sc.wallQuery;
   // The best contact so far lives in q[Q_RESULT], hitFeature and hitNormal rather than in
   // locals: doubles carried around a loop across calls would be boxed.
   q[Q_RESULT] = NEVER;
   sc.hitFeature = -1;
-  if (pathIsFree(w.freeGrid, w.wallFree, q)) return;
+  const bx = q[Q_PX] + q[Q_UX] * q[Q_SMIN];
+  const by = q[Q_PY] + q[Q_UY] * q[Q_SMIN];
+  q[Q_AT_X] = bx;
+  q[Q_AT_Y] = by;
+  if (pointIsFree(w.freeGrid, w.wallFree, q)) return;
   const stamp = nextStamp(w);
   const ex = q[Q_PX] + q[Q_UX] * q[Q_SMAX];
   const ey = q[Q_PY] + q[Q_UY] * q[Q_SMAX];
-  const ix0 = max(0, floor((min(q[Q_PX], ex) - grid.x0) * grid.invH));
-  const ix1 = min(grid.nx - 1, floor((max(q[Q_PX], ex) - grid.x0) * grid.invH));
-  const iy0 = max(0, floor((min(q[Q_PY], ey) - grid.y0) * grid.invH));
-  const iy1 = min(grid.ny - 1, floor((max(q[Q_PY], ey) - grid.y0) * grid.invH));
+  const ix0 = max(0, floor((min(bx, ex) - grid.x0) * grid.invH));
+  const ix1 = min(grid.nx - 1, floor((max(bx, ex) - grid.x0) * grid.invH));
+  const iy0 = max(0, floor((min(by, ey) - grid.y0) * grid.invH));
+  const iy1 = min(grid.ny - 1, floor((max(by, ey) - grid.y0) * grid.invH));
   if (ix1 - ix0 < SHORT_CELLS && iy1 - iy0 < SHORT_CELLS) {
     for (let iy = iy0; iy <= iy1; iy++) {
-      for (let ix = ix0; ix <= ix1; ix++) wallCell(w, iy * grid.nx + ix, stamp);
+      for (let ix = ix0; ix <= ix1; ix++) {
+        const cell = iy * grid.nx + ix;
+        if (grid.cellStart[cell] !== grid.cellStart[cell + 1]) wallCell(w, cell, stamp);
+      }
     }
     return;
   }
@@ -131,16 +152,16 @@ export function nearestWallHit(w) {
   let cell;
   while ((cell = rayNext(grid, it)) >= 0) {
     if (it[10] > q[Q_RESULT]) break;
-    wallCell(w, cell, stamp);
+    if (grid.cellStart[cell] !== grid.cellStart[cell + 1]) wallCell(w, cell, stamp);
     if (it[11] >= q[Q_RESULT]) break;
   }
 }
 
-/** Paths whose bounding box spans fewer cells than this per axis test the box's cells. */
-const SHORT_CELLS = 3;
+/** Parts whose bounding box spans fewer cells than this per axis test the box's cells. */
+const SHORT_CELLS = 2;
 
 /**
- * Tests the walls of one cell against the query's path, keeping the best contact (see
+ * Tests the walls of one cell against the wall query's path, keeping the best contact (see
  * nearestWallHit); walls and vertices already tested in this query (stamp) are skipped.
  * @param {import('./world.js').World} w
  * @param {number} cell
@@ -148,31 +169,42 @@ const SHORT_CELLS = 3;
  */
 function wallCell(w, cell, stamp) {
   const sc = w.scratch;
-  const q = sc.query;
+  const q = sc.wallQuery;
   const grid = w.wallGrid;
+  const items = grid.cellItems;
   const hitNormal = sc.hitNormal;
   const capNormal = sc.capNormal;
   const { seg, segVert, vertXY, vertCap, segCount } = w.walls;
   const r = w.radius;
   const segStamp = sc.segStamp;
   const vertStamp = sc.vertStamp;
+  // The path, read once (the loop writes into q, which would force these to be read again).
+  const px = q[Q_PX];
+  const py = q[Q_PY];
+  const ux = q[Q_UX];
+  const uy = q[Q_UY];
+  const sMin = q[Q_SMIN];
+  const sMax = q[Q_SMAX];
   for (let k = grid.cellStart[cell], end = grid.cellStart[cell + 1]; k < end; k++) {
-    const i = grid.cellItems[k];
+    const i = items[k];
     if (segStamp[i] === stamp) continue;
     segStamp[i] = stamp;
-    q[Q_LIMIT] = min(q[Q_RESULT], q[Q_SMAX]);
-    // A path that stays more than r from the segment's line on one side, from its start to
-    // the query's limit, meets neither its face nor its vertex circles (both lie within r of
-    // the line): the common case, settled with two dot products.
+    // A path that stays more than r from the segment's line on one side, over the part
+    // queried up to the query's limit, meets neither its face nor its vertex circles (both
+    // lie within r of the line): the common case, settled with two dot products.
     const o = i * SEG_STRIDE;
-    const d0 = seg[o + 4] * q[Q_PX] + seg[o + 5] * q[Q_PY] + seg[o + 6];
-    const d1 = d0 + (seg[o + 4] * q[Q_UX] + seg[o + 5] * q[Q_UY]) * q[Q_LIMIT];
+    const dp = seg[o + 4] * px + seg[o + 5] * py + seg[o + 6];
+    const du = seg[o + 4] * ux + seg[o + 5] * uy;
+    const limit = min(q[Q_RESULT], sMax);
+    const d0 = dp + du * sMin;
+    const d1 = dp + du * limit;
     if ((d0 > r && d1 > r) || (d0 < -r && d1 < -r)) continue;
+    q[Q_LIMIT] = limit;
     if (
       faceToi(w, i, q) &&
       (q[Q_TOI] < q[Q_RESULT] || (q[Q_TOI] === q[Q_RESULT] && i < sc.hitFeature))
     ) {
-      const side = d0 >= 0 ? 1 : -1;
+      const side = dp >= 0 ? 1 : -1;
       q[Q_RESULT] = q[Q_TOI];
       sc.hitFeature = i;
       hitNormal[0] = side * seg[o + 4];
@@ -183,7 +215,7 @@ function wallCell(w, cell, stamp) {
       if (vertStamp[v] === stamp) continue;
       vertStamp[v] = stamp;
       if (vertCap[v] === 0) continue;
-      q[Q_LIMIT] = min(q[Q_RESULT], q[Q_SMAX]);
+      q[Q_LIMIT] = min(q[Q_RESULT], sMax);
       if (!capToi(w, v, q)) continue;
       const feature = segCount + v;
       if (
@@ -194,11 +226,11 @@ function wallCell(w, cell, stamp) {
       }
       if (slidesAlongIncidentFace(w, v, q)) continue;
       // Normal at the contact point: from the vertex to the centre at that moment.
-      const mx = q[Q_PX] + q[Q_UX] * q[Q_TOI] - vertXY[2 * v];
-      const my = q[Q_PY] + q[Q_UY] * q[Q_TOI] - vertXY[2 * v + 1];
+      const mx = px + ux * q[Q_TOI] - vertXY[2 * v];
+      const my = py + uy * q[Q_TOI] - vertXY[2 * v + 1];
       const m = sqrt(mx * mx + my * my);
-      capNormal[0] = m > 0 ? mx / m : -q[Q_UX];
-      capNormal[1] = m > 0 ? my / m : -q[Q_UY];
+      capNormal[0] = m > 0 ? mx / m : -ux;
+      capNormal[1] = m > 0 ? my / m : -uy;
       if (!capNormalValid(w, v, capNormal, 0)) continue;
       q[Q_RESULT] = q[Q_TOI];
       sc.hitFeature = feature;
@@ -207,6 +239,51 @@ function wallCell(w, cell, stamp) {
     }
   }
 }
+
+/**
+ * Makes the current position the anchor of a new line of flight (state.js), which nothing is
+ * yet known about.
+ * @param {Float64Array} st
+ */
+function newLine(st) {
+  anchor(st);
+  st[FREE_TO] = -1;
+  st[WALL_CLEAR] = 0;
+  st[WALL_HIT] = NEVER;
+}
+
+/**
+ * The first wall contact along the current line of flight (from the anchor, along u), made
+ * known at least as far as the distance asked for in scratch.wallQuery[Q_SMAX] (from the
+ * anchor, the ball being at wallQuery[Q_SMIN]): afterwards st[WALL_HIT] is the contact's
+ * distance from the anchor if it lies within st[WALL_CLEAR], which reaches at least that far,
+ * else Infinity. So walls are queried once per line rather than once per step: the part
+ * already known is never asked about again, and a query looks LOOKAHEAD_CELLS cells further
+ * than asked (but not past the stop), so that the next steps along a wall find it known.
+ * @param {import('./world.js').World} w
+ * @param {Float64Array} st
+ */
+function wallsAhead(w, st) {
+  const wq = w.scratch.wallQuery;
+  wq[Q_PX] = st[AX];
+  wq[Q_PY] = st[AY];
+  wq[Q_UX] = st[UX];
+  wq[Q_UY] = st[UY];
+  wq[Q_SMIN] = max(wq[Q_SMIN], st[WALL_CLEAR]);
+  const asked = wq[Q_SMAX];
+  wq[Q_SMAX] = asked + LOOKAHEAD_CELLS * w.wallGrid.h;
+  if (st[AA] > 0) wq[Q_SMAX] = max(asked, min(wq[Q_SMAX], (0.5 * st[AS] * st[AS]) / st[AA]));
+  nearestWallHit(w);
+  if (wq[Q_RESULT] <= wq[Q_SMAX]) {
+    st[WALL_HIT] = wq[Q_RESULT];
+    st[WALL_CLEAR] = wq[Q_RESULT];
+  } else {
+    st[WALL_CLEAR] = wq[Q_SMAX];
+  }
+}
+
+/** Cells a wall query looks beyond the end of the piece that needs it (wallsAhead). */
+const LOOKAHEAD_CELLS = 8;
 
 /**
  * Advances the ball by step number `tick`, from tick dt to (tick + 1) dt (shot time), with
@@ -237,7 +314,6 @@ export function stepSwept(w, st, tick) {
     }
     const ux = st[UX];
     const uy = st[UY];
-    const tau = tEndS - t;
     q[Q_PX] = px;
     q[Q_PY] = py;
     q[Q_UX] = ux;
@@ -245,12 +321,11 @@ export function stepSwept(w, st, tick) {
 
     // Zones, when the membership may have changed: decide it for this piece, and find the next
     // crossing within the distance the ball can cover in the time left (at the smallest
-    // deceleration any zone gives).
-    // The next zone crossing lives in zoneOut[0] (events.js), not in a local that would start
-    // as NEVER: such a double is boxed by the engine.
-    sc.zoneOut[0] = NEVER;
+    // deceleration any zone gives). The next zone crossing lives in zoneOut[0] (events.js), not
+    // in a local that would start as NEVER: such a double is boxed by the engine.
     let zonesQueried = false;
     if (zg !== null && st[ZONE_STALE] !== 0) {
+      const tau = tEndS - t;
       const aMin = w.rollDecelPerS2 * min(1, w.sandDecelMultiplier);
       const reach = stopsWithin(s0, aMin, tau) ? (0.5 * s0 * s0) / aMin : distanceIn(s0, aMin, tau);
       q[Q_SMAX] = reach;
@@ -272,7 +347,7 @@ export function stepSwept(w, st, tick) {
     const a = w.rollDecelPerS2 * (st[ZONE] === ZONE_SAND ? w.sandDecelMultiplier : 1);
     if (a !== st[AA]) {
       st[AA] = a;
-      anchor(st);
+      newLine(st);
     }
     // Free flight is measured from the anchor (state.js): sigma0 covered so far.
     const tA = st[AT];
@@ -293,20 +368,28 @@ export function stepSwept(w, st, tick) {
     }
     s = sEnd - sigma0;
     if (s < 0) s = 0;
-    q[Q_SMAX] = s;
-    // The whole piece in free space (no wall, zone edge, cup or bound near it): no event.
-    if (w.eventFree === null || !pathIsFree(w.freeGrid, w.eventFree, q)) {
-      if (zg !== null && !zonesQueried) {
-        zoneCrossings(zg, sc.ray, sc.edgeStamp, nextStamp(w), w, q, sc.zoneOut);
-        if (sc.zoneOut[1] !== 0) {
-          // The piece starts on a zone edge: decide the membership first (above).
-          st[ZONE_STALE] = 1;
-          continue;
+    // The whole piece in free space (no wall, zone edge, cup or bound near it): no event. A
+    // start in a cell of free distance F leaves the line free as far as F from there, which
+    // st[FREE_TO] remembers for the next steps along the same line.
+    if (sEnd > st[FREE_TO] && w.eventFree !== null) {
+      freeDistanceAt(w.freeGrid, w.eventFree, q);
+      st[FREE_TO] = sigma0 + q[Q_RESULT];
+    }
+    if (sEnd > st[FREE_TO]) {
+      q[Q_SMAX] = s;
+      if (zg !== null) {
+        if (!zonesQueried) {
+          zoneCrossings(zg, sc.ray, sc.edgeStamp, nextStamp(w), w, q, sc.zoneOut);
+          if (sc.zoneOut[1] !== 0) {
+            // The piece starts on a zone edge: decide the membership first (above).
+            st[ZONE_STALE] = 1;
+            continue;
+          }
         }
-      }
-      if (sc.zoneOut[0] < s) {
-        s = sc.zoneOut[0];
-        end = ZONE_CROSSING;
+        if (sc.zoneOut[0] < s) {
+          s = sc.zoneOut[0];
+          end = ZONE_CROSSING;
+        }
       }
       if (w.bounds !== null) {
         boundsExitDistance(w.bounds, q);
@@ -316,10 +399,15 @@ export function stepSwept(w, st, tick) {
           end = LEAVE_BOUNDS;
         }
       }
-      q[Q_SMAX] = s;
-      nearestWallHit(w);
-      if (q[Q_RESULT] < s) {
-        s = q[Q_RESULT];
+      // Walls: the first contact along the line (wallsAhead), known as far as this piece.
+      if (st[WALL_HIT] === NEVER && st[WALL_CLEAR] < sigma0 + s) {
+        const wq = sc.wallQuery;
+        wq[Q_SMIN] = sigma0;
+        wq[Q_SMAX] = sigma0 + s;
+        wallsAhead(w, st);
+      }
+      if (st[WALL_HIT] - sigma0 < s) {
+        s = max(0, st[WALL_HIT] - sigma0);
         end = WALL;
       }
       if (w.cup !== null) {
@@ -343,7 +431,8 @@ export function stepSwept(w, st, tick) {
       tEvent = min(tEndS, tA + sA / a);
       sTotal = sEnd;
     } else {
-      sTotal = sigma0 + s;
+      // A wall contact is known by its distance from the anchor (wallsAhead).
+      sTotal = end === WALL ? max(sigma0, st[WALL_HIT]) : sigma0 + s;
       tEvent = min(tEndS, tA + timeToCover(sA, a, sTotal));
     }
     st[T_NOW] = tEvent;
@@ -379,7 +468,7 @@ export function stepSwept(w, st, tick) {
         st[UX] = io[0];
         st[UY] = io[1];
         st[SPEED] *= io[2];
-        anchor(st);
+        newLine(st);
         recordContact(w, st);
         contacts++;
         // The direction changed: a zone edge under the contact point must be re-decided.
@@ -392,6 +481,6 @@ export function stepSwept(w, st, tick) {
   // starts again from here at the end of the step.
   st[LIMITED]++;
   st[T_NOW] = tEndS;
-  anchor(st);
+  newLine(st);
   return MOVING;
 }

@@ -20,6 +20,11 @@
  *               event (a contact, a zone change, the start). Free flight is evaluated from
  *               the anchor, p(t) = A + u s(t - AT) and v(t) = AS - AA (t - AT), in one
  *               rounding, so positions do not accumulate a rounding error per step.
+ *   FREE_TO, WALL_CLEAR, WALL_HIT   swept solver only: what is known about the line of flight
+ *               from the anchor, as distances from it (solver-swept.js). Nothing at all is met
+ *               before FREE_TO (free space; -1: nothing known); no wall before WALL_CLEAR;
+ *               WALL_HIT is the distance of the first wall contact if that is known (then
+ *               WALL_HIT = WALL_CLEAR), else Infinity.
  */
 export const X = 0;
 export const Y = 1;
@@ -37,7 +42,10 @@ export const AT = 12;
 export const AA = 13;
 export const DT = 14;
 export const T_NOW = 15;
-export const STATE_LENGTH = 16;
+export const FREE_TO = 16;
+export const WALL_CLEAR = 17;
+export const WALL_HIT = 18;
+export const STATE_LENGTH = 19;
 
 /**
  * Makes the current position, speed and time (st[T_NOW]) the new anchor; the caller sets the

@@ -19,7 +19,8 @@ const FREE_CELLS_PER_DIAMETER = 2;
 /**
  * @typedef {{
  *   stamp: number, segStamp: Uint32Array, vertStamp: Uint32Array, edgeStamp: Uint32Array,
- *   ray: Float64Array, query: Float64Array, zoneOut: Float64Array, hitFeature: number,
+ *   ray: Float64Array, query: Float64Array, wallQuery: Float64Array, zoneOut: Float64Array,
+ *   hitFeature: number,
  *   hitNormal: Float64Array, capNormal: Float64Array,
  *   normals: Float64Array, impact: Float64Array, lines: Float64Array,
  *   contacts: Float64Array, contactCount: number, state: Float64Array }} Scratch
@@ -99,7 +100,9 @@ export function createWorld(definition) {
     vertStamp: new Uint32Array(walls.vertCount),
     edgeStamp: new Uint32Array(zoneGeometry ? zoneGeometry.edge.length / 4 : 0),
     ray: new Float64Array(RAY_STRIDE),
+    // The solver's piece of path (its Q_SMIN is never set: 0) and the wall query along a line.
     query: new Float64Array(QUERY_LENGTH),
+    wallQuery: new Float64Array(QUERY_LENGTH),
     zoneOut: new Float64Array(2),
     hitFeature: -1,
     hitNormal: new Float64Array(2),

@@ -90,3 +90,27 @@ describe('a 10,004-segment field', () => {
     }
   });
 });
+
+describe('the step does not change the swept solution', () => {
+  // Contacts are found along the line of flight from its anchor (solver-swept.js), so with
+  // walls alone a shot is the same to the last bit at every dt: the same contacts at the same
+  // times and places, the same resting point and time. (Zone and cup events are found from
+  // the start of each piece of path, so there they agree to rounding: the reference test.)
+  const fields = [
+    ...COURSES.map((name) => [name, loadScene(name)]),
+    ['pillar field', pillarField(12)],
+  ];
+  test.each(fields)('%s, walls only: bit-identical at every dt', (_name, scene) => {
+    const world = createWorld(worldDefinition(scene, { zones: [], cup: null, bounds: null }));
+    const shots = randomShots(scene, 10, 4321, 1500);
+    for (const [x, y, vx, vy] of shots) {
+      const run = (dtS) => {
+        const r = simulateShot(world, { x, y, vx, vy }, { dtS, maxTimeS: 8 });
+        return { x: r.x, y: r.y, outcome: r.outcome, restTime: r.restTime, contacts: r.contacts };
+      };
+      const coarse = run(DTS[0]);
+      expect(coarse.contacts.length).toBeGreaterThan(0);
+      for (const dtS of DTS.slice(1)) expect(run(dtS)).toEqual(coarse);
+    }
+  });
+});
