@@ -6,6 +6,7 @@
  * docs/hosting.md lists every variable.
  */
 import { resolve } from 'node:path';
+import { availableParallelism } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { LIMITS } from '../shared/protocol.js';
 
@@ -39,6 +40,12 @@ const repoRoot = fileURLToPath(new URL('../', import.meta.url));
  * @property {number} uploadMaxBytes     Largest level upload.
  * @property {number} uploadsPerIpPerHour  Uploads per address per hour (0 = no limit).
  * @property {number} maxStoredLevels    Uploads kept at most; further uploads get 507.
+ * @property {number} levelWorkers       Worker threads that check levels (1 to 64).
+ * @property {number} levelQueueMax      Level checks waiting for a worker; more get 503.
+ * @property {number} levelJobTimeoutMs  Longest one level check may run (422 above).
+ * @property {number} levelWorkerMemoryMb  Heap limit of each level worker (422 above).
+ * @property {number} wsSyncBurst        `sync` messages one connection may send at once.
+ * @property {number} wsSyncIntervalMs   Then one `sync` per this long (0 = no limit).
  * @property {boolean} metricsEnabled    Whether GET /metrics answers.
  */
 
@@ -108,6 +115,11 @@ function origin(env, name) {
   return url.origin;
 }
 
+/** One core stays with the event loop; a few workers are plenty for uploads. */
+function defaultLevelWorkers() {
+  return Math.max(1, Math.min(4, availableParallelism() - 1));
+}
+
 /**
  * Builds the configuration from an environment (normally `process.env`).
  * @param {Record<string, string | undefined>} env
@@ -154,6 +166,12 @@ export function loadConfig(env, { cwd = process.cwd() } = {}) {
     uploadMaxBytes: integer(env, 'UPLOAD_MAX_BYTES', 512 * 1024, 1024, 16 * 1024 * 1024),
     uploadsPerIpPerHour: integer(env, 'UPLOADS_PER_IP_PER_HOUR', 30, 0, 1000000),
     maxStoredLevels: integer(env, 'MAX_STORED_LEVELS', 10000, 1, 10000000),
+    levelWorkers: integer(env, 'LEVEL_WORKERS', defaultLevelWorkers(), 1, 64),
+    levelQueueMax: integer(env, 'LEVEL_QUEUE_MAX', 16, 0, 10000),
+    levelJobTimeoutMs: integer(env, 'LEVEL_JOB_TIMEOUT_MS', 10000, 1, 600000),
+    levelWorkerMemoryMb: integer(env, 'LEVEL_WORKER_MEMORY_MB', 512, 64, 16384),
+    wsSyncBurst: integer(env, 'WS_SYNC_BURST', LIMITS.syncBurst, 1, 1000),
+    wsSyncIntervalMs: integer(env, 'WS_SYNC_INTERVAL_MS', LIMITS.syncIntervalMs, 0, 3600000),
     metricsEnabled: boolean(env, 'METRICS_ENABLED', true),
   });
 }

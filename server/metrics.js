@@ -115,7 +115,8 @@ export class Metrics {
 /**
  * The server's metrics, wired to the registry and the socket server when they exist.
  * @param {{ stats: () => { rooms: number, players: number, connected: number, spectators: number },
- *   connections: () => number }} sources
+ *   connections: () => number,
+ *   levelJobs?: () => { workers: number, running: number, queued: number } }} sources
  */
 export function createServerMetrics(sources) {
   const m = new Metrics();
@@ -154,6 +155,19 @@ export function createServerMetrics(sources) {
     'reason',
   );
   const uploads = m.counter('flagstick_level_uploads_total', 'Level uploads, by result.', 'result');
+  const jobs = sources.levelJobs ?? (() => ({ workers: 0, running: 0, queued: 0 }));
+  m.gauge('flagstick_level_workers', 'Level worker threads alive.', () => jobs().workers);
+  m.gauge(
+    'flagstick_level_jobs_running',
+    'Level checks running on a worker now.',
+    () => jobs().running,
+  );
+  m.gauge('flagstick_level_jobs_queued', 'Level checks waiting for a worker.', () => jobs().queued);
+  const jobResults = m.counter(
+    'flagstick_level_jobs_total',
+    'Level checks finished, by result (ok, timeout, memory, busy, failed, crashed, closed).',
+    'result',
+  );
   m.gauge(
     'process_resident_memory_bytes',
     'Resident memory size in bytes.',
@@ -193,5 +207,7 @@ export function createServerMetrics(sources) {
     },
     /** @param {string} result */
     upload: (result) => uploads.inc(result),
+    /** @param {string} result  'ok' or a JobError reason */
+    levelJob: (result) => jobResults.inc(result),
   };
 }

@@ -11,6 +11,7 @@ import { Registry } from './game/registry.js';
 import { systemClock } from './game/clock.js';
 import { openFileLevelStore } from './store/file-level-store.js';
 import { createCatalog } from './levels/catalog.js';
+import { createLevelWorkers, inlineLevelJobs } from './levels/level-jobs.js';
 import { createServerMetrics } from './metrics.js';
 
 const { version } = JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8'));
@@ -26,17 +27,36 @@ const { version } = JSON.parse(readFileSync(new URL('../package.json', import.me
 /**
  * @param {{ config: import('./config.js').Config, logger: import('pino').Logger,
  *   store?: import('./store/level-store.js').LevelStore,
- *   engines?: import('./levels/catalog.js').Engines & { simulateShot: Function } }} deps
+ *   engines?: import('./levels/catalog.js').Engines & { simulateShot: Function },
+ *   levelWorkerUrl?: URL }} deps
  *   `store` and `engines` default to the file store in DATA_DIR and shared/level + physics.
+ *   Uploads are checked on worker threads running server/levels/level-worker.js (or
+ *   `levelWorkerUrl`, a module with the same jobs); with injected `engines` and no
+ *   `levelWorkerUrl` they are checked in place.
  * @returns {Promise<RunningServer>}
  */
-export async function startServer({ config, logger, store, engines: injected }) {
+export async function startServer({ config, logger, store, engines: injected, levelWorkerUrl }) {
   const engines = injected ?? (await import('./levels/engines.js')).engines;
+  /** @type {ReturnType<typeof createServerMetrics> | null} */
+  let metrics = null;
+  const jobs =
+    injected && !levelWorkerUrl
+      ? inlineLevelJobs(engines)
+      : createLevelWorkers({
+          workers: config.levelWorkers,
+          queueMax: config.levelQueueMax,
+          jobTimeoutMs: config.levelJobTimeoutMs,
+          memoryMb: config.levelWorkerMemoryMb,
+          workerUrl: levelWorkerUrl,
+          onSettled: (result) => metrics?.levelJob(result),
+          log: logger,
+        });
   const levelStore = store ?? (await openFileLevelStore(config.dataDir, { log: logger }));
   const catalog = await createCatalog({
     levelsDir: config.levelsDir,
     store: levelStore,
     engines,
+    jobs,
     maxStoredLevels: config.maxStoredLevels,
     log: logger,
   });
@@ -46,7 +66,11 @@ export async function startServer({ config, logger, store, engines: injected }) 
   /** @type {Registry | null} */
   let registry = null;
   const stats = () => registry?.stats() ?? { rooms: 0, players: 0, connected: 0, spectators: 0 };
-  const metrics = createServerMetrics({ stats, connections: () => sockets?.connectionCount ?? 0 });
+  metrics = createServerMetrics({
+    stats,
+    connections: () => sockets?.connectionCount ?? 0,
+    levelJobs: () => jobs.stats(),
+  });
   registry = new Registry({
     clock: systemClock,
     limits: {
@@ -110,6 +134,7 @@ export async function startServer({ config, logger, store, engines: injected }) 
       httpServer.closeIdleConnections();
       await sockets?.close(Math.min(2000, config.shutdownGraceMs));
       registry?.disposeAll();
+      await jobs.close(); // a level check still running is answered 503 and its worker stopped
       await httpClosed;
       clearTimeout(force);
       logger.info({ event: 'closed' }, 'Flagstick stopped');

@@ -31,6 +31,13 @@ export const LIMITS = Object.freeze({
   maxPayloadBytes: 16 * 1024,
   /** More messages than this in any one second closes the connection with 4008. */
   maxMessagesPerS: 20,
+  /**
+   * `sync` asks for a full snapshot, which may carry a large hole: a connection may send
+   * syncBurst of them at once, then one per syncIntervalMs; more answer RATE_LIMITED
+   * (with retryAfterMs) and the connection stays open. A server may be configured otherwise.
+   */
+  syncBurst: 3,
+  syncIntervalMs: 5000,
   /** Player and spectator names, after trimming; control characters are rejected. */
   nameMaxChars: 24,
   /** Seats in a room; the server may be configured lower (MAX_PLAYERS). */
@@ -143,6 +150,8 @@ export const ERROR = Object.freeze({
   WRONG_PHASE: 'WRONG_PHASE',
   BAD_OPTIONS: 'BAD_OPTIONS',
   UNKNOWN_LEVEL: 'UNKNOWN_LEVEL',
+  LEVEL_TOO_COMPLEX: 'LEVEL_TOO_COMPLEX',
+  SERVER_BUSY: 'SERVER_BUSY',
   NO_COURSE: 'NO_COURSE',
   NOT_PLAYING: 'NOT_PLAYING',
   HOLE_DONE: 'HOLE_DONE',

@@ -8,6 +8,7 @@ import {
   JOIN_CODE_ALPHABET,
   JOIN_CODE_LENGTH,
   LIMITS,
+  SHARE_PATH_PREFIX,
   normalizeJoinCode,
 } from '@shared/protocol.js';
 
@@ -47,6 +48,24 @@ export function checkCode(raw) {
     };
   }
   return { ok: true, code };
+}
+
+/**
+ * What a share link names when it is not a room code (a mistyped or cut link such as
+ * /join/K7M2Q0), for the home screen to say so; null for any other address.
+ * @param {string} pathname  location.pathname
+ * @returns {string | null}
+ */
+export function mistypedShareCode(pathname) {
+  if (!pathname.startsWith(SHARE_PATH_PREFIX)) return null;
+  let text = pathname.slice(SHARE_PATH_PREFIX.length).replace(/\/+$/, '');
+  try {
+    text = decodeURIComponent(text);
+  } catch {
+    // Left as it is: shown as text either way.
+  }
+  if (!text || checkCode(text).ok) return null;
+  return text.slice(0, 32);
 }
 
 /**
@@ -130,7 +149,13 @@ export function createHomeScreen({ onCreate, onJoin, rememberedName }) {
      */
     show({ code = null, message = '' } = {}) {
       setBusy(false);
-      setError(message);
+      const mistyped = code || message ? null : mistypedShareCode(location.pathname);
+      setError(
+        mistyped
+          ? `There is no room “${mistyped}”: a room code is ${JOIN_CODE_LENGTH} letters and digits, like K7M2QX. Check the link, or type the code.`
+          : message,
+      );
+      if (mistyped) codeInput.value = mistyped.toUpperCase().slice(0, codeInput.maxLength);
       if (code) {
         codeInput.value = code;
         hint.hidden = false;

@@ -34,6 +34,7 @@ import {
   buildScoreboard,
 } from '../../shared/game/index.js';
 import { GameError } from './game-error.js';
+import { JsonText, holeText, messageText, objectText } from './message-text.js';
 
 /**
  * @typedef {object} Connection
@@ -326,11 +327,9 @@ export class Room {
     if (!member) throw new GameError(ERROR.NOT_IN_ROOM, 'not in this room');
     switch (msg.type) {
       case 'sync':
-        this.#send(conn, {
-          type: SERVER.SNAPSHOT,
-          room: this.snapshot(),
-          ...(msg.ref === undefined ? {} : { ref: msg.ref }),
-        });
+        conn.send(
+          messageText(SERVER.SNAPSHOT, { room: this.#snapshotText(), ref: msg.ref ?? undefined }),
+        );
         return;
       case 'desync':
         this.#desync(conn, msg.shotId, msg.hash);
@@ -383,6 +382,16 @@ export class Room {
 
   /** The full state of the room, as sent in welcome and snapshot. */
   snapshot() {
+    return this.#snapshotMembers(this.#holeView());
+  }
+
+  /** The snapshot's text, with the hole's cached text spliced in (message-text.js). */
+  #snapshotText() {
+    return new JsonText(objectText(this.#snapshotMembers(this.#holeText())));
+  }
+
+  /** @param {unknown} hole  the Hole object, or its text */
+  #snapshotMembers(hole) {
     return {
       code: this.code,
       sharePath: this.sharePath,
@@ -393,7 +402,7 @@ export class Room {
       course: this.#courseView(),
       players: this.#seated().map((p) => this.#playerView(p)),
       spectators: this.spectators.size,
-      hole: this.#holeView(),
+      hole,
       turn: this.#turnView(),
       scoreboard: this.holeIndex >= 0 ? this.#scoreboard() : null,
       nextHoleAt: this.nextHoleAt,
@@ -448,23 +457,23 @@ export class Room {
     return view;
   }
 
+  /** The Hole object; parsed from its text, so both views can never differ. */
   #holeView() {
+    const text = this.#holeText();
+    return text && JSON.parse(text.text);
+  }
+
+  /** The Hole object's text, made once per hole and deadline (message-text.js). */
+  #holeText() {
     if (!this.hole) return null;
-    const { def, startedAt, deadline } = this.hole;
-    return {
+    const hole = this.hole;
+    hole.text ??= holeText(hole.def, {
       index: this.holeIndex,
-      count: this.hole.count,
-      levelId: def.levelId,
-      name: def.name,
-      par: def.par,
-      startedAt,
-      deadline,
-      tee: { ...def.physics.tee },
-      dtS: def.physics.dtS,
-      maxTimeS: def.physics.maxTimeS,
-      maxShotSpeed: def.physics.maxShotSpeed,
-      world: def.physics.world,
-    };
+      count: hole.count,
+      startedAt: hole.startedAt,
+      deadline: hole.deadline,
+    });
+    return hole.text;
   }
 
   #turnView() {
@@ -515,13 +524,14 @@ export class Room {
    * @param {unknown} ref
    */
   #welcome(conn, you, ref) {
-    this.#send(conn, {
-      type: SERVER.WELCOME,
-      you,
-      room: this.snapshot(),
-      serverTime: this.clock.now(),
-      ...(ref === undefined ? {} : { ref }),
-    });
+    conn.send(
+      messageText(SERVER.WELCOME, {
+        you,
+        room: this.#snapshotText(),
+        serverTime: this.clock.now(),
+        ref: ref ?? undefined,
+      }),
+    );
   }
 
   /**
@@ -663,6 +673,7 @@ export class Room {
       deadline: null,
       deadlineTimer: null,
       timeUp: false,
+      text: null,
     };
     for (const p of this.players.values()) {
       this.#clearTimer(p, 'shotTimer');
@@ -673,12 +684,22 @@ export class Room {
     }
     this.turn = { playerId: null, deadline: null, timer: null };
     if (this.options.mode === MODE.TURNS) this.#pickTurn(-1);
-    this.#broadcast({
-      type: SERVER.HOLE_START,
-      hole: this.#holeView(),
-      players: this.#seated().map((p) => this.#playerView(p)),
-      turn: this.#turnView(),
-    });
+    this.#broadcastText(
+      messageText(SERVER.HOLE_START, {
+        hole: this.#holeText(),
+        players: this.#seated().map((p) => this.#playerView(p)),
+        turn: this.#turnView(),
+      }),
+    );
+    // Turn-based: the first turn is announced like every other (docs/protocol.md), so a
+    // client may follow `turn` messages alone; holeStart.turn carries the same.
+    if (this.options.mode === MODE.TURNS) {
+      this.#broadcast({
+        type: SERVER.TURN,
+        playerId: this.turn.playerId,
+        deadline: this.turn.deadline,
+      });
+    }
   }
 
   #checkHoleEnd() {
@@ -737,6 +758,7 @@ export class Room {
     const limitMs = this.options.holeTimeLimitS * 1000;
     if (hole.deadline !== null || limitMs <= 0) return;
     hole.deadline = this.clock.now() + limitMs;
+    hole.text = null;
     hole.deadlineTimer = this.clock.setTimeout(() => {
       hole.deadlineTimer = null;
       this.#timeUp();
@@ -1036,7 +1058,14 @@ export class Room {
    */
   #broadcast(msg, except) {
     if (this.members.size === 0) return;
-    const text = encodeMessage(/** @type {any} */ (msg));
+    this.#broadcastText(encodeMessage(/** @type {any} */ (msg)), except);
+  }
+
+  /**
+   * @param {string} text  one encoded message
+   * @param {Connection} [except]
+   */
+  #broadcastText(text, except) {
     for (const conn of this.members.keys()) if (conn !== except) conn.send(text);
   }
 }
@@ -1079,5 +1108,7 @@ export class Room {
  * @typedef {{ id: string, name: string, conn: Connection }} Spectator
  * @typedef {{ role: string, player?: Player, spectator?: Spectator }} Member
  * @typedef {{ def: HoleDef, course: Course, count: number, startedAt: number,
- *   deadline: number | null, deadlineTimer: unknown, timeUp: boolean }} HoleState
+ *   deadline: number | null, deadlineTimer: unknown, timeUp: boolean,
+ *   text: JsonText | null }} HoleState
+ *   text: the Hole object's JSON, made on first use and after the deadline is set
  */

@@ -14,13 +14,18 @@ import { securityHeaders, pageCsp, scriptHash } from './security.js';
 import { collectImportMaps } from './inline-scripts.js';
 import { svgPathParserModule } from './vendor.js';
 import { levelsApi } from './levels-api.js';
-import { SHARE_PATH_PREFIX, JOIN_CODE_ALPHABET, JOIN_CODE_LENGTH } from '../../shared/protocol.js';
+import { guides, serverPage, GUIDE_PATH } from './guides.js';
+import { escapeHtml } from './markdown.js';
+import { SHARE_PATH_PREFIX, JOIN_CODE_LENGTH } from '../../shared/protocol.js';
 
 const root = fileURLToPath(new URL('../../', import.meta.url));
 
-const shareLink = new RegExp(
-  `^${SHARE_PATH_PREFIX}[${JOIN_CODE_ALPHABET}${JOIN_CODE_ALPHABET.toLowerCase()}]{${JOIN_CODE_LENGTH}}/?$`,
-);
+/**
+ * A share link, or what a person made of one: one path segment of letters and digits that
+ * may be a mistyped code (a 0 for an O, a letter too many). The client answers it, saying
+ * that there is no such room; only other paths under /join/ are not found.
+ */
+const shareLink = new RegExp(`^${SHARE_PATH_PREFIX}[A-Za-z0-9-]{1,32}/?$`);
 
 /**
  * @param {object} deps
@@ -70,7 +75,10 @@ export function createApp({ version, startedAt, config, catalog, metrics, logger
     );
   }
 
-  // A share link opens the client, which reads the code from the path and joins.
+  app.use(guides({ root, logger }));
+
+  // A share link opens the client, which reads the code from the path and joins (or says
+  // that there is no such room).
   app.get(shareLink, (_req, res) => {
     res.sendFile(`${root}client/index.html`, { maxAge: 0 });
   });
@@ -90,10 +98,14 @@ export function createApp({ version, startedAt, config, catalog, metrics, logger
   app.use('/vendor/three', express.static(`${root}node_modules/three/build`, statics));
   app.use(express.static(`${root}client`, statics));
 
-  app.use((_req, res) => {
-    res
-      .status(404)
-      .json({ error: { code: 'NOT_FOUND', message: 'no such resource', element: null } });
+  // Not found: a page for a person's browser, JSON for programs (fetch and curl send */*).
+  app.use((req, res) => {
+    res.status(404);
+    if (req.method === 'GET' && req.accepts(['json', 'html']) === 'html') {
+      res.type('html').send(notFoundPage(req.path));
+      return;
+    }
+    res.json({ error: { code: 'NOT_FOUND', message: 'no such resource', element: null } });
   });
   // Malformed requests (bad URI encoding, ...) get a JSON answer too, never a stack trace.
   app.use(
@@ -110,4 +122,22 @@ export function createApp({ version, startedAt, config, catalog, metrics, logger
     },
   );
   return app;
+}
+
+/** @param {string} path  the request's path (never trusted: escaped) */
+function notFoundPage(path) {
+  const share = path.startsWith(SHARE_PATH_PREFIX);
+  const shown = escapeHtml(path.length > 80 ? `${path.slice(0, 80)}…` : path);
+  return serverPage({
+    title: 'Not found · Flagstick',
+    bar: '<a href="/">← Flagstick</a>',
+    body: share
+      ? `<h1>This is not a room link</h1>
+      <p>A share link ends in a room code of ${JOIN_CODE_LENGTH} letters and digits, like
+      <code>${SHARE_PATH_PREFIX}K7M2QX</code>; this one is <code>${shown}</code>.</p>
+      <p>Ask for the link again, or <a href="/">open Flagstick</a> and type the code.</p>`
+      : `<h1>Not found</h1>
+      <p>There is nothing at <code>${shown}</code> on this server.</p>
+      <p><a href="/">Play Flagstick</a> or read <a href="${GUIDE_PATH}">how to make holes</a>.</p>`,
+  });
 }

@@ -5,14 +5,23 @@
  *   GET  /api/levels/:id/svg  the sanitized artwork, image/svg+xml under a sandboxing CSP
  *   POST /api/levels          an upload: raw image/svg+xml, or multipart/form-data with a file
  * Errors are `{ error: { code, message, element } }` (400 adds every `errors` and `warnings`).
+ * Levels are checked on worker threads (server/levels/level-jobs.js): a level too heavy for
+ * the server's limits is 422 LEVEL_TOO_COMPLEX, a full queue of checks 503 SERVER_BUSY.
  */
 import express from 'express';
-import { holePhysics } from '../../shared/game/world.js';
 import { KeyedLimiter } from '../net/rate-limit.js';
-import { UploadError } from '../levels/catalog.js';
-import { boundaryOf, firstFilePart } from './multipart.js';
+import { LevelError } from '../levels/catalog.js';
+import { boundaryOf, parseParts, isFile } from './multipart.js';
 
 const LEVEL_ID = /^[a-z0-9][a-z0-9-]{0,63}$/;
+
+/** flagstick_level_uploads_total's `result` for the refusals that are not plain invalid. */
+const UPLOAD_RESULT = /** @type {Record<string, string>} */ ({
+  FILE_TOO_LARGE: 'too_large',
+  LEVEL_TOO_COMPLEX: 'too_complex',
+  SERVER_BUSY: 'busy',
+  STORE_FULL: 'store_full',
+});
 
 /** Multipart framing (boundaries, part headers) on top of the file itself. */
 const MULTIPART_OVERHEAD_BYTES = 16 * 1024;
@@ -35,6 +44,38 @@ export const SVG_CSP =
 function sendError(res, status, code, message, extra = {}) {
   const { element = null, ...rest } = extra;
   res.status(status).json({ error: { code, message, element }, ...rest });
+}
+
+/**
+ * A LevelError as its answer: 503 says when to come back.
+ * @param {import('express').Response} res
+ * @param {LevelError} err
+ * @param {Record<string, unknown>} [extra]
+ */
+function sendLevelError(res, err, extra = {}) {
+  if (err.retryAfterMs > 0) {
+    res.setHeader('Retry-After', String(Math.ceil(err.retryAfterMs / 1000)));
+    extra = { ...extra, retryAfterMs: err.retryAfterMs };
+  }
+  sendError(res, err.status, err.code, err.message, { element: err.element, ...extra });
+}
+
+/**
+ * Runs a catalog lookup; a LevelError (too complex, busy) is answered, anything else is a
+ * server error for express.
+ * @template T
+ * @param {import('express').Response} res
+ * @param {() => Promise<T>} lookup
+ * @returns {Promise<T | undefined>}  undefined when an error was answered
+ */
+async function answering(res, lookup) {
+  try {
+    return await lookup();
+  } catch (err) {
+    if (!(err instanceof LevelError)) throw err;
+    sendLevelError(res, err);
+    return undefined;
+  }
 }
 
 /**
@@ -86,23 +127,17 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
 
   router.get('/api/levels/:id', async (req, res) => {
     const id = req.params.id;
-    const entry = LEVEL_ID.test(id) ? await catalog.getLevel(id) : null;
-    if (!entry) return sendError(res, 404, 'LEVEL_NOT_FOUND', `no level "${id.slice(0, 64)}"`);
-    const { level } = entry;
-    res.json({
-      id: entry.id,
-      builtin: entry.builtin,
-      course: entry.course,
-      ...level,
-      name: entry.name,
-      par: entry.par,
-      physics: holePhysics(level),
-    });
+    const json = LEVEL_ID.test(id) ? await answering(res, () => catalog.levelJson(id)) : null;
+    if (json === undefined) return;
+    if (json === null)
+      return sendError(res, 404, 'LEVEL_NOT_FOUND', `no level "${id.slice(0, 64)}"`);
+    res.type('application/json; charset=utf-8').send(json);
   });
 
   router.get('/api/levels/:id/svg', async (req, res) => {
     const id = req.params.id;
-    const svg = LEVEL_ID.test(id) ? await catalog.sanitizedSvg(id) : null;
+    const svg = LEVEL_ID.test(id) ? await answering(res, () => catalog.sanitizedSvg(id)) : null;
+    if (svg === undefined) return;
     if (svg === null)
       return sendError(res, 404, 'LEVEL_NOT_FOUND', `no level "${id.slice(0, 64)}"`);
     res.setHeader('Content-Type', 'image/svg+xml; charset=utf-8');
@@ -152,14 +187,27 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
     if (body === null) return tooLarge();
     if (multipart) {
       const boundary = boundaryOf(String(req.headers['content-type']));
-      const part = boundary ? firstFilePart(body, boundary) : null;
-      if (!part) {
+      const parts = boundary ? parseParts(body, boundary) : null;
+      if (!parts) {
         countUpload('invalid');
         return sendError(
           res,
           400,
           'MULTIPART_INVALID',
-          'the multipart body has no readable file part',
+          boundary
+            ? 'the multipart body cannot be read: a part or the closing boundary is missing'
+            : 'the multipart Content-Type has no boundary',
+        );
+      }
+      const part = parts.find(isFile);
+      if (!part) {
+        countUpload('invalid');
+        const names = parts.map((p) => JSON.stringify((p.name ?? '').slice(0, 40))).join(', ');
+        return sendError(
+          res,
+          400,
+          'NO_FILE',
+          `the form has no file: ${parts.length ? `its fields (${names}) hold` : 'it holds'} no file part; send the SVG as a file field, for example "level" (curl -F 'level=@hole.svg')`,
         );
       }
       const svgLike =
@@ -171,7 +219,7 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
           res,
           415,
           'UNSUPPORTED_MEDIA_TYPE',
-          `the file part must be an .svg file (image/svg+xml), not "${part.contentType ?? part.filename ?? 'unknown'}"`,
+          `the file "${String(part.filename).slice(0, 60)}" must be an SVG file (.svg, image/svg+xml), not ${part.contentType ? `"${part.contentType.slice(0, 60)}"` : 'a file without a type'}`,
         );
       }
       body = part.data;
@@ -188,14 +236,16 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
         warnings: stored.warnings,
       });
     } catch (err) {
-      if (err instanceof UploadError) {
-        countUpload('invalid');
-        const status = err.code === 'FILE_TOO_LARGE' ? 413 : err.status;
-        return sendError(res, status, err.code, err.message, {
-          element: err.element,
-          errors: err.errors,
-          warnings: err.warnings,
-        });
+      if (err instanceof LevelError) {
+        countUpload(UPLOAD_RESULT[err.code] ?? 'invalid');
+        if (err.code === 'FILE_TOO_LARGE') err.status = 413;
+        return sendLevelError(
+          res,
+          err,
+          err.status === 400 || err.status === 413
+            ? { errors: err.errors, warnings: err.warnings }
+            : {},
+        );
       }
       logger.error({ event: 'upload_failed', err }, 'upload failed');
       countUpload('error');

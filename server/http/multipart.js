@@ -14,16 +14,39 @@ export function boundaryOf(contentType) {
 }
 
 /**
+ * @typedef {{ name: string | null, filename: string | null, contentType: string | null,
+ *   data: Buffer }} Part
+ */
+
+/**
  * @param {Buffer} body
  * @param {string} boundary
- * @returns {{ filename: string | null, contentType: string | null, data: Buffer } | null}
- *   the first part with a filename (else the first part), or null when the body is malformed
+ * @returns {Part | null}  the first file part, or null when there is none or the body is
+ *   malformed (parseParts tells which)
  */
 export function firstFilePart(body, boundary) {
+  return parseParts(body, boundary)?.find(isFile) ?? null;
+}
+
+/**
+ * A file part: one with a filename. Browsers send an empty file input as a part with
+ * `filename=""` and no bytes, which is no file either.
+ * @param {Part} part
+ */
+export function isFile(part) {
+  return part.filename !== null && (part.filename !== '' || part.data.length > 0);
+}
+
+/**
+ * @param {Buffer} body
+ * @param {string} boundary
+ * @returns {Part[] | null}  every part, or null when the body is malformed
+ */
+export function parseParts(body, boundary) {
   const delimiter = Buffer.from(`--${boundary}`);
   let at = body.indexOf(delimiter);
   if (at < 0) return null;
-  /** @type {Array<{ filename: string | null, contentType: string | null, data: Buffer }>} */
+  /** @type {Part[]} */
   const parts = [];
   for (;;) {
     at += delimiter.length;
@@ -36,10 +59,11 @@ export function firstFilePart(body, boundary) {
     const next = body.indexOf(Buffer.from(`\r\n--${boundary}`), headerEnd + 4);
     if (next < 0) return null;
     const disposition = /^content-disposition:(.*)$/im.exec(headers)?.[1] ?? '';
+    const name = /;\s*name="([^"]*)"/i.exec(disposition)?.[1] ?? null;
     const filename = /;\s*filename="([^"]*)"/i.exec(disposition)?.[1] ?? null;
     const type = /^content-type:\s*([^\r\n;]+)/im.exec(headers)?.[1]?.trim().toLowerCase() ?? null;
-    parts.push({ filename, contentType: type, data: body.subarray(headerEnd + 4, next) });
+    parts.push({ name, filename, contentType: type, data: body.subarray(headerEnd + 4, next) });
     at = next + 2;
   }
-  return parts.find((p) => p.filename !== null) ?? parts[0] ?? null;
+  return parts;
 }

@@ -4,6 +4,12 @@
  * and cached). It turns a level into what a room plays (a HoleDef with the compiled physics
  * world), resolves a host's course choice, and checks and stores uploads.
  *
+ * Built-in holes are loaded in place at start-up (they are the operator's, and small).
+ * Everything that comes from an upload, checking a new file, loading a stored one and
+ * sanitizing its artwork, goes through `jobs` (server/levels/level-jobs.js): on worker
+ * threads, so a level that takes seconds to check never holds up a game, and bounded, so a
+ * burst of them is refused (SERVER_BUSY, 503) rather than queued without end.
+ *
  * The level loader and the physics are injected (shared/level, shared/physics), so this
  * module is tested on its own.
  */
@@ -11,11 +17,15 @@ import { readdir, readFile } from 'node:fs/promises';
 import { join, basename } from 'node:path';
 import { createHash } from 'node:crypto';
 import { ERROR, LIMITS } from '../../shared/protocol.js';
-import { holePhysics } from '../../shared/game/world.js';
 import { GameError } from '../game/game-error.js';
+import { prepareLevel, sanitizeLevel } from './prepare.js';
+import { inlineLevelJobs } from './level-jobs.js';
 
 /** Parsed uploads and compiled worlds kept in memory, most recently used last. */
 const CACHE_ENTRIES = 256;
+
+/** A stored level too heavy to load is not tried again for this long. */
+const TOO_COMPLEX_RETRY_MS = 60_000;
 
 /**
  * @typedef {object} Engines
@@ -36,22 +46,70 @@ const CACHE_ENTRIES = 256;
  * @property {Uint8Array} svg          the file's bytes
  */
 
-/** Thrown by `upload` for a rejected file; `status` is the HTTP status to answer. */
-export class UploadError extends Error {
+/**
+ * A level refused or not available now; `status` is the HTTP status to answer, `code` the
+ * stable code (the loader's, or LEVEL_TOO_COMPLEX, SERVER_BUSY, STORE_FULL, ...).
+ */
+export class LevelError extends Error {
   /**
    * @param {number} status
    * @param {string} code
    * @param {string} message
-   * @param {{ element?: string | null, errors?: any[], warnings?: any[] }} [details]
+   * @param {{ element?: string | null, errors?: any[], warnings?: any[], retryAfterMs?: number }} [details]
    */
   constructor(status, code, message, details = {}) {
     super(message);
-    this.name = 'UploadError';
+    this.name = 'LevelError';
     this.status = status;
     this.code = code;
     this.element = details.element ?? null;
     this.errors = details.errors ?? [];
     this.warnings = details.warnings ?? [];
+    this.retryAfterMs = details.retryAfterMs ?? 0;
+  }
+}
+
+/**
+ * A level job that gave no result, as the error to answer.
+ * @param {any} err  a JobError (or anything else a job rejected with)
+ * @param {{ timeoutMs: number, memoryMb: number }} limits
+ * @param {number} bytes  the file's size
+ * @returns {LevelError}
+ */
+function jobFailure(err, limits, bytes) {
+  const progress = err?.progress;
+  const world = progress?.stage === 'world';
+  const seconds = `${limits.timeoutMs / 1000} s`;
+  switch (err?.reason) {
+    case 'busy':
+      return new LevelError(
+        503,
+        ERROR.SERVER_BUSY,
+        'the server is checking as many levels as it can; try again shortly',
+        { retryAfterMs: err.retryAfterMs },
+      );
+    case 'timeout':
+      return new LevelError(
+        422,
+        ERROR.LEVEL_TOO_COMPLEX,
+        world
+          ? `building the physics of ${progress.segments} wall segments took longer than this server allows (${seconds}): use fewer, shorter wall segments (Path > Simplify in Inkscape)`
+          : `reading this ${Math.round(bytes / 1024)} KB level took longer than this server allows (${seconds}): simplify the gameplay layers (Path > Simplify in Inkscape) or remove detail`,
+      );
+    case 'memory':
+      return new LevelError(
+        422,
+        ERROR.LEVEL_TOO_COMPLEX,
+        `building this level needs more memory than this server allows (${limits.memoryMb} MB)${world ? ` for its ${progress.segments} wall segments` : ''}: use fewer, shorter wall segments`,
+      );
+    case 'closed':
+      return new LevelError(503, ERROR.SERVER_BUSY, 'the server is shutting down', {
+        retryAfterMs: 5000,
+      });
+    case 'failed':
+      return new LevelError(400, 'LEVEL_UNREADABLE', 'the level could not be read');
+    default:
+      return new LevelError(500, 'INTERNAL', 'the level could not be checked (a server error)');
   }
 }
 
@@ -98,20 +156,39 @@ function slug(text) {
  * @param {object} deps
  * @param {string} deps.levelsDir
  * @param {import('../store/level-store.js').LevelStore} deps.store
- * @param {Engines} deps.engines
+ * @param {Engines} deps.engines        for the built-in courses, at start-up
+ * @param {import('./level-jobs.js').LevelJobs} [deps.jobs]  for uploads (default: in place)
  * @param {number} deps.maxStoredLevels
  * @param {any} [deps.log]
+ * @param {() => number} [deps.now]     ms, for the retry of levels too heavy to load
  */
-export async function createCatalog({ levelsDir, store, engines, maxStoredLevels, log }) {
+export async function createCatalog({
+  levelsDir,
+  store,
+  engines,
+  jobs = inlineLevelJobs(engines),
+  maxStoredLevels,
+  log,
+  now = Date.now,
+}) {
   /** @type {Map<string, LevelEntry>} */
   const builtins = new Map();
   /** @type {Array<{ id: string, name: string, holes: string[] }>} */
   const courses = [];
-  const uploads = new Cache(CACHE_ENTRIES);
-  const holes = new Cache(CACHE_ENTRIES);
-  const sanitized = new Cache(CACHE_ENTRIES);
   /** @type {Map<string, import('../game/room.js').HoleDef>} built-ins stay compiled */
   const builtinHoles = new Map();
+  /** @type {Map<string, string>} */
+  const builtinSvg = new Map();
+  /** Loaded uploads: { entry: LevelEntry, hole: HoleDef }. */
+  const uploads = new Cache(CACHE_ENTRIES);
+  /** Sanitized artwork of uploads. */
+  const sanitized = new Cache(CACHE_ENTRIES);
+  /** The JSON text of GET /api/levels/:id. */
+  const levelJson = new Cache(CACHE_ENTRIES);
+  /** One job per level at a time, however many requests want it. @type {Map<string, Promise<any>>} */
+  const pending = new Map();
+  /** @type {Map<string, { error: LevelError, until: number }>} */
+  const tooComplex = new Map();
 
   await loadBuiltins();
 
@@ -154,59 +231,127 @@ export async function createCatalog({ levelsDir, store, engines, maxStoredLevels
           log?.error({ event: 'builtin_unreadable', path, err: String(err) }, 'hole file missing');
           continue;
         }
-        const level = engines.loadLevel(bytes, {
-          parseXml: engines.parseXml,
-          fileName: basename(path),
-        });
-        if (!level.ok) {
+        let prepared;
+        try {
+          prepared = prepareLevel(engines, bytes, basename(path));
+        } catch (err) {
+          prepared = { ok: false, errors: [{ code: 'INTERNAL_ERROR', message: String(err) }] };
+        }
+        if (!prepared.ok) {
           log?.error(
-            { event: 'builtin_invalid', path, errors: level.errors },
+            { event: 'builtin_invalid', path, errors: prepared.errors },
             'built-in hole does not load',
           );
           continue;
         }
+        const { level } = prepared;
         const id = `${courseId}-${slug(basename(fileName))}`;
         const par = typeof hole?.par === 'number' ? hole.par : level.par;
         const name = typeof hole?.name === 'string' ? hole.name : level.name || `Hole ${i + 1}`;
-        builtins.set(id, { id, name, par, builtin: true, course: courseId, level, svg: bytes });
+        const entry = { id, name, par, builtin: true, course: courseId, level, svg: bytes };
+        builtins.set(id, entry);
+        builtinHoles.set(id, holeDef(entry, prepared));
         ids.push(id);
       }
-      const playable = ids.filter((id) => {
-        try {
-          builtinHoles.set(id, compile(/** @type {LevelEntry} */ (builtins.get(id))));
-          return true;
-        } catch (err) {
-          log?.error(
-            { event: 'builtin_invalid', id, err: String(err) },
-            'physics rejects the hole',
-          );
-          builtins.delete(id);
-          return false;
-        }
-      });
-      if (playable.length === 0) continue;
+      if (ids.length === 0) continue;
       const name = typeof course.name === 'string' ? course.name : dir;
-      courses.push({ id: courseId, name, holes: playable });
-      log?.info(
-        { event: 'course_loaded', course: courseId, holes: playable.length },
-        'course loaded',
-      );
+      courses.push({ id: courseId, name, holes: ids });
+      log?.info({ event: 'course_loaded', course: courseId, holes: ids.length }, 'course loaded');
     }
   }
 
   /**
    * @param {LevelEntry} entry
+   * @param {import('./prepare.js').PreparedLevel} prepared
    * @returns {import('../game/room.js').HoleDef}
    */
-  function compile(entry) {
-    const physics = holePhysics(entry.level);
+  function holeDef(entry, prepared) {
     return {
       levelId: entry.id,
       name: entry.name,
       par: entry.par,
-      physics,
-      world: engines.createWorld(physics.world),
+      physics: prepared.physics,
+      world: prepared.world,
     };
+  }
+
+  /**
+   * Runs `work` once for `key` while it is pending: concurrent callers share its promise.
+   * @template T
+   * @param {string} key
+   * @param {() => Promise<T>} work
+   * @returns {Promise<T>}
+   */
+  function once(key, work) {
+    const running = pending.get(key);
+    if (running) return running;
+    const promise = work().finally(() => pending.delete(key));
+    pending.set(key, promise);
+    return promise;
+  }
+
+  /**
+   * A stored upload, loaded and compiled by a level job and cached; null when the id is
+   * not stored or the file no longer loads. Rejects with a LevelError when the server
+   * cannot load it now (SERVER_BUSY) or at all (LEVEL_TOO_COMPLEX); the stored files are
+   * never touched.
+   * @param {string} id
+   * @returns {Promise<{ entry: LevelEntry, hole: import('../game/room.js').HoleDef } | null>}
+   */
+  async function loadUpload(id) {
+    const cached = uploads.get(id);
+    if (cached) return cached;
+    if (!store.has(id)) return null;
+    const refused = tooComplex.get(id);
+    if (refused && refused.until > now()) throw refused.error;
+    return once(`load:${id}`, async () => {
+      const stored = await store.get(id);
+      if (!stored) return null;
+      let prepared;
+      try {
+        prepared = await jobs.prepare(stored.svg, `${id}.svg`);
+      } catch (err) {
+        const error = jobFailure(err, jobs.limits, stored.svg.byteLength);
+        if (error.code === ERROR.LEVEL_TOO_COMPLEX) {
+          tooComplex.set(id, { error, until: now() + TOO_COMPLEX_RETRY_MS });
+          log?.warn({ event: 'stored_too_complex', id, reason: err?.reason }, error.message);
+        } else if (error.code !== ERROR.SERVER_BUSY) {
+          log?.error({ event: 'stored_unreadable', id, err }, 'stored level could not be read');
+        }
+        throw error;
+      }
+      if (!prepared.ok) {
+        log?.error(
+          { event: 'stored_invalid', id, errors: prepared.errors },
+          'stored level no longer loads',
+        );
+        return null;
+      }
+      return remember(id, stored.meta, stored.svg, prepared);
+    });
+  }
+
+  /**
+   * @param {string} id
+   * @param {{ name: string, par: number | null }} meta
+   * @param {Uint8Array} svg
+   * @param {import('./prepare.js').PreparedLevel} prepared
+   */
+  function remember(id, meta, svg, prepared) {
+    /** @type {LevelEntry} */
+    const entry = {
+      id,
+      name: meta.name,
+      par: meta.par,
+      builtin: false,
+      course: null,
+      level: prepared.level,
+      svg,
+    };
+    const loaded = { entry, hole: holeDef(entry, prepared) };
+    uploads.set(id, loaded);
+    tooComplex.delete(id);
+    return loaded;
   }
 
   /**
@@ -214,49 +359,15 @@ export async function createCatalog({ levelsDir, store, engines, maxStoredLevels
    * @returns {Promise<LevelEntry | null>}
    */
   async function getLevel(id) {
-    const builtin = builtins.get(id);
-    if (builtin) return builtin;
-    const cached = uploads.get(id);
-    if (cached) return cached;
-    if (!store.has(id)) return null;
-    const stored = await store.get(id);
-    if (!stored) return null;
-    const level = engines.loadLevel(stored.svg, {
-      parseXml: engines.parseXml,
-      fileName: `${id}.svg`,
-    });
-    if (!level.ok) {
-      log?.error(
-        { event: 'stored_invalid', id, errors: level.errors },
-        'stored level no longer loads',
-      );
-      return null;
-    }
-    /** @type {LevelEntry} */
-    const entry = {
-      id,
-      name: stored.meta.name,
-      par: stored.meta.par,
-      builtin: false,
-      course: null,
-      level,
-      svg: stored.svg,
-    };
-    uploads.set(id, entry);
-    return entry;
+    return builtins.get(id) ?? (await loadUpload(id))?.entry ?? null;
   }
 
-  /** @param {string} id */
+  /**
+   * @param {string} id
+   * @returns {Promise<import('../game/room.js').HoleDef | null>}
+   */
   async function getHole(id) {
-    const builtin = builtinHoles.get(id);
-    if (builtin) return builtin;
-    const cached = holes.get(id);
-    if (cached) return cached;
-    const entry = await getLevel(id);
-    if (!entry) return null;
-    const def = compile(entry);
-    holes.set(id, def);
-    return def;
+    return builtinHoles.get(id) ?? (await loadUpload(id))?.hole ?? null;
   }
 
   return {
@@ -280,6 +391,34 @@ export async function createCatalog({ levelsDir, store, engines, maxStoredLevels
 
     getLevel,
     getHole,
+
+    /**
+     * The JSON text of GET /api/levels/:id (the geometry and the physics it is played
+     * with), built once per level: a large level's text is big, and many clients ask.
+     * @param {string} id
+     * @returns {Promise<string | null>}
+     */
+    async levelJson(id) {
+      const cached = levelJson.get(id);
+      if (cached) return cached;
+      const builtin = builtins.get(id);
+      const loaded = builtin
+        ? { entry: builtin, hole: /** @type {any} */ (builtinHoles.get(id)) }
+        : await loadUpload(id);
+      if (!loaded) return null;
+      const { entry, hole } = loaded;
+      const text = JSON.stringify({
+        id: entry.id,
+        builtin: entry.builtin,
+        course: entry.course,
+        ...entry.level,
+        name: entry.name,
+        par: entry.par,
+        physics: hole.physics,
+      });
+      levelJson.set(id, text);
+      return text;
+    },
 
     /** The first built-in course, ready to play, or null. */
     defaultCourse() {
@@ -324,12 +463,21 @@ export async function createCatalog({ levelsDir, store, engines, maxStoredLevels
         });
       }
       const defs = [];
+      // One hole after the other: a course of heavy uploads never fills the level queue alone.
       for (const [i, id] of ids.entries()) {
-        const def = await getHole(id);
-        if (!def) {
-          throw new GameError(ERROR.UNKNOWN_LEVEL, `course.holes[${i}]: no level "${id}"`, {
-            field: `course.holes[${i}]`,
+        const field = `course.holes[${i}]`;
+        let def;
+        try {
+          def = await getHole(id);
+        } catch (err) {
+          if (!(err instanceof LevelError)) throw err;
+          throw new GameError(err.code, `${field}: level "${id}": ${err.message}`, {
+            field,
+            retryAfterMs: err.retryAfterMs || undefined,
           });
+        }
+        if (!def) {
+          throw new GameError(ERROR.UNKNOWN_LEVEL, `${field}: no level "${id}"`, { field });
         }
         defs.push(def);
       }
@@ -337,80 +485,113 @@ export async function createCatalog({ levelsDir, store, engines, maxStoredLevels
     },
 
     /**
-     * The level's artwork through the allowlist sanitizer (never the uploaded bytes).
+     * The level's artwork through the allowlist sanitizer (never the uploaded bytes); null
+     * for an unknown id. Uploads are sanitized by a level job.
      * @param {string} id
      * @returns {Promise<string | null>}
      */
     async sanitizedSvg(id) {
+      const builtin = builtins.get(id);
+      if (builtin) {
+        let svg = builtinSvg.get(id);
+        if (svg === undefined) {
+          svg = sanitizeLevel(engines, builtin.svg);
+          builtinSvg.set(id, svg);
+        }
+        return svg;
+      }
       const cached = sanitized.get(id);
       if (cached) return cached;
-      const entry = await getLevel(id);
-      if (!entry) return null;
-      const text = new TextDecoder('utf-8').decode(entry.svg);
-      const svg = engines.sanitizeSvg(text, { parseXml: engines.parseXml });
-      sanitized.set(id, svg);
-      return svg;
+      const loaded = await loadUpload(id);
+      if (!loaded) return null;
+      return once(`svg:${id}`, async () => {
+        let svg;
+        try {
+          svg = await jobs.sanitize(loaded.entry.svg);
+        } catch (err) {
+          throw jobFailure(err, jobs.limits, loaded.entry.svg.byteLength);
+        }
+        sanitized.set(id, svg);
+        return svg;
+      });
     },
 
     /**
-     * Checks an uploaded file with the level loader and the physics, and stores it under
-     * its content address. Same bytes, same id: a second upload is answered as a duplicate.
+     * Checks an uploaded file with the level loader and the physics (a level job), and
+     * stores it under its content address. Same bytes, same id: a second upload is
+     * answered as a duplicate.
      * @param {Uint8Array} bytes
      * @returns {Promise<{ created: boolean, id: string, name: string, par: number | null, warnings: any[] }>}
      */
     async upload(bytes) {
-      let level;
-      try {
-        level = engines.loadLevel(bytes, { parseXml: engines.parseXml, fileName: 'upload.svg' });
-      } catch (err) {
-        log?.error({ event: 'loader_failed', err }, 'level loader threw');
-        throw new UploadError(400, 'LEVEL_UNREADABLE', 'the level could not be read');
-      }
-      if (!level.ok) {
-        const first = level.errors[0] ?? { code: 'LEVEL_INVALID', message: 'invalid level' };
-        throw new UploadError(400, first.code, first.message, {
-          element: first.element ?? null,
-          errors: level.errors,
-          warnings: level.warnings,
-        });
-      }
-      try {
-        engines.createWorld(holePhysics(level).world);
-      } catch (err) {
-        const e = /** @type {any} */ (err);
-        throw new UploadError(400, e.code ?? 'PHYSICS_INVALID', `physics: ${e.message}`, {
-          element: null,
-          warnings: level.warnings,
-        });
-      }
       const sha256 = createHash('sha256').update(bytes).digest('hex');
       let id = `u-${sha256.slice(0, 16)}`;
       const existing = store.has(id) ? (await store.get(id))?.meta : null;
       // 64 bits make a collision of different files practically impossible; if one ever
       // happens, the longer address keeps both.
       if (existing && existing.sha256 !== sha256) id = `u-${sha256.slice(0, 40)}`;
-      const name = level.name || 'Untitled hole';
-      const par = level.par ?? null;
-      if (store.has(id)) return { created: false, id, name, par, warnings: level.warnings };
-      if (store.size >= maxStoredLevels) {
-        throw new UploadError(
-          507,
-          'STORE_FULL',
-          `this server stores at most ${maxStoredLevels} levels`,
-        );
+      if (store.has(id)) {
+        const loaded = await loadUpload(id);
+        if (loaded) {
+          const { entry } = loaded;
+          return {
+            created: false,
+            id,
+            name: entry.name,
+            par: entry.par,
+            warnings: entry.level.warnings,
+          };
+        }
       }
-      const meta = {
-        id,
-        sha256,
-        name,
-        par,
-        bytes: bytes.byteLength,
-        createdAt: new Date().toISOString(),
-      };
-      const { created } = await store.put(meta, bytes);
-      if (created)
-        log?.info({ event: 'level_uploaded', id, bytes: bytes.byteLength }, 'level stored');
-      return { created, id, name, par, warnings: level.warnings };
+      // The same file sent twice at once is checked once; the second answer is the duplicate.
+      const inFlight = pending.get(`upload:${id}`);
+      if (inFlight) return inFlight.then((first) => ({ ...first, created: false }));
+      return once(`upload:${id}`, async () => {
+        let prepared;
+        try {
+          prepared = await jobs.prepare(bytes, 'upload.svg');
+        } catch (err) {
+          const error = jobFailure(err, jobs.limits, bytes.byteLength);
+          if (error.status === 500 || error.code === 'LEVEL_UNREADABLE') {
+            log?.error({ event: 'loader_failed', err }, 'level check failed');
+          }
+          throw error;
+        }
+        if (!prepared.ok) {
+          const first = prepared.errors[0] ?? { code: 'LEVEL_INVALID', message: 'invalid level' };
+          throw new LevelError(400, first.code, first.message, {
+            element: first.element ?? null,
+            errors: prepared.errors,
+            warnings: prepared.warnings,
+          });
+        }
+        const { level } = prepared;
+        const name = level.name || 'Untitled hole';
+        const par = level.par ?? null;
+        if (!store.has(id) && store.size >= maxStoredLevels) {
+          throw new LevelError(
+            507,
+            'STORE_FULL',
+            `this server stores at most ${maxStoredLevels} levels`,
+          );
+        }
+        const meta = {
+          id,
+          sha256,
+          name,
+          par,
+          bytes: bytes.byteLength,
+          createdAt: new Date().toISOString(),
+        };
+        const { created } = await store.put(meta, bytes);
+        if (created)
+          log?.info({ event: 'level_uploaded', id, bytes: bytes.byteLength }, 'level stored');
+        remember(id, meta, Uint8Array.from(bytes), prepared);
+        return { created, id, name, par, warnings: level.warnings };
+      });
     },
+
+    /** The level jobs' load, for /metrics. */
+    jobStats: () => jobs.stats(),
   };
 }

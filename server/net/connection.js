@@ -22,6 +22,8 @@ export class Connection {
    * @param {string | null} options.origin   scheme://host the client reached us at
    * @param {number} options.maxMessagesPerS
    * @param {number} options.slowReaderBytes
+   * @param {number} options.syncBurst        `sync` messages at once
+   * @param {number} options.syncIntervalMs   then one per this long (0 = no limit)
    * @param {() => number} options.now
    * @param {(conn: Connection, reason: string) => void} options.onLimit  flood or slow reader
    */
@@ -37,6 +39,15 @@ export class Connection {
       refillPerS: options.maxMessagesPerS,
       now: options.now,
     });
+    // A snapshot may carry a megabyte of hole: `sync` is cheap to ask for, dear to answer.
+    this.syncs =
+      options.syncIntervalMs > 0
+        ? new TokenBucket({
+            capacity: options.syncBurst,
+            refillPerS: 1000 / options.syncIntervalMs,
+            now: options.now,
+          })
+        : null;
     /** @type {import('../game/room.js').Room | null} */
     this.room = null;
     this.alive = true;
@@ -79,6 +90,15 @@ export class Connection {
     this.onLimit(this, 'flooding');
     this.close(CLOSE.FLOODING, 'flooding');
     return false;
+  }
+
+  /**
+   * Counts one `sync`: 0 when it may be answered, else the milliseconds until one may.
+   * @returns {number}
+   */
+  takeSync() {
+    if (!this.syncs || this.syncs.take()) return 0;
+    return this.syncs.retryAfterMs();
   }
 
   /** One heartbeat tick: false when the previous ping went unanswered. */

@@ -90,6 +90,8 @@ export function createSocketServer({
       origin: shareOrigin(req, config),
       maxMessagesPerS: config.wsMaxMessagesPerS,
       slowReaderBytes: config.wsSlowReaderBytes,
+      syncBurst: config.wsSyncBurst,
+      syncIntervalMs: config.wsSyncIntervalMs,
       now,
       onLimit: (c, reason) => {
         metrics.closedForLimit(reason);
@@ -267,6 +269,18 @@ export function createSocketServer({
         conn.room = null;
         conn.close(CLOSE.NORMAL, 'left');
         return;
+      }
+      case 'sync': {
+        const room = inRoom(conn);
+        const waitMs = conn.takeSync();
+        if (waitMs > 0) {
+          throw new GameError(
+            ERROR.RATE_LIMITED,
+            `sync: at most ${config.wsSyncBurst} at once, then one every ${config.wsSyncIntervalMs} ms`,
+            { retryAfterMs: waitMs },
+          );
+        }
+        return room.handle(conn, msg);
       }
       case 'configure': {
         const room = inRoom(conn);

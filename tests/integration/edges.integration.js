@@ -8,7 +8,8 @@ import { holeSvg, zigzag } from './helpers/svg.js';
 
 let server;
 beforeAll(async () => {
-  server = await startGameServer({ WS_SLOW_READER_BYTES: '262144' });
+  // WS_SYNC_INTERVAL_MS=0: the slow-reader test needs a stream of snapshots nobody reads.
+  server = await startGameServer({ WS_SLOW_READER_BYTES: '262144', WS_SYNC_INTERVAL_MS: '0' });
 });
 afterAll(() => server.stop());
 
@@ -52,6 +53,30 @@ test('an oversized frame closes the connection with 1009; the seat can be resume
   const back = await connect(server.url);
   expect((await ask(back, { type: 'resume', token: you.token }, 'welcome')).you.id).toBe(you.id);
   await back.close();
+});
+
+test('sync is rate-limited per connection with RATE_LIMITED; the connection stays open', async () => {
+  const limited = await startGameServer({ WS_SYNC_BURST: '2', WS_SYNC_INTERVAL_MS: '300' });
+  try {
+    const c = await connect(limited.url);
+    await ask(c, { type: 'create', name: 'Syncer' }, 'welcome');
+    expect((await ask(c, { type: 'sync' }, 'snapshot')).type).toBe('snapshot');
+    expect((await ask(c, { type: 'sync' }, 'snapshot')).type).toBe('snapshot');
+    const refused = await ask(c, { type: 'sync' }, 'snapshot');
+    expect(refused).toMatchObject({ type: 'error', code: 'RATE_LIMITED' });
+    expect(refused.retryAfterMs).toBeGreaterThan(0);
+    expect(refused.retryAfterMs).toBeLessThanOrEqual(300);
+    // Another connection has its own allowance.
+    const other = await connect(limited.url);
+    await ask(other, { type: 'join', code: c.all('welcome')[0].room.code, name: 'B' }, 'welcome');
+    expect((await ask(other, { type: 'sync' }, 'snapshot')).type).toBe('snapshot');
+    await new Promise((resolve) => setTimeout(resolve, refused.retryAfterMs + 20));
+    expect((await ask(c, { type: 'sync' }, 'snapshot')).type).toBe('snapshot');
+    expect(c.ws.readyState).toBe(1);
+    await Promise.all([c.close(), other.close()]);
+  } finally {
+    await limited.stop();
+  }
 });
 
 test('a flood closes the connection with 4008', async () => {

@@ -39,6 +39,24 @@ async function shoot(client, vector) {
 
 const closeAll = (clients) => Promise.all(clients.map((c) => c.close()));
 
+/**
+ * Turn-based: a hole starts with `holeStart` and, as the very next message, the `turn` that
+ * gives the first shot (the same as holeStart.turn). Returns the holeStart.
+ */
+async function holeStartThenTurn(client) {
+  const start = await client.next('holeStart');
+  const turn = await client.next('turn');
+  expect(client.messages.indexOf(turn)).toBe(client.messages.indexOf(start) + 1);
+  expect(turn).toEqual({
+    v: 1,
+    type: 'turn',
+    playerId: start.turn.playerId,
+    deadline: start.turn.deadline,
+  });
+  expect(turn.playerId).not.toBeNull();
+  return start;
+}
+
 describe('a full 2-hole game with 3 players', () => {
   test('simultaneous: everyone shoots at will; penalties, scores and the final board agree', async () => {
     const { clients } = await room(['Ada', 'Grace', 'Linus']);
@@ -92,6 +110,10 @@ describe('a full 2-hole game with 3 players', () => {
     expect(snapshot.room.phase).toBe('finished');
     expect(snapshot.room.scoreboard).toEqual(board);
 
+    // In simultaneous mode no one has a turn: no `turn` message, holeStart.turn null.
+    for (const c of clients) expect(c.all('turn')).toEqual([]);
+    expect(starts[0].turn).toBeNull();
+
     // Every client's replay of every shot matched the server bit for bit.
     for (const c of clients) {
       expect(c.checks).toHaveLength(9);
@@ -115,7 +137,7 @@ describe('a full 2-hole game with 3 players', () => {
     const [ada, grace] = clients;
     await ask(ada, { type: 'configure', mode: 'turns' }, 'options');
     ada.send({ type: 'start' });
-    const start = await grace.next('holeStart');
+    const start = await holeStartThenTurn(grace);
     expect(start.turn.playerId).toBe(ada.me.id);
     expect((await ask(grace, { type: 'shot', ...SHORT }, 'shot')).code).toBe('NOT_YOUR_TURN');
 
@@ -139,7 +161,7 @@ describe('a full 2-hole game with 3 players', () => {
       const next = await grace.next(['turn', 'holeEnd'], (m) => m.playerId !== null);
       if (next.type === 'holeEnd') {
         if (next.index === 1) break;
-        const nextStart = await grace.next('holeStart');
+        const nextStart = await holeStartThenTurn(grace);
         hole = nextStart.hole;
         played.clear();
         for (const c of clients) balls.set(c.me.id, hole.tee);
@@ -197,7 +219,7 @@ describe('invalid shots', () => {
     const [ada, grace] = clients;
     await ask(ada, { type: 'configure', mode: 'turns' }, 'options');
     ada.send({ type: 'start' });
-    await grace.next('holeStart');
+    await holeStartThenTurn(grace);
     expect((await ask(grace, { type: 'shot', ...SHORT }, 'shot')).code).toBe('NOT_YOUR_TURN');
     await shoot(ada, SHORT);
     expect((await grace.next('turn')).playerId).toBe(grace.me.id);

@@ -160,7 +160,45 @@ describe('the levels API', () => {
       element: null,
     });
     const { body, contentType } = multipart('PNG', { filename: 'hole.png', type: 'image/png' });
-    expect((await upload(server.url, body, contentType)).status).toBe(415);
+    const png = await upload(server.url, body, contentType);
+    expect(png.status).toBe(415);
+    expect((await png.json()).error.message).toBe(
+      'the file "hole.png" must be an SVG file (.svg, image/svg+xml), not "image/png"',
+    );
+  });
+
+  test('a multipart form without a file is 400 NO_FILE, naming the fields it has', async () => {
+    const boundary = 'no-file-boundary';
+    const form = (parts) =>
+      Buffer.from(`${parts.map((p) => `--${boundary}\r\n${p}\r\n`).join('')}--${boundary}--\r\n`);
+    const type = `multipart/form-data; boundary=${boundary}`;
+    for (const parts of [
+      ['Content-Disposition: form-data; name="note"\r\n\r\nhello'],
+      // An empty file input, as a browser sends it.
+      [
+        'Content-Disposition: form-data; name="level"; filename=""\r\nContent-Type: application/octet-stream\r\n\r\n',
+      ],
+    ]) {
+      const res = await upload(server.url, form(parts), type);
+      expect(res.status).toBe(400);
+      expect((await res.json()).error).toEqual({
+        code: 'NO_FILE',
+        message: expect.stringMatching(
+          /no file.*send the SVG as a file field, for example "level"/,
+        ),
+        element: null,
+      });
+    }
+    const res = await upload(
+      server.url,
+      form(['Content-Disposition: form-data; name="note"\r\n\r\nx']),
+      type,
+    );
+    expect((await res.json()).error.message).toMatch(/its fields \("note"\) hold no file part/);
+    // A body that is not multipart at all is told apart.
+    const broken = await upload(server.url, Buffer.from('not multipart'), type);
+    expect(broken.status).toBe(400);
+    expect((await broken.json()).error.code).toBe('MULTIPART_INVALID');
   });
 
   test('an uploaded level can be played as a custom course', async () => {

@@ -1,4 +1,4 @@
-import { mkdtempSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { spawnServer as spawn } from '../helpers/spawn-server.js';
@@ -85,6 +85,67 @@ describe('npm start (server/index.js)', () => {
       const res = await fetch(`${server.url}/no/such/thing`);
       expect(res.status).toBe(404);
       expect((await res.json()).error.code).toBe('NOT_FOUND');
+    } finally {
+      await server.stop();
+    }
+  });
+
+  test('share links: any code-like /join/ path opens the client; other /join/ paths are a 404 page', async () => {
+    const server = await spawnServer();
+    try {
+      const html = { headers: { accept: 'text/html,application/xhtml+xml' } };
+      for (const path of ['/join/K7M2QX', '/join/k7m2qx/', '/join/UNKNOWN', '/join/K7M2Q0']) {
+        const res = await fetch(`${server.url}${path}`, html);
+        expect([path, res.status]).toEqual([path, 200]);
+        expect(await res.text()).toContain('<title>Flagstick</title>');
+      }
+      for (const path of ['/join/K7M2QX/more', '/join/%3Cb%3E', `/join/${'A'.repeat(40)}`]) {
+        const page = await fetch(`${server.url}${path}`, html);
+        expect([path, page.status]).toEqual([path, 404]);
+        expect(page.headers.get('content-type')).toMatch(/^text\/html/);
+        const text = await page.text();
+        expect(text).toContain('This is not a room link');
+        expect(text).not.toContain('<b>');
+        expect(text).not.toMatch(/<script/);
+        // Programs asking for anything get JSON.
+        const api = await fetch(`${server.url}${path}`);
+        expect((await api.json()).error.code).toBe('NOT_FOUND');
+      }
+    } finally {
+      await server.stop();
+    }
+  });
+
+  test('serves the hole template as a download and the level guide as a page without script', async () => {
+    const server = await spawnServer();
+    try {
+      const template = await fetch(`${server.url}/levels/template.svg`);
+      expect(template.status).toBe(200);
+      expect(template.headers.get('content-type')).toBe('image/svg+xml; charset=utf-8');
+      expect(template.headers.get('content-disposition')).toBe(
+        'attachment; filename="flagstick-template.svg"',
+      );
+      expect(template.headers.get('content-security-policy')).toContain('sandbox');
+      expect(await template.text()).toBe(
+        readFileSync(new URL('../../levels/template.svg', import.meta.url), 'utf8'),
+      );
+
+      const guide = await fetch(`${server.url}/help/levels`);
+      expect(guide.status).toBe(200);
+      expect(guide.headers.get('content-type')).toBe('text/html; charset=utf-8');
+      expect(guide.headers.get('content-security-policy')).toContain("default-src 'self'");
+      const html = await guide.text();
+      expect(html).toContain('<h1 id="making-holes-for-flagstick">Making holes for Flagstick</h1>');
+      expect(html).toContain('href="/levels/template.svg" download');
+      expect(html).not.toMatch(/<script|<[^>]*\s(on[a-z]+|style)=/i);
+      const css = await fetch(`${server.url}/help/help.css`);
+      expect(css.headers.get('content-type')).toBe('text/css; charset=utf-8');
+
+      const source = await fetch(`${server.url}/help/levels.md`);
+      expect(source.headers.get('content-type')).toBe('text/markdown; charset=utf-8');
+      expect(await source.text()).toBe(
+        readFileSync(new URL('../../docs/levels.md', import.meta.url), 'utf8'),
+      );
     } finally {
       await server.stop();
     }

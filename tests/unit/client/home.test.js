@@ -1,7 +1,7 @@
 import { mapShared } from './import-map.js';
 
 mapShared('protocol.js');
-const { checkName, checkCode } = await import('../../../client/screens/home.js');
+const { checkName, checkCode, mistypedShareCode } = await import('../../../client/screens/home.js');
 
 describe('the home form checks', () => {
   test('names: trimmed, 1 to 24 characters, no control characters', () => {
@@ -27,5 +27,21 @@ describe('the home form checks', () => {
       message: expect.stringMatching(/no 0, 1, I, L, O or U/),
     });
     expect(checkCode('K7M2Q')).toMatchObject({ ok: false });
+  });
+});
+
+describe('mistyped share links', () => {
+  test('a path under /join/ that is no room code is named, decoded; anything else is not', () => {
+    expect(mistypedShareCode('/join/UNKNOWN')).toBe('UNKNOWN');
+    expect(mistypedShareCode('/join/K7M2Q0/')).toBe('K7M2Q0');
+    expect(mistypedShareCode('/join/K7M%3CQX')).toBe('K7M<QX');
+    expect(mistypedShareCode('/join/%E0%A4%A')).toBe('%E0%A4%A');
+    expect(mistypedShareCode(`/join/${'X'.repeat(40)}`)).toHaveLength(32);
+    // A valid code (any case) is joined, not reported; other pages are not share links.
+    expect(mistypedShareCode('/join/k7m2qx')).toBeNull();
+    expect(mistypedShareCode('/join/K7M-2QX')).toBeNull();
+    expect(mistypedShareCode('/join/')).toBeNull();
+    expect(mistypedShareCode('/')).toBeNull();
+    expect(mistypedShareCode('/flag/')).toBeNull();
   });
 });

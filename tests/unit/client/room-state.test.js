@@ -183,6 +183,27 @@ describe('room state', () => {
     expect(state.room.scoreboard.rows[0].playerId).toBe('p1');
   });
 
+  test('turn-based: the turn that follows holeStart (the same one) changes nothing', () => {
+    const turns = { mode: 'turns' };
+    const start = {
+      type: 'holeStart',
+      hole: hole(0),
+      players: [player('p1', 0), player('p2', 1)],
+      turn: { playerId: 'p2', deadline: 70000 },
+    };
+    const once = welcomed('lobby', turns);
+    applyMessage(once, structuredClone(start));
+    const twice = welcomed('lobby', turns);
+    applyMessage(twice, structuredClone(start));
+    applyMessage(twice, { type: 'turn', playerId: 'p2', deadline: 70000 });
+    expect(twice).toEqual(once);
+    expect(twice.room.turn).toEqual({ playerId: 'p2', deadline: 70000 });
+    expect(shootability(twice)).toEqual({ ok: false, reason: 'not-your-turn' });
+    // Any later turn moves it on.
+    applyMessage(twice, { type: 'turn', playerId: 'p1', deadline: 80000 });
+    expect(shootability(twice)).toEqual({ ok: true, reason: 'ready' });
+  });
+
   test('a shot result for an older shot does not clear a newer shot in flight', () => {
     const state = welcomed('playing');
     applyMessage(state, {

@@ -1,9 +1,11 @@
 import { mkdtempSync, mkdirSync, writeFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { createCatalog, UploadError } from '../../../server/levels/catalog.js';
+import { createCatalog, LevelError } from '../../../server/levels/catalog.js';
 import { createMemoryLevelStore } from '../../../server/store/level-store.js';
 import { fakeEngines } from './fake-engines.js';
+import { JobError } from '../../../server/levels/worker-pool.js';
+import { prepareLevel, sanitizeLevel } from '../../../server/levels/prepare.js';
 
 let dir;
 const logs = [];
@@ -120,7 +122,7 @@ describe('upload', () => {
   test('refuses an invalid level with 400 and the loader first error', async () => {
     const catalog = await open();
     const err = await catalog.upload(Buffer.from('<svg>BAD</svg>')).catch((e) => e);
-    expect(err).toBeInstanceOf(UploadError);
+    expect(err).toBeInstanceOf(LevelError);
     expect(err).toMatchObject({ status: 400, code: 'TEE_MISSING', element: 'layer1' });
     expect(err.errors).toHaveLength(1);
   });
@@ -150,5 +152,154 @@ describe('upload', () => {
       status: 507,
       code: 'STORE_FULL',
     });
+  });
+});
+
+describe('level jobs (checks of uploads, off the main thread)', () => {
+  /** Jobs that answer with the fake engines, or with a scripted failure. */
+  function scriptedJobs() {
+    const engines = fakeEngines();
+    const jobs = {
+      calls: 0,
+      /** @type {any} */
+      failWith: null,
+      /** @type {Promise<void> | null} */
+      gate: null,
+      async prepare(bytes, fileName) {
+        jobs.calls += 1;
+        if (jobs.gate) await jobs.gate;
+        if (jobs.failWith) throw jobs.failWith;
+        return prepareLevel(engines, bytes, fileName);
+      },
+      async sanitize(bytes) {
+        return sanitizeLevel(engines, bytes);
+      },
+      stats: () => ({ workers: 1, running: 0, queued: 0 }),
+      close: async () => {},
+      limits: { timeoutMs: 2500, memoryMb: 128 },
+    };
+    return jobs;
+  }
+  const timeout = (progress) =>
+    Object.assign(new JobError('timeout', 'too long', { progress }), {});
+
+  async function openWith(jobs, store = createMemoryLevelStore(), now = () => 0) {
+    return createCatalog({
+      levelsDir: dir,
+      store,
+      engines: fakeEngines(),
+      jobs,
+      maxStoredLevels: 100,
+      log,
+      now,
+    });
+  }
+
+  test('an upload too heavy to check is 422 LEVEL_TOO_COMPLEX, naming what took too long', async () => {
+    const jobs = scriptedJobs();
+    const catalog = await openWith(jobs);
+    jobs.failWith = timeout({ stage: 'world', segments: 19900 });
+    await expect(catalog.upload(Buffer.from('<svg/>'))).rejects.toMatchObject({
+      status: 422,
+      code: 'LEVEL_TOO_COMPLEX',
+      message: expect.stringMatching(/19900 wall segments.*2\.5 s/),
+    });
+    jobs.failWith = timeout({ stage: 'level', bytes: 300 * 1024 });
+    await expect(catalog.upload(Buffer.alloc(300 * 1024, 32))).rejects.toMatchObject({
+      code: 'LEVEL_TOO_COMPLEX',
+      message: expect.stringMatching(/reading this 300 KB level/),
+    });
+    jobs.failWith = new JobError('memory', 'heap');
+    await expect(catalog.upload(Buffer.from('<svg>2</svg>'))).rejects.toMatchObject({
+      code: 'LEVEL_TOO_COMPLEX',
+      message: expect.stringMatching(/more memory than this server allows \(128 MB\)/),
+    });
+  });
+
+  test('a full queue of checks is 503 SERVER_BUSY with when to retry', async () => {
+    const jobs = scriptedJobs();
+    const catalog = await openWith(jobs);
+    jobs.failWith = new JobError('busy', 'full', { retryAfterMs: 2500 });
+    await expect(catalog.upload(Buffer.from('<svg/>'))).rejects.toMatchObject({
+      status: 503,
+      code: 'SERVER_BUSY',
+      retryAfterMs: 2500,
+    });
+  });
+
+  test('a stored level too heavy to load is refused, kept on disk, and retried only after a minute', async () => {
+    const jobs = scriptedJobs();
+    const store = createMemoryLevelStore();
+    let now = 0;
+    const first = await openWith(jobs, store);
+    const { id } = await first.upload(Buffer.from('<svg><title>Heavy</title></svg>'));
+    // A restart, on a slower machine: loading the stored level now runs out of time.
+    const catalog = await openWith(jobs, store, () => now);
+    jobs.calls = 0;
+    jobs.failWith = timeout({ stage: 'world', segments: 5000 });
+    await expect(catalog.getHole(id)).rejects.toMatchObject({ code: 'LEVEL_TOO_COMPLEX' });
+    await expect(catalog.resolveCourse({ holes: [id] })).rejects.toMatchObject({
+      code: 'LEVEL_TOO_COMPLEX',
+      field: 'course.holes[0]',
+      message: expect.stringMatching(new RegExp(`^course.holes\\[0\\]: level "${id}": building`)),
+    });
+    expect(jobs.calls).toBe(1);
+    expect(logs.map((l) => l.event)).toContain('stored_too_complex');
+    expect(store.has(id)).toBe(true);
+    expect(catalog.listLevels().map((l) => l.id)).toContain(id);
+    now += 61_000;
+    jobs.failWith = null;
+    expect((await catalog.getHole(id))?.name).toBe('Heavy');
+    expect(jobs.calls).toBe(2);
+  });
+
+  test('a busy queue while loading a course is SERVER_BUSY with retryAfterMs for the socket', async () => {
+    const jobs = scriptedJobs();
+    const store = createMemoryLevelStore();
+    const { id } = await (await openWith(jobs, store)).upload(Buffer.from('<svg/>'));
+    const catalog = await openWith(jobs, store);
+    jobs.failWith = new JobError('busy', 'full', { retryAfterMs: 2500 });
+    await expect(catalog.resolveCourse({ holes: [id] })).rejects.toMatchObject({
+      code: 'SERVER_BUSY',
+      retryAfterMs: 2500,
+      field: 'course.holes[0]',
+    });
+  });
+
+  test('many requests for one stored level share one check, and it is cached', async () => {
+    const jobs = scriptedJobs();
+    const store = createMemoryLevelStore();
+    const { id } = await (await openWith(jobs, store)).upload(Buffer.from('<svg/>'));
+    const catalog = await openWith(jobs, store);
+    jobs.calls = 0;
+    let open;
+    jobs.gate = new Promise((resolve) => (open = resolve));
+    const waiting = [
+      catalog.getHole(id),
+      catalog.getLevel(id),
+      catalog.levelJson(id),
+      catalog.getHole(id),
+    ];
+    open();
+    const [hole, level, json, again] = await Promise.all(waiting);
+    expect(jobs.calls).toBe(1);
+    expect(again).toBe(hole);
+    expect(JSON.parse(/** @type {string} */ (json))).toMatchObject({ id, name: level?.name });
+    expect(await catalog.levelJson(id)).toBe(json);
+    expect(jobs.calls).toBe(1);
+  });
+
+  test('the same file sent twice at once is checked once: one 201, one duplicate', async () => {
+    const jobs = scriptedJobs();
+    const catalog = await openWith(jobs);
+    let open;
+    jobs.gate = new Promise((resolve) => (open = resolve));
+    const bytes = Buffer.from('<svg><title>Twice</title></svg>');
+    const both = Promise.all([catalog.upload(bytes), catalog.upload(Buffer.from(bytes))]);
+    open();
+    const [a, b] = await both;
+    expect([a.created, b.created]).toEqual([true, false]);
+    expect(b.id).toBe(a.id);
+    expect(jobs.calls).toBe(1);
   });
 });

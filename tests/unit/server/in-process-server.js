@@ -15,8 +15,10 @@ import { fakeEngines } from './fake-engines.js';
 /**
  * @param {Record<string, string>} [env]
  * @param {Parameters<typeof fakeEngines>[0]} [engineOptions]
+ * @param {{ levelWorkerUrl?: URL }} [options]  level checks on worker threads running this
+ *   module (by default they run in place, with the fake engines)
  */
-export async function startInProcess(env = {}, engineOptions = {}) {
+export async function startInProcess(env = {}, engineOptions = {}, { levelWorkerUrl } = {}) {
   const dir = mkdtempSync(join(tmpdir(), 'flagstick-test-'));
   mkdirSync(join(dir, 'levels', 'mini'), { recursive: true });
   writeFileSync(
@@ -45,6 +47,7 @@ export async function startInProcess(env = {}, engineOptions = {}) {
     logger: pino({ level: 'silent' }),
     store,
     engines: fakeEngines(engineOptions),
+    levelWorkerUrl,
   });
   const url = `http://127.0.0.1:${server.port}`;
   return {

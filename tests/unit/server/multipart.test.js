@@ -1,4 +1,4 @@
-import { boundaryOf, firstFilePart } from '../../../server/http/multipart.js';
+import { boundaryOf, firstFilePart, parseParts, isFile } from '../../../server/http/multipart.js';
 import { multipart } from '../../integration/helpers/svg.js';
 
 describe('multipart', () => {
@@ -23,5 +23,29 @@ describe('multipart', () => {
       firstFilePart(body.subarray(0, body.length - 30), '----flagstick-test-boundary'),
     ).toBeNull();
     expect(firstFilePart(Buffer.from('hello'), 'b')).toBeNull();
+  });
+});
+
+describe('multipart parts', () => {
+  const boundary = 'b0undary';
+  /** @param {string[]} parts  each "headers\r\n\r\ncontent" */
+  const body = (parts) =>
+    Buffer.from(`${parts.map((p) => `--${boundary}\r\n${p}\r\n`).join('')}--${boundary}--\r\n`);
+
+  test('lists every part with its field name; only parts with a file count as files', () => {
+    const parts = parseParts(
+      body([
+        'Content-Disposition: form-data; name="note"\r\n\r\nhello',
+        'Content-Disposition: form-data; name="level"; filename=""\r\nContent-Type: application/octet-stream\r\n\r\n',
+      ]),
+      boundary,
+    );
+    expect(parts?.map((p) => [p.name, p.filename, isFile(p)])).toEqual([
+      ['note', null, false],
+      ['level', '', false], // an empty file input, as browsers send it
+    ]);
+    expect(
+      firstFilePart(body(['Content-Disposition: form-data; name="note"\r\n\r\nhi']), boundary),
+    ).toBeNull();
   });
 });

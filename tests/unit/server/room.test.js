@@ -473,3 +473,59 @@ describe('Room: bad shots', () => {
     expect(room.phase).toBe('playing');
   });
 });
+
+describe('Room: hole start in turn-based mode', () => {
+  test('holeStart is followed at once by the turn it names, on every hole; not in simultaneous mode', () => {
+    const { room, conns, ids, clock } = seated(2);
+    room.handle(conns[0], { type: 'configure', mode: 'turns', turnTimeLimitS: 30 });
+    conns[1].clear();
+    room.handle(conns[0], { type: 'start' });
+    const [start, turn] = conns[1].messages;
+    expect(start.type).toBe('holeStart');
+    expect(turn).toEqual({
+      v: 1,
+      type: 'turn',
+      playerId: ids[0],
+      deadline: clock.now() + 30_000,
+    });
+    expect(start.turn).toEqual({ playerId: turn.playerId, deadline: turn.deadline });
+    // Both hole out; the next hole starts the same way.
+    room.handle(conns[0], FULL);
+    clock.advance(2000);
+    room.handle(conns[1], FULL);
+    clock.advance(2000);
+    conns[1].clear();
+    clock.advance(5000);
+    expect(conns[1].messages.map((m) => m.type)).toEqual(['holeStart', 'turn']);
+
+    const simultaneous = seated(2);
+    simultaneous.room.handle(simultaneous.conns[0], { type: 'start' });
+    expect(simultaneous.conns[1].of('turn')).toEqual([]);
+    expect(simultaneous.conns[1].last('holeStart').turn).toBeNull();
+  });
+});
+
+describe('Room: snapshots from cached text', () => {
+  test('sync answers the same room as snapshot(), and follows the hole deadline', () => {
+    const { room, conns, clock } = seated(2);
+    room.handle(conns[0], { type: 'start' });
+    room.handle(conns[0], { type: 'sync', ref: 0 });
+    const first = conns[0].last('snapshot');
+    expect(first.ref).toBe(0);
+    expect(first.room).toEqual(room.snapshot());
+    expect(first.room.hole).toEqual(conns[0].last('holeStart').hole);
+    expect(first.room.hole.world).toEqual(room.course?.holes[0].physics.world);
+    expect(first.room.hole.deadline).toBeNull();
+    room.handle(conns[0], FULL);
+    clock.advance(2000); // holed: the hole timer starts
+    const deadline = conns[1].last('holeTimer').deadline;
+    room.handle(conns[1], { type: 'sync' });
+    const second = conns[1].last('snapshot');
+    expect(second.ref).toBeUndefined();
+    expect(second.room.hole.deadline).toBe(deadline);
+    expect(second.room).toEqual(room.snapshot());
+    const late = fakeConnection();
+    room.join(late, { name: 'Late' });
+    expect(late.last('welcome').room.hole.deadline).toBe(deadline);
+  });
+});

@@ -131,7 +131,7 @@ describe('the WebSocket endpoint', () => {
 
   test('a slow reader is closed once its send buffer overflows; others are not slowed', async () => {
     const slow = await startInProcess(
-      { WS_SLOW_READER_BYTES: '65536', WS_MAX_MESSAGES_PER_S: '100000' },
+      { WS_SLOW_READER_BYTES: '65536', WS_MAX_MESSAGES_PER_S: '100000', WS_SYNC_INTERVAL_MS: '0' },
       { segmentCount: 3000 },
     );
     try {
@@ -244,6 +244,28 @@ describe('the heartbeat', () => {
       const resumed = await ask(back, { type: 'resume', token: you.token }, 'welcome');
       expect(resumed.you.id).toBe(you.id);
       await Promise.all([alive.close(), back.close()]);
+    } finally {
+      await server.stop();
+    }
+  });
+});
+
+describe('sync', () => {
+  test('is answered WS_SYNC_BURST times at once, then RATE_LIMITED with retryAfterMs; the connection stays open', async () => {
+    const server = await startInProcess({ WS_SYNC_BURST: '3', WS_SYNC_INTERVAL_MS: '60000' });
+    try {
+      const c = await connect(server.url);
+      expect((await ask(c, { type: 'sync' }, 'snapshot')).code).toBe('NOT_IN_ROOM'); // not counted
+      await ask(c, { type: 'create', name: 'Ada' }, 'welcome');
+      for (let i = 0; i < 3; i += 1) {
+        expect((await ask(c, { type: 'sync' }, 'snapshot')).type).toBe('snapshot');
+      }
+      const refused = await ask(c, { type: 'sync' }, 'snapshot');
+      expect(refused).toMatchObject({ type: 'error', code: 'RATE_LIMITED' });
+      expect(refused.message).toMatch(/sync: at most 3 at once, then one every 60000 ms/);
+      expect(refused.retryAfterMs).toBeGreaterThan(50000);
+      expect((await ask(c, { type: 'ping' }, 'pong')).type).toBe('pong');
+      await c.close();
     } finally {
       await server.stop();
     }
