@@ -13,8 +13,11 @@
  *     offsets and two speeds, the outgoing direction against the exact one, radians;
  *   - cost: CPU time (process.cpuUsage, user + system) per simulated second over the
  *     resting-position shots, after an untimed run of the same shots (which also gives the
- *     errors); the machine is shared, so our configurations are timed in 3 interleaved rounds
- *     and the least kept, and every claim is a ratio measured in the same run;
+ *     errors); the machine is shared, so our configurations are timed in 5 interleaved rounds
+ *     and the least kept, each round repeating the shots until it has taken at least 25 ms
+ *     (one pass at a coarse step takes a few ms, the size of a scheduler tick or of a
+ *     background compilation that the process clock also counts), and every claim is a ratio
+ *     measured in the same run;
  *   - the broadphase: cost per simulated second on pillar fields of 104 to 10,004 segments.
  * Writes docs/bench/physics.md and docs/bench/physics-rest.svg, physics-angle.svg, keeping the
  * soak section that bench/physics-soak.js writes.
@@ -41,7 +44,9 @@ const COURSES = ['box', 'classic', 'arena'];
 const SHOTS_PER_COURSE = QUICK ? 6 : 60;
 const MAX_SPEED = 600;
 const MAX_TIME_S = 30;
-const OUR_REPEATS = QUICK ? 1 : 3;
+const OUR_REPEATS = QUICK ? 1 : 5;
+/** Least CPU time of one timed round, microseconds: the shots are repeated until it is reached. */
+const MIN_ROUND_US = QUICK ? 0 : 25000;
 const OUT_DIR = QUICK
   ? `${tmpdir()}/flagstick-bench/`
   : fileURLToPath(new URL('../docs/bench/', import.meta.url));
@@ -169,9 +174,11 @@ function measureRest(method, dtS, cases) {
   const time = () => {
     let simulated = 0;
     const t0 = cpuUs();
-    cases.forEach((c, i) => {
-      for (const shot of c.shots) simulated += runners[i](shot, dtS, MAX_TIME_S).t;
-    });
+    do {
+      cases.forEach((c, i) => {
+        for (const shot of c.shots) simulated += runners[i](shot, dtS, MAX_TIME_S).t;
+      });
+    } while (cpuUs() - t0 < MIN_ROUND_US);
     return (cpuUs() - t0) / simulated;
   };
   return {
@@ -212,15 +219,16 @@ function measureScaling() {
       const world = createWorld({ ...definition, solver });
       for (const shot of shots) simulateShot(world, shot, { dtS: 1 / 120, maxTimeS: 20 });
       let best = Infinity;
-      let simulated = 0;
       for (let rep = 0; rep < OUR_REPEATS; rep++) {
-        simulated = 0;
+        let simulated = 0;
         const t0 = cpuUs();
-        for (const shot of shots)
-          simulated += simulateShot(world, shot, { dtS: 1 / 120, maxTimeS: 20 }).t;
-        best = Math.min(best, cpuUs() - t0);
+        do {
+          for (const shot of shots)
+            simulated += simulateShot(world, shot, { dtS: 1 / 120, maxTimeS: 20 }).t;
+        } while (cpuUs() - t0 < MIN_ROUND_US);
+        best = Math.min(best, (cpuUs() - t0) / simulated);
       }
-      row[solver] = best / simulated;
+      row[solver] = best;
     }
     rows.push(row);
   }
@@ -316,7 +324,8 @@ function writeReport({ started, finished, table, subsets, scaling, cases, bounce
   );
   lines.push(
     '- Cost is CPU microseconds per simulated second, timed after an untimed run of the same ' +
-      `shots; our solvers in ${OUR_REPEATS} interleaved rounds with the least kept, the peers once ` +
+      `shots; our solvers in ${OUR_REPEATS} interleaved rounds of at least ${MIN_ROUND_US / 1000} ms ` +
+      '(the shots repeated as often as needed) with the least kept, the peers once ' +
       '(they are 10 to 1000 times slower, well beyond the noise of a shared machine).',
   );
   lines.push('');

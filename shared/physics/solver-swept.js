@@ -185,6 +185,7 @@ function wallCell(w, cell, stamp) {
   const uy = q[Q_UY];
   const sMin = q[Q_SMIN];
   const sMax = q[Q_SMAX];
+  const reach = r + 2 * w.tolLen;
   for (let k = grid.cellStart[cell], end = grid.cellStart[cell + 1]; k < end; k++) {
     const i = items[k];
     if (segStamp[i] === stamp) continue;
@@ -199,6 +200,22 @@ function wallCell(w, cell, stamp) {
     const d0 = dp + du * sMin;
     const d1 = dp + du * limit;
     if ((d0 > r && d1 > r) || (d0 < -r && d1 < -r)) continue;
+    // Nor does one whose segment lies wholly more than r to one side of the path's line, or
+    // wholly behind or beyond the part queried (the same test on the path's own axes; the
+    // margin covers the faces' ends, extended by tolLen, and rounding). In a field of short
+    // walls most candidates end here, before any time of impact is computed.
+    const ax = seg[o] - px;
+    const ay = seg[o + 1] - py;
+    const bx = seg[o + 2] - px;
+    const by = seg[o + 3] - py;
+    const ha = ax * uy - ay * ux;
+    const hb = bx * uy - by * ux;
+    if ((ha > reach && hb > reach) || (ha < -reach && hb < -reach)) continue;
+    const ta = ax * ux + ay * uy;
+    const tb = bx * ux + by * uy;
+    if ((ta < sMin - reach && tb < sMin - reach) || (ta > limit + reach && tb > limit + reach)) {
+      continue;
+    }
     q[Q_LIMIT] = limit;
     if (
       faceToi(w, i, q) &&
@@ -211,6 +228,11 @@ function wallCell(w, cell, stamp) {
       hitNormal[1] = side * seg[o + 5];
     }
     for (let e = 0; e < 2; e++) {
+      // The vertex circle, unless its centre (this end, offset h along the path's normal and
+      // t along it) is out of reach of the part queried, as above.
+      const h = e === 0 ? ha : hb;
+      const tv = e === 0 ? ta : tb;
+      if (h > reach || h < -reach || tv < sMin - reach || tv > limit + reach) continue;
       const v = segVert[2 * i + e];
       if (vertStamp[v] === stamp) continue;
       vertStamp[v] = stamp;
