@@ -115,7 +115,10 @@ const CUP = 5;
  * A part in free space (free-space.js) meets nothing. A short part (its bounding box at most
  * SHORT_CELLS cells across) has the cells of its box tested, which is cheaper than walking
  * them; a longer one is walked in order (the DDA), stopping after the cell in which a contact
- * is found.
+ * is found. Walls and vertices already tested in this query (stamp) are skipped, and cheap
+ * separating-axis tests drop most of the others before their time of impact is computed. One
+ * function walks the cells and tests their walls, so what the tests need is loaded once per
+ * query, not once per cell.
  * @param {import('./world.js').World} w
  */
 export function nearestWallHit(w) {
@@ -126,141 +129,133 @@ export function nearestWallHit(w) {
   // locals: doubles carried around a loop across calls would be boxed.
   q[Q_RESULT] = NEVER;
   sc.hitFeature = -1;
-  const bx = q[Q_PX] + q[Q_UX] * q[Q_SMIN];
-  const by = q[Q_PY] + q[Q_UY] * q[Q_SMIN];
-  q[Q_AT_X] = bx;
-  q[Q_AT_Y] = by;
-  if (pointIsFree(w.freeGrid, w.wallFree, q)) return;
-  const stamp = nextStamp(w);
-  const ex = q[Q_PX] + q[Q_UX] * q[Q_SMAX];
-  const ey = q[Q_PY] + q[Q_UY] * q[Q_SMAX];
-  const ix0 = max(0, floor((min(bx, ex) - grid.x0) * grid.invH));
-  const ix1 = min(grid.nx - 1, floor((max(bx, ex) - grid.x0) * grid.invH));
-  const iy0 = max(0, floor((min(by, ey) - grid.y0) * grid.invH));
-  const iy1 = min(grid.ny - 1, floor((max(by, ey) - grid.y0) * grid.invH));
-  if (ix1 - ix0 < SHORT_CELLS && iy1 - iy0 < SHORT_CELLS) {
-    for (let iy = iy0; iy <= iy1; iy++) {
-      for (let ix = ix0; ix <= ix1; ix++) {
-        const cell = iy * grid.nx + ix;
-        if (grid.cellStart[cell] !== grid.cellStart[cell + 1]) wallCell(w, cell, stamp);
-      }
-    }
-    return;
-  }
-  const it = sc.ray;
-  rayBegin(grid, it, q);
-  let cell;
-  while ((cell = rayNext(grid, it)) >= 0) {
-    if (it[10] > q[Q_RESULT]) break;
-    if (grid.cellStart[cell] !== grid.cellStart[cell + 1]) wallCell(w, cell, stamp);
-    if (it[11] >= q[Q_RESULT]) break;
-  }
-}
-
-/** Parts whose bounding box spans fewer cells than this per axis test the box's cells. */
-const SHORT_CELLS = 2;
-
-/**
- * Tests the walls of one cell against the wall query's path, keeping the best contact (see
- * nearestWallHit); walls and vertices already tested in this query (stamp) are skipped.
- * @param {import('./world.js').World} w
- * @param {number} cell
- * @param {number} stamp
- */
-function wallCell(w, cell, stamp) {
-  const sc = w.scratch;
-  const q = sc.wallQuery;
-  const grid = w.wallGrid;
-  const items = grid.cellItems;
-  const hitNormal = sc.hitNormal;
-  const capNormal = sc.capNormal;
-  const { seg, segVert, vertXY, vertCap, segCount } = w.walls;
-  const r = w.radius;
-  const segStamp = sc.segStamp;
-  const vertStamp = sc.vertStamp;
-  // The path, read once (the loop writes into q, which would force these to be read again).
   const px = q[Q_PX];
   const py = q[Q_PY];
   const ux = q[Q_UX];
   const uy = q[Q_UY];
   const sMin = q[Q_SMIN];
   const sMax = q[Q_SMAX];
+  const fx = px + ux * sMin;
+  const fy = py + uy * sMin;
+  q[Q_AT_X] = fx;
+  q[Q_AT_Y] = fy;
+  if (pointIsFree(w.freeGrid, w.wallFree, q)) return;
+  const stamp = nextStamp(w);
+  const ex = px + ux * sMax;
+  const ey = py + uy * sMax;
+  const nx = grid.nx;
+  const ix0 = max(0, floor((min(fx, ex) - grid.x0) * grid.invH));
+  const ix1 = min(nx - 1, floor((max(fx, ex) - grid.x0) * grid.invH));
+  const iy0 = max(0, floor((min(fy, ey) - grid.y0) * grid.invH));
+  const iy1 = min(grid.ny - 1, floor((max(fy, ey) - grid.y0) * grid.invH));
+  // A short part visits the cells of its box, row by row; a longer one walks them in order.
+  const walk = !(ix1 - ix0 < SHORT_CELLS && iy1 - iy0 < SHORT_CELLS);
+  const it = sc.ray;
+  if (walk) rayBegin(grid, it, q);
+  let boxX = ix0;
+  let boxY = iy0;
+  const cellStart = grid.cellStart;
+  const items = grid.cellItems;
+  const hitNormal = sc.hitNormal;
+  const capNormal = sc.capNormal;
+  const { seg, segVert, vertXY, vertCap, segCount } = w.walls;
+  const r = w.radius;
   const reach = r + 2 * w.tolLen;
-  for (let k = grid.cellStart[cell], end = grid.cellStart[cell + 1]; k < end; k++) {
-    const i = items[k];
-    if (segStamp[i] === stamp) continue;
-    segStamp[i] = stamp;
-    // A path that stays more than r from the segment's line on one side, over the part
-    // queried up to the query's limit, meets neither its face nor its vertex circles (both
-    // lie within r of the line): the common case, settled with two dot products.
-    const o = i * SEG_STRIDE;
-    const dp = seg[o + 4] * px + seg[o + 5] * py + seg[o + 6];
-    const du = seg[o + 4] * ux + seg[o + 5] * uy;
-    const limit = min(q[Q_RESULT], sMax);
-    const d0 = dp + du * sMin;
-    const d1 = dp + du * limit;
-    if ((d0 > r && d1 > r) || (d0 < -r && d1 < -r)) continue;
-    // Nor does one whose segment lies wholly more than r to one side of the path's line, or
-    // wholly behind or beyond the part queried (the same test on the path's own axes; the
-    // margin covers the faces' ends, extended by tolLen, and rounding). In a field of short
-    // walls most candidates end here, before any time of impact is computed.
-    const ax = seg[o] - px;
-    const ay = seg[o + 1] - py;
-    const bx = seg[o + 2] - px;
-    const by = seg[o + 3] - py;
-    const ha = ax * uy - ay * ux;
-    const hb = bx * uy - by * ux;
-    if ((ha > reach && hb > reach) || (ha < -reach && hb < -reach)) continue;
-    const ta = ax * ux + ay * uy;
-    const tb = bx * ux + by * uy;
-    if ((ta < sMin - reach && tb < sMin - reach) || (ta > limit + reach && tb > limit + reach)) {
-      continue;
+  const segStamp = sc.segStamp;
+  const vertStamp = sc.vertStamp;
+  for (;;) {
+    let cell;
+    if (walk) {
+      cell = rayNext(grid, it);
+      if (cell < 0 || it[10] > q[Q_RESULT]) return;
+    } else {
+      if (boxY > iy1) return;
+      cell = boxY * nx + boxX;
+      if (++boxX > ix1) {
+        boxX = ix0;
+        boxY++;
+      }
     }
-    q[Q_LIMIT] = limit;
-    if (
-      faceToi(w, i, q) &&
-      (q[Q_TOI] < q[Q_RESULT] || (q[Q_TOI] === q[Q_RESULT] && i < sc.hitFeature))
-    ) {
-      const side = dp >= 0 ? 1 : -1;
-      q[Q_RESULT] = q[Q_TOI];
-      sc.hitFeature = i;
-      hitNormal[0] = side * seg[o + 4];
-      hitNormal[1] = side * seg[o + 5];
-    }
-    for (let e = 0; e < 2; e++) {
-      // The vertex circle, unless its centre (this end, offset h along the path's normal and
-      // t along it) is out of reach of the part queried, as above.
-      const h = e === 0 ? ha : hb;
-      const tv = e === 0 ? ta : tb;
-      if (h > reach || h < -reach || tv < sMin - reach || tv > limit + reach) continue;
-      const v = segVert[2 * i + e];
-      if (vertStamp[v] === stamp) continue;
-      vertStamp[v] = stamp;
-      if (vertCap[v] === 0) continue;
-      q[Q_LIMIT] = min(q[Q_RESULT], sMax);
-      if (!capToi(w, v, q)) continue;
-      const feature = segCount + v;
-      if (
-        q[Q_TOI] > q[Q_RESULT] ||
-        (q[Q_TOI] === q[Q_RESULT] && sc.hitFeature >= 0 && feature > sc.hitFeature)
-      ) {
+    for (let k = cellStart[cell], end = cellStart[cell + 1]; k < end; k++) {
+      const i = items[k];
+      if (segStamp[i] === stamp) continue;
+      segStamp[i] = stamp;
+      // A path that stays more than r from the segment's line on one side, over the part
+      // queried up to the query's limit, meets neither its face nor its vertex circles (both
+      // lie within r of the line): the common case, settled with two dot products.
+      const o = i * SEG_STRIDE;
+      const dp = seg[o + 4] * px + seg[o + 5] * py + seg[o + 6];
+      const du = seg[o + 4] * ux + seg[o + 5] * uy;
+      const limit = min(q[Q_RESULT], sMax);
+      const d0 = dp + du * sMin;
+      const d1 = dp + du * limit;
+      if ((d0 > r && d1 > r) || (d0 < -r && d1 < -r)) continue;
+      // Nor does one whose segment lies wholly more than r to one side of the path's line, or
+      // wholly behind or beyond the part queried (the same test on the path's own axes; the
+      // margin covers the faces' ends, extended by tolLen, and rounding). In a field of short
+      // walls most candidates end here, before any time of impact is computed.
+      const ax = seg[o] - px;
+      const ay = seg[o + 1] - py;
+      const bx = seg[o + 2] - px;
+      const by = seg[o + 3] - py;
+      const ha = ax * uy - ay * ux;
+      const hb = bx * uy - by * ux;
+      if ((ha > reach && hb > reach) || (ha < -reach && hb < -reach)) continue;
+      const ta = ax * ux + ay * uy;
+      const tb = bx * ux + by * uy;
+      if ((ta < sMin - reach && tb < sMin - reach) || (ta > limit + reach && tb > limit + reach)) {
         continue;
       }
-      if (slidesAlongIncidentFace(w, v, q)) continue;
-      // Normal at the contact point: from the vertex to the centre at that moment.
-      const mx = px + ux * q[Q_TOI] - vertXY[2 * v];
-      const my = py + uy * q[Q_TOI] - vertXY[2 * v + 1];
-      const m = sqrt(mx * mx + my * my);
-      capNormal[0] = m > 0 ? mx / m : -ux;
-      capNormal[1] = m > 0 ? my / m : -uy;
-      if (!capNormalValid(w, v, capNormal, 0)) continue;
-      q[Q_RESULT] = q[Q_TOI];
-      sc.hitFeature = feature;
-      hitNormal[0] = capNormal[0];
-      hitNormal[1] = capNormal[1];
+      q[Q_LIMIT] = limit;
+      if (
+        faceToi(w, i, q) &&
+        (q[Q_TOI] < q[Q_RESULT] || (q[Q_TOI] === q[Q_RESULT] && i < sc.hitFeature))
+      ) {
+        const side = dp >= 0 ? 1 : -1;
+        q[Q_RESULT] = q[Q_TOI];
+        sc.hitFeature = i;
+        hitNormal[0] = side * seg[o + 4];
+        hitNormal[1] = side * seg[o + 5];
+      }
+      for (let e = 0; e < 2; e++) {
+        // The vertex circle, unless its centre (this end, offset h along the path's normal and
+        // t along it) is out of reach of the part queried, as above.
+        const h = e === 0 ? ha : hb;
+        const tv = e === 0 ? ta : tb;
+        if (h > reach || h < -reach || tv < sMin - reach || tv > limit + reach) continue;
+        const v = segVert[2 * i + e];
+        if (vertStamp[v] === stamp) continue;
+        vertStamp[v] = stamp;
+        if (vertCap[v] === 0) continue;
+        q[Q_LIMIT] = min(q[Q_RESULT], sMax);
+        if (!capToi(w, v, q)) continue;
+        const feature = segCount + v;
+        if (
+          q[Q_TOI] > q[Q_RESULT] ||
+          (q[Q_TOI] === q[Q_RESULT] && sc.hitFeature >= 0 && feature > sc.hitFeature)
+        ) {
+          continue;
+        }
+        if (slidesAlongIncidentFace(w, v, q)) continue;
+        // Normal at the contact point: from the vertex to the centre at that moment.
+        const mx = px + ux * q[Q_TOI] - vertXY[2 * v];
+        const my = py + uy * q[Q_TOI] - vertXY[2 * v + 1];
+        const m = sqrt(mx * mx + my * my);
+        capNormal[0] = m > 0 ? mx / m : -ux;
+        capNormal[1] = m > 0 ? my / m : -uy;
+        if (!capNormalValid(w, v, capNormal, 0)) continue;
+        q[Q_RESULT] = q[Q_TOI];
+        sc.hitFeature = feature;
+        hitNormal[0] = capNormal[0];
+        hitNormal[1] = capNormal[1];
+      }
     }
+    if (walk && it[11] >= q[Q_RESULT]) return;
   }
 }
+
+/** Parts whose bounding box spans fewer cells than this per axis test the box's cells. */
+const SHORT_CELLS = 2;
 
 /**
  * Makes the current position the anchor of a new line of flight (state.js), which nothing is
