@@ -1,3 +1,4 @@
+import { availableParallelism } from 'node:os';
 import { loadConfig, ConfigError } from '../../server/config.js';
 
 describe('loadConfig', () => {
@@ -30,6 +31,12 @@ describe('loadConfig', () => {
       uploadMaxBytes: 524288,
       uploadsPerIpPerHour: 30,
       maxStoredLevels: 10000,
+      levelWorkers: Math.max(1, Math.min(4, availableParallelism() - 1)),
+      levelQueueMax: 16,
+      levelJobTimeoutMs: 10000,
+      levelWorkerMemoryMb: 512,
+      wsSyncBurst: 3,
+      wsSyncIntervalMs: 5000,
       metricsEnabled: true,
     });
   });
@@ -71,6 +78,26 @@ describe('loadConfig', () => {
     expect(config.host).toBe('127.0.0.1');
   });
 
+  test('reads the level-check and sync settings', () => {
+    expect(
+      loadConfig({
+        LEVEL_WORKERS: '2',
+        LEVEL_QUEUE_MAX: '0',
+        LEVEL_JOB_TIMEOUT_MS: '1',
+        LEVEL_WORKER_MEMORY_MB: '64',
+        WS_SYNC_BURST: '1',
+        WS_SYNC_INTERVAL_MS: '0',
+      }),
+    ).toMatchObject({
+      levelWorkers: 2,
+      levelQueueMax: 0,
+      levelJobTimeoutMs: 1,
+      levelWorkerMemoryMb: 64,
+      wsSyncBurst: 1,
+      wsSyncIntervalMs: 0,
+    });
+  });
+
   test.each([
     ['PORT', 'abc', /PORT: expected an integer/],
     ['PORT', '70000', /PORT: must be between 0 and 65535/],
@@ -82,6 +109,13 @@ describe('loadConfig', () => {
     ['PUBLIC_URL', 'golf.example.org', /PUBLIC_URL: expected an absolute/],
     ['PUBLIC_URL', 'ftp://golf.example.org', /PUBLIC_URL: expected an http/],
     ['ALLOWED_ORIGINS', 'nope', /ALLOWED_ORIGINS: expected an absolute/],
+    ['LEVEL_WORKERS', '0', /^LEVEL_WORKERS: must be between 1 and 64/],
+    ['LEVEL_WORKERS', '65', /^LEVEL_WORKERS: must be between 1 and 64/],
+    ['LEVEL_QUEUE_MAX', '-1', /^LEVEL_QUEUE_MAX: expected an integer/],
+    ['LEVEL_JOB_TIMEOUT_MS', '0', /^LEVEL_JOB_TIMEOUT_MS: must be between 1/],
+    ['LEVEL_WORKER_MEMORY_MB', '32', /^LEVEL_WORKER_MEMORY_MB: must be between 64/],
+    ['WS_SYNC_BURST', '0', /^WS_SYNC_BURST: must be between 1/],
+    ['WS_SYNC_INTERVAL_MS', 'soon', /^WS_SYNC_INTERVAL_MS: expected an integer/],
   ])('rejects %s=%s with an error naming the variable', (name, value, message) => {
     expect(() => loadConfig({ [name]: value })).toThrow(ConfigError);
     expect(() => loadConfig({ [name]: value })).toThrow(message);
