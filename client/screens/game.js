@@ -7,7 +7,7 @@
  * is replayed once it is ready, never dropped or reordered.
  */
 import { h, clear, byId } from '../ui/dom.js';
-import { showToast } from '../ui/toast.js';
+import { showToast, clearToasts } from '../ui/toast.js';
 import { renderScoreboard } from '../ui/scoreboard.js';
 import { createCourseView } from '../course/course-view.js';
 import { attachAimController } from '../input/aim-controller.js';
@@ -387,6 +387,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
           aim?.resetAim();
           setPanel(false);
           await setupHole(msg.hole, msg.players);
+          clearToasts(toasts);
           showToast(toasts, [
             h('strong', {}, `Hole ${msg.hole.index + 1}`),
             ` · ${msg.hole.name}${typeof msg.hole.par === 'number' ? ` · par ${msg.hole.par}` : ''}`,

@@ -25,3 +25,11 @@ export function showToast(container, content, { durationMs = 3500, kind = '' } =
   }, durationMs);
   return toast;
 }
+
+/**
+ * Removes every toast at once: a new hole makes the last hole's messages stale.
+ * @param {HTMLElement} container
+ */
+export function clearToasts(container) {
+  container.replaceChildren();
+}

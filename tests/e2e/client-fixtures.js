@@ -304,9 +304,19 @@ export async function spectate(baseUrl, code) {
 export async function saveScreenshot(page, name, { fullPage = false } = {}) {
   mkdirSync(SCREENSHOTS, { recursive: true });
   await page.evaluate(() => window.scrollTo(0, 0));
+  // A full-page capture keeps the viewport's height, so a sticky bar (the lobby's start bar)
+  // would be drawn over the content above it; grow the viewport to the page for the shot.
+  const viewport = page.viewportSize();
+  const pageHeight = fullPage
+    ? await page.evaluate(() => document.documentElement.scrollHeight)
+    : 0;
+  if (viewport && pageHeight > viewport.height) {
+    await page.setViewportSize({ width: viewport.width, height: pageHeight });
+  }
   await page.screenshot({
     path: join(SCREENSHOTS, `${name}.png`),
     animations: 'disabled',
     fullPage,
   });
+  if (viewport && pageHeight > viewport.height) await page.setViewportSize(viewport);
 }
