@@ -11,7 +11,7 @@
  *           rollDecel, captureSpeed?, cup?: { x, y, r }, segments: [[x1, y1, x2, y2], ...],
  *           ball: { x, y, vx, vy }, duration, record?: boolean }
  * output  { x, y, vx, vy, t, steps, atRest, holed, restTime, contacts: [{ t, x, y }],
- *           trajectory?: [[t, x, y], ...] }
+ *           trajectory?: [[t, x, y], ...] (one row per step: the state after it) }
  *
  * Exit codes: 0 success; 2 a bad scenario, with one line on stderr naming the field; 1 an
  * internal error. Unknown fields are ignored with a warning on stderr.
@@ -170,9 +170,11 @@ export function runScenario(scenario, warn = () => {}) {
       contacts: result.contacts,
     };
     if (result.trajectory) {
+      // One row per step (issue 3): the state after each of the `steps` steps. The library's
+      // trajectory also holds the start (step 0), which the scenario already gives as `ball`.
       const rows = [];
       const tr = result.trajectory;
-      for (let i = 0; i < tr.length; i += 3) rows.push([tr[i], tr[i + 1], tr[i + 2]]);
+      for (let i = 3; i < tr.length; i += 3) rows.push([tr[i], tr[i + 1], tr[i + 2]]);
       out.trajectory = rows;
     }
     return out;

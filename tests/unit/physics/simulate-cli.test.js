@@ -78,12 +78,28 @@ describe('node tools/simulate.js < scenario.json', () => {
     expect(out.steps * scenario.dt).toBeCloseTo(out.t, 12);
   });
 
-  test('record: true adds the trajectory, one [t, x, y] row per step from step 0', () => {
+  test('record: true adds the trajectory, one [t, x, y] row per step: the state after it', () => {
     const out = JSON.parse(run(JSON.stringify({ ...scenario, record: true })).stdout);
-    expect(out.trajectory).toHaveLength(out.steps + 1);
-    expect(out.trajectory[0]).toEqual([0, 50, 20]);
+    expect(out.steps).toBeGreaterThan(10);
+    expect(out.trajectory.length).toBe(out.steps);
+    // Row i is the state after step i + 1, at (i + 1) dt; the start is not a row.
+    out.trajectory.forEach(([t], i) => expect(t).toBe((i + 1) * scenario.dt));
+    expect(out.trajectory[0]).not.toEqual([0, 50, 20]);
     expect(out.trajectory.at(-1)).toEqual([out.t, out.x, out.y]);
-    expect(out.trajectory[1][0]).toBe(scenario.dt);
+    // The same positions as the library's trajectory, less its step-0 row.
+    const world = createWorld({
+      segments: scenario.segments,
+      radius: 5,
+      restitution: 0.8,
+      rollDecelPerS2: 40,
+      cup: scenario.cup,
+    });
+    const lib = simulateShot(world, scenario.ball, {
+      dtS: scenario.dt,
+      maxTimeS: 10,
+      record: true,
+    });
+    expect(out.trajectory.flat()).toEqual(Array.from(lib.trajectory.subarray(3)));
   });
 
   test('solver defaults to swept; discrete is the seed algorithm', () => {
