@@ -136,7 +136,10 @@ export const CODES = Object.freeze({
     hint: 'Close the gap in the walls near that point, or leave it open on purpose (a ball that leaves the page is out of bounds).',
   },
   CUP_UNREACHABLE: {
-    hint: 'Open a passage at least one ball diameter wide between the tee and the cup.',
+    hint: 'Open a passage clearly wider than the ball (one ball diameter or more) between the tee and the cup, around walls and water.',
+  },
+  REACH_UNCHECKED: {
+    hint: 'Play the hole to check it. To let the checker decide, make passages clearly wider than the ball and close gaps clearly narrower; for very long walls, simplify them (Path > Simplify).',
   },
 
   // Level settings and the name.

@@ -1,148 +1,127 @@
 /**
- * Where the ball's centre can go, on a grid over the viewBox: a cell is free
- * when its centre is farther than CLEARANCE_RADII ball radii from every wall
- * segment. A breadth-first fill from the tee then tells whether the ball can
- * leave the page (a gap in the walls) and whether it can reach the cup, and
- * gives grid distances around walls (used by the finishability test to plan
- * shots). It is an approximation for warnings only: passages narrower than
- * about 2 × 0.9 ball radii count as closed, and a passage barely wider than
- * the ball may be missed, so it never produces an error.
+ * Route checks: can the ball roll from the tee off the page (COURSE_OPEN), and can it reach the
+ * cup at all (CUP_UNREACHABLE)? Both are questions about the ball's centre, which stays at
+ * least one ball radius r from every wall segment, is put back when it enters water, is out of
+ * bounds when it leaves the page, and is holed when it enters the cup circle slowly
+ * (shared/physics/events.js). Each answer is 'yes' or 'no' only when proved, else 'unknown'.
+ *
+ * The plane is sampled on a square grid of cell size c, with h = c·√2/2 a cell's half diagonal,
+ * storing at each cell centre p the distance D(p) to the walls (only where it is below r + c
+ * or so; farther is Infinity) and Dw(p) to the water edges. Both are 1-Lipschitz: along a
+ * segment pq of length L every point m has D(m) ≥ (D(p) + D(q) − L) / 2.
+ *
+ *   - Proving 'yes' (under-approximation): a route of cell centres, each step to a side
+ *     neighbour (L = c) with D(p) + D(q) ≥ 2r + c, so that the whole step keeps the ball r
+ *     clear of the walls; with Dw(p) + Dw(q) > c, so that it crosses no water edge, starting
+ *     dry; leaving the page, also clear of the cup circle (the ball could be holed on the way);
+ *     reaching the cup, on the page throughout. The tee joins the grid, and the route joins
+ *     the cup, by one straight roll checked the same way (or, failing that, exactly against
+ *     every wall and water edge). Such a route is a sequence of straight shots the ball can
+ *     roll, so it proves that the ball can leave the page (a centre off the page) or reach the
+ *     cup (a centre inside the cup circle). The route comes with the answer.
+ *   - Proving 'no' (over-approximation): a cell is blocked when D + h < r (no point of the
+ *     closed cell is r from the walls), surely wet when its centre is in a water polygon with
+ *     no edge of that polygon within h (the whole cell is in it), and off limits when it does
+ *     not touch the page. A route the ball can roll
+ *     visits only cells that are none of these (each cell it crosses holds one of its points,
+ *     and passing a corner it also crosses a side neighbour's cell), so a 4-neighbour flood
+ *     from the tee's cell through those cells reaches every cell a route can. When the flood
+ *     touches no cell on the page's border, the course is closed; when it touches no cell
+ *     within R + h of the cup, the cup is unreachable.
+ *
+ * What the two bounds leave open (a gap or passage within a few cells of the ball's width) is
+ * checked again on a grid twice as fine, while the work budget allows; what is still open is
+ * 'unknown', with the reason. Grids are over the page plus a margin of two cells, so that a
+ * route can be followed off the page.
+ *
+ * The parts, one file each: raster.js (distances and fills on a grid of cells), route-grid.js
+ * (the grid for one cell size), route-flood.js (the over-approximation, proving 'no'),
+ * route-proof.js (the under-approximation, proving 'yes'); this file refines the grid and
+ * combines the answers.
  */
-import { distanceToSegment } from './geometry.js';
+import { MAX_CELLS, MAX_WORK, buildRouteGrid } from './route-grid.js';
+import { floodMaybe } from './route-flood.js';
+import { provedRoute } from './route-proof.js';
 
-/** Cells per ball radius. */
+const { ceil, max, min } = Math;
+
+/** The first grid: cells per ball radius (coarser if the page is too large for it). */
 const CELLS_PER_RADIUS = 2;
-/** Largest grid, in cells; coarser cells beyond it, and no check when a cell exceeds a radius. */
-const MAX_CELLS = 1_000_000;
-/** A free cell's clearance from walls, in ball radii (< 1: a ball touching a wall is not stuck). */
-const CLEARANCE_RADII = 0.9;
-/** Most samples along the walls; beyond it (walls far longer than any hole's) there is no check. */
-const MAX_SAMPLES = 200_000;
+/** Refinements after the first grid, each halving the cell (while the budget allows). */
+const MAX_REFINEMENTS = 3;
+
+/** @typedef {import('./route-grid.js').RouteScene} RouteScene */
+/** @typedef {import('./route-grid.js').RouteResult} RouteResult */
 
 /**
- * @typedef {{ x0: number, y0: number, cell: number, nx: number, ny: number,
- *   blocked: Uint8Array }} Grid
- */
-
-/**
- * @param {number[][]} segments  [x1, y1, x2, y2] in root units
+ * The first cell size: half the ball radius, or coarser (up to a whole radius) when
+ * the page is too large for a grid that fine; null when even that is over MAX_CELLS.
  * @param {number[]} viewBox
- * @param {number} radius  ball radius
- * @returns {Grid | null}  null when the page is too large for a grid finer than the ball,
- *   or the walls too long to rasterize quickly
- */
-export function buildGrid(segments, viewBox, radius) {
-  const [x0, y0, w, h] = viewBox;
-  let cell = radius / CELLS_PER_RADIUS;
-  if ((w / cell) * (h / cell) > MAX_CELLS) cell = Math.sqrt((w * h) / MAX_CELLS);
-  if (!(cell > 0) || cell > radius) return null;
-  const nx = Math.ceil(w / cell);
-  const ny = Math.ceil(h / cell);
-  const clear = CLEARANCE_RADII * radius;
-  // Each segment is visited in samples half a cell apart; around each sample, the cells
-  // whose centres can lie within `clear` of the segment get the exact distance test.
-  // The work is proportional to the walls' total length, bounded by MAX_SAMPLES.
-  const spacing = cell / 2;
-  let samples = 0;
-  for (const s of segments)
-    samples += Math.ceil(Math.hypot(s[2] - s[0], s[3] - s[1]) / spacing) + 1;
-  if (samples > MAX_SAMPLES) return null;
-  const blocked = new Uint8Array(nx * ny);
-  const reach = clear + spacing / 2 + cell;
-  for (const s of segments) {
-    const n = Math.ceil(Math.hypot(s[2] - s[0], s[3] - s[1]) / spacing);
-    for (let k = 0; k <= n; k += 1) {
-      const px = s[0] + ((s[2] - s[0]) * k) / Math.max(n, 1);
-      const py = s[1] + ((s[3] - s[1]) * k) / Math.max(n, 1);
-      const i0 = Math.max(0, Math.floor((px - reach - x0) / cell));
-      const i1 = Math.min(nx - 1, Math.floor((px + reach - x0) / cell));
-      const j0 = Math.max(0, Math.floor((py - reach - y0) / cell));
-      const j1 = Math.min(ny - 1, Math.floor((py + reach - y0) / cell));
-      for (let j = j0; j <= j1; j += 1) {
-        const cy = y0 + (j + 0.5) * cell;
-        for (let i = i0; i <= i1; i += 1) {
-          if (blocked[j * nx + i]) continue;
-          if (distanceToSegment(x0 + (i + 0.5) * cell, cy, s) < clear) blocked[j * nx + i] = 1;
-        }
-      }
-    }
-  }
-  return { x0, y0, cell, nx, ny, blocked };
-}
-
-/**
- * Grid cell index of a point, or -1 outside the grid.
- * @param {Grid} g
- * @param {number} x
- * @param {number} y
- */
-export function cellOf(g, x, y) {
-  const i = Math.floor((x - g.x0) / g.cell);
-  const j = Math.floor((y - g.y0) / g.cell);
-  return i < 0 || j < 0 || i >= g.nx || j >= g.ny ? -1 : j * g.nx + i;
-}
-
-/**
- * Breadth-first steps (4-neighbour) from a point to every free cell; -1 where
- * unreachable. `escape` is the first border cell reached, if any.
- * @param {Grid} g
- * @param {number} x
- * @param {number} y
- * @returns {{ steps: Int32Array, escape: { x: number, y: number } | null }}
- */
-export function flood(g, x, y) {
-  const steps = new Int32Array(g.nx * g.ny).fill(-1);
-  let escape = null;
-  const start = cellOf(g, x, y);
-  if (start === -1 || g.blocked[start]) return { steps, escape };
-  const queue = new Int32Array(g.nx * g.ny);
-  let head = 0;
-  let tail = 0;
-  queue[tail++] = start;
-  steps[start] = 0;
-  while (head < tail) {
-    const c = queue[head++];
-    const i = c % g.nx;
-    const j = (c - i) / g.nx;
-    if (!escape && (i === 0 || j === 0 || i === g.nx - 1 || j === g.ny - 1)) {
-      escape = { x: g.x0 + (i + 0.5) * g.cell, y: g.y0 + (j + 0.5) * g.cell };
-    }
-    const next = steps[c] + 1;
-    const neighbours = [
-      i > 0 ? c - 1 : -1,
-      i < g.nx - 1 ? c + 1 : -1,
-      j > 0 ? c - g.nx : -1,
-      j < g.ny - 1 ? c + g.nx : -1,
-    ];
-    for (const n of neighbours) {
-      if (n >= 0 && !g.blocked[n] && steps[n] < 0) {
-        steps[n] = next;
-        queue[tail++] = n;
-      }
-    }
-  }
-  return { steps, escape };
-}
-
-/**
- * Whether any free cell whose centre lies within `r` of (x, y) was reached.
- * @param {Grid} g
- * @param {Int32Array} steps
- * @param {number} x
- * @param {number} y
  * @param {number} r
  */
-export function reaches(g, steps, x, y, r) {
-  const i0 = Math.max(0, Math.floor((x - r - g.x0) / g.cell));
-  const i1 = Math.min(g.nx - 1, Math.floor((x + r - g.x0) / g.cell));
-  const j0 = Math.max(0, Math.floor((y - r - g.y0) / g.cell));
-  const j1 = Math.min(g.ny - 1, Math.floor((y + r - g.y0) / g.cell));
-  for (let j = j0; j <= j1; j += 1) {
-    for (let i = i0; i <= i1; i += 1) {
-      const dx = g.x0 + (i + 0.5) * g.cell - x;
-      const dy = g.y0 + (j + 0.5) * g.cell - y;
-      if (dx * dx + dy * dy <= r * r && steps[j * g.nx + i] >= 0) return true;
+function firstCell(viewBox, r) {
+  const [, , w, h] = viewBox;
+  const fits = (/** @type {number} */ cell) => ceil(w / cell + 4) * ceil(h / cell + 4) <= MAX_CELLS;
+  let cell = r / CELLS_PER_RADIUS;
+  while (!fits(cell) && cell <= r) cell *= 1.25;
+  return cell <= r ? cell : null;
+}
+
+/**
+ * Whether the ball can leave the page and whether it can reach the cup, each 'yes' or 'no'
+ * only when proved (see the top of this file), else 'unknown' with the reason.
+ * @param {RouteScene} scene  a valid placement: the tee and the cup on the page, dry, at least
+ *   their radius from every wall
+ * @param {{ maxWork?: number, cell?: number }} [options]  maxWork: the work budget; cell: the
+ *   first grid's cell size (tests vary both to check that no two grids contradict each other)
+ * @returns {RouteResult}
+ */
+export function checkRoutes(scene, options = {}) {
+  const maxWork = options.maxWork ?? MAX_WORK;
+  /** @type {RouteResult} */
+  const result = {
+    open: 'unknown',
+    escape: null,
+    escapeRoute: null,
+    cup: 'unknown',
+    cupRoute: null,
+    cell: null,
+    unknownBecause: 'work',
+    work: 0,
+  };
+  let cell = options.cell ?? firstCell(scene.viewBox, scene.radius);
+  for (let level = 0; cell !== null && level <= MAX_REFINEMENTS; level += 1, cell /= 2) {
+    const built = buildRouteGrid(scene, cell, maxWork - result.work);
+    if (!built) break;
+    const g = built.grid;
+    const budget = { left: maxWork - result.work - built.work };
+    const over = floodMaybe(g, scene.tee);
+    if (result.open === 'unknown') {
+      result.escapeRoute = over.border ? provedRoute(g, 'escape', budget) : null;
+      result.open = !over.border ? 'no' : result.escapeRoute ? 'yes' : 'unknown';
     }
+    if (result.cup === 'unknown') {
+      result.cupRoute = over.cup ? provedRoute(g, 'cup', budget) : null;
+      result.cup = !over.cup ? 'no' : result.cupRoute ? 'yes' : 'unknown';
+    }
+    result.work = maxWork - max(0, budget.left);
+    result.cell = cell;
+    if (result.open !== 'unknown' && result.cup !== 'unknown') break;
+    if (budget.left < 0) break;
   }
-  return false;
+  if (result.escapeRoute) {
+    const [vx, vy, vw, vh] = scene.viewBox;
+    const exit = result.escapeRoute[result.escapeRoute.length - 1];
+    result.escape = {
+      x: min(vx + vw, max(vx, exit.x)),
+      y: min(vy + vh, max(vy, exit.y)),
+    };
+  }
+  result.unknownBecause =
+    result.open !== 'unknown' && result.cup !== 'unknown'
+      ? null
+      : result.cell === null
+        ? 'work'
+        : 'narrow';
+  return result;
 }

@@ -1,12 +1,14 @@
 /**
  * Checks on the assembled scene: the tee and the cup lie inside the viewBox,
  * clear of every wall and of each other, the cup is larger than the ball, and
- * neither sits in water. Then warnings from the reachability grid: a gap that
- * lets the ball off the page, a cup no route reaches.
+ * neither sits in water. Then the route checks (reach.js), which only claim what
+ * they prove: a gap that lets the ball off the page (a warning: it may be on
+ * purpose), a cup no route reaches (an error: the hole cannot be finished), and,
+ * when they cannot decide, a warning that says so.
  */
 import { distanceToSegment, pointInPolygon, round6 } from './geometry.js';
 import { problem, quote } from './problems.js';
-import { buildGrid, flood, reaches } from './reach.js';
+import { checkRoutes } from './reach.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
 /** @typedef {{ x: number, y: number, r: number }} Circle */
@@ -92,31 +94,58 @@ export function validatePlacement(scene) {
   }
   if (errors.length > 0 || scene.reachability === false) return { errors, warnings };
 
-  const grid = buildGrid(
-    walls.flatMap((w) => w.segments),
+  const routes = checkRoutes({
     viewBox,
-    ball.r,
-  );
-  if (grid) {
-    const { steps, escape } = flood(grid, ball.x, ball.y);
-    if (escape) {
-      warnings.push(
-        problem(
-          'COURSE_OPEN',
-          `The ball can roll from the tee off the page, for example past (${round6(escape.x)}, ${round6(escape.y)}).`,
-          null,
-        ),
-      );
+    radius: ball.r,
+    tee: ball,
+    cup,
+    segments: walls.flatMap((w) => w.segments),
+    water: zones.filter((z) => z.kind === 'water').map((z) => z.polygon),
+  });
+  if (routes.open === 'yes' && routes.escape) {
+    warnings.push(
+      problem(
+        'COURSE_OPEN',
+        `The ball can roll from the tee off the page, for example near (${round6(routes.escape.x)}, ${round6(routes.escape.y)}).`,
+        null,
+      ),
+    );
+  }
+  if (routes.cup === 'no') {
+    errors.push(
+      problem(
+        'CUP_UNREACHABLE',
+        'The ball cannot reach the cup: every way from the tee is closed by walls or water, or narrower than the ball.',
+        scene.cupId,
+      ),
+    );
+  }
+  const undecided = [
+    routes.open === 'unknown' ? 'whether the ball can roll off the page' : null,
+    routes.cup === 'unknown' ? 'whether it can reach the cup' : null,
+  ].filter(Boolean);
+  if (undecided.length > 0) {
+    let segments = 0;
+    let length = 0;
+    for (const w of walls) {
+      for (const [x1, y1, x2, y2] of w.segments) {
+        segments += 1;
+        length += Math.sqrt((x2 - x1) ** 2 + (y2 - y1) ** 2);
+      }
     }
-    if (!reaches(grid, steps, cup.x, cup.y, cup.r)) {
-      warnings.push(
-        problem(
-          'CUP_UNREACHABLE',
-          'No route at least one ball wide leads from the tee to the cup.',
-          scene.cupId,
-        ),
-      );
-    }
+    // reach.js: on its finest grid (cell c) the answer stays open for passages within about
+    // 2.5 c of the ball's width.
+    const why =
+      routes.unknownBecause === 'narrow' && routes.cell !== null
+        ? `a gap or passage is within about ${round6(Math.ceil(25 * routes.cell) / 10)} units of the ball's width (${round6(2 * ball.r)}), too close to call (or water shapes only just meet)`
+        : `the walls (${segments} segments, ${Math.round(length / ball.r)} ball radii long) or the page (${Math.round(vw / ball.r)} × ${Math.round(vh / ball.r)} ball radii) are too large to check in time`;
+    warnings.push(
+      problem(
+        'REACH_UNCHECKED',
+        `The checker could not tell ${undecided.join(', nor ')}: ${why}.`,
+        null,
+      ),
+    );
   }
   return { errors, warnings };
 }

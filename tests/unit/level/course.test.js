@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import pathParser from 'svg-path-parser';
 import { parseXml } from '../../../shared/level/xml-xmldom.js';
-import { buildGrid, flood, reaches } from '../../../shared/level/reach.js';
+import { checkRoutes } from '../../../shared/level/reach.js';
 import { load } from './svg.js';
 
 const levelsDir = new URL('../../../levels/', import.meta.url);
@@ -58,15 +58,18 @@ describe.each(holes.map((h) => [h.file, h]))('%s', (_file, hole) => {
     ).toBeGreaterThanOrEqual(2);
   });
 
-  test('is closed by walls: the ball cannot leave, and it can reach the cup', () => {
-    const grid = buildGrid(
-      level.walls.flatMap((w) => w.segments),
-      level.viewBox,
-      level.ball.r,
-    );
-    const { steps, escape } = flood(grid, level.ball.x, level.ball.y);
-    expect(escape).toBeNull();
-    expect(reaches(grid, steps, level.cup.x, level.cup.y, level.cup.r)).toBe(true);
+  test('is closed by walls: the ball provably cannot leave, and provably can reach the cup', () => {
+    const routes = checkRoutes({
+      viewBox: level.viewBox,
+      radius: level.ball.r,
+      tee: level.ball,
+      cup: level.cup,
+      segments: level.walls.flatMap((w) => w.segments),
+      water: level.zones.filter((z) => z.kind === 'water').map((z) => z.polygon),
+    });
+    expect(routes).toMatchObject({ open: 'no', cup: 'yes', unknownBecause: null });
+    // Decided on the first grid, half a ball radius: every passage is comfortably wide.
+    expect(routes.cell).toBeGreaterThanOrEqual(level.ball.r / 2);
   });
 
   test('gives the tee and the cup room: a ball diameter clear of every wall, and far apart', () => {

@@ -365,13 +365,71 @@ describe('placement', () => {
     expect(warningCodes(load(hole({ walls })))).toEqual([]);
   });
 
-  test('a cup walled off from the tee is a warning', () => {
+  test('a cup walled off from the tee is an error: the hole cannot be finished', () => {
     const walls = `${'<rect id="border" x="10" y="10" width="380" height="180"/>'}<line id="dam" x1="300" y1="10" x2="300" y2="190"/>`;
     const level = load(hole({ walls }));
-    expect(level.ok).toBe(true);
-    expect(level.warnings).toEqual([
+    expect(level.ok).toBe(false);
+    expect(level.errors).toEqual([
       expect.objectContaining({ code: 'CUP_UNREACHABLE', element: 'cup' }),
     ]);
+    expect(level.warnings).toEqual([]);
+    // A gap in the dam wider than the ball opens the way; one narrower keeps it closed.
+    const gap = (w) =>
+      `<rect id="border" x="10" y="10" width="380" height="180"/><line id="dam1" x1="300" y1="10" x2="300" y2="${100 - w / 2}"/><line id="dam2" x1="300" y1="${100 + w / 2}" x2="300" y2="190"/>`;
+    expect(load(hole({ walls: gap(14) })).errors).toEqual([]);
+    expect(errorCodes(load(hole({ walls: gap(8) })))).toEqual(['CUP_UNREACHABLE']);
+  });
+
+  test('water is no way out and no way in', () => {
+    // The right side of the box is open, but a pond fills the opening.
+    const walls = '<polyline id="u" points="390,60 390,10 10,10 10,190 390,190 390,140"/>';
+    const pond = layer('water', '<rect id="pond" x="370" y="50" width="40" height="100"/>');
+    const level = load(hole({ walls, layers: pond }));
+    expect(level.errors).toEqual([]);
+    expect(level.warnings).toEqual([]);
+    // A moat all around the cup, drawn as four overlapping pieces.
+    const moat = layer(
+      'water',
+      ['300,60 80,20', '300,120 80,20', '300,60 20,80', '360,60 20,80']
+        .map((r, k) => {
+          const [[x, y], [w, h]] = r.split(' ').map((p) => p.split(','));
+          return `<rect id="moat${k}" x="${x}" y="${y}" width="${w}" height="${h}"/>`;
+        })
+        .join(''),
+    );
+    const moated = load(hole({ layers: moat }));
+    expect(errorCodes(moated)).toEqual(['CUP_UNREACHABLE']);
+    expect(moated.warnings).toEqual([]);
+  });
+
+  test('when the checker cannot tell, it says so, and claims nothing', () => {
+    // A gap within a hair of the ball's diameter (10).
+    const walls = '<polyline id="u" points="390,105.01 390,190 10,190 10,10 390,10 390,94.99"/>';
+    const level = load(hole({ walls }));
+    expect(level.errors).toEqual([]);
+    expect(level.warnings).toEqual([
+      expect.objectContaining({ code: 'REACH_UNCHECKED', element: null }),
+    ]);
+    expect(level.warnings[0].message).toMatch(
+      /could not tell whether the ball can roll off the page: a gap or passage is within about 1\.6 units of the ball's width \(10\)/,
+    );
+    // Walls far too long to check in time (16000 segments across the page, clear of the tee
+    // and the cup): the same warning, with the reason.
+    const lines = Array.from(
+      { length: 800 },
+      (_, i) =>
+        `<polyline points="${Array.from({ length: 11 }, (_, k) => (k % 2 ? `390,${188 - (i % 30)}` : `10,${125 + (i % 30)}`)).join(' ')}"/>`,
+    ).join('');
+    const long = load(
+      hole({ walls: `<rect id="border" x="10" y="10" width="380" height="180"/>${lines}` }),
+    );
+    expect(long.errors).toEqual([]);
+    expect(long.warnings).toEqual([
+      expect.objectContaining({ code: 'REACH_UNCHECKED', element: null }),
+    ]);
+    expect(long.warnings[0].message).toMatch(
+      /could not tell whether the ball can roll off the page, nor whether it can reach the cup: the walls \(8004 segments, \d+ ball radii long\) or the page \(80 × 40 ball radii\) are too large/,
+    );
   });
 });
 

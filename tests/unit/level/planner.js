@@ -7,11 +7,13 @@
  * straight at the cup. A holed shot ends the search; water and out of bounds
  * are never chosen (each costs a penalty stroke); otherwise the shot whose
  * resting place is closest to the cup *around the walls* wins, that distance
- * being breadth-first steps on the level's reachability grid
- * (shared/level/reach.js), so the planner does not try to putt through a wall.
+ * being breadth-first steps from the cup on the level's route grid
+ * (shared/level/route-flood.js, through every cell a route could use), so the planner
+ * does not try to putt through a wall.
  */
 import { holePhysics } from '../../../shared/game/index.js';
-import { buildGrid, cellOf, flood } from '../../../shared/level/reach.js';
+import { floodMaybe } from '../../../shared/level/route-flood.js';
+import { buildRouteGrid, cellOf } from '../../../shared/level/route-grid.js';
 import { createWorld, simulateShot } from '../../../shared/physics/index.js';
 
 export const DIRECTIONS = 72;
@@ -39,32 +41,22 @@ export function shooter(level) {
 
 /** Grid steps from the cup to a point, around the walls. */
 function distanceToCup(level) {
-  const grid = buildGrid(
-    level.walls.flatMap((w) => w.segments),
-    level.viewBox,
-    level.ball.r,
+  const { grid } = buildRouteGrid(
+    {
+      viewBox: level.viewBox,
+      radius: level.ball.r,
+      tee: level.ball,
+      cup: level.cup,
+      segments: level.walls.flatMap((w) => w.segments),
+      water: level.zones.filter((z) => z.kind === 'water').map((z) => z.polygon),
+    },
+    level.ball.r / 2,
   );
-  const { steps } = flood(grid, level.cup.x, level.cup.y);
-  const around = [
-    0,
-    -1,
-    1,
-    -grid.nx,
-    grid.nx,
-    -grid.nx - 1,
-    -grid.nx + 1,
-    grid.nx - 1,
-    grid.nx + 1,
-  ];
+  const { steps } = floodMaybe(grid, level.cup);
   return (x, y) => {
     const c = cellOf(grid, x, y);
-    let best = Infinity;
-    // A ball at rest against a wall sits in a cell the grid calls blocked: look next door.
-    for (const d of around) {
-      if (c + d >= 0 && c + d < steps.length && steps[c + d] >= 0)
-        best = Math.min(best, steps[c + d]);
-    }
-    return best;
+    // A ball at rest is in a cell a route can use, so its cell has steps (-1 off the grid).
+    return c >= 0 && steps[c] >= 0 ? steps[c] : Infinity;
   };
 }
 
