@@ -31,7 +31,9 @@ export const DEFAULTS = Object.freeze({
 /**
  * @typedef {{ x: number, y: number, r: number }} Cup
  * @typedef {{ minX: number, minY: number, maxX: number, maxY: number }} Bounds
- * @typedef {{ kind: 'sand' | 'water', polygon: Float64Array }} Zone  polygon: x0 y0 x1 y1 ...
+ * @typedef {{ kind: 'sand' | 'water', polygon: Float64Array, decelMultiplier: number }} Zone
+ *   polygon: x0 y0 x1 y1 ...; decelMultiplier: the zone's multiplier of a (sand: the zone's
+ *   own `decelMultiplier`, else the world's sandDecelMultiplier; water: 1, as it ends the shot)
  * @typedef {{
  *   segments: Float64Array, droppedZeroLength: number, droppedDuplicate: number,
  *   radius: number, restitution: number, rollDecelPerS2: number, captureSpeed: number,
@@ -150,9 +152,10 @@ function normalizeSegments(value) {
 
 /**
  * @param {unknown} value
+ * @param {number} sandDecelMultiplier  the default multiplier of a sand zone
  * @returns {Zone[]}
  */
-function normalizeZones(value) {
+function normalizeZones(value, sandDecelMultiplier) {
   const list = array(value, 'zones');
   return list.map((item, z) => {
     const field = `zones[${z}]`;
@@ -185,9 +188,17 @@ function normalizeZones(value) {
     if (coords.length < 6) {
       throw new PhysicsDefinitionError(`${field}.polygon`, 'must have at least 3 distinct points');
     }
+    // The zone's own multiplier of a, when it has one (checked on water too, where it has no
+    // effect because water ends the shot, so a typo is still reported).
+    const own =
+      zone.decelMultiplier === undefined
+        ? undefined
+        : finiteNumber(zone.decelMultiplier, `${field}.decelMultiplier`, { min: 0 });
+    const kind = /** @type {'sand' | 'water'} */ (zone.kind);
     return {
-      kind: /** @type {'sand' | 'water'} */ (zone.kind),
+      kind,
       polygon: Float64Array.from(coords),
+      decelMultiplier: kind === 'sand' ? (own ?? sandDecelMultiplier) : 1,
     };
   });
 }
@@ -249,7 +260,10 @@ export function normalizeDefinition(input) {
     bounds = { minX, minY, maxX, maxY };
   }
 
-  const zones = def.zones === undefined || def.zones === null ? [] : normalizeZones(def.zones);
+  const zones =
+    def.zones === undefined || def.zones === null
+      ? []
+      : normalizeZones(def.zones, sandDecelMultiplier);
 
   const solver = optional(def, 'solver', DEFAULTS.solver);
   if (!SOLVERS.includes(/** @type {string} */ (solver))) {

@@ -42,8 +42,13 @@ export const ZONE_WATER = 2;
  *   box:    minX minY maxX maxY per zone
  *   grid:   the edges in a broadphase grid (inflated by tolLen only: they are crossed, not hit)
  *   free:   free distance of the grid's cells from the edges (free-space.js)
+ *   decel:  multiplier of a per zone (definition.js; 1 for water)
+ *   minDecel: the smallest multiplier of a anywhere: min(1, every sand zone's)
+ *   found:  [0] the multiplier of a at the point zoneAt was last asked about (1 outside sand);
+ *           an array slot, so that handing the double back allocates nothing
  * @typedef {{ count: number, kind: Uint8Array, edge: Float64Array, start: Int32Array,
- *   box: Float64Array, grid: import('./broadphase.js').Grid, free: Float64Array }} ZoneGeometry
+ *   box: Float64Array, grid: import('./broadphase.js').Grid, free: Float64Array,
+ *   decel: Float64Array, minDecel: number, found: Float64Array }} ZoneGeometry
  */
 
 /**
@@ -54,6 +59,8 @@ export const ZONE_WATER = 2;
 export function buildZones(zones, tolLen) {
   const count = zones.length;
   const kind = new Uint8Array(count);
+  const decel = new Float64Array(count);
+  let minDecel = 1;
   const start = new Int32Array(count + 1);
   const box = new Float64Array(count * 4);
   let edges = 0;
@@ -64,6 +71,8 @@ export function buildZones(zones, tolLen) {
     const poly = zones[z].polygon;
     const n = poly.length / 2;
     kind[z] = zones[z].kind === 'water' ? ZONE_WATER : ZONE_SAND;
+    decel[z] = zones[z].decelMultiplier;
+    if (kind[z] === ZONE_SAND) minDecel = min(minDecel, decel[z]);
     start[z] = e;
     let minX = Infinity;
     let minY = Infinity;
@@ -86,7 +95,7 @@ export function buildZones(zones, tolLen) {
   start[count] = e;
   const grid = buildGrid(edge, 2 * tolLen);
   const free = freeDistances(grid, [{ coords: edge, inflate: 2 * tolLen }], false);
-  return { count, kind, edge, start, box, grid, free };
+  return { count, kind, edge, start, box, grid, free, decel, minDecel, found: new Float64Array(1) };
 }
 
 /**
@@ -115,7 +124,8 @@ export function insideZone(zg, z, x, y) {
 /**
  * Which zones contain the point (q[Q_AT_X], q[Q_AT_Y]): returns ZONE_WATER if any water zone
  * does, else ZONE_SAND if any sand zone does, else 0 (water ends the shot, so it wins where
- * zones overlap).
+ * zones overlap). Sets zg.found[0] to the multiplier of a there: that of the last sand zone
+ * in the list that contains the point (the one drawn on top), 1 outside sand.
  * @param {ZoneGeometry} zg
  * @param {Float64Array} q  path query (broadphase.js)
  */
@@ -123,10 +133,12 @@ export function zoneAt(zg, q) {
   const x = q[Q_AT_X];
   const y = q[Q_AT_Y];
   let found = 0;
+  zg.found[0] = 1;
   for (let z = 0; z < zg.count; z++) {
     if (insideZone(zg, z, x, y)) {
       if (zg.kind[z] === ZONE_WATER) return ZONE_WATER;
       found = ZONE_SAND;
+      zg.found[0] = zg.decel[z];
     }
   }
   return found;

@@ -28,6 +28,7 @@ import {
   X,
   Y,
   ZONE,
+  ZONE_DECEL,
   ZONE_STALE,
 } from './state.js';
 import { REL_TOL } from './tolerance.js';
@@ -111,6 +112,7 @@ export function simulateShot(world, shot, options) {
   st[UY] = speed0 > 0 ? vy0 / speed0 : 0;
   // No anchor yet: the first step anchors the free flight at t = 0 (AA never equals NaN).
   st[AA] = NaN;
+  st[ZONE_DECEL] = 1;
   st[DT] = dtS;
   world.scratch.contactCount = 0;
 
@@ -186,6 +188,7 @@ function startEvent(w, st) {
       st[ZONE_STALE] = 1;
     } else {
       st[ZONE] = zoneAt(zg, w.scratch.query);
+      st[ZONE_DECEL] = zg.found[0];
       if (st[ZONE] === ZONE_WATER) return IN_WATER;
     }
   }

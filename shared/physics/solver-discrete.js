@@ -59,6 +59,7 @@ import {
   X,
   Y,
   ZONE,
+  ZONE_DECEL,
 } from './state.js';
 import { DIR_TOL } from './tolerance.js';
 
@@ -162,7 +163,7 @@ export function stepDiscrete(w, st, tick) {
   }
   const r = w.radius;
   const k = w.restitution;
-  const a = w.rollDecelPerS2 * (st[ZONE] === ZONE_SAND ? w.sandDecelMultiplier : 1);
+  const a = w.rollDecelPerS2 * (st[ZONE] === ZONE_SAND ? st[ZONE_DECEL] : 1);
   if (a !== st[AA]) {
     st[T_NOW] = tStartS;
     st[AA] = a;
@@ -261,6 +262,7 @@ export function stepDiscrete(w, st, tick) {
   }
   if (w.zoneGeometry !== null) {
     st[ZONE] = zoneAt(w.zoneGeometry, w.scratch.query);
+    st[ZONE_DECEL] = w.zoneGeometry.found[0];
     if (st[ZONE] === ZONE_WATER) {
       st[EVENT_T] = tEndS;
       return IN_WATER;

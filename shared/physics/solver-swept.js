@@ -80,6 +80,7 @@ const {
   X,
   Y,
   ZONE,
+  ZONE_DECEL,
   ZONE_STALE,
   FREE_TO,
   WALL_CLEAR,
@@ -343,7 +344,7 @@ export function stepSwept(w, st, tick) {
     let zonesQueried = false;
     if (zg !== null && st[ZONE_STALE] !== 0) {
       const tau = tEndS - t;
-      const aMin = w.rollDecelPerS2 * min(1, w.sandDecelMultiplier);
+      const aMin = w.rollDecelPerS2 * zg.minDecel;
       const reach = stopsWithin(s0, aMin, tau) ? (0.5 * s0 * s0) / aMin : distanceIn(s0, aMin, tau);
       q[Q_SMAX] = reach;
       zoneCrossings(zg, sc.ray, sc.edgeStamp, nextStamp(w), w, q, sc.zoneOut);
@@ -355,13 +356,14 @@ export function stepSwept(w, st, tick) {
       q[Q_AT_X] = px + ux * probe;
       q[Q_AT_Y] = py + uy * probe;
       st[ZONE] = zoneAt(zg, q);
+      st[ZONE_DECEL] = zg.found[0];
       st[ZONE_STALE] = 0;
       if (st[ZONE] === ZONE_WATER) {
         st[EVENT_T] = t;
         return IN_WATER;
       }
     }
-    const a = w.rollDecelPerS2 * (st[ZONE] === ZONE_SAND ? w.sandDecelMultiplier : 1);
+    const a = w.rollDecelPerS2 * (st[ZONE] === ZONE_SAND ? st[ZONE_DECEL] : 1);
     if (a !== st[AA]) {
       st[AA] = a;
       newLine(st);

@@ -10,6 +10,7 @@
  *   EVENT_T     seconds since the shot started: when the shot's ending event happened
  *   ZONE        zone kind under the centre for the current piece of path (events.js)
  *   ZONE_STALE  1 when the zone membership must be decided again before moving on
+ *   ZONE_DECEL  multiplier of a for the current piece of path (1 outside sand; events.js)
  *   LIMITED     number of steps whose work budget ran out (solver-swept.js)
  *   DT          the step, seconds
  *   T_NOW       shot time of the current position, seconds (set by the solver before it
@@ -45,7 +46,8 @@ export const T_NOW = 15;
 export const FREE_TO = 16;
 export const WALL_CLEAR = 17;
 export const WALL_HIT = 18;
-export const STATE_LENGTH = 19;
+export const ZONE_DECEL = 19;
+export const STATE_LENGTH = 20;
 
 /**
  * Makes the current position, speed and time (st[T_NOW]) the new anchor; the caller sets the

@@ -9,6 +9,14 @@ import {
 } from '../../../shared/physics/index.js';
 
 const base = { segments: [[0, 0, 100, 0]], radius: 5 };
+const triangleZone = {
+  kind: 'sand',
+  polygon: [
+    [0, 0],
+    [10, 0],
+    [10, 10],
+  ],
+};
 
 /** The field named by the PhysicsDefinitionError that fn throws. */
 function fieldOf(fn) {
@@ -101,6 +109,16 @@ describe('createWorld', () => {
         ],
       },
       'zones[0].polygon[2][1]',
+    ],
+    [{ ...base, zones: [{ ...triangleZone, decelMultiplier: -1 }] }, 'zones[0].decelMultiplier'],
+    [
+      { ...base, zones: [triangleZone, { ...triangleZone, decelMultiplier: NaN }] },
+      'zones[1].decelMultiplier',
+    ],
+    [{ ...base, zones: [{ ...triangleZone, decelMultiplier: '2' }] }, 'zones[0].decelMultiplier'],
+    [
+      { ...base, zones: [{ ...triangleZone, kind: 'water', decelMultiplier: Infinity }] },
+      'zones[0].decelMultiplier',
     ],
     [{ ...base, solver: 'euler' }, 'solver'],
   ])('rejects %j naming %s', (definition, field) => {

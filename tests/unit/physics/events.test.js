@@ -2,7 +2,7 @@
  * Cup, sand, water and bounds: exact events for the swept solver, end-of-step events for the
  * discrete one.
  */
-import { DEFAULTS } from '../../../shared/physics/index.js';
+import { createWorld, DEFAULTS } from '../../../shared/physics/index.js';
 import { DTS, rel, shoot } from './helpers.js';
 
 describe('the cup', () => {
@@ -144,6 +144,68 @@ describe('sand', () => {
     expect(rel(result.x, 120)).toBeLessThan(1e-13);
     const out = shoot(def, { x: 100, y: 0, vx: -80, vy: 0 });
     expect(rel(out.x, 100 - 6400 / 80)).toBeLessThan(1e-13);
+  });
+
+  describe('a zone with its own decelMultiplier', () => {
+    // Multiplier 2 instead of the world's 4: from the edge at 80 the ball stops within
+    // 80^2 / (2 * 2 * 40) = 40, at x = 140, at t = 1 + 80 / 80 = 2 s.
+    const own = { ...def, zones: [{ kind: 'sand', polygon: sand, decelMultiplier: 2 }] };
+
+    test.each(DTS)('swept: uses it instead of sandDecelMultiplier, dt = %f', (dtS) => {
+      const result = shoot(own, { x: 0, y: 0, vx: 120, vy: 0 }, { dtS });
+      expect(result.outcome).toBe('rest');
+      expect(rel(result.x, 140)).toBeLessThan(1e-13);
+      expect(rel(result.restTime, 2)).toBeLessThan(1e-13);
+    });
+
+    test('0 makes the zone frictionless; a multiplier below 1 is exact too', () => {
+      const ice = { ...def, zones: [{ kind: 'sand', polygon: sand, decelMultiplier: 0 }] };
+      // Crosses the 200 units of ice at 80 units/s, then rolls 6400 / 80 = 80 further.
+      const across = shoot(ice, { x: 0, y: 0, vx: 120, vy: 0 });
+      expect(rel(across.x, 380)).toBeLessThan(1e-13);
+      expect(rel(across.restTime, 1 + 200 / 80 + 2)).toBeLessThan(1e-13);
+      const slick = { ...def, zones: [{ kind: 'sand', polygon: sand, decelMultiplier: 0.5 }] };
+      // 80^2 / (2 * 20) = 160 into the zone: x = 260.
+      expect(rel(shoot(slick, { x: 0, y: 0, vx: 120, vy: 0 }).x, 260)).toBeLessThan(1e-13);
+    });
+
+    test('zones without one keep the world multiplier; where they overlap the last wins', () => {
+      const strip = [
+        [200, -100],
+        [300, -100],
+        [300, 100],
+        [200, 100],
+      ];
+      const mixed = {
+        ...def,
+        zones: [
+          { kind: 'sand', polygon: sand },
+          { kind: 'sand', polygon: strip, decelMultiplier: 1 },
+        ],
+      };
+      // From 120 the ball stops 20 into the first zone (multiplier 4), before the strip.
+      expect(rel(shoot(mixed, { x: 0, y: 0, vx: 120, vy: 0 }).x, 120)).toBeLessThan(1e-13);
+      // From x = 0 at 400: enters at v^2 = 152000, loses 2 * 160 * 100 = 32000 over the first
+      // half, then rolls at a alone on the strip (multiplier 1, the zone drawn on top) and
+      // beyond: 120000 / 80 = 1500 from x = 200, so x = 1700.
+      expect(rel(shoot(mixed, { x: 0, y: 0, vx: 400, vy: 0 }).x, 1700)).toBeLessThan(1e-12);
+    });
+
+    test('discrete: uses it from the step after the zone is detected', () => {
+      for (const dtS of DTS) {
+        const result = shoot(own, { x: 0, y: 0, vx: 120, vy: 0 }, { dtS, solver: 'discrete' });
+        expect(result.x).toBeGreaterThanOrEqual(140 - 1e-9);
+        expect(result.x).toBeLessThan(140 + 80 * dtS * 2);
+      }
+    });
+
+    test('the world reports the multiplier of a of every zone', () => {
+      const world = createWorld({
+        ...own,
+        zones: [...own.zones, { kind: 'sand', polygon: sand }, { kind: 'water', polygon: sand }],
+      });
+      expect(world.zones.map((z) => z.decelMultiplier)).toEqual([2, 4, 1]);
+    });
   });
 
   test('discrete: applies the sand from the step after it is detected', () => {
