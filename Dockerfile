@@ -12,6 +12,8 @@ COPY client ./client
 COPY shared ./shared
 COPY shaders ./shaders
 COPY levels ./levels
+# The level guide, served at /help/levels (the rest of docs/ is not in the image).
+COPY docs/levels.md ./docs/levels.md
 
 RUN mkdir -p /data && chown node:node /data
 ENV PORT=3000 HOST=0.0.0.0 DATA_DIR=/data

@@ -281,9 +281,28 @@ async function main() {
   log(JSON.stringify({ ...result, windows: undefined }));
   const command = `node bench/load.js ${process.argv.slice(2).join(' ')}`.trim();
   mkdirSync(dirname(options.out), { recursive: true });
-  writeFileSync(options.out, report(result, options, command, startedAt));
+  writeFileSync(
+    options.out,
+    report(result, options, command, startedAt) + keptSection(options.out),
+  );
   log(`wrote ${options.out}`);
   process.exitCode = result.held === players && result.latency.p99 <= 50 ? 0 : 1;
+}
+
+/**
+ * The report's part that bench/load-heavy.js writes (from its marker to the end), kept as it
+ * is: each benchmark rewrites only its own section.
+ * @param {string} path
+ */
+function keptSection(path) {
+  let current;
+  try {
+    current = readFileSync(path, 'utf8');
+  } catch {
+    return ''; // no report yet
+  }
+  const at = current.indexOf('<!-- bench/load-heavy.js:');
+  return at >= 0 ? `\n${current.slice(at)}` : '';
 }
 
 /** This process's scheduling group as the kernel reports it, e.g. "autogroup-42 nice -20". */

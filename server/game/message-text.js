@@ -54,7 +54,7 @@ export function holeText(def, now) {
   let members = staticHoleText.get(def);
   if (members === undefined) {
     const { physics } = def;
-    members = JSON.stringify({
+    members = objectText({
       levelId: def.levelId,
       name: def.name,
       par: def.par,
@@ -62,7 +62,7 @@ export function holeText(def, now) {
       dtS: physics.dtS,
       maxTimeS: physics.maxTimeS,
       maxShotSpeed: physics.maxShotSpeed,
-      world: physics.world,
+      world: new JsonText(def.worldText ?? JSON.stringify(physics.world)),
     }).slice(1); // without its "{": appended to the fields below
     staticHoleText.set(def, members);
   }

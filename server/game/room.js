@@ -49,8 +49,11 @@ import { JsonText, holeText, messageText, objectText } from './message-text.js';
  * @property {string} levelId
  * @property {string} name
  * @property {number | null} par
- * @property {import('../../shared/game/world.js').HolePhysics} physics
- * @property {unknown} world
+ * @property {{ tee: { x: number, y: number }, dtS: number, maxTimeS: number,
+ *   maxShotSpeed: number, world?: object }} physics  holePhysics's fields (`world`, the
+ *   definition, may be left out when `worldText` has it)
+ * @property {unknown} world      the compiled world the shots are simulated in
+ * @property {string} [worldText] JSON of the world definition, made once (by the level check)
  */
 
 /**

@@ -18,7 +18,8 @@ import { join, basename } from 'node:path';
 import { createHash } from 'node:crypto';
 import { ERROR, LIMITS } from '../../shared/protocol.js';
 import { GameError } from '../game/game-error.js';
-import { prepareLevel, sanitizeLevel } from './prepare.js';
+import { checkLevel, sanitizeLevel } from './prepare.js';
+import { JsonText, objectText } from '../game/message-text.js';
 import { inlineLevelJobs } from './level-jobs.js';
 
 /** Parsed uploads and compiled worlds kept in memory, most recently used last. */
@@ -42,7 +43,7 @@ const TOO_COMPLEX_RETRY_MS = 60_000;
  * @property {number | null} par
  * @property {boolean} builtin
  * @property {string | null} course   built-in course id
- * @property {any} level              loadLevel output
+ * @property {import('./prepare.js').CheckedLevel} checked  the geometry and physics, partly as text
  * @property {Uint8Array} svg          the file's bytes
  */
 
@@ -231,26 +232,26 @@ export async function createCatalog({
           log?.error({ event: 'builtin_unreadable', path, err: String(err) }, 'hole file missing');
           continue;
         }
-        let prepared;
+        let checked;
         try {
-          prepared = prepareLevel(engines, bytes, basename(path));
+          checked = checkLevel(engines, bytes, basename(path));
         } catch (err) {
-          prepared = { ok: false, errors: [{ code: 'INTERNAL_ERROR', message: String(err) }] };
+          checked = { ok: false, errors: [{ code: 'INTERNAL_ERROR', message: String(err) }] };
         }
-        if (!prepared.ok) {
+        if (!checked.ok) {
           log?.error(
-            { event: 'builtin_invalid', path, errors: prepared.errors },
+            { event: 'builtin_invalid', path, errors: checked.errors },
             'built-in hole does not load',
           );
           continue;
         }
-        const { level } = prepared;
         const id = `${courseId}-${slug(basename(fileName))}`;
-        const par = typeof hole?.par === 'number' ? hole.par : level.par;
-        const name = typeof hole?.name === 'string' ? hole.name : level.name || `Hole ${i + 1}`;
-        const entry = { id, name, par, builtin: true, course: courseId, level, svg: bytes };
+        const par = typeof hole?.par === 'number' ? hole.par : checked.par;
+        const name = typeof hole?.name === 'string' ? hole.name : checked.name || `Hole ${i + 1}`;
+        /** @type {LevelEntry} */
+        const entry = { id, name, par, builtin: true, course: courseId, checked, svg: bytes };
         builtins.set(id, entry);
-        builtinHoles.set(id, holeDef(entry, prepared));
+        builtinHoles.set(id, holeDef(entry));
         ids.push(id);
       }
       if (ids.length === 0) continue;
@@ -262,16 +263,16 @@ export async function createCatalog({
 
   /**
    * @param {LevelEntry} entry
-   * @param {import('./prepare.js').PreparedLevel} prepared
    * @returns {import('../game/room.js').HoleDef}
    */
-  function holeDef(entry, prepared) {
+  function holeDef({ id, name, par, checked }) {
     return {
-      levelId: entry.id,
-      name: entry.name,
-      par: entry.par,
-      physics: prepared.physics,
-      world: prepared.world,
+      levelId: id,
+      name,
+      par,
+      physics: checked.physics,
+      world: checked.world,
+      worldText: checked.worldText,
     };
   }
 
@@ -307,9 +308,9 @@ export async function createCatalog({
     return once(`load:${id}`, async () => {
       const stored = await store.get(id);
       if (!stored) return null;
-      let prepared;
+      let checked;
       try {
-        prepared = await jobs.prepare(stored.svg, `${id}.svg`);
+        checked = await jobs.prepare(stored.svg, `${id}.svg`);
       } catch (err) {
         const error = jobFailure(err, jobs.limits, stored.svg.byteLength);
         if (error.code === ERROR.LEVEL_TOO_COMPLEX) {
@@ -320,14 +321,14 @@ export async function createCatalog({
         }
         throw error;
       }
-      if (!prepared.ok) {
+      if (!checked.ok) {
         log?.error(
-          { event: 'stored_invalid', id, errors: prepared.errors },
+          { event: 'stored_invalid', id, errors: checked.errors },
           'stored level no longer loads',
         );
         return null;
       }
-      return remember(id, stored.meta, stored.svg, prepared);
+      return remember(id, stored.meta, stored.svg, checked);
     });
   }
 
@@ -335,9 +336,9 @@ export async function createCatalog({
    * @param {string} id
    * @param {{ name: string, par: number | null }} meta
    * @param {Uint8Array} svg
-   * @param {import('./prepare.js').PreparedLevel} prepared
+   * @param {import('./prepare.js').CheckedLevel} checked
    */
-  function remember(id, meta, svg, prepared) {
+  function remember(id, meta, svg, checked) {
     /** @type {LevelEntry} */
     const entry = {
       id,
@@ -345,10 +346,10 @@ export async function createCatalog({
       par: meta.par,
       builtin: false,
       course: null,
-      level: prepared.level,
+      checked,
       svg,
     };
-    const loaded = { entry, hole: holeDef(entry, prepared) };
+    const loaded = { entry, hole: holeDef(entry) };
     uploads.set(id, loaded);
     tooComplex.delete(id);
     return loaded;
@@ -401,21 +402,20 @@ export async function createCatalog({
     async levelJson(id) {
       const cached = levelJson.get(id);
       if (cached) return cached;
-      const builtin = builtins.get(id);
-      const loaded = builtin
-        ? { entry: builtin, hole: /** @type {any} */ (builtinHoles.get(id)) }
-        : await loadUpload(id);
-      if (!loaded) return null;
-      const { entry, hole } = loaded;
-      const text = JSON.stringify({
-        id: entry.id,
-        builtin: entry.builtin,
-        course: entry.course,
-        ...entry.level,
+      const entry = builtins.get(id) ?? (await loadUpload(id))?.entry;
+      if (!entry) return null;
+      const { checked } = entry;
+      // { id, builtin, course, ...level, name, par, physics } with the large parts spliced.
+      const head = objectText({ id: entry.id, builtin: entry.builtin, course: entry.course });
+      const tail = objectText({
         name: entry.name,
         par: entry.par,
-        physics: hole.physics,
+        physics: new JsonText(
+          objectText({ world: new JsonText(checked.worldText), ...checked.physics }),
+        ),
       });
+      const members = [head.slice(1, -1), checked.levelText, tail.slice(1, -1)];
+      const text = `{${members.filter(Boolean).join(',')}}`;
       levelJson.set(id, text);
       return text;
     },
@@ -539,7 +539,7 @@ export async function createCatalog({
             id,
             name: entry.name,
             par: entry.par,
-            warnings: entry.level.warnings,
+            warnings: entry.checked.warnings,
           };
         }
       }
@@ -547,9 +547,9 @@ export async function createCatalog({
       const inFlight = pending.get(`upload:${id}`);
       if (inFlight) return inFlight.then((first) => ({ ...first, created: false }));
       return once(`upload:${id}`, async () => {
-        let prepared;
+        let checked;
         try {
-          prepared = await jobs.prepare(bytes, 'upload.svg');
+          checked = await jobs.prepare(bytes, 'upload.svg');
         } catch (err) {
           const error = jobFailure(err, jobs.limits, bytes.byteLength);
           if (error.status === 500 || error.code === 'LEVEL_UNREADABLE') {
@@ -557,17 +557,16 @@ export async function createCatalog({
           }
           throw error;
         }
-        if (!prepared.ok) {
-          const first = prepared.errors[0] ?? { code: 'LEVEL_INVALID', message: 'invalid level' };
+        if (!checked.ok) {
+          const first = checked.errors[0] ?? { code: 'LEVEL_INVALID', message: 'invalid level' };
           throw new LevelError(400, first.code, first.message, {
             element: first.element ?? null,
-            errors: prepared.errors,
-            warnings: prepared.warnings,
+            errors: checked.errors,
+            warnings: checked.warnings,
           });
         }
-        const { level } = prepared;
-        const name = level.name || 'Untitled hole';
-        const par = level.par ?? null;
+        const name = checked.name || 'Untitled hole';
+        const par = checked.par;
         if (!store.has(id) && store.size >= maxStoredLevels) {
           throw new LevelError(
             507,
@@ -586,8 +585,8 @@ export async function createCatalog({
         const { created } = await store.put(meta, bytes);
         if (created)
           log?.info({ event: 'level_uploaded', id, bytes: bytes.byteLength }, 'level stored');
-        remember(id, meta, Uint8Array.from(bytes), prepared);
-        return { created, id, name, par, warnings: level.warnings };
+        remember(id, meta, Uint8Array.from(bytes), checked);
+        return { created, id, name, par, warnings: checked.warnings };
       });
     },
 

@@ -3,7 +3,7 @@
  * threads (the server's default, so a heavy upload never blocks the event loop) or in place
  * (for tests with stand-in engines).
  *
- *   prepare(bytes, fileName): Promise<PreparedLevel | RejectedLevel>  (server/levels/prepare.js)
+ *   prepare(bytes, fileName): Promise<CheckedLevel | RejectedLevel>  (server/levels/prepare.js)
  *   sanitize(bytes): Promise<string>
  *   stats(): { workers, running, queued }
  *   close(): Promise<void>
@@ -12,12 +12,12 @@
  * 'timeout' or 'memory' for a level too heavy to check, 'failed' when the loader threw.
  */
 import { createWorkerPool, JobError } from './worker-pool.js';
-import { prepareLevel, sanitizeLevel } from './prepare.js';
+import { checkLevel, sanitizeLevel } from './prepare.js';
 
 /**
  * @typedef {object} LevelJobs
  * @property {(bytes: Uint8Array, fileName: string) =>
- *   Promise<import('./prepare.js').PreparedLevel | import('./prepare.js').RejectedLevel>} prepare
+ *   Promise<import('./prepare.js').CheckedLevel | import('./prepare.js').RejectedLevel>} prepare
  * @property {(bytes: Uint8Array) => Promise<string>} sanitize
  * @property {() => { workers: number, running: number, queued: number }} stats
  * @property {() => Promise<void>} close
@@ -86,7 +86,7 @@ export function inlineLevelJobs(engines) {
     }
   };
   return {
-    prepare: (bytes, fileName) => run(() => prepareLevel(engines, bytes, fileName)),
+    prepare: (bytes, fileName) => run(() => checkLevel(engines, bytes, fileName)),
     sanitize: (bytes) => run(() => sanitizeLevel(engines, bytes)),
     stats: () => ({ workers: 0, running: 0, queued: 0 }),
     close: async () => {},

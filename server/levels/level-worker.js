@@ -6,11 +6,11 @@
  */
 import { serveJobs, transferablesOf } from './worker-runtime.js';
 import { engines } from './engines.js';
-import { prepareLevel, sanitizeLevel } from './prepare.js';
+import { checkLevel, sanitizeLevel } from './prepare.js';
 
 serveJobs({
   prepare({ bytes, fileName }, progress) {
-    const result = prepareLevel(engines, bytes, fileName, progress);
+    const result = checkLevel(engines, bytes, fileName, progress);
     return { result, transfer: result.ok ? transferablesOf(result.world) : [] };
   },
   sanitize({ bytes }) {

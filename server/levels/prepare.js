@@ -3,6 +3,12 @@
  * and shared/physics, or stand-ins in tests). The level workers run them for uploads
  * (server/levels/level-worker.js), so a level that takes seconds to check never holds up the
  * event loop; the built-in courses and the tests run them in place.
+ *
+ * What a check hands the catalog (`checkLevel`) is made to cross threads cheaply: the large
+ * parts (the geometry of GET /api/levels/:id, the world definition every holeStart and
+ * snapshot carries) as JSON text, which moves as one string, and the compiled world as typed
+ * arrays, which move without a copy. Received as objects, a 19,000-segment level's nested
+ * arrays cost the event loop tens of milliseconds to rebuild, and more to stringify again.
  */
 import { holePhysics } from '../../shared/game/world.js';
 
@@ -54,6 +60,46 @@ export function prepareLevel(engines, bytes, fileName, progress = () => {}) {
       warnings: level.warnings,
     };
   }
+}
+
+/**
+ * @typedef {object} CheckedLevel  a level ready to store, serve and play
+ * @property {true} ok
+ * @property {string} name        the loader's (the title, or the file name)
+ * @property {number | null} par
+ * @property {any[]} warnings
+ * @property {string} levelText   JSON members of the loader's output but name and par,
+ *   without the braces: the body of GET /api/levels/:id
+ * @property {{ tee: { x: number, y: number }, dtS: number, maxTimeS: number,
+ *   maxShotSpeed: number }} physics  holePhysics's small fields
+ * @property {string} worldText   JSON of holePhysics's world definition
+ * @property {unknown} world      the compiled world
+ */
+
+/**
+ * Loads, compiles and encodes a level (prepareLevel, then the parts as text).
+ * @param {import('./catalog.js').Engines} engines
+ * @param {Uint8Array} bytes
+ * @param {string} fileName
+ * @param {(progress: Progress) => void} [progress]
+ * @returns {CheckedLevel | RejectedLevel}
+ */
+export function checkLevel(engines, bytes, fileName, progress) {
+  const prepared = prepareLevel(engines, bytes, fileName, progress);
+  if (!prepared.ok) return prepared;
+  const { level, physics, world } = prepared;
+  const { name, par, ...rest } = level;
+  const { world: definition, ...small } = physics;
+  return {
+    ok: true,
+    name,
+    par: par ?? null,
+    warnings: level.warnings,
+    levelText: JSON.stringify(rest).slice(1, -1),
+    physics: small,
+    worldText: JSON.stringify(definition),
+    world,
+  };
 }
 
 /**

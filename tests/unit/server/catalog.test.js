@@ -5,7 +5,7 @@ import { createCatalog, LevelError } from '../../../server/levels/catalog.js';
 import { createMemoryLevelStore } from '../../../server/store/level-store.js';
 import { fakeEngines } from './fake-engines.js';
 import { JobError } from '../../../server/levels/worker-pool.js';
-import { prepareLevel, sanitizeLevel } from '../../../server/levels/prepare.js';
+import { checkLevel, sanitizeLevel } from '../../../server/levels/prepare.js';
 
 let dir;
 const logs = [];
@@ -169,7 +169,7 @@ describe('level jobs (checks of uploads, off the main thread)', () => {
         jobs.calls += 1;
         if (jobs.gate) await jobs.gate;
         if (jobs.failWith) throw jobs.failWith;
-        return prepareLevel(engines, bytes, fileName);
+        return checkLevel(engines, bytes, fileName);
       },
       async sanitize(bytes) {
         return sanitizeLevel(engines, bytes);

@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { createLevelWorkers, inlineLevelJobs } from '../../../server/levels/level-jobs.js';
 import { engines } from '../../../server/levels/engines.js';
-import { prepareLevel, sanitizeLevel } from '../../../server/levels/prepare.js';
+import { checkLevel, sanitizeLevel } from '../../../server/levels/prepare.js';
 import { holeSvg, zigzag } from '../../integration/helpers/svg.js';
 
 const LEVEL = new URL('../../../levels/classic/09-grand-finale.svg', import.meta.url);
@@ -24,12 +24,14 @@ afterAll(() => Promise.all(workers.map((w) => w.close())));
 describe('the level workers', () => {
   test('build the same world as the main thread: every shot replays to the same hash', async () => {
     const bytes = readFileSync(LEVEL);
-    const here = prepareLevel(engines, bytes, 'finale.svg');
+    const here = checkLevel(engines, bytes, 'finale.svg');
     const there = await levelWorkers().prepare(bytes, 'finale.svg');
     expect(here.ok && there.ok).toBe(true);
     if (!here.ok || !there.ok) return;
-    expect(there.level).toEqual(here.level);
-    expect(there.physics).toEqual(here.physics);
+    // Everything but the compiled world (compared by its shots below) is the same.
+    const parts = (/** @type {any} */ c) => ({ ...c, world: typeof c.world });
+    expect(parts(there)).toEqual(parts(here));
+    expect(JSON.parse(there.worldText).segments.length).toBeGreaterThan(10);
     const { tee, dtS, maxTimeS, maxShotSpeed } = here.physics;
     for (let i = 0; i < 24; i += 1) {
       const angle = (i / 24) * 2 * Math.PI;

@@ -6,7 +6,7 @@
  */
 import { existsSync } from 'node:fs';
 import { serveJobs } from '../../../../server/levels/worker-runtime.js';
-import { prepareLevel, sanitizeLevel } from '../../../../server/levels/prepare.js';
+import { checkLevel, sanitizeLevel } from '../../../../server/levels/prepare.js';
 import { fakeEngines } from '../fake-engines.js';
 
 const engines = fakeEngines();
@@ -23,7 +23,7 @@ serveJobs({
   prepare({ bytes, fileName }, progress) {
     progress({ stage: 'level', bytes: bytes.byteLength });
     waitForGate(bytes);
-    return { result: prepareLevel(engines, bytes, fileName) };
+    return { result: checkLevel(engines, bytes, fileName) };
   },
   sanitize({ bytes }) {
     return { result: sanitizeLevel(engines, bytes) };
