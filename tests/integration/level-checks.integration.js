@@ -1,7 +1,12 @@
 /**
  * Heavy uploads against the real server process, with the real loader and physics on its
- * level workers: they never hold up the event loop, and the time limit refuses them.
+ * level workers: they never hold up the event loop, the time limit refuses them, a restart
+ * keeps them (loading them again on a worker), and hostile files are refused with a stable
+ * code while the server keeps serving.
  */
+import { mkdtempSync, readdirSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { startGameServer, SHORT } from './helpers/game.js';
 import { holeSvg, zigzag } from './helpers/svg.js';
 import { connect, ask } from './helpers/ws-client.js';
@@ -81,3 +86,87 @@ test('a level that takes longer than LEVEL_JOB_TIMEOUT_MS is refused with 422 LE
     await server.stop();
   }
 }, 30000);
+
+test('a restart keeps a heavy upload: loaded again on a worker, refused while over the limit, never lost', async () => {
+  const dataDir = mkdtempSync(join(tmpdir(), 'flagstick-heavy-restart-'));
+  try {
+    const first = await startGameServer({ UPLOADS_PER_IP_PER_HOUR: '0' }, { dataDir });
+    const res = await upload(first.url, heavy('Kept heavy'));
+    expect(res.status).toBe(201);
+    const { id } = await res.json();
+    expect(await first.stop()).toBe(0);
+
+    // Restarted with a time limit the level no longer fits in: listed, refused, kept.
+    const strict = await startGameServer({ LEVEL_JOB_TIMEOUT_MS: '20' }, { dataDir });
+    try {
+      const list = await (await fetch(`${strict.url}/api/levels`)).json();
+      expect(list.levels.filter((l) => !l.builtin).map((l) => l.id)).toEqual([id]);
+      const refused = await fetch(`${strict.url}/api/levels/${id}`);
+      expect(refused.status).toBe(422);
+      expect((await refused.json()).error.code).toBe('LEVEL_TOO_COMPLEX');
+      const host = await connect(strict.url);
+      await ask(host, { type: 'create', name: 'Ada' }, 'welcome');
+      const error = await ask(host, { type: 'configure', course: { holes: [id] } }, 'error');
+      expect(error).toMatchObject({ code: 'LEVEL_TOO_COMPLEX', field: 'course.holes[0]' });
+      expect((await fetch(`${strict.url}/healthz`)).status).toBe(200);
+      await host.close();
+    } finally {
+      await strict.stop();
+    }
+    expect(readdirSync(join(dataDir, 'levels')).sort()).toEqual([`${id}.json`, `${id}.svg`]);
+
+    // With the default limit it loads again, geometry and all, and can be played.
+    const third = await startGameServer({}, { dataDir });
+    try {
+      const level = await (await fetch(`${third.url}/api/levels/${id}`)).json();
+      expect(level.name).toBe('Kept heavy');
+      expect(level.physics.world.segments.length).toBeGreaterThan(19000);
+      const host = await connect(third.url);
+      await ask(host, { type: 'create', name: 'Ada' }, 'welcome');
+      await ask(host, { type: 'configure', course: { holes: [id] } }, 'options');
+      host.send({ type: 'start' });
+      const { hole } = await host.next('holeStart');
+      expect(hole.levelId).toBe(id);
+      await host.close();
+    } finally {
+      await third.stop();
+    }
+  } finally {
+    rmSync(dataDir, { recursive: true, force: true });
+  }
+}, 60000);
+
+test('hostile uploads are refused with a stable code while the server keeps serving', async () => {
+  const server = await startGameServer({ UPLOADS_PER_IP_PER_HOUR: '0' });
+  try {
+    const host = await connect(server.url);
+    await ask(host, { type: 'create', name: 'Ada' }, 'welcome');
+    const laughs = `<?xml version="1.0"?><!DOCTYPE svg [<!ENTITY a "lol"><!ENTITY b "&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;"><!ENTITY c "&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;"><!ENTITY d "&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;"><!ENTITY e "&d;&d;&d;&d;&d;&d;&d;&d;&d;&d;">]><svg xmlns="http://www.w3.org/2000/svg"><title>&e;&e;&e;&e;&e;&e;</title></svg>`;
+    const deep = holeSvg({ extraWalls: `${'<g>'.repeat(20000)}${'</g>'.repeat(20000)}` });
+    const hostile = [
+      ['DOCTYPE_FORBIDDEN', laughs],
+      ['TOO_DEEP', deep],
+      ['XML_MALFORMED', '<svg'.repeat(1000)],
+      ['NOT_UTF8', Buffer.from([0x3c, 0x73, 0x76, 0x67, 0xff, 0xfe, 0x3e])],
+      [
+        'COORDINATE_OUT_OF_RANGE',
+        holeSvg({ extraWalls: '<rect id="r" x="1e308" y="-1e308" width="1e308" height="1e999"/>' }),
+      ],
+    ];
+    // An entity bomb, a nesting bomb, broken XML, broken UTF-8, overflowing numbers.
+    for (const [code, body] of hostile) {
+      const res = await upload(server.url, body);
+      expect([code, res.status]).toEqual([code, 400]);
+      const { error } = await res.json();
+      expect(Object.keys(error).sort()).toEqual(['code', 'element', 'message']);
+      expect([error.code, error.message.length > 10]).toEqual([code, true]);
+      expect((await ask(host, { type: 'ping', t: 1 }, 'pong')).t).toBe(1);
+    }
+    expect((await fetch(`${server.url}/healthz`)).status).toBe(200);
+    const list = await (await fetch(`${server.url}/api/levels`)).json();
+    expect(list.levels.filter((l) => !l.builtin)).toEqual([]);
+    await host.close();
+  } finally {
+    await server.stop();
+  }
+}, 60000);
