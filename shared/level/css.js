@@ -3,7 +3,7 @@
  * allowlist rebuild of <style> sheets (style rules, media and supports
  * blocks, keyframes). Every other at-rule, imports first, is dropped.
  */
-import { parseDeclarations } from './style.js';
+import { parseDeclarations } from './declarations.js';
 
 /**
  * Properties that may be set on SVG content (the SVG 2 presentation
@@ -154,7 +154,7 @@ const BRACE_OR_SEMI = /[{;]/g;
  * @param {number} from  index just after a "{"
  * @returns {number}  index of the matching "}", or text.length
  */
-function blockEnd(text, from) {
+export function blockEnd(text, from) {
   let depth = 1;
   /** @type {string | null} */
   let q = null;

@@ -14,6 +14,7 @@ import { parseNumberList } from './numbers.js';
 import { problem, quote } from './problems.js';
 import { SHAPES } from './shapes.js';
 import { hiddenBy, visibilityOf } from './style.js';
+import { readStyleSheets } from './style-sheet.js';
 import { IDENTITY, determinant, multiply, parseTransform } from './transform.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
@@ -59,7 +60,7 @@ const ordinal = (n) => ORDINAL[n - 1] ?? `${n}th`;
 /**
  * @typedef {{ ctm: Matrix, layer: Layer | null, depth: number,
  *   hidden: { reason: string, el: Element } | null,
- *   visibility: string,
+ *   visibility: { value: string, why: string | null },
  *   badTransform: Element | null, transformError?: string, singularAt: Element | null }} Context
  */
 
@@ -109,6 +110,16 @@ export function readDocument(doc, limits) {
 
   result.viewBox = readViewBox(root, errors);
   result.name = readName(root);
+  const sheets = readStyleSheets(root);
+  for (const rule of sheets.unchecked) {
+    errors.push(
+      problem(
+        'STYLE_RULE_UNCHECKED',
+        `The style rule ${quote(rule.selector, 60)} sets ${rule.declaration}, and its selector is too complex to check that it hides no gameplay object.`,
+        attr(rule.styleEl, 'id'),
+      ),
+    );
+  }
   if (attr(root, 'transform') !== null) {
     warnings.push(
       problem(
@@ -179,9 +190,9 @@ export function readDocument(doc, limits) {
         if (!here.singularAt && Math.abs(determinant(here.ctm)) < 1e-12) here.singularAt = el;
       }
     }
-    const hides = hiddenBy(el);
+    const hides = hiddenBy(el, sheets);
     if (hides && !here.hidden) here.hidden = { reason: hides, el };
-    const visibility = visibilityOf(el, ctx.visibility);
+    const visibility = visibilityOf(el, ctx.visibility, sheets);
     here.visibility = visibility;
 
     if (name === 'g' && isLayerCandidate(el, root)) {
@@ -192,7 +203,7 @@ export function readDocument(doc, limits) {
       );
       const isLayer = attr(el, 'groupmode', NS.inkscape) === 'layer' || el.parentNode === root;
       if (isLayer) {
-        const hidden = Boolean(here.hidden) || here.visibility !== 'visible';
+        const hidden = Boolean(here.hidden) || here.visibility.value !== 'visible';
         /** @type {Layer} */
         const layer = { kind, name: layerName, label, id, el, hidden };
         layers.push(layer);
@@ -202,7 +213,7 @@ export function readDocument(doc, limits) {
             ? here.hidden.el === el
               ? here.hidden.reason
               : `${here.hidden.reason} on ${quote(attr(here.hidden.el, 'id') ?? here.hidden.el.localName)}`
-            : 'visibility:hidden';
+            : (here.visibility.why ?? `visibility:${here.visibility.value}`);
           errors.push(
             problem(
               'LAYER_HIDDEN',
@@ -250,11 +261,11 @@ export function readDocument(doc, limits) {
       for (const child of childElements(el)) visit(child, here);
       return;
     }
-    if (here.visibility !== 'visible') {
+    if (here.visibility.value !== 'visible') {
       reject(
         problem(
           'OBJECT_HIDDEN',
-          `${capital(describe(el, layer))} in layer ${quote(layer.label)} is hidden (visibility:${here.visibility}).`,
+          `${capital(describe(el, layer))} in layer ${quote(layer.label)} is hidden (${here.visibility.why ?? `visibility:${here.visibility.value}`}).`,
           id,
         ),
       );
@@ -321,13 +332,16 @@ export function readDocument(doc, limits) {
     });
   };
 
+  // The root svg itself, hidden by a style sheet (its own display and opacity are otherwise
+  // Inkscape's, always visible), hides every layer.
+  const rootHides = hiddenBy(root, sheets);
   /** @type {Context} */
   const top = {
     ctm: /** @type {Matrix} */ ([...IDENTITY]),
     layer: null,
     depth: 2,
-    hidden: null,
-    visibility: visibilityOf(root, 'visible'),
+    hidden: rootHides ? { reason: rootHides, el: root } : null,
+    visibility: visibilityOf(root, { value: 'visible', why: null }, sheets),
     badTransform: null,
     singularAt: null,
   };

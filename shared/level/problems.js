@@ -63,6 +63,9 @@ export const CODES = Object.freeze({
   OBJECT_HIDDEN: {
     hint: 'Show the object (Object > Unhide All, and set its opacity above 0) or delete it.',
   },
+  STYLE_RULE_UNCHECKED: {
+    hint: 'In Edit > XML Editor, open the <style> node and delete that rule, or give it a selector made only of element names, #ids and .classes (for example #flowers or .hidden); to hide decoration, hide its own layer instead.',
+  },
   LAYER_EMPTY: {
     hint: 'Draw the objects in that layer: walls with the Pen, Rectangle or Ellipse tool; the tee and the cup as circles.',
   },

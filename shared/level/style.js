@@ -1,92 +1,85 @@
 /**
- * Inline CSS (the `style` attribute, where Inkscape writes fill, stroke,
- * display and opacity) and the few properties the loader needs to know
- * whether a gameplay object is visible. A declaration in `style` beats the
- * presentation attribute of the same name, as in CSS.
+ * The few properties the loader needs to know whether a gameplay object is
+ * visible, from the style attribute (where Inkscape writes display and
+ * opacity), the document's style sheets and the presentation attributes, in
+ * CSS's order of precedence.
  */
+import { parseDeclarations } from './declarations.js';
 import { attr } from './dom.js';
+import { quote } from './problems.js';
+import { NO_STYLE_SHEETS, hides, sheetProperty } from './style-sheet.js';
+
+/** @typedef {import('./style-sheet.js').StyleSheets} StyleSheets */
 
 /**
- * Splits "a: b; c: d" into [['a', 'b'], ['c', 'd']], with property names in
- * lower case, "!important" dropped, and semicolons inside quotes or
- * parentheses kept in their value.
- * @param {string} text
- * @returns {[string, string][]}
- */
-export function parseDeclarations(text) {
-  /** @type {[string, string][]} */
-  const out = [];
-  let start = 0;
-  let depth = 0;
-  /** @type {string | null} */
-  let quoteChar = null;
-  const flush = (/** @type {number} */ end) => {
-    const part = text.slice(start, end);
-    const colon = part.indexOf(':');
-    if (colon > 0) {
-      const name = part.slice(0, colon).trim().toLowerCase();
-      const value = part
-        .slice(colon + 1)
-        .replace(/!\s*important\s*$/i, '')
-        .trim();
-      if (name) out.push([name, value]);
-    }
-    start = end + 1;
-  };
-  for (let i = 0; i < text.length; i += 1) {
-    const c = text.charAt(i);
-    if (quoteChar) {
-      if (c === '\\') i += 1;
-      else if (c === quoteChar) quoteChar = null;
-    } else if (c === '"' || c === "'") quoteChar = c;
-    else if (c === '(') depth += 1;
-    else if (c === ')') depth = Math.max(0, depth - 1);
-    else if (c === ';' && depth === 0) flush(i);
-  }
-  flush(text.length);
-  return out;
-}
-
-/**
- * The value of a property on one element (not inherited): the style
- * attribute first, then the presentation attribute; lower case, trimmed.
+ * The value of a property on one element (not inherited), lower case and trimmed, with where
+ * it comes from: the style attribute first, then a rule of the document's style sheets (for
+ * the properties that hide, style-sheet.js), then the presentation attribute.
  * @param {Element} el
  * @param {string} name
- * @returns {string | null}
+ * @param {StyleSheets} [sheets]
+ * @returns {{ value: string, rule: string | null } | null}  rule: the selector of the rule
  */
-export function ownProperty(el, name) {
+export function ownValue(el, name, sheets = NO_STYLE_SHEETS) {
   const style = attr(el, 'style');
   if (style) {
     let found = null;
     for (const [key, value] of parseDeclarations(style)) if (key === name) found = value;
-    if (found !== null) return found.toLowerCase();
+    if (found !== null) return { value: found.toLowerCase(), rule: null };
   }
+  const fromSheet = sheetProperty(el, name, sheets);
+  if (fromSheet) return { value: fromSheet.value, rule: fromSheet.selector };
   const presentation = attr(el, name);
-  return presentation === null ? null : presentation.trim().toLowerCase();
+  return presentation === null ? null : { value: presentation.trim().toLowerCase(), rule: null };
+}
+
+/**
+ * The value of a property on one element (ownValue without where it comes from).
+ * @param {Element} el
+ * @param {string} name
+ * @param {StyleSheets} [sheets]
+ * @returns {string | null}
+ */
+export function ownProperty(el, name, sheets = NO_STYLE_SHEETS) {
+  return ownValue(el, name, sheets)?.value ?? null;
+}
+
+/**
+ * "display:none", with the style rule it comes from when it does.
+ * @param {string} name
+ * @param {{ value: string, rule: string | null }} own
+ */
+function because(name, own) {
+  const declaration = `${name}:${own.value}`;
+  return own.rule === null ? declaration : `${declaration}, from the style rule ${quote(own.rule)}`;
 }
 
 /**
  * Why this element alone hides itself and its content, or null: display
  * none, or opacity 0 (which, like display, is not undone by descendants).
  * @param {Element} el
+ * @param {StyleSheets} [sheets]
  * @returns {string | null}
  */
-export function hiddenBy(el) {
-  if (ownProperty(el, 'display') === 'none') return 'display:none';
-  const opacity = ownProperty(el, 'opacity');
-  if (opacity !== null) {
-    const value = opacity.endsWith('%') ? Number(opacity.slice(0, -1)) / 100 : Number(opacity);
-    if (value <= 0) return 'opacity:0';
+export function hiddenBy(el, sheets = NO_STYLE_SHEETS) {
+  for (const name of ['display', 'opacity']) {
+    const own = ownValue(el, name, sheets);
+    if (own && hides(name, own.value)) return because(name, own);
   }
   return null;
 }
 
 /**
- * The visibility an element gets: its own value, or the inherited one.
+ * The visibility an element gets, its own value or the inherited one, and why when it is
+ * not visible.
  * @param {Element} el
- * @param {string} inherited  'visible' | 'hidden' | 'collapse'
+ * @param {{ value: string, why: string | null }} inherited  value: 'visible' | 'hidden' |
+ *   'collapse'
+ * @param {StyleSheets} [sheets]
+ * @returns {{ value: string, why: string | null }}
  */
-export function visibilityOf(el, inherited) {
-  const own = ownProperty(el, 'visibility');
-  return own === 'visible' || own === 'hidden' || own === 'collapse' ? own : inherited;
+export function visibilityOf(el, inherited, sheets = NO_STYLE_SHEETS) {
+  const own = ownValue(el, 'visibility', sheets);
+  if (own === null || !['visible', 'hidden', 'collapse'].includes(own.value)) return inherited;
+  return { value: own.value, why: own.value === 'visible' ? null : because('visibility', own) };
 }

@@ -217,6 +217,86 @@ describe('hidden gameplay objects are errors', () => {
   });
 });
 
+describe('gameplay objects hidden by a style sheet are errors too', () => {
+  const ghost = '<line id="ghost" class="thin dashed" x1="200" y1="10" x2="200" y2="80"/>';
+  const walls = `${'<rect id="border" x="10" y="10" width="380" height="180"/>'}${ghost}`;
+  /** A hole whose <defs> hold the given style sheet (in CDATA, as Inkscape writes it). */
+  const styled = (css, parts = {}) =>
+    hole({ walls, ...parts, head: '' }).replace(
+      '<title>',
+      `<defs id="defs1"><style id="sheet">/*<![CDATA[*/ ${css} /*]]>*/</style></defs><title>`,
+    );
+
+  test.each([
+    ['#ghost { display: none }', 'display:none, from the style rule "#ghost"'],
+    ['.dashed{visibility:hidden}', 'visibility:hidden, from the style rule ".dashed"'],
+    ['line.thin.dashed { opacity: 0 }', 'opacity:0, from the style rule "line.thin.dashed"'],
+    ['circle, line { opacity: 0% !important }', 'opacity:0%, from the style rule "circle, line"'],
+    ['@media screen { #ghost { display: none } }', 'display:none'],
+    ['line { visibility: collapse }', 'visibility:collapse, from the style rule "line"'],
+  ])('a rule %s hides the object it matches, named by its id', (css, reason) => {
+    const level = load(styled(css));
+    expect(level.ok).toBe(false);
+    const hidden = level.errors.filter((e) => e.code === 'OBJECT_HIDDEN');
+    expect(hidden.map((e) => e.element)).toContain(css.startsWith('circle') ? 'tee' : 'ghost');
+    expect(hidden[0].message).toContain(reason);
+    expect(hidden[0].message).toMatch(/Fix: /);
+  });
+
+  test('a rule can hide a whole layer, or every layer through the root', () => {
+    const level = load(styled('#layer-cup { display: none }'));
+    expect(level.errors).toEqual([
+      expect.objectContaining({ code: 'LAYER_HIDDEN', element: 'layer-cup' }),
+    ]);
+    expect(level.errors[0].message).toContain('display:none, from the style rule "#layer-cup"');
+    const all = load(styled('svg { opacity: 0 }'));
+    expect(errorCodes(all)).toEqual(['LAYER_HIDDEN', 'LAYER_HIDDEN', 'LAYER_HIDDEN']);
+    expect(all.errors[0].message).toContain('opacity:0, from the style rule "svg" on "svg1"');
+    const star = load(styled('* { visibility: collapse }'));
+    expect(errorCodes(star)).toEqual(['LAYER_HIDDEN', 'LAYER_HIDDEN', 'LAYER_HIDDEN']);
+  });
+
+  test('rules that hide only decoration, or hide nothing, are fine', () => {
+    const decoration = layer('flowers', '<circle id="rose" class="faded" cx="30" cy="30" r="3"/>');
+    for (const css of [
+      '#rose { display: none } .faded { opacity: 0 } text { visibility: hidden }',
+      '#ghost { opacity: 0.5; display: inline } line { visibility: visible }',
+      '#ghost { display: none; display: inline }',
+      '#ghost { fill: red } g > line { stroke: blue }',
+    ]) {
+      const level = load(styled(css, { layers: decoration }));
+      expect([css, level.errors]).toEqual([css, []]);
+    }
+  });
+
+  test('the style attribute beats a rule, as in CSS', () => {
+    const level = load(
+      styled('#ghost { display: none }').replace('id="ghost"', 'id="ghost" style="display:inline"'),
+    );
+    expect(level.errors).toEqual([]);
+  });
+
+  test('only what the sanitizer lets through counts: a sheet it drops hides nothing', () => {
+    // CSS escapes make the sanitizer drop the whole sheet, so players never see the rule.
+    expect(load(styled('#gh\\6fst { display: none }')).errors).toEqual([]);
+  });
+
+  test.each([
+    'g > line { display: none }',
+    '#layer-walls line { opacity: 0 }',
+    'line[id="ghost"] { visibility: hidden }',
+    'line:first-child, #x { display: none }',
+    '@supports (display: grid) { line + line { opacity: 0 } }',
+  ])('a hiding rule too complex to check, %s, is an error with a hint, never trusted', (css) => {
+    const level = load(styled(css));
+    expect(level.ok).toBe(false);
+    const unchecked = level.errors.filter((e) => e.code === 'STYLE_RULE_UNCHECKED');
+    expect(unchecked).toEqual([expect.objectContaining({ element: 'sheet' })]);
+    expect(unchecked[0].message).toMatch(/too complex to check/);
+    expect(unchecked[0].message).toMatch(/Fix: In Edit > XML Editor, open the <style> node/);
+  });
+});
+
 describe('elements in gameplay layers', () => {
   test.each([
     ['<text id="t" x="100" y="100">Hi</text>', 'TEXT_IN_GAMEPLAY', /Path > Object to Path/],
