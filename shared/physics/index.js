@@ -12,4 +12,5 @@ export { simulateShot, MAX_STEPS } from './shot.js';
 export { hashState } from './hash.js';
 export { PhysicsDefinitionError } from './errors.js';
 export { DEFAULTS, SOLVERS, ZONE_KINDS } from './definition.js';
-export { OUTCOMES } from './state.js';
+export { MAX_CONTACTS, OUTCOMES } from './state.js';
+export { MAX_PIECES } from './solver-swept.js';

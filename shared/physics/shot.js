@@ -4,10 +4,11 @@
  * time. The shot time at the start of step n is n * dtS (never a running sum), so the clock
  * is the same in every engine.
  */
-import { Q_AT_X, Q_AT_Y } from './broadphase.js';
+import { cellAt, Q_AT_X, Q_AT_Y } from './broadphase.js';
 import { PhysicsDefinitionError } from './errors.js';
 import { finiteNumber } from './definition.js';
 import { insideCup, nearZoneEdge, outsideBounds, ZONE_WATER, zoneAt } from './events.js';
+import { SEG_STRIDE } from './geometry.js';
 import { hashState } from './hash.js';
 import { stepDiscrete } from './solver-discrete.js';
 import { stepSwept } from './solver-swept.js';
@@ -35,7 +36,7 @@ import { REL_TOL } from './tolerance.js';
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.
-const { min, sqrt } = Math;
+const { abs, min, sqrt } = Math;
 
 /** Most steps one shot may take (2^22: an hour of play at 1/960 s), so a bad request ends. */
 export const MAX_STEPS = 4194304;
@@ -49,7 +50,7 @@ export const MAX_STEPS = 4194304;
  *   atRest: boolean, holed: boolean,
  *   outcome: 'rest' | 'holed' | 'water' | 'out' | 'timeout',
  *   restTime: number | null, contacts: Contact[], trajectory?: Float64Array,
- *   limitedSteps: number, hash: string }} ShotResult
+ *   limitedSteps: number, contactsOmitted: number, hash: string }} ShotResult
  */
 
 /**
@@ -95,6 +96,17 @@ export function simulateShot(world, shot, options) {
   if (!Number.isFinite(speed0)) {
     throw new PhysicsDefinitionError('shot', `speed must be finite (got |v| = ${speed0})`);
   }
+  const overlapped = overlappedWall(world, x0, y0);
+  if (overlapped >= 0) {
+    const o = overlapped * SEG_STRIDE;
+    const seg = world.walls.seg;
+    const wall = `[${seg[o]}, ${seg[o + 1]}, ${seg[o + 2]}, ${seg[o + 3]}]`;
+    throw new PhysicsDefinitionError(
+      'shot',
+      `the ball at (${x0}, ${y0}) overlaps the wall segment ${wall}: its centre is closer ` +
+        `than the radius ${world.radius} to it; a ball must start clear of every wall`,
+    );
+  }
   const maxSteps = stepsFor(maxTimeS, dtS);
   if (!(maxSteps <= MAX_STEPS)) {
     throw new PhysicsDefinitionError(
@@ -115,6 +127,7 @@ export function simulateShot(world, shot, options) {
   st[ZONE_DECEL] = 1;
   st[DT] = dtS;
   world.scratch.contactCount = 0;
+  world.scratch.contactsOmitted = 0;
 
   const step = world.solver === 'swept' ? stepSwept : stepDiscrete;
   let code = startEvent(world, st);
@@ -161,12 +174,54 @@ export function simulateShot(world, shot, options) {
     restTime: atRest ? st[EVENT_T] : null,
     contacts,
     limitedSteps: st[LIMITED],
+    contactsOmitted: sc.contactsOmitted,
     hash: '',
   };
   if (trajectory) result.trajectory = trajectory.slice(0, 3 * tick + 3);
   result.hash = hashState(result);
   return result;
 }
+
+/**
+ * The first wall segment (world order) that a ball centred at (x, y) overlaps, or -1: one
+ * whose distance from the centre is less than r - START_OVERLAP_TOL_LENS tolLen. A ball
+ * touching a wall, as every ball that came to rest against one does (the swept solver keeps
+ * the centre at least r - tolLen from every wall, up to DIR_TOL per unit of path), is not
+ * overlapping it. Every wall within r of the centre is listed in its cell of the wall grid.
+ * @param {import('./world.js').World} w
+ * @param {number} x
+ * @param {number} y
+ */
+function overlappedWall(w, x, y) {
+  const cell = cellAt(w.wallGrid, x, y);
+  if (cell < 0) return -1;
+  const { cellStart, cellItems } = w.wallGrid;
+  const seg = w.walls.seg;
+  const clear = w.radius - START_OVERLAP_TOL_LENS * w.tolLen;
+  for (let k = cellStart[cell], end = cellStart[cell + 1]; k < end; k++) {
+    const i = cellItems[k];
+    const o = i * SEG_STRIDE;
+    // Distance to the segment: to its line where the foot point lies on it, else to the
+    // nearer endpoint.
+    const lambda = seg[o + 7] * (x - seg[o]) + seg[o + 8] * (y - seg[o + 1]);
+    let d;
+    if (lambda >= 0 && lambda <= seg[o + 9]) {
+      d = abs(seg[o + 4] * x + seg[o + 5] * y + seg[o + 6]);
+    } else {
+      const dx = x - (lambda < 0 ? seg[o] : seg[o + 2]);
+      const dy = y - (lambda < 0 ? seg[o + 1] : seg[o + 3]);
+      d = sqrt(dx * dx + dy * dy);
+    }
+    if (d < clear) return i;
+  }
+  return -1;
+}
+
+/**
+ * How far inside r a shot's start may be and still count as touching, in length tolerances:
+ * 1024 tolLen = 2^-30 of the course, about 1e-9 (docs/physics.md, "Starting overlapped").
+ */
+const START_OVERLAP_TOL_LENS = 1024;
 
 /**
  * What is already decided at t = 0: outside the bounds, in water, at rest (in the cup or

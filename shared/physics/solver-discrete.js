@@ -68,11 +68,23 @@ import { DIR_TOL } from './tolerance.js';
 const { abs, min, sqrt } = Math;
 
 /**
- * Collision lines found in one step: LINE_STRIDE doubles per line, at most 2 lines:
+ * Collision lines found in one step (world scratch `lines`): LINE_STRIDE doubles per line, at
+ * most 2 lines:
  *   0 a  1 b  2 c   the collision line (unit normal (a, b))
  *   3 d             signed distance of the centre at detection
+ *   4 segment       index of the segment it came from
  */
-const LINE_STRIDE = 4;
+const LINE_STRIDE = 5;
+export const DISCRETE_LINES_LENGTH = 2 * LINE_STRIDE;
+
+/**
+ * A contact with a segment that was also resolved in one of the ONGOING_STEPS steps before is
+ * the same contact going on, and is recorded once: a ball resting or sliding against a wall,
+ * or wedged where two walls close in (pushed out of one and into the other, alternately,
+ * every step), would otherwise add a contact per step, and the contact list would grow with
+ * 1 / dt (the scratch's `contactTick`: the last tick each segment was resolved in).
+ */
+const ONGOING_STEPS = 2;
 
 /**
  * Whether (a, b, c) is already among the first `count` lines, in either orientation.
@@ -114,7 +126,8 @@ export function findCollisionLines(w, lines) {
   const { cellStart, cellItems } = w.wallGrid;
   let count = 0;
   for (let k = cellStart[cell], end = cellStart[cell + 1]; k < end; k++) {
-    const o = cellItems[k] * SEG_STRIDE;
+    const i = cellItems[k];
+    const o = i * SEG_STRIDE;
     let a = seg[o + 4];
     let b = seg[o + 5];
     let c = seg[o + 6];
@@ -140,6 +153,7 @@ export function findCollisionLines(w, lines) {
     lines[l + 1] = b;
     lines[l + 2] = c;
     lines[l + 3] = d;
+    lines[l + 4] = i;
     if (++count === 2) break;
   }
   return count;
@@ -208,16 +222,23 @@ export function stepDiscrete(w, st, tick) {
   // 4. Resolve.
   let resolved = false;
   let turned = false;
+  const contactTick = w.scratch.contactTick;
+  // A new shot: no contact goes on from before it.
+  if (tick === 0) contactTick.fill(-ONGOING_STEPS - 1);
   for (let n = 0; n < count; n++) {
     const o = (n === 0 ? first : 1 - first) * LINE_STRIDE;
     const la = lines[o];
     const lb = lines[o + 1];
     const d = la * x + lb * y + lines[o + 2];
     if (!(abs(d) < r)) continue;
-    st[X] = x;
-    st[Y] = y;
-    st[T_NOW] = tEndS;
-    recordContact(w, st);
+    const segment = lines[o + 4];
+    if (tick - contactTick[segment] > ONGOING_STEPS) {
+      st[X] = x;
+      st[Y] = y;
+      st[T_NOW] = tEndS;
+      recordContact(w, st);
+    }
+    contactTick[segment] = tick;
     resolved = true;
     const sign = d >= 0 ? 1 : -1;
     const p = d - r * sign;

@@ -72,6 +72,14 @@ export const OUT_OF_BOUNDS = 4;
 export const OUTCOMES = Object.freeze(['timeout', 'rest', 'holed', 'water', 'out']);
 
 /**
+ * Most contacts one shot lists (2^18). A contact that goes on (sliding, resting, wedged) is
+ * one contact, and a step holds a bounded number, so only a shot of very many real bounces
+ * (k = 1, no rolling resistance, for a long time) gets near; beyond this the contacts are
+ * counted (the result's contactsOmitted) but not listed, so a result stays bounded in size.
+ */
+export const MAX_CONTACTS = 262144;
+
+/**
  * Appends a wall contact to the world's contact buffer: the time st[T_NOW] and the centre
  * (st[X], st[Y]). The buffer grows by doubling (an allocation per doubling, never per step).
  * @param {import('./world.js').World} w
@@ -79,6 +87,10 @@ export const OUTCOMES = Object.freeze(['timeout', 'rest', 'holed', 'water', 'out
  */
 export function recordContact(w, st) {
   const s = w.scratch;
+  if (s.contactCount >= MAX_CONTACTS) {
+    s.contactsOmitted++;
+    return;
+  }
   if (3 * s.contactCount + 3 > s.contacts.length) {
     const grown = new Float64Array(2 * s.contacts.length);
     grown.set(s.contacts);

@@ -7,6 +7,7 @@ import { buildGrid, QUERY_LENGTH, RAY_STRIDE } from './broadphase.js';
 import { freeDistances } from './free-space.js';
 import { MAX_TOUCHING } from './contact.js';
 import { normalizeDefinition } from './definition.js';
+import { DISCRETE_LINES_LENGTH } from './solver-discrete.js';
 import { buildZones } from './events.js';
 import { buildWallGeometry, maxAbs } from './geometry.js';
 import { STATE_LENGTH } from './state.js';
@@ -22,9 +23,11 @@ const FREE_CELLS_PER_DIAMETER = 2;
  *   ray: Float64Array, query: Float64Array, wallQuery: Float64Array, zoneOut: Float64Array,
  *   hitFeature: number,
  *   hitNormal: Float64Array, capNormal: Float64Array,
- *   normals: Float64Array, impact: Float64Array, lines: Float64Array,
- *   contacts: Float64Array, contactCount: number, state: Float64Array }} Scratch
+ *   normals: Float64Array, impact: Float64Array, lines: Float64Array, contactTick: Int32Array,
+ *   contacts: Float64Array, contactCount: number, contactsOmitted: number,
+ *   state: Float64Array }} Scratch
  *   contacts: t x y per wall contact of the current shot (state.js, recordContact)
+ *   contactTick: discrete solver only: the last tick each segment was in contact
  *
  * @typedef {{
  *   solver: 'swept' | 'discrete', radius: number, restitution: number,
@@ -109,9 +112,11 @@ export function createWorld(definition) {
     capNormal: new Float64Array(2),
     normals: new Float64Array(2 * MAX_TOUCHING),
     impact: new Float64Array(3),
-    lines: new Float64Array(8),
+    lines: new Float64Array(DISCRETE_LINES_LENGTH),
+    contactTick: new Int32Array(walls.segCount),
     contacts: new Float64Array(3 * 64),
     contactCount: 0,
+    contactsOmitted: 0,
     state: new Float64Array(STATE_LENGTH),
   };
 

@@ -2,9 +2,13 @@
  * Hard cases (issue 3) on the hard-case scenes of tests/fixtures/physics: the swept solver
  * must never cross or sink into a wall, never produce NaN or a kick, and do bounded work.
  */
-import { createWorld, simulateShot } from '../../../shared/physics/index.js';
+import {
+  createWorld,
+  PhysicsDefinitionError,
+  simulateShot,
+} from '../../../shared/physics/index.js';
 import { hardCase, wallDistance, worldDefinition } from '../../fixtures/physics/scenes.js';
-import { angle, angleDiff, rel, rows, shoot } from './helpers.js';
+import { angle, angleDiff, rectangle, rel, rows, shoot } from './helpers.js';
 
 /**
  * Simulates with the trajectory and checks every recorded position against the walls by
@@ -291,6 +295,106 @@ describe('k = 0 and a ball that stops exactly at a wall', () => {
         expect(result.x).toBeLessThanOrEqual(95 + 1e-12);
         expect(result.x).toBeGreaterThan(95 - 1e-9);
         expect(result.contacts.length).toBeLessThanOrEqual(1);
+      }
+    }
+  });
+});
+
+describe('a ball that starts overlapping a wall', () => {
+  // The audit's repro: the centre on a wall of an axis-aligned box. Before, the swept solver
+  // resolved 256 contacts a step for the whole minute (1.8 million at dt = 1/120).
+  const box = { segments: rectangle(0, 0, 300, 200), radius: 5, restitution: 0.8 };
+  const shot = { x: 0, y: 50, vx: -100, vy: 3 };
+
+  test.each(['swept', 'discrete'])('%s: is rejected, naming the shot and the wall', (solver) => {
+    const world = createWorld({ ...box, rollDecelPerS2: 40, solver });
+    let error = null;
+    try {
+      simulateShot(world, shot, { dtS: 1 / 120, maxTimeS: 60 });
+    } catch (err) {
+      error = err;
+    }
+    expect(error).toBeInstanceOf(PhysicsDefinitionError);
+    expect(error.field).toBe('shot');
+    expect(error.message).toContain('overlaps the wall segment [0, 200, 0, 0]');
+  });
+
+  test('overlapping a face, an endpoint, or a wall in the middle of the course is rejected', () => {
+    const world = createWorld({ ...box, segments: [...box.segments, [100, 100, 200, 100]] });
+    const options = { dtS: 1 / 120, maxTimeS: 1 };
+    for (const [x, y] of [
+      [150, 196], // 1 inside the top face's capsule
+      [4.999999, 100], // 1e-6 inside the left face's
+      [150, 104.9], // beside the inner wall
+      [97, 97], // its endpoint circle: 4.24 from (100, 100)
+      [150, 100], // on it
+    ]) {
+      expect(() => simulateShot(world, { x, y, vx: 10, vy: 0 }, options)).toThrow(
+        PhysicsDefinitionError,
+      );
+    }
+  });
+
+  test.each(['swept', 'discrete'])('%s: a ball touching a wall is not overlapping it', (solver) => {
+    const world = createWorld({ ...box, rollDecelPerS2: 40, solver });
+    const options = { dtS: 1 / 120, maxTimeS: 10 };
+    // Exactly r from a face, from a corner's two faces, and rounding inside: allowed.
+    for (const [x, y] of [
+      [5, 50],
+      [5, 5],
+      [5 - 1e-12, 50],
+      [150, 195 + 1e-12],
+    ]) {
+      const result = simulateShot(world, { x, y, vx: -100, vy: 3 }, options);
+      expect(result.outcome).toBe('rest');
+      expect(result.contacts.length).toBeLessThanOrEqual(2);
+    }
+    // Where a shot comes to rest against a wall (k = 0: it stops dead there), the next may
+    // start.
+    const dead = createWorld({ ...box, rollDecelPerS2: 40, restitution: 0, solver });
+    const stopped = simulateShot(dead, { x: 100, y: 50, vx: -150, vy: 0 }, options);
+    expect(stopped.outcome).toBe('rest');
+    expect(Math.abs(stopped.x - 5)).toBeLessThan(1e-9);
+    const again = simulateShot(dead, { x: stopped.x, y: stopped.y, vx: 0, vy: 80 }, options);
+    expect(again.outcome).toBe('rest');
+  });
+});
+
+describe('a contact that goes on is one contact, whatever the step', () => {
+  // A ball driven into the apex of the 5-degree wedge stays wedged there, touching both walls,
+  // until it stops. The discrete solver pushes it out of one wall and into the other every
+  // step; it used to record a contact for each (thousands at dt = 1/960).
+  const def = worldDefinition(hardCase('wedge-5'), { restitution: 0.8, rollDecelPerS2: 40 });
+  test.each([
+    ['swept', [1 / 30, 1 / 120, 1 / 480, 1 / 960]],
+    // At coarser steps the seed's solver lets this ball tunnel out through the apex.
+    ['discrete', [1 / 240, 1 / 480, 1 / 960]],
+  ])('%s: the contact count does not grow with 1 / dt', (solver, dts) => {
+    const counts = dts.map((dtS) => {
+      const result = shoot(def, { x: 300, y: 1, vx: -200, vy: 0 }, { dtS, maxTimeS: 30, solver });
+      expect(result.outcome).toBe('rest');
+      return result.contacts.length;
+    });
+    expect(Math.max(...counts)).toBeLessThan(100);
+    expect(Math.max(...counts)).toBeLessThan(3 * Math.min(...counts) + 10);
+  });
+
+  test('sliding along a wall for many steps: one contact at every dt', () => {
+    const slide = {
+      segments: [[-1000, 0, 1000, 0]],
+      radius: 5,
+      restitution: 0,
+      rollDecelPerS2: 10,
+    };
+    for (const solver of ['swept', 'discrete']) {
+      for (const dtS of [1 / 30, 1 / 960]) {
+        const result = shoot(
+          slide,
+          { x: 0, y: 5.5, vx: 100, vy: -1 },
+          { dtS, maxTimeS: 20, solver },
+        );
+        expect(result.outcome).toBe('rest');
+        expect(result.contacts).toHaveLength(1);
       }
     }
   });

@@ -139,6 +139,22 @@ describe('node tools/simulate.js < scenario.json', () => {
     expect(lines[0]).toContain(`${field}:`);
   });
 
+  test('a ball that starts overlapping a wall exits 2 at once, naming ball', () => {
+    // The audit's repro: it used to run for the whole minute and print 527 MB of contacts.
+    const { code, stdout, stderr } = run(
+      JSON.stringify({
+        ...scenario,
+        segments: rectangle(0, 0, 300, 200),
+        ball: { x: 0, y: 50, vx: -100, vy: 3 },
+        duration: 60,
+      }),
+    );
+    expect(code).toBe(2);
+    expect(stdout).toBe('');
+    expect(stderr.trim().split('\n')).toHaveLength(1);
+    expect(stderr).toMatch(/^simulate: invalid scenario: ball: the ball at \(0, 50\) overlaps/);
+  });
+
   test('a literal NaN is named by its field, not reported as bad JSON', () => {
     const text = JSON.stringify(scenario).replace('"radius":5', '"radius":NaN');
     const { code, stderr } = run(text);
