@@ -1,6 +1,9 @@
 // Acceleration of every particle: the superposition of section 3.6 in one pass.
 //   springs and dampers of the three groups (eqs. 3.2-3.10), twelve neighbours in the
-//   order of NEIGHBOURS in shared/flag/grid.js;
+//   order of NEIGHBOURS in shared/flag/grid.js. The constants are those of one inside
+//   spring of each kind (grid.js springConstants: the sheet constant of the group times the
+//   cell geometry); a spring along the border of the sheet, which has cloth on one side
+//   only, takes half (grid.js boundaryFactor);
 //   a quarter of the wind force of each adjacent face (cloth-faces.frag). Only faces that
 //   exist are counted, so at an edge (two faces) or a corner (one) the shares of every
 //   face still sum to its force; the linear-filter lookup would count clamped
@@ -14,9 +17,11 @@ uniform sampler2D uVelocity;  // xyz [m/s]
 uniform sampler2D uFaceForce; // (cols - 1) x (rows - 1): xyz [N]
 uniform vec2 uGrid;           // cols, rows
 uniform vec3 uRest;           // rest lengths: along a row, along a column, diagonal [m]
-uniform vec2 uStructural;     // stiffness kP [N/m], damping kT [N s/m]
-uniform vec2 uShear;
-uniform vec2 uBend;
+uniform vec2 uStructuralX;    // a spring along a row: stiffness kP [N/m], damping kT [N s/m]
+uniform vec2 uStructuralY;    // along a column
+uniform vec2 uShear;          // diagonal
+uniform vec2 uBendX;          // two cells along a row
+uniform vec2 uBendY;          // two cells along a column
 uniform vec3 uGravity;        // [m/s^2]
 uniform float uAirDamping;    // linear drag [1/s]
 
@@ -56,19 +61,28 @@ void main() {
   vec3 x1 = p.xyz;
   vec3 v1 = texture2D(uVelocity, uv).xyz;
 
+  // Row springs in the top and bottom rows, column springs in the first and last
+  // columns, run along the border: half the constants (exact in float arithmetic).
+  float rowEdge = (cell.y == 0.0 || cell.y == uGrid.y - 1.0) ? 0.5 : 1.0;
+  float columnEdge = (cell.x == 0.0 || cell.x == uGrid.x - 1.0) ? 0.5 : 1.0;
+  vec2 structuralX = rowEdge * uStructuralX;
+  vec2 structuralY = columnEdge * uStructuralY;
+  vec2 bendX = rowEdge * uBendX;
+  vec2 bendY = columnEdge * uBendY;
+
   vec3 f = vec3(0.0);
-  f += spring(x1, v1, cell, vec2(1.0, 0.0), uRest.x, uStructural);
-  f += spring(x1, v1, cell, vec2(-1.0, 0.0), uRest.x, uStructural);
-  f += spring(x1, v1, cell, vec2(0.0, 1.0), uRest.y, uStructural);
-  f += spring(x1, v1, cell, vec2(0.0, -1.0), uRest.y, uStructural);
+  f += spring(x1, v1, cell, vec2(1.0, 0.0), uRest.x, structuralX);
+  f += spring(x1, v1, cell, vec2(-1.0, 0.0), uRest.x, structuralX);
+  f += spring(x1, v1, cell, vec2(0.0, 1.0), uRest.y, structuralY);
+  f += spring(x1, v1, cell, vec2(0.0, -1.0), uRest.y, structuralY);
   f += spring(x1, v1, cell, vec2(1.0, 1.0), uRest.z, uShear);
   f += spring(x1, v1, cell, vec2(-1.0, -1.0), uRest.z, uShear);
   f += spring(x1, v1, cell, vec2(1.0, -1.0), uRest.z, uShear);
   f += spring(x1, v1, cell, vec2(-1.0, 1.0), uRest.z, uShear);
-  f += spring(x1, v1, cell, vec2(2.0, 0.0), 2.0 * uRest.x, uBend);
-  f += spring(x1, v1, cell, vec2(-2.0, 0.0), 2.0 * uRest.x, uBend);
-  f += spring(x1, v1, cell, vec2(0.0, 2.0), 2.0 * uRest.y, uBend);
-  f += spring(x1, v1, cell, vec2(0.0, -2.0), 2.0 * uRest.y, uBend);
+  f += spring(x1, v1, cell, vec2(2.0, 0.0), 2.0 * uRest.x, bendX);
+  f += spring(x1, v1, cell, vec2(-2.0, 0.0), 2.0 * uRest.x, bendX);
+  f += spring(x1, v1, cell, vec2(0.0, 2.0), 2.0 * uRest.y, bendY);
+  f += spring(x1, v1, cell, vec2(0.0, -2.0), 2.0 * uRest.y, bendY);
 
   vec3 wind = vec3(0.0);
   wind += face(cell + vec2(-1.0, -1.0));

@@ -6,9 +6,10 @@
 // vector A = 1/2 e1 x e2 (eq. 3.13) feels
 //   F = 1/2 rho C |v|^2 (A . n_w) n = [1/2 rho C |v| (A . v) / |A|] A      (eq. 3.15)
 // so F is along the normal, vanishes when the wind is parallel to the cloth, and is
-// 1/2 rho C v^2 |A| when it is perpendicular. |v| in the bracket is capped at uSpeedCap
+// 1/2 rho C v^2 |A| when it is perpendicular. v is capped at the length uSpeedCap
 // (shared/flag/wind.js aeroSpeedCap: beyond any wind and flag motion the parameters
-// allow), which keeps the damping the drag adds within the stability bound.
+// allow), which bounds the force and its derivatives, the damping and the stiffness the
+// wind adds, by the values the stability bound uses (shared/flag/stability.js).
 // Output xyz: the force of the face [N].
 // Twin: facesKernel in shared/flag/cpu.js (same operations, same order).
 precision highp float;
@@ -43,7 +44,11 @@ void main() {
   vec3 v11 = particle(uVelocity, cell + vec2(1.0, 1.0));
 
   vec3 vRel = uWind - (((v00 + v10) + v01) + v11) * 0.25;
-  float speed = min(sqrt(dot(vRel, vRel)), uSpeedCap);
+  float speed = sqrt(dot(vRel, vRel));
+  if (speed > uSpeedCap) {
+    vRel *= uSpeedCap / speed;
+    speed = uSpeedCap;
+  }
   vec3 e10 = p10 - p00;
   vec3 e11 = p11 - p00;
   vec3 e01 = p01 - p00;

@@ -17,7 +17,8 @@
  * --json prints one object: backend, cols, rows, integrator, dt, steps, substeps,
  * positions (row-major [x, y, z] of the final state), energy (total mechanical energy
  * after every step), maxStrain (max |l/l0 - 1| over all springs, final state), finite,
- * msPerStep; and method, the integrator that ran.
+ * msPerStep; and method, the integrator that ran. A number that is not finite (after a
+ * blow-up) is null, as JSON has no NaN.
  */
 import { readFileSync, realpathSync } from 'node:fs';
 import { performance } from 'node:perf_hooks';
@@ -29,6 +30,7 @@ import { createGlBackend } from '../shared/flag/gl-backend.js';
 import {
   DEFAULT_PARAMS,
   FlagParamError,
+  rangeText,
   resolveParams,
   scaleSprings,
 } from '../shared/flag/params.js';
@@ -74,7 +76,7 @@ function number(name, text, { integer = false, min = -Infinity, exclusiveMin, ma
     throw new UsageError(`--${name} must be > ${exclusiveMin}, got ${text}`);
   }
   if (value < min || value > max) {
-    throw new UsageError(`--${name} must be in [${min}, ${max}], got ${text}`);
+    throw new UsageError(`--${name} ${rangeText(min, max)}, got ${text}`);
   }
   return value;
 }
@@ -210,9 +212,16 @@ export async function run(options) {
   sim.dispose();
   gl?.getExtension('STACKGL_destroy_context')?.destroy();
 
+  // JSON has no NaN or Infinity: a value that is not finite (an integrator that blew up)
+  // is written as null, in positions, energy and maxStrain alike, as JSON.stringify
+  // would; `finite` says so in one field.
   const positions = [];
   for (let o = 0; o < position.length; o += 4) {
-    positions.push([position[o], position[o + 1], position[o + 2]]);
+    positions.push([
+      finiteOrNull(position[o]),
+      finiteOrNull(position[o + 1]),
+      finiteOrNull(position[o + 2]),
+    ]);
   }
   return {
     backend: options.backend,
@@ -223,21 +232,28 @@ export async function run(options) {
     steps: options.steps,
     substeps,
     positions,
-    energy,
-    maxStrain: maxStrain(position, params).strain,
+    energy: energy.map(finiteOrNull),
+    maxStrain: finiteOrNull(maxStrain(position, params).strain),
     finite: firstNonFinite(position) < 0 && firstNonFinite(velocity) < 0,
     msPerStep: options.steps > 0 ? stepMs / options.steps : 0,
     method,
   };
 }
 
+/** @param {number} value */
+function finiteOrNull(value) {
+  return Number.isFinite(value) ? value : null;
+}
+
 /** @param {Awaited<ReturnType<typeof run>>} r */
 function summary(r) {
-  const lastEnergy = r.energy.length > 0 ? r.energy[r.energy.length - 1] : NaN;
+  const lastEnergy = r.energy.length > 0 ? r.energy[r.energy.length - 1] : null;
+  const energyText = lastEnergy === null ? 'not finite' : `${lastEnergy.toPrecision(6)} J`;
+  const strainText = r.maxStrain === null ? 'not finite' : `${(100 * r.maxStrain).toFixed(3)} %`;
   return [
     `flag ${r.cols} x ${r.rows} on ${r.backend}, ${r.integrator}${r.integrator === 'auto' ? ` (${r.method})` : ''}`,
     `${r.steps} steps of ${r.dt} s, ${r.substeps} substep${r.substeps === 1 ? '' : 's'} each`,
-    `final energy ${lastEnergy.toPrecision(6)} J, max strain ${(100 * r.maxStrain).toFixed(3)} %, ${r.finite ? 'finite' : 'NOT FINITE (the integrator blew up)'}`,
+    `final energy ${energyText}, max strain ${strainText}, ${r.finite ? 'finite' : 'NOT FINITE (the integrator blew up)'}`,
     `${r.msPerStep.toFixed(4)} ms per step`,
   ].join('\n');
 }

@@ -7,14 +7,15 @@
  *   banner.dispose();
  *
  * It fills `container` (give the container a size) with one canvas, marked
- * data-testid="flag-canvas" and data-mode: gpu-float or gpu-half (the cloth on the GPU),
- * or static (a drawn banner, when WebGL 2 or float render targets are missing, the
- * shaders cannot load, or the context is lost). It pauses while off screen.
+ * data-testid="flag-canvas" and data-mode: gpu-float (the cloth on the GPU with float
+ * render targets), else gpu-half (half-float targets), else static (a drawn banner: when
+ * WebGL 2 or both kinds of float render targets are missing, the shaders cannot load,
+ * or the context is lost). It never runs the CPU cloth. It pauses while off screen.
  */
 import { WebGLRenderer } from 'three';
-import { DEFAULT_PARAMS, resolveParams } from '@shared/flag/params.js';
+import { DEFAULT_PARAMS, resolveParams, windLimitMPerS } from '@shared/flag/params.js';
 import { clothCanvas, drawBanner } from './banner-art.js';
-import { probeFlagSupport } from './capabilities.js';
+import { chooseBannerMode, probeFlagSupport } from './capabilities.js';
 import { fetchFlagShaders, FlagRuntime } from './flag-runtime.js';
 import { FlagView } from './flag-view.js';
 
@@ -66,13 +67,16 @@ export function bannerWind(wind) {
     vector = [finite(wind.x, 0), finite(wind.y, 0), finite(wind.z, 0)];
     gust = finite(wind.gust, gust);
   }
-  // Keep within what the lab allows (25 m/s), where the stability bound is tested.
+  gust = Math.min(1, Math.max(0, gust));
+  // Keep within what the lab allows for the banner's cloth and these gusts (params.js
+  // windLimitMPerS), where the stability bound and the cloth's stretch are tested.
+  const limit = windLimitMPerS({ ...DEFAULT_PARAMS, gust });
   const speed = Math.hypot(...vector);
-  if (speed > 25)
-    vector = /** @type {[number, number, number]} */ (vector.map((c) => (c * 25) / speed));
+  if (speed > limit)
+    vector = /** @type {[number, number, number]} */ (vector.map((c) => (c * limit) / speed));
   const mirrored = vector[0] < 0;
   if (mirrored) vector[0] = -vector[0];
-  return { windMPerS: vector, gust: Math.min(1, Math.max(0, gust)), mirrored };
+  return { windMPerS: vector, gust, mirrored };
 }
 
 /**
@@ -296,8 +300,7 @@ export function mountFlagBanner(container, options = {}) {
     };
   }
 
-  const support = probeFlagSupport();
-  const wanted = options.mode === 'static' ? 'static' : support.best;
+  const wanted = options.mode === 'static' ? 'static' : chooseBannerMode(probeFlagSupport());
   showStatic();
   const ready =
     wanted === 'gpu-float' || wanted === 'gpu-half'

@@ -4,8 +4,9 @@
  *   floatTargets      RGBA32F render targets (EXT_color_buffer_float), checked complete
  *   halfFloatTargets  RGBA16F render targets (EXT_color_buffer_float or _half_float)
  *   timerQuery        EXT_disjoint_timer_query_webgl2, for GPU time per frame
- * and which backend that makes best: gpu-float, then gpu-half, then cpu (the CPU
- * reference drawn by WebGL 2), then static (no WebGL 2 at all).
+ * and which backend that makes best for the lab: gpu-float, then gpu-half, then cpu (the
+ * CPU reference drawn by WebGL 2), then static (no WebGL 2 at all). The game banner
+ * skips the CPU cloth (chooseBannerMode).
  */
 
 /** @typedef {'gpu-float' | 'gpu-half' | 'cpu' | 'static'} FlagMode */
@@ -62,7 +63,21 @@ export function probeFlagSupport() {
 }
 
 /**
- * The mode to run: the one asked for if the browser can, else the best it can.
+ * The game banner's mode: the cloth on the GPU with float render targets, else with
+ * half-float ones, else the static banner. Unlike the lab it never runs the CPU cloth:
+ * the game's main thread is for the ball replay.
+ * @param {ReturnType<typeof probeFlagSupport>} support
+ * @returns {'gpu-float' | 'gpu-half' | 'static'}
+ */
+export function chooseBannerMode(support) {
+  if (!support.webgl2) return 'static';
+  if (support.floatTargets) return 'gpu-float';
+  if (support.halfFloatTargets) return 'gpu-half';
+  return 'static';
+}
+
+/**
+ * The lab's mode: the one asked for if the browser can, else the best it can.
  * @param {ReturnType<typeof probeFlagSupport>} support
  * @param {FlagMode | 'auto'} wanted
  * @returns {FlagMode}

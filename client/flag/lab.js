@@ -9,7 +9,13 @@
 import { Vector2, WebGLRenderer } from 'three';
 import { checkState } from '@shared/flag/detectors.js';
 import { mechanicalEnergy } from '@shared/flag/energy.js';
-import { DEFAULT_PARAMS, LAB_LIMITS, resolveParams, SPRING_GROUPS } from '@shared/flag/params.js';
+import {
+  DEFAULT_PARAMS,
+  LAB_LIMITS,
+  resolveParams,
+  SPRING_GROUPS,
+  windLimitMPerS,
+} from '@shared/flag/params.js';
 import { clothCanvas, drawLabPattern } from './banner-art.js';
 import { chooseMode, probeFlagSupport } from './capabilities.js';
 import { fetchFlagShaders, FlagRuntime } from './flag-runtime.js';
@@ -88,6 +94,33 @@ function settingsFromQuery(query) {
   return s;
 }
 
+/**
+ * The strongest wind this cloth holds with these gusts [m/s], to the slider's 0.1 m/s
+ * (params.js windLimitMPerS: a soft sheet in a gale would stretch to several times its
+ * size, outside what the stability bound covers).
+ * @param {Settings} s
+ */
+function windLimit(s) {
+  return (
+    Math.floor(10 * windLimitMPerS({ ...DEFAULT_PARAMS, springs: s.springs, gust: s.gust })) / 10
+  );
+}
+
+/**
+ * The settings with the wind held to what the cloth holds, and the note that says so
+ * ('' when the wind is within it).
+ * @param {Settings} s
+ * @returns {{ settings: Settings, note: string }}
+ */
+function holdWind(s) {
+  const limit = windLimit(s);
+  if (s.windSpeed <= limit) return { settings: s, note: '' };
+  return {
+    settings: { ...s, windSpeed: limit },
+    note: `Wind held at ${limit.toFixed(1)} m/s: a cloth of ${s.springs.structural.stiffnessNPerM} N/m structural stiffness holds no more${s.gust > 0 ? ' with these gusts' : ''}.`,
+  };
+}
+
 /** @param {Settings} s */
 function queryFromSettings(s) {
   const q = new URLSearchParams();
@@ -151,6 +184,7 @@ function writeForm(s) {
     field(`${group}.k`).value = String(s.springs[group].stiffnessNPerM);
     field(`${group}.c`).value = String(s.springs[group].dampingNsPerM);
   }
+  field('windSpeed').max = String(windLimit(s));
   field('windSpeed').value = String(s.windSpeed);
   field('windDir').value = String(s.windDir);
   field('gust').value = String(s.gust);
@@ -229,7 +263,10 @@ async function main() {
     return;
   }
 
-  let settings = settingsFromQuery(new URLSearchParams(location.search));
+  const initial = holdWind(settingsFromQuery(new URLSearchParams(location.search)));
+  let settings = initial.settings;
+  /** What the notice says about a wind held to what the cloth holds. */
+  let windNote = initial.note;
   writeForm(settings);
   const sources = await fetchFlagShaders();
   const renderer = new WebGLRenderer({ canvas, antialias: true });
@@ -282,11 +319,14 @@ async function main() {
         : mode === 'cpu'
           ? 'CPU reference: the same model in JavaScript, drawn by WebGL 2.'
           : '';
-    show(notice, backendNote);
+    show(notice, [backendNote, windNote].filter(Boolean).join(' '));
   }
 
-  /** @param {Settings} next */
-  function apply(next) {
+  /** @param {Settings} wanted */
+  function apply(wanted) {
+    const held = holdWind(wanted);
+    const next = held.settings;
+    windNote = held.note;
     const rebuild =
       next.cols !== settings.cols ||
       next.rows !== settings.rows ||
@@ -420,7 +460,7 @@ async function main() {
       const slowNote = plan?.slowMotion
         ? `Slow motion: this flag needs more substeps than a frame allows; it runs at ${Math.round((100 * plan.simulatedS) / Math.max(frameDtS, 1e-6))} % of real time.`
         : '';
-      show(notice, [backendNote, slowNote].filter(Boolean).join(' '));
+      show(notice, [backendNote, windNote, slowNote].filter(Boolean).join(' '));
     }
     requestAnimationFrame(tick);
   }

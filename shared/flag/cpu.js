@@ -21,9 +21,11 @@ const { fround, sqrt, max, min } = Math;
  * @property {number} [uAero]        faces: 1/2 rho C [kg/m^3]
  * @property {number} [uSpeedCap]    faces: largest relative air speed used [m/s]
  * @property {number[]} [uRest]      accel: dx, dy, diagonal [m]
- * @property {number[]} [uStructural] accel: stiffness [N/m], damping [N s/m]
- * @property {number[]} [uShear]
- * @property {number[]} [uBend]
+ * @property {number[]} [uStructuralX] accel: an inside spring along a row: stiffness [N/m], damping [N s/m]
+ * @property {number[]} [uStructuralY] along a column
+ * @property {number[]} [uShear]       diagonal
+ * @property {number[]} [uBendX]       two cells along a row
+ * @property {number[]} [uBendY]       two cells along a column
  * @property {number[]} [uGravity]   accel: [m/s^2]
  * @property {number} [uAirDamping]  accel: [1/s]
  * @property {number} [uScale]       axpy: the step factor [s]
@@ -32,7 +34,7 @@ const { fround, sqrt, max, min } = Math;
 
 /**
  * Wind force on every face (cloth-faces.frag; eqs. 3.13-3.15 with the relative air
- * velocity, its speed capped at uSpeedCap, wind.js aeroSpeedCap). Output:
+ * velocity, capped at the length uSpeedCap, wind.js aeroSpeedCap). Output:
  * (cols - 1) x (rows - 1) texels, xyz [N].
  * @param {Float32Array} out
  * @param {Float32Array} pos
@@ -55,10 +57,19 @@ export function facesKernel(out, pos, vel, u) {
       const o10 = o00 + 4;
       const o01 = o00 + 4 * cols;
       const o11 = o01 + 4;
-      const rx = wx - (vel[o00] + vel[o10] + vel[o01] + vel[o11]) * 0.25;
-      const ry = wy - (vel[o00 + 1] + vel[o10 + 1] + vel[o01 + 1] + vel[o11 + 1]) * 0.25;
-      const rz = wz - (vel[o00 + 2] + vel[o10 + 2] + vel[o01 + 2] + vel[o11 + 2]) * 0.25;
-      const speed = min(sqrt(rx * rx + ry * ry + rz * rz), speedCap);
+      let rx = wx - (vel[o00] + vel[o10] + vel[o01] + vel[o11]) * 0.25;
+      let ry = wy - (vel[o00 + 1] + vel[o10 + 1] + vel[o01 + 1] + vel[o11 + 1]) * 0.25;
+      let rz = wz - (vel[o00 + 2] + vel[o10 + 2] + vel[o01 + 2] + vel[o11 + 2]) * 0.25;
+      let speed = sqrt(rx * rx + ry * ry + rz * rz);
+      if (speed > speedCap) {
+        // The relative velocity is capped as a vector: the force and its derivatives
+        // stay within the stability bound (stability.js).
+        const shrink = speedCap / speed;
+        rx *= shrink;
+        ry *= shrink;
+        rz *= shrink;
+        speed = speedCap;
+      }
       const ax = pos[o10] - pos[o00];
       const ay = pos[o10 + 1] - pos[o00 + 1];
       const az = pos[o10 + 2] - pos[o00 + 2];
@@ -136,9 +147,10 @@ function addSpring(pos, vel, o1, i2, j2, cols, rows, restLength, stiffness, damp
 
 /**
  * Acceleration of every particle (cloth-accel.frag): the springs and dampers of the
- * three groups (grid.js NEIGHBOURS order), a quarter of the wind force of each
- * adjacent face, times the inverse mass, plus gravity, minus linear air drag.
- * Pinned particles (inverse mass 0) get zero.
+ * three groups (grid.js NEIGHBOURS order; half constants for a spring along the border,
+ * grid.js boundaryFactor), a quarter of the wind force of each adjacent face, times the
+ * inverse mass, plus gravity, minus linear air drag. Pinned particles (inverse mass 0)
+ * get zero.
  * @param {Float32Array} out
  * @param {Float32Array} pos
  * @param {Float32Array} vel
@@ -154,9 +166,21 @@ export function accelKernel(out, pos, vel, faces, u) {
   const rd = fround(rest[2]);
   const rx2 = 2 * rx;
   const ry2 = 2 * ry;
-  const [ks, cs] = /** @type {number[]} */ (u.uStructural).map(fround);
-  const [kh, ch] = /** @type {number[]} */ (u.uShear).map(fround);
-  const [kb, cb] = /** @type {number[]} */ (u.uBend).map(fround);
+  const structuralX = /** @type {number[]} */ (u.uStructuralX);
+  const structuralY = /** @type {number[]} */ (u.uStructuralY);
+  const shear = /** @type {number[]} */ (u.uShear);
+  const bendX = /** @type {number[]} */ (u.uBendX);
+  const bendY = /** @type {number[]} */ (u.uBendY);
+  const ksx = fround(structuralX[0]);
+  const csx = fround(structuralX[1]);
+  const ksy = fround(structuralY[0]);
+  const csy = fround(structuralY[1]);
+  const kh = fround(shear[0]);
+  const ch = fround(shear[1]);
+  const kbx = fround(bendX[0]);
+  const cbx = fround(bendX[1]);
+  const kby = fround(bendY[0]);
+  const cby = fround(bendY[1]);
   const gravity = /** @type {number[]} */ (u.uGravity);
   const gx = fround(gravity[0]);
   const gy = fround(gravity[1]);
@@ -165,7 +189,10 @@ export function accelKernel(out, pos, vel, faces, u) {
   const faceCols = cols - 1;
   const faceRows = rows - 1;
   for (let j = 0; j < rows; j += 1) {
+    // Row springs in the top and bottom rows run along the border (grid.js boundaryFactor).
+    const rowEdge = j === 0 || j === rows - 1 ? 0.5 : 1;
     for (let i = 0; i < cols; i += 1) {
+      const columnEdge = i === 0 || i === cols - 1 ? 0.5 : 1;
       const o = 4 * (j * cols + i);
       const w = pos[o + 3];
       if (w === 0) {
@@ -178,18 +205,22 @@ export function accelKernel(out, pos, vel, faces, u) {
       force[0] = 0;
       force[1] = 0;
       force[2] = 0;
-      addSpring(pos, vel, o, i + 1, j, cols, rows, rx, ks, cs);
-      addSpring(pos, vel, o, i - 1, j, cols, rows, rx, ks, cs);
-      addSpring(pos, vel, o, i, j + 1, cols, rows, ry, ks, cs);
-      addSpring(pos, vel, o, i, j - 1, cols, rows, ry, ks, cs);
+      const ksxEdge = rowEdge * ksx;
+      const csxEdge = rowEdge * csx;
+      const ksyEdge = columnEdge * ksy;
+      const csyEdge = columnEdge * csy;
+      addSpring(pos, vel, o, i + 1, j, cols, rows, rx, ksxEdge, csxEdge);
+      addSpring(pos, vel, o, i - 1, j, cols, rows, rx, ksxEdge, csxEdge);
+      addSpring(pos, vel, o, i, j + 1, cols, rows, ry, ksyEdge, csyEdge);
+      addSpring(pos, vel, o, i, j - 1, cols, rows, ry, ksyEdge, csyEdge);
       addSpring(pos, vel, o, i + 1, j + 1, cols, rows, rd, kh, ch);
       addSpring(pos, vel, o, i - 1, j - 1, cols, rows, rd, kh, ch);
       addSpring(pos, vel, o, i + 1, j - 1, cols, rows, rd, kh, ch);
       addSpring(pos, vel, o, i - 1, j + 1, cols, rows, rd, kh, ch);
-      addSpring(pos, vel, o, i + 2, j, cols, rows, rx2, kb, cb);
-      addSpring(pos, vel, o, i - 2, j, cols, rows, rx2, kb, cb);
-      addSpring(pos, vel, o, i, j + 2, cols, rows, ry2, kb, cb);
-      addSpring(pos, vel, o, i, j - 2, cols, rows, ry2, kb, cb);
+      addSpring(pos, vel, o, i + 2, j, cols, rows, rx2, rowEdge * kbx, rowEdge * cbx);
+      addSpring(pos, vel, o, i - 2, j, cols, rows, rx2, rowEdge * kbx, rowEdge * cbx);
+      addSpring(pos, vel, o, i, j + 2, cols, rows, ry2, columnEdge * kby, columnEdge * cby);
+      addSpring(pos, vel, o, i, j - 2, cols, rows, ry2, columnEdge * kby, columnEdge * cby);
       // A quarter of each adjacent face's wind force (faces (i-1, j-1), (i, j-1),
       // (i-1, j), (i, j) where they exist): at an edge or a corner a particle has only
       // two or one faces, so the shares of every face still sum to its force exactly.

@@ -63,6 +63,40 @@ export function maxStrain(position, params) {
 }
 
 /**
+ * The largest stretch l / l0 - 1 of a structural spring, and where: the edges of the
+ * faces, whose growth the stability bound's wind terms allow up to DESIGN_STRAIN
+ * (stability.js). Unlike maxStrain it ignores compression, and the shear and bend
+ * pairs, which a folding cloth shortens by design. NaN positions give NaN.
+ * @param {Float32Array} position
+ * @param {{ cols: number, rows: number, widthM: number, heightM: number }} params
+ * @returns {{ stretch: number, i: number, j: number }}
+ */
+export function maxStretch(position, params) {
+  const { cols, rows } = params;
+  const rest = restLengths(params);
+  let worst = { stretch: -Infinity, i: -1, j: -1 };
+  for (const { group, di, dj, rest: axis } of SPRING_OFFSETS) {
+    if (group !== 'structural') continue;
+    const l0 = rest[axis];
+    for (let j = 0; j + dj < rows; j += 1) {
+      for (let i = 0; i + di < cols; i += 1) {
+        const o1 = 4 * (j * cols + i);
+        const o2 = 4 * ((j + dj) * cols + i + di);
+        const len = sqrt(
+          (position[o2] - position[o1]) ** 2 +
+            (position[o2 + 1] - position[o1 + 1]) ** 2 +
+            (position[o2 + 2] - position[o1 + 2]) ** 2,
+        );
+        const stretch = len / l0 - 1;
+        if (isNaN(stretch)) return { stretch: NaN, i, j };
+        if (stretch > worst.stretch) worst = { stretch, i, j };
+      }
+    }
+  }
+  return worst;
+}
+
+/**
  * Whether a state has blown up, and why.
  * @param {{ position: Float32Array, velocity: Float32Array }} state
  * @param {{ cols: number, rows: number, widthM: number, heightM: number }} params

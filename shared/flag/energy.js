@@ -1,10 +1,11 @@
 /**
- * Total mechanical energy of the cloth [J]: kinetic, elastic (every spring) and
+ * Total mechanical energy of the cloth [J]: kinetic, elastic (every spring, with the
+ * constant the accel kernel gives it: grid.js springStiffness) and
  * gravitational, from a state read back from any backend. Pinned particles
  * (inverse mass 0) neither move nor count. Dampers, drag and wind make it change;
  * without them it is conserved, which is what the integrator tests measure.
  */
-import { restLengths, SPRING_OFFSETS } from './grid.js';
+import { restLengths, SPRING_OFFSETS, springStiffness } from './grid.js';
 
 const { sqrt } = Math; // a local binding for the loop
 
@@ -28,9 +29,10 @@ export function mechanicalEnergy(position, velocity, params) {
   }
   const rest = restLengths(params);
   let elastic = 0;
-  for (const { group, di, dj, rest: axis, restScale } of SPRING_OFFSETS) {
-    const k = params.springs[group].stiffnessNPerM;
-    if (k === 0) continue;
+  for (const offset of SPRING_OFFSETS) {
+    const { group, di, dj, rest: axis, restScale } = offset;
+    if (params.springs[group].stiffnessNPerM === 0) continue;
+    const stiffness = springStiffness(params, offset);
     const l0 = rest[axis] * restScale;
     for (let j = 0; j < rows; j += 1) {
       const j2 = j + dj;
@@ -43,7 +45,7 @@ export function mechanicalEnergy(position, velocity, params) {
             (position[o2 + 1] - position[o1 + 1]) ** 2 +
             (position[o2 + 2] - position[o1 + 2]) ** 2,
         );
-        elastic += 0.5 * k * (len - l0) ** 2;
+        elastic += 0.5 * stiffness(i, j) * (len - l0) ** 2;
       }
     }
   }

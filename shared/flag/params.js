@@ -7,11 +7,14 @@
  * i (0 at the pole) and row j (0 at the top); it sits at texel (i, j) of every state
  * texture and at index j * cols + i of every array ("row-major").
  *
- * Spring and damper constants are per spring, as in the seed (eqs. 3.5 and 3.9). On a
- * square grid a structural constant k [N/m] is also the sheet's membrane stiffness
- * (N per unit strain per metre of width): a cut of width W crosses W/s springs, each
- * stretched by strain * s, so the constants do not change meaning with the grid size.
+ * Spring and damper constants are the sheet's, per group: the constant of one spring of
+ * a square cell (the seed's per-spring kP and kT, eqs. 3.5 and 3.9), which is also the
+ * sheet's membrane stiffness [N/m: N per metre of cut per unit strain] and viscosity
+ * [N s/m]. Each spring gets its own constant from the cell geometry (grid.js
+ * springWeights), so neither the grid's size nor the shape of its cells changes how the
+ * flag behaves.
  */
+import { gustPeakFactor } from './wind.js';
 
 /** Thrown for a parameter out of range; `field` names it (e.g. "springs.bend.stiffnessNPerM"). */
 export class FlagParamError extends Error {
@@ -35,8 +38,9 @@ export const PIN_MODES = /** @type {const} */ (['pole', 'corners', 'top']);
 
 /**
  * @typedef {object} SpringGroupParams
- * @property {number} stiffnessNPerM  kP of eq. 3.5, per spring
- * @property {number} dampingNsPerM   kT of eq. 3.9, per damper (one beside every spring)
+ * @property {number} stiffnessNPerM  kP of eq. 3.5 of a spring of a square cell: the
+ *   sheet's membrane stiffness carried by this group
+ * @property {number} dampingNsPerM   kT of eq. 3.9 of its damper (one beside every spring)
  */
 
 /**
@@ -87,23 +91,53 @@ export const DEFAULT_PARAMS = Object.freeze({
 
 /**
  * What the lab page lets a user choose. The stability module keeps every one of these
- * combinations from exploding in `auto` mode (tests/unit/flag/stability.test.js).
+ * combinations from exploding in `auto` mode, and the cloth's stretch within the bound's
+ * envelope (tests/unit/flag/stability.test.js sweeps the corners). docs/flag.md, "The
+ * lab's limits", gives the physics behind each.
  */
 export const LAB_LIMITS = Object.freeze({
   cols: { min: 4, max: 128 },
   rows: { min: 4, max: 128 },
-  // Below 100 N/m a structural grid cannot hold the strongest gusts (37 m/s): it
-  // stretches to several times its size, which no step size cures.
+  // The sheet's stretch stiffness has to carry the flag: below 200 N/m a flag hung from
+  // one corner stretches by more than half near its pin under its own weight alone.
+  // Shear and bend may be switched off.
   stiffnessNPerM: {
-    structural: { min: 100, max: 4000 },
+    structural: { min: 200, max: 4000 },
     shear: { min: 0, max: 4000 },
     bend: { min: 0, max: 4000 },
   },
   dampingNsPerM: { min: 0, max: 1 },
+  // The top mean speed; a soft cloth holds less (windLimitMPerS).
   windSpeedMPerS: { min: 0, max: 25 },
   gust: { min: 0, max: 1 },
   dtS: { min: 2e-5, max: 5e-3 },
 });
+
+/**
+ * The largest dynamic pressure times fly length over the structural stiffness a cloth
+ * holds: 1/2 rho C v_peak^2 W / kappa, the strain a membrane of stiffness kappa takes
+ * when it carries the wind on the whole fly. The stretch of the cloth grows with this
+ * number; keeping it below HOLD_NUMBER keeps the stretch (highest near the pins) inside
+ * the stability bound's envelope, DESIGN_STRAIN of stability.js
+ * (tests/unit/flag/stability.test.js, "the lab's wind limit").
+ */
+export const HOLD_NUMBER = 0.5;
+
+/**
+ * The strongest mean wind [m/s] the lab lets blow on this cloth: LAB_LIMITS' top speed,
+ * or less for a soft cloth, so that its gusts' peak keeps 1/2 rho C v^2 W within
+ * HOLD_NUMBER times the structural stiffness. A 1.5 m flag of 400 N/m holds gusts up to
+ * about 15 m/s: a softer sheet in a gale would stretch to several times its size.
+ * @param {Pick<FlagParams, 'springs' | 'gust' | 'airDensityKgPerM3' | 'dragCoefficient' | 'widthM'>} params
+ */
+export function windLimitMPerS({ springs, gust, airDensityKgPerM3, dragCoefficient, widthM }) {
+  const pressureArea = 0.5 * airDensityKgPerM3 * dragCoefficient * widthM;
+  const peak =
+    pressureArea > 0
+      ? Math.sqrt((HOLD_NUMBER * springs.structural.stiffnessNPerM) / pressureArea)
+      : Infinity;
+  return Math.min(LAB_LIMITS.windSpeedMPerS.max, peak / gustPeakFactor(gust));
+}
 
 /** The largest grid any caller may ask for (the lab allows less). */
 const MAX_SIDE = 1024;
@@ -126,9 +160,20 @@ function checkNumber(
   }
   if (positive && value <= 0) throw new FlagParamError(field, `must be > 0, got ${value}`);
   if (value < min || value > max) {
-    throw new FlagParamError(field, `must be in [${min}, ${max}], got ${value}`);
+    throw new FlagParamError(field, `${rangeText(min, max)}, got ${value}`);
   }
   return value;
+}
+
+/**
+ * "must be >= 0", "must be <= 1" or "must be in [0, 1]": an open end is not written as
+ * an infinity.
+ * @param {number} min @param {number} max
+ */
+export function rangeText(min, max) {
+  if (max === Infinity) return `must be >= ${min}`;
+  if (min === -Infinity) return `must be <= ${max}`;
+  return `must be in [${min}, ${max}]`;
 }
 
 /**

@@ -8,6 +8,7 @@
  * One evaluation of the model (f of eq. 3.16) is two passes: `faces` (the wind force of
  * every face) then `accel` (springs, dampers, the faces' shares, gravity, drag).
  */
+import { springConstants } from './grid.js';
 import { aeroSpeedCap } from './wind.js';
 
 /** Shader file of each kernel; all of them use shaders/quad.vert. */
@@ -132,13 +133,15 @@ export function textureLayout(integrator) {
  * @param {[number, number, number]} rest  grid.js restLengths(params)
  */
 export function sceneUniforms(params, rest) {
-  const { structural, shear, bend } = params.springs;
+  const springs = springConstants(params);
   return {
     uGrid: [params.cols, params.rows],
     uRest: rest,
-    uStructural: [structural.stiffnessNPerM, structural.dampingNsPerM],
-    uShear: [shear.stiffnessNPerM, shear.dampingNsPerM],
-    uBend: [bend.stiffnessNPerM, bend.dampingNsPerM],
+    uStructuralX: springs.structuralX,
+    uStructuralY: springs.structuralY,
+    uShear: springs.shear,
+    uBendX: springs.bendX,
+    uBendY: springs.bendY,
     uGravity: params.gravityMPerS2,
     uAirDamping: params.airDampingPerS,
     // Eq. 3.15's constants merged into one, as the seed does: 1/2 rho C.

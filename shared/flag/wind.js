@@ -77,12 +77,21 @@ export function windAt({ windMPerS, gust, gustPeriodS, gustSeed }, tS, out = [0,
 }
 
 /**
+ * The largest wind speed gusts of strength `gust` reach, over the mean speed: the speed
+ * swing and the updraft at their peaks together.
+ * @param {number} gust
+ */
+export function gustPeakFactor(gust) {
+  return Math.sqrt((1 + GUST_SPEED_SWING * gust) ** 2 + (0.2 * gust) ** 2);
+}
+
+/**
  * The largest wind speed the gusts can reach [m/s], for the stability bound.
  * @param {{ windMPerS: number[], gust: number }} params
  */
 export function maxWindSpeed({ windMPerS, gust }) {
   const speed = Math.sqrt(windMPerS[0] ** 2 + windMPerS[1] ** 2 + windMPerS[2] ** 2);
-  return speed * Math.sqrt((1 + GUST_SPEED_SWING * gust) ** 2 + (0.2 * gust) ** 2);
+  return speed * gustPeakFactor(gust);
 }
 
 /**

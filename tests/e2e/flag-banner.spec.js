@@ -57,6 +57,25 @@ test('without WebGL 2 the banner falls back to the static one, with no error', a
   expect(consoleErrors).toEqual([]);
 });
 
+test('WebGL 2 without float render targets: the static banner, never the CPU cloth', async ({
+  page,
+  consoleErrors,
+}) => {
+  await page.addInitScript(() => {
+    const getExtension = WebGL2RenderingContext.prototype.getExtension;
+    WebGL2RenderingContext.prototype.getExtension = function (name) {
+      return /^EXT_color_buffer_(half_)?float$/.test(name) ? null : getExtension.call(this, name);
+    };
+  });
+  await page.goto('/flag/banner.html?hole=4');
+  const canvas = page.getByTestId('flag-canvas');
+  await expect(canvas).toHaveAttribute('data-mode', 'static');
+  await expect(page.getByTestId('banner-mode')).toHaveText('Banner mode: static');
+  const stats = await pixelStats(page, [await canvas.screenshot()], { stride: 5 });
+  expect(stats.colours).toBeGreaterThan(10);
+  expect(consoleErrors).toEqual([]);
+});
+
 test('update() redraws the hole and turns the flag with the wind; dispose() removes it', async ({
   page,
 }) => {

@@ -75,14 +75,17 @@ test('NSV: the energy oscillates within a band set by h and never drifts out of 
   expect(gpu[gpu.length - 1] / cpu[cpu.length - 1]).toBeCloseTo(1, 2);
 });
 
-test('RK4: the energy only decays, by under 1 % in 600 steps at a fifth of its critical step, on the GPU as on the CPU', () => {
+// RK4 damps a mode of frequency w by about (w h)^6 / 72 of its energy a step; at a fifth
+// of the critical step the fastest modes the bulge excites lose a little under 2 % in
+// 600 steps.
+test('RK4: the energy only decays, by under 3 % in 600 steps at a fifth of its critical step, on the GPU as on the CPU', () => {
   const h = 0.2 * criticalStep('rk4', p);
   const { gpu, cpu } = drift('rk4', h, 600);
   for (let k = 1; k < gpu.length; k += 1)
     expect(gpu[k]).toBeLessThanOrEqual(gpu[k - 1] * (1 + 1e-5));
   const last = gpu[gpu.length - 1] / gpu[0];
   expect(last).toBeLessThan(0.999);
-  expect(last).toBeGreaterThan(0.99);
+  expect(last).toBeGreaterThan(0.97);
   expect(Math.abs(last - cpu[cpu.length - 1] / cpu[0])).toBeLessThan(1e-3);
 });
 

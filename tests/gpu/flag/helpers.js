@@ -56,17 +56,31 @@ export function crumpled(p, { moveM = 0.01, speed = 0.5, seed = 3 } = {}) {
 }
 
 /**
- * Normwise relative error: max |a - b| over max |b|.
+ * Elementwise relative error, per texel: the largest over texels k of
+ * |actual_k - expected_k| / |expected_k|, |.| the length of the xyz vector (w, the
+ * inverse mass or 0, is compared exactly by the callers). A vector, not each component:
+ * a force nearly along z has x and y formed by cancellation (cross products, springs
+ * near equilibrium), and their rounding is relative to the force, not to themselves.
  * @param {Float32Array} actual @param {Float32Array} expected
  */
 export function relativeError(actual, expected) {
-  let diff = 0;
-  let scale = 0;
-  for (let k = 0; k < expected.length; k += 1) {
-    diff = Math.max(diff, Math.abs(actual[k] - expected[k]));
-    scale = Math.max(scale, Math.abs(expected[k]));
+  let worst = 0;
+  for (let o = 0; o < expected.length; o += 4) {
+    const diff = Math.hypot(
+      actual[o] - expected[o],
+      actual[o + 1] - expected[o + 1],
+      actual[o + 2] - expected[o + 2],
+    );
+    if (diff === 0) continue;
+    const size = Math.hypot(expected[o], expected[o + 1], expected[o + 2]);
+    worst = Math.max(worst, size > 0 ? diff / size : Infinity);
   }
-  return diff / scale;
+  return worst;
+}
+
+/** The w of every texel. @param {Float32Array} a */
+export function wOf(a) {
+  return Array.from({ length: a.length / 4 }, (_, t) => a[4 * t + 3]);
 }
 
 /** Largest absolute difference. @param {Float32Array} a @param {Float32Array} b */

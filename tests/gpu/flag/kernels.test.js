@@ -2,11 +2,12 @@ import { createCpuBackend } from '../../../shared/flag/cpu-backend.js';
 import { restLengths } from '../../../shared/flag/grid.js';
 import { sceneUniforms } from '../../../shared/flag/passes.js';
 import { windAt } from '../../../shared/flag/wind.js';
-import { crumpled, headlessFlag, params, random, relativeError } from './helpers.js';
+import { crumpled, headlessFlag, params, random, relativeError, wOf } from './helpers.js';
 
 // Each kernel on headless-gl against its CPU twin on the same inputs: a crumpled,
 // moving 13 x 9 flag (odd sizes catch an off-by-one in the texel addressing) in a
-// gusty wind. Error: max |gpu - cpu| over max |cpu|, at most 1e-5.
+// gusty wind. Error: elementwise, per texel, |gpu - cpu| over |cpu| (the length of the
+// xyz vector, helpers.js relativeError), at most 1e-5; w exactly equal.
 const p = params({ cols: 13, rows: 9, gust: 0.8, windMPerS: [5, 1, 4] });
 const state = crumpled(p);
 const uniforms = {
@@ -75,7 +76,17 @@ describe.each([
     expect(cpu.some((v) => v !== 0)).toBe(true);
     expect(gpu.every(Number.isFinite)).toBe(true);
     expect(relativeError(gpu, cpu)).toBeLessThanOrEqual(1e-5);
+    expect(wOf(gpu)).toEqual(wOf(cpu));
   });
+});
+
+test('the kernel error is elementwise: one texel off by 9e-5 of itself fails it, however large the others', () => {
+  const expected = Float32Array.from({ length: 16 }, (_, k) => (k < 4 ? 1e4 : 1e-3 * (k % 4)));
+  const actual = Float32Array.from(expected);
+  actual[9] *= 1 + 2e-4; // 9e-5 of its texel (1, 2, 3) x 1e-3
+  expect(relativeError(actual, expected)).toBeGreaterThan(5e-5);
+  // The normwise error would have hidden it.
+  expect(Math.abs(actual[9] - expected[9]) / 1e4).toBeLessThan(1e-9);
 });
 
 test('the accel kernel gives pinned particles exactly zero and keeps w = 0 in its output', () => {

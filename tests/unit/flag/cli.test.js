@@ -133,6 +133,32 @@ describe('tools/flag-sim.js', () => {
     expect(out.finite === false || out.maxStrain > 1).toBe(true);
   });
 
+  test('a blow-up to NaN still prints valid JSON: non-finite numbers are null and finite is false', () => {
+    const run = flagSim(
+      [
+        '--cols',
+        '8',
+        '--rows',
+        '6',
+        '--steps',
+        '3000',
+        '--integrator',
+        'nsv',
+        '--dt',
+        '0.004',
+      ].concat('--json'),
+    );
+    expect(run.code).toBe(0);
+    expect(run.stdout).not.toMatch(/NaN|Infinity/);
+    const out = JSON.parse(run.stdout);
+    expect(out.finite).toBe(false);
+    expect(out.maxStrain).toBeNull();
+    expect(out.energy).toHaveLength(3000);
+    expect(out.energy[0]).toEqual(expect.any(Number));
+    expect(out.energy[2999]).toBeNull();
+    expect(out.positions[5]).toEqual([null, null, null]);
+  });
+
   test('--damping scales every damper: explicit Euler is stable with them and blows up without', () => {
     const args = [
       '--cols',
@@ -182,6 +208,8 @@ describe('tools/flag-sim.js', () => {
     [['--wind', '1,2'], /--wind must be x,y,z/],
     [['--wind', '1,x,2'], /--wind \(component y\) must be a number/],
     [['--gust', '3'], /--gust must be in \[0, 1\]/],
+    [['--stiffness', '-1'], /--stiffness must be >= 0, got -1/],
+    [['--damping', '-0.5'], /--damping must be >= 0, got -0.5/],
     [['--steps'], /--steps needs a value/],
     [['--fast'], /unknown option "--fast"/],
   ])('%j is a usage error (exit 2) that names the option', (args, message) => {

@@ -94,20 +94,20 @@ describe('the critical step of one spring', () => {
 
 describe('the critical step of a whole flag', () => {
   // 12 x 8 at rest in still air without gravity, nudged. The lattice estimate of w_max is
-  // an upper bound, so the theory is conservative; it is also tight, so auto spends few
-  // extra substeps. Unstable = the energy grows (only the dampers act on it).
+  // an upper bound, so the theory is conservative; it is also tight, so the measured
+  // step is within 5 % of it (the bisection resolves 0.5 %). Unstable = the energy grows
+  // (only the dampers act on it).
   const flag = params({ ...QUIET, cols: 12, rows: 8 });
   const state = nudgedRest(flag);
 
   test.each(['nsv', 'rk4', 'euler'])(
-    '%s: measured by bisection within 0 to +10 %% of theory',
+    '%s: measured by bisection within 5 %% of theory',
     (integrator) => {
       const theory = criticalStep(integrator, flag);
       const steps = integrator === 'rk4' ? 800 : 1500; // RK4 costs four evaluations a step
       const stable = (h) => !flagEnergyGrows(flag, integrator, h, steps, state);
       const measured = bisect(stable, 0.7 * theory, 2 * theory, 8);
-      expect(measured / theory).toBeGreaterThan(0.99);
-      expect(measured / theory).toBeLessThan(1.1);
+      expect(Math.abs(measured / theory - 1)).toBeLessThan(0.05);
     },
   );
 });

@@ -7,7 +7,12 @@ export { QUIET, bisect, flagEnergyGrows, nudgedRest } from '../../../bench/flag-
 import { QUIET } from '../../../bench/flag-measure.js';
 import { createCpuBackend } from '../../../shared/flag/cpu-backend.js';
 import { checkState } from '../../../shared/flag/detectors.js';
-import { restState } from '../../../shared/flag/grid.js';
+import {
+  particleMassKg,
+  restState,
+  SPRING_OFFSETS,
+  springStiffness,
+} from '../../../shared/flag/grid.js';
 import { resolveParams } from '../../../shared/flag/params.js';
 import { FlagSimulation } from '../../../shared/flag/simulation.js';
 
@@ -32,7 +37,9 @@ const SPRING_REST_M = 0.05;
  * pole, only structural springs. Both free particles start displaced by `amplitudeM`
  * along the springs (+x), so each is a mass on one spring to a fixed point:
  * x'' = -(k/m) x - (c/m) x', exactly linear (the vertical spring between them keeps its
- * length, the other groups are off).
+ * length, the other groups are off). On a 2 x 2 grid both row springs run along the
+ * border, so the model gives each half the sheet constant (grid.js boundaryFactor): the
+ * sheet constants are 2k and 2c, and the scene checks that the springs are k and c.
  * @param {{ k: number, c?: number, massKg?: number, amplitudeM?: number }} spring
  */
 export function oneSpring({ k, c = 0, massKg = 0.04, amplitudeM = 0.01 }) {
@@ -46,14 +53,19 @@ export function oneSpring({ k, c = 0, massKg = 0.04, amplitudeM = 0.01 }) {
     massKg,
     pins: 'pole',
     springs: {
-      structural: { stiffnessNPerM: k, dampingNsPerM: c },
+      structural: { stiffnessNPerM: 2 * k, dampingNsPerM: 2 * c },
       shear: { stiffnessNPerM: 0, dampingNsPerM: 0 },
       bend: { stiffnessNPerM: 0, dampingNsPerM: 0 },
     },
   });
+  const rowSpring = SPRING_OFFSETS.find((o) => o.group === 'structural' && o.dj === 0);
+  const spring = springStiffness(p, /** @type {any} */ (rowSpring))(0, 0);
+  if (Math.abs(spring - k) > 1e-12 * k)
+    throw new Error(`oneSpring: the spring is ${spring}, not ${k}`);
   const state = restState(p);
   for (const particle of [1, 3]) state.position[4 * particle] += amplitudeM;
-  const m = massKg / 4;
+  const m = particleMassKg(p, 1, 0);
+  if (Math.abs(m - massKg / 4) > 1e-15) throw new Error(`oneSpring: the mass is ${m}`);
   return { params: p, state, omega: Math.sqrt(k / m), gamma: c / m, mass: m };
 }
 

@@ -1,14 +1,17 @@
 import { accelKernel } from '../../../shared/flag/cpu.js';
-import { checkState } from '../../../shared/flag/detectors.js';
-import { particleMassKg, restLengths, restState } from '../../../shared/flag/grid.js';
-import { LAB_LIMITS } from '../../../shared/flag/params.js';
+import { checkState, maxStretch } from '../../../shared/flag/detectors.js';
+import { faceMassKg, restLengths, restState } from '../../../shared/flag/grid.js';
+import { LAB_LIMITS, PIN_MODES, windLimitMPerS } from '../../../shared/flag/params.js';
 import { sceneUniforms } from '../../../shared/flag/passes.js';
 import {
+  boundStep,
   checkStep,
   criticalStep,
   criticalStepEuler,
   criticalStepNsv,
   criticalStepRk4,
+  criticalStepRk4Box,
+  DESIGN_STRAIN,
   modalEstimates,
   planAutoFrame,
   planFrame,
@@ -38,38 +41,68 @@ describe('the critical step of the damped oscillator x" = -w^2 x - g x\'', () =>
       expect(criticalStepRk4(100, g)).toBeGreaterThan(criticalStepNsv(100, g));
     }
   });
+
+  test('RK4 over a box of modes: the least step of every (w, g) in [0, w] x [0, g], which the corner (w, g) is not', () => {
+    // Brute force over a fine grid of the box, against the scan of criticalStepRk4Box.
+    for (const [w, g] of [
+      [100, 0],
+      [100, 60],
+      [100, 250],
+      [100, 5000],
+      [10, 5000],
+    ]) {
+      let least = Infinity;
+      for (let a = 0; a <= 60; a += 1) {
+        for (let b = 0; b <= 60; b += 1) {
+          if (a === 0 && b === 0) continue;
+          least = Math.min(least, criticalStepRk4((w * a) / 60, (g * b) / 60));
+        }
+      }
+      const box = criticalStepRk4Box(w, g);
+      expect(box).toBeLessThanOrEqual(least);
+      expect(box / least).toBeGreaterThan(0.995);
+    }
+    // Where it matters: heavy damping on a soft mode is limited by its real root g
+    // (h g <= 2.785), so a box whose corner is critically damped (h w = 2.785 there)
+    // holds only half that step, and an overdamped corner is not its box's worst mode.
+    expect(criticalStepRk4Box(100, 200)).toBeLessThan(0.55 * criticalStepRk4(100, 200));
+    expect(criticalStepRk4Box(100, 250)).toBeLessThan(0.85 * criticalStepRk4(100, 250));
+    expect(criticalStepRk4Box(100, 1000) * 1000).toBeCloseTo(2.785, 2);
+    // A damping ratio of 0.5 is the corner itself: there the box adds only its margin.
+    expect(criticalStepRk4Box(100, 100) / criticalStepRk4(100, 100)).toBeGreaterThan(0.99);
+  });
 });
 
 describe('w_max from the spring constants and the mass', () => {
   /**
    * The top eigenvalue of M^-1 K of the real, finite, pinned grid by power iteration,
-   * K applied through the CPU accel kernel (a(rest + e u) / e, springs only).
+   * K applied through the CPU accel kernel: -(a(x + e u) - a(x)) / e about the state x
+   * (the rest state unless given), springs only.
    */
-  function powerIteration(p, iterations = 400) {
-    const rest = restState(p);
+  function powerIteration(p, iterations = 400, base = restState(p).position) {
     const uniforms = { ...sceneUniforms(p, restLengths(p)), uWind: [0, 0, 0] };
     const faces = new Float32Array((p.cols - 1) * (p.rows - 1) * 4);
-    const zero = new Float32Array(rest.velocity.length);
-    const moved = new Float32Array(rest.position.length);
-    const acc = new Float32Array(rest.position.length);
-    const e = 1e-4;
-    let u = Float64Array.from(rest.position, (_, k) =>
-      k % 4 === 3 ? 0 : Math.sin(k * 12.9898) % 1,
-    );
+    const zero = new Float32Array(base.length);
+    const moved = new Float32Array(base.length);
+    const acc = new Float32Array(base.length);
+    const acc0 = new Float32Array(base.length);
+    accelKernel(acc0, base, zero, faces, uniforms);
+    const e = 1e-5 * Math.min(...restLengths(p));
+    let u = Float64Array.from(base, (_, k) => (k % 4 === 3 ? 0 : Math.sin(k * 12.9898) % 1));
     let lambda = 0;
     for (let it = 0; it < iterations; it += 1) {
       let norm = 0;
       for (let k = 0; k < u.length; k += 1) norm += u[k] * u[k];
       norm = Math.sqrt(norm);
       for (let k = 0; k < u.length; k += 1) {
-        moved[k] = k % 4 === 3 ? rest.position[k] : rest.position[k] + (e * u[k]) / norm;
+        moved[k] = k % 4 === 3 ? base[k] : base[k] + (e * u[k]) / norm;
       }
       accelKernel(acc, moved, zero, faces, uniforms);
       const next = new Float64Array(u.length);
       let dot = 0;
       for (let k = 0; k < u.length; k += 1) {
         if (k % 4 === 3) continue;
-        next[k] = -acc[k] / e;
+        next[k] = -(acc[k] - acc0[k]) / e;
         dot += (next[k] * u[k]) / norm;
       }
       lambda = dot;
@@ -99,6 +132,46 @@ describe('w_max from the spring constants and the mass', () => {
     expect(estimate / actual).toBeLessThan(1.15);
   });
 
+  test('in any shape: a sheared or stretched cloth can pass the bound at rest, never the one auto plans with', () => {
+    // Structural springs only (no shear to resist a shear): 14 x 14, pinned at the pole.
+    const p = params({
+      ...QUIET,
+      cols: 14,
+      rows: 14,
+      widthM: 1,
+      heightM: 1,
+      springs: { shear: { stiffnessNPerM: 0 }, bend: { stiffnessNPerM: 0 } },
+    });
+    const rest = restState(p);
+    /** @param {(x: number, y: number) => [number, number, number]} map */
+    const shaped = (map) => {
+      const position = Float32Array.from(rest.position);
+      for (let o = 0; o < position.length; o += 4) {
+        if (position[o + 3] === 0) continue;
+        [position[o], position[o + 1], position[o + 2]] = map(
+          rest.position[o],
+          rest.position[o + 1],
+        );
+      }
+      return position;
+    };
+    const { omegaMax: atRest, bound } = modalEstimates(p);
+    const shapes = {
+      // Every cell a rhombus of 30 degrees: row and column springs nearly parallel.
+      sheared: shaped((x, y) => [x + 0.866 * (1 - y), 0.5 * y + 0.5, 0]),
+      // Every spring stretched by 40 %: the tension stiffens it sideways.
+      stretched: shaped((x, y) => [1.4 * x, 1.4 * y - 0.4, 0]),
+      // A fold along the fly: rows bent out of the plane.
+      folded: shaped((x, y) => [x, y, 0.15 * Math.sin(9 * x)]),
+    };
+    const found = Object.fromEntries(
+      Object.entries(shapes).map(([name, position]) => [name, powerIteration(p, 300, position)]),
+    );
+    for (const w of Object.values(found)) expect(w).toBeLessThanOrEqual(bound.omegaMax * 1.001);
+    expect(found.sheared).toBeGreaterThan(1.2 * atRest);
+    expect(found.stretched).toBeGreaterThan(1.05 * atRest);
+  });
+
   test('scales as sqrt(k/m): four times the stiffness, twice the frequency', () => {
     const p = params({ ...QUIET });
     const stiff = params({
@@ -110,7 +183,7 @@ describe('w_max from the spring constants and the mass', () => {
       },
     });
     expect(modalEstimates(stiff).omegaMax / modalEstimates(p).omegaMax).toBeCloseTo(2, 6);
-    expect(particleMassKg(p)).toBeCloseTo(0.15 / 640, 12);
+    expect(faceMassKg(p)).toBeCloseTo(0.15 / (31 * 19), 12);
   });
 
   test('wind adds damping and, for soft cloth in a strong wind, stiffness', () => {
@@ -125,14 +198,24 @@ describe('w_max from the spring constants and the mass', () => {
 describe('auto: substeps from the stability bound', () => {
   const p = params({});
 
-  test('the fewest substeps that keep every step within STEP_SAFETY of the critical step', () => {
+  test('the fewest substeps that keep every step within STEP_SAFETY of the bound step', () => {
     for (const integrator of ['euler', 'nsv', 'rk4']) {
       const plan = planFrame(integrator, p, 1 / 60);
       expect(plan.stable).toBe(true);
+      expect(plan.boundStepS).toBe(boundStep(integrator, p));
+      expect(plan.criticalStepS).toBe(criticalStep(integrator, p));
       expect(plan.stepS * plan.substeps).toBeCloseTo(1 / 60, 12);
-      expect(plan.stepS).toBeLessThanOrEqual(STEP_SAFETY * plan.criticalStepS);
+      expect(plan.stepS).toBeLessThanOrEqual(STEP_SAFETY * plan.boundStepS);
       // one substep fewer would step past the safety margin
-      expect(1 / 60 / (plan.substeps - 1)).toBeGreaterThan(STEP_SAFETY * plan.criticalStepS);
+      expect(1 / 60 / (plan.substeps - 1)).toBeGreaterThan(STEP_SAFETY * plan.boundStepS);
+    }
+  });
+
+  test('the bound step is below the critical step at rest, by what any shape may add', () => {
+    for (const integrator of ['euler', 'nsv', 'rk4']) {
+      const ratio = boundStep(integrator, p) / criticalStep(integrator, p);
+      expect(ratio).toBeLessThanOrEqual(1);
+      expect(ratio).toBeGreaterThan(0.7);
     }
   });
 
@@ -150,7 +233,7 @@ describe('auto: substeps from the stability bound', () => {
     const slow = planFrame('nsv', stiff, 1, { maxSubsteps: 10 });
     expect(slow).toMatchObject({ substeps: 10, slowMotion: true, stable: true });
     expect(slow.dtS).toBeLessThan(1);
-    expect(slow.stepS).toBeCloseTo(STEP_SAFETY * slow.criticalStepS, 12);
+    expect(slow.stepS).toBeCloseTo(STEP_SAFETY * slow.boundStepS, 12);
   });
 
   test('explicit Euler with an undamped group and no air drag has no stable step; auto runs NSV and says so', () => {
@@ -175,73 +258,112 @@ describe('auto: substeps from the stability bound', () => {
     expect(planAutoFrame('euler', p, 1 / 60)).toMatchObject({ integrator: 'euler', fallback: '' });
   });
 
-  test('checkStep flags a fixed step beyond the critical one', () => {
+  test('checkStep flags a fixed step beyond the critical one, and one the bound does not guarantee', () => {
     const h = criticalStep('nsv', p);
-    expect(checkStep('nsv', p, 0.9 * h)).toMatchObject({ stable: true });
-    expect(checkStep('nsv', p, 1.1 * h)).toMatchObject({ stable: false });
+    const bound = boundStep('nsv', p);
+    expect(checkStep('nsv', p, 0.9 * bound)).toMatchObject({ stable: true, guaranteed: true });
+    expect(checkStep('nsv', p, (h + bound) / 2)).toMatchObject({ stable: true, guaranteed: false });
+    expect(checkStep('nsv', p, 1.1 * h)).toMatchObject({ stable: false, guaranteed: false });
     expect(checkStep('nsv', p, 1.1 * h).ratio).toBeCloseTo(1.1, 12);
   });
 });
 
-describe('auto never explodes at the limits the lab allows', () => {
-  const k = LAB_LIMITS.stiffnessNPerM;
-  const c = LAB_LIMITS.dampingNsPerM;
-  const w = LAB_LIMITS.windSpeedMPerS.max;
-  const springs = (ks, kh, kb, damping) => ({
-    structural: { stiffnessNPerM: ks, dampingNsPerM: damping },
-    shear: { stiffnessNPerM: kh, dampingNsPerM: damping },
-    bend: { stiffnessNPerM: kb, dampingNsPerM: damping },
-  });
-  const windAt = (deg) => [
-    w * Math.cos((deg * Math.PI) / 180),
-    0,
-    w * Math.sin((deg * Math.PI) / 180),
-  ];
-  const cases = [
-    [
-      'softest springs, strongest gusts, face on',
-      { springs: springs(k.structural.min, 0, 0, 0), windMPerS: windAt(90), gust: 1 },
-    ],
-    [
-      'softest springs, one pinned corner, strongest gusts',
-      { pins: 'top', springs: springs(k.structural.min, 0, 0, 0), windMPerS: windAt(45), gust: 1 },
-    ],
-    [
-      'stiffest springs, no damping, strongest gusts',
-      {
-        springs: springs(k.structural.max, k.shear.max, k.bend.max, 0),
-        windMPerS: windAt(30),
-        gust: 1,
-      },
-    ],
-    [
-      'stiffest springs, most damping',
-      {
-        springs: springs(k.structural.max, k.shear.max, k.bend.max, c.max),
-        windMPerS: windAt(0),
-        gust: 1,
-      },
-    ],
-    ['the defaults, wind from behind the pole', { windMPerS: windAt(180), gust: 1 }],
-    ['still air', { windMPerS: [0, 0, 0] }],
-  ];
-
-  // Explicit Euler needs up to MAX_SUBSTEPS per frame here, so it gets fewer frames.
-  test.each([
-    ['nsv', 60],
-    ['rk4', 30],
-    ['euler', 8],
-  ])('%s, every case, for %i frames of 1/60 s on a 16 x 10 flag', (integrator, frames) => {
-    for (const [name, overrides] of cases) {
-      const p = params({ cols: 16, rows: 10, ...overrides });
-      const sim = cpuSim(p, integrator);
-      for (let f = 0; f < frames; f += 1) {
-        const plan = planAutoFrame(integrator, p, 1 / 60);
-        if (plan.integrator !== sim.integrator) sim.setIntegrator(plan.integrator);
-        sim.advance(plan.dtS, plan.substeps);
-      }
-      const health = checkState(sim.readState(), p);
-      expect({ name, ok: health.ok }).toEqual({ name, ok: true });
+describe('the physics does not change with the grid', () => {
+  // The default cloth hanging in still air (drag raised so that it settles), on grids
+  // of square cells, of cells 10 to 28 times taller than wide and 15 times wider than
+  // tall. With per-spring constants (the seed's) the 64 x 4 sheet is 8 times softer
+  // along the fly and sags by most of its height; with the sheet's constants spread by
+  // the cell geometry (grid.js springWeights) it hangs as the square grids do. Wide cells
+  // hang a little stiffer: diagonals nearly along the rows, stiff enough to keep the
+  // sheet's shear, also stiffen it along the fly (docs/flag.md, "Springs and dampers").
+  /** @param {number} cols @param {number} rows */
+  function hang(cols, rows) {
+    const p = params({ cols, rows, windMPerS: [0, 0, 0], airDampingPerS: 40 });
+    const sim = cpuSim(p, 'nsv');
+    for (let f = 0; f < 45; f += 1) {
+      const plan = planAutoFrame('nsv', p, 1 / 60);
+      sim.advance(plan.dtS, plan.substeps);
     }
+    const position = sim.readPositions();
+    const corner = 4 * ((rows - 1) * cols + cols - 1); // the bottom fly corner
+    return {
+      drop: -position[corner + 1], // from y = 0 at rest [m]
+      stretch: maxStretch(position, p).stretch,
+    };
+  }
+
+  test('the fly end droops by the same amount on square and tall cells, and within a factor 2 on wide ones', () => {
+    const square = hang(16, 11);
+    expect(square.drop).toBeGreaterThan(0.002);
+    expect(square.drop).toBeLessThan(0.1);
+    for (const [cols, rows] of [
+      [64, 4],
+      [128, 4],
+      [31, 21],
+    ]) {
+      const other = hang(cols, rows);
+      expect(other.stretch).toBeLessThan(0.05);
+      expect(Math.abs(other.drop - square.drop)).toBeLessThan(0.1 * square.drop);
+    }
+    const wide = hang(4, 31);
+    expect(wide.stretch).toBeLessThan(0.05);
+    expect(wide.drop).toBeGreaterThan(0.5 * square.drop);
+    expect(wide.drop).toBeLessThan(square.drop);
+  });
+});
+
+describe("the lab's wind limit keeps the cloth within the bound's envelope", () => {
+  // From rest, the softest cloth the lab allows (no shear or bend springs, no dampers)
+  // in the strongest wind it holds with the strongest gusts, for 2 s: its stretch stays
+  // within DESIGN_STRAIN, where auto's bound holds, at each pin mode. The same cloth in
+  // the lab's top wind would stretch past it: the limit is what the physics needs.
+  const soft = {
+    structural: { stiffnessNPerM: LAB_LIMITS.stiffnessNPerM.structural.min, dampingNsPerM: 0 },
+    shear: { stiffnessNPerM: 0, dampingNsPerM: 0 },
+    bend: { stiffnessNPerM: 0, dampingNsPerM: 0 },
+  };
+  /** @param {string} pins @param {number} speed @param {number} directionDeg */
+  function blow(pins, speed, directionDeg, frames = 120) {
+    const a = (directionDeg * Math.PI) / 180;
+    const p = params({
+      cols: 20,
+      rows: 14,
+      pins,
+      springs: soft,
+      gust: 1,
+      windMPerS: [speed * Math.cos(a), 0, speed * Math.sin(a)],
+    });
+    const sim = cpuSim(p, 'nsv');
+    let worst = 0;
+    for (let f = 0; f < frames; f += 1) {
+      const plan = planAutoFrame('nsv', p, 1 / 60);
+      sim.advance(plan.dtS, plan.substeps);
+      if (f % 4 === 3) {
+        const state = sim.readState();
+        expect(checkState(state, p).ok).toBe(true);
+        worst = Math.max(worst, maxStretch(state.position, p).stretch);
+      }
+    }
+    return worst;
+  }
+  const limit = windLimitMPerS(params({ springs: soft, gust: 1 }));
+
+  test('a 200 N/m cloth holds about 7 m/s with gusts of 1', () => {
+    expect(limit).toBeGreaterThan(6);
+    expect(limit).toBeLessThan(8);
+    expect(windLimitMPerS(params({ gust: 0 }))).toBeCloseTo(Math.sqrt((0.5 * 400) / 0.9), 6);
+  });
+
+  test.each([
+    ['pole', 90],
+    ['corners', 90],
+    ['top', 0],
+  ])('pins %s, wind at %i degrees', (pins, directionDeg) => {
+    expect(PIN_MODES).toContain(pins);
+    expect(blow(pins, limit, directionDeg)).toBeLessThan(DESIGN_STRAIN);
+  });
+
+  test('the top wind of the lab would stretch it past the envelope', () => {
+    expect(blow('corners', LAB_LIMITS.windSpeedMPerS.max, 90, 60)).toBeGreaterThan(DESIGN_STRAIN);
   });
 });

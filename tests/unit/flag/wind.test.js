@@ -78,13 +78,18 @@ describe('wind on the faces', () => {
     expect(s.faces[2] / (K * 36 * s.faceArea)).toBeCloseTo(1, 6);
   });
 
-  test('the speed in the bracket is capped at uSpeedCap, 1.5 times the top wind speed plus 5 m/s', () => {
+  test('the relative air velocity is capped at the length uSpeedCap, 1.5 times the top wind speed plus 5 m/s', () => {
     const s = sheet([0, 0, 0]);
     expect(s.uniforms.uSpeedCap).toBe(5);
     s.state.velocity.forEach((_, k) => (s.state.velocity[k] = k % 4 === 2 ? 20 : 0));
     facesKernel(s.faces, s.state.position, s.state.velocity, s.uniforms);
-    // |v| = 20 m/s: the force is 1/2 rho C * 5 * 20 * A, not 1/2 rho C * 20^2 * A
-    expect(s.faces[2] / (-K * 5 * 20 * s.faceArea)).toBeCloseTo(1, 6);
+    // |v| = 20 m/s is taken as 5 m/s: the force is 1/2 rho C 5^2 A, not 1/2 rho C 20^2 A
+    // (nor 1/2 rho C 5 * 20 A, which capping only the speed in the bracket would give).
+    expect(s.faces[2] / (-K * 5 * 5 * s.faceArea)).toBeCloseTo(1, 6);
+    // Below the cap nothing changes.
+    s.state.velocity.forEach((_, k) => (s.state.velocity[k] = k % 4 === 2 ? 4.9 : 0));
+    facesKernel(s.faces, s.state.position, s.state.velocity, s.uniforms);
+    expect(s.faces[2] / (-K * 4.9 * 4.9 * s.faceArea)).toBeCloseTo(1, 6);
   });
 
   test('a face moving through still air is pushed back: aerodynamic damping', () => {
