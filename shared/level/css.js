@@ -97,6 +97,8 @@ const FETCHING = /\b(?:image-set|-webkit-image-set|image|cross-fade|element|src|
 /** Never legitimate in SVG artwork and historically script vectors. */
 const UNSAFE =
   /[\\<>]|expression\s*\(|javascript\s*:|vbscript\s*:|-moz-binding|behavior\s*:|@import/i;
+/** A character or word that UNSAFE, FETCHING or a url() needs: without one, a value is ok. */
+const MAY_BE_UNSAFE = /[\\<>():@]|binding/i;
 
 /**
  * Whether a CSS or presentation value is safe: 'ok', 'external' (it would
@@ -105,6 +107,9 @@ const UNSAFE =
  * @returns {'ok' | 'external' | 'unsafe'}
  */
 export function checkValue(value) {
+  // Most values (numbers, colours, names) hold none of the characters every unsafe or
+  // fetching pattern below needs; they are decided by this one test.
+  if (!MAY_BE_UNSAFE.test(value)) return 'ok';
   if (UNSAFE.test(value)) return 'unsafe';
   if (FETCHING.test(value)) return 'external';
   for (const m of value.matchAll(ANY_URL)) if (!LOCAL_URL.test(m[0])) return 'external';

@@ -22,7 +22,8 @@ import { IDENTITY, determinant, multiply, parseTransform } from './transform.js'
 /** @typedef {'walls' | 'tee' | 'cup' | 'sand' | 'water'} Kind */
 /**
  * @typedef {{ kind: Kind | null, name: string, label: string, id: string | null,
- *   el: Element, hidden: boolean }} Layer
+ *   el: Element, hidden: boolean, quoted: string }} Layer
+ *   quoted: the label quoted for messages (problems.js quote), once per layer
  * @typedef {{ kind: Kind, el: Element, ctm: Matrix, layer: Layer, describe: string,
  *   id: string | null, index: number }} GameplayObject
  */
@@ -205,7 +206,7 @@ export function readDocument(doc, limits) {
       if (isLayer) {
         const hidden = Boolean(here.hidden) || here.visibility.value !== 'visible';
         /** @type {Layer} */
-        const layer = { kind, name: layerName, label, id, el, hidden };
+        const layer = { kind, name: layerName, label, id, el, hidden, quoted: quote(label) };
         layers.push(layer);
         here.layer = layer;
         if (kind && hidden) {
@@ -245,7 +246,7 @@ export function readDocument(doc, limits) {
         reject(
           problem(
             'OBJECT_HIDDEN',
-            `${capital(describe(el, layer))} in layer ${quote(layer.label)} is hidden (${here.hidden.reason}).`,
+            `${capital(describe(el, layer))} in layer ${layer.quoted} is hidden (${here.hidden.reason}).`,
             id,
           ),
         );
@@ -265,13 +266,13 @@ export function readDocument(doc, limits) {
       reject(
         problem(
           'OBJECT_HIDDEN',
-          `${capital(describe(el, layer))} in layer ${quote(layer.label)} is hidden (${here.visibility.why ?? `visibility:${here.visibility.value}`}).`,
+          `${capital(describe(el, layer))} in layer ${layer.quoted} is hidden (${here.visibility.why ?? `visibility:${here.visibility.value}`}).`,
           id,
         ),
       );
       return;
     }
-    const where = `${capital(describe(el, layer))} in layer ${quote(layer.label)}`;
+    const where = `${capital(describe(el, layer))} in layer ${layer.quoted}`;
     if (name === 'text' || name === 'flowRoot') {
       reject(
         problem('TEXT_IN_GAMEPLAY', `${where} is text; text cannot be a gameplay object.`, id),

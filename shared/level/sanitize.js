@@ -19,7 +19,7 @@ import {
   sanitizeStyleSheet,
   serializeDeclarations,
 } from './css.js';
-import { NS, attributes, childElements, isSvg } from './dom.js';
+import { NS, attr, attributes, childElements, isSvg } from './dom.js';
 import { layerName } from './parse.js';
 import { problem, quote } from './problems.js';
 import { resolveLimits } from './limits.js';
@@ -258,11 +258,13 @@ const MAX_REPORTS_PER_CODE = 10;
 
 /** @param {string} s */
 export function escapeText(s) {
+  if (!/[&<>]/.test(s)) return s;
   return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
 }
 
 /** @param {string} s */
 export function escapeAttribute(s) {
+  if (!/[&<>"\t\n\r]/.test(s)) return s;
   return escapeText(s)
     .replace(/"/g, '&quot;')
     .replace(/\t/g, '&#9;')
@@ -275,14 +277,7 @@ export function escapeAttribute(s) {
  * @returns {string | null}
  */
 function hrefOf(el) {
-  let plain = null;
-  let xlink = null;
-  for (const a of attributes(el)) {
-    if (a.localName !== 'href') continue;
-    if (a.ns === null) plain = a.value;
-    else if (a.ns === NS.xlink) xlink = a.value;
-  }
-  return (plain ?? xlink)?.trim() ?? null;
+  return (attr(el, 'href') ?? attr(el, 'href', NS.xlink))?.trim() ?? null;
 }
 
 /**
@@ -515,8 +510,7 @@ export function sanitizeDocument(doc, options = {}) {
  * @returns {string | null}
  */
 function idOf(el) {
-  for (const a of attributes(el)) if (a.localName === 'id' && a.ns === null) return a.value;
-  return null;
+  return attr(el, 'id');
 }
 
 /**

@@ -22,7 +22,8 @@ import { NO_STYLE_SHEETS, hides, sheetProperty } from './style-sheet.js';
  */
 export function ownValue(el, name, sheets = NO_STYLE_SHEETS) {
   const style = attr(el, 'style');
-  if (style) {
+  // Parsed only when the property can be in it (names are case-insensitive).
+  if (style && style.toLowerCase().includes(name)) {
     let found = null;
     for (const [key, value] of parseDeclarations(style)) if (key === name) found = value;
     if (found !== null) return { value: found.toLowerCase(), rule: null };

@@ -1,6 +1,6 @@
 import { readFileSync, readdirSync } from 'node:fs';
 import { LevelSanitizeError, sanitizeSvg } from '../../../shared/level/index.js';
-import { sanitizeStyleSheet } from '../../../shared/level/css.js';
+import { checkValue, sanitizeStyleSheet } from '../../../shared/level/css.js';
 import { parseXml } from '../../../shared/level/xml-xmldom.js';
 import { hole, layer, load, warningCodes } from './svg.js';
 
@@ -214,6 +214,29 @@ describe('whatever goes in, only allowlisted markup comes out', () => {
       expect(value).not.toMatch(/javascript:|expression\(|https?:/i);
     }
     expect(svg).not.toMatch(/javascript:|evil\.example|alert\(1\)(?!<\/title>)/);
+  });
+});
+
+describe('presentation values', () => {
+  test.each([
+    ['10', 'ok'],
+    ['#ff0000', 'ok'],
+    ['url(#lg1)', 'ok'],
+    ["url('#lg1')", 'ok'],
+    ['rgb(1, 2, 3)', 'ok'],
+    ['url(https://evil.example/p.svg#g)', 'external'],
+    ['url(#a) url(x.svg)', 'external'],
+    ['url(#a', 'external'],
+    ['image-set("a.png" 1x)', 'external'],
+    ['expression(alert(1))', 'unsafe'],
+    ['JavaScript:alert(1)', 'unsafe'],
+    ['-MOZ-BINDING', 'unsafe'],
+    ['behavior: x', 'unsafe'],
+    ['@import', 'unsafe'],
+    ['a\\62 c', 'unsafe'],
+    ['<b>', 'unsafe'],
+  ])('%s is %s', (value, verdict) => {
+    expect(checkValue(value)).toBe(verdict);
   });
 });
 

@@ -1,0 +1,294 @@
+#!/usr/bin/env node
+/**
+ * Level loading against its budget (issue 4): `npm run bench:levels`.
+ *
+ * Every hostile input must get a clear error, or be stripped, in under 1 s. Timed here: every
+ * case of tests/fixtures/levels/hostile.js (the issue's list and the stress cases), every
+ * built-in hole of levels/classic and levels/template.svg, with a minimal valid hole as the
+ * baseline, each
+ *   - in this process: loadLevel (which includes the sanitizer's report) and sanitizeSvg (what
+ *     the display gets), in ROUNDS interleaved rounds; the first round is the first call on
+ *     that input (code compiled for earlier cases, not for this one), the others give the
+ *     least time; CPU time (process.cpuUsage) beside wall time, since the machine is shared;
+ *   - through the CLI in a fresh process (`node tools/level-check.js FILE --json`), which pays
+ *     Node's start-up and runs everything cold: the least wall and CPU time (/usr/bin/time) of
+ *     CLI_RUNS runs, with the exit code and the first error code checked against the fixture;
+ *   - the route checks (shared/level/reach.js) alone, on every case that reaches them: the
+ *     time per unit of their work budget (MAX_WORK), which the budget's size rests on.
+ * The server checks an upload (loadLevel) and sanitizes it (sanitizeSvg) as separate jobs, each
+ * with its own time limit, so the verdict takes the worst of the first in-process load, the
+ * first in-process sanitize and the least CLI run, against the 1 s budget; a case within 0.3 s
+ * of it is flagged.
+ * Writes docs/bench/levels.md. Exits 1 when a case gives the wrong answer.
+ *   node bench/levels.js [--quick]   (--quick: one round and one CLI run, to a temp dir)
+ */
+import { spawnSync } from 'node:child_process';
+import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { cpus, loadavg, platform, release, tmpdir, totalmem } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { loadLevel, sanitizeSvg } from '../shared/level/index.js';
+import { checkRoutes } from '../shared/level/reach.js';
+import { MAX_WORK } from '../shared/level/route-grid.js';
+import { parseXml } from '../shared/level/xml-xmldom.js';
+import { HOSTILE, holeWith } from '../tests/fixtures/levels/hostile.js';
+
+const QUICK = process.argv.includes('--quick');
+const ROUNDS = QUICK ? 1 : 5;
+const CLI_RUNS = QUICK ? 1 : 3;
+const BUDGET_MS = 1000;
+const MARGIN_MS = 300;
+const ROOT = fileURLToPath(new URL('../', import.meta.url));
+const OUT_DIR = QUICK ? join(tmpdir(), 'flagstick-bench') : join(ROOT, 'docs', 'bench');
+
+/**
+ * @typedef {{ name: string, group: 'baseline' | 'hostile' | 'built-in', text: string,
+ *   error: string | null | undefined, warning?: string }} Case
+ *   error: the first error code expected (null: none; undefined: not checked)
+ */
+
+/** @returns {Case[]} */
+function cases() {
+  const course = JSON.parse(readFileSync(join(ROOT, 'levels/classic/course.json'), 'utf8'));
+  const builtIn = [
+    ...course.holes.map((/** @type {{ file: string }} */ h) => `levels/classic/${h.file}`),
+    'levels/template.svg',
+  ];
+  return [
+    { name: 'minimal valid hole', group: 'baseline', text: holeWith(), error: null },
+    ...HOSTILE.map((c) => ({
+      name: c.name,
+      group: /** @type {const} */ ('hostile'),
+      text: c.text(),
+      error: c.error,
+      warning: c.warning,
+    })),
+    ...builtIn.map((file) => ({
+      name: file,
+      group: /** @type {const} */ ('built-in'),
+      text: readFileSync(join(ROOT, file), 'utf8'),
+      error: file.endsWith('template.svg') ? undefined : null,
+    })),
+  ];
+}
+
+const cpuMs = () => {
+  const u = process.cpuUsage();
+  return (u.user + u.system) / 1000;
+};
+
+/**
+ * Wall and CPU milliseconds of one call.
+ * @template T
+ * @param {() => T} f
+ * @returns {{ wallMs: number, cpuMs: number, value: T }}
+ */
+function timed(f) {
+  const c0 = cpuMs();
+  const t0 = performance.now();
+  const value = f();
+  return { wallMs: performance.now() - t0, cpuMs: cpuMs() - c0, value };
+}
+
+/**
+ * Whether a loaded level is the answer the case expects; a reason when not.
+ * @param {Case} c
+ * @param {import('../shared/level/load.js').Level} level
+ * @returns {string | null}
+ */
+function wrongAnswer(c, level) {
+  if (c.error === undefined) return null;
+  const first = level.errors[0]?.code ?? null;
+  if (first !== c.error) return `first error ${first}, expected ${c.error}`;
+  if (c.warning && !level.warnings.some((w) => w.code === c.warning)) {
+    return `no ${c.warning} warning`;
+  }
+  return null;
+}
+
+/**
+ * @param {Case[]} all
+ */
+function inProcess(all) {
+  const rows = all.map(() => ({
+    firstLoad: { wallMs: 0, cpuMs: 0 },
+    firstSanitize: { wallMs: 0, cpuMs: 0 },
+    load: { wallMs: Infinity, cpuMs: Infinity },
+    sanitize: { wallMs: Infinity, cpuMs: Infinity },
+    /** @type {string | null} */
+    wrong: null,
+    /** @type {import('../shared/level/load.js').Level | null} */
+    level: null,
+  }));
+  for (let round = 0; round < ROUNDS; round += 1) {
+    all.forEach((c, k) => {
+      const row = rows[k];
+      const load = timed(() => loadLevel(c.text, { parseXml, fileName: 'bench.svg' }));
+      const sanitize = timed(() => {
+        try {
+          return sanitizeSvg(c.text, { parseXml });
+        } catch (err) {
+          return /** @type {any} */ (err).code ?? 'threw';
+        }
+      });
+      if (round === 0) {
+        row.firstLoad = load;
+        row.firstSanitize = sanitize;
+        row.level = load.value;
+        row.wrong = wrongAnswer(c, load.value);
+      }
+      for (const [key, t] of /** @type {const} */ ([
+        ['load', load],
+        ['sanitize', sanitize],
+      ])) {
+        row[key].wallMs = Math.min(row[key].wallMs, t.wallMs);
+        row[key].cpuMs = Math.min(row[key].cpuMs, t.cpuMs);
+      }
+    });
+  }
+  return rows;
+}
+
+/**
+ * The least of CLI_RUNS fresh `level-check --json` processes, checked against the case.
+ * @param {Case} c
+ * @param {string} dir
+ */
+function cli(c, dir) {
+  const file = join(dir, 'case.svg');
+  writeFileSync(file, c.text);
+  let best = { wallMs: Infinity, cpuMs: Infinity };
+  /** @type {string | null} */
+  let wrong = null;
+  for (let run = 0; run < CLI_RUNS; run += 1) {
+    const out = spawnSync(
+      '/usr/bin/time',
+      ['-f', '%e %U %S', process.execPath, join(ROOT, 'tools/level-check.js'), file, '--json'],
+      { encoding: 'utf8', maxBuffer: 64 * 1024 * 1024 },
+    );
+    const [wallS, userS, sysS] = out.stderr.trim().split('\n').pop().split(' ').map(Number);
+    best = {
+      wallMs: Math.min(best.wallMs, wallS * 1000),
+      cpuMs: Math.min(best.cpuMs, (userS + sysS) * 1000),
+    };
+    let level;
+    try {
+      level = JSON.parse(out.stdout);
+    } catch {
+      wrong = `exit ${out.status}, no JSON on stdout`;
+      continue;
+    }
+    const expectedExit = level.ok ? 0 : 1;
+    if (out.status !== expectedExit) wrong = `exit ${out.status} for ok ${level.ok}`;
+    else wrong = wrong ?? wrongAnswer(c, level);
+  }
+  return { ...best, wrong };
+}
+
+/**
+ * checkRoutes alone on a level that reached it: ms per 10^6 units of work, least of ROUNDS.
+ * @param {import('../shared/level/load.js').Level} level
+ */
+function routes(level) {
+  if (!level.ok || !level.ball || !level.cup || !level.viewBox) return null;
+  const scene = {
+    viewBox: level.viewBox,
+    radius: level.ball.r,
+    tee: level.ball,
+    cup: level.cup,
+    segments: level.walls.flatMap((w) => w.segments),
+    water: level.zones.filter((z) => z.kind === 'water').map((z) => z.polygon),
+  };
+  let best = Infinity;
+  let result = checkRoutes(scene);
+  for (let round = 0; round < ROUNDS; round += 1) {
+    const t = timed(() => checkRoutes(scene));
+    best = Math.min(best, t.cpuMs);
+    result = t.value;
+  }
+  return { cpuMs: best, work: result.work, open: result.open, cup: result.cup };
+}
+
+const ms = (/** @type {number} */ v) => (v < 10 ? v.toFixed(1) : Math.round(v).toString());
+
+function main() {
+  const all = cases();
+  const load0 = loadavg();
+  const started = new Date();
+  const rows = inProcess(all);
+  const dir = mkdtempSync(join(tmpdir(), 'flagstick-levels-'));
+  const cliRows = all.map((c) => cli(c, dir));
+  rmSync(dir, { recursive: true, force: true });
+  const routeRows = rows.map((r) => (r.level ? routes(r.level) : null));
+  const load1 = loadavg();
+
+  const baseline = cliRows[0];
+  const verdicts = all.map((c, k) => {
+    const r = rows[k];
+    return { worstMs: Math.max(r.firstLoad.wallMs, r.firstSanitize.wallMs, cliRows[k].wallMs) };
+  });
+  const worst = verdicts.reduce((a, v, k) => (v.worstMs > verdicts[a].worstMs ? k : a), 0);
+  const close = all.filter((_, k) => verdicts[k].worstMs > BUDGET_MS - MARGIN_MS);
+  const wrong = all
+    .map((c, k) => [c.name, rows[k].wrong ?? cliRows[k].wrong])
+    .filter(([, w]) => w !== null);
+
+  const cpu = cpus();
+  const lines = [
+    '# Level loading: every hostile input and built-in hole against the 1 s budget',
+    '',
+    `Command: \`npm run bench:levels\` (\`node bench/levels.js\`), ${started.toISOString().slice(0, 16).replace('T', ' ')} UTC.`,
+    `Machine: ${cpu[0]?.model ?? 'unknown CPU'}, ${cpu.length} cores, ${Math.round(totalmem() / 2 ** 30)} GiB, ${platform()} ${release()}, Node ${process.version}; load average ${load0[0].toFixed(1)} at the start, ${load1[0].toFixed(1)} at the end (the machine is shared: wall times include waiting for a core, CPU times do not).`,
+    '',
+    `**Verdict:** the slowest case is "${all[worst].name}" at ${ms(verdicts[worst].worstMs)} ms wall, a margin of ${ms(BUDGET_MS - verdicts[worst].worstMs)} ms under the ${BUDGET_MS} ms budget. ${close.length === 0 ? `No case is within ${MARGIN_MS} ms of it.` : `Within ${MARGIN_MS} ms of it: ${close.map((c) => `"${c.name}"`).join(', ')}.`} ${wrong.length === 0 ? 'Every case gave the expected answer (first error code, or the warning of what was stripped) in-process and through the CLI, with the right exit code.' : `WRONG ANSWERS: ${wrong.map(([n, w]) => `"${n}": ${w}`).join('; ')}.`}`,
+    '',
+    'Columns, all in milliseconds:',
+    '',
+    '- **first load** and **first sanitize**: the first `loadLevel` and `sanitizeSvg` call on that input in this process, wall time (CPU time in brackets);',
+    `- **load**, **sanitize**: the least of ${ROUNDS} interleaved rounds, CPU time;`,
+    `- **level-check**: the least of ${CLI_RUNS} fresh \`node tools/level-check.js FILE --json\` processes, wall time (CPU time in brackets), and that over the same for the minimal valid hole (Node's start-up is most of the baseline);`,
+    '- **worst**: the largest of first load, first sanitize and level-check (wall times), which is what the budget is checked against (the server runs the check and the sanitizer as separate jobs).',
+    '',
+    '| group | case | first error (or warning) | first load | first sanitize | load | sanitize | level-check | × baseline | worst |',
+    '| ----- | ---- | ------------------------ | ---------: | -------------: | ---: | -------: | ----------: | ---------: | ----: |',
+  ];
+  all.forEach((c, k) => {
+    const r = rows[k];
+    const level = r.level;
+    const code = level?.errors[0]?.code ?? (c.warning ? `(${c.warning})` : '—');
+    lines.push(
+      `| ${c.group} | ${c.name.replace(/\|/g, '\\|').replace(/</g, '&lt;')} | \`${code}\` | ${ms(r.firstLoad.wallMs)} (${ms(r.firstLoad.cpuMs)}) | ${ms(r.firstSanitize.wallMs)} (${ms(r.firstSanitize.cpuMs)}) | ${ms(r.load.cpuMs)} | ${ms(r.sanitize.cpuMs)} | ${ms(cliRows[k].wallMs)} (${ms(cliRows[k].cpuMs)}) | ${(cliRows[k].wallMs / baseline.wallMs).toFixed(2)} | ${ms(verdicts[k].worstMs)} |`,
+    );
+  });
+  // The route checks of every built-in hole and of the cases that stress them; the other
+  // hostile cases that reach them are the minimal hole plus stripped artwork.
+  const measured = all
+    .map((c, k) => ({ c, r: routeRows[k] }))
+    .filter(
+      ({ c, r }) => r !== null && r.work > 0 && (c.group !== 'hostile' || /route/.test(c.name)),
+    );
+  lines.push(
+    '',
+    '## The route checks',
+    '',
+    `The route checks (shared/level/reach.js) stop at a work budget of ${MAX_WORK.toLocaleString('en')} units (cells tested against a segment, plus a few passes per cell of each grid) and then claim nothing. Their CPU time alone, least of ${ROUNDS}, on every case that reaches them:`,
+    '',
+    '| case | open | cup | work | CPU ms | ns per unit |',
+    '| ---- | ---- | --- | ---: | -----: | ----------: |',
+    ...measured.map(({ c, r }) => {
+      const x = /** @type {NonNullable<typeof r>} */ (r);
+      return `| ${c.name.replace(/</g, '&lt;')} | ${x.open} | ${x.cup} | ${Math.round(x.work).toLocaleString('en')} | ${ms(x.cpuMs)} | ${((x.cpuMs * 1e6) / x.work).toFixed(1)} |`;
+    }),
+    '',
+    `At the slowest rate measured here, the whole budget costs about ${ms(Math.max(...measured.map(({ r }) => /** @type {any} */ (r).cpuMs / /** @type {any} */ (r).work)) * MAX_WORK || 0)} ms of CPU.`,
+    '',
+  );
+  mkdirSync(OUT_DIR, { recursive: true });
+  const out = join(OUT_DIR, 'levels.md');
+  writeFileSync(out, lines.join('\n'));
+  console.log(lines.slice(0, 6).join('\n'));
+  console.log(`wrote ${out}`);
+  if (wrong.length > 0) process.exitCode = 1;
+}
+
+main();
