@@ -18,7 +18,9 @@
  *     (one pass at a coarse step takes a few ms, the size of a scheduler tick or of a
  *     background compilation that the process clock also counts), and every claim is a ratio
  *     measured in the same run;
- *   - the broadphase: cost per simulated second on pillar fields of 104 to 10,004 segments.
+ *   - the broadphase: cost per simulated second on pillar fields of 104 to 10,004 segments;
+ *   - world build: CPU time of createWorld against the segment count, on the pillar fields
+ *     (short walls) and on pages of long crossing walls at r = 0.5 (up to 19,904 segments).
  * Writes docs/bench/physics.md and docs/bench/physics-rest.svg, physics-angle.svg, keeping the
  * soak section that bench/physics-soak.js writes.
  *   node bench/physics.js [--quick]   (--quick: a smoke run with few shots, to a temp dir)
@@ -31,6 +33,7 @@ import { referenceShot } from './physics-reference.js';
 import { matterRunner, planckRunner } from './physics-peers.js';
 import { logLogChart } from './physics-svg.js';
 import {
+  crossingLines,
   insidePolygon,
   loadScene,
   pillarField,
@@ -235,6 +238,41 @@ function measureScaling() {
   return rows;
 }
 
+/**
+ * CPU time of createWorld (the least of a few builds), against the segment count: the pillar
+ * fields and pages of long crossing walls (scenes.js).
+ */
+function measureBuild() {
+  const rows = [];
+  const families = [
+    ['pillar field', (QUICK ? [5, 25] : [5, 12, 25, 50]).map((k) => pillarField(k))],
+    [
+      'crossing lines, r = 0.5',
+      (QUICK ? [25, 50] : [25, 50, 100, 142, 200]).map((n) => crossingLines(n)),
+    ],
+  ];
+  for (const [family, scenes] of families) {
+    for (const scene of scenes) {
+      const definition = worldDefinition(scene, { bounds: null });
+      let best = Infinity;
+      let world = null;
+      for (let rep = 0; rep < (QUICK ? 1 : 2); rep++) {
+        const t0 = cpuUs();
+        world = createWorld(definition);
+        best = Math.min(best, cpuUs() - t0);
+      }
+      rows.push({
+        family,
+        segments: world.segmentCount,
+        ms: best / 1000,
+        usPerSegment: best / world.segmentCount,
+        listings: world.wallGrid.cellItems.length + world.freeGrid.cellItems.length,
+      });
+    }
+  }
+  return rows;
+}
+
 const fmt = (v, digits = 2) =>
   !Number.isFinite(v) ? String(v) : v === 0 ? '0' : v.toExponential(digits).replace('e+', 'e');
 const fixed = (v) => (v >= 100 ? v.toFixed(0) : v >= 10 ? v.toFixed(1) : v.toFixed(2));
@@ -289,11 +327,16 @@ function main() {
     console.log(
       `pillars ${row.segments} segments: swept ${fixed(row.swept)}, discrete ${fixed(row.discrete)} us/sim-s`,
     );
+  const build = measureBuild();
+  for (const row of build)
+    console.log(
+      `build ${row.family} ${row.segments} segments: ${fixed(row.ms)} ms, ${fixed(row.usPerSegment)} us/segment`,
+    );
   const finished = new Date();
-  writeReport({ started, finished, table, subsets, scaling, cases, bounces });
+  writeReport({ started, finished, table, subsets, scaling, build, cases, bounces });
 }
 
-function writeReport({ started, finished, table, subsets, scaling, cases, bounces }) {
+function writeReport({ started, finished, table, subsets, scaling, build, cases, bounces }) {
   if (!existsSync(OUT_DIR)) mkdirSync(OUT_DIR, { recursive: true });
   const row = (method, dtS) => table.find((r) => r.method === method && r.dtS === dtS);
   const swept = DTS.map((dtS) => row('swept', dtS));
@@ -403,6 +446,35 @@ function writeReport({ started, finished, table, subsets, scaling, cases, bounce
     `From ${first.segments} to ${last.segments} segments the swept cost changes by a factor ` +
       `${(last.swept / first.swept).toFixed(2)} and the discrete by ${(last.discrete / first.discrete).toFixed(2)}.`,
   );
+  lines.push('');
+  lines.push('## World build: time against segment count');
+  lines.push('');
+  lines.push(
+    'CPU time of `createWorld` (the least of 2 builds): the pillar fields above, and pages of ' +
+      'n (n - 1) / 2 long crossing walls (every pair of n random points on a 1000 x 1414 page, ' +
+      'in a frame) at r = 0.5, where each wall crosses hundreds of ball-sized cells. The grids ' +
+      'keep their cell listings within a budget linear in the segment count, and the exact ' +
+      'free-space pass within one linear in the cell count (docs/physics.md), so the time per ' +
+      'segment stays bounded.',
+  );
+  lines.push('');
+  lines.push('| walls | segments | build (ms) | us per segment | grid listings per segment |');
+  lines.push('| --- | ---: | ---: | ---: | ---: |');
+  for (const b of build) {
+    lines.push(
+      `| ${b.family} | ${b.segments} | ${fixed(b.ms)} | ${fixed(b.usPerSegment)} | ${fixed(b.listings / b.segments)} |`,
+    );
+  }
+  for (const family of [...new Set(build.map((b) => b.family))]) {
+    const rowsOf = build.filter((b) => b.family === family);
+    const a = rowsOf[0];
+    const z = rowsOf.at(-1);
+    lines.push('');
+    lines.push(
+      `${family}: from ${a.segments} to ${z.segments} segments (x${(z.segments / a.segments).toFixed(0)}) ` +
+        `the build time grows x${(z.ms / a.ms).toFixed(1)}; per segment x${(z.usPerSegment / a.usPerSegment).toFixed(2)}.`,
+    );
+  }
   lines.push('');
   const mdPath = `${OUT_DIR}physics.md`;
   const previous = existsSync(mdPath) ? readFileSync(mdPath, 'utf8') : '';

@@ -82,6 +82,13 @@ export function buildGrid(coords, inflate, cellsPerDiameter = 1) {
   const maxCells = cellsPerDiameter * cellsPerDiameter * (CELLS_PER_ITEM * count + MIN_CELLS);
   let h = (2 * inflate) / cellsPerDiameter;
   h = max(h, sqrt((width * height) / maxCells), max(width, height) / MAX_AXIS_CELLS);
+  // The listings, too, stay within a budget linear in the item count: many long items (a
+  // page of crossing lines at a small radius) would otherwise list each item in hundreds of
+  // cells, and the build would take quadratic time and memory. Coarser cells list an item
+  // fewer times (each cell then holds more items, which such a world has near the ball
+  // anyway).
+  const budget = cellsPerDiameter * cellsPerDiameter * (LISTINGS_PER_ITEM * count + MIN_LISTINGS);
+  while (listingEstimate(coords, inflate, h) > budget) h *= 1.25;
   const nx = max(1, Math.ceil(width / h));
   const ny = max(1, Math.ceil(height / h));
   const invH = 1 / h;
@@ -110,6 +117,28 @@ export function buildGrid(coords, inflate, cellsPerDiameter = 1) {
   return { x0, y0, h, invH, nx, ny, cellStart, cellItems };
 }
 
+/** Cell listings per item the grid may hold at most, and a floor for small worlds. */
+export const LISTINGS_PER_ITEM = 64;
+export const MIN_LISTINGS = 262144;
+
+/**
+ * An upper estimate of how many cells of size h list the items: an item of length L covers
+ * at most (L / h + 1) cells along it by (2 reach / h + 2) across, with the reach of cellsNear.
+ * @param {ArrayLike<number>} coords  x1 y1 x2 y2 per item
+ * @param {number} inflate
+ * @param {number} h
+ */
+export function listingEstimate(coords, inflate, h) {
+  const across = (2 * (inflate + HALF_DIAGONAL * h)) / h + 2;
+  let total = 0;
+  for (let i = 0; i + 3 < coords.length; i += 4) {
+    const dx = coords[i + 2] - coords[i];
+    const dy = coords[i + 3] - coords[i + 1];
+    total += (sqrt(dx * dx + dy * dy) / h + 1) * across;
+  }
+  return total;
+}
+
 /**
  * Calls visit(cell) for every cell of the grid whose circumscribed circle comes within
  * `inflate` of the segment (a, b) (a point when a = b): conservative, a superset of the cells
@@ -133,8 +162,33 @@ export function cellsNear(g, ax, ay, bx, by, inflate, visit) {
   const ix1 = clampIndex(floor((max(ax, bx) + reach - x0) * invH), nx);
   const iy0 = clampIndex(floor((min(ay, by) - reach - y0) * invH), ny);
   const iy1 = clampIndex(floor((max(ay, by) + reach - y0) * invH), ny);
+  // Only the cells of each row that can pass the test are tried, not the whole bounding box
+  // (which for a long diagonal segment is quadratic in its length): a point of the segment
+  // within reach of a centre at height zy has |y - zy| <= reach, so it lies on the part of
+  // the segment inside that band, and the centre's x is within reach of that part's x-range.
+  // One cell of margin each side absorbs the rounding; the exact test below decides.
+  const invEy = ey !== 0 ? 1 / ey : 0;
   for (let iy = iy0; iy <= iy1; iy++) {
-    for (let ix = ix0; ix <= ix1; ix++) {
+    let lo = ix0;
+    let hi = ix1;
+    if (ey !== 0) {
+      const zy = y0 + (iy + 0.5) * h;
+      // The band's ends as parameters along the segment, clamped to it.
+      let ta = (zy - reach - ay) * invEy;
+      let tb = (zy + reach - ay) * invEy;
+      if (ta > tb) {
+        const tt = ta;
+        ta = tb;
+        tb = tt;
+      }
+      ta = ta < 0 ? 0 : ta > 1 ? 1 : ta;
+      tb = tb < 0 ? 0 : tb > 1 ? 1 : tb;
+      const xa = ax + ta * ex;
+      const xb = ax + tb * ex;
+      lo = max(ix0, floor((min(xa, xb) - reach - x0) * invH) - 1);
+      hi = min(ix1, floor((max(xa, xb) + reach - x0) * invH) + 1);
+    }
+    for (let ix = lo; ix <= hi; ix++) {
       const cx = x0 + (ix + 0.5) * h - ax;
       const cy = y0 + (iy + 0.5) * h - ay;
       let t = ee > 0 ? (cx * ex + cy * ey) / ee : 0;

@@ -18,7 +18,7 @@
  * and exact within NEAR_CELLS cells of the obstacles, where it matters. Beyond the grid, where
  * its cells cannot vouch for anything, the caller may count the grid's edge as an obstacle.
  */
-import { cellAt, cellsNear } from './broadphase.js';
+import { cellAt, cellsNear, listingEstimate } from './broadphase.js';
 import * as queryLayout from './broadphase.js';
 import * as kinematicsConstants from './kinematics.js';
 
@@ -56,6 +56,14 @@ export function freeDistances(grid, groups, edgeIsObstacle) {
     }
   }
   const ring = chebyshev(reached, nx, ny);
+  // The exact distances are written NEAR_CELLS cells around each obstacle's reach, fewer
+  // (down to none: the bound from `ring` alone) where that would take more than NEAR_BUDGET
+  // cell visits: many long obstacles would otherwise cost time quadratic in their number.
+  // Either way free[] is a lower bound; it is only less tight, in a world so dense that its
+  // free distances are short anyway.
+  let near = NEAR_CELLS;
+  const budget = NEAR_BUDGET_PER_CELL * cells + NEAR_BUDGET_MIN;
+  while (near > 0 && nearEstimate(groups, near, h) > budget) near--;
   // best[c]: a lower bound of min_o (|z_c - o| - inflate_o), made exact near the obstacles.
   const best = new Float64Array(cells);
   for (let c = 0; c < cells; c++) best[c] = ring[c] === RING_NONE ? NEVER : (ring[c] - 0.5) * h;
@@ -65,7 +73,7 @@ export function freeDistances(grid, groups, edgeIsObstacle) {
       const ay = coords[i + 1];
       const bx = coords[i + 2];
       const by = coords[i + 3];
-      cellsNear(grid, ax, ay, bx, by, inflate + NEAR_CELLS * h, (c) => {
+      cellsNear(grid, ax, ay, bx, by, inflate + near * h, (c) => {
         const zx = x0 + ((c % nx) + 0.5) * h;
         const zy = y0 + (((c / nx) | 0) + 0.5) * h;
         best[c] = min(best[c], segmentDistance(ax, ay, bx, by, zx, zy) - inflate);
@@ -83,6 +91,26 @@ export function freeDistances(grid, groups, edgeIsObstacle) {
     free[c] = max(0, b - HALF_DIAGONAL * h);
   }
   return free;
+}
+
+/**
+ * Cell visits the exact pass may make: per cell of the grid, and a floor. The built-in and
+ * bench courses stay far below it (their exact pass is what it always was).
+ */
+const NEAR_BUDGET_PER_CELL = 64;
+const NEAR_BUDGET_MIN = 1048576;
+
+/**
+ * Cell visits of the exact pass with `near` cells around every obstacle's reach
+ * (listingEstimate, with that reach).
+ * @param {{ coords: ArrayLike<number>, inflate: number }[]} groups
+ * @param {number} near
+ * @param {number} h
+ */
+function nearEstimate(groups, near, h) {
+  let total = 0;
+  for (const { coords, inflate } of groups) total += listingEstimate(coords, inflate + near * h, h);
+  return total;
 }
 
 /** Chebyshev distance of a cell when no obstacle reaches any cell. */
