@@ -2,7 +2,7 @@
  * Determinism across engines (issue 3): Chromium, importing shared/physics from the real
  * server exactly as the client does, reproduces the golden hashes recorded in Node
  * (tests/fixtures/physics/golden.json) for every shot of every case: the fixture courses one
- * test each, the nine built-in holes in one.
+ * test each, the nine built-in holes in one per solver.
  */
 import { test, expect } from './fixtures.js';
 import { goldenRunner, loadGolden, runnerInput } from '../fixtures/physics/golden.js';
@@ -11,7 +11,10 @@ const golden = loadGolden();
 const builtin = golden.cases.filter((c) => c.scene.startsWith('builtin-'));
 const groups = [
   ...golden.cases.filter((c) => !builtin.includes(c)).map((c) => [c.name, [c]]),
-  ['the built-in course (9 holes)', builtin],
+  ...['swept', 'discrete'].map((solver) => [
+    `the built-in course (9 holes, ${solver})`,
+    builtin.filter((c) => c.solver === solver),
+  ]),
 ];
 
 for (const [title, cases] of groups) {

@@ -1,6 +1,7 @@
 /**
  * Determinism (issue 3): recorded random shots (1,000 per fixture course case, 1,008 from the
- * tees of the nine built-in holes) give exactly the recorded final-state hashes. tests/e2e/physics-golden.spec.js checks the same
+ * tees of the nine built-in holes with each solver) give exactly the recorded final-state
+ * hashes. tests/e2e/physics-golden.spec.js checks the same
  * hashes in Chromium, so Node and the browser agree bit for bit.
  */
 import {
@@ -14,15 +15,21 @@ import { createWorld, hashState, simulateShot } from '../../../shared/physics/in
 const golden = loadGolden();
 
 describe('golden hashes', () => {
-  test('cover 1,000 recorded shots per fixture course and 1,000 on the built-in holes', () => {
+  test('cover 1,000 recorded shots per fixture course and 1,000 per solver on the built-in holes', () => {
     const builtin = golden.cases.filter((c) => c.scene.startsWith('builtin-'));
     const fixtures = golden.cases.filter((c) => !c.scene.startsWith('builtin-'));
     expect(fixtures.length).toBeGreaterThanOrEqual(3);
-    expect(builtin.length).toBe(9);
+    // The nine holes, with each solver.
+    expect(builtin.filter((c) => c.solver === 'swept')).toHaveLength(9);
+    expect(builtin.filter((c) => c.solver === 'discrete')).toHaveLength(9);
     for (const c of golden.cases) expect(c.hashes).toHaveLength(golden.shots[c.shots].length);
     for (const c of fixtures) expect(golden.shots[c.shots].length).toBeGreaterThanOrEqual(1000);
-    const onBuiltin = builtin.reduce((n, c) => n + golden.shots[c.shots].length, 0);
-    expect(onBuiltin).toBeGreaterThanOrEqual(1000);
+    for (const solver of ['swept', 'discrete']) {
+      const onBuiltin = builtin
+        .filter((c) => c.solver === solver)
+        .reduce((n, c) => n + golden.shots[c.shots].length, 0);
+      expect(onBuiltin).toBeGreaterThanOrEqual(1000);
+    }
   });
 
   test.each(golden.cases.map((c) => [c.name, c]))(
