@@ -16,10 +16,17 @@
  *
  *   node bench/load.js [--players 10000] [--duration-s 60] [--warmup-s 15] [--interval-s 8]
  *                      [--workers 4] [--windows 3] [--out docs/bench/server.md]
- *                      [--levels-dir levels] [--sched high|default]
+ *                      [--levels-dir levels] [--server-session own|shared]
  *
  * The bots run in `--workers` worker threads of this process (bench/load-bots.js), whole
  * rooms per worker, so that a shooter and its receivers share one clock.
+ *
+ * Scheduling: everything runs at normal priority (nice 0); nothing is raised. The server is
+ * started the way a service runs in production, in its own session (`--server-session own`,
+ * the default: `setsid`, as systemd or Docker start a service in its own group): Linux then
+ * shares the cores between it, the bots' session and every other session on the machine
+ * (sched_autogroup). `--server-session shared` leaves it in the bots' session, so that the
+ * bots and the server share one group's share of the cores.
  *
  * Diagnostics: BENCH_SERVER_NODE_ARGS (e.g. "--trace-gc") are passed to the server's node,
  * and BENCH_SERVER_STDOUT=1 shows the server's output.
@@ -46,7 +53,7 @@ function parseArgs(argv) {
     probes: 20,
     workers: 4,
     windows: 3,
-    sched: 'high',
+    serverSession: 'own',
     out: join(root, 'docs/bench/server.md'),
     levelsDir: join(root, 'levels'),
   };
@@ -57,11 +64,13 @@ function parseArgs(argv) {
       throw new Error(`unknown or incomplete option ${argv[i]}`);
     }
     if (typeof options[key] === 'number') options[key] = Number(value);
-    else if (key === 'sched') options[key] = value;
+    else if (key === 'serverSession') options[key] = value;
     else options[key] = resolve(value);
   }
   if (!(options.players >= options.roomSize)) throw new Error('--players: at least one room');
-  if (!['high', 'default'].includes(options.sched)) throw new Error('--sched: high or default');
+  if (!['own', 'shared'].includes(options.serverSession)) {
+    throw new Error('--server-session: own or shared');
+  }
   return options;
 }
 
@@ -98,13 +107,18 @@ function processStats(pid) {
 const pct = (sorted, p) =>
   sorted.length ? sorted[Math.min(sorted.length - 1, Math.floor((p / 100) * sorted.length))] : NaN;
 
-async function startServer(port, env) {
+/** @type {import('node:child_process').ChildProcess | null} */
+let serverChild = null;
+
+async function startServer(port, env, ownSession) {
   const dataDir = mkdtempSync(join(tmpdir(), 'flagstick-bench-'));
   const nodeArgs = process.env.BENCH_SERVER_NODE_ARGS?.split(' ').filter(Boolean) ?? [];
   const child = spawn(process.execPath, [...nodeArgs, join(root, 'server/index.js')], {
     env: { ...process.env, PORT: String(port), HOST: '127.0.0.1', DATA_DIR: dataDir, ...env },
     stdio: ['ignore', process.env.BENCH_SERVER_STDOUT ? 'inherit' : 'ignore', 'inherit'],
+    detached: ownSession, // a session of its own (setsid), hence its own scheduling group
   });
+  serverChild = child;
   const url = `http://127.0.0.1:${port}`;
   for (let i = 0; i < 200; i += 1) {
     if (child.exitCode !== null) throw new Error(`server exited with ${child.exitCode}`);
@@ -145,14 +159,19 @@ async function main() {
   const rooms = Math.floor(options.players / options.roomSize);
   const players = rooms * options.roomSize;
   const port = await freePort();
-  const server = await startServer(port, {
-    LOG_LEVEL: 'warn',
-    LEVELS_DIR: options.levelsDir,
-    WS_MAX_PER_IP: '0',
-    ROOMS_PER_IP_PER_MIN: '0',
-    MAX_ROOMS: String(rooms + 10),
-  });
+  const server = await startServer(
+    port,
+    {
+      LOG_LEVEL: 'warn',
+      LEVELS_DIR: options.levelsDir,
+      WS_MAX_PER_IP: '0',
+      ROOMS_PER_IP_PER_MIN: '0',
+      MAX_ROOMS: String(rooms + 10),
+    },
+    options.serverSession === 'own',
+  );
   const startedAt = new Date();
+  const serverScheduling = scheduling(/** @type {number} */ (server.child.pid));
   for (const signal of /** @type {const} */ (['SIGINT', 'SIGTERM'])) {
     process.once(signal, () => {
       server.child.kill('SIGTERM');
@@ -277,6 +296,7 @@ async function main() {
     courseEnds: final.reduce((sum, r) => sum + r.courseEnds, 0),
     exitCode,
     windows,
+    scheduling: { server: serverScheduling, bots: scheduling('self') },
   };
   log(JSON.stringify({ ...result, windows: undefined }));
   const command = `node bench/load.js ${process.argv.slice(2).join(' ')}`.trim();
@@ -305,13 +325,21 @@ function keptSection(path) {
   return at >= 0 ? `\n${current.slice(at)}` : '';
 }
 
-/** This process's scheduling group as the kernel reports it, e.g. "autogroup-42 nice -20". */
-function autogroup() {
+/**
+ * A process's scheduling as the kernel reports it: its session's group and its nice value,
+ * e.g. "autogroup-42 nice 0, process nice 0".
+ * @param {number | 'self'} pid
+ */
+function scheduling(pid) {
+  let group = 'no autogroup information';
   try {
-    return readFileSync('/proc/self/autogroup', 'utf8').trim().replace(/^\//, '');
+    group = readFileSync(`/proc/${pid}/autogroup`, 'utf8').trim().replace(/^\//, '');
   } catch {
-    return 'no autogroup information';
+    // no autogroup (kernel option off)
   }
+  const stat = readFileSync(`/proc/${pid}/stat`, 'utf8');
+  const nice = stat.slice(stat.lastIndexOf(')') + 2).split(' ')[16];
+  return `${group}, process nice ${nice}`;
 }
 
 /** @param {number[]} sorted */
@@ -332,9 +360,11 @@ function log(text) {
 function report(r, options, command, date) {
   const f = (n, digits = 1) => (Number.isFinite(n) ? n.toFixed(digits) : 'n/a');
   const schedText =
-    options.sched === 'high'
-      ? `\`--sched high\`: server and bots in their own session (${autogroup()}), so that the machine's other jobs, each in its own scheduling group, take less of the two cores from them; the "server waiting for a CPU" column shows what they still took`
-      : '`--sched default`: the session the bench was started in, sharing the cores with whatever else runs';
+    `normal priority, nothing raised. Server: ${r.scheduling.server}` +
+    (options.serverSession === 'own'
+      ? ' (`--server-session own`: its own session, as a service runs)'
+      : " (`--server-session shared`: in the bots' session)") +
+    `; bots: ${r.scheduling.bots}. Other sessions on the machine share the cores with both`;
   const cpu = cpus();
   const verdict = (ok) => (ok ? 'met' : '**not met**');
   const rows = r.windows
@@ -401,6 +431,20 @@ which side a slow sample came from (the server's is over its current minute), an
 waiting for a CPU" is the share of the window the server's main thread was ready to run but
 had no core (\`/proc/PID/task/PID/schedstat\`): time the machine's other work took from it.
 
+On a shared machine p99 is decided by scheduling, not by game work: the ping baseline, which
+goes through the same sockets and event loops but does no game work, has about the same p99
+as the shots in each window, and a window's p99 rises with the share of it the server spent
+waiting for a CPU. A CPU profile of the server under this load
+(\`BENCH_SERVER_NODE_ARGS="--cpu-prof --cpu-prof-dir=/tmp/prof" node bench/load.js --duration-s 20 --windows 1\`,
+15 s of steady play on 2026-12-14) put about 60 % of its busy time in the \`writev\` system call
+of the broadcasts (on loopback, the kernel's TCP path of the receiving side too), and about a
+fifth in JavaScript: parsing and checking messages, the simulations, encoding each message
+once per broadcast (and, since then, its UTF-8 bytes once per broadcast rather than per
+recipient) and garbage collection. A server that shares one scheduling group with its bots
+(\`node bench/load.js --server-session shared\`) measured a p99 of 285 ms, against 24.7 ms
+for \`node bench/load.js\` run just before it, under the same machine load (about 5.6 on two
+cores) on 2026-12-14.
+
 ## Targets
 
 - at least 10,000 connected players on one server process: ${verdict(r.players >= 10000 && r.held === r.players)}
@@ -415,43 +459,8 @@ ${f(r.serverCpuPct)} % of one core.
 `;
 }
 
-/**
- * Linux gives every session its own scheduling group ("autogroup") and shares the CPU
- * equally between groups, whatever the nice values. On a machine shared with other jobs
- * the server would then wait for a core for a large part of the time, and the benchmark
- * would measure the queue rather than the server. With `--sched high` (the default) the
- * bench re-runs itself in a new session whose group gets autogroup nice -20, when the
- * kernel lets it (root); the report says which scheduling it ran under, and how long the
- * server still waited for a CPU. `--sched default` measures as things are.
- */
-async function inOwnSchedulingGroup() {
-  const argv = process.argv.slice(2);
-  const at = argv.indexOf('--sched');
-  const mode = at >= 0 ? argv[at + 1] : 'high';
-  if (mode !== 'high' || process.env.FLAGSTICK_BENCH_CHILD) return false;
-  const child = spawn(process.execPath, [fileURLToPath(import.meta.url), ...argv], {
-    detached: true, // a new session, hence a new autogroup
-    stdio: 'inherit',
-    env: { ...process.env, FLAGSTICK_BENCH_CHILD: '1' },
-  });
-  try {
-    writeFileSync(`/proc/${child.pid}/autogroup`, '-20');
-  } catch {
-    // not root, or no autogroup: the run goes on, and its report says what it had
-  }
-  child.on('error', (err) => log(`cannot re-run: ${err.message}`));
-  // The child is in its own session: pass an interrupt on to it.
-  for (const signal of /** @type {const} */ (['SIGINT', 'SIGTERM'])) {
-    process.on(signal, () => child.kill(signal));
-  }
-  const code = await new Promise((resolveCode) => child.once('close', resolveCode));
-  process.exitCode = code ?? 2;
-  return true;
-}
-
-if (!(await inOwnSchedulingGroup())) {
-  main().catch((err) => {
-    log(err.stack ?? String(err));
-    process.exit(2);
-  });
-}
+main().catch((err) => {
+  log(err.stack ?? String(err));
+  serverChild?.kill('SIGTERM'); // in its own session, it would outlive us
+  process.exit(2);
+});

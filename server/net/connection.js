@@ -14,6 +14,15 @@ import { TokenBucket } from './rate-limit.js';
 /** A closing socket that does not finish its close handshake in this time is destroyed. */
 const CLOSE_TIMEOUT_MS = 2000;
 
+/**
+ * The last text sent and its UTF-8 bytes. A room broadcasts one text to each of its members
+ * in turn, so the text is encoded once per broadcast instead of once per recipient (ws would
+ * measure and encode a string for every socket; a hole's world is tens of kilobytes).
+ */
+let lastText = '';
+let lastBytes = Buffer.alloc(0);
+const TEXT_FRAME = Object.freeze({ binary: false });
+
 export class Connection {
   /**
    * @param {WebSocket} ws
@@ -64,7 +73,11 @@ export class Connection {
       this.close(CLOSE.SLOW_READER, 'slow reader: resume to resync');
       return;
     }
-    this.ws.send(text);
+    if (text !== lastText) {
+      lastText = text;
+      lastBytes = Buffer.from(text, 'utf8');
+    }
+    this.ws.send(lastBytes, TEXT_FRAME);
   }
 
   /**
