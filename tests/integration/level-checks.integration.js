@@ -170,3 +170,28 @@ test('hostile uploads are refused with a stable code while the server keeps serv
     await server.stop();
   }
 }, 60000);
+
+test('with the one worker busy and no queue, another upload is 503 SERVER_BUSY with Retry-After', async () => {
+  const server = await startGameServer({
+    LEVEL_WORKERS: '1',
+    LEVEL_QUEUE_MAX: '0',
+    UPLOADS_PER_IP_PER_HOUR: '0',
+  });
+  try {
+    const first = upload(server.url, heavy('Busy 1'));
+    for (let i = 0; (await metric(server.url, 'flagstick_level_jobs_running')) !== 1; i += 1) {
+      if (i > 500) throw new Error('no level check started');
+      await new Promise((resolve) => setTimeout(resolve, 5));
+    }
+    const refused = await upload(server.url, holeSvg({ title: 'Busy 2' }));
+    expect(refused.status).toBe(503);
+    expect(Number(refused.headers.get('retry-after'))).toBeGreaterThanOrEqual(1);
+    expect((await refused.json()).error.code).toBe('SERVER_BUSY');
+    expect((await first).status).toBe(201);
+    // Once the worker is free, the same file is accepted.
+    expect((await upload(server.url, holeSvg({ title: 'Busy 2' }))).status).toBe(201);
+    expect(await metric(server.url, 'flagstick_level_jobs_queued')).toBe(0);
+  } finally {
+    await server.stop();
+  }
+}, 30000);
