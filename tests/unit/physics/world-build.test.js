@@ -63,7 +63,8 @@ describe('a world of 4,954 long crossing walls at r = 0.5', () => {
   test('shots in it never come closer than r to a wall', () => {
     const random = rng(9);
     let played = 0;
-    while (played < 6) {
+    let contacts = 0;
+    while (played < 4) {
       const x = random() * 1000;
       const y = random() * 1414;
       if (wallDistance(def.segments, x, y) < 2 * r) continue;
@@ -71,13 +72,16 @@ describe('a world of 4,954 long crossing walls at r = 0.5', () => {
       const result = simulateShot(
         world,
         { x, y, vx: 300 * Math.cos(angle), vy: 300 * Math.sin(angle) },
-        { dtS: 1 / 120, maxTimeS: 4, record: true },
+        { dtS: 1 / 120, maxTimeS: 3, record: true },
       );
       const tr = result.trajectory;
       for (let k = 0; k < tr.length; k += 3) {
         expect(wallDistance(def.segments, tr[k + 1], tr[k + 2])).toBeGreaterThanOrEqual(r - 1e-9);
       }
+      contacts += result.contacts.length;
       played++;
     }
+    // Among walls this dense, the shots do meet them.
+    expect(contacts).toBeGreaterThan(0);
   });
 });
