@@ -28,7 +28,13 @@ import { resolveParams, scaleSprings } from '../shared/flag/params.js';
 import { EVALUATIONS_PER_STEP } from '../shared/flag/passes.js';
 import { COMPUTE_SHADER_FILES, loadFlagShaders } from '../shared/flag/shaders.js';
 import { FlagSimulation } from '../shared/flag/simulation.js';
-import { criticalStep, modalEstimates } from '../shared/flag/stability.js';
+import {
+  boundStep,
+  criticalStep,
+  modalEstimates,
+  planFrame,
+  STEP_SAFETY,
+} from '../shared/flag/stability.js';
 import { QUIET, measureCriticalStep } from './flag-measure.js';
 import { barChart, lineChart } from './flag-svg.js';
 
@@ -388,6 +394,7 @@ async function main() {
 
   const m = modalEstimates(precision.p);
   const cpuInfo = os.cpus()[0];
+  const substeps = planFrame('nsv', precision.p, 1 / 60).substeps;
   const lines = [
     '# Flag benchmark',
     '',
@@ -408,7 +415,9 @@ async function main() {
     'for RK4) exceeds its start, and bisection brackets the critical step to',
     `${quick ? '~6' : '~0.8'} %. Theory is \`criticalStep\` of shared/flag/stability.js: the lattice`,
     'bound on w_max with the damped-oscillator limits (explicit Euler h <= c/k, NSV',
-    'w h <= 2 undamped, RK4 w h <= 2 sqrt(2) undamped). Auto mode steps at 0.9 of theory.',
+    'w h <= 2 undamped, RK4 w h <= 2 sqrt(2) undamped). `auto` (planFrame) steps at',
+    `${STEP_SAFETY} of \`boundStep\`, the bound that holds in every shape the cloth takes; on the`,
+    `default flag that is ${INTEGRATORS.map((i) => `${fmt((STEP_SAFETY * boundStep(i, precision.p)) / criticalStep(i, precision.p), 2)} (${SHORT[i]})`).join(', ')} of the theory at rest.`,
     '',
     '![critical step](flag-critical-step.svg)',
     '',
@@ -463,8 +472,8 @@ async function main() {
     'below the NSV step for the default dampers. The state is float32, as on the GPU, so',
     'each integrator has a floor: once the truncation error is below the rounding of the',
     'many small increments, smaller steps only add rounding and the error grows again (the',
-    'reference runs in float64 for that reason). For a visual flag at a fixed budget NSV at',
-    `its auto step is the cheapest stable choice; RK4 at its own is ${fmt(
+    'reference runs in float64 for that reason). For a visual flag at a fixed budget NSV',
+    `near its critical step is the cheapest stable choice; RK4 near its own is ${fmt(
       precision.rows.nsv[0].error / precision.rows.rk4[0].error,
       2,
     )} times more accurate`,
@@ -490,12 +499,8 @@ async function main() {
         `| ${c} x ${r} | ${fmt(speed.gl[k])} | ${fmt(speed.browserGpu[k])} | ${fmt(speed.cpu[k])} | ${fmt(speed.browserCpu[k])} | ${fmt(speed.gl[k] / speed.cpu[k], 2)} | ${fmt(speed.browserGpu[k] / speed.browserCpu[k], 2)} |`,
     ),
     '',
-    `A frame at 60 fps of the default flag needs ${Math.ceil(1 / 60 / (0.9 * criticalStep('nsv', precision.p)))} NSV substeps, ${fmt(
-      (precision.p.cols *
-        precision.p.rows *
-        Math.ceil(1 / 60 / (0.9 * criticalStep('nsv', precision.p))) *
-        60) /
-        1e6,
+    `A frame at 60 fps of the default flag needs ${substeps} NSV substeps in \`auto\`, ${fmt(
+      (precision.p.cols * precision.p.rows * substeps * 60) / 1e6,
     )} million particle-steps per second.`,
     '',
   ];

@@ -12,9 +12,10 @@ const { isFinite, isNaN } = Number;
 
 /**
  * Strain beyond which a flag is taken to have blown up: a spring at five times its rest
- * length. Real stretch stays well below it even at the lab's extremes (a flag hung from
- * one corner in 37 m/s gusts reaches about 3, with any step size), while an unstable
- * integrator grows exponentially and crosses it a few steps before it overflows.
+ * length. Real stretch stays well below it within the lab's limits (under
+ * stability.js DESIGN_STRAIN = 0.5 from rest, under 2 from the crumpled start of
+ * tests/unit/flag/lab-sweep.test.js), while an unstable integrator grows exponentially and
+ * crosses it a few steps before it overflows.
  */
 export const BLOW_UP_STRAIN = 4;
 
