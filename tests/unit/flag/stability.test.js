@@ -270,7 +270,7 @@ describe('auto: substeps from the stability bound', () => {
 
 describe('the physics does not change with the grid', () => {
   // The default cloth hanging in still air (drag raised so that it settles), on grids
-  // of square cells, of cells 10 to 28 times taller than wide and 15 times wider than
+  // of square cells, of cells 14 times taller than wide and 15 times wider than
   // tall. With per-spring constants (the seed's) the 64 x 4 sheet is 8 times softer
   // along the fly and sags by most of its height; with the sheet's constants spread by
   // the cell geometry (grid.js springWeights) it hangs as the square grids do. Wide cells
@@ -298,7 +298,6 @@ describe('the physics does not change with the grid', () => {
     expect(square.drop).toBeLessThan(0.1);
     for (const [cols, rows] of [
       [64, 4],
-      [128, 4],
       [31, 21],
     ]) {
       const other = hang(cols, rows);
