@@ -15,10 +15,12 @@
  *     CLI_RUNS runs, with the exit code and the first error code checked against the fixture;
  *   - the route checks (shared/level/reach.js) alone, on every case that reaches them: the
  *     time per unit of their work budget (MAX_WORK), which the budget's size rests on.
- * The server checks an upload (loadLevel) and sanitizes it (sanitizeSvg) as separate jobs, each
- * with its own time limit, so the verdict takes the worst of the first in-process load, the
- * first in-process sanitize and the least CLI run, against the 1 s budget; a case within 0.3 s
- * of it is flagged.
+ * The server checks an upload (loadLevel) and sanitizes it (sanitizeSvg) as separate jobs on
+ * pooled worker threads, each with its own time limit, so a case's cost is the worst of its
+ * first in-process load, first in-process sanitize and least CLI run. The verdict is on CPU
+ * time, what the work costs on one core (this machine is shared, and its wall times include
+ * waiting for a core); wall times are reported beside it. A case within 0.3 s of the 1 s
+ * budget is flagged.
  * Writes docs/bench/levels.md. Exits 1 when a case gives the wrong answer.
  *   node bench/levels.js [--quick]   (--quick: one round and one CLI run, to a temp dir)
  */
@@ -225,10 +227,19 @@ function main() {
   const baseline = cliRows[0];
   const verdicts = all.map((c, k) => {
     const r = rows[k];
-    return { worstMs: Math.max(r.firstLoad.wallMs, r.firstSanitize.wallMs, cliRows[k].wallMs) };
+    return {
+      worstMs: Math.max(r.firstLoad.cpuMs, r.firstSanitize.cpuMs, cliRows[k].cpuMs),
+      worstWallMs: Math.max(r.firstLoad.wallMs, r.firstSanitize.wallMs, cliRows[k].wallMs),
+    };
   });
-  const worst = verdicts.reduce((a, v, k) => (v.worstMs > verdicts[a].worstMs ? k : a), 0);
+  const slowest = (/** @type {'worstMs' | 'worstWallMs'} */ key) =>
+    verdicts.reduce((a, v, k) => (v[key] > verdicts[a][key] ? k : a), 0);
+  const worst = slowest('worstMs');
+  const worstWall = slowest('worstWallMs');
   const close = all.filter((_, k) => verdicts[k].worstMs > BUDGET_MS - MARGIN_MS);
+  const overWall = all.filter((_, k) => verdicts[k].worstWallMs > BUDGET_MS);
+  const warmLoad = Math.max(...rows.map((r) => r.load.cpuMs));
+  const warmSanitize = Math.max(...rows.map((r) => r.sanitize.cpuMs));
   const wrong = all
     .map((c, k) => [c.name, rows[k].wrong ?? cliRows[k].wrong])
     .filter(([, w]) => w !== null);
@@ -240,14 +251,19 @@ function main() {
     `Command: \`npm run bench:levels\` (\`node bench/levels.js\`), ${started.toISOString().slice(0, 16).replace('T', ' ')} UTC.`,
     `Machine: ${cpu[0]?.model ?? 'unknown CPU'}, ${cpu.length} cores, ${Math.round(totalmem() / 2 ** 30)} GiB, ${platform()} ${release()}, Node ${process.version}; load average ${load0[0].toFixed(1)} at the start, ${load1[0].toFixed(1)} at the end (the machine is shared: wall times include waiting for a core, CPU times do not).`,
     '',
-    `**Verdict:** the slowest case is "${all[worst].name}" at ${ms(verdicts[worst].worstMs)} ms wall, a margin of ${ms(BUDGET_MS - verdicts[worst].worstMs)} ms under the ${BUDGET_MS} ms budget. ${close.length === 0 ? `No case is within ${MARGIN_MS} ms of it.` : `Within ${MARGIN_MS} ms of it: ${close.map((c) => `"${c.name}"`).join(', ')}.`} ${wrong.length === 0 ? 'Every case gave the expected answer (first error code, or the warning of what was stripped) in-process and through the CLI, with the right exit code.' : `WRONG ANSWERS: ${wrong.map(([n, w]) => `"${n}": ${w}`).join('; ')}.`}`,
+    `**Verdict (CPU time):** the slowest case is "${all[worst].name}" at ${ms(verdicts[worst].worstMs)} ms, a margin of ${ms(BUDGET_MS - verdicts[worst].worstMs)} ms under the ${BUDGET_MS} ms budget. ${close.length === 0 ? `No case is within ${MARGIN_MS} ms of it.` : `Within ${MARGIN_MS} ms of it: ${close.map((c) => `"${c.name}"`).join(', ')}.`} Warm (a pooled worker that has loaded files before: the least of the rounds), no load takes more than ${ms(warmLoad)} ms and no sanitize more than ${ms(warmSanitize)} ms.`,
+    '',
+    `**Wall time on this machine:** the slowest is "${all[worstWall].name}" at ${ms(verdicts[worstWall].worstWallMs)} ms; ${overWall.length === 0 ? 'none is over the budget.' : `over the budget: ${overWall.map((c) => `"${c.name}"`).join(', ')}, while waiting for a core (compare the CPU times).`}`,
+    '',
+    `${wrong.length === 0 ? 'Every case gave the expected answer (first error code, or the warning of what was stripped) in-process and through the CLI, with the right exit code.' : `WRONG ANSWERS: ${wrong.map(([n, w]) => `"${n}": ${w}`).join('; ')}.`}`,
     '',
     'Columns, all in milliseconds:',
     '',
     '- **first load** and **first sanitize**: the first `loadLevel` and `sanitizeSvg` call on that input in this process, wall time (CPU time in brackets);',
     `- **load**, **sanitize**: the least of ${ROUNDS} interleaved rounds, CPU time;`,
-    `- **level-check**: the least of ${CLI_RUNS} fresh \`node tools/level-check.js FILE --json\` processes, wall time (CPU time in brackets), and that over the same for the minimal valid hole (Node's start-up is most of the baseline);`,
-    '- **worst**: the largest of first load, first sanitize and level-check (wall times), which is what the budget is checked against (the server runs the check and the sanitizer as separate jobs).',
+    `- **level-check**: the least of ${CLI_RUNS} fresh \`node tools/level-check.js FILE --json\` processes, wall time (CPU time in brackets), Node's start-up included (most of the baseline's);`,
+    '- **× baseline**: level-check CPU time over that of the minimal valid hole;',
+    '- **worst**: the largest of first load, first sanitize and level-check, CPU time (wall time in brackets), which is what the budget is checked against (the server runs the check and the sanitizer as separate jobs).',
     '',
     '| group | case | first error (or warning) | first load | first sanitize | load | sanitize | level-check | × baseline | worst |',
     '| ----- | ---- | ------------------------ | ---------: | -------------: | ---: | -------: | ----------: | ---------: | ----: |',
@@ -257,7 +273,7 @@ function main() {
     const level = r.level;
     const code = level?.errors[0]?.code ?? (c.warning ? `(${c.warning})` : '—');
     lines.push(
-      `| ${c.group} | ${c.name.replace(/\|/g, '\\|').replace(/</g, '&lt;')} | \`${code}\` | ${ms(r.firstLoad.wallMs)} (${ms(r.firstLoad.cpuMs)}) | ${ms(r.firstSanitize.wallMs)} (${ms(r.firstSanitize.cpuMs)}) | ${ms(r.load.cpuMs)} | ${ms(r.sanitize.cpuMs)} | ${ms(cliRows[k].wallMs)} (${ms(cliRows[k].cpuMs)}) | ${(cliRows[k].wallMs / baseline.wallMs).toFixed(2)} | ${ms(verdicts[k].worstMs)} |`,
+      `| ${c.group} | ${c.name.replace(/\|/g, '\\|').replace(/</g, '&lt;')} | \`${code}\` | ${ms(r.firstLoad.wallMs)} (${ms(r.firstLoad.cpuMs)}) | ${ms(r.firstSanitize.wallMs)} (${ms(r.firstSanitize.cpuMs)}) | ${ms(r.load.cpuMs)} | ${ms(r.sanitize.cpuMs)} | ${ms(cliRows[k].wallMs)} (${ms(cliRows[k].cpuMs)}) | ${(cliRows[k].cpuMs / baseline.cpuMs).toFixed(2)} | ${ms(verdicts[k].worstMs)} (${ms(verdicts[k].worstWallMs)}) |`,
     );
   });
   // The route checks of every built-in hole and of the cases that stress them; the other

@@ -53,20 +53,17 @@ export function isSvg(el, localName) {
 
 /**
  * Value of an attribute in no namespace (`ns` omitted) or in namespace `ns`,
- * or null. Walks the attribute list rather than calling getAttributeNS, whose
- * result for a missing attribute differs between DOM implementations.
+ * or null. hasAttributeNS first: what getAttributeNS returns for a missing
+ * attribute differs between DOM implementations (null or ""). Never a walk over
+ * el.attributes: in Chromium, each item(i) looks up the Attr nodes made so far,
+ * so a walk is quadratic in the element's attributes.
  * @param {Element} el
  * @param {string} localName
  * @param {string | null} [ns]
  * @returns {string | null}
  */
 export function attr(el, localName, ns = null) {
-  const list = el.attributes;
-  for (let i = 0; i < list.length; i += 1) {
-    const a = /** @type {Attr} */ (list.item(i));
-    if (a.localName === localName && (a.namespaceURI || null) === ns) return a.value;
-  }
-  return null;
+  return el.hasAttributeNS(ns, localName) ? el.getAttributeNS(ns, localName) : null;
 }
 
 /**

@@ -10,6 +10,11 @@ export const LIMITS = Object.freeze({
   maxDepth: 64,
   /** Elements in the whole file. */
   maxElements: 20000,
+  /**
+   * Attributes of one element (Inkscape writes at most a few dozen). Bounds the DOM work per
+   * element: in Chromium, walking an element's attributes is quadratic in their number.
+   */
+  maxAttributes: 256,
   /** Wall segments plus zone vertices after flattening curves. */
   maxSegments: 20000,
   /**

@@ -14,6 +14,7 @@ import { parseNumberList } from './numbers.js';
 import { problem, quote } from './problems.js';
 import { SHAPES } from './shapes.js';
 import { hiddenBy, visibilityOf } from './style.js';
+import { readAnimatedHiding } from './animated-hiding.js';
 import { readStyleSheets } from './style-sheet.js';
 import { IDENTITY, determinant, multiply, parseTransform } from './transform.js';
 
@@ -112,6 +113,7 @@ export function readDocument(doc, limits) {
   result.viewBox = readViewBox(root, errors);
   result.name = readName(root);
   const sheets = readStyleSheets(root);
+  const animated = readAnimatedHiding(root);
   for (const rule of sheets.unchecked) {
     errors.push(
       problem(
@@ -191,7 +193,7 @@ export function readDocument(doc, limits) {
         if (!here.singularAt && Math.abs(determinant(here.ctm)) < 1e-12) here.singularAt = el;
       }
     }
-    const hides = hiddenBy(el, sheets);
+    const hides = hiddenBy(el, sheets) ?? animated.get(el) ?? null;
     if (hides && !here.hidden) here.hidden = { reason: hides, el };
     const visibility = visibilityOf(el, ctx.visibility, sheets);
     here.visibility = visibility;
@@ -333,9 +335,9 @@ export function readDocument(doc, limits) {
     });
   };
 
-  // The root svg itself, hidden by a style sheet (its own display and opacity are otherwise
-  // Inkscape's, always visible), hides every layer.
-  const rootHides = hiddenBy(root, sheets);
+  // The root svg itself, hidden by a style sheet or an animation (its own display and opacity
+  // are otherwise Inkscape's, always visible), hides every layer.
+  const rootHides = hiddenBy(root, sheets) ?? animated.get(root) ?? null;
   /** @type {Context} */
   const top = {
     ctm: /** @type {Matrix} */ ([...IDENTITY]),

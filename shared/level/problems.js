@@ -38,6 +38,9 @@ export const CODES = Object.freeze({
   TOO_MANY_ELEMENTS: {
     hint: 'Simplify the artwork: combine shapes (Path > Combine) and delete hidden or unused objects (File > Clean Up Document).',
   },
+  TOO_MANY_ATTRIBUTES: {
+    hint: 'Delete the extra attributes in Edit > XML Editor, or save the file again from Inkscape.',
+  },
   XML_MALFORMED: {
     hint: 'Open the file in Inkscape and save it again, or correct the reported line in a text editor.',
   },
@@ -58,10 +61,10 @@ export const CODES = Object.freeze({
     hint: 'Rename the layer to exactly walls, tee, cup, sand or water if it holds gameplay objects.',
   },
   LAYER_HIDDEN: {
-    hint: 'Show the layer (click its eye icon in Layer > Layers and Objects) or delete it.',
+    hint: 'Show the layer (click its eye icon in Layer > Layers and Objects) or delete it; if a <style> rule or an animation hides it, delete that in Edit > XML Editor.',
   },
   OBJECT_HIDDEN: {
-    hint: 'Show the object (Object > Unhide All, and set its opacity above 0) or delete it.',
+    hint: 'Show the object (Object > Unhide All, and set its opacity above 0) or delete it; if a <style> rule or an animation hides it, delete that in Edit > XML Editor.',
   },
   STYLE_RULE_UNCHECKED: {
     hint: 'In Edit > XML Editor, open the <style> node and delete that rule, or give it a selector made only of element names, #ids and .classes (for example #flowers or .hidden); to hide decoration, hide its own layer instead.',

@@ -1,7 +1,8 @@
 /**
  * Checks on the raw file, before any XML parser sees it: size, strict UTF-8,
  * characters XML forbids, DOCTYPE (which carries XXE, entity expansion and
- * external DTDs), processing instructions, nesting depth and element count.
+ * external DTDs), processing instructions, nesting depth, element count and attributes per
+ * element.
  * One linear pass each, so a hostile file costs at most a few milliseconds
  * here and never reaches the parser.
  */
@@ -156,7 +157,7 @@ const NAME_START = /[A-Za-z_:\u00c0-\uffff]/;
  * "<!DOCTYPE" inside a comment is harmless; attribute values are skipped as a
  * whole, so a ">" inside quotes does not end a tag.
  * @param {string} text
- * @param {{ maxDepth: number, maxElements: number }} limits
+ * @param {{ maxDepth: number, maxElements: number, maxAttributes: number }} limits
  * @returns {Problem | null}
  */
 export function scanText(text, limits) {
@@ -185,6 +186,7 @@ export function scanText(text, limits) {
   }
   let depth = 0;
   let elements = 0;
+  const quoted = [0];
   let i = text.indexOf('<');
   while (i !== -1) {
     const next = text.charAt(i + 1);
@@ -226,8 +228,14 @@ export function scanText(text, limits) {
           `The file has more than ${limits.maxElements} elements (the one at ${lineOf(text, i)} is over the limit).`,
         );
       }
-      end = tagEnd(text, i + 1);
+      end = tagEnd(text, i + 1, quoted);
       if (end === -1) return null;
+      if (quoted[0] > limits.maxAttributes) {
+        return problem(
+          'TOO_MANY_ATTRIBUTES',
+          `An element has more than ${limits.maxAttributes} attributes (the one at ${lineOf(text, i)}).`,
+        );
+      }
       if (text.charAt(end - 1) !== '/') {
         depth += 1;
         if (depth > limits.maxDepth) {
@@ -250,9 +258,12 @@ export function scanText(text, limits) {
  * quoted attribute values; -1 if there is none.
  * @param {string} text
  * @param {number} from
+ * @param {number[]} quoted  out: quoted[0] is set to the number of quoted values (one per
+ *   attribute in a well-formed tag)
  */
-function tagEnd(text, from) {
+function tagEnd(text, from, quoted) {
   TAG_STOP.lastIndex = from;
+  quoted[0] = 0;
   for (;;) {
     const stop = TAG_STOP.exec(text);
     if (!stop) return -1;
@@ -260,6 +271,7 @@ function tagEnd(text, from) {
     // A quoted attribute value: skip to its closing quote.
     const close = text.indexOf(stop[0], stop.index + 1);
     if (close === -1) return -1;
+    quoted[0] += 1;
     TAG_STOP.lastIndex = close + 1;
   }
 }
@@ -270,7 +282,7 @@ const TAG_STOP = /[>"']/g;
 /**
  * Everything that happens before parsing.
  * @param {unknown} input
- * @param {{ maxBytes: number, maxDepth: number, maxElements: number }} limits
+ * @param {{ maxBytes: number, maxDepth: number, maxElements: number, maxAttributes: number }} limits
  * @param {number} [totalBytes]  see decodeInput
  * @returns {{ text: string } | { problem: Problem }}
  */

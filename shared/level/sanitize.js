@@ -520,24 +520,29 @@ function idOf(el) {
  * @param {(code: string, what: string, el: Element | null) => void} report
  */
 function attributeList(el, out, report) {
-  for (const a of attributes(el)) {
-    if (a.ns === NS.xml && (a.localName === 'space' || a.localName === 'lang')) {
-      if (/^[\w-]*$/.test(a.value)) out.push(` xml:${a.localName}="${escapeAttribute(a.value)}"`);
+  const list = el.attributes;
+  for (let k = 0; k < list.length; k += 1) {
+    const item = /** @type {Attr} */ (list.item(k));
+    // Read straight from the DOM, not through dom.js attributes(): no object per attribute.
+    const ns = item.namespaceURI || null;
+    const { localName, value } = item;
+    if (ns === NS.xml && (localName === 'space' || localName === 'lang')) {
+      if (/^[\w-]*$/.test(value)) out.push(` xml:${localName}="${escapeAttribute(value)}"`);
       continue;
     }
-    if (a.ns !== null) continue; // xlink:href is handled by the caller; editor data is dropped
-    const name = a.localName;
+    if (ns !== null) continue; // xlink:href is handled by the caller; editor data is dropped
+    const name = localName;
     if (/^on/i.test(name)) {
       report(
         'EVENT_HANDLER_REMOVED',
-        `The event handler ${name}=${quote(a.value, 32)} was removed.`,
+        `The event handler ${name}=${quote(value, 32)} was removed.`,
         el,
       );
       continue;
     }
     if (name === 'href') continue;
     if (name === 'style') {
-      const kept = safeDeclarations(a.value, (kind, property) => {
+      const kept = safeDeclarations(value, (kind, property) => {
         report(
           kind === 'external' ? 'EXTERNAL_REFERENCE_REMOVED' : 'ATTRIBUTE_REMOVED',
           `The style property ${property} of ${quote(idOf(el) ?? el.localName)} was removed: ${kind === 'external' ? 'it refers to something outside the file' : 'its value is not allowed'}.`,
@@ -548,28 +553,28 @@ function attributeList(el, out, report) {
       continue;
     }
     if (TRANSFORMS.has(name)) {
-      if (!('error' in parseTransform(a.value))) out.push(` ${name}="${escapeAttribute(a.value)}"`);
+      if (!('error' in parseTransform(value))) out.push(` ${name}="${escapeAttribute(value)}"`);
       continue;
     }
     if (name === 'd' || (name === 'path' && el.localName === 'animateMotion')) {
-      if (PATH_DATA.test(a.value)) out.push(` ${name}="${escapeAttribute(a.value)}"`);
+      if (PATH_DATA.test(value)) out.push(` ${name}="${escapeAttribute(value)}"`);
       continue;
     }
     if (name === 'class') {
-      if (/^[\w\s-]*$/.test(a.value)) out.push(` class="${escapeAttribute(a.value)}"`);
+      if (/^[\w\s-]*$/.test(value)) out.push(` class="${escapeAttribute(value)}"`);
       continue;
     }
     if (name === 'id') {
-      out.push(` id="${escapeAttribute(a.value)}"`);
+      out.push(` id="${escapeAttribute(value)}"`);
       continue;
     }
     if (!ATTRIBUTES.has(name) && !PROPERTIES.has(name)) continue;
-    const verdict = checkValue(a.value);
-    if (verdict === 'ok') out.push(` ${name}="${escapeAttribute(a.value)}"`);
+    const verdict = checkValue(value);
+    if (verdict === 'ok') out.push(` ${name}="${escapeAttribute(value)}"`);
     else {
       report(
         verdict === 'external' ? 'EXTERNAL_REFERENCE_REMOVED' : 'ATTRIBUTE_REMOVED',
-        `The attribute ${name}=${quote(a.value, 40)} of ${quote(idOf(el) ?? el.localName)} was removed.`,
+        `The attribute ${name}=${quote(value, 40)} of ${quote(idOf(el) ?? el.localName)} was removed.`,
         el,
       );
     }

@@ -17,8 +17,10 @@
  * to win, so that specificity never lets a hidden object through.
  */
 import { blockEnd, sanitizeStyleSheet } from './css.js';
-import { attr, childElements, isSvg } from './dom.js';
+import { attr, isSvg } from './dom.js';
 import { parseDeclarations } from './declarations.js';
+
+const ELEMENT_NODE = 1;
 
 /** The properties that can hide an element. */
 const HIDING = new Set(['display', 'visibility', 'opacity']);
@@ -88,17 +90,18 @@ function eachRule(css, onRule) {
 }
 
 /**
- * Every <style> element of the document, in document order. An explicit stack: the raw
- * check (raw.js) has already bounded the depth and the element count.
- * @param {Element} root
+ * Every <style> element of the document, in document order, into `out`. Recursive: the raw
+ * check (raw.js) has already bounded the depth.
+ * @param {Element} el
+ * @param {Element[]} out
  */
-function styleElements(root) {
-  const out = [];
-  const stack = [root];
-  while (stack.length > 0) {
-    const el = /** @type {Element} */ (stack.pop());
-    if (isSvg(el, 'style')) out.push(el);
-    else stack.push(...childElements(el).reverse());
+function styleElements(el, out) {
+  if (isSvg(el, 'style')) {
+    out.push(el);
+    return out;
+  }
+  for (let child = el.firstChild; child; child = child.nextSibling) {
+    if (child.nodeType === ELEMENT_NODE) styleElements(/** @type {Element} */ (child), out);
   }
   return out;
 }
@@ -114,7 +117,7 @@ export function readStyleSheets(root) {
   const rules = [];
   /** @type {UncheckedRule[]} */
   const unchecked = [];
-  for (const styleEl of styleElements(root)) {
+  for (const styleEl of styleElements(root, [])) {
     const { css } = sanitizeStyleSheet(styleEl.textContent ?? '');
     eachRule(css, (selector, body) => {
       // Per property, the last declaration wins, as in CSS.

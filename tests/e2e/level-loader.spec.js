@@ -2,11 +2,13 @@
  * The level loader gives the same answer in Chromium (DOMParser adapter, the
  * svg-path-parser the server vendors through the page's import map) as in Node
  * (@xmldom/xmldom): every built-in hole, loaded and sanitized in both, compared
- * exactly; and hostile files are rejected with the same codes.
+ * exactly; and hostile files (the short list here, and every case of the shared fixtures) are
+ * rejected or stripped with the same codes.
  */
 import { readFileSync } from 'node:fs';
 import { loadLevel, sanitizeSvg } from '../../shared/level/index.js';
 import { parseXml } from '../../shared/level/xml-xmldom.js';
+import { HOSTILE } from '../fixtures/levels/hostile.js';
 import { test, expect } from './fixtures.js';
 
 const levels = new URL('../../levels/', import.meta.url);
@@ -142,4 +144,30 @@ test('messages echoing file text stay inert when a page shows them as text', asy
   expect(shown.text).toContain('<img src=x onerror="window.pwned=1">');
   expect(shown.images).toBe(0);
   expect(shown.pwned).toBe(false);
+});
+
+test('every shared hostile fixture gets the same errors and warnings in Chromium as in Node', async ({
+  page,
+}) => {
+  const list = HOSTILE.map((c) => ({ name: c.name, text: c.text() }));
+  const codes = (results) =>
+    results.map(({ level, svg }, i) => ({
+      name: list[i].name,
+      ok: level.ok,
+      errors: level.errors.map((e) => [e.code, e.element]),
+      warnings: level.warnings.map((e) => [e.code, e.element]),
+      svg: typeof svg === 'string' ? 'ok' : svg.code,
+    }));
+  const browser = codes(await inBrowser(page, list));
+  const node = codes(inNode(list));
+  expect(browser).toEqual(node);
+  // And each is the answer the fixture expects.
+  HOSTILE.forEach((c, i) => {
+    expect(node[i].errors[0]?.[0] ?? null, c.name).toBe(c.error);
+    if (c.warning)
+      expect(
+        node[i].warnings.map(([code]) => code),
+        c.name,
+      ).toContain(c.warning);
+  });
 });

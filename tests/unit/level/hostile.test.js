@@ -336,6 +336,23 @@ describe('text echoed back in messages', () => {
   });
 });
 
+describe('attributes', () => {
+  test('an element with more than 256 attributes is rejected before any parser sees it', () => {
+    const many = (n) =>
+      hole({ layers: `<g ${Array.from({ length: n }, (_, i) => `a${i}="1"`).join(' ')}/>` });
+    const level = loadRaw(many(300));
+    expect(errorCodes(level)).toEqual(['TOO_MANY_ATTRIBUTES']);
+    expect(level.errors[0].message).toMatch(
+      /more than 256 attributes \(the one at line \d+, column \d+\)/,
+    );
+    expect(() => sanitized(many(300))).toThrow(
+      expect.objectContaining({ code: 'TOO_MANY_ATTRIBUTES' }),
+    );
+    // A quoted ">" or a quote inside a value is still one attribute.
+    expect(load(many(250).replace('a0="1"', `a0="x > 'y'"`)).ok).toBe(true);
+  });
+});
+
 describe('the shared hostile fixtures (tests/fixtures/levels/hostile.js, also for benchmarks)', () => {
   test.each(HOSTILE.map((c) => [c.name, c]))(
     '%s: the expected error, or stripped with a warning',

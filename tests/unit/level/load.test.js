@@ -297,6 +297,58 @@ describe('gameplay objects hidden by a style sheet are errors too', () => {
   });
 });
 
+describe('gameplay objects hidden by an animation are errors too (the sanitizer keeps them)', () => {
+  const walls = (content) =>
+    `${'<rect id="border" x="10" y="10" width="380" height="180"/>'}${content}`;
+
+  test.each([
+    [
+      '<line id="ghost" x1="200" y1="10" x2="200" y2="80"><animate attributeName="opacity" values="1;0;1" dur="2s" repeatCount="indefinite"/></line>',
+      'an <animate> of opacity to 0',
+    ],
+    [
+      '<line id="ghost" x1="200" y1="10" x2="200" y2="80"/><set href="#ghost" attributeName="display" to="none" begin="1s"/>',
+      'a <set> of display to none',
+    ],
+    [
+      '<g id="ghost"><line x1="200" y1="10" x2="200" y2="80"/><animate attributeName=" Visibility " to="hidden"/></g>',
+      'an <animate> of visibility to hidden',
+    ],
+  ])('%s', (content, reason) => {
+    const level = load(hole({ walls: walls(content) }));
+    expect(level.errors).toEqual([
+      expect.objectContaining({ code: 'OBJECT_HIDDEN', element: 'ghost' }),
+    ]);
+    expect(level.errors[0].message).toContain(`is hidden (${reason})`);
+    expect(level.errors[0].message).toMatch(/an animation hides it, delete that/);
+  });
+
+  test('an animation of a layer or of the whole drawing hides the layers', () => {
+    const text = hole().replace(
+      '<title>',
+      '<set href="#layer-cup" attributeName="opacity" to="0%"/><title>',
+    );
+    expect(load(text).errors).toEqual([
+      expect.objectContaining({ code: 'LAYER_HIDDEN', element: 'layer-cup' }),
+    ]);
+    const all = hole().replace('<title>', '<animate attributeName="display" to="none"/><title>');
+    expect(errorCodes(load(all))).toEqual(['LAYER_HIDDEN', 'LAYER_HIDDEN', 'LAYER_HIDDEN']);
+  });
+
+  test('animations that keep an object visible, or target decoration, are fine', () => {
+    const decoration = layer('flowers', '<circle id="rose" cx="30" cy="30" r="3"/>');
+    for (const content of [
+      '<line id="w" x1="200" y1="10" x2="200" y2="80"><animate attributeName="opacity" values="1;0.5" dur="2s"/></line>',
+      '<line id="w" x1="200" y1="10" x2="200" y2="80"><animate attributeName="stroke-opacity" to="0"/></line>',
+      '<set href="#rose" attributeName="display" to="none"/>',
+      '<set href="#nowhere" attributeName="display" to="none"/>',
+    ]) {
+      const level = load(hole({ walls: walls(content), layers: decoration }));
+      expect([content, level.errors]).toEqual([content, []]);
+    }
+  });
+});
+
 describe('elements in gameplay layers', () => {
   test.each([
     ['<text id="t" x="100" y="100">Hi</text>', 'TEXT_IN_GAMEPLAY', /Path > Object to Path/],
