@@ -3,7 +3,7 @@
  * scraped, histograms and summaries, rendered in the text exposition format 0.0.4. Enough for
  * /metrics without a dependency.
  */
-import { monitorEventLoopDelay } from 'node:perf_hooks';
+import { monitorEventLoopDelay, PerformanceObserver } from 'node:perf_hooks';
 
 /** @param {string} value */
 const escape = (value) => value.replace(/\\/g, '\\\\').replace(/\n/g, '\\n').replace(/"/g, '\\"');
@@ -186,6 +186,16 @@ export function createServerMetrics(sources) {
     (q) =>
       loopDelay.count === 0 ? 0 : (q === 1 ? loopDelay.max : loopDelay.percentile(q * 100)) / 1e9,
   );
+  // Garbage-collection pauses: the part of the event-loop delay the server itself causes.
+  const gc = m.histogram(
+    'nodejs_gc_duration_seconds',
+    'Garbage-collection pauses of the main thread in seconds.',
+    [0.001, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1],
+  );
+  const gcObserver = new PerformanceObserver((list) => {
+    for (const entry of list.getEntries()) gc.observe(entry.duration / 1000);
+  });
+  gcObserver.observe({ entryTypes: ['gc'] });
   m.gauge('process_cpu_seconds_total', 'User and system CPU time spent in seconds.', () => {
     const { user, system } = process.cpuUsage();
     return (user + system) / 1e6;

@@ -1,4 +1,4 @@
-import { Metrics } from '../../../server/metrics.js';
+import { Metrics, createServerMetrics } from '../../../server/metrics.js';
 
 describe('Metrics', () => {
   test('renders counters, labelled counters, gauges and histograms in Prometheus text', () => {
@@ -38,5 +38,24 @@ describe('Metrics', () => {
         '',
       ].join('\n'),
     );
+  });
+
+  test('the server metrics count garbage-collection pauses', async () => {
+    const { registry } = createServerMetrics({
+      stats: () => ({ rooms: 0, players: 0, connected: 0, spectators: 0 }),
+      connections: () => 0,
+    });
+    const count = () =>
+      Number(/^nodejs_gc_duration_seconds_count (\d+)$/m.exec(registry.render())?.[1]);
+    expect(count()).toBe(0);
+    // Garbage enough for several young-generation collections.
+    const junk = [];
+    for (let i = 0; i < 2e6; i += 1) {
+      junk.push({ i });
+      if (junk.length === 1000) junk.length = 0;
+    }
+    expect(junk.length).toBe(0);
+    await new Promise((resolve) => setTimeout(resolve, 50)); // entries arrive asynchronously
+    expect(count()).toBeGreaterThan(0);
   });
 });
