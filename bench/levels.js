@@ -17,10 +17,12 @@
  *     time per unit of their work budget (MAX_WORK), which the budget's size rests on.
  * The server checks an upload (loadLevel) and sanitizes it (sanitizeSvg) as separate jobs on
  * pooled worker threads, each with its own time limit, so a case's cost is the worst of its
- * first in-process load, first in-process sanitize and least CLI run. The verdict is on CPU
- * time, what the work costs on one core (this machine is shared, and its wall times include
- * waiting for a core); wall times are reported beside it. A case within 0.3 s of the 1 s
- * budget is flagged.
+ * first in-process load, first in-process sanitize and least CLI run. Each of those is taken
+ * as the lesser of its wall time and its CPU time: the main thread's time is at most both (the
+ * wall time also counts waiting for a core on this shared machine; the CPU time also counts
+ * V8's compiler and GC helper threads, which run beside the main thread), and on an idle
+ * machine the wall time is the main thread's. A case within 0.3 s of the 1 s budget is
+ * flagged.
  * Writes docs/bench/levels.md. Exits 1 when a case gives the wrong answer.
  *   node bench/levels.js [--quick]   (--quick: one round and one CLI run, to a temp dir)
  */
@@ -211,6 +213,65 @@ function routes(level) {
   return { cpuMs: best, work: result.work, open: result.open, cup: result.cup };
 }
 
+/**
+ * Where a cold process spends its time on one file: Node's start and the imports, then the
+ * loader's phases (parse, DOM walk, the sanitizer's report, and the rest: geometry, placement,
+ * route checks), CPU ms, the least of CLI_RUNS fresh processes.
+ * @param {string} text
+ * @param {string} dir
+ * @returns {Record<string, number>}
+ */
+function coldPhases(text, dir) {
+  const file = join(dir, 'phases.svg');
+  writeFileSync(file, text);
+  const url = (/** @type {string} */ path) => new URL(path, new URL('file://' + ROOT)).href;
+  const script = `
+    const cpu = () => { const u = process.cpuUsage(); return (u.user + u.system) / 1000; };
+    const started = cpu();
+    const { parseXml } = await import(${JSON.stringify(url('shared/level/xml-xmldom.js'))});
+    const { readDocument } = await import(${JSON.stringify(url('shared/level/parse.js'))});
+    const { sanitizeDocument } = await import(${JSON.stringify(url('shared/level/sanitize.js'))});
+    const { loadLevel, LIMITS } = await import(${JSON.stringify(url('shared/level/index.js'))});
+    const { readFileSync } = await import('node:fs');
+    const out = { 'Node start': started, imports: cpu() - started };
+    const text = readFileSync(process.argv[1], 'utf8');
+    const time = (key, f) => { const t = cpu(); const v = f(); out[key] = cpu() - t; return v; };
+    const mode = process.argv[2];
+    if (mode === 'load') time('loadLevel', () => loadLevel(text, { parseXml }));
+    else {
+      const doc = time('parse (xmldom)', () => parseXml(text));
+      time('DOM walk', () => readDocument(doc, LIMITS));
+      time("sanitizer's report", () => sanitizeDocument(doc));
+    }
+    console.log(JSON.stringify(out));`;
+  /** @type {Record<string, number>} */
+  const best = {};
+  for (const mode of ['phases', 'load']) {
+    for (let run = 0; run < CLI_RUNS; run += 1) {
+      const out = spawnSync(process.execPath, ['--input-type=module', '-e', script, file, mode], {
+        encoding: 'utf8',
+      });
+      for (const [key, v] of Object.entries(JSON.parse(out.stdout))) {
+        best[key] = Math.min(best[key] ?? Infinity, v);
+      }
+    }
+  }
+  const parts = best['parse (xmldom)'] + best['DOM walk'] + best["sanitizer's report"];
+  const whole = best.loadLevel;
+  delete best.loadLevel;
+  return {
+    ...best,
+    'geometry, placement, route checks': Math.max(0, whole - parts),
+    'loadLevel in all': whole,
+  };
+}
+
+/**
+ * The main thread's time is at most both the wall time and the process's CPU time.
+ * @param {{ wallMs: number, cpuMs: number }} t
+ */
+const mainThreadMs = (t) => Math.min(t.wallMs, t.cpuMs);
+
 const ms = (/** @type {number} */ v) => (v < 10 ? v.toFixed(1) : Math.round(v).toString());
 
 function main() {
@@ -228,7 +289,7 @@ function main() {
   const verdicts = all.map((c, k) => {
     const r = rows[k];
     return {
-      worstMs: Math.max(r.firstLoad.cpuMs, r.firstSanitize.cpuMs, cliRows[k].cpuMs),
+      worstMs: Math.max(...[r.firstLoad, r.firstSanitize, cliRows[k]].map(mainThreadMs)),
       worstWallMs: Math.max(r.firstLoad.wallMs, r.firstSanitize.wallMs, cliRows[k].wallMs),
     };
   });
@@ -238,6 +299,9 @@ function main() {
   const worstWall = slowest('worstWallMs');
   const close = all.filter((_, k) => verdicts[k].worstMs > BUDGET_MS - MARGIN_MS);
   const overWall = all.filter((_, k) => verdicts[k].worstWallMs > BUDGET_MS);
+  const phaseDir = mkdtempSync(join(tmpdir(), 'flagstick-levels-'));
+  const phases = coldPhases(all[worst].text, phaseDir);
+  rmSync(phaseDir, { recursive: true, force: true });
   const warmLoad = Math.max(...rows.map((r) => r.load.cpuMs));
   const warmSanitize = Math.max(...rows.map((r) => r.sanitize.cpuMs));
   const wrong = all
@@ -251,7 +315,7 @@ function main() {
     `Command: \`npm run bench:levels\` (\`node bench/levels.js\`), ${started.toISOString().slice(0, 16).replace('T', ' ')} UTC.`,
     `Machine: ${cpu[0]?.model ?? 'unknown CPU'}, ${cpu.length} cores, ${Math.round(totalmem() / 2 ** 30)} GiB, ${platform()} ${release()}, Node ${process.version}; load average ${load0[0].toFixed(1)} at the start, ${load1[0].toFixed(1)} at the end (the machine is shared: wall times include waiting for a core, CPU times do not).`,
     '',
-    `**Verdict (CPU time):** the slowest case is "${all[worst].name}" at ${ms(verdicts[worst].worstMs)} ms, a margin of ${ms(BUDGET_MS - verdicts[worst].worstMs)} ms under the ${BUDGET_MS} ms budget. ${close.length === 0 ? `No case is within ${MARGIN_MS} ms of it.` : `Within ${MARGIN_MS} ms of it: ${close.map((c) => `"${c.name}"`).join(', ')}.`} Warm (a pooled worker that has loaded files before: the least of the rounds), no load takes more than ${ms(warmLoad)} ms and no sanitize more than ${ms(warmSanitize)} ms.`,
+    `**Verdict:** the slowest case is "${all[worst].name}" at ${ms(verdicts[worst].worstMs)} ms, a margin of ${ms(BUDGET_MS - verdicts[worst].worstMs)} ms under the ${BUDGET_MS} ms budget. ${close.length === 0 ? `No case is within ${MARGIN_MS} ms of it.` : `Within ${MARGIN_MS} ms of it: ${close.map((c) => `"${c.name}"`).join(', ')}.`} Warm (a pooled worker that has loaded files before: the least of the rounds), no load takes more than ${ms(warmLoad)} ms and no sanitize more than ${ms(warmSanitize)} ms.`,
     '',
     `**Wall time on this machine:** the slowest is "${all[worstWall].name}" at ${ms(verdicts[worstWall].worstWallMs)} ms; ${overWall.length === 0 ? 'none is over the budget.' : `over the budget: ${overWall.map((c) => `"${c.name}"`).join(', ')}, while waiting for a core (compare the CPU times).`}`,
     '',
@@ -263,7 +327,7 @@ function main() {
     `- **load**, **sanitize**: the least of ${ROUNDS} interleaved rounds, CPU time;`,
     `- **level-check**: the least of ${CLI_RUNS} fresh \`node tools/level-check.js FILE --json\` processes, wall time (CPU time in brackets), Node's start-up included (most of the baseline's);`,
     '- **× baseline**: level-check CPU time over that of the minimal valid hole;',
-    '- **worst**: the largest of first load, first sanitize and level-check, CPU time (wall time in brackets), which is what the budget is checked against (the server runs the check and the sanitizer as separate jobs).',
+    "- **worst**: the largest of first load, first sanitize and level-check, each the lesser of its wall and CPU time (an upper bound of the main thread's time: the wall time also counts waiting for a core, the CPU time V8's helper threads), which is what the budget is checked against (the server runs the check and the sanitizer as separate jobs); the largest wall time in brackets.",
     '',
     '| group | case | first error (or warning) | first load | first sanitize | load | sanitize | level-check | × baseline | worst |',
     '| ----- | ---- | ------------------------ | ---------: | -------------: | ---: | -------: | ----------: | ---------: | ----: |',
@@ -284,6 +348,16 @@ function main() {
       ({ c, r }) => r !== null && r.work > 0 && (c.group !== 'hostile' || /route/.test(c.name)),
     );
   lines.push(
+    '',
+    `## Where the time goes: "${all[worst].name}", cold`,
+    '',
+    `CPU ms in a fresh process, the least of ${CLI_RUNS} (the phases are timed one by one, and the rest is loadLevel as a whole less them):`,
+    '',
+    '| phase | CPU ms |',
+    '| ----- | -----: |',
+    ...Object.entries(phases).map(([key, v]) => `| ${key} | ${ms(v)} |`),
+    '',
+    'The same file warm takes the "load" column above: most of the cold cost is compiling and warming up the code, and growing the heap for the DOM (xmldom builds every element, attribute and text node as objects), most of which a pooled server worker, warm from earlier files, does not pay again.',
     '',
     '## The route checks',
     '',

@@ -174,7 +174,14 @@ export function outlineOf(obj, tol, limits) {
  * @returns {Segment[]}
  */
 export function wallSegments(polylines) {
-  return polylines.flatMap((line) => polylineSegments(line.points, line.closed));
+  // One polyline is the common case (a line, a rect, a simple path): no copy.
+  if (polylines.length === 1) return polylineSegments(polylines[0].points, polylines[0].closed);
+  /** @type {Segment[]} */
+  const out = [];
+  for (const line of polylines) {
+    for (const segment of polylineSegments(line.points, line.closed)) out.push(segment);
+  }
+  return out;
 }
 
 /**
