@@ -336,6 +336,7 @@ async function measure(options, extraNodeArgs) {
     windowS: totals.seconds,
     shotsPerS: totals.shots / totals.seconds,
     latency: summary(totals.latenciesMs),
+    over150: totals.latenciesMs.length - countAtMost(totals.latenciesMs, 150),
     ping: summary(totals.pingMs),
     bestWindowP99: Math.min(...windows.map((w) => w.latency.p99)),
     serverCpuPct: (100 * totals.cpuS) / totals.seconds,
@@ -429,6 +430,22 @@ function scheduling(pid) {
   const stat = readFileSync(`/proc/${pid}/stat`, 'utf8');
   const nice = stat.slice(stat.lastIndexOf(')') + 2).split(' ')[16];
   return `${group}, process nice ${nice}`;
+}
+
+/**
+ * How many values of an ascending array are at most `limit` (binary search).
+ * @param {number[]} sorted
+ * @param {number} limit
+ */
+function countAtMost(sorted, limit) {
+  let lo = 0;
+  let hi = sorted.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (sorted[mid] <= limit) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
 }
 
 /** @param {number[]} sorted */
@@ -548,7 +565,11 @@ window table shows, run by run, what collection costs the server.
 - at least 10,000 connected players on one server process: ${verdict(r.players >= 10000 && r.held === r.players)}
   (${r.held} held);
 - shot-to-broadcast p99 at most 50 ms: ${verdict(r.latency.p99 <= 50)} over all windows
-  (${f(r.latency.p99, 2)} ms; best window ${f(r.bestWindowP99, 2)} ms).
+  (${f(r.latency.p99, 2)} ms; best window ${f(r.bestWindowP99, 2)} ms);
+- on loopback, the others see the ball move within 150 ms of the shot (their replay starts
+  when the \`shot\` broadcast arrives): ${verdict(r.latency.p99 <= 150)} at p99
+  (${f(r.latency.p99, 2)} ms; ${f((100 * r.over150) / r.latency.n, 3)} % of the deliveries
+  took longer, the slowest ${f(r.latency.max, 1)} ms).
 
 For scale: Colyseus documents about 1,000 to 2,000 CCU per vCPU for its state-synchronised
 rooms. Here a ball at rest costs nothing: the server's work is one simulation and two
