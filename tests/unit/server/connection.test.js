@@ -1,0 +1,70 @@
+import WebSocket from 'ws';
+import { Connection } from '../../../server/net/connection.js';
+
+/** A stand-in for a ws socket: records what is sent and how it is closed. */
+function fakeSocket() {
+  return {
+    readyState: WebSocket.OPEN,
+    bufferedAmount: 0,
+    /** @type {Array<{ text: string, binary: boolean }>} */
+    sent: [],
+    /** @type {Array<[number, string]>} */
+    closed: [],
+    send(data, options) {
+      this.sent.push({ text: Buffer.from(data).toString('utf8'), binary: options?.binary ?? true });
+    },
+    close(code, reason) {
+      this.closed.push([code, reason]);
+      this.readyState = WebSocket.CLOSING;
+    },
+    terminate() {},
+    once() {},
+  };
+}
+
+/** @param {ReturnType<typeof fakeSocket>} ws */
+function connection(ws, limits = []) {
+  return new Connection(/** @type {any} */ (ws), {
+    ip: '127.0.0.1',
+    origin: null,
+    maxMessagesPerS: 20,
+    slowReaderBytes: 1024,
+    syncBurst: 3,
+    syncIntervalMs: 5000,
+    now: () => 0,
+    onLimit: (_conn, reason) => limits.push(reason),
+  });
+}
+
+describe('Connection.send', () => {
+  test('sends each text as a text frame, byte for byte, however texts alternate between sockets', () => {
+    const [a, b] = [fakeSocket(), fakeSocket()];
+    const [ca, cb] = [connection(a), connection(b)];
+    const broadcast = JSON.stringify({ type: 'shot', name: 'Zoë ⛳' });
+    ca.send(broadcast);
+    cb.send(broadcast);
+    ca.send('{"type":"pong"}');
+    cb.send(broadcast);
+    ca.send(broadcast);
+    expect(a.sent).toEqual([
+      { text: broadcast, binary: false },
+      { text: '{"type":"pong"}', binary: false },
+      { text: broadcast, binary: false },
+    ]);
+    expect(b.sent).toEqual([
+      { text: broadcast, binary: false },
+      { text: broadcast, binary: false },
+    ]);
+  });
+
+  test('closes a slow reader with 4009 instead of queueing more', () => {
+    const ws = fakeSocket();
+    const limits = [];
+    const conn = connection(ws, limits);
+    ws.bufferedAmount = 2048;
+    conn.send('{"type":"shot"}');
+    expect(ws.sent).toEqual([]);
+    expect(ws.closed).toEqual([[4009, 'slow reader: resume to resync']]);
+    expect(limits).toEqual(['slow_reader']);
+  });
+});
