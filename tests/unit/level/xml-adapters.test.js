@@ -1,4 +1,5 @@
 import { readFileSync } from 'node:fs';
+import { attr } from '../../../shared/level/dom.js';
 import { sanitizeSvg } from '../../../shared/level/index.js';
 import {
   inertSvgNamespace,
@@ -20,6 +21,21 @@ describe('the xmldom adapter', () => {
     ['', /root element/],
   ])('throws a readable error for %j', (text, message) => {
     expect(() => parseXml(text)).toThrow(message);
+  });
+});
+
+describe('reading attributes (dom.js attr)', () => {
+  test('tells a missing attribute (null) from an empty one, and matches the namespace', () => {
+    const el = parseXml(
+      '<svg xmlns="http://www.w3.org/2000/svg" xmlns:x="urn:x" id="a" x:id="b" e="" x:only="c"/>',
+    ).documentElement;
+    expect(attr(el, 'id')).toBe('a');
+    expect(attr(el, 'id', 'urn:x')).toBe('b');
+    expect(attr(el, 'e')).toBe('');
+    expect(attr(el, 'missing')).toBeNull();
+    expect(attr(el, 'only')).toBeNull();
+    expect(attr(el, 'only', 'urn:x')).toBe('c');
+    expect(attr(el, 'e', 'urn:x')).toBeNull();
   });
 });
 
