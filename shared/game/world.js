@@ -12,7 +12,7 @@ import { GAME_DEFAULTS } from './defaults.js';
  * @property {{ x: number, y: number, r: number }} ball
  * @property {{ x: number, y: number, r: number }} cup
  * @property {Array<{ id?: string, segments: Array<[number, number, number, number]> }>} walls
- * @property {Array<{ kind: 'sand' | 'water', id?: string, polygon: Array<[number, number]> }>} zones
+ * @property {Array<{ kind: 'sand' | 'water', id?: string, polygon: Array<[number, number]>, decelMultiplier?: number }>} zones
  * @property {{ restitution?: number, rollDecel?: number }} [settings]
  */
 
@@ -24,7 +24,7 @@ import { GAME_DEFAULTS } from './defaults.js';
  * @property {number} rollDecelPerS2
  * @property {number} captureSpeed
  * @property {{ x: number, y: number, r: number } | null} cup
- * @property {Array<{ kind: 'sand' | 'water', polygon: Array<[number, number]> }>} zones
+ * @property {Array<{ kind: 'sand' | 'water', polygon: Array<[number, number]>, decelMultiplier?: number }>} zones
  * @property {number} sandDecelMultiplier
  * @property {{ minX: number, minY: number, maxX: number, maxY: number } | null} bounds
  * @property {'swept' | 'discrete'} solver
@@ -66,6 +66,8 @@ export function holePhysics(level, overrides = {}) {
     zones: level.zones.map((zone) => ({
       kind: zone.kind,
       polygon: zone.polygon.map((p) => /** @type {[number, number]} */ ([p[0], p[1]])),
+      // A sand shape's own data-decel-multiplier; otherwise the world's sandDecelMultiplier.
+      ...(zone.decelMultiplier === undefined ? {} : { decelMultiplier: zone.decelMultiplier }),
     })),
     sandDecelMultiplier: defaults.sandDecelMultiplier,
     // Leaving the drawing's viewBox ends the shot as "out" (a ball over a gap in the walls).

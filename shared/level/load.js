@@ -14,7 +14,7 @@ import { CODES, problem, quote } from './problems.js';
 import { checkRaw } from './raw.js';
 import { malformed, sanitizeDocument } from './sanitize.js';
 import { circleOf, outlineOf, reportedId, wallSegments, zonePolygons } from './scene.js';
-import { readSettings } from './settings.js';
+import { readSettings, readZoneMultiplier } from './settings.js';
 import { validatePlacement } from './validate.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
@@ -23,7 +23,7 @@ import { validatePlacement } from './validate.js';
  * @typedef {{ ok: boolean, name: string, viewBox: number[] | null,
  *   ball: { x: number, y: number, r: number } | null, cup: { x: number, y: number, r: number } | null,
  *   walls: { id: string, segments: number[][] }[],
- *   zones: { kind: 'sand' | 'water', id: string, polygon: number[][] }[],
+ *   zones: { kind: 'sand' | 'water', id: string, polygon: number[][], decelMultiplier?: number }[],
  *   par: number | null, errors: Problem[], warnings: Problem[], settings: LevelSettings }} Level
  */
 
@@ -321,10 +321,18 @@ function run(input, parseXml, limits, state, totalBytes) {
         continue;
       }
       if (zone.warning) warnings.push(zone.warning);
+      const multiplier = readZoneMultiplier(obj);
+      errors.push(...multiplier.errors);
+      warnings.push(...multiplier.warnings);
       const id = reportedId(obj, counters);
+      const kind = /** @type {'sand' | 'water'} */ (obj.kind);
       for (const polygon of zone.polygons) {
         budget -= polygon.length;
-        state.zones.push({ kind: /** @type {'sand' | 'water'} */ (obj.kind), id, polygon });
+        state.zones.push(
+          multiplier.value === null
+            ? { kind, id, polygon }
+            : { kind, id, polygon, decelMultiplier: multiplier.value },
+        );
       }
     }
     if (budget < 0) {

@@ -150,11 +150,11 @@ export const CODES = Object.freeze({
 
   // Level settings and the name.
   SETTING_INVALID: {
-    hint: 'Set a plain number on the root svg node in the XML editor, e.g. data-par="3".',
+    hint: 'Set a plain number in the XML editor, e.g. data-par="3" on the root svg node or data-decel-multiplier="6" on a sand shape.',
   },
   SETTING_OUT_OF_RANGE: { hint: 'Use a value inside the range given in docs/levels.md.' },
   SETTING_UNKNOWN: {
-    hint: 'Check the spelling; the settings are data-par, data-restitution, data-roll-decel and data-wind.',
+    hint: 'Check the spelling and the place: data-par, data-restitution, data-roll-decel and data-wind go on the root svg node, data-decel-multiplier on a sand shape.',
   },
   NAME_MISSING: {
     hint: 'Give the hole a title: File > Document Properties > Metadata > Title, or a <title> child of the root in the XML editor.',

@@ -10,6 +10,9 @@
  * | data-roll-decel    | settings.rollDecel              | ball radii per s², 1..500                     |
  * | data-wind          | settings.wind                   | "speed [direction]": m/s 0..30, degrees 0..360 |
  *
+ * A sand shape (or its group inside the sand layer) may carry data-decel-multiplier: how many
+ * times faster than on the green the ball slows down on it (1..50, default the game's).
+ *
  * Wind direction is where the wind blows towards, clockwise from the +x axis
  * of the page (0 = to the right, 90 = down the page), default 0.
  */
@@ -29,7 +32,11 @@ export const SETTING_RANGES = Object.freeze({
   rollDecel: { min: 1, max: 500 },
   windSpeedMps: { min: 0, max: 30 },
   windDirectionDeg: { min: 0, max: 360 },
+  decelMultiplier: { min: 1, max: 50 },
 });
+
+/** The attribute on a sand shape that sets its own multiplier of the rolling deceleration. */
+export const ZONE_MULTIPLIER = 'data-decel-multiplier';
 
 const KNOWN = ['data-par', 'data-restitution', 'data-roll-decel', 'data-wind'];
 
@@ -47,37 +54,9 @@ export function readSettings(root) {
   const settings = {};
   let par = null;
 
-  /**
-   * @param {string} name
-   * @param {string} text
-   * @param {{ min: number, max: number }} range
-   * @param {string} unit
-   * @param {boolean} [integer]
-   */
-  const number = (name, text, range, unit, integer = false) => {
-    const value = parseNumber(text);
-    if (Number.isNaN(value) || (integer && !Number.isInteger(value))) {
-      errors.push(
-        problem(
-          'SETTING_INVALID',
-          `${name}=${quote(text)} is not ${integer ? 'a whole number' : 'a number'}.`,
-          rootId,
-        ),
-      );
-      return null;
-    }
-    if (!(value >= range.min && value <= range.max)) {
-      errors.push(
-        problem(
-          'SETTING_OUT_OF_RANGE',
-          `${name}=${quote(text)} is out of range: it must be from ${range.min} to ${range.max}${unit}.`,
-          rootId,
-        ),
-      );
-      return null;
-    }
-    return value;
-  };
+  /** @type {(name: string, text: string, range: { min: number, max: number }, unit: string, integer?: boolean) => number | null} */
+  const number = (name, text, range, unit, integer = false) =>
+    rangedNumber(errors, rootId, name, text, range, unit, integer);
 
   const parText = attr(root, 'data-par');
   if (parText !== null) par = number('data-par', parText, SETTING_RANGES.par, ' strokes', true);
@@ -144,4 +123,78 @@ export function readSettings(root) {
     }
   }
   return { par, settings, errors, warnings };
+}
+
+/**
+ * A sand or water shape's own multiplier of the rolling deceleration, read from the shape or
+ * the nearest group above it inside its layer. On water it means nothing: a warning.
+ * @param {{ el: Element, layer: { el: Element }, kind: string, id: string | null, describe: string }} obj
+ * @returns {{ value: number | null, errors: Problem[], warnings: Problem[] }}
+ */
+export function readZoneMultiplier(obj) {
+  /** @type {Problem[]} */
+  const errors = [];
+  /** @type {Problem[]} */
+  const warnings = [];
+  let text = null;
+  for (let el = obj.el; el; el = /** @type {Element} */ (el.parentNode)) {
+    text = attr(el, ZONE_MULTIPLIER);
+    if (text !== null || el === obj.layer.el) break;
+  }
+  if (text === null) return { value: null, errors, warnings };
+  if (obj.kind !== 'sand') {
+    warnings.push(
+      problem(
+        'SETTING_UNKNOWN',
+        `${ZONE_MULTIPLIER} on ${obj.describe} is ignored: only sand slows the ball.`,
+        obj.id,
+      ),
+    );
+    return { value: null, errors, warnings };
+  }
+  const value = rangedNumber(
+    errors,
+    obj.id,
+    `${ZONE_MULTIPLIER} of ${obj.describe}`,
+    text,
+    SETTING_RANGES.decelMultiplier,
+    ' times the rolling deceleration',
+  );
+  return { value, errors, warnings };
+}
+
+/**
+ * A number attribute checked against its range; a bad one is pushed onto `errors`.
+ * @param {Problem[]} errors
+ * @param {string | null} elementId
+ * @param {string} name
+ * @param {string} text
+ * @param {{ min: number, max: number }} range
+ * @param {string} unit
+ * @param {boolean} [integer]
+ * @returns {number | null}
+ */
+function rangedNumber(errors, elementId, name, text, range, unit, integer = false) {
+  const value = parseNumber(text);
+  if (Number.isNaN(value) || (integer && !Number.isInteger(value))) {
+    errors.push(
+      problem(
+        'SETTING_INVALID',
+        `${name}=${quote(text)} is not ${integer ? 'a whole number' : 'a number'}.`,
+        elementId,
+      ),
+    );
+    return null;
+  }
+  if (!(value >= range.min && value <= range.max)) {
+    errors.push(
+      problem(
+        'SETTING_OUT_OF_RANGE',
+        `${name}=${quote(text)} is out of range: it must be from ${range.min} to ${range.max}${unit}.`,
+        elementId,
+      ),
+    );
+    return null;
+  }
+  return value;
 }

@@ -67,6 +67,34 @@ describe('holePhysics', () => {
     expect(hole.dtS).toBe(1 / 120);
   });
 
+  test("passes a sand zone's own multiplier to the physics, which slows the ball more there", async () => {
+    const { createWorld, simulateShot } = await import('../../../shared/physics/index.js');
+    const square = [
+      [300, 250],
+      [600, 250],
+      [600, 350],
+      [300, 350],
+    ];
+    const withSand = (zone) => holePhysics({ ...level, walls: [], zones: [zone] });
+    const plain = withSand({ kind: 'sand', id: 's', polygon: square });
+    const heavy = withSand({ kind: 'sand', id: 's', polygon: square, decelMultiplier: 12 });
+    expect(plain.world.zones[0]).not.toHaveProperty('decelMultiplier');
+    expect(heavy.world.zones[0].decelMultiplier).toBe(12);
+    const roll = (hole) =>
+      simulateShot(
+        createWorld(hole.world),
+        { x: 250, y: 300, vx: 150, vy: 0 },
+        { dtS: hole.dtS, maxTimeS: hole.maxTimeS },
+      );
+    const a = roll(plain);
+    const b = roll(heavy);
+    expect(a.outcome).toBe('rest');
+    expect(b.outcome).toBe('rest');
+    // Both enter the sand at the same speed and stop inside it: under 12 a instead of the
+    // default 4 a the ball stops 3 times sooner (s = v^2 / 2a).
+    expect(b.x - 300).toBeCloseTo((a.x - 300) / 3, 6);
+  });
+
   test('copies the geometry, so the level object can be changed or frozen freely', () => {
     const hole = holePhysics(level);
     hole.world.segments[0][0] = 999;

@@ -687,6 +687,66 @@ describe('zones', () => {
     ]);
   });
 
+  test('a sand shape sets its own multiplier of the deceleration, itself or by its group', () => {
+    const sand = layer(
+      'sand',
+      '<rect id="own" data-decel-multiplier="6" x="100" y="20" width="40" height="30"/>' +
+        '<g data-decel-multiplier="2.5"><rect id="grouped" x="200" y="20" width="40" height="30"/></g>' +
+        '<rect id="plain" x="300" y="20" width="40" height="30"/>',
+      'data-decel-multiplier="9"',
+    );
+    const level = load(hole({ layers: sand }));
+    expect(level.errors).toEqual([]);
+    expect(level.warnings).toEqual([]);
+    expect(level.zones.map((z) => [z.id, z.decelMultiplier])).toEqual([
+      ['own', 6],
+      ['grouped', 2.5],
+      ['plain', 9],
+    ]);
+    // Without the attribute anywhere the zone has no such key (the game's default applies).
+    const bare = load(
+      hole({ layers: layer('sand', '<rect id="s" x="1" y="1" width="9" height="9"/>') }),
+    );
+    expect(Object.keys(bare.zones[0])).toEqual(['kind', 'id', 'polygon']);
+  });
+
+  test('a bad sand multiplier is an error naming the shape; on water it is ignored with a warning', () => {
+    const bad = (value) =>
+      load(
+        hole({
+          layers: layer(
+            'sand',
+            `<rect id="bunker" data-decel-multiplier="${value}" x="100" y="20" width="40" height="30"/>`,
+          ),
+        }),
+      );
+    for (const [value, code] of [
+      ['fast', 'SETTING_INVALID'],
+      ['NaN', 'SETTING_INVALID'],
+      ['0.5', 'SETTING_OUT_OF_RANGE'],
+      ['51', 'SETTING_OUT_OF_RANGE'],
+      ['1e999', 'SETTING_OUT_OF_RANGE'],
+    ]) {
+      const level = bad(value);
+      expect(level.ok).toBe(false);
+      expect(level.errors).toEqual([expect.objectContaining({ code, element: 'bunker' })]);
+      expect(level.errors[0].message).toContain('data-decel-multiplier');
+    }
+    const water = load(
+      hole({
+        layers: layer(
+          'water',
+          '<rect id="pond" data-decel-multiplier="3" x="100" y="20" width="40" height="30"/>',
+        ),
+      }),
+    );
+    expect(water.ok).toBe(true);
+    expect(water.warnings).toEqual([
+      expect.objectContaining({ code: 'SETTING_UNKNOWN', element: 'pond' }),
+    ]);
+    expect(water.zones[0]).not.toHaveProperty('decelMultiplier');
+  });
+
   test('an outline whose last point meets its first counts as closed', () => {
     const water = layer('water', '<polyline id="w" points="200,150 240,150 240,170 200,150"/>');
     expect(load(hole({ layers: water })).zones[0].polygon).toEqual([
