@@ -9,7 +9,7 @@
  */
 import WebSocket from 'ws';
 import { CLOSE } from '../../shared/protocol.js';
-import { TokenBucket } from './rate-limit.js';
+import { SlidingWindow, TokenBucket } from './rate-limit.js';
 
 /** A closing socket that does not finish its close handshake in this time is destroyed. */
 const CLOSE_TIMEOUT_MS = 2000;
@@ -42,10 +42,10 @@ export class Connection {
     this.origin = options.origin;
     this.slowReaderBytes = options.slowReaderBytes;
     this.onLimit = options.onLimit;
-    // A bucket of N tokens refilled at N/s: never more than N messages in any second.
-    this.bucket = new TokenBucket({
-      capacity: options.maxMessagesPerS,
-      refillPerS: options.maxMessagesPerS,
+    // Never more than N messages in any one second.
+    this.messages = new SlidingWindow({
+      limit: options.maxMessagesPerS,
+      windowMs: 1000,
       now: options.now,
     });
     // A snapshot may carry a megabyte of hole: `sync` is cheap to ask for, dear to answer.
@@ -99,7 +99,7 @@ export class Connection {
   /** Counts one incoming message; false (and the connection closing) when it floods. */
   admit() {
     if (this.closing) return false;
-    if (this.bucket.take()) return true;
+    if (this.messages.take()) return true;
     this.onLimit(this, 'flooding');
     this.close(CLOSE.FLOODING, 'flooding');
     return false;

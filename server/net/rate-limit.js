@@ -50,6 +50,32 @@ export class TokenBucket {
 }
 
 /**
+ * At most `limit` events in any window of `windowMs`, exactly: the times of the last `limit`
+ * events are kept in a ring, and one more is refused while the oldest of them is still inside
+ * the window. (A token bucket of N refilled at N/s lets up to 2N − 1 through in one second.)
+ */
+export class SlidingWindow {
+  /**
+   * @param {{ limit: number, windowMs: number, now: () => number }} options
+   */
+  constructor({ limit, windowMs, now }) {
+    this.windowMs = windowMs;
+    this.now = now;
+    this.times = new Float64Array(limit).fill(-Infinity);
+    this.head = 0;
+  }
+
+  /** Counts one event; false (and not counted) when it would make `limit + 1` in a window. */
+  take() {
+    const t = this.now();
+    if (t - this.times[this.head] < this.windowMs) return false;
+    this.times[this.head] = t;
+    this.head = (this.head + 1) % this.times.length;
+    return true;
+  }
+}
+
+/**
  * One bucket per key (an IP address). Keys whose bucket is full again are forgotten, so
  * memory stays bounded by the addresses active in the last refill period.
  */

@@ -60,8 +60,9 @@ export function createSocketServer({
     refillPerS: config.roomsPerIpPerMin / 60,
     now,
   });
-  // Only unknown codes are charged: a player who knows the code is never slowed down,
-  // a guesser gets joinFailuresPerIpPerMin tries a minute out of 7.3e8 codes.
+  // Only unknown codes are charged, so joining with the right code costs nothing; a guesser
+  // gets joinFailuresPerIpPerMin tries a minute out of 7.3e8 codes. Once an address has used
+  // them up, every join from it waits, a right code too: otherwise a hit would still show.
   const guessLimiter = new KeyedLimiter({
     capacity: config.joinFailuresPerIpPerMin,
     refillPerS: config.joinFailuresPerIpPerMin / 60,

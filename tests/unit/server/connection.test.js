@@ -23,7 +23,7 @@ function fakeSocket() {
 }
 
 /** @param {ReturnType<typeof fakeSocket>} ws */
-function connection(ws, limits = []) {
+function connection(ws, limits = [], now = () => 0) {
   return new Connection(/** @type {any} */ (ws), {
     ip: '127.0.0.1',
     origin: null,
@@ -31,7 +31,7 @@ function connection(ws, limits = []) {
     slowReaderBytes: 1024,
     syncBurst: 3,
     syncIntervalMs: 5000,
-    now: () => 0,
+    now,
     onLimit: (_conn, reason) => limits.push(reason),
   });
 }
@@ -66,5 +66,32 @@ describe('Connection.send', () => {
     expect(ws.sent).toEqual([]);
     expect(ws.closed).toEqual([[4009, 'slow reader: resume to resync']]);
     expect(limits).toEqual(['slow_reader']);
+  });
+});
+
+describe('Connection.admit', () => {
+  test('closes with 4008 at the 21st message within one second, even split over two bursts', () => {
+    const ws = fakeSocket();
+    const limits = [];
+    let t = 0;
+    const conn = connection(ws, limits, () => t);
+    for (let i = 0; i < 20; i++) expect(conn.admit()).toBe(true);
+    t = 900;
+    expect(conn.admit()).toBe(false);
+    expect(ws.closed).toEqual([[4008, 'flooding']]);
+    expect(limits).toEqual(['flooding']);
+  });
+
+  test('keeps a client that sends its 20 per second, second after second', () => {
+    const ws = fakeSocket();
+    let t = 0;
+    const conn = connection(ws, [], () => t);
+    for (let second = 0; second < 5; second++) {
+      for (let i = 0; i < 20; i++) {
+        t = second * 1000 + i * 50;
+        expect(conn.admit()).toBe(true);
+      }
+    }
+    expect(ws.closed).toEqual([]);
   });
 });

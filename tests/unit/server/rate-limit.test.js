@@ -1,4 +1,4 @@
-import { TokenBucket, KeyedLimiter } from '../../../server/net/rate-limit.js';
+import { TokenBucket, KeyedLimiter, SlidingWindow } from '../../../server/net/rate-limit.js';
 
 describe('TokenBucket', () => {
   test('allows a burst of its capacity, then refills at its rate', () => {
@@ -20,7 +20,7 @@ describe('TokenBucket', () => {
     expect([1, 2, 3, 4].map(() => bucket.take())).toEqual([true, true, true, false]);
   });
 
-  test('never allows more than N messages in any one second at N per second', () => {
+  test('lets up to 2N - 1 through in one second at N per second (why floods use SlidingWindow)', () => {
     let now = 0;
     const bucket = new TokenBucket({ capacity: 20, refillPerS: 20, now: () => now });
     let allowed = 0;
@@ -31,6 +31,41 @@ describe('TokenBucket', () => {
     }
     expect(allowed).toBeLessThanOrEqual(40); // 20 at once + 20 refilled over the second
     expect(allowed).toBeGreaterThanOrEqual(39);
+  });
+});
+
+describe('SlidingWindow', () => {
+  test('a burst of N, then nothing until the first of them is a window old', () => {
+    let now = 0;
+    const window = new SlidingWindow({ limit: 20, windowMs: 1000, now: () => now });
+    for (let i = 0; i < 20; i++) expect(window.take()).toBe(true);
+    expect(window.take()).toBe(false);
+    now = 900; // the audit's case: 20 at once and 17 more 0.9 s later
+    expect(window.take()).toBe(false);
+    now = 999;
+    expect(window.take()).toBe(false);
+    now = 1000;
+    for (let i = 0; i < 20; i++) expect(window.take()).toBe(true);
+    expect(window.take()).toBe(false);
+  });
+
+  test('never more than N in any one-second window, whatever the pattern', () => {
+    let now = 0;
+    const window = new SlidingWindow({ limit: 20, windowMs: 1000, now: () => now });
+    /** @type {number[]} */
+    const accepted = [];
+    // A deterministic irregular pattern: bursts and gaps over 5 simulated seconds.
+    let seed = 7;
+    while (now < 5000) {
+      seed = (seed * 1103515245 + 12345) % 2147483648;
+      now += seed % 97;
+      const burst = 1 + (seed % 5);
+      for (let i = 0; i < burst; i++) if (window.take()) accepted.push(now);
+    }
+    for (let i = 20; i < accepted.length; i++) {
+      expect(accepted[i] - accepted[i - 20]).toBeGreaterThanOrEqual(1000);
+    }
+    expect(accepted.length).toBeGreaterThan(90); // it does let a steady 20/s through
   });
 });
 
