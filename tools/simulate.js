@@ -11,7 +11,8 @@
  *           rollDecel, captureSpeed?, cup?: { x, y, r }, segments: [[x1, y1, x2, y2], ...],
  *           ball: { x, y, vx, vy }, duration, record?: boolean }
  * output  { x, y, vx, vy, t, steps, atRest, holed, restTime, contacts: [{ t, x, y }],
- *           trajectory?: [[t, x, y], ...] (one row per step: the state after it) }
+ *           trajectory?: [[t, x, y], ...] (one row per step: the state after it),
+ *           contactsOmitted?: n (only when more than MAX_CONTACTS contacts were made) }
  *
  * Exit codes: 0 success; 2 a bad scenario, with one line on stderr naming the field; 1 an
  * internal error. Unknown fields are ignored with a warning on stderr.
@@ -132,6 +133,9 @@ export function runScenario(scenario, warn = () => {}) {
   for (const key of Object.keys(sc)) {
     if (!FIELDS.includes(key)) warn(`simulate: warning: unknown field "${key}" ignored`);
   }
+  if (sc.captureSpeed !== undefined && (sc.cup === undefined || sc.cup === null)) {
+    warn('simulate: warning: "captureSpeed" without a "cup" has no effect');
+  }
   for (const key of REQUIRED) {
     if (sc[key] === undefined) throw new ScenarioError(key, 'is required');
   }
@@ -169,6 +173,12 @@ export function runScenario(scenario, warn = () => {}) {
       restTime: result.restTime,
       contacts: result.contacts,
     };
+    if (result.contactsOmitted > 0) {
+      out.contactsOmitted = result.contactsOmitted;
+      warn(
+        `simulate: warning: ${result.contactsOmitted} contacts after the first ${result.contacts.length} are not listed ("contactsOmitted")`,
+      );
+    }
     if (result.trajectory) {
       // One row per step (issue 3): the state after each of the `steps` steps. The library's
       // trajectory also holds the start (step 0), which the scenario already gives as `ball`.

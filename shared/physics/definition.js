@@ -42,6 +42,14 @@ export const DEFAULTS = Object.freeze({
  */
 
 /**
+ * The largest magnitude any number of a world or a shot may have. The solvers square
+ * coordinate differences and multiply such squares (a capsule's quadratic), so up to about
+ * 1e77 they stay finite; far below that, 1e15 scene units is still a billion times any
+ * course (levels stop at 1e6), and a wall at 1e154 would square to Infinity and vanish.
+ */
+export const MAX_MAGNITUDE = 1e15;
+
+/**
  * @param {unknown} value
  * @param {string} field
  * @param {{ min?: number, max?: number, above?: number }} [range]
@@ -50,6 +58,12 @@ export const DEFAULTS = Object.freeze({
 export function finiteNumber(value, field, range = {}) {
   if (typeof value !== 'number' || !Number.isFinite(value)) {
     throw new PhysicsDefinitionError(field, `must be a finite number (got ${describe(value)})`);
+  }
+  if (!(value >= -MAX_MAGNITUDE && value <= MAX_MAGNITUDE)) {
+    throw new PhysicsDefinitionError(
+      field,
+      `must be within -1e15 to 1e15 (got ${value}); larger numbers overflow the geometry`,
+    );
   }
   if (range.above !== undefined && !(value > range.above)) {
     throw new PhysicsDefinitionError(field, `must be greater than ${range.above} (got ${value})`);

@@ -121,8 +121,42 @@ describe('createWorld', () => {
       'zones[0].decelMultiplier',
     ],
     [{ ...base, solver: 'euler' }, 'solver'],
+    // Magnitudes whose squares overflow (a wall at 1e154 would vanish): within +-1e15 only.
+    [{ ...base, segments: [[-1e154, -100, 1e154, -100]] }, 'segments[0][0]'],
+    [{ ...base, segments: [[0, 0, 100, 1.0000001e15]] }, 'segments[0][3]'],
+    [{ ...base, radius: 2e15 }, 'radius'],
+    [{ ...base, cup: { x: 0, y: -1e16, r: 8 } }, 'cup.y'],
+    [{ ...base, rollDecelPerS2: 1e300 }, 'rollDecelPerS2'],
+    [
+      {
+        ...base,
+        zones: [
+          {
+            ...triangleZone,
+            polygon: [
+              [0, 0],
+              [1e20, 0],
+              [0, 1],
+            ],
+          },
+        ],
+      },
+      'zones[0].polygon[1][0]',
+    ],
   ])('rejects %j naming %s', (definition, field) => {
     expect(fieldOf(() => createWorld(definition))).toBe(field);
+  });
+
+  test('accepts magnitudes up to 1e15 and still collides there', () => {
+    const world = createWorld({ segments: [[-1e15, -100, 1e15, -100]], radius: 5 });
+    const result = simulateShot(world, { x: 0, y: 0, vx: 0, vy: -300 }, { dtS: 0.01, maxTimeS: 1 });
+    expect(result.contacts).toHaveLength(1);
+    expect(result.y).toBeGreaterThan(-95 - 1e-3);
+    expect(
+      fieldOf(() =>
+        simulateShot(world, { x: 0, y: 0, vx: 3e15, vy: 0 }, { dtS: 0.01, maxTimeS: 1 }),
+      ),
+    ).toBe('shot.vx');
   });
 
   test('drops zero-length and duplicate segments, keeping input order', () => {
@@ -170,7 +204,7 @@ describe('simulateShot', () => {
   test.each([
     [{ ...shot, vx: NaN }, options, 'shot.vx'],
     [{ ...shot, y: undefined }, options, 'shot.y'],
-    [{ ...shot, vx: 1e200, vy: 1e200 }, options, 'shot'],
+    [{ ...shot, vx: 1e200, vy: 1e200 }, options, 'shot.vx'],
     [shot, { ...options, dtS: 0 }, 'options.dtS'],
     [shot, { ...options, dtS: -1 }, 'options.dtS'],
     [shot, { ...options, maxTimeS: -1 }, 'options.maxTimeS'],

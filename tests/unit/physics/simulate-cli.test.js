@@ -10,7 +10,12 @@ const cli = fileURLToPath(new URL('../../../tools/simulate.js', import.meta.url)
 
 /** @param {string} input */
 function run(input) {
-  const child = spawnSync(process.execPath, [cli], { input, encoding: 'utf8', timeout: 20000 });
+  const child = spawnSync(process.execPath, [cli], {
+    input,
+    encoding: 'utf8',
+    timeout: 20000,
+    maxBuffer: 256 * 1024 * 1024,
+  });
   return { code: child.status, stdout: child.stdout, stderr: child.stderr };
 }
 
@@ -171,6 +176,39 @@ describe('node tools/simulate.js < scenario.json', () => {
     expect(run('{"dt": 0.01,').code).toBe(2);
     expect(run('').code).toBe(2);
     expect(run('[1, 2]').code).toBe(2);
+  });
+
+  test('captureSpeed without a cup is accepted with a warning', () => {
+    const { code, stderr } = run(JSON.stringify({ ...scenario, captureSpeed: 3, cup: undefined }));
+    expect(code).toBe(0);
+    expect(stderr.trim()).toBe('simulate: warning: "captureSpeed" without a "cup" has no effect');
+  });
+
+  test('contacts past the listing cap are counted in contactsOmitted, with a warning', () => {
+    const box = {
+      dt: 0.01,
+      radius: 5,
+      restitution: 1,
+      rollDecel: 0,
+      segments: [
+        [-10, -10, 10, -10],
+        [10, -10, 10, 10],
+        [10, 10, -10, 10],
+        [-10, 10, -10, -10],
+      ],
+      ball: { x: 0, y: 0, vx: 10000, vy: 3333 },
+      duration: 250,
+    };
+    const { code, stdout, stderr } = run(JSON.stringify(box));
+    expect(code).toBe(0);
+    const out = JSON.parse(stdout);
+    expect(out.contacts).toHaveLength(262144);
+    expect(out.contactsOmitted).toBeGreaterThan(0);
+    expect(stderr).toContain(`${out.contactsOmitted} contacts after the first 262144`);
+    // Below the cap the field is absent: the contract's names only.
+    expect(JSON.parse(run(JSON.stringify({ ...box, duration: 1 })).stdout)).not.toHaveProperty(
+      'contactsOmitted',
+    );
   });
 
   test('an unknown field is ignored with a warning', () => {
