@@ -30,6 +30,10 @@ test('the Classic course is the default, draws its first hole and is played by a
   await expect(page.getByTestId('hole-number')).toHaveText(/^Hole 1\/9 · First Putt/);
   await expect(page.getByTestId('stroke-count')).toHaveText('0');
   await expect(page.getByTestId('ball')).toHaveAttribute('data-player', 'Ada');
+  // The banner carries the hole number and the course's name (its label is what is printed).
+  await expect(page.getByTestId('flag-canvas')).toHaveAttribute('aria-label', 'Hole 1, Classic', {
+    timeout: 20_000,
+  });
 
   // The walls on screen are the server's physics segments for this hole, one subpath each.
   const geometry = await (await fetch(`${baseURL}/api/levels/classic-01-first-putt`)).json();
@@ -46,5 +50,6 @@ test('the Classic course is the default, draws its first hole and is played by a
   await expect(page.locator('[data-testid="toast"].hole-result')).toContainText('Ada: Hole in one');
   // The course goes on to its second hole.
   await expect(page.getByTestId('hole-number')).toHaveText(/^Hole 2\/9 · Dogleg/);
+  await expect(page.getByTestId('flag-canvas')).toHaveAttribute('aria-label', 'Hole 2, Classic');
   expect(consoleErrors).toEqual([]);
 });
