@@ -179,7 +179,7 @@ export async function run(options) {
     const plan = planFrame('nsv', params, options.dt, { maxSubsteps: 1e6 });
     if (plan.slowMotion) {
       throw new UsageError(
-        `--dt ${options.dt} needs more than 1e6 substeps at this stiffness; use a smaller --dt`,
+        `--dt ${options.dt} needs more than 1e6 substeps with these springs, dampers and wind; use a smaller --dt or lower --stiffness, --damping or --wind`,
       );
     }
     substeps = plan.substeps;
@@ -247,8 +247,13 @@ function finiteOrNull(value) {
 
 /** @param {Awaited<ReturnType<typeof run>>} r */
 function summary(r) {
-  const lastEnergy = r.energy.length > 0 ? r.energy[r.energy.length - 1] : null;
-  const energyText = lastEnergy === null ? 'not finite' : `${lastEnergy.toPrecision(6)} J`;
+  const lastEnergy = r.energy.length > 0 ? r.energy[r.energy.length - 1] : undefined;
+  const energyText =
+    lastEnergy === undefined
+      ? 'none (no steps)'
+      : lastEnergy === null
+        ? 'not finite'
+        : `${lastEnergy.toPrecision(6)} J`;
   const strainText = r.maxStrain === null ? 'not finite' : `${(100 * r.maxStrain).toFixed(3)} %`;
   return [
     `flag ${r.cols} x ${r.rows} on ${r.backend}, ${r.integrator}${r.integrator === 'auto' ? ` (${r.method})` : ''}`,
