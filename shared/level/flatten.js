@@ -13,7 +13,14 @@
  * angle steps and then transformed, which is exact under any affine transform
  * (non-uniform scale and skew included). The image of a unit-circle chord's
  * sagitta 1 - cos(Δ/2) is stretched by at most σ_max · max(rx, ry), so that
- * radius R bounds the error and Δ = 2 acos(1 - tol / R).
+ * radius R bounds the error and Δ = 2 acos(1 - tol / R), computed as
+ * 4 asin(sqrt(tol / 2R)) (the same angle; it keeps its precision when tol / R is
+ * far below the float epsilon, where 1 - tol / R rounds to 1).
+ *
+ * Work is bounded before it is done: each curve's piece count n is known before
+ * any point is made, so a curve that needs more than `cap` pieces (it could not
+ * stay within `tol`) and a file whose pieces would exceed the shared `budget`
+ * are refused without computing a single extra point.
  */
 import { apply, cosSinDeg, maxStretch } from './transform.js';
 
@@ -23,14 +30,40 @@ import { apply, cosSinDeg, maxStretch } from './transform.js';
 /** @typedef {{ points: Point[], closed: boolean }} Polyline */
 
 /**
+ * Pieces (segments) flattening may still make, shared by every object of one file:
+ * `left` goes down as pieces are claimed.
+ * @typedef {{ left: number }} Budget
+ */
+
+/**
+ * Why flattening stopped: 'curve': one curve needs more than `cap` pieces to stay within
+ * the tolerance; 'budget': the file's budget is spent.
+ * @typedef {'curve' | 'budget'} Stop
+ */
+
+/**
+ * Claims n pieces for one curve (NaN or Infinity count as too many).
+ * @param {number} n
+ * @param {number} cap
+ * @param {Budget} budget
+ * @returns {Stop | null}
+ */
+function claim(n, cap, budget) {
+  if (!(n <= cap)) return 'curve';
+  if (n > budget.left) return 'budget';
+  budget.left -= n;
+  return null;
+}
+
+/**
+ * Wang's bound: the equal parameter steps a Bézier needs (not capped).
  * @param {number} deviation  max |second difference| of the control points
  * @param {number} factor  k(k-1)/8 for degree k
  * @param {number} tol
- * @param {number} cap
  */
-function steps(deviation, factor, tol, cap) {
+function steps(deviation, factor, tol) {
   if (!(deviation > 0)) return 1;
-  return Math.min(cap, Math.max(1, Math.ceil(Math.sqrt((factor * deviation) / tol))));
+  return Math.max(1, Math.ceil(Math.sqrt((factor * deviation) / tol)));
 }
 
 /**
@@ -45,18 +78,23 @@ function secondDifference(a, b, c) {
 }
 
 /**
- * Pushes the points after p0 of a cubic Bézier in root units.
+ * Pushes the points after p0 of a cubic Bézier in root units, unless it needs more than
+ * `cap` pieces or more than the budget holds (then it pushes nothing and says why).
  * @param {Point} p0
  * @param {Point} p1
  * @param {Point} p2
  * @param {Point} p3
  * @param {number} tol
  * @param {number} cap
+ * @param {Budget} budget
  * @param {Point[]} out
+ * @returns {Stop | null}
  */
-export function flattenCubic(p0, p1, p2, p3, tol, cap, out) {
+export function flattenCubic(p0, p1, p2, p3, tol, cap, budget, out) {
   const dev = Math.max(secondDifference(p0, p1, p2), secondDifference(p1, p2, p3));
-  const n = steps(dev, 6 / 8, tol, cap);
+  const n = steps(dev, 6 / 8, tol);
+  const stop = claim(n, cap, budget);
+  if (stop) return stop;
   for (let i = 1; i < n; i += 1) {
     const t = i / n;
     const u = 1 - t;
@@ -70,19 +108,24 @@ export function flattenCubic(p0, p1, p2, p3, tol, cap, out) {
     ]);
   }
   out.push(p3);
+  return null;
 }
 
 /**
- * Pushes the points after p0 of a quadratic Bézier in root units.
+ * Pushes the points after p0 of a quadratic Bézier in root units (as flattenCubic).
  * @param {Point} p0
  * @param {Point} p1
  * @param {Point} p2
  * @param {number} tol
  * @param {number} cap
+ * @param {Budget} budget
  * @param {Point[]} out
+ * @returns {Stop | null}
  */
-export function flattenQuadratic(p0, p1, p2, tol, cap, out) {
-  const n = steps(secondDifference(p0, p1, p2), 2 / 8, tol, cap);
+export function flattenQuadratic(p0, p1, p2, tol, cap, budget, out) {
+  const n = steps(secondDifference(p0, p1, p2), 2 / 8, tol);
+  const stop = claim(n, cap, budget);
+  if (stop) return stop;
   for (let i = 1; i < n; i += 1) {
     const t = i / n;
     const u = 1 - t;
@@ -92,6 +135,7 @@ export function flattenQuadratic(p0, p1, p2, tol, cap, out) {
     ]);
   }
   out.push(p2);
+  return null;
 }
 
 /**
@@ -179,63 +223,83 @@ export function arcPoint(a, theta) {
 
 /**
  * Pushes the points after the start of an arc given in centre form (local
- * coordinates), mapped by m.
+ * coordinates), mapped by m (as flattenCubic: nothing when it stops).
  * @param {ArcCentre} a
  * @param {Point} endLocal  the exact end point, local
  * @param {Readonly<Matrix>} m
  * @param {number} tol
  * @param {number} cap
+ * @param {Budget} budget
  * @param {Point[]} out
+ * @returns {Stop | null}
  */
-export function flattenArc(a, endLocal, m, tol, cap, out) {
+export function flattenArc(a, endLocal, m, tol, cap, budget, out) {
   const radius = maxStretch(m) * Math.max(a.rx, a.ry);
-  const ratio = 1 - tol / radius;
-  const stepMax = ratio <= -1 ? Math.PI : 2 * Math.acos(Math.max(-1, ratio));
-  const n = Math.min(cap, Math.max(1, Math.ceil(Math.abs(a.dtheta) / stepMax)));
+  // Sagitta of a step Δ: R (1 - cos(Δ/2)) = 2 R sin²(Δ/4) = tol. From tol ≥ 2R on any step
+  // stays within tol; a half turn keeps the polyline from folding onto itself.
+  const x = tol / radius;
+  const stepMax = x >= 2 ? Math.PI : 4 * Math.asin(Math.sqrt(x / 2));
+  const n = Math.max(1, Math.ceil(Math.abs(a.dtheta) / stepMax));
+  const stop = claim(n, cap, budget);
+  if (stop) return stop;
   for (let i = 1; i < n; i += 1) {
     const p = arcPoint(a, a.theta1 + (a.dtheta * i) / n);
     out.push(apply(m, p[0], p[1]));
   }
   out.push(apply(m, endLocal[0], endLocal[1]));
+  return null;
 }
 
 /**
  * A subpath to a polyline in root units. A closed polyline does not repeat
  * its first point; its closing segment is implied.
+ *
+ * Every point claims one piece of `budget` (the start point too, for the closing segment),
+ * so a polyline never has more points, or segments, than it claimed.
  * @param {Subpath} sub
  * @param {Readonly<Matrix>} m
  * @param {number} tol
  * @param {number} cap  segments per curve
- * @returns {Polyline}
+ * @param {Budget} [budget]  shared by the whole file; unlimited when left out
+ * @returns {Polyline | { stop: Stop, item: number }}  item: the index of the path item
+ *   (0 the first after the start) where it stopped
  */
-export function flattenSubpath(sub, m, tol, cap) {
+export function flattenSubpath(sub, m, tol, cap, budget = { left: Infinity }) {
+  if (budget.left < 1) return { stop: 'budget', item: 0 };
+  budget.left -= 1;
   /** @type {Point[]} */
   const points = [apply(m, sub.start[0], sub.start[1])];
   let local = sub.start;
-  for (const item of sub.items) {
+  for (let i = 0; i < sub.items.length; i += 1) {
+    const item = sub.items[i];
     const from = points[points.length - 1];
+    /** @type {Stop | null} */
+    let stop = null;
     switch (item.kind) {
       case 'L':
-        points.push(apply(m, item.to[0], item.to[1]));
+        stop = claim(1, cap, budget);
+        if (!stop) points.push(apply(m, item.to[0], item.to[1]));
         break;
       case 'C':
-        flattenCubic(
+        stop = flattenCubic(
           from,
           apply(m, item.c1[0], item.c1[1]),
           apply(m, item.c2[0], item.c2[1]),
           apply(m, item.to[0], item.to[1]),
           tol,
           cap,
+          budget,
           points,
         );
         break;
       case 'Q':
-        flattenQuadratic(
+        stop = flattenQuadratic(
           from,
           apply(m, item.c[0], item.c[1]),
           apply(m, item.to[0], item.to[1]),
           tol,
           cap,
+          budget,
           points,
         );
         break;
@@ -249,10 +313,13 @@ export function flattenSubpath(sub, m, tol, cap) {
           item.sweep,
           item.to,
         );
-        if (arc === 'line') points.push(apply(m, item.to[0], item.to[1]));
-        else if (arc !== 'omit') flattenArc(arc, item.to, m, tol, cap, points);
+        if (arc === 'line') {
+          stop = claim(1, cap, budget);
+          if (!stop) points.push(apply(m, item.to[0], item.to[1]));
+        } else if (arc !== 'omit') stop = flattenArc(arc, item.to, m, tol, cap, budget, points);
       }
     }
+    if (stop) return { stop, item: i };
     local = item.to;
   }
   if (sub.closed && points.length > 1) {

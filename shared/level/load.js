@@ -259,7 +259,10 @@ function run(input, parseXml, limits, state, totalBytes) {
       ? Math.min(viewBox[2], viewBox[3]) / 2000
       : 0.05;
   const counters = new Map();
-  let budget = limits.maxSegments;
+  // Pieces flattening may make, all objects together: each outline claims its points before
+  // computing them, so the work is bounded by the budget, not by the file's curves. An
+  // outline has at most as many segments (or zone vertices) as it claimed.
+  const budget = { left: limits.maxSegments };
   let overBudget = false;
   let wallRejected = false;
   let pathChars = 0;
@@ -284,9 +287,10 @@ function run(input, parseXml, limits, state, totalBytes) {
         continue;
       }
     }
-    const outline = outlineOf(obj, tol, limits);
+    const outline = outlineOf(obj, tol, limits, budget);
     if ('error' in outline) {
       errors.push(outline.error);
+      if (outline.error.code === 'TOO_MANY_SEGMENTS') overBudget = true;
       if (obj.kind === 'walls') wallRejected = true;
       continue;
     }
@@ -302,7 +306,6 @@ function run(input, parseXml, limits, state, totalBytes) {
         );
         continue;
       }
-      budget -= segments.length;
       state.walls.push({ id: reportedId(obj, counters), segments });
     } else {
       if (outline.empty) {
@@ -327,23 +330,12 @@ function run(input, parseXml, limits, state, totalBytes) {
       const id = reportedId(obj, counters);
       const kind = /** @type {'sand' | 'water'} */ (obj.kind);
       for (const polygon of zone.polygons) {
-        budget -= polygon.length;
         state.zones.push(
           multiplier.value === null
             ? { kind, id, polygon }
             : { kind, id, polygon, decelMultiplier: multiplier.value },
         );
       }
-    }
-    if (budget < 0) {
-      overBudget = true;
-      errors.push(
-        problem(
-          'TOO_MANY_SEGMENTS',
-          `The walls and zones flatten to more than ${limits.maxSegments} segments (reached at ${obj.describe}).`,
-          obj.id,
-        ),
-      );
     }
   }
   for (const [id, n] of idUses) {

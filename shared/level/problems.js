@@ -122,6 +122,9 @@ export const CODES = Object.freeze({
     hint: 'Remove the flattening transform (such as scale(0)) in the XML editor, or give the object a visible size.',
   },
   SHAPE_DEGENERATE: { hint: 'Give the shape a size, or delete it.' },
+  CURVE_TOO_FINE: {
+    hint: 'The curve is too large for the ball: simplify it (Path > Simplify) or split it into smaller curves, draw it smaller, or make the ball (the tee circle) bigger.',
+  },
   TOO_MANY_SEGMENTS: {
     hint: 'Use fewer nodes: simplify curves (Path > Simplify) and delete decorative detail from the gameplay layers.',
   },

@@ -128,12 +128,17 @@ export function circleOf(obj, limits) {
 
 /**
  * An object's outline as polylines in root units.
+ * Flattening stops at the first curve that cannot follow the tolerance within
+ * limits.maxSegmentsPerCurve pieces (CURVE_TOO_FINE), or as soon as the file's budget is
+ * spent (TOO_MANY_SEGMENTS): either way the object gives no outline.
  * @param {GameplayObject} obj
  * @param {number} tol  flattening tolerance, root units
- * @param {{ maxPathChars: number, maxCoordinate: number, maxSegmentsPerCurve: number }} limits
+ * @param {{ maxPathChars: number, maxCoordinate: number, maxSegmentsPerCurve: number,
+ *   maxSegments: number }} limits
+ * @param {import('./flatten.js').Budget} budget  pieces left for the whole file
  * @returns {{ polylines: Polyline[], empty?: string } | { error: Problem }}
  */
-export function outlineOf(obj, tol, limits) {
+export function outlineOf(obj, tol, limits, budget) {
   const geometry = shapeGeometry(obj.el, limits);
   if ('error' in geometry) {
     return {
@@ -149,9 +154,31 @@ export function outlineOf(obj, tol, limits) {
       ),
     };
   }
-  const polylines = geometry.subpaths.map((sub) =>
-    flattenSubpath(sub, obj.ctm, tol, limits.maxSegmentsPerCurve),
-  );
+  /** @type {Polyline[]} */
+  const polylines = [];
+  for (const sub of geometry.subpaths) {
+    const line = flattenSubpath(sub, obj.ctm, tol, limits.maxSegmentsPerCurve, budget);
+    if ('stop' in line) {
+      if (line.stop === 'budget') {
+        return {
+          error: problem(
+            'TOO_MANY_SEGMENTS',
+            `The walls and zones flatten to more than ${limits.maxSegments} segments (reached at ${obj.describe}).`,
+            obj.id,
+          ),
+        };
+      }
+      const what = sub.items[line.item].kind === 'A' ? 'an arc' : 'a curve';
+      return {
+        error: problem(
+          'CURVE_TOO_FINE',
+          `${obj.describe} has ${what} too large for the ball: following it within ${Number(tol.toPrecision(3))} units (1/20 of the ball radius) takes more than ${limits.maxSegmentsPerCurve} segments.`,
+          obj.id,
+        ),
+      };
+    }
+    polylines.push(line);
+  }
   for (const line of polylines) {
     for (const [x, y] of line.points) {
       if (!(Math.abs(x) < limits.maxCoordinate && Math.abs(y) < limits.maxCoordinate)) {

@@ -2,7 +2,8 @@ import { arcPoint, arcToCentre, flattenSubpath } from '../../../shared/level/fla
 import { distanceToSegment } from '../../../shared/level/geometry.js';
 import { parsePathData } from '../../../shared/level/path.js';
 import { parseTransform } from '../../../shared/level/transform.js';
-import { allSegments, hole, layer, load } from './svg.js';
+import { arcBomb } from '../../fixtures/levels/hostile.js';
+import { allSegments, errorCodes, hole, layer, load } from './svg.js';
 
 const matrix = (t) => /** @type {any} */ (parseTransform(t)).matrix;
 /** Distance from a point to the nearest segment of a list. */
@@ -15,7 +16,8 @@ const segmentsOf = (points, closed) => {
 };
 const flatten = (d, transform, tol) => {
   const [sub] = /** @type {any} */ (parsePathData(d)).subpaths;
-  const line = flattenSubpath(sub, matrix(transform), tol, 4096);
+  const line = /** @type {any} */ (flattenSubpath(sub, matrix(transform), tol, 4096));
+  expect(line.stop).toBeUndefined();
   return segmentsOf(line.points, line.closed);
 };
 
@@ -172,5 +174,98 @@ describe('the loader flattens with r/20', () => {
     for (const [x, y] of allSegments(level).map((s) => s.slice(0, 2))) {
       expect(((x - 200) / 160) ** 2 + ((y - 100) / 80) ** 2).toBeCloseTo(1, 5);
     }
+  });
+});
+
+describe('a curve the tolerance cannot follow, and the segment budget', () => {
+  const BUMPER =
+    '<rect id="border" x="10" y="10" width="380" height="180"/><circle id="bumper" cx="200" cy="100" r="40"/>';
+
+  test('a huge arc around a tiny ball is an error naming it, never a coarser polyline', () => {
+    // R = 4e5 within r/20 = 5e-5 takes about 2e5 pieces; the limit is 4096 a curve.
+    const level = load(
+      hole({
+        viewBox: '0 0 999000 999000',
+        walls: '<path id="p" d="M100000 500000 a400000 400000 0 1 1 0 1"/>',
+        tee: '<circle id="tee" cx="5" cy="5" r="0.001"/>',
+        cup: '<circle id="cup" cx="500" cy="5" r="0.01"/>',
+      }),
+    );
+    expect(errorCodes(level)).toEqual(['CURVE_TOO_FINE']);
+    expect(level.errors[0].element).toBe('p');
+    expect(level.errors[0].message).toMatch(
+      /^Path "p" in layer "walls" has an arc too large for the ball: following it within 0\.00005 units \(1\/20 of the ball radius\) takes more than 4096 segments\. Fix: The curve is too large for the ball/,
+    );
+    expect(level.walls.map((w) => w.id)).toEqual([]);
+  });
+
+  test('a cubic too large for the ball is an error too', () => {
+    const level = load(
+      hole({
+        walls: `<rect id="border" x="10" y="10" width="380" height="180"/><path id="c" d="M 100 100 C 100 -900000 300 900000 300 100"/>`,
+        tee: '<circle id="tee" cx="50" cy="100" r="0.001"/>',
+      }),
+    );
+    expect(errorCodes(level)).toEqual(['CURVE_TOO_FINE']);
+    expect(level.errors[0]).toMatchObject({ element: 'c' });
+    expect(level.errors[0].message).toMatch(/has a curve too large for the ball/);
+    expect(level.walls.map((w) => w.id)).toEqual(['border']);
+  });
+
+  test('the per-curve limit is a hard line: at it the curve is exact, one below it is an error', () => {
+    const full = load(hole({ walls: BUMPER }));
+    // A circle is two half arcs of n pieces each; no piece of an arc is collinear with the next.
+    const pieces = full.walls[1].segments.length / 2;
+    expect(Number.isInteger(pieces) && pieces > 8).toBe(true);
+    const atLimit = load(hole({ walls: BUMPER }), { limits: { maxSegmentsPerCurve: pieces } });
+    expect(atLimit.errors).toEqual([]);
+    expect(atLimit.walls).toEqual(full.walls);
+    const below = load(hole({ walls: BUMPER }), { limits: { maxSegmentsPerCurve: pieces - 1 } });
+    expect(errorCodes(below)).toEqual(['CURVE_TOO_FINE']);
+    expect(below.errors[0].element).toBe('bumper');
+    expect(below.errors[0].message).toMatch(`takes more than ${pieces - 1} segments`);
+  });
+
+  test('flattening refuses a curve over the budget before computing any of its points', () => {
+    const circle = /** @type {any} */ (parsePathData('M 240 100 A 40 40 0 0 1 160 100'))
+      .subpaths[0];
+    // A half circle of R = 40 within 0.25 takes 15 pieces.
+    const budget = { left: 15 };
+    const stopped = flattenSubpath(circle, matrix(''), 0.25, 4096, budget);
+    expect(stopped).toEqual({ stop: 'budget', item: 0 });
+    // The start point claimed one piece; the arc's pieces were never claimed nor computed.
+    expect(budget.left).toBe(14);
+    const exact = { left: 16 };
+    const line = /** @type {any} */ (flattenSubpath(circle, matrix(''), 0.25, 4096, exact));
+    expect([line.points.length, exact.left]).toEqual([16, 0]);
+    expect(flattenSubpath(circle, matrix(''), 0.25, 15).stop).toBeUndefined();
+    expect(flattenSubpath(circle, matrix(''), 0.25, 14)).toEqual({ stop: 'curve', item: 0 });
+  });
+
+  test('over the budget: the element that went over and every later one are left out', () => {
+    const full = load(hole({ walls: BUMPER }));
+    const bumperPieces = full.walls[1].segments.length; // its points: a closed polyline
+    const walls = `${BUMPER}<line id="late" x1="100" y1="30" x2="100" y2="60"/>`;
+    // The border claims 5 (start and four sides), the bumper one short of its points.
+    const level = load(hole({ walls }), { limits: { maxSegments: 5 + bumperPieces - 1 } });
+    expect(errorCodes(level)).toEqual(['TOO_MANY_SEGMENTS']);
+    expect(level.errors[0].element).toBe('bumper');
+    expect(level.errors[0].message).toMatch(
+      /more than \d+ segments \(reached at Circle "bumper" in layer "walls"\)/,
+    );
+    expect(level.walls.map((w) => w.id)).toEqual(['border']);
+    // With exactly enough for the bumper, the late line is what goes over.
+    const tight = load(hole({ walls }), { limits: { maxSegments: 5 + bumperPieces } });
+    expect(tight.errors[0]).toMatchObject({ code: 'TOO_MANY_SEGMENTS', element: 'late' });
+    expect(tight.walls.map((w) => w.id)).toEqual(['border', 'bumper']);
+  });
+
+  test('the arc bomb (3600 arcs of 2400 pieces in one path) stops at the budget', () => {
+    const level = load(arcBomb(60, 3600));
+    expect(level.errors).toEqual([
+      expect.objectContaining({ code: 'TOO_MANY_SEGMENTS', element: 'bomb' }),
+    ]);
+    expect(level.walls.map((w) => w.id)).toEqual(['border']);
+    expect(allSegments(level).length).toBeLessThanOrEqual(20000);
   });
 });

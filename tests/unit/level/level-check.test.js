@@ -5,6 +5,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { LIMITS } from '../../../shared/level/index.js';
 import { readAtMost } from '../../../tools/level-check.js';
+import { arcBomb } from '../../fixtures/levels/hostile.js';
 import { hole } from './svg.js';
 
 const cli = fileURLToPath(new URL('../../../tools/level-check.js', import.meta.url));
@@ -92,6 +93,25 @@ describe('node tools/level-check.js FILE.svg [--json]', () => {
     expect(out.ok).toBe(false);
     expect(out.errors.map((e) => e.code)).toEqual(['SETTING_OUT_OF_RANGE', 'CUP_TOO_SMALL']);
     for (const e of out.errors) expect(Object.keys(e)).toEqual(['code', 'message', 'element']);
+  });
+
+  test('a path of huge arcs (millions of segments once flattened) is invalid, with valid JSON, not a crash', () => {
+    // Before the budget reached the flattening this ran for 18 s, took 2.9 GB and printed
+    // 387 MB (or died in JSON.stringify with more arcs).
+    const r = run(file('arc-bomb.svg', arcBomb(60, 3600)), '--json');
+    expect(r.status).toBe(1);
+    expect(r.stderr).toBe('');
+    const out = JSON.parse(r.stdout);
+    expect(out.ok).toBe(false);
+    expect(out.errors).toEqual([
+      expect.objectContaining({ code: 'TOO_MANY_SEGMENTS', element: 'bomb' }),
+    ]);
+    expect(out.walls.map((w) => w.id)).toEqual(['border']);
+    const text = run(file('arc-fine.svg', arcBomb(900, 3000)));
+    expect(text.status).toBe(1);
+    expect(text.stdout).toMatch(
+      /error CURVE_TOO_FINE \[bomb\]: Path "bomb" in layer "walls" has an arc too large for the ball/,
+    );
   });
 
   test('a file that is not a level at all is invalid, not a crash', () => {
