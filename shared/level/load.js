@@ -9,6 +9,7 @@
  */
 import { attr } from './dom.js';
 import { FLATTEN_TOLERANCE_RADII, resolveLimits } from './limits.js';
+import { cleanName } from './name.js';
 import { KINDS, readDocument } from './parse.js';
 import { CODES, problem, quote } from './problems.js';
 import { checkRaw } from './raw.js';
@@ -103,8 +104,22 @@ export function loadLevel(input, options) {
     );
   }
   let name = state.name;
+  if (name !== null) {
+    const clean = cleanName(name);
+    if (clean.replaced > 0) {
+      state.warnings.push(
+        problem(
+          'NAME_CHARACTERS_REPLACED',
+          `The title holds ${clean.replaced} control or bidi-override character${clean.replaced === 1 ? '' : 's'}; ${clean.replaced === 1 ? 'it is' : 'they are'} taken out of the name.`,
+        ),
+      );
+    }
+    name = clean.name || null;
+  }
   if (name === null) {
-    const base = (options.fileName ?? '').replace(/^.*[\\/]/, '').replace(/\.svg$/i, '');
+    const base = cleanName(
+      (options.fileName ?? '').replace(/^.*[\\/]/, '').replace(/\.svg$/i, ''),
+    ).name;
     name = base || 'Untitled hole';
     if (state.errors.length === 0 || state.viewBox) {
       state.warnings.push(
@@ -287,7 +302,13 @@ function run(input, parseXml, limits, state, totalBytes) {
         continue;
       }
     }
-    const outline = outlineOf(obj, tol, limits, budget);
+    const outline = outlineOf(
+      obj,
+      tol,
+      limits,
+      budget,
+      state.ball ? undefined : 'the tolerance used without a ball',
+    );
     if ('error' in outline) {
       errors.push(outline.error);
       if (outline.error.code === 'TOO_MANY_SEGMENTS') overBudget = true;

@@ -163,6 +163,9 @@ export const CODES = Object.freeze({
     hint: 'Give the hole a title: File > Document Properties > Metadata > Title, or a <title> child of the root in the XML editor.',
   },
   NAME_TOO_LONG: { hint: 'Shorten the title to at most 60 characters.' },
+  NAME_CHARACTERS_REPLACED: {
+    hint: 'Retype the title in File > Document Properties > Metadata > Title (or the <title> node in the XML editor) without control characters.',
+  },
 
   // Content the display sanitizer removes (warnings: the level still loads).
   SCRIPT_REMOVED: { hint: 'Delete the script; levels cannot run code.' },

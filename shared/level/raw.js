@@ -149,6 +149,44 @@ export function decodeInput(input, limits, totalBytes) {
  */
 const NOT_XML_CHAR = /[^\t\n\r\u0020-\ud7ff\ue000-\ufffd\u{10000}-\u{10ffff}]/u;
 
+/** A character reference, decimal or hexadecimal. */
+const CHAR_REF = /&#(?:x([0-9a-fA-F]+)|([0-9]+));/g;
+
+/**
+ * Offsets of the character references to characters that XML 1.0 does not allow (WFC:
+ * Legal Character), such as &#0; or &#x1b;, wherever they are. A browser's parser rejects
+ * the file; @xmldom/xmldom would decode them, so they are caught here, for both alike.
+ * @param {string} text
+ * @returns {{ index: number, cp: number, ref: string }[]}
+ */
+function illegalCharRefs(text) {
+  const found = [];
+  CHAR_REF.lastIndex = 0;
+  for (let m = CHAR_REF.exec(text); m; m = CHAR_REF.exec(text)) {
+    const digits = m[1] ?? m[2];
+    // Past 7 digits it is beyond U+10FFFF anyway; parseInt of a huge string is not needed.
+    const cp = digits.length > 7 ? Infinity : parseInt(digits, m[1] ? 16 : 10);
+    if (!(cp <= 0x10ffff) || NOT_XML_CHAR.test(String.fromCodePoint(cp))) {
+      found.push({ index: m.index, cp, ref: m[0].length > 16 ? `${m[0].slice(0, 12)}...;` : m[0] });
+    }
+  }
+  return found;
+}
+
+/**
+ * @param {string} text
+ * @param {{ index: number, cp: number, ref: string }} ref
+ */
+function illegalRefProblem(text, ref) {
+  const what = Number.isFinite(ref.cp)
+    ? `the character U+${ref.cp.toString(16).toUpperCase().padStart(4, '0')}`
+    : 'a code point beyond U+10FFFF';
+  return problem(
+    'INVALID_CHARACTER',
+    `The file refers to ${what} (${ref.ref}) at ${lineOf(text, ref.index)}, which XML does not allow.`,
+  );
+}
+
 /** An XML name's first character, loosely: enough to tell a start tag from text. */
 const NAME_START = /[A-Za-z_:\u00c0-\uffff]/;
 
@@ -187,18 +225,25 @@ export function scanText(text, limits) {
   let depth = 0;
   let elements = 0;
   const quoted = [0];
+  // Character references are decoded in text and attribute values, not in comments, CDATA
+  // sections or processing instructions: refs[r] is the next one not yet placed.
+  const refs = illegalCharRefs(text);
+  let r = 0;
   let i = text.indexOf('<');
   while (i !== -1) {
+    if (r < refs.length && refs[r].index < i) return illegalRefProblem(text, refs[r]);
     const next = text.charAt(i + 1);
     let end;
     if (text.startsWith('<!--', i)) {
       end = text.indexOf('-->', i + 4);
       if (end === -1) return null; // unterminated: the parser reports it
       end += 2;
+      while (r < refs.length && refs[r].index < end) r += 1;
     } else if (text.startsWith('<![CDATA[', i)) {
       end = text.indexOf(']]>', i + 9);
       if (end === -1) return null;
       end += 2;
+      while (r < refs.length && refs[r].index < end) r += 1;
     } else if (next === '!') {
       const what = /^<!([A-Za-z]*)/.exec(text.slice(i, i + 20));
       return problem(
@@ -216,6 +261,7 @@ export function scanText(text, limits) {
       end = text.indexOf('?>', i + 2);
       if (end === -1) return null;
       end += 1;
+      while (r < refs.length && refs[r].index < end) r += 1;
     } else if (next === '/') {
       depth -= 1;
       end = text.indexOf('>', i + 2);
@@ -250,7 +296,7 @@ export function scanText(text, limits) {
     }
     i = text.indexOf('<', end + 1);
   }
-  return null;
+  return r < refs.length ? illegalRefProblem(text, refs[r]) : null;
 }
 
 /**

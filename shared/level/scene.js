@@ -136,9 +136,10 @@ export function circleOf(obj, limits) {
  * @param {{ maxPathChars: number, maxCoordinate: number, maxSegmentsPerCurve: number,
  *   maxSegments: number }} limits
  * @param {import('./flatten.js').Budget} budget  pieces left for the whole file
+ * @param {string} [tolWhat]  where `tol` comes from, for messages
  * @returns {{ polylines: Polyline[], empty?: string } | { error: Problem }}
  */
-export function outlineOf(obj, tol, limits, budget) {
+export function outlineOf(obj, tol, limits, budget, tolWhat = '1/20 of the ball radius') {
   const geometry = shapeGeometry(obj.el, limits);
   if ('error' in geometry) {
     return {
@@ -172,7 +173,7 @@ export function outlineOf(obj, tol, limits, budget) {
       return {
         error: problem(
           'CURVE_TOO_FINE',
-          `${obj.describe} has ${what} too large for the ball: following it within ${Number(tol.toPrecision(3))} units (1/20 of the ball radius) takes more than ${limits.maxSegmentsPerCurve} segments.`,
+          `${obj.describe} has ${what} too large for the ball: following it within ${Number(tol.toPrecision(3))} units (${tolWhat}) takes more than ${limits.maxSegmentsPerCurve} segments.`,
           obj.id,
         ),
       };

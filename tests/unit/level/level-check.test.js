@@ -137,10 +137,21 @@ describe('node tools/level-check.js FILE.svg [--json]', () => {
   });
 
   test('text from the file cannot send escape sequences to the terminal', () => {
-    const r = run(file('esc.svg', hole({ tee: '<rect id="x&#27;[31m" width="1" height="1"/>' })));
+    // ESC itself (&#27;) is not XML; the one-character CSI (U+009B) and DEL are.
+    const r = run(
+      file('esc.svg', hole({ tee: '<rect id="x&#x9b;31m&#x7f;" width="1" height="1"/>' })),
+    );
     expect(r.status).toBe(1);
-    expect(r.stdout).not.toContain('\u001b');
-    expect(r.stdout).toContain('[x?[31m]');
+    expect(r.stdout).not.toMatch(/[\u007f-\u009f]/);
+    expect(r.stdout).toContain('[x?31m?]');
+    const esc = run(
+      file('esc2.svg', hole({ tee: '<rect id="x&#27;[31m" width="1" height="1"/>' })),
+    );
+    expect(esc.status).toBe(1);
+    expect(esc.stdout).not.toContain('\u001b');
+    expect(esc.stdout).toMatch(
+      /error INVALID_CHARACTER: The file refers to the character U\+001B \(&#27;\)/,
+    );
   });
 
   test.each([

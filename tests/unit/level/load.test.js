@@ -860,6 +860,31 @@ describe('settings and name', () => {
     expect(unnamed.warnings).toEqual([expect.objectContaining({ code: 'NAME_MISSING' })]);
   });
 
+  test('controls and bidi overrides are taken out of the name, with a warning', () => {
+    // DEL and C1 controls (legal in XML) become spaces; bidi controls, zero-width, vanish.
+    const level = load(hole({ title: 'a&#x7f;b&#x9b;31m c&#x202e;gpj.exe&#x2066;&#x200f;' }));
+    expect(level.ok).toBe(true);
+    expect(level.name).toBe('a b 31m cgpj.exe');
+    expect(level.warnings).toEqual([
+      expect.objectContaining({ code: 'NAME_CHARACTERS_REPLACED', element: null }),
+    ]);
+    expect(level.warnings[0].message).toMatch(
+      /^The title holds 5 control or bidi-override characters; they are taken out of the name\. Fix: /,
+    );
+    expect(JSON.stringify(level)).not.toMatch(
+      /[\u007f-\u009f\u202a-\u202e\u2066-\u2069\u200e\u200f]/,
+    );
+    // A title of nothing else is no title; a file name is cleaned the same way.
+    const empty = load(hole({ title: '&#x85;&#x202d;' }), {
+      fileName: 'up/my\u0007hole\u202e.svg',
+    });
+    expect(empty.name).toBe('my hole');
+    expect(warningCodes(empty)).toEqual(['NAME_CHARACTERS_REPLACED', 'NAME_MISSING']);
+    // Ordinary text, right-to-left scripts included, is kept as it is.
+    const plain = load(hole({ title: 'Zelená jamka – שלום' }));
+    expect([plain.name, plain.warnings]).toEqual(['Zelená jamka – שלום', []]);
+  });
+
   test('a very long title is cut with a warning', () => {
     const level = load(hole({ title: 'x'.repeat(100) }));
     expect(Array.from(level.name)).toHaveLength(60);

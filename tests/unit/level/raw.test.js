@@ -107,6 +107,29 @@ describe('characters, declarations and processing instructions', () => {
     expect(code(withBody('\t\r\n ok'))).toBeNull();
   });
 
+  test('character references to characters XML forbids are rejected too, as Chromium does', () => {
+    // @xmldom/xmldom would decode &#0; into the title; a browser's parser refuses the file.
+    const level = load(hole({ title: 'a&#0;b&#x1b;[31m' }));
+    expect(errorCodes(level)).toEqual(['INVALID_CHARACTER']);
+    expect(level.errors[0].message).toMatch(
+      /^The file refers to the character U\+0000 \(&#0;\) at line 3, column 9, which XML does not allow\./,
+    );
+    expect(load(withBody('&#99999999999;')).errors[0].message).toMatch(
+      /refers to a code point beyond U\+10FFFF \(&#99999999999;\)/,
+    );
+    for (const ref of ['&#x1B;', '&#27;', '&#xD800;', '&#xfffe;', '&#x110000;', '&#99999999999;']) {
+      expect([ref, code(withBody(ref))]).toEqual([ref, 'INVALID_CHARACTER']);
+    }
+    expect(code(hole({ walls: '<rect id="b" data-x="&#1;" width="9" height="9"/>' }))).toBe(
+      'INVALID_CHARACTER',
+    );
+    // Allowed characters, and references that are not decoded (comments, CDATA, the end).
+    expect(code(withBody('&#9;&#x41;&#xe9;&#x10FFFF;&#x7f;&#x202e;'))).toBeNull();
+    expect(code(withBody('<!-- &#0; --><![CDATA[ &#0; ]]>'))).toBeNull();
+    expect(code(`${hole()}<!-- &#0; -->`)).toBeNull();
+    expect(code(`${hole()}&#0;`)).toBe('INVALID_CHARACTER');
+  });
+
   test('DOCTYPE and ENTITY declarations are rejected, but not inside comments or CDATA', () => {
     expect(code(hole({ head: '<!DOCTYPE svg>' }))).toBe('DOCTYPE_FORBIDDEN');
     expect(code(hole({ head: '<!doctype svg>' }))).toBe('DOCTYPE_FORBIDDEN');
