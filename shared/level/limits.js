@@ -15,7 +15,11 @@ export const LIMITS = Object.freeze({
    * element: in Chromium, walking an element's attributes is quadratic in their number.
    */
   maxAttributes: 256,
-  /** Wall segments plus zone vertices after flattening curves. */
+  /**
+   * Pieces the gameplay outlines flatten to, all objects together (one per point: so it also
+   * bounds wall segments plus zone vertices). Claimed before each curve's points are computed,
+   * so it bounds the flattening work too.
+   */
   maxSegments: 20000,
   /**
    * Characters of path data (`d`) in the gameplay layers, all paths together.
@@ -25,7 +29,10 @@ export const LIMITS = Object.freeze({
   maxPathChars: 65536,
   /** Absolute value of every coordinate, in root user units, after transforms. */
   maxCoordinate: 1e6,
-  /** Segments one curve or arc may flatten into. */
+  /**
+   * Segments one curve or arc may flatten into; one that needs more to stay within the
+   * tolerance is an error (CURVE_TOO_FINE), never a coarser outline.
+   */
   maxSegmentsPerCurve: 4096,
 });
 
