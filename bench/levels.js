@@ -32,7 +32,7 @@ import { cpus, loadavg, platform, release, tmpdir, totalmem } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { loadLevel, sanitizeSvg } from '../shared/level/index.js';
-import { checkRoutes } from '../shared/level/reach.js';
+import { checkRoutes, routeScene } from '../shared/level/reach.js';
 import { MAX_WORK } from '../shared/level/route-grid.js';
 import { parseXml } from '../shared/level/xml-xmldom.js';
 import { HOSTILE, holeWith } from '../tests/fixtures/levels/hostile.js';
@@ -195,14 +195,7 @@ function cli(c, dir) {
  */
 function routes(level) {
   if (!level.ok || !level.ball || !level.cup || !level.viewBox) return null;
-  const scene = {
-    viewBox: level.viewBox,
-    radius: level.ball.r,
-    tee: level.ball,
-    cup: level.cup,
-    segments: level.walls.flatMap((w) => w.segments),
-    water: level.zones.filter((z) => z.kind === 'water').map((z) => z.polygon),
-  };
+  const scene = routeScene(level);
   let best = Infinity;
   let result = checkRoutes(scene);
   for (let round = 0; round < ROUNDS; round += 1) {

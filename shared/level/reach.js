@@ -68,6 +68,25 @@ function firstCell(viewBox, r) {
 }
 
 /**
+ * The route checks' view of a loaded level (or of its placement scene): the ball and cup
+ * circles, every wall segment and the water polygons.
+ * @param {{ viewBox: number[], ball: { x: number, y: number, r: number },
+ *   cup: { x: number, y: number, r: number }, walls: Array<{ segments: number[][] }>,
+ *   zones: Array<{ kind: string, polygon: number[][] }> }} level
+ * @returns {RouteScene}
+ */
+export function routeScene(level) {
+  return {
+    viewBox: level.viewBox,
+    radius: level.ball.r,
+    tee: level.ball,
+    cup: level.cup,
+    segments: level.walls.flatMap((w) => w.segments),
+    water: level.zones.filter((z) => z.kind === 'water').map((z) => z.polygon),
+  };
+}
+
+/**
  * Whether the ball can leave the page and whether it can reach the cup, each 'yes' or 'no'
  * only when proved (see the top of this file), else 'unknown' with the reason.
  * @param {RouteScene} scene  a valid placement: the tee and the cup on the page, dry, at least

@@ -8,7 +8,7 @@
  */
 import { distanceToSegment, pointInPolygon, round6 } from './geometry.js';
 import { problem, quote } from './problems.js';
-import { checkRoutes } from './reach.js';
+import { checkRoutes, routeScene } from './reach.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
 /** @typedef {{ x: number, y: number, r: number }} Circle */
@@ -94,14 +94,7 @@ export function validatePlacement(scene) {
   }
   if (errors.length > 0 || scene.reachability === false) return { errors, warnings };
 
-  const routes = checkRoutes({
-    viewBox,
-    radius: ball.r,
-    tee: ball,
-    cup,
-    segments: walls.flatMap((w) => w.segments),
-    water: zones.filter((z) => z.kind === 'water').map((z) => z.polygon),
-  });
+  const routes = checkRoutes(routeScene({ viewBox, ball, cup, walls, zones }));
   if (routes.open === 'yes' && routes.escape) {
     warnings.push(
       problem(

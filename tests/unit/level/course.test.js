@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import pathParser from 'svg-path-parser';
 import { parseXml } from '../../../shared/level/xml-xmldom.js';
-import { checkRoutes } from '../../../shared/level/reach.js';
+import { checkRoutes, routeScene } from '../../../shared/level/reach.js';
 import { load } from './svg.js';
 
 const levelsDir = new URL('../../../levels/', import.meta.url);
@@ -59,14 +59,7 @@ describe.each(holes.map((h) => [h.file, h]))('%s', (_file, hole) => {
   });
 
   test('is closed by walls: the ball provably cannot leave, and provably can reach the cup', () => {
-    const routes = checkRoutes({
-      viewBox: level.viewBox,
-      radius: level.ball.r,
-      tee: level.ball,
-      cup: level.cup,
-      segments: level.walls.flatMap((w) => w.segments),
-      water: level.zones.filter((z) => z.kind === 'water').map((z) => z.polygon),
-    });
+    const routes = checkRoutes(routeScene(level));
     expect(routes).toMatchObject({ open: 'no', cup: 'yes', unknownBecause: null });
     // Decided on the first grid, half a ball radius: every passage is comfortably wide.
     expect(routes.cell).toBeGreaterThanOrEqual(level.ball.r / 2);

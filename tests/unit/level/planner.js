@@ -14,6 +14,7 @@
 import { holePhysics } from '../../../shared/game/index.js';
 import { floodMaybe } from '../../../shared/level/route-flood.js';
 import { buildRouteGrid, cellOf } from '../../../shared/level/route-grid.js';
+import { routeScene } from '../../../shared/level/reach.js';
 import { createWorld, simulateShot } from '../../../shared/physics/index.js';
 
 export const DIRECTIONS = 72;
@@ -41,17 +42,7 @@ export function shooter(level) {
 
 /** Grid steps from the cup to a point, around the walls. */
 function distanceToCup(level) {
-  const { grid } = buildRouteGrid(
-    {
-      viewBox: level.viewBox,
-      radius: level.ball.r,
-      tee: level.ball,
-      cup: level.cup,
-      segments: level.walls.flatMap((w) => w.segments),
-      water: level.zones.filter((z) => z.kind === 'water').map((z) => z.polygon),
-    },
-    level.ball.r / 2,
-  );
+  const { grid } = buildRouteGrid(routeScene(level), level.ball.r / 2);
   const { steps } = floodMaybe(grid, level.cup);
   return (x, y) => {
     const c = cellOf(grid, x, y);
