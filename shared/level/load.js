@@ -11,7 +11,7 @@ import { attr } from './dom.js';
 import { FLATTEN_TOLERANCE_RADII, resolveLimits } from './limits.js';
 import { cleanName } from './name.js';
 import { KINDS, readDocument } from './parse.js';
-import { CODES, problem, quote } from './problems.js';
+import { CODES, capRepeats, problem, quote } from './problems.js';
 import { checkRaw } from './raw.js';
 import { malformed, sanitizeDocument } from './sanitize.js';
 import { circleOf, outlineOf, reportedId, wallSegments, zonePolygons } from './scene.js';
@@ -149,8 +149,8 @@ export function loadLevel(input, options) {
     walls: state.walls,
     zones: state.zones,
     par: state.par,
-    errors: state.errors,
-    warnings: state.warnings,
+    errors: capRepeats(state.errors),
+    warnings: capRepeats(state.warnings),
     settings: state.settings,
   };
 }

@@ -210,6 +210,39 @@ export function problem(code, what, element = null, hint) {
   return { code, message: `${what} Fix: ${hint ?? entry.hint}`, element: element ?? null };
 }
 
+/** How many problems of one code are listed; the rest are counted in one more of that code. */
+export const MAX_LISTED_PER_CODE = 50;
+
+/**
+ * The problems with at most MAX_LISTED_PER_CODE of each code, in order; where a code has
+ * more, one problem of that code says how many were left out (a file of 19,000 broken
+ * circles answers with a page of errors, not 7 MB of them).
+ * @param {Problem[]} problems
+ * @returns {Problem[]}
+ */
+export function capRepeats(problems) {
+  /** @type {Map<string, number>} */
+  const seen = new Map();
+  /** @type {Problem[]} */
+  const out = [];
+  for (const p of problems) {
+    const n = (seen.get(p.code) ?? 0) + 1;
+    seen.set(p.code, n);
+    if (n <= MAX_LISTED_PER_CODE) out.push(p);
+  }
+  for (const [code, n] of seen) {
+    if (n > MAX_LISTED_PER_CODE) {
+      out.push(
+        problem(
+          code,
+          `${n - MAX_LISTED_PER_CODE} more ${code} problems like the ones above are not listed.`,
+        ),
+      );
+    }
+  }
+  return out;
+}
+
 /** Characters that must not reach a one-line message: controls, separators, bidi controls. */
 /* eslint-disable no-control-regex -- matching control characters is the point */
 const UNPRINTABLE =

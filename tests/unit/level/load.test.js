@@ -369,6 +369,21 @@ describe('elements in gameplay layers', () => {
     expect(level.errors[0].message).toMatch(hint);
   });
 
+  test('at most 50 problems of one code are listed, and one more says how many were left out', () => {
+    const texts = Array.from({ length: 120 }, (_, i) => `<text id="t${i}" x="9" y="9">x</text>`);
+    const clones = Array.from({ length: 3 }, (_, i) => `<use id="u${i}" href="#border"/>`);
+    const level = load(hole({ walls: `${WALLS_OK}${texts.join('')}${clones.join('')}` }));
+    const text = level.errors.filter((e) => e.code === 'TEXT_IN_GAMEPLAY');
+    expect(text).toHaveLength(51);
+    expect(text.slice(0, 50).map((e) => e.element)).toEqual(
+      texts.slice(0, 50).map((_, i) => `t${i}`),
+    );
+    expect(text[50]).toMatchObject({ element: null });
+    expect(text[50].message).toMatch(/^70 more TEXT_IN_GAMEPLAY problems .* Fix: /);
+    // Other codes are not crowded out.
+    expect(level.errors.filter((e) => e.code === 'CLONE_IN_GAMEPLAY')).toHaveLength(3);
+  });
+
   test('text, clones and images are fine in decoration layers', () => {
     const deco = layer(
       'Art',
