@@ -5,6 +5,7 @@
 import { connect, ask } from './helpers/ws-client.js';
 import { startGameServer } from './helpers/game.js';
 import { holeSvg, zigzag } from './helpers/svg.js';
+import { readMetric } from './helpers/http.js';
 
 let server;
 beforeAll(async () => {
@@ -13,11 +14,8 @@ beforeAll(async () => {
 });
 afterAll(() => server.stop());
 
-async function metric(line) {
-  const text = await (await fetch(`${server.url}/metrics`)).text();
-  const found = text.split('\n').find((l) => l.startsWith(`${line} `));
-  return found ? Number(found.split(' ')[1]) : 0;
-}
+/** @param {string} sample  a counter, 0 until it is first exported */
+const metric = async (sample) => (await readMetric(server.url, sample)) ?? 0;
 
 test('malformed messages are answered with stable codes on a connection that stays open', async () => {
   const c = await connect(server.url);

@@ -10,24 +10,10 @@ import { join } from 'node:path';
 import { startGameServer, SHORT } from './helpers/game.js';
 import { holeSvg, zigzag } from './helpers/svg.js';
 import { connect, ask } from './helpers/ws-client.js';
+import { uploadLevel as upload, readMetric as metric } from './helpers/http.js';
 
 /** A valid hole of about 220 KB whose wall has 19,000 segments: a long check. */
 const heavy = (title) => holeSvg({ title, extraWalls: zigzag(19000) });
-
-/** @param {string} url @param {string} svg */
-const upload = (url, svg) =>
-  fetch(`${url}/api/levels`, {
-    method: 'POST',
-    headers: { 'content-type': 'image/svg+xml' },
-    body: svg,
-  });
-
-/** @param {string} url @param {string} name */
-async function metric(url, name) {
-  const text = await (await fetch(`${url}/metrics`)).text();
-  const line = text.split('\n').find((l) => l.startsWith(`${name} `));
-  return Number(line?.split(' ')[1]);
-}
 
 test('heavy uploads are checked off the event loop: /healthz and a game keep answering', async () => {
   const server = await startGameServer({ LEVEL_WORKERS: '1', UPLOADS_PER_IP_PER_HOUR: '0' });

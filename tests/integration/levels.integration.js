@@ -7,14 +7,7 @@ import { join } from 'node:path';
 import { startGameServer } from './helpers/game.js';
 import { holeSvg, holeWithoutTee, multipart } from './helpers/svg.js';
 import { connect, ask } from './helpers/ws-client.js';
-
-/**
- * @param {string} url
- * @param {string | Buffer} body
- * @param {string} [type]
- */
-const upload = (url, body, type = 'image/svg+xml') =>
-  fetch(`${url}/api/levels`, { method: 'POST', headers: { 'content-type': type }, body });
+import { uploadLevel as upload } from './helpers/http.js';
 
 describe('the levels API', () => {
   let server;

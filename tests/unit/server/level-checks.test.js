@@ -9,6 +9,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startInProcess } from './in-process-server.js';
 import { connect, ask } from '../../integration/helpers/ws-client.js';
+import { uploadLevel as upload, readMetric as metric } from '../../integration/helpers/http.js';
 
 const GATED = new URL('./workers/gate-jobs.js', import.meta.url);
 
@@ -22,21 +23,6 @@ afterAll(() => rmSync(gates, { recursive: true, force: true }));
 function gate(name) {
   const path = join(gates, name);
   return { comment: `<!--gate:${path}-->`, open: () => writeFileSync(path, '') };
-}
-
-/** @param {string} url @param {string} svg */
-const upload = (url, svg) =>
-  fetch(`${url}/api/levels`, {
-    method: 'POST',
-    headers: { 'content-type': 'image/svg+xml' },
-    body: svg,
-  });
-
-/** @param {string} url @param {string} name */
-async function metric(url, name) {
-  const text = await (await fetch(`${url}/metrics`)).text();
-  const line = text.split('\n').find((l) => l.startsWith(`${name} `));
-  return Number(line?.split(' ')[1]);
 }
 
 /** @param {() => Promise<boolean>} check @param {string} what */

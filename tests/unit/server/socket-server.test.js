@@ -1,12 +1,6 @@
 import { startInProcess } from './in-process-server.js';
 import { connect, ask } from '../../integration/helpers/ws-client.js';
-
-/** Reads one counter or gauge from /metrics. */
-async function metric(url, line) {
-  const text = await (await fetch(`${url}/metrics`)).text();
-  const found = text.split('\n').find((l) => l.startsWith(`${line} `));
-  return found ? Number(found.split(' ')[1]) : undefined;
-}
+import { readMetric as metric } from '../../integration/helpers/http.js';
 
 describe('the WebSocket endpoint', () => {
   let server;
