@@ -238,7 +238,6 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
     } catch (err) {
       if (err instanceof LevelError) {
         countUpload(UPLOAD_RESULT[err.code] ?? 'invalid');
-        if (err.code === 'FILE_TOO_LARGE') err.status = 413;
         return sendLevelError(
           res,
           err,

@@ -19,16 +19,6 @@ export function boundaryOf(contentType) {
  */
 
 /**
- * @param {Buffer} body
- * @param {string} boundary
- * @returns {Part | null}  the first file part, or null when there is none or the body is
- *   malformed (parseParts tells which)
- */
-export function firstFilePart(body, boundary) {
-  return parseParts(body, boundary)?.find(isFile) ?? null;
-}
-
-/**
  * A file part: one with a filename. Browsers send an empty file input as a part with
  * `filename=""` and no bytes, which is no file either.
  * @param {Part} part

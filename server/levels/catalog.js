@@ -402,7 +402,7 @@ export async function createCatalog({
     async levelJson(id) {
       const cached = levelJson.get(id);
       if (cached) return cached;
-      const entry = builtins.get(id) ?? (await loadUpload(id))?.entry;
+      const entry = await getLevel(id);
       if (!entry) return null;
       const { checked } = entry;
       // { id, builtin, course, ...level, name, par, physics } with the large parts spliced.
@@ -559,7 +559,8 @@ export async function createCatalog({
         }
         if (!checked.ok) {
           const first = checked.errors[0] ?? { code: 'LEVEL_INVALID', message: 'invalid level' };
-          throw new LevelError(400, first.code, first.message, {
+          const status = first.code === 'FILE_TOO_LARGE' ? 413 : 400;
+          throw new LevelError(status, first.code, first.message, {
             element: first.element ?? null,
             errors: checked.errors,
             warnings: checked.warnings,
@@ -589,8 +590,5 @@ export async function createCatalog({
         return { created, id, name, par, warnings: checked.warnings };
       });
     },
-
-    /** The level jobs' load, for /metrics. */
-    jobStats: () => jobs.stats(),
   };
 }

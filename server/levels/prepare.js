@@ -22,7 +22,6 @@ import { holePhysics } from '../../shared/game/world.js';
  * @typedef {object} RejectedLevel
  * @property {false} ok
  * @property {'level' | 'world'} stage   the loader refused it, or the physics did
- * @property {any} level
  * @property {Array<{ code: string, message: string, element: string | null }>} errors
  * @property {any[]} warnings
  *
@@ -38,11 +37,11 @@ import { holePhysics } from '../../shared/game/world.js';
  * @param {(progress: Progress) => void} [progress]
  * @returns {PreparedLevel | RejectedLevel}
  */
-export function prepareLevel(engines, bytes, fileName, progress = () => {}) {
+function prepareLevel(engines, bytes, fileName, progress = () => {}) {
   progress({ stage: 'level', bytes: bytes.byteLength });
   const level = engines.loadLevel(bytes, { parseXml: engines.parseXml, fileName });
   if (!level.ok) {
-    return { ok: false, stage: 'level', level, errors: level.errors, warnings: level.warnings };
+    return { ok: false, stage: 'level', errors: level.errors, warnings: level.warnings };
   }
   const physics = holePhysics(level);
   progress({ stage: 'world', segments: physics.world.segments.length });
@@ -53,7 +52,6 @@ export function prepareLevel(engines, bytes, fileName, progress = () => {}) {
     return {
       ok: false,
       stage: 'world',
-      level,
       errors: [
         { code: e?.code ?? 'PHYSICS_INVALID', message: `physics: ${e?.message}`, element: null },
       ],

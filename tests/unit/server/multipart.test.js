@@ -1,4 +1,7 @@
-import { boundaryOf, firstFilePart, parseParts, isFile } from '../../../server/http/multipart.js';
+import { boundaryOf, parseParts, isFile } from '../../../server/http/multipart.js';
+
+/** The first file part, as the levels API takes it (null: none, or a malformed body). */
+const firstFilePart = (body, boundary) => parseParts(body, boundary)?.find(isFile) ?? null;
 import { multipart } from '../../integration/helpers/svg.js';
 
 describe('multipart', () => {
