@@ -70,10 +70,9 @@ export function probeFlagSupport() {
  * @returns {'gpu-float' | 'gpu-half' | 'static'}
  */
 export function chooseBannerMode(support) {
-  if (!support.webgl2) return 'static';
-  if (support.floatTargets) return 'gpu-float';
-  if (support.halfFloatTargets) return 'gpu-half';
-  return 'static';
+  return support.best === 'cpu'
+    ? 'static'
+    : /** @type {'gpu-float' | 'gpu-half' | 'static'} */ (support.best);
 }
 
 /**

@@ -225,6 +225,8 @@ function latticeMaximum(params, field, isotropic) {
 
 /** @type {WeakMap<object, ReturnType<typeof computeModalEstimates>>} */
 const estimates = new WeakMap();
+/** RK4's bound step per parameters object (boundStep). @type {WeakMap<object, number>} */
+const rk4BoundSteps = new WeakMap();
 
 /**
  * The modal estimates that bound every integrator's step on this flag, computed once
@@ -243,9 +245,7 @@ export function modalEstimates(params) {
 /**
  * @typedef {object} ModalBox
  * @property {number} omegaMax      [rad/s]: springs and wind
- * @property {number} omegaAero     [rad/s]: the wind's share (its stiffness alone)
  * @property {number} gammaMax      [1/s]: dampers, still-air drag and wind
- * @property {number} gammaSprings  [1/s]
  * @property {number} gammaAir      [1/s]
  * @property {number} gammaAero     [1/s]
  */
@@ -294,9 +294,7 @@ function computeModalEstimates(params) {
     const gammaSprings = latticeMaximum(params, 'dampingNsPerM', isotropic) / mass;
     return {
       omegaMax: Math.sqrt(latticeMaximum(params, 'stiffnessNPerM', isotropic) / mass + wind.omega2),
-      omegaAero: Math.sqrt(wind.omega2),
       gammaMax: gammaSprings + gammaAir + wind.gamma,
-      gammaSprings,
       gammaAir,
       gammaAero: wind.gamma,
     };
@@ -356,7 +354,15 @@ export function criticalStep(integrator, params) {
 export function boundStep(integrator, params) {
   const m = modalEstimates(params);
   if (integrator === 'euler') return eulerStep(m.bound, m.minDampingRatioS);
-  if (integrator === 'rk4') return criticalStepRk4Box(m.bound.omegaMax, m.bound.gammaMax);
+  if (integrator === 'rk4') {
+    // Hundreds of bisections: once per parameters object, like the estimates.
+    let step = rk4BoundSteps.get(params);
+    if (step === undefined) {
+      step = criticalStepRk4Box(m.bound.omegaMax, m.bound.gammaMax);
+      rk4BoundSteps.set(params, step);
+    }
+    return step;
+  }
   return criticalStepNsv(m.bound.omegaMax, m.bound.gammaMax);
 }
 
