@@ -162,7 +162,7 @@ function chebyshev(reached, nx, ny) {
  * @param {number} x
  * @param {number} y
  */
-function segmentDistance(ax, ay, bx, by, x, y) {
+export function segmentDistance(ax, ay, bx, by, x, y) {
   const ex = bx - ax;
   const ey = by - ay;
   const ee = ex * ex + ey * ey;

@@ -13,4 +13,3 @@ export { hashState } from './hash.js';
 export { PhysicsDefinitionError } from './errors.js';
 export { DEFAULTS, SOLVERS, ZONE_KINDS } from './definition.js';
 export { MAX_CONTACTS, OUTCOMES } from './state.js';
-export { MAX_PIECES } from './solver-swept.js';

@@ -5,12 +5,13 @@
  * is the same in every engine.
  */
 import { cellAt, Q_AT_X, Q_AT_Y } from './broadphase.js';
+import { segmentDistance } from './free-space.js';
 import { PhysicsDefinitionError } from './errors.js';
 import { finiteNumber } from './definition.js';
 import { insideCup, nearZoneEdge, outsideBounds, ZONE_WATER, zoneAt } from './events.js';
 import { SEG_STRIDE } from './geometry.js';
 import { hashState } from './hash.js';
-import { stepDiscrete } from './solver-discrete.js';
+import { resetOngoingContacts, stepDiscrete } from './solver-discrete.js';
 import { stepSwept } from './solver-swept.js';
 import {
   AA,
@@ -28,7 +29,6 @@ import {
   UY,
   X,
   Y,
-  ZONE,
   ZONE_DECEL,
   ZONE_STALE,
 } from './state.js';
@@ -36,7 +36,7 @@ import { REL_TOL } from './tolerance.js';
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.
-const { abs, min, sqrt } = Math;
+const { min, sqrt } = Math;
 
 /** Most steps one shot may take (2^22: an hour of play at 1/960 s), so a bad request ends. */
 export const MAX_STEPS = 4194304;
@@ -128,6 +128,7 @@ export function simulateShot(world, shot, options) {
   st[DT] = dtS;
   world.scratch.contactCount = 0;
   world.scratch.contactsOmitted = 0;
+  if (world.solver === 'discrete') resetOngoingContacts(world);
 
   const step = world.solver === 'swept' ? stepSwept : stepDiscrete;
   let code = startEvent(world, st);
@@ -201,18 +202,7 @@ function overlappedWall(w, x, y) {
   for (let k = cellStart[cell], end = cellStart[cell + 1]; k < end; k++) {
     const i = cellItems[k];
     const o = i * SEG_STRIDE;
-    // Distance to the segment: to its line where the foot point lies on it, else to the
-    // nearer endpoint.
-    const lambda = seg[o + 7] * (x - seg[o]) + seg[o + 8] * (y - seg[o + 1]);
-    let d;
-    if (lambda >= 0 && lambda <= seg[o + 9]) {
-      d = abs(seg[o + 4] * x + seg[o + 5] * y + seg[o + 6]);
-    } else {
-      const dx = x - (lambda < 0 ? seg[o] : seg[o + 2]);
-      const dy = y - (lambda < 0 ? seg[o + 1] : seg[o + 3]);
-      d = sqrt(dx * dx + dy * dy);
-    }
-    if (d < clear) return i;
+    if (segmentDistance(seg[o], seg[o + 1], seg[o + 2], seg[o + 3], x, y) < clear) return i;
   }
   return -1;
 }
@@ -242,9 +232,9 @@ function startEvent(w, st) {
       // Starting on a zone edge: the first piece decides, looking along the direction.
       st[ZONE_STALE] = 1;
     } else {
-      st[ZONE] = zoneAt(zg, w.scratch.query);
+      const zone = zoneAt(zg, w.scratch.query);
       st[ZONE_DECEL] = zg.found[0];
-      if (st[ZONE] === ZONE_WATER) return IN_WATER;
+      if (zone === ZONE_WATER) return IN_WATER;
     }
   }
   if (w.cup !== null && s <= w.captureSpeed && insideCup(w.cup, x, y)) {

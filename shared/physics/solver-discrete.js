@@ -34,7 +34,7 @@
  * bounces by an error that grows with dt and speed. docs/bench/physics.md measures them.
  */
 import { cellAt, Q_AT_X, Q_AT_Y, Q_PX, Q_PY } from './broadphase.js';
-import { insideCup, outsideBounds, ZONE_SAND, ZONE_WATER, zoneAt } from './events.js';
+import { insideCup, outsideBounds, ZONE_WATER, zoneAt } from './events.js';
 import { SEG_STRIDE } from './geometry.js';
 import { distanceIn, NEVER, stopsWithin } from './kinematics.js';
 import {
@@ -58,7 +58,6 @@ import {
   UY,
   X,
   Y,
-  ZONE,
   ZONE_DECEL,
 } from './state.js';
 import { DIR_TOL } from './tolerance.js';
@@ -85,6 +84,14 @@ export const DISCRETE_LINES_LENGTH = 2 * LINE_STRIDE;
  * 1 / dt (the scratch's `contactTick`: the last tick each segment was resolved in).
  */
 const ONGOING_STEPS = 2;
+
+/**
+ * Starts a shot with no contact going on from before it (shot.js, once per shot).
+ * @param {import('./world.js').World} w
+ */
+export function resetOngoingContacts(w) {
+  w.scratch.contactTick.fill(-ONGOING_STEPS - 1);
+}
 
 /**
  * Whether (a, b, c) is already among the first `count` lines, in either orientation.
@@ -177,7 +184,7 @@ export function stepDiscrete(w, st, tick) {
   }
   const r = w.radius;
   const k = w.restitution;
-  const a = w.rollDecelPerS2 * (st[ZONE] === ZONE_SAND ? st[ZONE_DECEL] : 1);
+  const a = w.rollDecelPerS2 * st[ZONE_DECEL];
   if (a !== st[AA]) {
     st[T_NOW] = tStartS;
     st[AA] = a;
@@ -223,8 +230,6 @@ export function stepDiscrete(w, st, tick) {
   let resolved = false;
   let turned = false;
   const contactTick = w.scratch.contactTick;
-  // A new shot: no contact goes on from before it.
-  if (tick === 0) contactTick.fill(-ONGOING_STEPS - 1);
   for (let n = 0; n < count; n++) {
     const o = (n === 0 ? first : 1 - first) * LINE_STRIDE;
     const la = lines[o];
@@ -282,9 +287,9 @@ export function stepDiscrete(w, st, tick) {
     return OUT_OF_BOUNDS;
   }
   if (w.zoneGeometry !== null) {
-    st[ZONE] = zoneAt(w.zoneGeometry, w.scratch.query);
+    const zone = zoneAt(w.zoneGeometry, w.scratch.query);
     st[ZONE_DECEL] = w.zoneGeometry.found[0];
-    if (st[ZONE] === ZONE_WATER) {
+    if (zone === ZONE_WATER) {
       st[EVENT_T] = tEndS;
       return IN_WATER;
     }

@@ -58,7 +58,7 @@ const {
   Q_UY,
   Q_SMIN,
 } = queryLayout;
-const { ZONE_SAND, ZONE_WATER } = eventCodes;
+const { ZONE_WATER } = eventCodes;
 const {
   AA,
   AS,
@@ -79,7 +79,6 @@ const {
   UY,
   X,
   Y,
-  ZONE,
   ZONE_DECEL,
   ZONE_STALE,
   FREE_TO,
@@ -355,15 +354,15 @@ export function stepSwept(w, st, tick) {
       const probe = tolLen + 0.5 * (far - tolLen);
       q[Q_AT_X] = px + ux * probe;
       q[Q_AT_Y] = py + uy * probe;
-      st[ZONE] = zoneAt(zg, q);
+      const zone = zoneAt(zg, q);
       st[ZONE_DECEL] = zg.found[0];
       st[ZONE_STALE] = 0;
-      if (st[ZONE] === ZONE_WATER) {
+      if (zone === ZONE_WATER) {
         st[EVENT_T] = t;
         return IN_WATER;
       }
     }
-    const a = w.rollDecelPerS2 * (st[ZONE] === ZONE_SAND ? st[ZONE_DECEL] : 1);
+    const a = w.rollDecelPerS2 * st[ZONE_DECEL];
     if (a !== st[AA]) {
       st[AA] = a;
       newLine(st);

@@ -8,9 +8,9 @@
  *   SPEED       units/s, >= 0. Direction and speed are kept apart so that an elastic bounce
  *               (k = 1, no deceleration) leaves the speed bit-exact.
  *   EVENT_T     seconds since the shot started: when the shot's ending event happened
- *   ZONE        zone kind under the centre for the current piece of path (events.js)
  *   ZONE_STALE  1 when the zone membership must be decided again before moving on
- *   ZONE_DECEL  multiplier of a for the current piece of path (1 outside sand; events.js)
+ *   ZONE_DECEL  multiplier of a for the current piece of path: the sand zone's under the
+ *               centre, 1 outside sand (events.js zoneAt; water ends the shot)
  *   LIMITED     number of steps whose work budget ran out (solver-swept.js)
  *   DT          the step, seconds
  *   T_NOW       shot time of the current position, seconds (set by the solver before it
@@ -33,21 +33,20 @@ export const UX = 2;
 export const UY = 3;
 export const SPEED = 4;
 export const EVENT_T = 5;
-export const ZONE = 6;
-export const ZONE_STALE = 7;
-export const LIMITED = 8;
-export const AX = 9;
-export const AY = 10;
-export const AS = 11;
-export const AT = 12;
-export const AA = 13;
-export const DT = 14;
-export const T_NOW = 15;
-export const FREE_TO = 16;
-export const WALL_CLEAR = 17;
-export const WALL_HIT = 18;
-export const ZONE_DECEL = 19;
-export const STATE_LENGTH = 20;
+export const ZONE_STALE = 6;
+export const LIMITED = 7;
+export const AX = 8;
+export const AY = 9;
+export const AS = 10;
+export const AT = 11;
+export const AA = 12;
+export const DT = 13;
+export const T_NOW = 14;
+export const FREE_TO = 15;
+export const WALL_CLEAR = 16;
+export const WALL_HIT = 17;
+export const ZONE_DECEL = 18;
+export const STATE_LENGTH = 19;
 
 /**
  * Makes the current position, speed and time (st[T_NOW]) the new anchor; the caller sets the
