@@ -14,6 +14,7 @@
 import { closeSync, fstatSync, openSync, readSync, realpathSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { LIMITS, loadLevel } from '../shared/level/index.js';
+import { BIDI_CHARS, CONTROL_CHARS } from '../shared/level/name.js';
 import { parseXml } from '../shared/level/xml-xmldom.js';
 
 const USAGE = `Usage: node tools/level-check.js FILE.svg [--json]
@@ -40,13 +41,14 @@ const JSON_KEYS = [
   'warnings',
 ];
 
+const UNSHOWN = new RegExp(`[${CONTROL_CHARS}${BIDI_CHARS}]`, 'g');
+
 /**
  * Text from the file goes to a terminal: no escape sequences or other controls.
  * @param {unknown} value
  */
 function printable(value) {
-  // eslint-disable-next-line no-control-regex
-  return String(value).replace(/[\u0000-\u001f\u007f-\u009f\u202a-\u202e\u2066-\u2069]/g, '?');
+  return String(value).replace(UNSHOWN, '?');
 }
 
 /**

@@ -8,10 +8,9 @@
  * still hides.
  */
 import { NS, attr, isSvg } from './dom.js';
-import { hides } from './style-sheet.js';
+import { HIDING, hides } from './style-sheet.js';
 
 const ELEMENT_NODE = 1;
-const HIDING = new Set(['display', 'visibility', 'opacity']);
 
 /**
  * Every element of the document, in document order, and its elements by id (the first of

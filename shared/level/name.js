@@ -6,12 +6,15 @@
  * text is shown after the name ("Trojan Source").
  */
 
-/* eslint-disable no-control-regex -- matching control characters is the point */
+/** The C0 and C1 controls and DEL, as the body of a regular-expression class. */
+export const CONTROL_CHARS = '\\u0000-\\u001f\\u007f-\\u009f';
+/** The bidi marks, embeddings, overrides and isolates, likewise. */
+export const BIDI_CHARS = '\\u061c\\u200e\\u200f\\u202a-\\u202e\\u2066-\\u2069';
+
 /** Controls become a space: they stand between words more often than inside one. */
-const CONTROLS = /[\u0000-\u001f\u007f-\u009f]/g;
-/* eslint-enable no-control-regex */
+const CONTROLS = new RegExp(`[${CONTROL_CHARS}]`, 'g');
 /** Bidi controls are zero-width, so they go without a trace. */
-const BIDI = /[\u061c\u200e\u200f\u202a-\u202e\u2066-\u2069]/g;
+const BIDI = new RegExp(`[${BIDI_CHARS}]`, 'g');
 
 /**
  * @param {string} text  a title, whitespace already collapsed, or a file name

@@ -13,6 +13,8 @@
  * characters); it does not make it HTML and need not.
  */
 
+import { BIDI_CHARS, CONTROL_CHARS } from './name.js';
+
 /**
  * Every code, with the hint that tells a designer how to fix it. docs/levels.md
  * lists each one; a test keeps the two in step.
@@ -244,10 +246,7 @@ export function capRepeats(problems) {
 }
 
 /** Characters that must not reach a one-line message: controls, separators, bidi controls. */
-/* eslint-disable no-control-regex -- matching control characters is the point */
-const UNPRINTABLE =
-  /[\u0000-\u001f\u007f-\u009f\u2028\u2029\u200e\u200f\u202a-\u202e\u2066-\u2069]+/g;
-/* eslint-enable no-control-regex */
+const UNPRINTABLE = new RegExp(`[${CONTROL_CHARS}${BIDI_CHARS}\\u2028\\u2029]+`, 'g');
 
 /**
  * Text from the file, quoted for a plain-text message: one line, at most

@@ -11,38 +11,16 @@ const { floor, max, min, SQRT2 } = Math;
 /** @typedef {import('./route-grid.js').Point} Point */
 
 /**
- * Whether a route could pass through cell k (the over-approximation): not blocked by the walls,
- * not surely wet, touching the page.
+ * Per cell, 1 where a route could pass through it (the over-approximation): not blocked by
+ * the walls, not surely wet, touching the page; else 0.
  * @param {RouteGrid} g
- * @param {number} k
+ * @returns {Uint8Array}
  */
-export function mayPass(g, k) {
-  const h = (g.cell * SQRT2) / 2;
-  const i = k % g.nx;
-  const j = (k - i) / g.nx;
-  return (
-    g.wall[k] + h >= g.scene.radius - g.eps &&
-    !(g.wet[k] & WET_SURE) &&
-    (g.colIn[i] & g.rowIn[j] & AXIS_TOUCH) !== 0
-  );
-}
-
-/**
- * Breadth-first steps (4-neighbour) from the tee's cell through the cells a route could pass
- * (mayPass); -1 where not reached. Also whether the flood touched the page's border and the
- * cup (a cell centre within R + h of the cup's).
- * @param {RouteGrid} g
- * @param {Point} from
- * @returns {{ steps: Int32Array, border: boolean, cup: boolean }}
- */
-export function floodMaybe(g, from) {
+export function passable(g) {
   const { nx, ny, wall, wet, colIn, rowIn, eps } = g;
-  const { cup } = g.scene;
-  const cells = nx * ny;
   const h = (g.cell * SQRT2) / 2;
   const blockedBelow = g.scene.radius - eps - h;
-  // One pass for what a cell allows, then the flood reads one byte per neighbour.
-  const pass = new Uint8Array(cells);
+  const pass = new Uint8Array(nx * ny);
   for (let j = 0; j < ny; j += 1) {
     if ((rowIn[j] & AXIS_TOUCH) === 0) continue;
     for (let i = 0, k = j * nx; i < nx; i += 1, k += 1) {
@@ -51,6 +29,24 @@ export function floodMaybe(g, from) {
       );
     }
   }
+  return pass;
+}
+
+/**
+ * Breadth-first steps (4-neighbour) from the tee's cell through the cells a route could pass
+ * (passable); -1 where not reached. Also whether the flood touched the page's border and the
+ * cup (a cell centre within R + h of the cup's).
+ * @param {RouteGrid} g
+ * @param {Point} from
+ * @returns {{ steps: Int32Array, border: boolean, cup: boolean }}
+ */
+export function floodMaybe(g, from) {
+  const { nx, ny, colIn, rowIn, eps } = g;
+  const { cup } = g.scene;
+  const cells = nx * ny;
+  const h = (g.cell * SQRT2) / 2;
+  // One pass for what a cell allows, then the flood reads one byte per neighbour.
+  const pass = passable(g);
   const steps = new Int32Array(cells).fill(-1);
   const queue = new Int32Array(cells);
   let tail = 0;

@@ -47,8 +47,6 @@ const PASSES_PER_CELL = 8;
  */
 
 /** Axis bits (colIn, rowIn): the cells' extent along the axis... */
-/** ...lies within the page's. */
-export const AXIS_IN = 1;
 /** ...meets the page's (grown by eps). */
 export const AXIS_TOUCH = 2;
 /** ...reaches the page's ends or beyond (the cell is not inside the open page). */
@@ -107,7 +105,6 @@ function axisBits(n, origin, cell, lo, hi, eps) {
     const b = a + cell;
     const c = a + cell / 2;
     bits[i] =
-      (a >= lo && b <= hi ? AXIS_IN : 0) |
       (b >= lo - eps && a <= hi + eps ? AXIS_TOUCH : 0) |
       (a <= lo || b >= hi ? AXIS_BORDER : 0) |
       (b < lo - cell / 4 || a > hi + cell / 4 ? AXIS_OUT : 0) |

@@ -3,6 +3,7 @@
  * the ball r clear of the walls and out of water, which proves that the ball can leave the
  * page or reach the cup. The route is returned as the proof.
  */
+import { distanceToSegment } from './geometry.js';
 import { AXIS_CENTRE_IN, AXIS_OUT, cellOf, centreOf } from './route-grid.js';
 
 const { max, min, sqrt, SQRT2 } = Math;
@@ -35,27 +36,11 @@ export function segmentDistance(p, s) {
   if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
     return 0;
   return min(
-    pointToSegment(p[0], p[1], s),
-    pointToSegment(p[2], p[3], s),
-    pointToSegment(s[0], s[1], p),
-    pointToSegment(s[2], s[3], p),
+    distanceToSegment(p[0], p[1], s),
+    distanceToSegment(p[2], p[3], s),
+    distanceToSegment(s[0], s[1], p),
+    distanceToSegment(s[2], s[3], p),
   );
-}
-
-/**
- * @param {number} px
- * @param {number} py
- * @param {number[]} s
- */
-function pointToSegment(px, py, s) {
-  const dx = s[2] - s[0];
-  const dy = s[3] - s[1];
-  const len2 = dx * dx + dy * dy;
-  let t = len2 > 0 ? ((px - s[0]) * dx + (py - s[1]) * dy) / len2 : 0;
-  t = max(0, min(1, t));
-  const ex = s[0] + t * dx - px;
-  const ey = s[1] + t * dy - py;
-  return sqrt(ex * ex + ey * ey);
 }
 
 /**
@@ -72,7 +57,7 @@ function straightRoll(walls, edges, r, from, to, avoid) {
   const path = [from.x, from.y, to.x, to.y];
   for (const s of walls) if (segmentDistance(path, s) < r) return false;
   for (const e of edges) if (segmentDistance(path, e) === 0) return false;
-  return !avoid || pointToSegment(avoid.x, avoid.y, path) > avoid.r;
+  return !avoid || distanceToSegment(avoid.x, avoid.y, path) > avoid.r;
 }
 
 /**

@@ -13,7 +13,7 @@
  *
  * The cascade, as far as it matters here: a declaration in the style attribute beats every
  * rule (the sanitizer drops !important), a rule beats the presentation attribute
- * (style.js ownProperty), and when several rules set a property, a hiding one is assumed
+ * (style.js ownValue), and when several rules set a property, a hiding one is assumed
  * to win, so that specificity never lets a hidden object through.
  */
 import { blockEnd, sanitizeStyleSheet } from './css.js';
@@ -23,7 +23,7 @@ import { parseDeclarations } from './declarations.js';
 const ELEMENT_NODE = 1;
 
 /** The properties that can hide an element. */
-const HIDING = new Set(['display', 'visibility', 'opacity']);
+export const HIDING = new Set(['display', 'visibility', 'opacity']);
 /** A checkable compound selector: an optional element name or *, then #ids and .classes. */
 const COMPOUND = /^(\*|[A-Za-z_][\w-]*)?((?:[#.][A-Za-z_-][\w-]*)*)$/;
 
@@ -34,9 +34,6 @@ const COMPOUND = /^(\*|[A-Za-z_][\w-]*)?((?:[#.][A-Za-z_-][\w-]*)*)$/;
  * @typedef {{ selector: string, declaration: string, styleEl: Element }} UncheckedRule
  * @typedef {{ rules: Rule[], unchecked: UncheckedRule[] }} StyleSheets
  */
-
-/** @type {StyleSheets} */
-export const NO_STYLE_SHEETS = Object.freeze({ rules: [], unchecked: [] });
 
 /**
  * Whether a value of a hiding property hides: display none, visibility hidden or collapse,

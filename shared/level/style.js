@@ -7,7 +7,7 @@
 import { parseDeclarations } from './declarations.js';
 import { attr } from './dom.js';
 import { quote } from './problems.js';
-import { NO_STYLE_SHEETS, hides, sheetProperty } from './style-sheet.js';
+import { hides, sheetProperty } from './style-sheet.js';
 
 /** @typedef {import('./style-sheet.js').StyleSheets} StyleSheets */
 
@@ -17,10 +17,10 @@ import { NO_STYLE_SHEETS, hides, sheetProperty } from './style-sheet.js';
  * the properties that hide, style-sheet.js), then the presentation attribute.
  * @param {Element} el
  * @param {string} name
- * @param {StyleSheets} [sheets]
+ * @param {StyleSheets} sheets
  * @returns {{ value: string, rule: string | null } | null}  rule: the selector of the rule
  */
-export function ownValue(el, name, sheets = NO_STYLE_SHEETS) {
+function ownValue(el, name, sheets) {
   const style = attr(el, 'style');
   // Parsed only when the property can be in it (names are case-insensitive).
   if (style && style.toLowerCase().includes(name)) {
@@ -32,17 +32,6 @@ export function ownValue(el, name, sheets = NO_STYLE_SHEETS) {
   if (fromSheet) return { value: fromSheet.value, rule: fromSheet.selector };
   const presentation = attr(el, name);
   return presentation === null ? null : { value: presentation.trim().toLowerCase(), rule: null };
-}
-
-/**
- * The value of a property on one element (ownValue without where it comes from).
- * @param {Element} el
- * @param {string} name
- * @param {StyleSheets} [sheets]
- * @returns {string | null}
- */
-export function ownProperty(el, name, sheets = NO_STYLE_SHEETS) {
-  return ownValue(el, name, sheets)?.value ?? null;
 }
 
 /**
@@ -59,10 +48,10 @@ function because(name, own) {
  * Why this element alone hides itself and its content, or null: display
  * none, or opacity 0 (which, like display, is not undone by descendants).
  * @param {Element} el
- * @param {StyleSheets} [sheets]
+ * @param {StyleSheets} sheets
  * @returns {string | null}
  */
-export function hiddenBy(el, sheets = NO_STYLE_SHEETS) {
+export function hiddenBy(el, sheets) {
   for (const name of ['display', 'opacity']) {
     const own = ownValue(el, name, sheets);
     if (own && hides(name, own.value)) return because(name, own);
@@ -76,10 +65,10 @@ export function hiddenBy(el, sheets = NO_STYLE_SHEETS) {
  * @param {Element} el
  * @param {{ value: string, why: string | null }} inherited  value: 'visible' | 'hidden' |
  *   'collapse'
- * @param {StyleSheets} [sheets]
+ * @param {StyleSheets} sheets
  * @returns {{ value: string, why: string | null }}
  */
-export function visibilityOf(el, inherited, sheets = NO_STYLE_SHEETS) {
+export function visibilityOf(el, inherited, sheets) {
   const own = ownValue(el, 'visibility', sheets);
   if (own === null || !['visible', 'hidden', 'collapse'].includes(own.value)) return inherited;
   return { value: own.value, why: own.value === 'visible' ? null : because('visibility', own) };

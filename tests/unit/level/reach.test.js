@@ -8,7 +8,7 @@
  */
 import { distanceToSegment, pointInPolygon } from '../../../shared/level/geometry.js';
 import { checkRoutes } from '../../../shared/level/reach.js';
-import { mayPass } from '../../../shared/level/route-flood.js';
+import { passable } from '../../../shared/level/route-flood.js';
 import { buildRouteGrid, cellOf, centreOf } from '../../../shared/level/route-grid.js';
 
 /** A deterministic pseudo-random sequence in [0, 1). */
@@ -158,6 +158,7 @@ describe('the grid', () => {
     const h = Math.SQRT1_2;
     let wet = 0;
     let blocked = 0;
+    const pass = passable(grid);
     for (let k = 0; k < grid.nx * grid.ny; k += 1) {
       const { x, y } = centreOf(grid, k);
       const edge = nearest(x, y, pondEdges);
@@ -170,7 +171,7 @@ describe('the grid', () => {
       // wall, wholly in water, or off the page (thresholds aside, where rounding decides).
       if (Math.abs(d + h - r) > 1e-6 && Math.abs(edge - h) > 1e-6) {
         const open = d + h >= r && !(inWater && edge > h) && onPage;
-        expect(mayPass(grid, k)).toBe(open);
+        expect(Boolean(pass[k])).toBe(open);
         blocked += open ? 0 : 1;
       }
     }
