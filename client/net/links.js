@@ -12,7 +12,8 @@
 export function parseLocation({ pathname, search, hash }, { prefix, alphabet, length }) {
   const valid = new RegExp(`^[${alphabet}]{${length}}$`);
   const check = (text) => {
-    const code = decodeURIComponentSafe(text).trim().toUpperCase();
+    // As typed into the home screen's code field: spaces and dashes are only grouping.
+    const code = decodeURIComponentSafe(text).replace(/[\s-]/g, '').toUpperCase();
     return valid.test(code) ? code : null;
   };
   let code = null;

@@ -10,7 +10,8 @@
  * node by node; every message is a text node.
  */
 import { h, s, clear, byId, SVG_NS } from '../ui/dom.js';
-import { INERT_SVG_NS } from '@shared/level/dom.js';
+import { isSvg } from '@shared/level/dom.js';
+import { parseDeclarations } from '@shared/level/declarations.js';
 import { uploadLevel, artworkUrl } from '../net/api.js';
 
 /** Style properties that change where a shape is or how big it is (text, mostly). */
@@ -215,7 +216,7 @@ export function createUploadScreen({ onUploaded, onFile }) {
       return new Map();
     }
     const root = doc.documentElement;
-    if (!isSvgElement(root) || root.localName !== 'svg') return new Map();
+    if (!isSvg(root, 'svg')) return new Map();
     const viewBox = Array.isArray(level.viewBox)
       ? level.viewBox
       : (root.getAttribute('viewBox') ?? '0 0 100 100')
@@ -304,17 +305,14 @@ export function createUploadScreen({ onUploaded, onFile }) {
   function inertCopy(node) {
     if (node.nodeType !== 1) return null;
     const el = /** @type {Element} */ (node);
-    if (!isSvgElement(el) || el.localName === 'style') return null;
+    if (!isSvg(el) || el.localName === 'style') return null;
     const copy = document.createElementNS(SVG_NS, el.localName);
     for (const attr of el.attributes) {
       if (attr.name.startsWith('on')) continue;
       if (attr.name === 'style') {
         // Only what moves or sizes a shape, as presentation attributes.
-        for (const declaration of attr.value.split(';')) {
-          const colon = declaration.indexOf(':');
-          const property = declaration.slice(0, colon).trim().toLowerCase();
-          const value = declaration.slice(colon + 1).trim();
-          if (colon > 0 && GEOMETRY_PROPERTIES.has(property) && !/[<>"\\]|url\(/i.test(value)) {
+        for (const [property, value] of parseDeclarations(attr.value)) {
+          if (GEOMETRY_PROPERTIES.has(property) && !/[<>"\\]|url\(/i.test(value)) {
             copy.setAttribute(property, value);
           }
         }
@@ -489,15 +487,6 @@ export function createUploadScreen({ onUploaded, onFile }) {
       done.hidden = true;
     },
   };
-}
-
-/**
- * An element of the SVG namespace, as shared/level's browser parser gives it (inert) or
- * as the page has it.
- * @param {Element} el
- */
-function isSvgElement(el) {
-  return el.namespaceURI === SVG_NS || el.namespaceURI === INERT_SVG_NS;
 }
 
 /** @param {number[][]} points */

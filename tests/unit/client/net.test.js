@@ -19,6 +19,12 @@ describe('links', () => {
     expect(at('/', '', '#/join/K7M2QX')).toEqual({ code: 'K7M2QX', screen: null });
   });
 
+  test('a link written with grouping dashes or spaces names the room, as the code field does', () => {
+    expect(at('/join/K7M-2QX')).toEqual({ code: 'K7M2QX', screen: null });
+    expect(at('/join/K7M%202QX')).toEqual({ code: 'K7M2QX', screen: null });
+    expect(at('/', '?room=k7m-2qx')).toEqual({ code: 'K7M2QX', screen: null });
+  });
+
   test('codes outside the alphabet or of the wrong length name no room', () => {
     expect(at('/join/K7M2Q0').code).toBeNull();
     expect(at('/join/K7M2QXX').code).toBeNull();
