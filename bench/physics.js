@@ -266,7 +266,7 @@ function measureBuild() {
         segments: world.segmentCount,
         ms: best / 1000,
         usPerSegment: best / world.segmentCount,
-        listings: world.wallGrid.cellItems.length + world.freeGrid.cellItems.length,
+        listings: world.wallGrid.cellItems.length,
       });
     }
   }

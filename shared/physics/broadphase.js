@@ -29,8 +29,8 @@ const { NEVER } = kinematicsConstants;
 const { floor, max, min, sqrt } = Math;
 
 /**
- * @typedef {{ x0: number, y0: number, h: number, invH: number, nx: number, ny: number,
- *   cellStart: Int32Array, cellItems: Int32Array }} Grid
+ * @typedef {{ x0: number, y0: number, h: number, invH: number, nx: number, ny: number }} GridShape
+ * @typedef {GridShape & { cellStart: Int32Array, cellItems: Int32Array }} Grid
  */
 
 /** Cells per item we aim for at most, and a floor for small worlds. */
@@ -42,12 +42,14 @@ const MAX_AXIS_CELLS = 2048;
 const HALF_DIAGONAL = 0.7072;
 
 /**
+ * The cells of a grid over the items, without listing the items in them (what free space
+ * needs, free-space.js): their origin, size and count.
  * @param {Float64Array} coords  x1 y1 x2 y2 per item
  * @param {number} inflate  radius of the region around each item, scene units (> 0)
  * @param {number} [cellsPerDiameter]  cells across one inflated diameter (default 1)
- * @returns {Grid}
+ * @returns {GridShape}
  */
-export function buildGrid(coords, inflate, cellsPerDiameter = 1) {
+export function gridShape(coords, inflate, cellsPerDiameter = 1) {
   const count = coords.length / 4;
   let minX = Infinity;
   let minY = Infinity;
@@ -60,18 +62,7 @@ export function buildGrid(coords, inflate, cellsPerDiameter = 1) {
     minY = min(minY, coords[o + 1], coords[o + 3]);
     maxY = max(maxY, coords[o + 1], coords[o + 3]);
   }
-  if (count === 0) {
-    return {
-      x0: 0,
-      y0: 0,
-      h: 1,
-      invH: 1,
-      nx: 0,
-      ny: 0,
-      cellStart: new Int32Array(1),
-      cellItems: new Int32Array(0),
-    };
-  }
+  if (count === 0) return { x0: 0, y0: 0, h: 1, invH: 1, nx: 0, ny: 0 };
   const x0 = minX - inflate;
   const y0 = minY - inflate;
   const width = maxX + inflate - x0;
@@ -91,8 +82,20 @@ export function buildGrid(coords, inflate, cellsPerDiameter = 1) {
   while (listingEstimate(coords, inflate, h) > budget) h *= 1.25;
   const nx = max(1, Math.ceil(width / h));
   const ny = max(1, Math.ceil(height / h));
-  const invH = 1 / h;
-  const shape = { x0, y0, h, invH, nx, ny };
+  return { x0, y0, h, invH: 1 / h, nx, ny };
+}
+
+/**
+ * A grid over the items that lists, per cell, every item within `inflate` of it.
+ * @param {Float64Array} coords  x1 y1 x2 y2 per item
+ * @param {number} inflate  radius of the region around each item, scene units (> 0)
+ * @param {number} [cellsPerDiameter]  cells across one inflated diameter (default 1)
+ * @returns {Grid}
+ */
+export function buildGrid(coords, inflate, cellsPerDiameter = 1) {
+  const count = coords.length / 4;
+  const shape = gridShape(coords, inflate, cellsPerDiameter);
+  const { nx, ny } = shape;
   /**
    * @param {number} i
    * @param {(cell: number) => void} visit
@@ -114,6 +117,35 @@ export function buildGrid(coords, inflate, cellsPerDiameter = 1) {
   const cellItems = new Int32Array(cellStart[nx * ny]);
   const fill = cellStart.slice(0, nx * ny);
   for (let i = 0; i < count; i++) forEachCell(i, (cell) => (cellItems[fill[cell]++] = i));
+  return withListings(shape, cellStart, cellItems);
+}
+
+/** The free-space grid's listings: none (cellGrid). */
+const NO_LISTINGS = new Int32Array(0);
+
+/**
+ * A grid of cells that lists no items, for free space (free-space.js), which never reads a
+ * cell's items: building the listings of its fine cells was most of a large world's build.
+ * @param {Float64Array} coords  x1 y1 x2 y2 per item
+ * @param {number} inflate
+ * @param {number} [cellsPerDiameter]
+ * @returns {Grid}
+ */
+export function cellGrid(coords, inflate, cellsPerDiameter = 1) {
+  return withListings(gridShape(coords, inflate, cellsPerDiameter), NO_LISTINGS, NO_LISTINGS);
+}
+
+/**
+ * Every grid is made by this one literal, so that all have one hidden class and the grid
+ * functions stay monomorphic (a second shape made the swept step allocate:
+ * tests/unit/physics/allocation.test.js).
+ * @param {GridShape} shape
+ * @param {Int32Array} cellStart
+ * @param {Int32Array} cellItems
+ * @returns {Grid}
+ */
+function withListings(shape, cellStart, cellItems) {
+  const { x0, y0, h, invH, nx, ny } = shape;
   return { x0, y0, h, invH, nx, ny, cellStart, cellItems };
 }
 
@@ -210,7 +242,7 @@ function clampIndex(i, n) {
 
 /**
  * The cell containing (x, y), or -1 outside the grid.
- * @param {Grid} grid
+ * @param {GridShape} grid
  * @param {number} x
  * @param {number} y
  */

@@ -37,7 +37,7 @@ const NEAR_CELLS = 6;
 const HALF_DIAGONAL = 0.7071067811865476;
 
 /**
- * @param {import('./broadphase.js').Grid} grid  the cells (its own items are not used)
+ * @param {import('./broadphase.js').GridShape} grid  the cells
  * @param {{ coords: ArrayLike<number>, inflate: number }[]} groups  obstacles: x1 y1 x2 y2
  *   each, with the reach of the group
  * @param {boolean} edgeIsObstacle  whether leaving the grid counts as meeting something
@@ -177,7 +177,7 @@ export function segmentDistance(ax, ay, bx, by, x, y) {
  * The free distance at the query's start (q[Q_PX], q[Q_PY]) into q[Q_RESULT]: a straight
  * piece of path from there no longer than that meets nothing; -1 outside the grid, whose
  * cells cannot vouch for anything there.
- * @param {import('./broadphase.js').Grid} grid
+ * @param {import('./broadphase.js').GridShape} grid
  * @param {Float64Array} free  from freeDistances over this grid
  * @param {Float64Array} q  path query (broadphase.js)
  */
@@ -191,7 +191,7 @@ export function freeDistanceAt(grid, free, q) {
  * Whether a straight piece of path of length q[Q_SMAX] - q[Q_SMIN] from the point (q[Q_AT_X],
  * q[Q_AT_Y]) lies in free space: the point is in a cell of the grid whose free distance is
  * at least that long. False outside the grid.
- * @param {import('./broadphase.js').Grid} grid
+ * @param {import('./broadphase.js').GridShape} grid
  * @param {Float64Array} free  from freeDistances over this grid
  * @param {Float64Array} q  path query (broadphase.js)
  */
@@ -204,7 +204,7 @@ export function pointIsFree(grid, free, q) {
  * Whether the query's path (q[Q_PX], q[Q_PY]) + u s, 0 <= s <= q[Q_SMAX], lies in free space:
  * its start is in a cell of the grid whose free distance is at least the path's length.
  * False outside the grid.
- * @param {import('./broadphase.js').Grid} grid
+ * @param {import('./broadphase.js').GridShape} grid
  * @param {Float64Array} free  from freeDistances over this grid
  * @param {Float64Array} q  path query (broadphase.js)
  */

@@ -3,7 +3,7 @@
  * every shot in it reuses (so no step allocates). Worlds hold no global state; a server can
  * keep one per room and simulate any number of shots in it, one at a time.
  */
-import { buildGrid, QUERY_LENGTH, RAY_STRIDE } from './broadphase.js';
+import { buildGrid, cellGrid, QUERY_LENGTH, RAY_STRIDE } from './broadphase.js';
 import { freeDistances } from './free-space.js';
 import { MAX_TOUCHING } from './contact.js';
 import { normalizeDefinition } from './definition.js';
@@ -73,7 +73,7 @@ export function createWorld(definition) {
   const wallGrid = buildGrid(def.segments, def.radius + 2 * tolLen, WALK_CELLS_PER_DIAMETER);
   // Free space is tracked on a finer grid than the walk's: the finer, the closer to the walls
   // a piece of path is still known to be free.
-  const freeGrid = buildGrid(def.segments, def.radius + 2 * tolLen, FREE_CELLS_PER_DIAMETER);
+  const freeGrid = cellGrid(def.segments, def.radius + 2 * tolLen, FREE_CELLS_PER_DIAMETER);
   const zoneGeometry = def.zones.length > 0 ? buildZones(def.zones, tolLen) : null;
   // Free space (free-space.js) over the wall grid's cells: from the walls alone, for the
   // wall query; and from everything a piece of path can meet (walls, zone edges, the cup, the

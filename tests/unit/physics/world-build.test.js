@@ -34,9 +34,8 @@ describe('a world of 4,954 long crossing walls at r = 0.5', () => {
     expect(world.wallGrid.cellItems.length).toBeLessThanOrEqual(
       LISTINGS_PER_ITEM * n + MIN_LISTINGS,
     );
-    expect(world.freeGrid.cellItems.length).toBeLessThanOrEqual(
-      4 * (LISTINGS_PER_ITEM * n + MIN_LISTINGS),
-    );
+    // The free-space grid is cells only: it lists nothing.
+    expect(world.freeGrid.cellItems).toHaveLength(0);
   });
 
   test('the cell under a point lists every wall within r of it, and free space is a lower bound', () => {
