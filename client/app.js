@@ -18,18 +18,7 @@ import { createHomeScreen } from './screens/home.js';
 import { createLobbyScreen } from './screens/lobby.js';
 import { createUploadScreen } from './screens/upload.js';
 import { createGameScreen } from './screens/game.js';
-import {
-  CLIENT,
-  SERVER,
-  ERROR,
-  PHASE,
-  CLOSE,
-  SHARE_PATH_PREFIX,
-  JOIN_CODE_ALPHABET,
-  JOIN_CODE_LENGTH,
-} from '@shared/protocol.js';
-
-const CODES = { prefix: SHARE_PATH_PREFIX, alphabet: JOIN_CODE_ALPHABET, length: JOIN_CODE_LENGTH };
+import { CLIENT, SERVER, ERROR, PHASE, CLOSE, SHARE_PATH_PREFIX } from '@shared/protocol.js';
 
 export function startApp() {
   const store = createSessionStore(safeStorage('sessionStorage'), safeStorage('localStorage'));
@@ -332,7 +321,7 @@ export function startApp() {
   }
 
   // Start: back into a seat this tab holds, or into the room a share link names.
-  const place = parseLocation(location, CODES);
+  const place = parseLocation(location);
   const session = store.load();
   if (session && (!place.code || place.code === session.code)) {
     if (!place.code)

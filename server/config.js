@@ -28,6 +28,9 @@ const repoRoot = fileURLToPath(new URL('../', import.meta.url));
  * @property {number} reconnectGraceMs   How long a dropped player's seat is kept.
  * @property {number} emptyRoomTtlMs     How long a room with no connection lives.
  * @property {number} hostHandoverMs     How long a dropped host keeps the role.
+ * @property {number} turnResumeGraceMs  How long a dropped player is still waited for (a reload):
+ *   their turn is kept and the hole does not end without them.
+ * @property {boolean} roomLogs          Write each room's event log to DATA_DIR/rooms/.
  * @property {number} betweenHolesMs     Pause between the end of a hole and the next.
  * @property {number} wsMaxMessagesPerS  Flood limit per connection (close 4008 above).
  * @property {number} wsHeartbeatMs      Ping interval; a peer silent for one interval is dropped.
@@ -154,6 +157,8 @@ export function loadConfig(env, { cwd = process.cwd() } = {}) {
     reconnectGraceMs: integer(env, 'RECONNECT_GRACE_MS', 120000, 0, 86400000),
     emptyRoomTtlMs: integer(env, 'EMPTY_ROOM_TTL_MS', 300000, 0, 86400000),
     hostHandoverMs: integer(env, 'HOST_HANDOVER_MS', 10000, 0, 3600000),
+    turnResumeGraceMs: integer(env, 'TURN_RESUME_GRACE_MS', 10000, 0, 600000),
+    roomLogs: boolean(env, 'ROOM_LOGS', false),
     betweenHolesMs: integer(env, 'BETWEEN_HOLES_MS', 5000, 0, 600000),
     wsMaxMessagesPerS: integer(env, 'WS_MAX_MESSAGES_PER_S', LIMITS.maxMessagesPerS, 1, 100000),
     wsHeartbeatMs: integer(env, 'WS_HEARTBEAT_MS', 30000, 100, 3600000),

@@ -5,6 +5,7 @@
  */
 import http from 'node:http';
 import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { createApp } from './http/app.js';
 import { createSocketServer } from './net/socket-server.js';
 import { Registry } from './game/registry.js';
@@ -13,6 +14,7 @@ import { openFileLevelStore } from './store/file-level-store.js';
 import { createCatalog } from './levels/catalog.js';
 import { createLevelWorkers, inlineLevelJobs } from './levels/level-jobs.js';
 import { createServerMetrics } from './metrics.js';
+import { fileEventLogs } from './game/event-log.js';
 
 const { version } = JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8'));
 
@@ -79,10 +81,12 @@ export async function startServer({ config, logger, store, engines: injected, le
       reconnectGraceMs: config.reconnectGraceMs,
       emptyTtlMs: config.emptyRoomTtlMs,
       hostHandoverMs: config.hostHandoverMs,
+      resumeGraceMs: config.turnResumeGraceMs,
       betweenHolesMs: config.betweenHolesMs,
     },
     maxRooms: config.maxRooms,
-    simulate: /** @type {any} */ (engines.simulateShot),
+    simulate: timedSimulate(engines.simulateShot, (seconds) => metrics?.room.simulated(seconds)),
+    eventLog: config.roomLogs ? fileEventLogs(join(config.dataDir, 'rooms'), logger) : undefined,
     defaultCourse: () => catalog.defaultCourse(),
     metrics: metrics.room,
     log: logger,
@@ -142,4 +146,22 @@ export async function startServer({ config, logger, store, engines: injected, le
     return closing;
   };
   return { port, host: config.host, close };
+}
+
+/**
+ * The physics with its cost measured for /metrics: the room itself reads no clock but the
+ * injected one.
+ * @param {Function} simulate
+ * @param {(seconds: number) => void} observe
+ * @returns {any}
+ */
+function timedSimulate(simulate, observe) {
+  return (/** @type {any[]} */ ...args) => {
+    const began = performance.now();
+    try {
+      return simulate(...args);
+    } finally {
+      observe((performance.now() - began) / 1000);
+    }
+  };
 }

@@ -38,8 +38,12 @@ export const LIMITS = Object.freeze({
    */
   syncBurst: 3,
   syncIntervalMs: 5000,
-  /** Player and spectator names, after trimming; control characters are rejected. */
+  /**
+   * Player and spectator names (shared/game/player-name.js): at most nameMaxChars grapheme
+   * clusters (what a person counts as characters) and nameMaxUnits UTF-16 code units.
+   */
   nameMaxChars: 24,
+  nameMaxUnits: 128,
   /** Seats in a room; the server may be configured lower (MAX_PLAYERS). */
   maxPlayers: 8,
   /** Holes in one course. */
@@ -88,6 +92,7 @@ export const SERVER = Object.freeze({
   HOLE_TIMER: 'holeTimer',
   HOLE_END: 'holeEnd',
   COURSE_END: 'courseEnd',
+  ANNOUNCEMENT: 'announcement',
   LEFT: 'left',
   ERROR: 'error',
   PONG: 'pong',
@@ -101,9 +106,6 @@ export const PHASE = Object.freeze({
   FINISHED: 'finished',
 });
 
-export const MODE = Object.freeze({ SIMULTANEOUS: 'simultaneous', TURNS: 'turns' });
-export const MODES = Object.freeze([MODE.SIMULTANEOUS, MODE.TURNS]);
-
 export const ROLE = Object.freeze({ PLAYER: 'player', SPECTATOR: 'spectator' });
 
 /** How a player's hole is going: null while still playing it. */
@@ -112,6 +114,7 @@ export const HOLE_STATUS = Object.freeze({
   CAPPED: 'capped',
   TIMEOUT: 'timeout',
   MISSED: 'missed',
+  ABSENT: 'absent',
 });
 
 /** The shot outcomes of shared/physics, as carried by shotResult. */
@@ -119,14 +122,6 @@ export const OUTCOMES = Object.freeze(['rest', 'holed', 'water', 'out', 'timeout
 
 /** Why a player left the room (playerLeft.reason). */
 export const LEAVE_REASON = Object.freeze({ LEFT: 'left', EXPIRED: 'expired' });
-
-/** Default room options (host may change them in the lobby). */
-export const DEFAULT_OPTIONS = Object.freeze({
-  mode: MODE.SIMULTANEOUS,
-  maxStrokes: 10,
-  holeTimeLimitS: 60,
-  turnTimeLimitS: 60,
-});
 
 /**
  * Stable error codes of `error` messages. The connection stays open after every one of
@@ -149,6 +144,7 @@ export const ERROR = Object.freeze({
   NOT_A_PLAYER: 'NOT_A_PLAYER',
   WRONG_PHASE: 'WRONG_PHASE',
   BAD_OPTIONS: 'BAD_OPTIONS',
+  UNKNOWN_COURSE: 'UNKNOWN_COURSE',
   UNKNOWN_LEVEL: 'UNKNOWN_LEVEL',
   LEVEL_TOO_COMPLEX: 'LEVEL_TOO_COMPLEX',
   SERVER_BUSY: 'SERVER_BUSY',
@@ -171,6 +167,8 @@ export const CLOSE = Object.freeze({
   NORMAL: 1000,
   /** Server shutting down: reconnect later (rooms do not survive a restart). */
   GOING_AWAY: 1001,
+  /** A text frame that is not valid UTF-8 (sent by the ws library). */
+  INVALID_UTF8: 1007,
   /** A frame above LIMITS.maxPayloadBytes (sent by the ws library). */
   TOO_BIG: 1009,
   /** Origin not allowed, or too many connections from one address. */
@@ -185,24 +183,26 @@ export const CLOSE = Object.freeze({
   ROOM_CLOSED: 4011,
 });
 
+/** Level ids: lower-case letters, digits and dashes, starting with a letter or digit. */
+export const LEVEL_ID_PATTERN = /^[a-z0-9][a-z0-9-]{0,63}$/;
+
 /*
  * Schemas of the client messages, as data. Each field is
  *   { type: 'string' | 'number' | 'integer' | 'boolean' | 'object' | 'array',
- *     required?, maxLength?, min?, max?, enum?, pattern?, items?, fields?, name? }
- * `name: true` marks a display name: trimmed, 1 to LIMITS.nameMaxChars characters, no
- * control characters.
+ *     required?, maxLength?, finite?, pattern?, format?, items?, fields? }
+ * The schema checks shapes only: types, a length that bounds the work, and the syntax of
+ * ids. Values are the game's to judge (shared/game: options, course size, shot vectors),
+ * so the same rule always answers with the same code. `format` names a shared rule that
+ * checks and normalizes a string: 'playerName' (shared/game/player-name.js) or 'joinCode'
+ * (parseJoinCode below).
  * 'number' accepts any JSON number (including 1e999, which parses to Infinity: shot
- * vectors are range-checked by the game, which names the problem precisely). Unknown
- * fields are rejected so that typos fail loudly. `v`, `type` and the optional `ref` (echoed
- * in an error answering the message) are common to all.
+ * vectors are checked by the game, which names the problem precisely) unless `finite`.
+ * Unknown fields are rejected so that typos fail loudly. `v`, `type` and the optional `ref`
+ * (echoed in an error answering the message) are common to all.
  */
-const code = {
-  type: 'string',
-  required: true,
-  pattern: new RegExp(`^[${JOIN_CODE_ALPHABET}${JOIN_CODE_ALPHABET.toLowerCase()}]{6}$`),
-};
-const name = { type: 'string', required: true, name: true, maxLength: LIMITS.nameMaxChars };
-const levelId = { type: 'string', maxLength: LIMITS.levelIdMaxChars, pattern: /^[a-z0-9-]+$/ };
+const code = { type: 'string', required: true, maxLength: 32, format: 'joinCode' };
+const name = { type: 'string', required: true, maxLength: 256, format: 'playerName' };
+const levelId = { type: 'string', maxLength: LIMITS.levelIdMaxChars, pattern: LEVEL_ID_PATTERN };
 
 export const CLIENT_SCHEMAS = Object.freeze({
   [CLIENT.CREATE]: { name },
@@ -210,16 +210,17 @@ export const CLIENT_SCHEMAS = Object.freeze({
   [CLIENT.RESUME]: { token: { type: 'string', required: true, maxLength: LIMITS.tokenMaxChars } },
   [CLIENT.LEAVE]: {},
   [CLIENT.CONFIGURE]: {
-    mode: { type: 'string', enum: MODES },
-    maxStrokes: { type: 'integer', min: LIMITS.maxStrokesMin, max: LIMITS.maxStrokesMax },
-    holeTimeLimitS: { type: 'integer', min: 0, max: LIMITS.holeTimeLimitSMax },
-    turnTimeLimitS: { type: 'integer', min: 0, max: LIMITS.turnTimeLimitSMax },
-    maxPlayers: { type: 'integer', min: 1, max: LIMITS.maxPlayers },
+    mode: { type: 'string', maxLength: 32 },
+    maxStrokes: { type: 'integer' },
+    holeTimeLimitS: { type: 'integer' },
+    turnTimeLimitS: { type: 'integer' },
+    maxPlayers: { type: 'integer' },
     course: {
       type: 'object',
       fields: {
-        id: { type: 'string', maxLength: LIMITS.levelIdMaxChars, pattern: /^[a-z0-9-]+$/ },
-        holes: { type: 'array', maxLength: LIMITS.maxHoles, items: { ...levelId, required: true } },
+        id: levelId,
+        // Bounded by the frame size; how many holes a course may have is the game's rule.
+        holes: { type: 'array', items: { ...levelId, required: true } },
       },
     },
   },
@@ -235,7 +236,7 @@ export const CLIENT_SCHEMAS = Object.freeze({
     y: { type: 'number' },
   },
   [CLIENT.SYNC]: {},
-  [CLIENT.PING]: { t: { type: 'number' } },
+  [CLIENT.PING]: { t: { type: 'number', finite: true } },
 });
 
 /**
@@ -248,9 +249,15 @@ export function encodeMessage(message) {
 }
 
 /**
- * Upper-cases a join code the way the server compares it.
+ * A join code as a person types it or a link carries it: any case, with spaces and dashes
+ * in it (`k7m-2qx`); null when it cannot be a join code. The one parser of codes, for the
+ * server's `join`, the client's code field and share links.
  * @param {string} text
+ * @returns {string | null}  the code in upper case
  */
-export function normalizeJoinCode(text) {
-  return text.trim().toUpperCase();
+export function parseJoinCode(text) {
+  const code = text.replace(/[\s-]/g, '').toUpperCase();
+  if (code.length !== JOIN_CODE_LENGTH) return null;
+  for (const ch of code) if (!JOIN_CODE_ALPHABET.includes(ch)) return null;
+  return code;
 }

@@ -6,7 +6,8 @@
  *
  * The state is mutated in place (it is one screen's model, never shared) and returned.
  */
-import { SERVER, PHASE, MODE } from '@shared/protocol.js';
+import { SERVER, ERROR, PHASE } from '@shared/protocol.js';
+import { shotRefusal } from '@shared/game/shootability.js';
 
 /**
  * @typedef {object} RoomState
@@ -169,17 +170,24 @@ export function shootability(state, local = {}) {
   const room = state.room;
   const player = me(state);
   if (!room || !player) return { ok: false, reason: 'spectating' };
-  if (room.phase !== PHASE.PLAYING) return { ok: false, reason: 'not-playing' };
-  if (player.holeStatus) return { ok: false, reason: player.holeStatus };
-  if (room.hole?.deadline && Date.now() + state.clockOffsetMs >= room.hole.deadline) {
-    return { ok: false, reason: 'time-up' };
-  }
-  if (player.shot || local.moving) return { ok: false, reason: 'moving' };
-  if (room.options?.mode === MODE.TURNS && room.turn?.playerId !== player.id) {
-    return { ok: false, reason: 'not-your-turn' };
-  }
-  return { ok: true, reason: 'ready' };
+  // The server's rule, on the snapshot (a local animation still rolling counts as moving).
+  const refusal = shotRefusal(
+    room,
+    { ...player, shot: player.shot || local.moving ? true : null },
+    serverNow(state),
+  );
+  if (!refusal) return { ok: true, reason: 'ready' };
+  if (refusal.code === ERROR.HOLE_DONE) return { ok: false, reason: player.holeStatus };
+  return { ok: false, reason: REASONS[refusal.code] ?? refusal.code };
 }
+
+/** The HUD's words for the shared rule's refusals. */
+const REASONS = {
+  [ERROR.NOT_PLAYING]: 'not-playing',
+  [ERROR.TIME_UP]: 'time-up',
+  [ERROR.BALL_MOVING]: 'moving',
+  [ERROR.NOT_YOUR_TURN]: 'not-your-turn',
+};
 
 /**
  * The server's clock now, from the local clock and the last measured offset.

@@ -4,18 +4,16 @@
  * too, so a link mangled by a chat app still works. `#/upload` opens the upload screen.
  */
 
+import { SHARE_PATH_PREFIX, parseJoinCode } from '@shared/protocol.js';
+
 /**
  * @param {{ pathname: string, search: string, hash: string }} location
- * @param {{ prefix: string, alphabet: string, length: number }} codes  from shared/protocol.js
  * @returns {{ code: string | null, screen: 'upload' | null }}
  */
-export function parseLocation({ pathname, search, hash }, { prefix, alphabet, length }) {
-  const valid = new RegExp(`^[${alphabet}]{${length}}$`);
-  const check = (text) => {
-    // As typed into the home screen's code field: spaces and dashes are only grouping.
-    const code = decodeURIComponentSafe(text).replace(/[\s-]/g, '').toUpperCase();
-    return valid.test(code) ? code : null;
-  };
+export function parseLocation({ pathname, search, hash }) {
+  const prefix = SHARE_PATH_PREFIX;
+  // As typed into the home screen's code field (shared/protocol.js parseJoinCode).
+  const check = (/** @type {string} */ text) => parseJoinCode(decodeURIComponentSafe(text));
   let code = null;
   if (pathname.startsWith(prefix)) code = check(pathname.slice(prefix.length).replace(/\/+$/, ''));
   if (!code) {

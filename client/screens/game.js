@@ -19,7 +19,7 @@ import { holeToastLines, shotOutcomeText, formatToPar } from '../game/results.js
 import { me, findPlayer, shootability, serverNow } from '../game/room-state.js';
 import { secondsLeft, formatCountdown } from '../net/clock.js';
 import { getLevel, artworkUrl } from '../net/api.js';
-import { CLIENT, SERVER, PHASE, MODE } from '@shared/protocol.js';
+import { CLIENT, SERVER, PHASE } from '@shared/protocol.js';
 import { buildScoreboard, shotVelocity } from '@shared/game/index.js';
 
 /**
@@ -335,7 +335,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
     } else if (room.phase === PHASE.PLAYING && hole?.deadline) {
       timer = `Time left ${formatCountdown(secondsLeft(hole.deadline, now))}`;
     }
-    if (room.phase === PHASE.PLAYING && room.options?.mode === MODE.TURNS && room.turn?.deadline) {
+    if (room.phase === PHASE.PLAYING && room.turn?.deadline) {
       const turnLeft = `Turn ${formatCountdown(secondsLeft(room.turn.deadline, now))}`;
       timer = timer ? `${timer} · ${turnLeft}` : turnLeft;
     }
@@ -352,14 +352,13 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
     if (mine.holeStatus === 'holed') return 'In the cup! Waiting for the others';
     if (mine.holeStatus) return 'Done with this hole. Waiting for the others';
     if (motion?.isMoving(mine.id) || pendingShotRef !== null) return 'Rolling…';
-    if (room.options?.mode === MODE.TURNS && room.turn?.playerId !== mine.id) {
+    // room.turn is the mode's (shared/game/modes): null where everyone shoots at once.
+    if (room.turn && room.turn.playerId !== mine.id) {
       const who = room.turn?.playerId ? findPlayer(state, room.turn.playerId)?.name : null;
       return who ? `${who}’s turn` : 'Waiting for a player to come back';
     }
     if (able)
-      return room.options?.mode === MODE.TURNS
-        ? 'Your turn: drag back to shoot'
-        : 'Your shot: drag back to shoot';
+      return room.turn ? 'Your turn: drag back to shoot' : 'Your shot: drag back to shoot';
     return '';
   }
 

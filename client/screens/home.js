@@ -4,33 +4,23 @@
  * the join happens at once.
  */
 import { byId } from '../ui/dom.js';
-import {
-  JOIN_CODE_ALPHABET,
-  JOIN_CODE_LENGTH,
-  LIMITS,
-  SHARE_PATH_PREFIX,
-  normalizeJoinCode,
-} from '@shared/protocol.js';
+import { JOIN_CODE_LENGTH, LIMITS, SHARE_PATH_PREFIX, parseJoinCode } from '@shared/protocol.js';
+import { checkPlayerName } from '@shared/game/player-name.js';
 
-const CODE_PATTERN = new RegExp(`^[${JOIN_CODE_ALPHABET}]{${JOIN_CODE_LENGTH}}$`);
-// Names: what the server accepts (trimmed, 1 to 24 characters, no control characters).
-// eslint-disable-next-line no-control-regex
-const CONTROL = /[\u0000-\u001f\u007f-\u009f]/;
+/** What the server's rule (shared/game/player-name.js) refuses, said to a person. */
+const NAME_PROBLEMS = {
+  empty: 'Enter your name first: the others will see it on your ball.',
+  long: `A name may be at most ${LIMITS.nameMaxChars} characters.`,
+  control: 'A name may not contain control characters.',
+};
 
 /**
  * @param {string} raw
  * @returns {{ ok: true, name: string } | { ok: false, message: string }}
  */
 export function checkName(raw) {
-  const name = raw.trim();
-  if (!name)
-    return { ok: false, message: 'Enter your name first: the others will see it on your ball.' };
-  if ([...name].length > LIMITS.nameMaxChars) {
-    return { ok: false, message: `A name may be at most ${LIMITS.nameMaxChars} characters.` };
-  }
-  if (CONTROL.test(name))
-    return { ok: false, message: 'A name may not contain control characters.' };
-  return { ok: true, name };
+  const checked = checkPlayerName(raw);
+  return checked.ok ? checked : { ok: false, message: NAME_PROBLEMS[checked.problem] };
 }
 
 /**
@@ -38,10 +28,10 @@ export function checkName(raw) {
  * @returns {{ ok: true, code: string } | { ok: false, message: string }}
  */
 export function checkCode(raw) {
-  const code = normalizeJoinCode(raw).replace(/[\s-]/g, '');
-  if (!code)
+  if (!raw.trim())
     return { ok: false, message: 'Enter the 6-character room code, or ask for the share link.' };
-  if (!CODE_PATTERN.test(code)) {
+  const code = parseJoinCode(raw);
+  if (!code) {
     return {
       ok: false,
       message: `A room code is ${JOIN_CODE_LENGTH} letters and digits, like K7M2QX (no 0, 1, I, L, O or U).`,

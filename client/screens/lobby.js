@@ -6,7 +6,9 @@
  */
 import { h, clear, byId } from '../ui/dom.js';
 import { listLevels, artworkUrl } from '../net/api.js';
-import { CLIENT, LIMITS, MODE } from '@shared/protocol.js';
+import { CLIENT, LIMITS } from '@shared/protocol.js';
+import { DEFAULT_OPTIONS } from '@shared/game/options.js';
+import { modePolicy } from '@shared/game/modes/index.js';
 
 /** How often the list of uploaded holes is refreshed while the lobby is open. */
 const LEVELS_REFRESH_MS = 15_000;
@@ -263,16 +265,14 @@ export function createLobbyScreen({ getState, send, onLeave }) {
     const options = room.options ?? {};
     // Do not overwrite a field the host is typing in.
     const active = document.activeElement;
-    if (active !== mode) mode.value = options.mode ?? MODE.SIMULTANEOUS;
+    if (active !== mode) mode.value = options.mode ?? DEFAULT_OPTIONS.mode;
     if (active !== maxStrokes) maxStrokes.value = String(options.maxStrokes ?? 10);
     if (active !== timeLimit) timeLimit.value = String(options.holeTimeLimitS ?? 0);
     if (active !== turnLimit) turnLimit.value = String(options.turnTimeLimitS ?? 0);
     if (active !== maxPlayers) maxPlayers.value = String(options.maxPlayers ?? LIMITS.maxPlayers);
-    const turns = (options.mode ?? MODE.SIMULTANEOUS) === MODE.TURNS;
-    turnLimitField.hidden = !turns;
-    modeHelp.textContent = turns
-      ? 'One shot at a time, in seat order.'
-      : 'Everyone shoots whenever their own ball rests.';
+    const policy = modePolicy(options.mode ?? DEFAULT_OPTIONS.mode);
+    turnLimitField.hidden = !policy?.usesTurnTimeLimit;
+    modeHelp.textContent = policy?.description ?? '';
     for (const input of [mode, maxStrokes, timeLimit, turnLimit, maxPlayers])
       input.disabled = !host;
   }

@@ -41,30 +41,20 @@ export function messageText(type, fields) {
   return objectText({ v: PROTOCOL_VERSION, type, ...fields });
 }
 
-/** @type {WeakMap<object, string>} */
-const staticHoleText = new WeakMap();
+/** @type {WeakMap<object, JsonText>} */
+const worldTexts = new WeakMap();
 
 /**
- * The text of a Hole object (docs/protocol.md): the fields of this playing of the hole,
- * then the level's, whose text is made once per HoleDef.
+ * The text of a Hole object (docs/protocol.md): the match's view of this playing of the
+ * hole, with the level's world spliced in, whose text is made once per HoleDef.
  * @param {import('./room.js').HoleDef} def
- * @param {{ index: number, count: number, startedAt: number, deadline: number | null }} now
+ * @param {Record<string, unknown>} view  shared/game/match holeView (no world)
  */
-export function holeText(def, now) {
-  let members = staticHoleText.get(def);
-  if (members === undefined) {
-    const { physics } = def;
-    members = objectText({
-      levelId: def.levelId,
-      name: def.name,
-      par: def.par,
-      tee: physics.tee,
-      dtS: physics.dtS,
-      maxTimeS: physics.maxTimeS,
-      maxShotSpeed: physics.maxShotSpeed,
-      world: new JsonText(def.worldText ?? JSON.stringify(physics.world)),
-    }).slice(1); // without its "{": appended to the fields below
-    staticHoleText.set(def, members);
+export function holeText(def, view) {
+  let world = worldTexts.get(def);
+  if (world === undefined) {
+    world = new JsonText(def.worldText ?? JSON.stringify(def.physics.world));
+    worldTexts.set(def, world);
   }
-  return new JsonText(`${objectText(now).slice(0, -1)},${members}`);
+  return new JsonText(objectText({ ...view, world }));
 }

@@ -3,14 +3,11 @@
  * room directory shared between processes (for example in Redis) would replace this one
  * object when one host is not enough (docs/hosting.md, "Scaling out").
  */
-import { randomBytes } from 'node:crypto';
 import { ERROR } from '../../shared/protocol.js';
-import { GameError } from './game-error.js';
+import { GameError } from '../../shared/game/game-error.js';
 import { generateJoinCode } from './join-code.js';
+import { newSecret } from './secrets.js';
 import { Room } from './room.js';
-
-/** 24 random bytes, base64url: 192 bits a guesser would have to find. */
-const newSecret = () => randomBytes(24).toString('base64url');
 
 export class Registry {
   /**
@@ -24,6 +21,8 @@ export class Registry {
    * @param {any} [deps.log]
    * @param {() => string} [deps.newCode]    for tests
    * @param {() => string} [deps.newSecret]  for tests
+   * @param {(code: string, createdAt: number) => import('./room.js').EventLog | null} [deps.eventLog]
+   *   where each room's accepted events go (server/game/event-log.js); none by default
    */
   constructor(deps) {
     this.deps = deps;
@@ -60,6 +59,7 @@ export class Registry {
       course: this.deps.defaultCourse(),
       simulate: this.deps.simulate,
       newSecret: this.newSecret,
+      eventLog: this.deps.eventLog?.(code, this.deps.clock.now()) ?? null,
       metrics: this.deps.metrics,
       log: this.deps.log,
       onDispose: (disposed) => {

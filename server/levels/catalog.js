@@ -16,8 +16,9 @@
 import { readdir, readFile } from 'node:fs/promises';
 import { join, basename } from 'node:path';
 import { createHash } from 'node:crypto';
-import { ERROR, LIMITS } from '../../shared/protocol.js';
-import { GameError } from '../game/game-error.js';
+import { ERROR } from '../../shared/protocol.js';
+import { holeCountRefusal } from '../../shared/game/options.js';
+import { GameError } from '../../shared/game/game-error.js';
 import { checkLevel, sanitizeLevel } from './prepare.js';
 import { JsonText, objectText } from '../game/message-text.js';
 import { inlineLevelJobs } from './level-jobs.js';
@@ -446,7 +447,7 @@ export async function createCatalog({
       if (hasId) {
         const course = courses.find((c) => c.id === spec.id);
         if (!course) {
-          throw new GameError(ERROR.UNKNOWN_LEVEL, `course.id: no built-in course "${spec.id}"`, {
+          throw new GameError(ERROR.UNKNOWN_COURSE, `course.id: no built-in course "${spec.id}"`, {
             field: 'course.id',
           });
         }
@@ -457,11 +458,8 @@ export async function createCatalog({
         };
       }
       const ids = /** @type {string[]} */ (spec.holes);
-      if (ids.length === 0 || ids.length > LIMITS.maxHoles) {
-        throw new GameError(ERROR.BAD_OPTIONS, `course.holes: 1 to ${LIMITS.maxHoles} holes`, {
-          field: 'course.holes',
-        });
-      }
+      const tooMany = holeCountRefusal(ids.length);
+      if (tooMany) throw new GameError(tooMany.code, tooMany.message, { field: tooMany.field });
       const defs = [];
       // One hole after the other: a course of heavy uploads never fills the level queue alone.
       for (const [i, id] of ids.entries()) {

@@ -3,11 +3,29 @@
  * shared/protocol.js): the version, the type, every field's type and range, and no field
  * the schema does not know. The first problem found is reported, with the field's path.
  */
-import { PROTOCOL_VERSION, CLIENT_SCHEMAS, ERROR, LIMITS } from '../../shared/protocol.js';
+import {
+  PROTOCOL_VERSION,
+  CLIENT_SCHEMAS,
+  ERROR,
+  LIMITS,
+  parseJoinCode,
+} from '../../shared/protocol.js';
+import { checkPlayerName } from '../../shared/game/player-name.js';
 
-/** C0 and C1 control characters, and the Unicode line/paragraph separators. */
-// eslint-disable-next-line no-control-regex
-const CONTROL = /[\u0000-\u001f\u007f-\u009f\u2028\u2029]/;
+/**
+ * The shared rules a `format` names: each checks a string and gives its normal form.
+ * @type {Record<string, (text: string) => { value: string } | { problem: string }>}
+ */
+const FORMATS = {
+  playerName(text) {
+    const checked = checkPlayerName(text);
+    return checked.ok ? { value: checked.name } : { problem: checked.message };
+  },
+  joinCode(text) {
+    const code = parseJoinCode(text);
+    return code ? { value: code } : { problem: 'not a room code (6 letters and digits)' };
+  },
+};
 
 /**
  * @typedef {{ ok: true, message: Record<string, any> } |
@@ -80,11 +98,11 @@ function checkRef(ref) {
  * @property {number} [maxLength]
  * @property {number} [min]
  * @property {number} [max]
- * @property {readonly string[]} [enum]
+ * @property {boolean} [finite]
  * @property {RegExp} [pattern]
+ * @property {'playerName' | 'joinCode'} [format]
  * @property {FieldSpec} [items]
  * @property {Record<string, FieldSpec>} [fields]
- * @property {boolean} [name]
  */
 
 /**
@@ -99,20 +117,22 @@ function checkField(value, spec, path) {
   switch (spec.type) {
     case 'string': {
       if (typeof value !== 'string') return bad('expected a string');
-      const text = spec.name ? value.trim() : value;
-      if (spec.name && text.length === 0) return bad('must not be empty');
-      if (spec.maxLength !== undefined && text.length > spec.maxLength) {
+      if (spec.maxLength !== undefined && value.length > spec.maxLength) {
         return bad(`at most ${spec.maxLength} characters`);
       }
-      if (spec.name && CONTROL.test(text)) return bad('control characters are not allowed');
-      if (spec.enum && !spec.enum.includes(text)) return bad(`one of ${spec.enum.join(', ')}`);
-      if (spec.pattern && !spec.pattern.test(text))
+      if (spec.pattern && !spec.pattern.test(value)) {
         return bad('has characters that are not allowed');
-      return { value: text };
+      }
+      if (!spec.format) return { value };
+      const formatted = FORMATS[spec.format](value);
+      return 'problem' in formatted ? bad(formatted.problem) : { value: formatted.value };
     }
     case 'number':
-      // Any JSON number, Infinity (from 1e999) included: the game checks finiteness itself.
-      return typeof value === 'number' ? { value } : bad('expected a number');
+      // Any JSON number, Infinity (from 1e999) included, unless `finite`: shot vectors are
+      // checked by the game, which names the problem precisely.
+      if (typeof value !== 'number') return bad('expected a number');
+      if (spec.finite && !Number.isFinite(value)) return bad('expected a finite number');
+      return { value };
     case 'integer': {
       if (typeof value !== 'number' || !Number.isInteger(value)) return bad('expected an integer');
       if (spec.min !== undefined && value < spec.min) return bad(`at least ${spec.min}`);

@@ -12,9 +12,8 @@ import {
   CLOSE,
   SERVER,
   encodeMessage,
-  normalizeJoinCode,
 } from '../../shared/protocol.js';
-import { GameError } from '../game/game-error.js';
+import { GameError } from '../../shared/game/game-error.js';
 import { checkClientMessage } from './schema.js';
 import { KeyedLimiter } from './rate-limit.js';
 import { Connection } from './connection.js';
@@ -244,7 +243,7 @@ export function createSocketServer({
             retryAfterMs: allowed.retryAfterMs,
           });
         }
-        const code = normalizeJoinCode(msg.code);
+        const code = msg.code; // parsed by the schema (parseJoinCode)
         const room = registry.get(code);
         if (!room) {
           guessLimiter.take(conn.ip);
@@ -286,6 +285,8 @@ export function createSocketServer({
       case 'configure': {
         const room = inRoom(conn);
         if (msg.course === undefined) return room.handle(conn, msg);
+        // Only the host, and only between courses: checked before any level is loaded.
+        room.checkHostAction(conn, 'configure');
         return catalog.resolveCourse(msg.course).then((course) => {
           if (conn.room === room) room.handle(conn, { ...msg, course });
         });

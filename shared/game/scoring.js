@@ -4,7 +4,7 @@
  */
 import { HOLE_STATUS } from '../protocol.js';
 
-/** @typedef {'holed' | 'capped' | 'timeout' | 'missed'} HoleStatus */
+/** @typedef {'holed' | 'capped' | 'timeout' | 'missed' | 'absent'} HoleStatus */
 
 /** Outcomes that put the ball back where the shot started, with 1 penalty stroke. */
 const PENALTY_OUTCOMES = new Set(['water', 'out']);
@@ -50,12 +50,30 @@ export function missedScore(maxStrokes) {
 }
 
 /**
- * A hole ends when every seated player is done with it (holed, capped, timed out) and no
- * ball is rolling. A hole with no players never ends by itself.
- * @param {Array<{ status: HoleStatus | null, moving: boolean }>} players
+ * What a player still away when the hole ends scores for it: the cap, as for any hole not
+ * finished (status "absent").
+ * @param {number} maxStrokes
+ */
+export function absentScore(maxStrokes) {
+  return { strokes: maxStrokes, status: /** @type {HoleStatus} */ (HOLE_STATUS.ABSENT) };
+}
+
+/**
+ * A hole ends when every player the game still waits for (connected, or dropped only a
+ * moment ago: a reload) is done with it (holed, capped, timed out) and no ball is rolling,
+ * anyone's. Nobody waits for a player who stays away. A hole with no one to wait for never
+ * ends by itself: it waits for someone to come back, or for the seats to expire.
+ * @param {Array<{ status: HoleStatus | string | null, moving: boolean, waitedFor: boolean }>} players
  */
 export function isHoleOver(players) {
-  return players.length > 0 && players.every((p) => p.status !== null && !p.moving);
+  let waited = 0;
+  for (const p of players) {
+    if (p.moving) return false;
+    if (!p.waitedFor) continue;
+    if (p.status === null) return false;
+    waited += 1;
+  }
+  return waited > 0;
 }
 
 /**
@@ -68,33 +86,20 @@ export function isCourseOver(holeIndex, holeCount) {
 }
 
 /**
- * The next player to shoot in turn-based mode: seat order, starting after `afterSeat` and
- * wrapping round (so the same player again when no one else can shoot).
- * @param {Array<{ seat: number, canShoot: boolean }>} players
- * @param {number} afterSeat  -1 to start from the lowest seat
- * @returns {number | null}  the seat, or null when no one can shoot
- */
-export function nextTurnSeat(players, afterSeat) {
-  const eligible = players
-    .filter((p) => p.canShoot)
-    .map((p) => p.seat)
-    .sort((a, b) => a - b);
-  if (eligible.length === 0) return null;
-  return eligible.find((seat) => seat > afterSeat) ?? eligible[0];
-}
-
-/**
  * @typedef {object} ScoreRow
  * @property {string} playerId
  * @property {string} name
  * @property {string} color
  * @property {Array<number | null>} scores     per hole; null = not finished
  * @property {Array<HoleStatus | null>} statuses
+ * @property {boolean} [left]  left the room during the course: kept, ranked after the rest
  */
 
 /**
  * The scoreboard: totals, strokes to par and competition ranks (equal totals share a rank:
- * 1, 1, 3). Rows keep the given order among equals (seat order).
+ * 1, 1, 3). Rows keep the given order among equals (seat order). Players who left during
+ * the course keep their rows, marked `left`, ranked after everyone who stayed (they did
+ * not play it to the end, so a low total is no win).
  * @param {Array<{ levelId: string, name: string, par: number | null }>} holes
  * @param {ScoreRow[]} rows
  */
@@ -108,14 +113,26 @@ export function buildScoreboard(holes, rows) {
       const par = holes[i]?.par;
       if (typeof par === 'number') toPar += score - par;
     });
-    return { ...row, scores: [...row.scores], statuses: [...row.statuses], total, toPar, rank: 0 };
+    return {
+      ...row,
+      scores: [...row.scores],
+      statuses: [...row.statuses],
+      left: row.left === true,
+      total,
+      toPar,
+      rank: 0,
+    };
   });
   const ranked = scored
     .map((row, order) => ({ row, order }))
-    .sort((a, b) => a.row.total - b.row.total || a.order - b.order)
+    .sort(
+      (a, b) =>
+        Number(a.row.left) - Number(b.row.left) || a.row.total - b.row.total || a.order - b.order,
+    )
     .map(({ row }) => row);
   ranked.forEach((row, i) => {
-    row.rank = i > 0 && ranked[i - 1].total === row.total ? ranked[i - 1].rank : i + 1;
+    const prev = ranked[i - 1];
+    row.rank = prev && prev.total === row.total && prev.left === row.left ? prev.rank : i + 1;
   });
   return {
     holes: holes.map((hole, index) => ({

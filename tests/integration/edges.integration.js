@@ -25,21 +25,22 @@ test('malformed messages are answered with stable codes on a connection that sta
     ['{"v":"1","type":"ping"}', 'UNSUPPORTED_VERSION'],
     ['{"v":1,"type":"fly"}', 'UNKNOWN_TYPE'],
     ['{"v":1,"type":"join","code":"K7M2QX"}', 'BAD_MESSAGE'],
-    ['{"v":1,"type":"configure","maxStrokes":99}', 'BAD_MESSAGE'],
+    ['{"v":1,"type":"configure","maxStrokes":"many"}', 'BAD_MESSAGE'],
     ['{"v":1,"type":"start"}', 'NOT_IN_ROOM'],
   ];
   for (const [raw, code] of cases) {
     c.sendRaw(raw);
     expect([raw, (await c.next('error')).code]).toEqual([raw, code]);
   }
+  expect((await ask(c, { type: 'create', name: 'Still here' }, 'welcome')).type).toBe('welcome');
+  // In a room, an option out of its range is the game's rule: BAD_OPTIONS, naming it.
   c.send({ type: 'configure', maxStrokes: 99, ref: 'opt' });
   expect(await c.next('error')).toMatchObject({
-    code: 'BAD_MESSAGE',
+    code: 'BAD_OPTIONS',
     field: 'maxStrokes',
-    message: 'maxStrokes: at most 20',
+    message: 'maxStrokes: an integer from 1 to 20',
     ref: 'opt',
   });
-  expect((await ask(c, { type: 'create', name: 'Still here' }, 'welcome')).type).toBe('welcome');
   await c.close();
 });
 

@@ -19,6 +19,8 @@ describe('loadConfig', () => {
       reconnectGraceMs: 120000,
       emptyRoomTtlMs: 300000,
       hostHandoverMs: 10000,
+      turnResumeGraceMs: 10000,
+      roomLogs: false,
       betweenHolesMs: 5000,
       wsMaxMessagesPerS: 20,
       wsHeartbeatMs: 30000,

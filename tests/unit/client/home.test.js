@@ -1,6 +1,6 @@
 import { mapShared } from './import-map.js';
 
-mapShared('protocol.js');
+mapShared('protocol.js', 'game/player-name.js');
 const { checkName, checkCode, mistypedShareCode } = await import('../../../client/screens/home.js');
 
 describe('the home form checks', () => {

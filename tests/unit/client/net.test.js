@@ -1,15 +1,12 @@
-import { parseLocation, roomPath } from '../../../client/net/links.js';
+import { mapShared } from './import-map.js';
 import { createSessionStore } from '../../../client/net/session.js';
 import { reconnectDelayMs, shouldReconnect } from '../../../client/net/reconnect.js';
 import { clockOffsetMs, secondsLeft, formatCountdown } from '../../../client/net/clock.js';
-import {
-  SHARE_PATH_PREFIX,
-  JOIN_CODE_ALPHABET,
-  JOIN_CODE_LENGTH,
-} from '../../../shared/protocol.js';
+import { SHARE_PATH_PREFIX } from '../../../shared/protocol.js';
 
-const codes = { prefix: SHARE_PATH_PREFIX, alphabet: JOIN_CODE_ALPHABET, length: JOIN_CODE_LENGTH };
-const at = (pathname, search = '', hash = '') => parseLocation({ pathname, search, hash }, codes);
+mapShared('protocol.js');
+const { parseLocation, roomPath } = await import('../../../client/net/links.js');
+const at = (pathname, search = '', hash = '') => parseLocation({ pathname, search, hash });
 
 describe('links', () => {
   test('a share link names its room, in any case, with or without a trailing slash', () => {

@@ -1,6 +1,6 @@
 import { mapShared } from './import-map.js';
 
-mapShared('protocol.js');
+mapShared('protocol.js', 'game/shootability.js');
 const { createRoomState, applyMessage, me, findPlayer, shootability, serverNow } =
   await import('../../../client/game/room-state.js');
 

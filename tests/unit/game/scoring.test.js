@@ -4,7 +4,6 @@ import {
   missedScore,
   isHoleOver,
   isCourseOver,
-  nextTurnSeat,
   buildScoreboard,
 } from '../../../shared/game/scoring.js';
 
@@ -69,24 +68,23 @@ describe('timeouts and missed holes', () => {
 });
 
 describe('isHoleOver', () => {
-  test('is true only when every player is done and no ball rolls', () => {
-    expect(
-      isHoleOver([
-        { status: 'holed', moving: false },
-        { status: 'capped', moving: false },
-      ]),
-    ).toBe(true);
-    expect(
-      isHoleOver([
-        { status: 'holed', moving: false },
-        { status: null, moving: false },
-      ]),
-    ).toBe(false);
-    expect(isHoleOver([{ status: 'timeout', moving: true }])).toBe(false);
+  const here = (status, moving = false) => ({ status, moving, waitedFor: true });
+  const away = (status, moving = false) => ({ status, moving, waitedFor: false });
+
+  test('is true only when every player waited for is done and no ball rolls', () => {
+    expect(isHoleOver([here('holed'), here('capped')])).toBe(true);
+    expect(isHoleOver([here('holed'), here(null)])).toBe(false);
+    expect(isHoleOver([here('timeout', true)])).toBe(false);
   });
 
-  test('never ends a hole without players', () => {
+  test('does not wait for a player who stays away, but waits for their rolling ball', () => {
+    expect(isHoleOver([here('holed'), away(null)])).toBe(true);
+    expect(isHoleOver([here('holed'), away(null, true)])).toBe(false);
+  });
+
+  test('never ends a hole with no one to wait for', () => {
     expect(isHoleOver([])).toBe(false);
+    expect(isHoleOver([away(null), away('holed')])).toBe(false);
   });
 });
 
@@ -94,25 +92,6 @@ describe('isCourseOver', () => {
   test('after the last hole only', () => {
     expect(isCourseOver(0, 2)).toBe(false);
     expect(isCourseOver(1, 2)).toBe(true);
-  });
-});
-
-describe('nextTurnSeat', () => {
-  const players = [
-    { seat: 0, canShoot: true },
-    { seat: 1, canShoot: false },
-    { seat: 2, canShoot: true },
-  ];
-
-  test('goes to the next seat that can shoot, wrapping round', () => {
-    expect(nextTurnSeat(players, -1)).toBe(0);
-    expect(nextTurnSeat(players, 0)).toBe(2);
-    expect(nextTurnSeat(players, 2)).toBe(0);
-  });
-
-  test('returns the same player when no one else can shoot, and null when no one can', () => {
-    expect(nextTurnSeat([{ seat: 3, canShoot: true }], 3)).toBe(3);
-    expect(nextTurnSeat([{ seat: 3, canShoot: false }], 3)).toBeNull();
   });
 });
 
@@ -144,6 +123,16 @@ describe('buildScoreboard', () => {
       ['p4', 15, 4, 4],
     ]);
     expect(board.holes[1]).toEqual({ index: 1, levelId: 'b', name: 'B', par: null });
+  });
+
+  test('players who left keep their rows, ranked after everyone who stayed', () => {
+    const left = { ...row('p9', [1, null, null]), left: true };
+    const board = buildScoreboard(holes, [row('p1', [3, 5, 4]), left, row('p2', [2, 3, 4])]);
+    expect(board.rows.map((r) => [r.playerId, r.total, r.rank, r.left])).toEqual([
+      ['p2', 9, 1, false],
+      ['p1', 12, 2, false],
+      ['p9', 1, 3, true],
+    ]);
   });
 
   test('counts only finished holes', () => {

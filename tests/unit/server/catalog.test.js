@@ -93,7 +93,8 @@ describe('resolveCourse', () => {
     [{}, 'BAD_OPTIONS', 'course'],
     [{ id: 'classic-course', holes: [] }, 'BAD_OPTIONS', 'course'],
     [{ holes: [] }, 'BAD_OPTIONS', 'course.holes'],
-    [{ id: 'nope' }, 'UNKNOWN_LEVEL', 'course.id'],
+    [{ holes: new Array(37).fill('classic-course-02') }, 'BAD_OPTIONS', 'course.holes'],
+    [{ id: 'nope' }, 'UNKNOWN_COURSE', 'course.id'],
     [{ holes: ['classic-course-02', 'u-missing'] }, 'UNKNOWN_LEVEL', 'course.holes[1]'],
   ])('refuses %j with %s on %s', async (spec, code, field) => {
     const catalog = await open();

@@ -88,6 +88,7 @@ export const limits = {
   emptyTtlMs: 300_000,
   hostHandoverMs: 10_000,
   betweenHolesMs: 4_000,
+  resumeGraceMs: 10_000,
 };
 
 export function makeRoom(overrides = {}) {
@@ -105,13 +106,16 @@ export function makeRoom(overrides = {}) {
     clock,
     limits: { ...limits, ...(overrides.limits ?? {}) },
     course: overrides.course === undefined ? twoHoleCourse() : overrides.course,
-    simulate: overrides.simulate ?? scriptedSimulate,
+    simulate: (...args) => {
+      counts.simulated += 1;
+      return (overrides.simulate ?? scriptedSimulate)(...args);
+    },
+    eventLog: overrides.eventLog ?? null,
     newSecret: () => `secret${++secret}`,
     onDispose: (r) => disposed.push(r),
     metrics: {
       shotAccepted: () => (counts.accepted += 1),
       shotRejected: (code) => counts.rejected.push(code),
-      simulated: () => (counts.simulated += 1),
       replayMismatch: () => (counts.mismatches += 1),
     },
   });

@@ -507,14 +507,15 @@ describe('Room: hole start in turn-based mode', () => {
 
 describe('Room: snapshots from cached text', () => {
   test('sync answers the same room as snapshot(), and follows the hole deadline', () => {
-    const { room, conns, clock } = seated(2);
+    const course = twoHoleCourse();
+    const { room, conns, clock } = seated(2, { course });
     room.handle(conns[0], { type: 'start' });
     room.handle(conns[0], { type: 'sync', ref: 0 });
     const first = conns[0].last('snapshot');
     expect(first.ref).toBe(0);
     expect(first.room).toEqual(room.snapshot());
     expect(first.room.hole).toEqual(conns[0].last('holeStart').hole);
-    expect(first.room.hole.world).toEqual(room.course?.holes[0].physics.world);
+    expect(first.room.hole.world).toEqual(course.holes[0].physics.world);
     expect(first.room.hole.deadline).toBeNull();
     room.handle(conns[0], FULL);
     clock.advance(2000); // holed: the hole timer starts

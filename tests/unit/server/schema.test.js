@@ -16,7 +16,7 @@ describe('checkClientMessage', () => {
     expect(ok({ v: 1, type: 'create', name: '  Ada  ' })).toEqual({ type: 'create', name: 'Ada' });
     expect(ok({ v: 1, type: 'join', code: 'k7m2qx', name: 'G', spectator: true, ref: 3 })).toEqual({
       type: 'join',
-      code: 'k7m2qx',
+      code: 'K7M2QX',
       name: 'G',
       spectator: true,
       ref: 3,
@@ -37,6 +37,26 @@ describe('checkClientMessage', () => {
     expect(ok({ v: 1, type: 'shot', vx: Infinity, vy: 0 }).vx).toBe(Infinity);
   });
 
+  test('a join code is read the way a person types it: any case, with dashes and spaces', () => {
+    expect(ok({ v: 1, type: 'join', code: ' k7m-2qx ', name: 'G' }).code).toBe('K7M2QX');
+  });
+
+  test('names count what a person sees: 24 emoji fit, 25 do not; invisible characters go', () => {
+    expect(ok({ v: 1, type: 'create', name: '😀'.repeat(24) }).name).toBe('😀'.repeat(24));
+    expect(problem({ v: 1, type: 'create', name: '😀'.repeat(25) }).field).toBe('name');
+    expect(ok({ v: 1, type: 'create', name: 'A\u200bda\u202e' }).name).toBe('Ada');
+    expect(problem({ v: 1, type: 'create', name: '\u200b\u202e' }).message).toMatch(/empty/);
+  });
+
+  test('option values are not for the schema to judge: it checks their types only', () => {
+    // Ranges are shared/game/options.js's rule (BAD_OPTIONS), whoever asks.
+    expect(ok({ v: 1, type: 'configure', mode: 'solo', maxStrokes: 0 })).toMatchObject({
+      mode: 'solo',
+      maxStrokes: 0,
+    });
+    expect(ok({ v: 1, type: 'configure', course: { holes: new Array(37).fill('a') } })).toBeDefined();
+  });
+
   test.each([
     [null, 'BAD_JSON', undefined],
     [[], 'BAD_JSON', undefined],
@@ -52,17 +72,12 @@ describe('checkClientMessage', () => {
     [{ v: 1, type: 'create', name: 'a\nb' }, 'BAD_MESSAGE', 'name'],
     [{ v: 1, type: 'create', name: 'a\u2028b' }, 'BAD_MESSAGE', 'name'],
     [{ v: 1, type: 'join', code: 'K7M2Q0', name: 'a' }, 'BAD_MESSAGE', 'code'],
-    [{ v: 1, type: 'configure', mode: 'solo' }, 'BAD_MESSAGE', 'mode'],
+    [{ v: 1, type: 'configure', mode: 3 }, 'BAD_MESSAGE', 'mode'],
     [{ v: 1, type: 'configure', maxStrokes: 2.5 }, 'BAD_MESSAGE', 'maxStrokes'],
-    [{ v: 1, type: 'configure', maxStrokes: 0 }, 'BAD_MESSAGE', 'maxStrokes'],
     [{ v: 1, type: 'configure', course: [] }, 'BAD_MESSAGE', 'course'],
     [{ v: 1, type: 'configure', course: { holes: ['A'] } }, 'BAD_MESSAGE', 'course.holes[0]'],
     [{ v: 1, type: 'configure', course: { hole: ['a'] } }, 'BAD_MESSAGE', 'course.hole'],
-    [
-      { v: 1, type: 'configure', course: { holes: new Array(37).fill('a') } },
-      'BAD_MESSAGE',
-      'course.holes',
-    ],
+    [{ v: 1, type: 'ping', t: Infinity }, 'BAD_MESSAGE', 't'],
     [{ v: 1, type: 'ping', ref: { a: 1 } }, 'BAD_MESSAGE', 'ref'],
     [{ v: 1, type: 'ping', ref: 'x'.repeat(65) }, 'BAD_MESSAGE', 'ref'],
   ])('%j is refused with %s naming %s', (value, code, field) => {
