@@ -357,8 +357,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
       const who = room.turn?.playerId ? findPlayer(state, room.turn.playerId)?.name : null;
       return who ? `${who}’s turn` : 'Waiting for a player to come back';
     }
-    if (able)
-      return room.turn ? 'Your turn: drag back to shoot' : 'Your shot: drag back to shoot';
+    if (able) return room.turn ? 'Your turn: drag back to shoot' : 'Your shot: drag back to shoot';
     return '';
   }
 

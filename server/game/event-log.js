@@ -9,7 +9,7 @@
 import { createWriteStream, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 
-/** @typedef {import('./room.js').EventLog} EventLog */
+/** @typedef {{ append: (event: Record<string, any>) => void, close?: () => void }} EventLog */
 
 /** @returns {EventLog & { lines: string[], text: () => string }} */
 export function memoryEventLog() {
@@ -41,7 +41,8 @@ export function fileEventLogs(dir, log) {
     const stream = createWriteStream(path, { flags: 'a' });
     let failed = false;
     stream.on('error', (err) => {
-      if (!failed) log?.warn({ event: 'room_log_failed', room: code, path, err }, 'room log failed');
+      if (!failed)
+        log?.warn({ event: 'room_log_failed', room: code, path, err }, 'room log failed');
       failed = true;
     });
     return {

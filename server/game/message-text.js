@@ -6,7 +6,7 @@
  * once per hole (HoleDef) and spliced into each message: a built-in hole played in thousands
  * of rooms is encoded once per process, and a `sync` costs a copy instead of a walk.
  */
-import { PROTOCOL_VERSION } from '../../shared/protocol.js';
+import { PROTOCOL_VERSION, SERVER, encodeMessage } from '../../shared/protocol.js';
 
 /** A value already encoded as JSON: spliced into the text as is. */
 export class JsonText {
@@ -57,4 +57,48 @@ export function holeText(def, view) {
     worldTexts.set(def, world);
   }
   return new JsonText(objectText({ ...view, world }));
+}
+
+/**
+ * @typedef {(levelId: string) => import('./course-info.js').HoleDef | undefined} DefOf
+ *   the HoleDef of a level the room was given
+ */
+
+/**
+ * A hole view of the Match (no world) as the Hole object's text, its world spliced in.
+ * @param {Record<string, any> | null} hole
+ * @param {DefOf} defOf
+ */
+function holeViewText(hole, defOf) {
+  if (!hole) return null;
+  const def = defOf(hole.levelId);
+  return def ? holeText(def, hole) : hole;
+}
+
+/**
+ * A room snapshot of the Match as text, its hole's world spliced in.
+ * @param {Record<string, any>} snapshot  shared/game/match snapshotView
+ * @param {DefOf} defOf
+ */
+export function roomText(snapshot, defOf) {
+  return new JsonText(objectText({ ...snapshot, hole: holeViewText(snapshot.hole, defOf) }));
+}
+
+/**
+ * One message of the Match's `out` as the text of a frame: the messages that carry a hole
+ * (holeStart, welcome, snapshot) get its world spliced in; the rest are encoded as they are.
+ * @param {Record<string, any>} message
+ * @param {DefOf} defOf
+ */
+export function serverMessageText(message, defOf) {
+  const { type, ...fields } = message;
+  switch (type) {
+    case SERVER.HOLE_START:
+      return messageText(type, { ...fields, hole: holeViewText(fields.hole, defOf) });
+    case SERVER.WELCOME:
+    case SERVER.SNAPSHOT:
+      return messageText(type, { ...fields, room: roomText(fields.room, defOf) });
+    default:
+      return encodeMessage(/** @type {any} */ (message));
+  }
 }

@@ -21,7 +21,7 @@ export class Registry {
    * @param {any} [deps.log]
    * @param {() => string} [deps.newCode]    for tests
    * @param {() => string} [deps.newSecret]  for tests
-   * @param {(code: string, createdAt: number) => import('./room.js').EventLog | null} [deps.eventLog]
+   * @param {(code: string, createdAt: number) => import('./event-log.js').EventLog | null} [deps.eventLog]
    *   where each room's accepted events go (server/game/event-log.js); none by default
    */
   constructor(deps) {
@@ -34,7 +34,7 @@ export class Registry {
 
   /**
    * Creates a room and seats its creator as host.
-   * @param {import('./room.js').Connection} conn
+   * @param {import('./members.js').Connection} conn
    * @param {{ name: string }} who
    * @param {{ shareOrigin?: string, ref?: unknown }} [context]
    */

@@ -7,22 +7,13 @@
  *   socket message ─► event ─► apply(state, event) ─► log ─► out ─► sockets, timers
  *                               (refused: GameError to the sender, nothing logged)
  *
- * What stays here is what a process has and a log must not: connections and which member
- * each one is, the reconnect tokens (the match keeps only their hashes), the compiled
- * worlds the shots are simulated in, the clock's timer handles, the replay-mismatch
- * reports, and the empty-room timer. The lifecycle is explicit: `join`, `resume`,
- * `disconnect`, `leave`, `handle` (the in-room messages) and `dispose`. A connection is
- * anything with `send(text)` and `close(code, reason)`, and time comes from the injected
- * clock, so tests drive whole games in memory.
+ * What stays here is what a process has and a log must not: connections (members.js),
+ * reconnect tokens (the match keeps their hashes), the compiled worlds shots are simulated
+ * in, timer handles, replay reports and the empty-room timer. The lifecycle is explicit
+ * (`join`, `resume`, `disconnect`, `leave`, `handle`, `dispose`) and time comes from the
+ * injected clock, so tests drive whole games in memory.
  */
-import {
-  SERVER,
-  ERROR,
-  CLOSE,
-  ROLE,
-  SHARE_PATH_PREFIX,
-  encodeMessage,
-} from '../../shared/protocol.js';
+import { SERVER, ERROR, CLOSE, ROLE, SHARE_PATH_PREFIX } from '../../shared/protocol.js';
 import { GameError, OPTION_KEYS } from '../../shared/game/index.js';
 import {
   apply,
@@ -32,35 +23,18 @@ import {
   snapshotView,
   stateHash,
 } from '../../shared/game/match/index.js';
-import { JsonText, holeText, messageText, objectText } from './message-text.js';
+import { roomText, serverMessageText } from './message-text.js';
 import { hashToken as sha256Token } from './secrets.js';
+import { courseInfo } from './course-info.js';
+import { MatchTimers } from './match-timers.js';
+import { Members } from './members.js';
+import { ReplayReports } from './replay-reports.js';
+import { simulatePlannedShot } from './shot-simulation.js';
 
-/**
- * @typedef {object} Connection
- * @property {(text: string) => void} send
- * @property {(code: number, reason: string) => void} close
- */
-
-/**
- * A hole ready to play: the level's name and par, its physics parameters (shared/game
- * holePhysics) and the compiled world (shared/physics createWorld).
- * @typedef {object} HoleDef
- * @property {string} levelId
- * @property {string} name
- * @property {number | null} par
- * @property {{ tee: { x: number, y: number }, dtS: number, maxTimeS: number,
- *   maxShotSpeed: number, world?: object }} physics  holePhysics's fields (`world`, the
- *   definition, may be left out when `worldText` has it)
- * @property {unknown} world      the compiled world the shots are simulated in
- * @property {string} [worldText] JSON of the world definition, made once (by the level check)
- */
-
-/**
- * @typedef {object} Course
- * @property {string | null} id  a built-in course id, or null for a custom list
- * @property {string} name
- * @property {HoleDef[]} holes
- */
+/** @typedef {import('./members.js').Connection} Connection */
+/** @typedef {import('./course-info.js').HoleDef} HoleDef */
+/** @typedef {import('./course-info.js').Course} Course */
+/** @typedef {import('./event-log.js').EventLog} EventLog */
 
 /**
  * @typedef {import('../../shared/game/match/state.js').MatchLimits & { emptyTtlMs: number }} RoomLimits
@@ -74,46 +48,11 @@ import { hashToken as sha256Token } from './secrets.js';
  * @property {() => void} replayMismatch
  */
 
-/** @typedef {{ append: (event: Record<string, any>) => void, close?: () => void }} EventLog */
-
 const noMetrics = /** @type {RoomMetrics} */ ({
   shotAccepted() {},
   shotRejected() {},
   replayMismatch() {},
 });
-
-/** How many finished shots the room remembers for `desync` reports. */
-const RECENT_SHOTS = 256;
-
-/** @type {WeakMap<Course, import('../../shared/game/match/state.js').CourseInfo>} */
-const courseInfos = new WeakMap();
-
-/**
- * What the match needs of a course: ids, names, pars and each hole's shot parameters, never
- * its world. Made once per Course, so the default course is one object for every room.
- * @param {Course | null} course
- */
-function courseInfo(course) {
-  if (!course) return null;
-  let info = courseInfos.get(course);
-  if (!info) {
-    info = {
-      id: course.id,
-      name: course.name,
-      holes: course.holes.map((def) => ({
-        levelId: def.levelId,
-        name: def.name,
-        par: def.par,
-        tee: { x: def.physics.tee.x, y: def.physics.tee.y },
-        dtS: def.physics.dtS,
-        maxTimeS: def.physics.maxTimeS,
-        maxShotSpeed: def.physics.maxShotSpeed,
-      })),
-    };
-    courseInfos.set(course, info);
-  }
-  return info;
-}
 
 export class Room {
   /**
@@ -133,9 +72,10 @@ export class Room {
    * @param {{ info: Function, warn: Function, error: Function, debug: Function }} [deps.log]
    */
   constructor(deps) {
+    const { emptyTtlMs, ...limits } = deps.limits;
     this.code = deps.code;
     this.clock = deps.clock;
-    this.limits = deps.limits;
+    this.emptyTtlMs = emptyTtlMs;
     this.simulate = deps.simulate;
     this.newSecret = deps.newSecret;
     this.hashToken = deps.hashToken ?? sha256Token;
@@ -144,34 +84,20 @@ export class Room {
     this.metrics = deps.metrics ?? noMetrics;
     this.log = deps.log;
     this.disposed = false;
-    /** @type {Map<Connection, string>} member id of every attached connection */
-    this.members = new Map();
-    /** @type {Map<string, Connection>} */
-    this.conns = new Map();
-    /** @type {Map<string, unknown>} the match's timers by key */
-    this.timers = new Map();
+    this.members = new Members();
+    this.timers = new MatchTimers(this.clock, (event) => this.#fire(event));
     /** @type {Map<string, HoleDef>} every hole this room has been given, by level id */
     this.defs = new Map();
-    /** @type {Map<number, { hash: string | null, reported: Set<Connection> }>} */
-    this.recentShots = new Map();
+    this.reports = new ReplayReports(this.metrics, this.log, this.code);
+    /** @type {unknown} */
     this.emptyTimer = null;
     this.#remember(deps.course);
-    const { maxPlayers, maxSpectators, reconnectGraceMs, hostHandoverMs, betweenHolesMs } =
-      deps.limits;
-    const matchLimits = {
-      maxPlayers,
-      maxSpectators,
-      reconnectGraceMs,
-      hostHandoverMs,
-      betweenHolesMs,
-      resumeGraceMs: deps.limits.resumeGraceMs,
-    };
     const create = {
       type: 'create',
       at: this.clock.now(),
       code: deps.code,
       shareUrl: deps.shareUrl ?? `${SHARE_PATH_PREFIX}${deps.code}`,
-      limits: matchLimits,
+      limits,
       course: courseInfo(deps.course),
     };
     this.state = apply(null, create).state;
@@ -192,8 +118,6 @@ export class Room {
     return stateHash(this.state);
   }
 
-  // ---------------------------------------------------------------- lifecycle
-
   /**
    * Seats a player (or adds a spectator) and answers `welcome`.
    * @param {Connection} conn
@@ -204,15 +128,11 @@ export class Room {
   join(conn, { name, spectator = false }, ref) {
     this.#alive();
     const token = spectator ? undefined : `${this.code}.${this.newSecret()}`;
-    const event = spectator
-      ? { type: 'join', at: this.clock.now(), name, spectator: true }
-      : {
-          type: 'join',
-          at: this.clock.now(),
-          name,
-          tokenHash: this.hashToken(/** @type {string} */ (token)),
-        };
-    const id = this.#run(event, { conn, ref, token });
+    const seat = token ? { tokenHash: this.hashToken(token) } : { spectator: true };
+    const id = this.#run(
+      { type: 'join', at: this.clock.now(), name, ...seat },
+      { conn, ref, token },
+    );
     this.log?.info({ event: 'player_joined', room: this.code, player: id }, 'player joined');
     return spectator ? { id, role: ROLE.SPECTATOR } : { id, role: ROLE.PLAYER, token };
   }
@@ -235,9 +155,9 @@ export class Room {
    * @param {Connection} conn
    */
   disconnect(conn) {
-    const memberId = this.members.get(conn);
+    const memberId = this.members.idOf(conn);
     if (memberId === undefined || this.disposed) return;
-    this.#detach(conn);
+    this.members.detach(conn);
     this.#run({ type: 'disconnect', at: this.clock.now(), memberId });
     this.#updateEmpty();
   }
@@ -248,10 +168,10 @@ export class Room {
    * @param {unknown} [ref]
    */
   leave(conn, ref) {
-    const memberId = this.members.get(conn);
+    const memberId = this.members.idOf(conn);
     if (memberId === undefined) throw new GameError(ERROR.NOT_IN_ROOM, 'not in a room');
     this.#run({ type: 'leave', at: this.clock.now(), memberId }, { conn, ref });
-    this.#detach(conn);
+    this.members.detach(conn);
     this.log?.info({ event: 'player_left', room: this.code, player: memberId }, 'left');
     this.#updateEmpty();
   }
@@ -263,23 +183,17 @@ export class Room {
    *   course already resolved to a Course
    */
   handle(conn, msg) {
-    this.#alive();
-    const memberId = this.members.get(conn);
-    if (memberId === undefined) throw new GameError(ERROR.NOT_IN_ROOM, 'not in this room');
     if (msg.type === 'sync') {
-      conn.send(
-        messageText(SERVER.SNAPSHOT, { room: this.#roomText(), ref: msg.ref ?? undefined }),
-      );
+      this.#member(conn);
+      const room = snapshotView(this.state, this.clock.now());
+      conn.send(this.#text({ type: SERVER.SNAPSHOT, room, ref: msg.ref ?? undefined }));
       return;
     }
-    // Spectators may send only leave, sync and ping (docs/protocol.md).
-    if (!playerById(this.state, memberId)) {
-      throw new GameError(ERROR.NOT_A_PLAYER, `spectators cannot send ${msg.type}`);
-    }
+    const memberId = this.#player(conn, msg.type);
     const at = this.clock.now();
     switch (msg.type) {
       case 'desync':
-        return this.#desync(conn, msg.shotId, msg.hash);
+        return this.reports.report(conn, msg.shotId, msg.hash);
       case 'configure': {
         /** @type {Record<string, unknown>} */
         const options = {};
@@ -310,68 +224,63 @@ export class Room {
    * @param {'configure' | 'start'} what
    */
   checkHostAction(conn, what) {
+    const refusal = hostActionRefusal(this.state, this.#player(conn, what), what);
+    if (refusal) throw refusal;
+  }
+
+  /** @param {Connection} conn */
+  #member(conn) {
     this.#alive();
-    const memberId = this.members.get(conn);
+    const memberId = this.members.idOf(conn);
     if (memberId === undefined) throw new GameError(ERROR.NOT_IN_ROOM, 'not in this room');
+    return memberId;
+  }
+
+  /**
+   * The seat of a connection; spectators may send only leave, sync and ping.
+   * @param {Connection} conn
+   * @param {string} what  the message
+   */
+  #player(conn, what) {
+    const memberId = this.#member(conn);
     if (!playerById(this.state, memberId)) {
       throw new GameError(ERROR.NOT_A_PLAYER, `spectators cannot send ${what}`);
     }
-    const refusal = hostActionRefusal(this.state, memberId, what);
-    if (refusal) throw refusal;
+    return memberId;
   }
 
   /** Ends the room: every timer stops, every connection is closed with 4011. */
   dispose() {
     if (this.disposed) return;
     this.disposed = true;
-    for (const handle of this.timers.values()) this.clock.clearTimeout(handle);
     this.timers.clear();
     if (this.emptyTimer) this.clock.clearTimeout(this.emptyTimer);
     this.emptyTimer = null;
-    for (const conn of this.members.keys()) conn.close(CLOSE.ROOM_CLOSED, 'room closed');
-    this.members.clear();
-    this.conns.clear();
+    this.members.closeAll(CLOSE.ROOM_CLOSED, 'room closed');
     this.eventLog?.close?.();
     this.log?.info({ event: 'room_disposed', room: this.code }, 'room disposed');
     this.onDispose(this);
   }
 
-  // ---------------------------------------------------------------- views
-
   /** Counts for metrics. */
   get stats() {
-    let connected = 0;
-    for (const p of this.state.players) if (p.connected) connected += 1;
-    return {
-      players: this.state.players.length,
-      connected,
-      spectators: this.state.spectators.length,
-    };
+    const { players, spectators } = this.state;
+    const connected = players.filter((p) => p.connected).length;
+    return { players: players.length, connected, spectators: spectators.length };
   }
 
   /** The full state of the room, as sent in welcome and snapshot. */
   snapshot() {
-    return JSON.parse(this.#roomText().text);
+    return JSON.parse(roomText(snapshotView(this.state, this.clock.now()), this.defOf).text);
   }
 
-  /** The snapshot's text, with the hole's world spliced in (message-text.js). */
-  #roomText() {
-    return this.#snapshotText(snapshotView(this.state, this.clock.now()));
-  }
+  /** @param {string} levelId */
+  defOf = (levelId) => this.defs.get(levelId);
 
-  /** @param {Record<string, any>} snapshot */
-  #snapshotText(snapshot) {
-    return new JsonText(objectText({ ...snapshot, hole: this.#holeText(snapshot.hole) }));
+  /** @param {Record<string, any>} message  one of the Match's */
+  #text(message) {
+    return serverMessageText(message, this.defOf);
   }
-
-  /** @param {Record<string, any> | null} hole  a holeView */
-  #holeText(hole) {
-    if (!hole) return null;
-    const def = this.defs.get(hole.levelId);
-    return def ? holeText(def, hole) : hole;
-  }
-
-  // ---------------------------------------------------------------- the shell
 
   /**
    * Applies one event, logs it and carries out what the match asks. The reply (welcome,
@@ -386,11 +295,13 @@ export class Room {
     const reply = out.find((e) => e.kind === 'send' && e.reply);
     const replyTo = reply?.kind === 'send' ? reply.to : undefined;
     if (from.conn && replyTo !== undefined && (event.type === 'join' || event.type === 'resume')) {
-      this.#attach(from.conn, replyTo);
+      const replaced = this.members.attach(from.conn, replyTo);
+      replaced?.close(CLOSE.REPLACED, 'seat resumed on another connection');
+      this.#updateEmpty();
     }
     for (const effect of out) {
-      if (effect.kind === 'timer') this.#setTimer(effect.key, effect.at, effect.event);
-      else if (effect.kind === 'cancel') this.#clearTimer(effect.key);
+      if (effect.kind === 'timer') this.timers.set(effect.key, effect.at, effect.event);
+      else if (effect.kind === 'cancel') this.timers.cancel(effect.key);
       else if (effect.reply) this.#reply(from, effect.message);
       else this.#broadcast(effect.message, effect.except);
     }
@@ -398,50 +309,18 @@ export class Room {
   }
 
   /**
-   * @param {Connection} conn
-   * @param {string} memberId
-   */
-  #attach(conn, memberId) {
-    const previous = this.conns.get(memberId);
-    if (previous && previous !== conn) {
-      this.members.delete(previous);
-      previous.close(CLOSE.REPLACED, 'seat resumed on another connection');
-    }
-    this.members.set(conn, memberId);
-    this.conns.set(memberId, conn);
-    this.#updateEmpty();
-  }
-
-  /** @param {Connection} conn */
-  #detach(conn) {
-    const memberId = this.members.get(conn);
-    this.members.delete(conn);
-    if (memberId !== undefined && this.conns.get(memberId) === conn) this.conns.delete(memberId);
-  }
-
-  /**
+   * The direct answer to the member whose event this is, with what only the shell knows:
+   * the request's `ref`, and in a player's welcome the reconnect token.
    * @param {{ conn?: Connection, ref?: unknown, token?: string }} from
    * @param {Record<string, any>} message
    */
   #reply(from, message) {
     if (!from.conn) return;
-    const ref = from.ref ?? undefined;
-    if (message.type === SERVER.WELCOME) {
-      const you =
-        from.token && message.you.role === ROLE.PLAYER
-          ? { ...message.you, token: from.token }
-          : message.you;
-      from.conn.send(
-        messageText(SERVER.WELCOME, {
-          you,
-          room: this.#snapshotText(message.room),
-          serverTime: message.serverTime,
-          ref,
-        }),
-      );
-      return;
+    const reply = { ...message, ref: from.ref ?? undefined };
+    if (message.type === SERVER.WELCOME && from.token && message.you.role === ROLE.PLAYER) {
+      reply.you = { ...message.you, token: from.token };
     }
-    from.conn.send(encodeMessage({ ...message, ...(ref === undefined ? {} : { ref }) }));
+    from.conn.send(this.#text(reply));
   }
 
   /**
@@ -450,43 +329,11 @@ export class Room {
    * @param {string} [except]  a member id
    */
   #broadcast(message, except) {
-    if (message.type === SERVER.SHOT_RESULT) this.#rememberShot(message.shotId, message.hash);
+    if (message.type === SERVER.SHOT_RESULT) this.reports.remember(message.shotId, message.hash);
     if (message.type === SERVER.COURSE_END) {
       this.log?.info({ event: 'course_finished', room: this.code }, 'course finished');
     }
-    if (this.members.size === 0) return;
-    const { type, ...fields } = message;
-    const text =
-      type === SERVER.HOLE_START
-        ? messageText(type, { ...fields, hole: this.#holeText(fields.hole) })
-        : encodeMessage(/** @type {any} */ (message));
-    const skip = except === undefined ? undefined : this.conns.get(except);
-    for (const conn of this.members.keys()) if (conn !== skip) conn.send(text);
-  }
-
-  /**
-   * @param {string} key
-   * @param {number} at
-   * @param {Record<string, any>} event
-   */
-  #setTimer(key, at, event) {
-    this.#clearTimer(key);
-    const handle = this.clock.setTimeout(
-      () => {
-        this.timers.delete(key);
-        this.#fire({ ...event, at: this.clock.now() });
-      },
-      Math.max(0, at - this.clock.now()),
-    );
-    this.timers.set(key, handle);
-  }
-
-  /** @param {string} key */
-  #clearTimer(key) {
-    const handle = this.timers.get(key);
-    if (handle === undefined) return;
-    this.clock.clearTimeout(handle);
-    this.timers.delete(key);
+    if (this.members.size > 0) this.members.sendAll(this.#text(message), except);
   }
 
   /** @param {Record<string, any>} event  a timer the match set, now due */
@@ -502,8 +349,6 @@ export class Room {
     }
   }
 
-  // ---------------------------------------------------------------- shots
-
   /**
    * Checks the shot, simulates it to its end, and lets the match take it with its result.
    * @param {string} playerId
@@ -518,57 +363,16 @@ export class Room {
       this.metrics.shotRejected(code);
       throw new GameError(code, message, field ? { field } : {});
     }
-    const def = this.defs.get(plan.levelId);
-    let result;
-    try {
-      if (!def) throw new Error(`no world for level ${plan.levelId}`);
-      const end = this.simulate(
-        def.world,
-        { x: plan.start.x, y: plan.start.y, vx: plan.velocity.vx, vy: plan.velocity.vy },
-        { dtS: plan.dtS, maxTimeS: plan.maxTimeS, record: false },
+    const { result, error } = simulatePlannedShot(this.simulate, this.defs.get(plan.levelId), plan);
+    if (error) {
+      this.log?.error(
+        { event: 'simulation_failed', room: this.code, err: error },
+        'simulation failed',
       );
-      result = { x: end.x, y: end.y, t: end.t, outcome: end.outcome, hash: end.hash ?? null };
-    } catch (err) {
-      // A physics failure must not take the room down: the ball stays where it was.
-      this.log?.error({ event: 'simulation_failed', room: this.code, err }, 'simulation failed');
-      result = { x: plan.start.x, y: plan.start.y, t: 0, outcome: 'rest', hash: null };
     }
     this.#run({ type: 'shot', at, playerId, vx, vy, result });
     this.metrics.shotAccepted();
   }
-
-  /**
-   * @param {number} shotId
-   * @param {string | null} hash
-   */
-  #rememberShot(shotId, hash) {
-    this.recentShots.set(shotId, { hash, reported: new Set() });
-    if (this.recentShots.size > RECENT_SHOTS) {
-      this.recentShots.delete(/** @type {number} */ (this.recentShots.keys().next().value));
-    }
-  }
-
-  /**
-   * A client's replay disagreed: count it once per connection and shot, if it really does.
-   * A shot still rolling has no result to disagree with yet: UNKNOWN_SHOT.
-   * @param {Connection} conn
-   * @param {number} shotId
-   * @param {string} hash
-   */
-  #desync(conn, shotId, hash) {
-    const known = this.recentShots.get(shotId);
-    if (!known)
-      throw new GameError(ERROR.UNKNOWN_SHOT, `shot ${shotId} has no result yet or is not known`);
-    if (known.reported.has(conn) || known.hash === hash) return;
-    known.reported.add(conn);
-    this.metrics.replayMismatch();
-    this.log?.warn(
-      { event: 'replay_mismatch', room: this.code, shotId, server: known.hash, client: hash },
-      'client replay disagreed',
-    );
-  }
-
-  // ---------------------------------------------------------------- helpers
 
   /** @param {Course | null} course */
   #remember(course) {
@@ -584,7 +388,7 @@ export class Room {
       this.emptyTimer = this.clock.setTimeout(() => {
         this.emptyTimer = null;
         this.dispose();
-      }, this.limits.emptyTtlMs);
+      }, this.emptyTtlMs);
     }
   }
 

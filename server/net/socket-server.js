@@ -5,14 +5,7 @@
  * `error` messages with stable codes; the connection stays open.
  */
 import { WebSocketServer } from 'ws';
-import {
-  WS_PATH,
-  LIMITS,
-  ERROR,
-  CLOSE,
-  SERVER,
-  encodeMessage,
-} from '../../shared/protocol.js';
+import { WS_PATH, LIMITS, ERROR, CLOSE, SERVER, encodeMessage } from '../../shared/protocol.js';
 import { GameError } from '../../shared/game/game-error.js';
 import { checkClientMessage } from './schema.js';
 import { KeyedLimiter } from './rate-limit.js';

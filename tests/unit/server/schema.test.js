@@ -54,7 +54,9 @@ describe('checkClientMessage', () => {
       mode: 'solo',
       maxStrokes: 0,
     });
-    expect(ok({ v: 1, type: 'configure', course: { holes: new Array(37).fill('a') } })).toBeDefined();
+    expect(
+      ok({ v: 1, type: 'configure', course: { holes: new Array(37).fill('a') } }),
+    ).toBeDefined();
   });
 
   test.each([

@@ -1,0 +1,69 @@
+/**
+ * Which connection is which member of a room: a member id of the Match (`p1` for a seat,
+ * `s1` for a spectator) for every attached connection, and back. A seat has at most one
+ * connection; resuming it on another replaces the first.
+ *
+ * A connection is anything with `send(text)` and `close(code, reason)`: the socket layer's
+ * (server/net/connection.js), or a test's.
+ * @typedef {object} Connection
+ * @property {(text: string) => void} send
+ * @property {(code: number, reason: string) => void} close
+ */
+export class Members {
+  constructor() {
+    /** @type {Map<Connection, string>} */
+    this.ids = new Map();
+    /** @type {Map<string, Connection>} */
+    this.conns = new Map();
+  }
+
+  get size() {
+    return this.ids.size;
+  }
+
+  /** @param {Connection} conn */
+  idOf(conn) {
+    return this.ids.get(conn);
+  }
+
+  /**
+   * @param {Connection} conn
+   * @param {string} id
+   * @returns {Connection | null}  the connection this one replaces, if any
+   */
+  attach(conn, id) {
+    const previous = this.conns.get(id);
+    const replaced = previous && previous !== conn ? previous : null;
+    if (replaced) this.ids.delete(replaced);
+    this.ids.set(conn, id);
+    this.conns.set(id, conn);
+    return replaced;
+  }
+
+  /** @param {Connection} conn */
+  detach(conn) {
+    const id = this.ids.get(conn);
+    this.ids.delete(conn);
+    if (id !== undefined && this.conns.get(id) === conn) this.conns.delete(id);
+  }
+
+  /**
+   * The same text to every attached connection, but the member `except`'s.
+   * @param {string} text
+   * @param {string} [except]
+   */
+  sendAll(text, except) {
+    const skip = except === undefined ? undefined : this.conns.get(except);
+    for (const conn of this.ids.keys()) if (conn !== skip) conn.send(text);
+  }
+
+  /**
+   * @param {number} code
+   * @param {string} reason
+   */
+  closeAll(code, reason) {
+    for (const conn of this.ids.keys()) conn.close(code, reason);
+    this.ids.clear();
+    this.conns.clear();
+  }
+}
