@@ -377,16 +377,21 @@ describe('Room: reconnect', () => {
     expect(back.last('shotResult')).toMatchObject({ playerId: ids[1], ball: { x: 250, y: 100 } });
   });
 
-  test('the game goes on while a player is away, and the seat expires after the grace', () => {
+  test('the game goes on while a player is away: the hole ends without them, the seat expires', () => {
     const { room, conns, ids, clock } = seated(2);
     room.handle(conns[0], { type: 'start' });
     room.disconnect(conns[1]);
     room.handle(conns[0], FULL);
     clock.advance(2000);
-    expect(conns[0].last('holeEnd')).toBeUndefined();
-    clock.advance(118_000);
+    expect(conns[0].last('holeEnd')).toBeUndefined(); // 2 s away: maybe a reload
+    clock.advance(8000); // TURN_RESUME_GRACE_MS: no longer waited for
+    expect(conns[0].last('holeEnd').results[1]).toEqual({
+      playerId: ids[1],
+      strokes: 10,
+      status: 'absent',
+    });
+    clock.advance(110_000);
     expect(conns[0].last('playerLeft')).toMatchObject({ playerId: ids[1], reason: 'expired' });
-    expect(conns[0].last('holeEnd')).toBeDefined(); // the only one left is done
     expect(codeOf(() => room.resume(fakeConnection(), 'ABC234.secret2'))).toBe('TOKEN_INVALID');
   });
 
@@ -443,6 +448,23 @@ describe('Room: replay reports', () => {
     expect(codeOf(() => room.handle(conns[1], { type: 'desync', shotId: 999, hash: 'x' }))).toBe(
       'UNKNOWN_SHOT',
     );
+  });
+
+  test('a shot still rolling has no result to disagree with; spectators may not report', () => {
+    const { room, conns, clock, counts } = seated(1);
+    room.handle(conns[0], { type: 'start' });
+    const watcher = fakeConnection();
+    room.join(watcher, { name: 'tv', spectator: true });
+    room.handle(conns[0], TAP);
+    const { shotId } = conns[0].last('shot').shot;
+    expect(codeOf(() => room.handle(conns[0], { type: 'desync', shotId, hash: 'x' }))).toBe(
+      'UNKNOWN_SHOT',
+    );
+    clock.advance(1000);
+    expect(codeOf(() => room.handle(watcher, { type: 'desync', shotId, hash: 'x' }))).toBe(
+      'NOT_A_PLAYER',
+    );
+    expect(counts.mismatches).toBe(0);
   });
 });
 
