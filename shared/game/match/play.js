@@ -22,7 +22,7 @@ import { shotRefusal, isTimeUp } from '../shootability.js';
 import { modePolicy } from '../modes/index.js';
 import { ANNOUNCE, announcementText, scoreName } from '../announcements.js';
 import { TIMER } from './effects.js';
-import { isWaitedFor, playerById, recordScore, resetScores } from './state.js';
+import { frozenCourse, isWaitedFor, playerById, recordScore, resetScores } from './state.js';
 import { courseView, holeView, playerView, scoreboardView, shotView, turnView } from './views.js';
 
 /** @param {MatchContext} ctx */
@@ -94,7 +94,7 @@ export function configure(ctx, { playerId, options = {}, course }) {
     }) ?? (course === undefined ? null : holeCountRefusal(course.holes.length));
   if (bad) throw new GameError(bad.code, bad.message, { field: bad.field });
   state.options = next;
-  if (course !== undefined) state.course = course;
+  if (course !== undefined) state.course = frozenCourse(course);
   ctx.fx.broadcast({
     type: SERVER.OPTIONS,
     options: { ...state.options },

@@ -123,6 +123,21 @@ import { DEFAULT_OPTIONS } from '../options.js';
  * @property {number | null} nextHoleAt
  */
 
+/**
+ * A course as the match keeps it: frozen, all the way down, since nothing may change it (a
+ * room holds the same default course object as every other room on its server).
+ * @template T
+ * @param {T} value
+ * @returns {T}
+ */
+export function frozenCourse(value) {
+  if (value !== null && typeof value === 'object' && !Object.isFrozen(value)) {
+    for (const v of Object.values(value)) frozenCourse(v);
+    Object.freeze(value);
+  }
+  return value;
+}
+
 /** Bumped when the state's shape changes, so an old log is never misread. */
 export const STATE_VERSION = 1;
 
@@ -142,7 +157,7 @@ export function initialState(event) {
     limits: { ...event.limits },
     phase: PHASE.LOBBY,
     options: { ...DEFAULT_OPTIONS, maxPlayers: event.limits.maxPlayers },
-    course: event.course,
+    course: frozenCourse(event.course),
     played: null,
     hostId: null,
     idSeq: 0,
