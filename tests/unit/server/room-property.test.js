@@ -64,16 +64,17 @@ function playRandomGame(seed) {
   const log = memoryEventLog();
   /** @type {string[]} the live room's hash after each logged event */
   const hashes = [];
-  let room;
+  /** @type {{ room: Room | null }} the room, once made (its create event is logged first) */
+  const live = { room: null };
   const eventLog = {
     append(event) {
       log.append(event);
-      hashes.push(room ? room.stateHash() : '');
+      hashes.push(live.room ? live.room.stateHash() : '');
     },
   };
   const players = 1 + (seed % 8);
   let secret = 0;
-  room = new Room({
+  const room = new Room({
     code: 'ABC234',
     clock,
     limits: {
@@ -90,7 +91,8 @@ function playRandomGame(seed) {
     newSecret: () => `s${++secret}`,
     eventLog,
   });
-  hashes[0] = room.stateHash(); // the create event was logged before `room` was assigned
+  live.room = room;
+  hashes[0] = room.stateHash(); // the create event was logged while the room was being made
   /** @type {Array<{ conn: any, token?: string, online: boolean }>} */
   const seats = [];
   const watchers = [];
@@ -191,7 +193,7 @@ function rebuildAndCompare(lines, hashes) {
 test(`${GAMES} random games rebuild from their logs to the live room's hash at every prefix`, () => {
   const seen = new Map(EVENT_TYPES.map((t) => [t, 0]));
   let finished = 0;
-  let modes = new Set();
+  const modes = new Set();
   let events = 0;
   const failures = [];
   const forbid = () => {
