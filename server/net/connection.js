@@ -1,7 +1,9 @@
 /**
  * One client socket as the game sees it: `send(text)` and `close(code, reason)`, with the
  * limits a public server needs applied at the edge:
- *  - flooding: more than LIMITS.maxMessagesPerS messages in a second closes with 4008;
+ *  - flooding: more than LIMITS.maxMessagesPerS messages in a second closes with 4008, by
+ *    when they arrived (at the latest, the socket's previous read), so a stall of the
+ *    server never closes a client that kept to the limit (rate-limit.js SlidingWindow);
  *  - slow readers: when the bytes queued for the socket (ws `bufferedAmount`) pass the
  *    limit, the connection is closed with 4009 instead of growing memory without bound;
  *    the player's seat is kept and `resume` brings a fresh snapshot;
@@ -57,6 +59,9 @@ export class Connection {
             now: options.now,
           })
         : null;
+    this.now = options.now;
+    /** When the socket was last read: every message read later arrived after it. */
+    this.readAt = options.now();
     /** @type {import('../game/room.js').Room | null} */
     this.room = null;
     this.alive = true;
@@ -96,10 +101,18 @@ export class Connection {
     this.ws.once('close', () => clearTimeout(force));
   }
 
+  /**
+   * The socket delivered bytes and the messages in them have been handled: later messages
+   * arrived after now.
+   */
+  read() {
+    this.readAt = this.now();
+  }
+
   /** Counts one incoming message; false (and the connection closing) when it floods. */
   admit() {
     if (this.closing) return false;
-    if (this.messages.take()) return true;
+    if (this.messages.take(this.readAt)) return true;
     this.onLimit(this, 'flooding');
     this.close(CLOSE.FLOODING, 'flooding');
     return false;

@@ -50,27 +50,47 @@ export class TokenBucket {
 }
 
 /**
- * At most `limit` events in any window of `windowMs`, exactly: the times of the last `limit`
- * events are kept in a ring, and one more is refused while the oldest of them is still inside
- * the window. (A token bucket of N refilled at N/s lets up to 2N − 1 through in one second.)
+ * At most `limit` events in any window of `windowMs`, judged by when each event *arrived*,
+ * and only when that is proved: the server may read late (a garbage collection, a slow
+ * disk, a stop of the whole process), and a client that kept to the limit is never closed
+ * for the server's stall.
+ *
+ * Each event comes with the earliest time it can have arrived (for a socket: the time the
+ * socket was last read before, since anything read now came after that), and is handled at
+ * `now`, the latest. With the lower bounds of the last `limit × spans` events in a ring:
+ * if the events from the (j·limit)-th previous one to this one, j·limit + 1 of them, all
+ * arrived within less than j windows (now − its lower bound < j·windowMs), then one of
+ * those j windows held at least limit + 1 of them (pigeonhole): a flood, proved. j = 1 is
+ * the plain sliding window, exact when events are read as they arrive (a token bucket of N
+ * refilled at N/s lets up to 2N − 1 through in one second); j up to `spans` proves a flood
+ * read in one go after a stall of up to `spans` windows.
  */
 export class SlidingWindow {
   /**
-   * @param {{ limit: number, windowMs: number, now: () => number }} options
+   * @param {{ limit: number, windowMs: number, now: () => number, spans?: number }} options
    */
-  constructor({ limit, windowMs, now }) {
+  constructor({ limit, windowMs, now, spans = 4 }) {
+    this.limit = limit;
     this.windowMs = windowMs;
     this.now = now;
-    this.times = new Float64Array(limit).fill(-Infinity);
+    this.spans = spans;
+    this.times = new Float64Array(limit * spans).fill(-Infinity);
     this.head = 0;
   }
 
-  /** Counts one event; false (and not counted) when it would make `limit + 1` in a window. */
-  take() {
-    const t = this.now();
-    if (t - this.times[this.head] < this.windowMs) return false;
-    this.times[this.head] = t;
-    this.head = (this.head + 1) % this.times.length;
+  /**
+   * Counts one event; false (and not counted) when it proves more than `limit` in a window.
+   * @param {number} [arrivedAfter]  the earliest it can have arrived (default: now)
+   */
+  take(arrivedAfter) {
+    const now = this.now();
+    const size = this.times.length;
+    for (let j = 1; j <= this.spans; j += 1) {
+      const earlier = this.times[(this.head - j * this.limit + size * j) % size];
+      if (now - earlier < j * this.windowMs) return false;
+    }
+    this.times[this.head] = Math.min(arrivedAfter ?? now, now);
+    this.head = (this.head + 1) % size;
     return true;
   }
 }

@@ -69,14 +69,15 @@ export function createSocketServer({
       return;
     }
     socket.on('error', () => socket.destroy());
-    wss.handleUpgrade(req, socket, head, (ws) => accept(ws, req));
+    wss.handleUpgrade(req, socket, head, (ws) => accept(ws, req, socket));
   });
 
   /**
    * @param {import('ws').WebSocket} ws
    * @param {import('node:http').IncomingMessage} req
+   * @param {import('node:stream').Duplex} socket
    */
-  function accept(ws, req) {
+  function accept(ws, req, socket) {
     const ip = clientIp(req, config.trustProxy);
     const conn = new Connection(ws, {
       ip,
@@ -112,6 +113,9 @@ export function createSocketServer({
       conn.alive = true;
     });
     ws.on('message', (data, isBinary) => onMessage(conn, data, isBinary));
+    // After ws's own listener, which parses the chunk and emits its messages at once: the
+    // messages of the next chunk arrived after this moment (the flood limit's lower bound).
+    socket.on('data', () => conn.read());
     ws.on('error', (err) => logger.debug({ event: 'ws_error', err, ip }, 'socket error'));
     ws.on('close', (code) => {
       clearInterval(heartbeat);

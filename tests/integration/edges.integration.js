@@ -87,6 +87,39 @@ test('a flood closes the connection with 4008', async () => {
   expect(await metric('flagstick_ws_closed_total{reason="flooding"}')).toBe(before + 1);
 });
 
+test('a stall of the server never closes clients that keep to the limit; a flood still closes', async () => {
+  // The probe: 40 clients sending 15 messages a second, and the server process
+  // stopped (SIGSTOP) for 400 ms and then for 1.5 s, as a long garbage collection would.
+  const stalled = await startGameServer();
+  try {
+    const clients = await Promise.all(Array.from({ length: 40 }, () => connect(stalled.url)));
+    let sent = 0;
+    const timer = setInterval(() => {
+      for (const c of clients) c.send({ type: 'ping', t: (sent += 1) });
+    }, 1000 / 15);
+    const pause = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+    await pause(800);
+    for (const stallMs of [400, 1500]) {
+      stalled.child.kill('SIGSTOP');
+      await pause(stallMs);
+      stalled.child.kill('SIGCONT');
+      await pause(1200);
+    }
+    clearInterval(timer);
+    const flooder = await connect(stalled.url);
+    for (let i = 0; i < 30; i += 1) flooder.send({ type: 'ping', t: i });
+    expect((await flooder.closed).code).toBe(4008);
+    await pause(300);
+    const open = clients.filter((c) => c.ws.readyState === c.ws.OPEN).length;
+    expect(open).toBe(40);
+    // Every message was answered: nothing was dropped either.
+    expect(clients.every((c) => c.all('pong').length >= 15 * 4)).toBe(true);
+    await Promise.all(clients.map((c) => c.close()));
+  } finally {
+    await stalled.stop();
+  }
+}, 30_000);
+
 test('two players joining at the same instant get different seats; the last seat goes to one', async () => {
   const host = await connect(server.url);
   const { room } = await ask(host, { type: 'create', name: 'Host' }, 'welcome');

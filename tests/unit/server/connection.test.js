@@ -94,4 +94,20 @@ describe('Connection.admit', () => {
     }
     expect(ws.closed).toEqual([]);
   });
+
+  test('counts a message from when the socket was last read, so a stall is not a flood', () => {
+    const ws = fakeSocket();
+    let t = 0;
+    const conn = connection(ws, [], () => t);
+    for (let i = 0; i < 15; i++) {
+      t = i * 66;
+      expect(conn.admit()).toBe(true);
+      conn.read();
+    }
+    // The server stalls for 1.5 s: the client's next 22 messages are read at once.
+    t = 924 + 1500;
+    for (let i = 0; i < 22; i++) expect(conn.admit()).toBe(true);
+    conn.read();
+    expect(ws.closed).toEqual([]);
+  });
 });
