@@ -9,6 +9,7 @@ import { resolve } from 'node:path';
 import { availableParallelism } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { LIMITS } from '../shared/protocol.js';
+import { LIMITS as LEVEL_LIMITS } from '../shared/level/limits.js';
 
 const repoRoot = fileURLToPath(new URL('../', import.meta.url));
 
@@ -51,6 +52,9 @@ const repoRoot = fileURLToPath(new URL('../', import.meta.url));
  * @property {number} wsSyncIntervalMs   Then one `sync` per this long (0 = no limit).
  * @property {boolean} metricsEnabled    Whether GET /metrics answers.
  */
+
+/** The largest level file the loader reads: the upload limit's default and its ceiling. */
+const LEVEL_BYTES = LEVEL_LIMITS.maxBytes;
 
 const LOG_LEVELS = ['fatal', 'error', 'warn', 'info', 'debug', 'trace', 'silent'];
 
@@ -168,7 +172,9 @@ export function loadConfig(env, { cwd = process.cwd() } = {}) {
     roomsPerIpPerMin: integer(env, 'ROOMS_PER_IP_PER_MIN', 10, 0, 1000000),
     joinFailuresPerIpPerMin: integer(env, 'JOIN_FAILURES_PER_IP_PER_MIN', 10, 0, 1000000),
     uploadsEnabled: boolean(env, 'UPLOADS_ENABLED', true),
-    uploadMaxBytes: integer(env, 'UPLOAD_MAX_BYTES', 512 * 1024, 1024, 16 * 1024 * 1024),
+    // Never above what the level loader reads (shared/level/limits.js): a larger body could
+    // only be refused after it was received.
+    uploadMaxBytes: integer(env, 'UPLOAD_MAX_BYTES', LEVEL_BYTES, 1024, LEVEL_BYTES),
     uploadsPerIpPerHour: integer(env, 'UPLOADS_PER_IP_PER_HOUR', 30, 0, 1000000),
     maxStoredLevels: integer(env, 'MAX_STORED_LEVELS', 10000, 1, 10000000),
     levelWorkers: integer(env, 'LEVEL_WORKERS', defaultLevelWorkers(), 1, 64),

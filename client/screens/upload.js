@@ -12,6 +12,7 @@
 import { h, s, clear, byId, SVG_NS } from '../ui/dom.js';
 import { isSvg } from '@shared/level/dom.js';
 import { parseDeclarations } from '@shared/level/declarations.js';
+import { LIMITS as LEVEL_LIMITS } from '@shared/level/limits.js';
 import { uploadLevel, artworkUrl } from '../net/api.js';
 
 /** Style properties that change where a shape is or how big it is (text, mostly). */
@@ -33,7 +34,7 @@ const GEOMETRY_PROPERTIES = new Set([
 const MEASURE_ID_PREFIX = 'measure-';
 
 /** The loader's raw-size limit, checked before reading a huge file into memory. */
-const MAX_BYTES = 512 * 1024;
+const MAX_BYTES = LEVEL_LIMITS.maxBytes;
 
 /**
  * @typedef {{ code: string, message: string, element: string | null }} Problem

@@ -12,8 +12,7 @@ import express from 'express';
 import { KeyedLimiter } from '../net/rate-limit.js';
 import { LevelError } from '../levels/catalog.js';
 import { boundaryOf, parseParts, isFile } from './multipart.js';
-
-const LEVEL_ID = /^[a-z0-9][a-z0-9-]{0,63}$/;
+import { LEVEL_ID_PATTERN } from '../../shared/protocol.js';
 
 /** flagstick_level_uploads_total's `result` for the refusals that are not plain invalid. */
 const UPLOAD_RESULT = /** @type {Record<string, string>} */ ({
@@ -127,7 +126,9 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
 
   router.get('/api/levels/:id', async (req, res) => {
     const id = req.params.id;
-    const json = LEVEL_ID.test(id) ? await answering(res, () => catalog.levelJson(id)) : null;
+    const json = LEVEL_ID_PATTERN.test(id)
+      ? await answering(res, () => catalog.levelJson(id))
+      : null;
     if (json === undefined) return;
     if (json === null)
       return sendError(res, 404, 'LEVEL_NOT_FOUND', `no level "${id.slice(0, 64)}"`);
@@ -136,7 +137,9 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
 
   router.get('/api/levels/:id/svg', async (req, res) => {
     const id = req.params.id;
-    const svg = LEVEL_ID.test(id) ? await answering(res, () => catalog.sanitizedSvg(id)) : null;
+    const svg = LEVEL_ID_PATTERN.test(id)
+      ? await answering(res, () => catalog.sanitizedSvg(id))
+      : null;
     if (svg === undefined) return;
     if (svg === null)
       return sendError(res, 404, 'LEVEL_NOT_FOUND', `no level "${id.slice(0, 64)}"`);

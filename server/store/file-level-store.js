@@ -10,8 +10,8 @@
 import { mkdir, open, readdir, readFile, rename, rm } from 'node:fs/promises';
 import { join } from 'node:path';
 import { randomBytes } from 'node:crypto';
+import { LEVEL_ID_PATTERN } from '../../shared/protocol.js';
 
-const ID = /^[a-z0-9][a-z0-9-]{0,63}$/;
 const TEMP = /\.tmp-[0-9a-f]+$/;
 
 /**
@@ -34,7 +34,7 @@ export async function openFileLevelStore(dataDir, { log } = {}) {
     const id = name.slice(0, -'.json'.length);
     try {
       const meta = JSON.parse(await readFile(join(dir, name), 'utf8'));
-      if (meta.id !== id || !ID.test(id) || !names.includes(`${id}.svg`)) {
+      if (meta.id !== id || !LEVEL_ID_PATTERN.test(id) || !names.includes(`${id}.svg`)) {
         throw new Error('metadata does not match its file');
       }
       index.set(id, meta);
@@ -73,7 +73,7 @@ export async function openFileLevelStore(dataDir, { log } = {}) {
       return { meta: { ...meta }, svg };
     },
     async put(meta, svg) {
-      if (!ID.test(meta.id)) throw new Error(`bad level id "${meta.id}"`);
+      if (!LEVEL_ID_PATTERN.test(meta.id)) throw new Error(`bad level id "${meta.id}"`);
       if (index.has(meta.id)) return { created: false };
       await writeAtomically(join(dir, `${meta.id}.svg`), svg);
       await writeAtomically(

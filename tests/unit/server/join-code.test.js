@@ -1,4 +1,5 @@
-import { generateJoinCode, parseJoinCode } from '../../../server/game/join-code.js';
+import { generateJoinCode } from '../../../server/game/join-code.js';
+import { parseJoinCode } from '../../../shared/protocol.js';
 import { JOIN_CODE_ALPHABET } from '../../../shared/protocol.js';
 
 describe('join codes', () => {
