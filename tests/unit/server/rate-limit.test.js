@@ -85,7 +85,7 @@ describe('SlidingWindow', () => {
       if (stalls.some(([from, to]) => now >= from && now < to)) continue;
       const batch = [];
       while (i < sent.length && sent[i] <= now) batch.push(sent[i++]);
-      for (const _ of batch) expect([now, window.take(lastRead)]).toEqual([now, true]);
+      for (const at of batch) expect([at, window.take(lastRead)]).toEqual([at, true]);
       lastRead = now;
     }
     expect(i).toBe(sent.length);
