@@ -161,6 +161,29 @@ export const ERROR = Object.freeze({
   INTERNAL: 'INTERNAL',
 });
 
+/**
+ * Stable error codes of the HTTP API (`{ error: { code, message, element } }`, docs/hosting.md
+ * "Levels API"), beside the level loader's own problem codes (shared/level/problems.js).
+ * The HTTP status of each is mapped in one place (server/http/http-status.js).
+ */
+export const API_ERROR = Object.freeze({
+  NOT_FOUND: 'NOT_FOUND',
+  BAD_REQUEST: 'BAD_REQUEST',
+  LEVEL_NOT_FOUND: 'LEVEL_NOT_FOUND',
+  UPLOADS_DISABLED: 'UPLOADS_DISABLED',
+  RATE_LIMITED: 'RATE_LIMITED',
+  UNSUPPORTED_MEDIA_TYPE: 'UNSUPPORTED_MEDIA_TYPE',
+  PAYLOAD_TOO_LARGE: 'PAYLOAD_TOO_LARGE',
+  MULTIPART_INVALID: 'MULTIPART_INVALID',
+  NO_FILE: 'NO_FILE',
+  LEVEL_INVALID: 'LEVEL_INVALID',
+  LEVEL_UNREADABLE: 'LEVEL_UNREADABLE',
+  LEVEL_TOO_COMPLEX: 'LEVEL_TOO_COMPLEX',
+  STORE_FULL: 'STORE_FULL',
+  SERVER_BUSY: 'SERVER_BUSY',
+  INTERNAL: 'INTERNAL',
+});
+
 /** WebSocket close codes the server uses. */
 export const CLOSE = Object.freeze({
   /** `leave` answered, or the client closed. */

@@ -16,7 +16,8 @@ import { svgPathParserModule } from './vendor.js';
 import { levelsApi } from './levels-api.js';
 import { guides, serverPage, GUIDE_PATH } from './guides.js';
 import { escapeHtml } from './markdown.js';
-import { SHARE_PATH_PREFIX, JOIN_CODE_LENGTH } from '../../shared/protocol.js';
+import { API_ERROR, SHARE_PATH_PREFIX, JOIN_CODE_LENGTH } from '../../shared/protocol.js';
+import { sendApiError } from './http-status.js';
 
 const root = fileURLToPath(new URL('../../', import.meta.url));
 
@@ -105,20 +106,18 @@ export function createApp({ version, startedAt, config, catalog, metrics, logger
       res.type('html').send(notFoundPage(req.path));
       return;
     }
-    res.json({ error: { code: 'NOT_FOUND', message: 'no such resource', element: null } });
+    sendApiError(res, API_ERROR.NOT_FOUND, 'no such resource');
   });
   // Malformed requests (bad URI encoding, ...) get a JSON answer too, never a stack trace.
   app.use(
     /** @type {import('express').ErrorRequestHandler} */ (err, _req, res, _next) => {
       const status = Number(err.status ?? err.statusCode) || 500;
-      if (status >= 500) logger?.error({ event: 'http_error', err }, 'request failed');
-      res.status(status).json({
-        error: {
-          code: status >= 500 ? 'INTERNAL' : 'BAD_REQUEST',
-          message: status >= 500 ? 'internal error' : String(err.message ?? 'bad request'),
-          element: null,
-        },
-      });
+      if (status >= 500) {
+        logger?.error({ event: 'http_error', err }, 'request failed');
+        sendApiError(res, API_ERROR.INTERNAL, 'internal error');
+      } else {
+        sendApiError(res, API_ERROR.BAD_REQUEST, String(err.message ?? 'bad request'));
+      }
     },
   );
   return app;

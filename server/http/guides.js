@@ -12,6 +12,8 @@ import express from 'express';
 import { readFileSync } from 'node:fs';
 import { renderMarkdown, escapeHtml } from './markdown.js';
 import { SVG_CSP } from './levels-api.js';
+import { API_ERROR } from '../../shared/protocol.js';
+import { sendApiError } from './http-status.js';
 
 export const TEMPLATE_PATH = '/levels/template.svg';
 export const GUIDE_PATH = '/help/levels';
@@ -79,13 +81,7 @@ export function guides({ root, logger }) {
         });
 
   const missing = (/** @type {import('express').Response} */ res, what) =>
-    res.status(404).json({
-      error: {
-        code: 'NOT_FOUND',
-        message: `${what} is not installed on this server`,
-        element: null,
-      },
-    });
+    sendApiError(res, API_ERROR.NOT_FOUND, `${what} is not installed on this server`);
 
   router.get(TEMPLATE_PATH, (_req, res) => {
     if (!template) return missing(res, 'the level template');

@@ -12,14 +12,15 @@ import express from 'express';
 import { KeyedLimiter } from '../net/rate-limit.js';
 import { LevelError } from '../levels/catalog.js';
 import { boundaryOf, parseParts, isFile } from './multipart.js';
-import { LEVEL_ID_PATTERN } from '../../shared/protocol.js';
+import { API_ERROR, LEVEL_ID_PATTERN } from '../../shared/protocol.js';
+import { httpStatus, sendApiError } from './http-status.js';
 
 /** flagstick_level_uploads_total's `result` for the refusals that are not plain invalid. */
 const UPLOAD_RESULT = /** @type {Record<string, string>} */ ({
   FILE_TOO_LARGE: 'too_large',
-  LEVEL_TOO_COMPLEX: 'too_complex',
-  SERVER_BUSY: 'busy',
-  STORE_FULL: 'store_full',
+  [API_ERROR.LEVEL_TOO_COMPLEX]: 'too_complex',
+  [API_ERROR.SERVER_BUSY]: 'busy',
+  [API_ERROR.STORE_FULL]: 'store_full',
 });
 
 /** Multipart framing (boundaries, part headers) on top of the file itself. */
@@ -34,18 +35,6 @@ export const SVG_CSP =
   "default-src 'none'; style-src 'unsafe-inline'; img-src data:; font-src data:; sandbox";
 
 /**
- * @param {import('express').Response} res
- * @param {number} status
- * @param {string} code
- * @param {string} message
- * @param {Record<string, unknown>} [extra]
- */
-function sendError(res, status, code, message, extra = {}) {
-  const { element = null, ...rest } = extra;
-  res.status(status).json({ error: { code, message, element }, ...rest });
-}
-
-/**
  * A LevelError as its answer: 503 says when to come back.
  * @param {import('express').Response} res
  * @param {LevelError} err
@@ -56,7 +45,7 @@ function sendLevelError(res, err, extra = {}) {
     res.setHeader('Retry-After', String(Math.ceil(err.retryAfterMs / 1000)));
     extra = { ...extra, retryAfterMs: err.retryAfterMs };
   }
-  sendError(res, err.status, err.code, err.message, { element: err.element, ...extra });
+  sendApiError(res, err.code, err.message, { element: err.element, ...extra });
 }
 
 /**
@@ -131,7 +120,7 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
       : null;
     if (json === undefined) return;
     if (json === null)
-      return sendError(res, 404, 'LEVEL_NOT_FOUND', `no level "${id.slice(0, 64)}"`);
+      return sendApiError(res, API_ERROR.LEVEL_NOT_FOUND, `no level "${id.slice(0, 64)}"`);
     res.type('application/json; charset=utf-8').send(json);
   });
 
@@ -142,7 +131,7 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
       : null;
     if (svg === undefined) return;
     if (svg === null)
-      return sendError(res, 404, 'LEVEL_NOT_FOUND', `no level "${id.slice(0, 64)}"`);
+      return sendApiError(res, API_ERROR.LEVEL_NOT_FOUND, `no level "${id.slice(0, 64)}"`);
     res.setHeader('Content-Type', 'image/svg+xml; charset=utf-8');
     res.setHeader('X-Content-Type-Options', 'nosniff');
     res.setHeader('Content-Security-Policy', SVG_CSP);
@@ -153,13 +142,13 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
   router.post('/api/levels', async (req, res) => {
     if (!config.uploadsEnabled) {
       countUpload('disabled');
-      return sendError(res, 403, 'UPLOADS_DISABLED', 'this server does not accept uploads');
+      return sendApiError(res, API_ERROR.UPLOADS_DISABLED, 'this server does not accept uploads');
     }
     const allowed = uploadLimiter.take(clientIp(req));
     if (!allowed.ok) {
       countUpload('rate_limited');
       res.setHeader('Retry-After', String(Math.ceil(allowed.retryAfterMs / 1000)));
-      return sendError(res, 429, 'RATE_LIMITED', 'too many uploads from this address', {
+      return sendApiError(res, API_ERROR.RATE_LIMITED, 'too many uploads from this address', {
         retryAfterMs: allowed.retryAfterMs,
       });
     }
@@ -167,10 +156,9 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
     const multipart = type === 'multipart/form-data';
     if (type !== 'image/svg+xml' && !multipart) {
       countUpload('unsupported_type');
-      return sendError(
+      return sendApiError(
         res,
-        415,
-        'UNSUPPORTED_MEDIA_TYPE',
+        API_ERROR.UNSUPPORTED_MEDIA_TYPE,
         `send the level as image/svg+xml or multipart/form-data, not "${type.slice(0, 60) || 'nothing'}"`,
       );
     }
@@ -178,10 +166,9 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
     const declared = Number(req.headers['content-length']);
     const tooLarge = () => {
       countUpload('too_large');
-      sendError(
+      sendApiError(
         res,
-        413,
-        'PAYLOAD_TOO_LARGE',
+        API_ERROR.PAYLOAD_TOO_LARGE,
         `a level may have at most ${config.uploadMaxBytes} bytes`,
       );
     };
@@ -193,10 +180,9 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
       const parts = boundary ? parseParts(body, boundary) : null;
       if (!parts) {
         countUpload('invalid');
-        return sendError(
+        return sendApiError(
           res,
-          400,
-          'MULTIPART_INVALID',
+          API_ERROR.MULTIPART_INVALID,
           boundary
             ? 'the multipart body cannot be read: a part or the closing boundary is missing'
             : 'the multipart Content-Type has no boundary',
@@ -206,10 +192,9 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
       if (!part) {
         countUpload('invalid');
         const names = parts.map((p) => JSON.stringify((p.name ?? '').slice(0, 40))).join(', ');
-        return sendError(
+        return sendApiError(
           res,
-          400,
-          'NO_FILE',
+          API_ERROR.NO_FILE,
           `the form has no file: ${parts.length ? `its fields (${names}) hold` : 'it holds'} no file part; send the SVG as a file field, for example "level" (curl -F 'level=@hole.svg')`,
         );
       }
@@ -218,10 +203,9 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
         (part.filename ?? '').toLowerCase().endsWith('.svg');
       if (!svgLike) {
         countUpload('unsupported_type');
-        return sendError(
+        return sendApiError(
           res,
-          415,
-          'UNSUPPORTED_MEDIA_TYPE',
+          API_ERROR.UNSUPPORTED_MEDIA_TYPE,
           `the file "${String(part.filename).slice(0, 60)}" must be an SVG file (.svg, image/svg+xml), not ${part.contentType ? `"${part.contentType.slice(0, 60)}"` : 'a file without a type'}`,
         );
       }
@@ -244,14 +228,15 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
         return sendLevelError(
           res,
           err,
-          err.status === 400 || err.status === 413
+          // A level that does not load lists all its problems.
+          [400, 413].includes(httpStatus(err.code))
             ? { errors: err.errors, warnings: err.warnings }
             : {},
         );
       }
       logger.error({ event: 'upload_failed', err }, 'upload failed');
       countUpload('error');
-      sendError(res, 500, 'INTERNAL', 'the level could not be stored');
+      sendApiError(res, API_ERROR.INTERNAL, 'the level could not be stored');
     }
   });
 

@@ -16,7 +16,7 @@
 import { readdir, readFile } from 'node:fs/promises';
 import { join, basename } from 'node:path';
 import { createHash } from 'node:crypto';
-import { ERROR } from '../../shared/protocol.js';
+import { API_ERROR, ERROR } from '../../shared/protocol.js';
 import { holeCountRefusal } from '../../shared/game/options.js';
 import { GameError } from '../../shared/game/game-error.js';
 import { checkLevel, sanitizeLevel } from './prepare.js';
@@ -49,20 +49,19 @@ const TOO_COMPLEX_RETRY_MS = 60_000;
  */
 
 /**
- * A level refused or not available now; `status` is the HTTP status to answer, `code` the
- * stable code (the loader's, or LEVEL_TOO_COMPLEX, SERVER_BUSY, STORE_FULL, ...).
+ * A level refused or not available now; `code` is the stable code (the loader's, or one of
+ * API_ERROR: LEVEL_TOO_COMPLEX, SERVER_BUSY, STORE_FULL, ...). What it means in HTTP is the
+ * API's to say (server/http/http-status.js).
  */
 export class LevelError extends Error {
   /**
-   * @param {number} status
    * @param {string} code
    * @param {string} message
    * @param {{ element?: string | null, errors?: any[], warnings?: any[], retryAfterMs?: number }} [details]
    */
-  constructor(status, code, message, details = {}) {
+  constructor(code, message, details = {}) {
     super(message);
     this.name = 'LevelError';
-    this.status = status;
     this.code = code;
     this.element = details.element ?? null;
     this.errors = details.errors ?? [];
@@ -85,33 +84,30 @@ function jobFailure(err, limits, bytes) {
   switch (err?.reason) {
     case 'busy':
       return new LevelError(
-        503,
-        ERROR.SERVER_BUSY,
+        API_ERROR.SERVER_BUSY,
         'the server is checking as many levels as it can; try again shortly',
         { retryAfterMs: err.retryAfterMs },
       );
     case 'timeout':
       return new LevelError(
-        422,
-        ERROR.LEVEL_TOO_COMPLEX,
+        API_ERROR.LEVEL_TOO_COMPLEX,
         world
           ? `building the physics of ${progress.segments} wall segments took longer than this server allows (${seconds}): use fewer, shorter wall segments (Path > Simplify in Inkscape)`
           : `reading this ${Math.round(bytes / 1024)} KB level took longer than this server allows (${seconds}): simplify the gameplay layers (Path > Simplify in Inkscape) or remove detail`,
       );
     case 'memory':
       return new LevelError(
-        422,
-        ERROR.LEVEL_TOO_COMPLEX,
+        API_ERROR.LEVEL_TOO_COMPLEX,
         `building this level needs more memory than this server allows (${limits.memoryMb} MB)${world ? ` for its ${progress.segments} wall segments` : ''}: use fewer, shorter wall segments`,
       );
     case 'closed':
-      return new LevelError(503, ERROR.SERVER_BUSY, 'the server is shutting down', {
+      return new LevelError(API_ERROR.SERVER_BUSY, 'the server is shutting down', {
         retryAfterMs: 5000,
       });
     case 'failed':
-      return new LevelError(400, 'LEVEL_UNREADABLE', 'the level could not be read');
+      return new LevelError(API_ERROR.LEVEL_UNREADABLE, 'the level could not be read');
     default:
-      return new LevelError(500, 'INTERNAL', 'the level could not be checked (a server error)');
+      return new LevelError(API_ERROR.INTERNAL, 'the level could not be checked (a server error)');
   }
 }
 
@@ -314,10 +310,10 @@ export async function createCatalog({
         checked = await jobs.prepare(stored.svg, `${id}.svg`);
       } catch (err) {
         const error = jobFailure(err, jobs.limits, stored.svg.byteLength);
-        if (error.code === ERROR.LEVEL_TOO_COMPLEX) {
+        if (error.code === API_ERROR.LEVEL_TOO_COMPLEX) {
           tooComplex.set(id, { error, until: now() + TOO_COMPLEX_RETRY_MS });
           log?.warn({ event: 'stored_too_complex', id, reason: err?.reason }, error.message);
-        } else if (error.code !== ERROR.SERVER_BUSY) {
+        } else if (error.code !== API_ERROR.SERVER_BUSY) {
           log?.error({ event: 'stored_unreadable', id, err }, 'stored level could not be read');
         }
         throw error;
@@ -550,15 +546,17 @@ export async function createCatalog({
           checked = await jobs.prepare(bytes, 'upload.svg');
         } catch (err) {
           const error = jobFailure(err, jobs.limits, bytes.byteLength);
-          if (error.status === 500 || error.code === 'LEVEL_UNREADABLE') {
+          if (error.code === API_ERROR.INTERNAL || error.code === API_ERROR.LEVEL_UNREADABLE) {
             log?.error({ event: 'loader_failed', err }, 'level check failed');
           }
           throw error;
         }
         if (!checked.ok) {
-          const first = checked.errors[0] ?? { code: 'LEVEL_INVALID', message: 'invalid level' };
-          const status = first.code === 'FILE_TOO_LARGE' ? 413 : 400;
-          throw new LevelError(status, first.code, first.message, {
+          const first = checked.errors[0] ?? {
+            code: API_ERROR.LEVEL_INVALID,
+            message: 'invalid level',
+          };
+          throw new LevelError(first.code, first.message, {
             element: first.element ?? null,
             errors: checked.errors,
             warnings: checked.warnings,
@@ -568,8 +566,7 @@ export async function createCatalog({
         const par = checked.par;
         if (!store.has(id) && store.size >= maxStoredLevels) {
           throw new LevelError(
-            507,
-            'STORE_FULL',
+            API_ERROR.STORE_FULL,
             `this server stores at most ${maxStoredLevels} levels`,
           );
         }

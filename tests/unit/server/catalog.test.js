@@ -124,7 +124,7 @@ describe('upload', () => {
     const catalog = await open();
     const err = await catalog.upload(Buffer.from('<svg>BAD</svg>')).catch((e) => e);
     expect(err).toBeInstanceOf(LevelError);
-    expect(err).toMatchObject({ status: 400, code: 'TEE_MISSING', element: 'layer1' });
+    expect(err).toMatchObject({ code: 'TEE_MISSING', element: 'layer1' });
     expect(err.errors).toHaveLength(1);
   });
 
@@ -141,7 +141,6 @@ describe('upload', () => {
       log,
     });
     await expect(catalog.upload(Buffer.from('<svg/>'))).rejects.toMatchObject({
-      status: 400,
       code: 'PHYSICS_DEFINITION',
     });
   });
@@ -150,7 +149,6 @@ describe('upload', () => {
     const catalog = await open(createMemoryLevelStore(), 1);
     await catalog.upload(Buffer.from('<svg>1</svg>'));
     await expect(catalog.upload(Buffer.from('<svg>2</svg>'))).rejects.toMatchObject({
-      status: 507,
       code: 'STORE_FULL',
     });
   });
@@ -201,7 +199,6 @@ describe('level jobs (checks of uploads, off the main thread)', () => {
     const catalog = await openWith(jobs);
     jobs.failWith = timeout({ stage: 'world', segments: 19900 });
     await expect(catalog.upload(Buffer.from('<svg/>'))).rejects.toMatchObject({
-      status: 422,
       code: 'LEVEL_TOO_COMPLEX',
       message: expect.stringMatching(/19900 wall segments.*2\.5 s/),
     });
@@ -222,7 +219,6 @@ describe('level jobs (checks of uploads, off the main thread)', () => {
     const catalog = await openWith(jobs);
     jobs.failWith = new JobError('busy', 'full', { retryAfterMs: 2500 });
     await expect(catalog.upload(Buffer.from('<svg/>'))).rejects.toMatchObject({
-      status: 503,
       code: 'SERVER_BUSY',
       retryAfterMs: 2500,
     });
