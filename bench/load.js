@@ -17,7 +17,7 @@
  *   node bench/load.js [--players 10000] [--duration-s 60] [--warmup-s 15] [--interval-s 8]
  *                      [--workers 4] [--windows 3] [--out docs/bench/server.md]
  *                      [--levels-dir levels] [--server-session own|shared]
- *                      [--baseline-node-args "--flag ..."]
+ *                      [--baseline-node-args "--flag ..."] [--baseline-root DIR]
  *
  * The bots run in `--workers` worker threads of this process (bench/load-bots.js), whole
  * rooms per worker, so that a shooter and its receivers share one clock.
@@ -31,11 +31,13 @@
  *
  * The server runs as `npm start` runs it. `--baseline-node-args "--flag ..."` runs the same
  * load again on a server started with those node flags and reports the two side by side
- * (e.g. "--max-semi-space-size=64" for a larger young generation).
+ * (e.g. "--max-semi-space-size=64" for a larger young generation). `--baseline-root DIR`
+ * runs it on the server of another checkout instead (e.g. `git worktree add /tmp/before
+ * <commit>`, with its node_modules), to compare two versions of the server in one sitting.
  * Diagnostics: BENCH_SERVER_NODE_ARGS (e.g. "--trace-gc") are passed to the server's node
  * in every run, and BENCH_SERVER_STDOUT=1 shows the server's output.
  */
-import { spawn } from 'node:child_process';
+import { execFileSync, spawn } from 'node:child_process';
 import { readFileSync, writeFileSync, mkdtempSync, rmSync, mkdirSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { tmpdir, cpus, totalmem, release, platform, loadavg } from 'node:os';
@@ -59,6 +61,7 @@ function parseArgs(argv) {
     windows: 3,
     serverSession: 'own',
     baselineNodeArgs: '',
+    baselineRoot: '',
     out: join(root, 'docs/bench/server.md'),
     levelsDir: join(root, 'levels'),
   };
@@ -70,6 +73,7 @@ function parseArgs(argv) {
     }
     if (typeof options[key] === 'number') options[key] = Number(value);
     else if (key === 'serverSession' || key === 'baselineNodeArgs') options[key] = value;
+    else if (key === 'baselineRoot') options[key] = resolve(value);
     else options[key] = resolve(value);
   }
   if (!(options.players >= options.roomSize)) throw new Error('--players: at least one room');
@@ -115,11 +119,11 @@ const pct = (sorted, p) =>
 /** @type {import('node:child_process').ChildProcess | null} */
 let serverChild = null;
 
-async function startServer(port, env, ownSession, extraNodeArgs) {
+async function startServer(port, env, ownSession, extraNodeArgs, serverRoot) {
   const dataDir = mkdtempSync(join(tmpdir(), 'flagstick-bench-'));
   const extraArgs = process.env.BENCH_SERVER_NODE_ARGS?.split(' ').filter(Boolean) ?? [];
   const nodeArgs = [...extraNodeArgs, ...extraArgs]; // later flags win
-  const child = spawn(process.execPath, [...nodeArgs, join(root, 'server/index.js')], {
+  const child = spawn(process.execPath, [...nodeArgs, join(serverRoot, 'server/index.js')], {
     env: { ...process.env, PORT: String(port), HOST: '127.0.0.1', DATA_DIR: dataDir, ...env },
     stdio: ['ignore', process.env.BENCH_SERVER_STDOUT ? 'inherit' : 'ignore', 'inherit'],
     detached: ownSession, // a session of its own (setsid), hence its own scheduling group
@@ -183,12 +187,13 @@ async function main() {
       process.exit(130);
     });
   }
-  const result = await measure(options, []);
+  const result = await measure(options, [], root);
   const baselineArgs = options.baselineNodeArgs.split(' ').filter(Boolean);
   let baseline = null;
-  if (baselineArgs.length > 0) {
-    log(`baseline: the same load on a server run with ${baselineArgs.join(' ')}`);
-    baseline = await measure(options, baselineArgs);
+  if (baselineArgs.length > 0 || options.baselineRoot) {
+    const where = options.baselineRoot || root;
+    log(`baseline: the same load on the server in ${where} ${baselineArgs.join(' ')}`);
+    baseline = await measure(options, baselineArgs, where);
   }
   const command = `node bench/load.js ${process.argv.slice(2).join(' ')}`.trim();
   mkdirSync(dirname(options.out), { recursive: true });
@@ -204,8 +209,9 @@ async function main() {
  * One run: a fresh server, the bots, the windows.
  * @param {ReturnType<typeof parseArgs>} options
  * @param {string[]} extraNodeArgs  added to the server's node flags (later flags win)
+ * @param {string} serverRoot  the checkout whose server/index.js runs
  */
-async function measure(options, extraNodeArgs) {
+async function measure(options, extraNodeArgs, serverRoot) {
   const rooms = Math.floor(options.players / options.roomSize);
   const players = rooms * options.roomSize;
   const port = await freePort();
@@ -220,6 +226,7 @@ async function measure(options, extraNodeArgs) {
     },
     options.serverSession === 'own',
     extraNodeArgs,
+    serverRoot,
   );
   const serverScheduling = scheduling(/** @type {number} */ (server.child.pid));
   log(
@@ -352,6 +359,7 @@ async function measure(options, extraNodeArgs) {
     windows,
     scheduling: { server: serverScheduling, bots: scheduling('self') },
     serverNodeArgs: server.nodeArgs,
+    serverVersion: checkoutVersion(serverRoot),
   };
   log(JSON.stringify({ ...result, windows: undefined }));
   return result;
@@ -377,14 +385,20 @@ function baselineSection(r, b, f) {
   const [gr, gb] = [gc(r), gc(b)];
   const row = (name, a, c, digits = 1) =>
     `| ${name} | ${f(a, digits)} | ${f(c, digits)} | ${f(c / a, 2)} |`;
-  return `## Baseline: the same load on a server run with \`${b.serverNodeArgs.join(' ')}\`
+  const what =
+    b.serverVersion !== r.serverVersion
+      ? `the server at ${b.serverVersion}`
+      : `a server run with \`${b.serverNodeArgs.join(' ')}\``;
+  const perThousand = (x) => (1000 * x.serverCpuPct) / x.held;
+  return `## Baseline: the same load on ${what}
 
-Measured right after the run above, on a fresh server (\`--baseline-node-args\`). Runs one
-after the other share the machine's load only roughly: compare with the window tables' load
-averages and "waiting for a CPU" in mind.
+Measured right after the run above, on a fresh server (\`--baseline-node-args\`,
+\`--baseline-root\`). Runs one after the other share the machine's load only roughly:
+compare with the window tables' load averages and "waiting for a CPU" in mind.
 
-| measure | as \`npm start\` (above) | with the flags | flags ÷ above |
+| measure | ${r.serverVersion} (above) | baseline | baseline ÷ above |
 | ------- | -------------- | ------- | ---------------- |
+${row('server CPU per 1,000 players held, % of one core', perThousand(r), perThousand(b), 2)}
 ${row('shot-to-broadcast p50, ms', r.latency.p50, b.latency.p50, 2)}
 ${row('shot-to-broadcast p99, ms', r.latency.p99, b.latency.p99, 2)}
 ${row('ping round trip p99, ms', r.ping.p99, b.ping.p99, 2)}
@@ -583,3 +597,20 @@ main().catch((err) => {
   serverChild?.kill('SIGTERM'); // in its own session, it would outlive us
   process.exit(2);
 });
+
+/**
+ * The commit a checkout is at, for the report ("abc1234", or the directory when git cannot
+ * say).
+ * @param {string} dir
+ */
+function checkoutVersion(dir) {
+  try {
+    const head = execFileSync('git', ['-C', dir, 'rev-parse', '--short', 'HEAD'], {
+      encoding: 'utf8',
+      stdio: ['ignore', 'pipe', 'ignore'],
+    });
+    return head.trim();
+  } catch {
+    return dir;
+  }
+}
