@@ -4,6 +4,8 @@
  */
 import { readFileSync } from 'node:fs';
 import { CLIENT, SERVER, ERROR, CLOSE, LIMITS } from '../../../shared/protocol.js';
+import { EVENT_TYPES } from '../../../shared/game/match/index.js';
+import { MODE_NAMES, ANNOUNCE } from '../../../shared/game/index.js';
 
 const doc = readFileSync(new URL('../../../docs/protocol.md', import.meta.url), 'utf8');
 /** The text of one `## ` section of the page. */
@@ -40,4 +42,22 @@ test('every limit is in the limits table with its value', () => {
     [...table.matchAll(/^\| `([a-zA-Z]+)`\s*\|\s*(\d+)\s*\|/gm)].map((m) => [m[1], Number(m[2])]),
   );
   expect(Object.fromEntries(Object.keys(LIMITS).map((k) => [k, rows.get(k)]))).toEqual(LIMITS);
+});
+
+test('every event of the Match is in the event-log table with its fields', () => {
+  const table = section('The event log');
+  const rows = new Map(
+    [...table.matchAll(/^\| `([a-zA-Z]+)`\s*\|([^|]*)\|/gm)].map((m) => [m[1], m[2]]),
+  );
+  expect(missing(EVENT_TYPES, (type) => rows.has(type))).toEqual([]);
+  expect([...rows.keys()].filter((type) => !EVENT_TYPES.includes(type))).toEqual([]);
+});
+
+test('every mode and every announcement kind is named where a client reads of them', () => {
+  const configure = doc.slice(doc.indexOf('### `configure`'), doc.indexOf('### `start`'));
+  expect(missing(MODE_NAMES, (mode) => configure.includes(`\`"${mode}"\``))).toEqual([]);
+  const announcement = doc.slice(doc.indexOf('### `announcement`'), doc.indexOf('### `left`'));
+  expect(
+    missing(Object.values(ANNOUNCE), (kind) => announcement.includes(`| \`${kind}\``)),
+  ).toEqual([]);
 });
