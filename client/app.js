@@ -172,6 +172,10 @@ export function startApp() {
       return;
     }
     if (!state.room && msg.type !== SERVER.WELCOME) return;
+    if (msg.type === SERVER.ANNOUNCEMENT) {
+      (current === 'lobby' ? lobby : game).announce(msg);
+      return;
+    }
     const phaseBefore = state.room?.phase;
     applyMessage(state, msg, receivedAtMs);
     if (msg.type === SERVER.HOLE_START) lobbyAfterFinish = false;

@@ -1,25 +1,65 @@
 /**
- * Words for scores (pure): the name of a hole's result against par, and the toast
- * lines shown when a hole ends.
+ * Words for scores (pure): the name of a hole's result, the short word a scoreboard cell
+ * shows for a hole not holed out, and the toast lines shown when a hole ends. The score
+ * names themselves are the game's (shared/game/announcements.js: `scoreName`), so the
+ * scoreboard, the toasts and everyone's announcements say the same.
  */
+import { scoreName, BIG_SCORES } from '@shared/game/announcements.js';
+import { HOLE_STATUS } from '@shared/protocol.js';
 
-const UNDER = ['Par', 'Birdie', 'Eagle', 'Albatross', 'Condor'];
-const OVER = ['Par', 'Bogey', 'Double bogey', 'Triple bogey'];
+/** How a score name reads at the start of a sentence ("double bogey" → "Double bogey"). */
+const capitalised = (/** @type {string} */ name) => name[0].toUpperCase() + name.slice(1);
+
+/**
+ * The words for a hole not holed out, short enough for a scoreboard cell: the score alone
+ * does not say whether a 10 was ten strokes or the cap for running out of time.
+ * @type {Readonly<Record<string, string>>}
+ */
+const STATUS_LABELS = Object.freeze({
+  [HOLE_STATUS.CAPPED]: 'capped',
+  [HOLE_STATUS.TIMEOUT]: 'out of time',
+  [HOLE_STATUS.MISSED]: 'missed',
+  [HOLE_STATUS.ABSENT]: 'absent',
+});
+
+/**
+ * @param {string | null} status  a hole status (HOLE_STATUS) or null
+ * @returns {string | null}  null for a hole holed out, or not finished
+ */
+export function statusLabel(status) {
+  return (status && STATUS_LABELS[status]) ?? null;
+}
 
 /**
  * @param {number} strokes
  * @param {number | null} par
- * @param {string | null} status  'holed', 'capped', 'timeout', 'missed' or null
+ * @param {string | null} status  a hole status (HOLE_STATUS) or null
  */
 export function resultName(strokes, par, status) {
-  if (status === 'capped') return `Capped at ${strokes}`;
-  if (status === 'timeout') return 'Out of time';
-  if (status === 'missed') return 'Missed (joined late)';
-  if (status === 'holed' && strokes === 1) return 'Hole in one!';
+  switch (status) {
+    case HOLE_STATUS.CAPPED:
+      return `Capped at ${strokes}`;
+    case HOLE_STATUS.TIMEOUT:
+      return 'Out of time';
+    case HOLE_STATUS.MISSED:
+      return 'Missed (joined late)';
+    case HOLE_STATUS.ABSENT:
+      return 'Absent (away when the hole ended)';
+  }
+  const name = scoreName(strokes, par);
+  if (name === 'ace') return 'Hole in one!';
+  if (name) return capitalised(name);
   if (typeof par !== 'number') return `${strokes} ${strokes === 1 ? 'stroke' : 'strokes'}`;
   const diff = strokes - par;
-  if (diff < 0) return UNDER[-diff] ?? `${-diff} under par`;
-  return OVER[diff] ?? `${diff} over par`;
+  return diff < 0 ? `${-diff} under par` : `${diff} over par`;
+}
+
+/**
+ * Whether a score deserves the big treatment (an ace, an albatross, an eagle …).
+ * @param {string | null | undefined} name  a scoreName
+ */
+export function isBigScore(name) {
+  return typeof name === 'string' && BIG_SCORES.includes(name);
 }
 
 /**
@@ -58,7 +98,7 @@ export function holeToastLines(results, names, par) {
 export function shotOutcomeText(outcome, strokes) {
   switch (outcome) {
     case 'holed':
-      return strokes === 1 ? 'Hole in one!' : `In the cup in ${strokes}!`;
+      return scoreName(strokes, null) === 'ace' ? 'Hole in one!' : `In the cup in ${strokes}!`;
     case 'water':
       return 'Splash! Back to where you shot from, +1 stroke.';
     case 'out':

@@ -12,7 +12,9 @@ import { shotRefusal } from '@shared/game/shootability.js';
 /**
  * @typedef {object} RoomState
  * @property {{ id: string, role: string, name: string, token?: string } | null} you
- * @property {any} room  the room snapshot, kept current
+ * @property {any} room  the room snapshot, kept current; during a course also `departed`:
+ *   the players who left it since the last snapshot, as scoreboard rows (the snapshot's own
+ *   scoreboard carries the earlier ones, marked `left`)
  * @property {number} clockOffsetMs  server time minus local time (Date.now())
  */
 
@@ -64,12 +66,27 @@ export function applyMessage(state, msg, localNowMs = Date.now()) {
       room.players.sort((a, b) => a.seat - b.seat);
       break;
     }
-    case SERVER.PLAYER_LEFT:
+    case SERVER.PLAYER_LEFT: {
+      const gone = findPlayer(state, msg.playerId);
       room.players = room.players.filter((p) => p.id !== msg.playerId);
-      if (room.scoreboard) {
-        room.scoreboard.rows = room.scoreboard.rows.filter((r) => r.playerId !== msg.playerId);
-      }
+      // During a course, and on its results, a player who left keeps a row, marked left
+      // (docs/protocol.md, "Scoreboard"); in the lobby they are simply gone.
+      if (!gone || room.phase === PHASE.LOBBY || !room.hole) break;
+      const row = room.scoreboard?.rows.find((r) => r.playerId === gone.id);
+      if (row) row.left = true;
+      room.departed = [
+        ...(room.departed ?? []).filter((d) => d.playerId !== gone.id),
+        {
+          playerId: gone.id,
+          name: gone.name,
+          color: gone.color,
+          scores: [...(row?.scores ?? gone.scores ?? [])],
+          statuses: [...(row?.statuses ?? [])],
+          reason: msg.reason ?? 'left',
+        },
+      ];
       break;
+    }
     case SERVER.PLAYER_CONNECTION: {
       const player = findPlayer(state, msg.playerId);
       if (player) {
@@ -95,7 +112,11 @@ export function applyMessage(state, msg, localNowMs = Date.now()) {
       room.players = structuredClone(msg.players).sort((a, b) => a.seat - b.seat);
       room.turn = msg.turn ? { ...msg.turn } : null;
       room.nextHoleAt = null;
-      if (msg.hole.index === 0) room.scoreboard = null;
+      // A new course starts without the players who left the last one.
+      if (msg.hole.index === 0) {
+        room.scoreboard = null;
+        room.departed = [];
+      }
       break;
     case SERVER.TURN:
       room.turn = { playerId: msg.playerId, deadline: msg.deadline ?? null };
@@ -196,4 +217,16 @@ const REASONS = {
  */
 export function serverNow(state, localNowMs = Date.now()) {
   return localNowMs + state.clockOffsetMs;
+}
+
+/**
+ * Whether leaving now gives something up, so the client asks first: a player's seat in a
+ * course being played (a hole in play, or the pause between two holes) is gone for good,
+ * and the rest of the course scores nothing. In the lobby and on the final results nothing
+ * is lost, and a spectator has no seat.
+ * @param {RoomState} state
+ */
+export function leaveNeedsConfirm(state) {
+  const phase = state.room?.phase;
+  return me(state) !== null && (phase === PHASE.PLAYING || phase === PHASE.BETWEEN);
 }

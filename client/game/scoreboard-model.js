@@ -1,10 +1,12 @@
 /**
- * The scoreboard as shown (pure): the server's scoreboard (from the last holeEnd or
- * courseEnd) with the hole being played filled in live from each player's strokes, and
- * with the room's current players (a late joiner appears at once, a player who left is
- * gone). Before any hole has ended there is no server scoreboard yet; one is built with
- * the same shared/game rule the server uses (`buildScoreboard`, injected).
+ * The scoreboard as shown (pure): the server's scoreboard (from the last snapshot, holeEnd
+ * or courseEnd) with the room as it is now: a late joiner appears at once, a player who
+ * left keeps their row and scores, marked `left` (docs/protocol.md, "Scoreboard"), and the
+ * hole being played is filled in live from each player's strokes. Rows are ranked by the
+ * same shared/game rule the server ranks with (`buildScoreboard`, injected), so a player
+ * who leaves drops below everyone who stayed at once, as in the server's next scoreboard.
  */
+import { PHASE } from '@shared/protocol.js';
 
 /**
  * @typedef {object} ShownRow
@@ -16,6 +18,7 @@
  * @property {number} total
  * @property {number} toPar
  * @property {number} rank
+ * @property {boolean} left  left the room during the course (or their seat expired)
  * @property {{ strokes: number, status: string | null } | null} live  the current hole, in play
  */
 
@@ -26,64 +29,72 @@
  *   currentHole: number | null, final: boolean }}
  */
 export function shownScoreboard(room, buildScoreboard) {
-  const courseHoles = room.course?.holes ?? [];
-  const holeCount = room.scoreboard?.holes.length ?? courseHoles.length;
-  const base =
-    room.scoreboard ??
-    buildScoreboard(
-      courseHoles,
-      room.players.map((p) => ({
-        playerId: p.id,
-        name: p.name,
-        color: p.color,
-        scores: padScores(p.scores, holeCount),
-        statuses: new Array(holeCount).fill(null),
-      })),
-    );
-  const playing = room.phase === 'playing' && room.hole;
-  const currentHole = playing || room.phase === 'between' ? (room.hole?.index ?? null) : null;
-  const byId = new Map(base.rows.map((r) => [r.playerId, r]));
-  /** @type {ShownRow[]} */
+  const holes = room.scoreboard?.holes ?? room.course?.holes ?? [];
+  const holeCount = holes.length;
+  const players = new Map(room.players.map((p) => [p.id, p]));
+  const departed = new Map((room.departed ?? []).map((d) => [d.playerId, d]));
   const rows = [];
-  for (const row of base.rows) {
-    const player = room.players.find((p) => p.id === row.playerId);
-    if (!player) continue;
-    rows.push({ ...row, name: player.name, color: player.color, live: null });
+  const listed = new Set();
+  for (const row of room.scoreboard?.rows ?? []) {
+    const player = players.get(row.playerId);
+    if (player) rows.push({ ...row, name: player.name, color: player.color, left: false });
+    else if (row.left || departed.has(row.playerId)) rows.push({ ...row, left: true });
+    else continue; // not in this room's course (a stale row): nothing to show
+    listed.add(row.playerId);
+  }
+  // Who left before the server's scoreboard had them (during the first hole), then who
+  // joined since it was sent.
+  for (const d of departed.values()) {
+    if (!listed.has(d.playerId)) rows.push(newRow(d.playerId, d, holeCount, true));
   }
   for (const player of room.players) {
-    if (byId.has(player.id)) continue;
-    const scores = padScores(player.scores, holeCount);
-    rows.push({
-      playerId: player.id,
-      name: player.name,
-      color: player.color,
-      scores,
-      statuses: new Array(holeCount).fill(null),
-      total: scores.reduce((sum, s) => sum + (s ?? 0), 0),
-      toPar: 0,
-      rank: rows.length + 1,
-      live: null,
-    });
+    if (!listed.has(player.id)) rows.push(newRow(player.id, player, holeCount, false));
   }
-  if (playing) {
-    for (const row of rows) {
-      const player = room.players.find((p) => p.id === row.playerId);
-      if (player && row.scores[room.hole.index] === null) {
-        row.live = { strokes: player.strokes, status: player.holeStatus ?? null };
-      }
-    }
-  }
+  const board = buildScoreboard(holes, rows);
+  const playing = room.phase === PHASE.PLAYING && room.hole;
+  const currentHole = playing || room.phase === PHASE.BETWEEN ? (room.hole?.index ?? null) : null;
   return {
-    holes: base.holes.map((h, i) => ({ index: i, name: h.name, par: h.par ?? null })),
-    rows,
+    holes: board.holes.map((h, i) => ({ index: i, name: h.name, par: h.par ?? null })),
+    rows: board.rows.map((row) => {
+      const player = row.left ? null : players.get(row.playerId);
+      const live =
+        playing && player && row.scores[room.hole.index] === null
+          ? { strokes: player.strokes, status: player.holeStatus ?? null }
+          : null;
+      return { ...row, live };
+    }),
     currentHole,
-    final: room.phase === 'finished',
+    final: room.phase === PHASE.FINISHED,
   };
 }
 
-/** @param {Array<number | null> | undefined} scores @param {number} count */
-function padScores(scores, count) {
+/**
+ * A row for someone the server's scoreboard does not list yet.
+ * @param {string} playerId
+ * @param {{ name: string, color: string, scores?: Array<number | null>,
+ *   statuses?: Array<string | null> }} who
+ * @param {number} count  holes in the course
+ * @param {boolean} left
+ */
+function newRow(playerId, who, count, left) {
+  return {
+    playerId,
+    name: who.name,
+    color: who.color,
+    scores: pad(who.scores, count),
+    statuses: pad(who.statuses, count),
+    left,
+  };
+}
+
+/**
+ * @template T
+ * @param {Array<T | null> | undefined} values
+ * @param {number} count
+ * @returns {Array<T | null>}
+ */
+function pad(values, count) {
   const out = new Array(count).fill(null);
-  (scores ?? []).slice(0, count).forEach((s, i) => (out[i] = s ?? null));
+  (values ?? []).slice(0, count).forEach((v, i) => (out[i] = v ?? null));
   return out;
 }

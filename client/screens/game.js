@@ -1,6 +1,8 @@
 /**
  * The game screen: the flag banner, the HUD (hole, strokes, whose turn, timers), the
- * course with every ball, aiming, the toasts, and the scoreboard with the final results.
+ * announcements (who came, went and holed out, in a strip of their own off the course),
+ * the course with every ball, aiming, the toasts, and the scoreboard with the final results
+ * and the leave button (which asks first while a course is running).
  *
  * Messages are handled strictly in order through one promise chain, because setting up a
  * hole waits for the physics module: a `shot` that arrives while a hole is being set up
@@ -8,6 +10,8 @@
  */
 import { h, clear, byId } from '../ui/dom.js';
 import { showToast, clearToasts } from '../ui/toast.js';
+import { createAnnouncer } from '../ui/announcer.js';
+import { createConfirm } from '../ui/confirm.js';
 import { renderScoreboard } from '../ui/scoreboard.js';
 import { createCourseView } from '../course/course-view.js';
 import { attachAimController } from '../input/aim-controller.js';
@@ -16,10 +20,11 @@ import { createHoleReplay } from '../game/replay.js';
 import { createFlagSlot } from '../game/flag-slot.js';
 import { shownScoreboard } from '../game/scoreboard-model.js';
 import { holeToastLines, shotOutcomeText, formatToPar } from '../game/results.js';
-import { me, findPlayer, shootability, serverNow } from '../game/room-state.js';
+import { shownAnnouncement } from '../game/announcements.js';
+import { me, findPlayer, shootability, serverNow, leaveNeedsConfirm } from '../game/room-state.js';
 import { secondsLeft, formatCountdown } from '../net/clock.js';
 import { getLevel, artworkUrl } from '../net/api.js';
-import { CLIENT, SERVER, PHASE } from '@shared/protocol.js';
+import { CLIENT, SERVER, PHASE, HOLE_STATUS } from '@shared/protocol.js';
 import { buildScoreboard, shotVelocity } from '@shared/game/index.js';
 
 /**
@@ -61,6 +66,14 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
   const newCourse = /** @type {HTMLButtonElement} */ (byId('back-to-lobby'));
   const finalHint = byId('final-hint');
   const flag = createFlagSlot(byId('flag-banner'));
+  const announcer = createAnnouncer(byId('announcements'));
+  const leaveButton = byId('leave-game');
+  const confirmLeave = createConfirm({
+    dialog: byId('confirm-leave'),
+    confirmButton: /** @type {HTMLButtonElement} */ (byId('confirm-leave-yes')),
+    cancelButton: /** @type {HTMLButtonElement} */ (byId('confirm-leave-no')),
+    onConfirm: () => onLeave(),
+  });
 
   /** @type {ReturnType<typeof createCourseView> | null} */
   let view = null;
@@ -85,10 +98,16 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
   });
   rematch.addEventListener('click', () => send({ type: CLIENT.START }));
   newCourse.addEventListener('click', () => onNewCourse());
-  byId('leave-game').addEventListener('click', () => onLeave());
+  // Leaving a course being played gives the seat up for good: ask first. In the results
+  // (and for a spectator) there is nothing to lose.
+  leaveButton.addEventListener('click', () => {
+    if (leaveNeedsConfirm(getState())) confirmLeave.open();
+    else onLeave();
+  });
 
   /** @param {boolean} open @param {boolean} [byUser] */
   function setPanel(open, byUser = false) {
+    if (!open) confirmLeave.close(false);
     panel.hidden = !open;
     toggle.setAttribute('aria-expanded', String(open));
     if (open) renderBoard();
@@ -98,18 +117,19 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
   function renderBoard() {
     const state = getState();
     if (!state.room) return;
-    renderScoreboard(table, shownScoreboard(state.room, buildScoreboard), state.you?.id ?? null);
-    renderFinal();
+    const board = shownScoreboard(state.room, buildScoreboard);
+    renderScoreboard(table, board, state.you?.id ?? null);
+    renderFinal(board.rows);
   }
 
-  function renderFinal() {
+  /** @param {import('../game/scoreboard-model.js').ShownRow[]} rows  ranked */
+  function renderFinal(rows) {
     const { room, you } = getState();
     const finished = room?.phase === PHASE.FINISHED;
     finalResults.hidden = !finished;
     finalActions.hidden = !finished;
     if (!finished) return;
-    const rows = room.scoreboard?.rows ?? [];
-    const winners = rows.filter((row) => row.rank === 1);
+    const winners = rows.filter((row) => row.rank === 1 && !row.left);
     clear(finalResults).append(
       h(
         'p',
@@ -126,8 +146,14 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
         rows.map((row) =>
           h(
             'li',
-            { value: String(row.rank), 'data-player': row.name },
+            {
+              value: String(row.rank),
+              'data-player': row.name,
+              'data-left': row.left ? 'true' : null,
+              class: row.left ? 'left' : null,
+            },
             `${row.name}: ${row.total} (${formatToPar(row.toPar)})`,
+            row.left ? h('span', { class: 'row-note' }, 'left') : null,
           ),
         ),
       ),
@@ -286,7 +312,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
           name: p.name,
           color: p.color,
           mine: p.id === you?.id,
-          holed: p.holeStatus === 'holed',
+          holed: p.holeStatus === HOLE_STATUS.HOLED,
           offline: !p.connected,
           x: position.x,
           y: position.y,
@@ -335,12 +361,20 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
     } else if (room.phase === PHASE.PLAYING && hole?.deadline) {
       timer = `Time left ${formatCountdown(secondsLeft(hole.deadline, now))}`;
     }
-    if (room.phase === PHASE.PLAYING && room.turn?.deadline) {
-      const turnLeft = `Turn ${formatCountdown(secondsLeft(room.turn.deadline, now))}`;
+    const turnDeadline = room.phase === PHASE.PLAYING ? (room.turn?.deadline ?? null) : null;
+    if (turnDeadline) {
+      const turnLeft = `Turn ${formatCountdown(secondsLeft(turnDeadline, now))}`;
       timer = timer ? `${timer} · ${turnLeft}` : turnLeft;
     }
     if (hudTimer.hidden !== !timer) hudTimer.hidden = !timer;
     setText(hudTimer, timer);
+    // When the turn passes on, in server time: a countdown alone cannot show that a
+    // reload kept the turn's deadline where it was.
+    const deadlineText = turnDeadline ? String(turnDeadline) : '';
+    if ((hudTimer.dataset.turnDeadline ?? '') !== deadlineText) {
+      if (deadlineText) hudTimer.dataset.turnDeadline = deadlineText;
+      else delete hudTimer.dataset.turnDeadline;
+    }
   }
 
   function turnText(state, able) {
@@ -349,7 +383,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
     if (!mine) return you?.role === 'spectator' ? 'Watching' : '';
     if (room.phase === PHASE.BETWEEN) return 'Hole finished';
     if (room.phase === PHASE.FINISHED) return 'Course finished';
-    if (mine.holeStatus === 'holed') return 'In the cup! Waiting for the others';
+    if (mine.holeStatus === HOLE_STATUS.HOLED) return 'In the cup! Waiting for the others';
     if (mine.holeStatus) return 'Done with this hole. Waiting for the others';
     if (motion?.isMoving(mine.id) || pendingShotRef !== null) return 'Rolling…';
     // room.turn is the mode's (shared/game/modes): null where everyone shoots at once.
@@ -402,7 +436,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
           if (msg.playerId === state.you?.id) {
             const text = shotOutcomeText(msg.outcome, msg.strokes);
             if (text) showToast(toasts, text, { kind: msg.outcome });
-            if (msg.holeStatus === 'capped')
+            if (msg.holeStatus === HOLE_STATUS.CAPPED)
               showToast(toasts, `That is ${msg.strokes} strokes, the most a hole allows.`);
           }
           syncBalls();
@@ -424,12 +458,15 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
           const left = (room?.players ?? []).filter((p) => !p.holeStatus);
           const seconds = Math.round(msg.remainingMs / 1000);
           const mine = me(state);
+          // The clock starts at the first hole-out: that player is the one holed out now
+          // (the announcement strip has just named them, with their score).
+          const first = (room?.players ?? []).find((p) => p.holeStatus === HOLE_STATUS.HOLED);
           if (left.length > 0 && mine) {
             showToast(
               toasts,
               mine.holeStatus
                 ? `The others have ${seconds} s to finish.`
-                : `Someone holed out: ${seconds} s left to finish.`,
+                : `${first ? `${first.name} holed out` : 'The clock is running'}: ${seconds} s left to finish.`,
             );
           }
           break;
@@ -474,6 +511,15 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
 
   return {
     handle,
+    /**
+     * Shows an `announcement` at once: it is news about people, not about the hole being
+     * set up, so it does not wait in the message queue.
+     * @param {any} msg
+     */
+    announce(msg) {
+      const shown = shownAnnouncement(msg, getState().you?.id ?? null);
+      if (shown) announcer.show(shown);
+    },
     show() {
       if (visible) return;
       visible = true;
@@ -501,6 +547,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
       holeKey = '';
       pendingShotRef = null;
       setPanel(false);
+      announcer.clear();
     },
   };
 }

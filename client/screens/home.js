@@ -1,7 +1,7 @@
 /**
  * The home screen: your name, then create a room or join one by its code. Opened from a
  * share link, the code is filled in and, when the name is known from an earlier visit,
- * the join happens at once.
+ * the join happens at once; else typing the name and pressing Enter joins.
  */
 import { byId } from '../ui/dom.js';
 import { JOIN_CODE_LENGTH, LIMITS, SHARE_PATH_PREFIX, parseJoinCode } from '@shared/protocol.js';
@@ -59,6 +59,16 @@ export function mistypedShareCode(pathname) {
 }
 
 /**
+ * What Enter in the home form does: join when a code is typed, whatever it is (a wrong
+ * code is reported, never turned into a new room), else create a room.
+ * @param {string} codeText  the code field as typed
+ * @returns {'join' | 'create'}
+ */
+export function enterAction(codeText) {
+  return codeText.trim() ? 'join' : 'create';
+}
+
+/**
  * @param {object} hooks
  * @param {(name: string) => void} hooks.onCreate
  * @param {(code: string, name: string) => void} hooks.onJoin
@@ -83,19 +93,25 @@ export function createHomeScreen({ onCreate, onJoin, rememberedName }) {
     codeInput.value = codeInput.value.toUpperCase();
     codeInput.setSelectionRange(start, start);
   });
-  // Enter in the code field joins (the form's default button is "Create room").
-  codeInput.addEventListener('keydown', (event) => {
-    if (event.key === 'Enter') {
-      event.preventDefault();
-      join();
-    }
+  // Enter in either field does what the form is filled in for: with a code typed (or
+  // filled in by a share link) it joins that room, else it creates one. Left to the
+  // browser, Enter would press the form's first button, "Create room", and a share link
+  // opened by a new player would make a new room instead of joining theirs.
+  form.addEventListener('keydown', (event) => {
+    if (event.key !== 'Enter' || event.isComposing) return;
+    if (!(event.target instanceof HTMLInputElement)) return;
+    event.preventDefault();
+    if (enterAction(codeInput.value) === 'join') join();
+    else create();
   });
   form.addEventListener('submit', (event) => {
     event.preventDefault();
     const submitter = /** @type {HTMLButtonElement | null} */ (
       /** @type {SubmitEvent} */ (event).submitter
     );
-    if (submitter === joinButton || (!submitter && codeInput.value.trim())) join();
+    if (submitter === joinButton) join();
+    else if (submitter === createButton) create();
+    else if (enterAction(codeInput.value) === 'join') join();
     else create();
   });
 
@@ -149,7 +165,7 @@ export function createHomeScreen({ onCreate, onJoin, rememberedName }) {
       if (code) {
         codeInput.value = code;
         hint.hidden = false;
-        hint.textContent = `Joining room ${code}: enter your name and press Join.`;
+        hint.textContent = `Joining room ${code}: type your name and press Enter or Join.`;
         joinButton.textContent = `Join ${code}`;
       } else {
         hint.hidden = true;

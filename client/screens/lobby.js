@@ -1,12 +1,14 @@
 /**
- * The lobby: the room code and share link, the players (host badge, who is away), the
- * course picker (built-in courses, and uploaded holes with thumbnails, picked in the order
+ * The lobby: the room code and share link, the players (host badge, who is away, and
+ * announcements of who went away, came back or left), the course picker (built-in courses, and uploaded holes with thumbnails, picked in the order
  * to play), the options, and the start button. Only the host may change anything; the
  * others see the host's choices as they are made (`options` messages).
  */
 import { h, clear, byId } from '../ui/dom.js';
+import { createAnnouncer } from '../ui/announcer.js';
+import { shownAnnouncement } from '../game/announcements.js';
 import { listLevels, artworkUrl } from '../net/api.js';
-import { CLIENT, LIMITS } from '@shared/protocol.js';
+import { CLIENT, LIMITS, PHASE } from '@shared/protocol.js';
 import { DEFAULT_OPTIONS } from '@shared/game/options.js';
 import { modePolicy } from '@shared/game/modes/index.js';
 
@@ -41,6 +43,7 @@ export function createLobbyScreen({ getState, send, onLeave }) {
   const errorLine = byId('lobby-error');
   const start = /** @type {HTMLButtonElement} */ (byId('start-game'));
   const startHint = byId('start-hint');
+  const announcer = createAnnouncer(byId('lobby-announcements'));
 
   /** @type {{ courses: any[], levels: any[] }} */
   let catalogue = { courses: [], levels: [] };
@@ -266,9 +269,12 @@ export function createLobbyScreen({ getState, send, onLeave }) {
     // Do not overwrite a field the host is typing in.
     const active = document.activeElement;
     if (active !== mode) mode.value = options.mode ?? DEFAULT_OPTIONS.mode;
-    if (active !== maxStrokes) maxStrokes.value = String(options.maxStrokes ?? 10);
-    if (active !== timeLimit) timeLimit.value = String(options.holeTimeLimitS ?? 0);
-    if (active !== turnLimit) turnLimit.value = String(options.turnTimeLimitS ?? 0);
+    if (active !== maxStrokes)
+      maxStrokes.value = String(options.maxStrokes ?? DEFAULT_OPTIONS.maxStrokes);
+    if (active !== timeLimit)
+      timeLimit.value = String(options.holeTimeLimitS ?? DEFAULT_OPTIONS.holeTimeLimitS);
+    if (active !== turnLimit)
+      turnLimit.value = String(options.turnTimeLimitS ?? DEFAULT_OPTIONS.turnTimeLimitS);
     if (active !== maxPlayers) maxPlayers.value = String(options.maxPlayers ?? LIMITS.maxPlayers);
     const policy = modePolicy(options.mode ?? DEFAULT_OPTIONS.mode);
     turnLimitField.hidden = !policy?.usesTurnTimeLimit;
@@ -290,7 +296,7 @@ export function createLobbyScreen({ getState, send, onLeave }) {
     renderOptions(room, host);
     const hostName = room.players.find((p) => p.id === room.hostId)?.name ?? 'the host';
     start.disabled = !host || !room.course;
-    start.textContent = room.phase === 'finished' ? 'Start the course' : 'Start game';
+    start.textContent = room.phase === PHASE.FINISHED ? 'Start the course' : 'Start game';
     if (you?.role === 'spectator')
       startHint.textContent = `You are watching. ${hostName} starts the game.`;
     else if (!host) startHint.textContent = `${hostName} picks the course and starts the game.`;
@@ -312,6 +318,11 @@ export function createLobbyScreen({ getState, send, onLeave }) {
   return {
     render,
     refreshLevels,
+    /** @param {any} msg  an `announcement`: who went away, came back or left */
+    announce(msg) {
+      const shown = shownAnnouncement(msg, getState().you?.id ?? null);
+      if (shown) announcer.show(shown);
+    },
     /** Called on `options` from the server: its course replaces any pending choice. */
     confirmOptions() {
       pendingHoles = null;
@@ -331,6 +342,7 @@ export function createLobbyScreen({ getState, send, onLeave }) {
     },
     hide() {
       window.clearInterval(refreshTimer);
+      announcer.clear();
     },
   };
 }

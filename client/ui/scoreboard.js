@@ -1,10 +1,13 @@
 /**
  * Draws a scoreboard (game/scoreboard-model.js) into a <table>: one column per hole with
- * its par, the total and strokes to par; the hole in play shows live strokes. Cells carry
- * data-player-id / data-hole so that tests and assistive tech can read them exactly.
+ * its par, the total and strokes to par; the hole in play shows live strokes. A hole not
+ * holed out says why in its cell ("out of time", "absent", "capped", "missed"), and a
+ * player who left is marked so by their name: the number alone would not tell, and a
+ * tooltip is read by no one on a phone. Cells carry data-player-id / data-hole /
+ * data-status so that tests and assistive tech can read them exactly.
  */
 import { h, clear } from './dom.js';
-import { formatToPar, resultName } from '../game/results.js';
+import { formatToPar, resultName, statusLabel } from '../game/results.js';
 
 /**
  * @param {HTMLTableElement} table
@@ -62,7 +65,10 @@ export function renderScoreboard(table, board, myId) {
           {
             'data-player-id': row.playerId,
             'data-player': row.name,
-            class: row.playerId === myId ? 'mine' : null,
+            'data-left': row.left ? 'true' : null,
+            class:
+              [row.playerId === myId ? 'mine' : '', row.left ? 'left' : ''].join(' ').trim() ||
+              null,
           },
           h(
             'th',
@@ -70,6 +76,7 @@ export function renderScoreboard(table, board, myId) {
             h('span', { class: 'rank' }, `${row.rank}. `),
             h('span', { class: 'swatch inline', style: null, 'data-color': row.color }),
             row.name,
+            row.left ? h('span', { class: 'row-note', 'data-testid': 'left-mark' }, 'left') : null,
           ),
           holes.map((hole, i) => scoreCell(row, hole, i, currentHole)),
           h('td', { class: 'total', 'data-total': row.total }, String(row.total)),
@@ -96,9 +103,10 @@ export function renderScoreboard(table, board, myId) {
 function scoreCell(row, hole, i, currentHole) {
   const score = row.scores[i];
   const status = row.statuses[i] ?? null;
+  const note = score === null ? null : statusLabel(status);
   const cls = [];
   if (i === currentHole) cls.push('current');
-  if (status === 'capped' || status === 'timeout' || status === 'missed') cls.push('capped');
+  if (note) cls.push('not-holed');
   if (typeof score === 'number' && typeof hole.par === 'number') {
     if (score < hole.par) cls.push('under');
     if (score > hole.par) cls.push('over');
@@ -112,7 +120,7 @@ function scoreCell(row, hole, i, currentHole) {
         'data-live': row.live.strokes,
         title: 'In play',
       },
-      h('em', {}, String(row.live.strokes)),
+      h('em', { class: 'strokes' }, String(row.live.strokes)),
     );
   }
   return h(
@@ -121,8 +129,10 @@ function scoreCell(row, hole, i, currentHole) {
       class: cls.join(' ') || null,
       'data-hole': i,
       'data-score': score ?? '',
+      'data-status': status ?? '',
       title: score === null ? null : resultName(score, hole.par, status),
     },
-    score === null ? '' : String(score),
+    score === null ? '' : h('span', { class: 'strokes' }, String(score)),
+    note ? h('span', { class: 'status-note' }, note) : null,
   );
 }

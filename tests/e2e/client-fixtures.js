@@ -4,7 +4,9 @@
  * `server` here is the real server with an operator's configuration suited to a test run:
  * its own temporary data directory (uploads never touch ./data), a short pause between
  * holes, and room/upload rate limits that a suite creating a dozen rooms stays under. These
- * are ordinary environment variables (docs/hosting.md), not test hooks.
+ * are ordinary environment variables (docs/hosting.md), not test hooks. A spec file that
+ * needs other timings (a short reconnect grace, say) sets more of them with
+ * `test.use({ serverEnv: { RECONNECT_GRACE_MS: '4000' } })`: its server is its own.
  */
 import { test as base, expect } from '@playwright/test';
 import { mkdtempSync, rmSync, readFileSync, mkdirSync } from 'node:fs';
@@ -30,15 +32,17 @@ export const SCREENSHOTS = process.env.SCREENSHOT_DIR
   : fileURLToPath(new URL('../../test-results/screenshots/', import.meta.url));
 
 export const test = base.extend({
+  /** More environment variables for this file's server (docs/hosting.md). */
+  serverEnv: [{}, { scope: 'worker', option: true }],
   server: [
-    // eslint-disable-next-line no-empty-pattern
-    async ({}, use) => {
+    async ({ serverEnv }, use) => {
       const dataDir = mkdtempSync(join(tmpdir(), 'flagstick-e2e-'));
       const server = await spawnServer({
         DATA_DIR: dataDir,
         BETWEEN_HOLES_MS: '1200',
         ROOMS_PER_IP_PER_MIN: '200',
         UPLOADS_PER_IP_PER_HOUR: '500',
+        ...serverEnv,
       }).catch(async (err) => {
         rmSync(dataDir, { recursive: true, force: true });
         throw err;
@@ -125,18 +129,30 @@ export async function uploadFixture(baseUrl, name) {
  * @returns {{ dirX: number, dirY: number, power: number, level: any }}
  */
 export function holeInOne(name) {
+  return holeOutFrom(name, null);
+}
+
+/**
+ * The same search from wherever a ball rests (its `data-x`, `data-y` on the page), for a
+ * second shot that holes out: the straight line from there must be clear of walls.
+ * @param {string} name  a file in tests/fixtures/client/
+ * @param {{ x: number, y: number } | null} from  null: the tee
+ * @returns {{ dirX: number, dirY: number, power: number, level: any }}
+ */
+export function holeOutFrom(name, from) {
   const level = loadLevel(readFileSync(fixture(name), 'utf8'), { parseXml, fileName: name });
   if (!level.ok) throw new Error(`${name} is not a valid level: ${JSON.stringify(level.errors)}`);
   const hole = holePhysics(level);
   const world = createWorld(hole.world);
+  const start = from ?? hole.tee;
   const holes = (dirX, dirY, power) =>
     simulateShot(
       world,
-      { ...hole.tee, vx: dirX * power * hole.maxShotSpeed, vy: dirY * power * hole.maxShotSpeed },
+      { ...start, vx: dirX * power * hole.maxShotSpeed, vy: dirY * power * hole.maxShotSpeed },
       { dtS: hole.dtS, maxTimeS: hole.maxTimeS },
     ).outcome === 'holed';
-  const dx = level.cup.x - hole.tee.x;
-  const dy = level.cup.y - hole.tee.y;
+  const dx = level.cup.x - start.x;
+  const dy = level.cup.y - start.y;
   const length = Math.hypot(dx, dy);
   const angle = Math.atan2(dy, dx);
   const tolerance = (0.5 * Math.PI) / 180;
@@ -154,7 +170,7 @@ export function holeInOne(name) {
       runStart = null;
     }
   }
-  if (!best) throw new Error(`no straight shot holes out in one on ${name}`);
+  if (!best) throw new Error(`no straight shot holes out on ${name} from ${JSON.stringify(start)}`);
   return { dirX: dx / length, dirY: dy / length, power: (best.from + best.to) / 2, level };
 }
 
@@ -214,6 +230,37 @@ export async function dragShot(page, shot, { beforeRelease = async () => {} } = 
 }
 
 /**
+ * Where a player's ball rests on a page, in scene units (exact: the page writes the
+ * numbers it draws with).
+ * @param {import('@playwright/test').Page} page
+ * @param {string} name  the player's name
+ */
+export async function ballPosition(page, name) {
+  const ball = page.locator(`[data-testid="ball"][data-player="${name}"]`);
+  await expect(page.getByTestId('course')).toHaveAttribute('data-moving', 'false');
+  return {
+    x: Number(await ball.getAttribute('data-x')),
+    y: Number(await ball.getAttribute('data-y')),
+  };
+}
+
+/**
+ * Opens a room's share link and joins it as a new player would: types the name and
+ * presses Enter.
+ * @param {import('@playwright/test').Page} page
+ * @param {string} code
+ * @param {string} name
+ */
+export async function joinByLink(page, code, name) {
+  await page.goto(`/join/${code}`);
+  const nameField = page.getByTestId('player-name');
+  await expect(nameField).toBeFocused();
+  await nameField.fill(name);
+  await nameField.press('Enter');
+  await expect(page.getByTestId('room-code')).toHaveText(code);
+}
+
+/**
  * Creates a room from the home page; returns its code.
  * @param {import('@playwright/test').Page} page
  * @param {string} name
@@ -254,10 +301,15 @@ export async function readScoreboard(page) {
     );
     const rows = {};
     for (const tr of table.querySelectorAll('tbody tr')) {
+      const cells = [...tr.querySelectorAll('td[data-hole]')];
       rows[tr.getAttribute('data-player')] = {
-        scores: [...tr.querySelectorAll('td[data-hole]')].map((td) =>
-          td.textContent === '' ? null : Number(td.textContent),
-        ),
+        // The strokes, without the word a cell may add ("out of time", "absent").
+        scores: cells.map((td) => {
+          const strokes = td.querySelector('.strokes');
+          return strokes ? Number(strokes.textContent) : null;
+        }),
+        notes: cells.map((td) => td.querySelector('.status-note')?.textContent ?? null),
+        left: tr.getAttribute('data-left') === 'true',
         total: Number(tr.querySelector('td.total')?.textContent),
       };
     }

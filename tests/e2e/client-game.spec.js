@@ -126,7 +126,12 @@ test('two players create a room, join by link and play a 2-hole course to the en
   expect(adaBoard.par).toEqual(server_.holes.map((h) => h.par));
   expect(Object.keys(adaBoard.rows).sort()).toEqual(server_.rows.map((r) => r.name).sort());
   for (const row of server_.rows) {
-    expect(adaBoard.rows[row.name]).toEqual({ scores: row.scores, total: row.total });
+    expect(adaBoard.rows[row.name]).toEqual({
+      scores: row.scores,
+      notes: row.scores.map(() => null),
+      left: false,
+      total: row.total,
+    });
   }
   // Every shot was the computed hole in one: the drags aimed where they meant to.
   expect(server_.rows.map((r) => r.scores)).toEqual([

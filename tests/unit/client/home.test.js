@@ -1,9 +1,19 @@
 import { mapShared } from './import-map.js';
 
 mapShared('protocol.js', 'game/player-name.js');
-const { checkName, checkCode, mistypedShareCode } = await import('../../../client/screens/home.js');
+const { checkName, checkCode, mistypedShareCode, enterAction } =
+  await import('../../../client/screens/home.js');
 
 describe('the home form checks', () => {
+  test('Enter joins whenever a code is typed (a share link fills it in), else creates a room', () => {
+    expect(enterAction('K7M2QX')).toBe('join');
+    expect(enterAction(' k7m-2qx ')).toBe('join');
+    // A wrong code is reported by the join, never turned into a new room.
+    expect(enterAction('K7M2Q0')).toBe('join');
+    expect(enterAction('')).toBe('create');
+    expect(enterAction('   ')).toBe('create');
+  });
+
   test('names: trimmed, 1 to 24 characters, no control characters', () => {
     expect(checkName('  Ada ')).toEqual({ ok: true, name: 'Ada' });
     expect(checkName('   ')).toMatchObject({

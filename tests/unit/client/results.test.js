@@ -1,9 +1,9 @@
-import {
-  resultName,
-  formatToPar,
-  holeToastLines,
-  shotOutcomeText,
-} from '../../../client/game/results.js';
+import { mapShared } from './import-map.js';
+
+mapShared('protocol.js', 'game/announcements.js');
+const { resultName, statusLabel, isBigScore, formatToPar, holeToastLines, shotOutcomeText } =
+  await import('../../../client/game/results.js');
+const { scoreName, BIG_SCORES } = await import('../../../shared/game/announcements.js');
 
 describe('score words', () => {
   test('names results against par the way golfers do', () => {
@@ -19,10 +19,40 @@ describe('score words', () => {
     expect(resultName(3, null, 'holed')).toBe('3 strokes');
   });
 
-  test('caps, timeouts and missed holes say so', () => {
+  test("the names are the shared rule's, the one the announcements use", () => {
+    for (let par = 1; par <= 6; par++) {
+      for (let strokes = 1; strokes <= par + 3; strokes++) {
+        const name = scoreName(strokes, par);
+        const shown = resultName(strokes, par, 'holed').toLowerCase();
+        expect(shown).toBe(name === 'ace' ? 'hole in one!' : name);
+      }
+    }
+    expect(resultName(1, 5, 'holed')).toBe('Hole in one!');
+    expect(resultName(1, 6, 'holed')).toBe('Hole in one!');
+    expect(resultName(2, 7, 'holed')).toBe('5 under par');
+  });
+
+  test('caps, timeouts, missed and absent holes say so', () => {
     expect(resultName(10, 3, 'capped')).toBe('Capped at 10');
     expect(resultName(10, 3, 'timeout')).toBe('Out of time');
     expect(resultName(10, 3, 'missed')).toMatch(/joined late/);
+    expect(resultName(10, 3, 'absent')).toMatch(/^Absent/);
+  });
+
+  test('a scoreboard cell says why a hole was not holed out, in words', () => {
+    expect(statusLabel('timeout')).toBe('out of time');
+    expect(statusLabel('absent')).toBe('absent');
+    expect(statusLabel('capped')).toBe('capped');
+    expect(statusLabel('missed')).toBe('missed');
+    expect(statusLabel('holed')).toBeNull();
+    expect(statusLabel(null)).toBeNull();
+  });
+
+  test('the big scores are the shared ones', () => {
+    for (const name of BIG_SCORES) expect(isBigScore(name)).toBe(true);
+    for (const name of ['birdie', 'par', 'bogey', null, undefined]) {
+      expect(isBigScore(name)).toBe(false);
+    }
   });
 
   test('strokes to par: E, +n, -n', () => {

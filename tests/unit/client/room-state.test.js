@@ -1,8 +1,15 @@
 import { mapShared } from './import-map.js';
 
 mapShared('protocol.js', 'game/shootability.js');
-const { createRoomState, applyMessage, me, findPlayer, shootability, serverNow } =
-  await import('../../../client/game/room-state.js');
+const {
+  createRoomState,
+  applyMessage,
+  me,
+  findPlayer,
+  shootability,
+  serverNow,
+  leaveNeedsConfirm,
+} = await import('../../../client/game/room-state.js');
 
 const player = (id, seat, extra = {}) => ({
   id,
@@ -89,6 +96,75 @@ describe('room state', () => {
       ['p2', true],
       ['p3', false],
     ]);
+  });
+
+  test('a player who leaves during a course keeps a row, marked left; in the lobby they are gone', () => {
+    const lobby = welcomed();
+    applyMessage(lobby, { type: 'playerLeft', playerId: 'p2', reason: 'left' });
+    expect(lobby.room.players.map((p) => p.id)).toEqual(['p1']);
+    expect(lobby.room.departed ?? []).toEqual([]);
+
+    // During the first hole there is no scoreboard yet: the departure is kept on its own.
+    const playing = welcomed('playing');
+    findPlayer(playing, 'p2').scores = [null, null];
+    applyMessage(playing, { type: 'playerLeft', playerId: 'p2', reason: 'expired' });
+    expect(playing.room.players.map((p) => p.id)).toEqual(['p1']);
+    expect(playing.room.departed).toEqual([
+      {
+        playerId: 'p2',
+        name: 'P1',
+        color: '#ffffff',
+        scores: [null, null],
+        statuses: [],
+        reason: 'expired',
+      },
+    ]);
+
+    // Later the server's scoreboard has the row: it is marked, scores and all.
+    const between = welcomed('playing');
+    applyMessage(between, {
+      type: 'holeEnd',
+      index: 0,
+      results: [],
+      scoreboard: {
+        holes: [{ index: 0, name: 'Hole 0', par: 2 }],
+        rows: [
+          { playerId: 'p1', name: 'P0', scores: [2], statuses: ['holed'], total: 2, rank: 1 },
+          { playerId: 'p2', name: 'P1', scores: [3], statuses: ['holed'], total: 3, rank: 2 },
+        ],
+      },
+      nextHoleAt: 1,
+    });
+    applyMessage(between, { type: 'playerLeft', playerId: 'p2', reason: 'left' });
+    expect(between.room.scoreboard.rows.map((r) => [r.playerId, r.left ?? false])).toEqual([
+      ['p1', false],
+      ['p2', true],
+    ]);
+    expect(between.room.departed[0]).toMatchObject({ playerId: 'p2', scores: [3] });
+
+    // A new course starts without them.
+    applyMessage(between, {
+      type: 'holeStart',
+      hole: hole(0),
+      players: [player('p1', 0)],
+      turn: null,
+    });
+    expect(between.room.departed).toEqual([]);
+    expect(between.room.scoreboard).toBeNull();
+  });
+
+  test('leaving asks first only for a player in a course being played', () => {
+    expect(leaveNeedsConfirm(createRoomState())).toBe(false);
+    expect(leaveNeedsConfirm(welcomed('lobby'))).toBe(false);
+    const state = welcomed('playing');
+    expect(leaveNeedsConfirm(state)).toBe(true);
+    state.room.phase = 'between';
+    expect(leaveNeedsConfirm(state)).toBe(true);
+    state.room.phase = 'finished';
+    expect(leaveNeedsConfirm(state)).toBe(false);
+    const watching = welcomed('playing');
+    watching.you = { id: 's1', role: 'spectator', name: 'Eve' };
+    expect(leaveNeedsConfirm(watching)).toBe(false);
   });
 
   test('options replace the options and the course', () => {

@@ -1,5 +1,8 @@
-import { shownScoreboard } from '../../../client/game/scoreboard-model.js';
-import { buildScoreboard } from '../../../shared/game/index.js';
+import { mapShared } from './import-map.js';
+
+mapShared('protocol.js');
+const { shownScoreboard } = await import('../../../client/game/scoreboard-model.js');
+const { buildScoreboard } = await import('../../../shared/game/index.js');
 
 const players = [
   {
@@ -75,7 +78,7 @@ describe('the scoreboard shown', () => {
     expect(board.final).toBe(false);
   });
 
-  test('a player who left is gone and a late joiner appears', () => {
+  test('a player who left keeps the row and scores, marked left and ranked after the rest; a late joiner appears', () => {
     const scoreboard = buildScoreboard(course.holes, [
       {
         playerId: 'p1',
@@ -86,6 +89,7 @@ describe('the scoreboard shown', () => {
       },
       { playerId: 'p9', name: 'Gone', color: '#fff', scores: [2, null], statuses: ['holed', null] },
     ]);
+    expect(scoreboard.rows.map((r) => r.name)).toEqual(['Gone', 'Ada']);
     const late = {
       id: 'p3',
       name: 'Late',
@@ -95,15 +99,73 @@ describe('the scoreboard shown', () => {
       holeStatus: null,
       scores: [10, null],
     };
+    const departed = [
+      { playerId: 'p9', name: 'Gone', color: '#fff', scores: [2, null], statuses: [] },
+    ];
     const board = shownScoreboard(
-      { phase: 'playing', course, players: [players[0], late], hole: { index: 1 }, scoreboard },
+      {
+        phase: 'playing',
+        course,
+        players: [players[0], late],
+        hole: { index: 1 },
+        scoreboard,
+        departed,
+      },
       buildScoreboard,
     );
-    expect(board.rows.map((r) => r.name)).toEqual(['Ada', 'Late']);
-    expect(board.rows[1]).toMatchObject({
-      scores: [10, null],
-      total: 10,
-      live: { strokes: 0, status: null },
-    });
+    expect(board.rows.map((r) => [r.name, r.rank, r.left, r.scores, r.live])).toEqual([
+      ['Ada', 1, false, [4, null], { strokes: 2, status: null }],
+      ['Late', 2, false, [10, null], { strokes: 0, status: null }],
+      // Gone's 2 would lead, but a player who left is ranked after everyone who stayed;
+      // and is not playing the hole in play.
+      ['Gone', 3, true, [2, null], null],
+    ]);
+  });
+
+  test('a player who left during the first hole, before any scoreboard, keeps a row', () => {
+    const board = shownScoreboard(
+      {
+        phase: 'playing',
+        course,
+        players: [players[0]],
+        hole: { index: 0 },
+        scoreboard: null,
+        departed: [{ playerId: 'p2', name: 'Grace', color: '#4363d8', scores: [], statuses: [] }],
+      },
+      buildScoreboard,
+    );
+    expect(board.rows.map((r) => [r.name, r.left, r.scores, r.live])).toEqual([
+      ['Ada', false, [null, null], { strokes: 2, status: null }],
+      ['Grace', true, [null, null], null],
+    ]);
+  });
+
+  test("the server's rows marked left stay (a snapshot after a reload), in the final results too", () => {
+    const scoreboard = buildScoreboard(course.holes, [
+      {
+        playerId: 'p1',
+        name: 'Ada',
+        color: '#e6194b',
+        scores: [4, 3],
+        statuses: ['holed', 'holed'],
+      },
+      {
+        playerId: 'p9',
+        name: 'Gone',
+        color: '#fff',
+        scores: [10, null],
+        statuses: ['timeout', null],
+        left: true,
+      },
+    ]);
+    const board = shownScoreboard(
+      { phase: 'finished', course, players: [players[0]], hole: { index: 1 }, scoreboard },
+      buildScoreboard,
+    );
+    expect(board.final).toBe(true);
+    expect(board.rows.map((r) => [r.name, r.rank, r.left, r.statuses])).toEqual([
+      ['Ada', 1, false, ['holed', 'holed']],
+      ['Gone', 2, true, ['timeout', null]],
+    ]);
   });
 });
