@@ -91,14 +91,12 @@ export function holeToastLines(results, names, par) {
 }
 
 /**
- * What a shot's end means to the player who made it, or null when it needs no toast.
+ * What a shot's end means to the player who made it, or null when it needs no toast (a
+ * hole-out is announced to the whole room, the player included: client/game/announcements.js).
  * @param {string} outcome  'rest' | 'holed' | 'water' | 'out' | 'timeout'
- * @param {number} strokes  strokes on the hole after it
  */
-export function shotOutcomeText(outcome, strokes) {
+export function shotOutcomeText(outcome) {
   switch (outcome) {
-    case 'holed':
-      return scoreName(strokes, null) === 'ace' ? 'Hole in one!' : `In the cup in ${strokes}!`;
     case 'water':
       return 'Splash! Back to where you shot from, +1 stroke.';
     case 'out':

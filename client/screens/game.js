@@ -1,7 +1,7 @@
 /**
  * The game screen: the flag banner, the HUD (hole, strokes, whose turn, timers), the
- * announcements (who came, went and holed out, in a strip of their own off the course),
- * the course with every ball, aiming, the toasts, and the scoreboard with the final results
+ * news row off the course (announcements of who came, went and holed out, and the toasts),
+ * the course with every ball, aiming, and the scoreboard with the final results
  * and the leave button (which asks first while a course is running).
  *
  * Messages are handled strictly in order through one promise chain, because setting up a
@@ -434,7 +434,8 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
         case SERVER.SHOT_RESULT: {
           motion?.result(msg);
           if (msg.playerId === state.you?.id) {
-            const text = shotOutcomeText(msg.outcome, msg.strokes);
+            // A hole-out is announced to everyone, this player included (announcement).
+            const text = shotOutcomeText(msg.outcome);
             if (text) showToast(toasts, text, { kind: msg.outcome });
             if (msg.holeStatus === HOLE_STATUS.CAPPED)
               showToast(toasts, `That is ${msg.strokes} strokes, the most a hole allows.`);
@@ -459,14 +460,14 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
           const seconds = Math.round(msg.remainingMs / 1000);
           const mine = me(state);
           // The clock starts at the first hole-out: that player is the one holed out now
-          // (the announcement strip has just named them, with their score).
+          // (their announcement has just named them, with their score).
           const first = (room?.players ?? []).find((p) => p.holeStatus === HOLE_STATUS.HOLED);
           if (left.length > 0 && mine) {
             showToast(
               toasts,
               mine.holeStatus
                 ? `The others have ${seconds} s to finish.`
-                : `${first ? `${first.name} holed out` : 'The clock is running'}: ${seconds} s left to finish.`,
+                : `${first ? `${first.name} holed out` : 'The hole clock runs'}: ${seconds} s left to finish.`,
             );
           }
           break;

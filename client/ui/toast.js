@@ -1,6 +1,8 @@
 /**
- * Toasts: short messages over the course that fade on their own. The container is an
- * aria-live region, so screen readers hear each one.
+ * Toasts: the game's own short notices (the hole starting, a splash, the hole clock, a
+ * refused shot, the hole's results), one line each, that fade on their own. They sit in the
+ * news row beside the announcements, never over the course (game.css `.news`); the
+ * container is an aria-live region, so screen readers hear each one.
  */
 import { h } from './dom.js';
 

@@ -372,3 +372,103 @@ export async function saveScreenshot(page, name, { fullPage = false } = {}) {
   });
   if (viewport && pageHeight > viewport.height) await page.setViewportSize(viewport);
 }
+
+/** The desktop and phone windows the social-flow tests play in. */
+export const DESKTOP = { width: 1000, height: 650 };
+export const PHONE = { width: 390, height: 844 };
+
+/**
+ * A player in a browser of their own (a context: its own storage, its own seat), without
+ * WebGL so that the machine renders no cloth; console errors are collected.
+ * @param {import('@playwright/test').Browser} browser
+ * @param {{ width: number, height: number }} [viewport]
+ */
+export async function openPlayer(browser, viewport = DESKTOP) {
+  const context = await withoutWebGL(await browser.newContext({ viewport }));
+  const page = await context.newPage();
+  return { context, page, errors: collectErrors(page) };
+}
+
+/**
+ * The announcements shown on the game screen (not the lobby's).
+ * @param {import('@playwright/test').Page} page
+ * @param {string | RegExp} [text]
+ */
+export function announcements(page, text) {
+  const all = page.locator('#announcements [data-testid="announcement"]');
+  return text === undefined ? all : all.filter({ hasText: text });
+}
+
+/**
+ * Every announcement on the game screen stays off the course: no box overlaps the
+ * course's, and the newest is shown whole inside its strip, inside the window.
+ * @param {import('@playwright/test').Page} page
+ */
+export async function expectAnnouncementsOffCourse(page) {
+  // Measured once the newest has slid in.
+  await expect
+    .poll(() =>
+      announcements(page)
+        .last()
+        .evaluate((el) => el.getAnimations().length),
+    )
+    .toBe(0);
+  const course = await page.getByTestId('course').boundingBox();
+  const strip = await page.getByTestId('announcements').boundingBox();
+  if (!course || !strip) throw new Error('the course or the announcement strip is not on screen');
+  const boxes = await announcements(page).evaluateAll((els) =>
+    els.map((el) => {
+      const r = el.getBoundingClientRect();
+      return { x: r.x, y: r.y, width: r.width, height: r.height, text: el.textContent };
+    }),
+  );
+  expect(boxes.length).toBeGreaterThan(0);
+  const overlaps = (a, b) =>
+    a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+  for (const box of boxes)
+    expect({ ...box, overlapsCourse: overlaps(box, course) }).toMatchObject({
+      overlapsCourse: false,
+    });
+  expect(overlaps(strip, course)).toBe(false);
+  const newest = boxes[boxes.length - 1];
+  const viewport = page.viewportSize() ?? DESKTOP;
+  expect(newest.x).toBeGreaterThanOrEqual(strip.x - 0.5);
+  expect(newest.y).toBeGreaterThanOrEqual(strip.y - 0.5);
+  expect(newest.x + newest.width).toBeLessThanOrEqual(strip.x + strip.width + 0.5);
+  expect(newest.y + newest.height).toBeLessThanOrEqual(strip.y + strip.height + 0.5);
+  expect(strip.y + strip.height).toBeLessThanOrEqual(viewport.height);
+  // The words fit: the sentence is not cut off by the ellipsis.
+  const cut = await announcements(page)
+    .last()
+    .evaluate((el) => el.scrollWidth > el.clientWidth);
+  expect(cut).toBe(false);
+}
+
+/**
+ * Opens the scoreboard panel with the keyboard, as a player without a mouse would.
+ * @param {import('@playwright/test').Page} page
+ */
+export async function openScoreboard(page) {
+  const toggle = page.locator('#toggle-scoreboard');
+  if ((await toggle.getAttribute('aria-expanded')) !== 'true') {
+    await toggle.focus();
+    await toggle.press('Enter');
+  }
+  await expect(page.getByTestId('scoreboard')).toBeVisible();
+}
+
+/**
+ * Leaves a game through the scoreboard's "Leave room" and its confirmation, with the
+ * keyboard: Enter on the button, Tab to "Leave the game", Enter.
+ * @param {import('@playwright/test').Page} page
+ */
+export async function leaveGame(page) {
+  await openScoreboard(page);
+  await page.getByTestId('leave-game').focus();
+  await page.keyboard.press('Enter');
+  await expect(page.getByTestId('confirm-leave')).toBeVisible();
+  await page.keyboard.press('Tab');
+  await expect(page.getByTestId('confirm-leave-confirm')).toBeFocused();
+  await page.keyboard.press('Enter');
+  await expect(page.locator('#screen-home')).toBeVisible();
+}

@@ -79,11 +79,11 @@ describe('score words', () => {
     ]);
   });
 
-  test('shot outcomes worth a toast', () => {
-    expect(shotOutcomeText('water', 3)).toMatch(/\+1 stroke/);
-    expect(shotOutcomeText('out', 3)).toMatch(/Out of bounds/);
-    expect(shotOutcomeText('holed', 1)).toBe('Hole in one!');
-    expect(shotOutcomeText('holed', 4)).toBe('In the cup in 4!');
-    expect(shotOutcomeText('rest', 2)).toBeNull();
+  test('shot outcomes worth a toast of their own', () => {
+    expect(shotOutcomeText('water')).toMatch(/\+1 stroke/);
+    expect(shotOutcomeText('out')).toMatch(/Out of bounds/);
+    expect(shotOutcomeText('rest')).toBeNull();
+    // A hole-out is everyone's news: the announcement says it, to the player too.
+    expect(shotOutcomeText('holed')).toBeNull();
   });
 });
