@@ -472,3 +472,13 @@ export async function leaveGame(page) {
   await page.keyboard.press('Enter');
   await expect(page.locator('#screen-home')).toBeVisible();
 }
+
+/**
+ * Closes the scoreboard panel with the keyboard if it is open (it covers the course).
+ * @param {import('@playwright/test').Page} page
+ */
+export async function closeScoreboard(page) {
+  const toggle = page.locator('#toggle-scoreboard');
+  if ((await toggle.getAttribute('aria-expanded')) === 'true') await toggle.press('Enter');
+  await expect(page.getByTestId('scoreboard')).toBeHidden();
+}
