@@ -1,6 +1,10 @@
 /**
  * End to end: a reload in the middle of a hole, and a dropped network connection, both
- * bring the player back into the same seat with the same strokes and ball.
+ * bring the player back into the same seat with the same strokes and ball; a quick reload
+ * during your own turn keeps the turn and its deadline.
+ *
+ * A reload is back well within TURN_RESUME_GRACE_MS (10 s by default); on a busy test
+ * machine a page may take a few seconds to load, so this file's server waits 15 s.
  */
 import {
   test,
@@ -12,7 +16,13 @@ import {
   createRoom,
   pickHoles,
   withoutWebGL,
+  openPlayer,
+  joinByLink,
+  announcements,
+  spectate,
 } from './client-fixtures.js';
+
+test.use({ serverEnv: { TURN_RESUME_GRACE_MS: '15000' } });
 
 test('a reload mid-hole, in turn-based mode, returns the same seat, strokes, ball and turn', async ({
   browser,
@@ -132,4 +142,66 @@ test('a dropped connection reconnects by itself into the same seat', async ({
   await expect(page.getByTestId('stroke-count')).toHaveText('2');
   expect(errors).toEqual([]);
   await context.close();
+});
+
+test('a quick reload during your own turn keeps the turn, and its deadline does not move', async ({
+  browser,
+  server,
+}) => {
+  const id = await uploadFixture(server.url, 'e2e-straight.svg');
+  const putt = shortPutt('e2e-straight.svg');
+  const ada = await openPlayer(browser);
+  const grace = await openPlayer(browser);
+  const code = await createRoom(ada.page, 'Ada');
+  await joinByLink(grace.page, code, 'Grace');
+  const referee = await spectate(server.url, code);
+  await ada.page.getByTestId('option-mode').selectOption('turns');
+  await expect(grace.page.getByTestId('option-mode')).toHaveValue('turns');
+  await pickHoles(ada.page, [id]);
+  await ada.page.getByTestId('start-game').click();
+
+  // Ada's turn, with a minute to take it: the HUD counts it down to the server's deadline.
+  const timer = ada.page.getByTestId('hole-timer');
+  await expect(ada.page.getByTestId('turn')).toHaveText(/Your turn/);
+  await expect(timer).toHaveText(/^Turn [01]:\d\d$/);
+  const deadline = await timer.getAttribute('data-turn-deadline');
+  expect(Number(deadline)).toBeGreaterThan(0);
+  const secondsLeft = async (page) => {
+    const [, m, s] =
+      /Turn (\d+):(\d\d)/.exec((await page.getByTestId('hole-timer').textContent()) ?? '') ?? [];
+    return Number(m) * 60 + Number(s);
+  };
+  const before = await secondsLeft(ada.page);
+
+  await ada.page.reload();
+  await expect(ada.page.getByTestId('course')).toBeVisible();
+  // Still her turn, with the same deadline: the countdown went on, it did not start again.
+  await expect(ada.page.getByTestId('turn')).toHaveText(/Your turn/);
+  await expect(ada.page.getByTestId('course')).toHaveAttribute('data-can-shoot', 'true');
+  await expect(timer).toHaveAttribute('data-turn-deadline', deadline ?? '');
+  expect(await secondsLeft(ada.page)).toBeLessThanOrEqual(before);
+  // Grace was told, and never had the turn meanwhile.
+  await expect(announcements(grace.page, 'Ada disconnected')).toHaveCount(1);
+  await expect(announcements(grace.page, 'Ada is back')).toHaveCount(1);
+  await expect(grace.page.getByTestId('turn')).toHaveText('Ada’s turn');
+  await expect(grace.page.getByTestId('hole-timer')).toHaveAttribute(
+    'data-turn-deadline',
+    deadline ?? '',
+  );
+  expect(referee.messages.filter((m) => m.type === 'turn')).toHaveLength(1);
+
+  // She takes it; then the turn passes to Grace, with a new deadline.
+  await dragShot(ada.page, putt);
+  await expect(ada.page.getByTestId('stroke-count')).toHaveText('1');
+  await expect(grace.page.getByTestId('turn')).toHaveText(/Your turn/);
+  await expect(grace.page.getByTestId('hole-timer')).not.toHaveAttribute(
+    'data-turn-deadline',
+    deadline ?? '',
+  );
+
+  referee.close();
+  for (const p of [ada, grace]) {
+    expect(p.errors).toEqual([]);
+    await p.context.close();
+  }
 });
