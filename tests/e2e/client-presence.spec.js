@@ -60,7 +60,6 @@ test('everyone is told by name who disconnected, came back and left, off the cou
     await expect(announcements(page).last()).toHaveText('Grace is back');
     await expectAnnouncementsOffCourse(page);
   }
-  await saveScreenshot(ada.page, 'announcement-back-desktop');
   await saveScreenshot(lin.page, 'announcement-back-phone');
   // Her own coming and going is not news to her.
   await expect(announcements(grace.page, /Grace (disconnected|is back)/)).toHaveCount(0);
@@ -72,7 +71,6 @@ test('everyone is told by name who disconnected, came back and left, off the cou
     await expect(announcements(page).last()).toHaveText('Grace left');
     await expectAnnouncementsOffCourse(page);
   }
-  await saveScreenshot(lin.page, 'announcement-left-phone');
 
   for (const p of [ada, grace, lin]) {
     expect(p.errors).toEqual([]);

@@ -132,7 +132,6 @@ test('holing out is announced to everyone by name with the score; a hole in one 
   expect(await size(ada.page, 'Ada: hole in one!')).toBeGreaterThan(
     await size(ada.page, 'Grace: birdie'),
   );
-  await saveScreenshot(ada.page, 'announcement-birdie-desktop');
   await expect(ada.page.getByTestId('final-results')).toBeVisible();
 
   for (const p of [ada, grace]) {
