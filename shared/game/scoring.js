@@ -92,18 +92,22 @@ export function isCourseOver(holeIndex, holeCount) {
  * @property {string} color
  * @property {Array<number | null>} scores     per hole; null = not finished
  * @property {Array<HoleStatus | null>} statuses
- * @property {boolean} [left]  left the room during the course: kept, ranked after the rest
+ * @property {boolean} [left]  left the room: kept, and ranked after the rest when it left
+ *   before the course was over (a hole it did not finish)
  */
 
 /**
  * The scoreboard: totals, strokes to par and competition ranks (equal totals share a rank:
- * 1, 1, 3). Rows keep the given order among equals (seat order). Players who left during
- * the course keep their rows, marked `left`, ranked after everyone who stayed (they did
- * not play it to the end, so a low total is no win).
+ * 1, 1, 3). Rows keep the given order among equals (seat order). Players who left keep
+ * their rows, marked `left`. One who left before the course was over (a hole left without
+ * a score) is ranked after everyone who stayed: a low total over fewer holes is no win. One
+ * who left after the last hole keeps their place.
  * @param {Array<{ levelId: string, name: string, par: number | null }>} holes
  * @param {ScoreRow[]} rows
  */
 export function buildScoreboard(holes, rows) {
+  const unfinished = (/** @type {{ left: boolean, scores: Array<number | null> }} */ row) =>
+    row.left && row.scores.some((s) => s === null);
   const scored = rows.map((row) => {
     let total = 0;
     let toPar = 0;
@@ -127,12 +131,15 @@ export function buildScoreboard(holes, rows) {
     .map((row, order) => ({ row, order }))
     .sort(
       (a, b) =>
-        Number(a.row.left) - Number(b.row.left) || a.row.total - b.row.total || a.order - b.order,
+        Number(unfinished(a.row)) - Number(unfinished(b.row)) ||
+        a.row.total - b.row.total ||
+        a.order - b.order,
     )
     .map(({ row }) => row);
   ranked.forEach((row, i) => {
     const prev = ranked[i - 1];
-    row.rank = prev && prev.total === row.total && prev.left === row.left ? prev.rank : i + 1;
+    const tied = prev && prev.total === row.total && unfinished(prev) === unfinished(row);
+    row.rank = tied ? prev.rank : i + 1;
   });
   return {
     holes: holes.map((hole, index) => ({

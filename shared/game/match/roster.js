@@ -139,7 +139,7 @@ export function resume(ctx, { tokenHash }) {
       { type: SERVER.PLAYER_CONNECTION, playerId: player.id, connected: true, expiresAt: null },
       player.id,
     );
-    announce(ctx, { kind: ANNOUNCE.BACK, playerId: player.id, name: player.name });
+    announce(ctx, { kind: ANNOUNCE.BACK, playerId: player.id, name: player.name }, player.id);
   }
   // No host, or a host away past the hand-over time with no one else here to take over.
   const host = state.hostId ? playerById(state, state.hostId) : null;

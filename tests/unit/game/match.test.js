@@ -301,7 +301,7 @@ describe('Match: who came and went', () => {
     const said = m.of('announcement').map((x) => [x.kind, x.text, x.except ?? null]);
     expect(said).toEqual([
       ['disconnected', 'Bob disconnected', null],
-      ['back', 'Bob is back', null],
+      ['back', 'Bob is back', b],
       ['holed', 'Bob: hole in one!', null],
       ['left', 'Bob left', b],
     ]);

@@ -135,6 +135,17 @@ describe('buildScoreboard', () => {
     ]);
   });
 
+  test('one who left after the last hole keeps their place; one who left before is last', () => {
+    const done = { ...row('p9', [1, 1, 1]), left: true };
+    const quit = { ...row('p8', [1, null, null]), left: true };
+    const board = buildScoreboard(holes, [row('p1', [3, 5, 4]), quit, done]);
+    expect(board.rows.map((r) => [r.playerId, r.rank])).toEqual([
+      ['p9', 1],
+      ['p1', 2],
+      ['p8', 3],
+    ]);
+  });
+
   test('counts only finished holes', () => {
     const board = buildScoreboard(holes, [row('p1', [3, null, null])]);
     expect(board.rows[0]).toMatchObject({ total: 3, toPar: 1, rank: 1 });
