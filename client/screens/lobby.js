@@ -10,7 +10,7 @@ import { shownAnnouncement } from '../game/announcements.js';
 import { listLevels, artworkUrl } from '../net/api.js';
 import { CLIENT, LIMITS, PHASE } from '@shared/protocol.js';
 import { DEFAULT_OPTIONS } from '@shared/game/options.js';
-import { modePolicy } from '@shared/game/modes/index.js';
+import { modePolicy, MODE_POLICIES } from '@shared/game/modes/index.js';
 
 /** How often the list of uploaded holes is refreshed while the lobby is open. */
 const LEVELS_REFRESH_MS = 15_000;
@@ -44,6 +44,13 @@ export function createLobbyScreen({ getState, send, onLeave }) {
   const start = /** @type {HTMLButtonElement} */ (byId('start-game'));
   const startHint = byId('start-hint');
   const announcer = createAnnouncer(byId('lobby-announcements'));
+  // The modes the game has (shared/game/modes), each with its own label: a new mode needs
+  // no change here.
+  mode.replaceChildren(
+    ...Object.values(MODE_POLICIES).map((policy) =>
+      h('option', { value: policy.name }, policy.label),
+    ),
+  );
 
   /** @type {{ courses: any[], levels: any[] }} */
   let catalogue = { courses: [], levels: [] };

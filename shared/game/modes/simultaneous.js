@@ -5,7 +5,7 @@
  */
 export const simultaneous = Object.freeze({
   name: 'simultaneous',
-  label: 'Everyone at once',
+  label: 'Simultaneous',
   description: 'Everyone shoots whenever their own ball rests.',
   usesTurnTimeLimit: false,
   shotRefusal: () => null,

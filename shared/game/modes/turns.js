@@ -70,7 +70,7 @@ const holds = (ctx, player) => ctx.state.turn?.playerId === player.id;
 /** @type {import('./index.js').ModePolicy} */
 export const turns = Object.freeze({
   name: 'turns',
-  label: 'Take turns',
+  label: 'Turn-based',
   description: 'One shot at a time, in seat order.',
   usesTurnTimeLimit: true,
   shotRefusal: (room, player) =>
