@@ -1,7 +1,11 @@
 /**
  * The Match's timers on the injected clock: `out` asks to set one under a key (setting it
  * again replaces it) or to cancel one; when one is due, its event is applied with the time
- * it fired (shared/game/match/effects.js).
+ * it fired (shared/game/match/effects.js), and never with a time before it was due: Node
+ * fires a timer by its loop's cached monotonic time, which may be a few milliseconds behind
+ * the wall clock, so `clock.now()` can read just short of the time the timer was set for,
+ * and the Match would find it not yet due (a reload grace "not over" and nothing left to
+ * end the hole).
  */
 export class MatchTimers {
   /**
@@ -25,7 +29,7 @@ export class MatchTimers {
     const handle = this.clock.setTimeout(
       () => {
         this.handles.delete(key);
-        this.fire({ ...event, at: this.clock.now() });
+        this.fire({ ...event, at: Math.max(at, this.clock.now()) });
       },
       Math.max(0, at - this.clock.now()),
     );

@@ -12,6 +12,9 @@
  *   look the same differ.
  * - Whitespace runs become one space; the name is trimmed and put in Unicode NFC, so the
  *   same letters typed on two keyboards are the same name.
+ * - U+200C and U+200D stay (emoji sequences and Indic and Persian scripts need them), but
+ *   two names that differ only by them, or by case or compatibility forms, are the same name
+ *   to `uniqueName`: the second gets its " (2)".
  */
 import { LIMITS } from '../protocol.js';
 import {
@@ -35,11 +38,19 @@ export function checkPlayerName(raw) {
   }
   const name = raw.replace(REMOVED, '').replace(/\s+/g, ' ').trim().normalize('NFC');
   if (name.length === 0) return { ok: false, problem: 'empty', message: 'must not be empty' };
-  if (name.length > LIMITS.nameMaxUnits || graphemes(name).length > LIMITS.nameMaxChars) {
+  const clusters = graphemes(name).length;
+  if (clusters > LIMITS.nameMaxChars) {
     return {
       ok: false,
       problem: 'long',
-      message: `at most ${LIMITS.nameMaxChars} characters`,
+      message: `at most ${LIMITS.nameMaxChars} characters (this one has ${clusters})`,
+    };
+  }
+  if (name.length > LIMITS.nameMaxUnits) {
+    return {
+      ok: false,
+      problem: 'long',
+      message: `too long to store: at most ${LIMITS.nameMaxUnits} UTF-16 code units (this one has ${name.length}; emoji sequences and stacked accents take several)`,
     };
   }
   return { ok: true, name };
@@ -54,8 +65,8 @@ export function checkPlayerName(raw) {
  */
 export function uniqueName(name, takenNames) {
   const taken = new Set();
-  for (const t of takenNames) taken.add(t.toLowerCase());
-  if (!taken.has(name.toLowerCase())) return name;
+  for (const t of takenNames) taken.add(sameNameKey(t));
+  if (!taken.has(sameNameKey(name))) return name;
   const clusters = graphemes(name);
   for (let n = 2; ; n += 1) {
     const suffix = ` (${n})`;
@@ -66,6 +77,18 @@ export function uniqueName(name, takenNames) {
       base = clusters.slice(0, keep).join('');
     }
     const candidate = `${base.trimEnd()}${suffix}`;
-    if (!taken.has(candidate.toLowerCase())) return candidate;
+    if (!taken.has(sameNameKey(candidate))) return candidate;
   }
+}
+
+/** Format characters (Unicode category Cf: joiners, marks that show nothing). */
+const FORMAT = /\p{Cf}/gu;
+
+/**
+ * What makes two names the same name: letters as a person reads them, without joiners,
+ * case or compatibility forms (NFKC: "ﬁ" is "fi", full-width "Ａ" is "A").
+ * @param {string} name
+ */
+export function sameNameKey(name) {
+  return name.normalize('NFKC').replace(FORMAT, '').toLowerCase();
 }

@@ -70,12 +70,19 @@ export function join(ctx, { name, spectator = false, tokenHash }) {
   }
   if (typeof tokenHash !== 'string') throw new GameError(ERROR.BAD_MESSAGE, 'join: no tokenHash');
   const seat = freeSeat(state);
-  const taken = [...state.players, ...state.departed].map((p) => p.name);
+  const others = [...state.players, ...state.departed];
+  const taken = others.map((p) => p.name);
+  // One colour per player of the course: a seat freed by someone who left keeps their colour
+  // on their row, so a newcomer gets one no row has (the seat's own once all are used).
+  const used = new Set(others.map((p) => p.color));
+  const color = used.has(PLAYER_COLORS[seat])
+    ? (PLAYER_COLORS.find((c) => !used.has(c)) ?? PLAYER_COLORS[seat])
+    : PLAYER_COLORS[seat];
   /** @type {Player} */
   const player = {
     id: `p${++state.idSeq}`,
     name: uniqueName(name, taken),
-    color: PLAYER_COLORS[seat],
+    color,
     seat,
     tokenHash,
     connected: true,
@@ -133,6 +140,16 @@ export function resume(ctx, { tokenHash }) {
   player.connected = true;
   player.awaySince = null;
   player.expiresAt = null;
+  // No host, or a host away past the hand-over time with no one else here to take over:
+  // decided before the welcome, so that it names the host as it is.
+  const host = state.hostId ? playerById(state, state.hostId) : null;
+  const hostLongAway =
+    host !== null &&
+    host !== player &&
+    !host.connected &&
+    host.awaySince !== null &&
+    at - host.awaySince >= state.limits.hostHandoverMs;
+  if (!host || hostLongAway) setHost(ctx, player.id, player.id);
   welcome(ctx, player.id, { id: player.id, role: ROLE.PLAYER, name: player.name });
   if (!wasConnected) {
     fx.broadcast(
@@ -141,15 +158,6 @@ export function resume(ctx, { tokenHash }) {
     );
     announce(ctx, { kind: ANNOUNCE.BACK, playerId: player.id, name: player.name }, player.id);
   }
-  // No host, or a host away past the hand-over time with no one else here to take over.
-  const host = state.hostId ? playerById(state, state.hostId) : null;
-  const hostLongAway =
-    host !== null &&
-    host !== player &&
-    !host.connected &&
-    host.awaySince !== null &&
-    at - host.awaySince >= state.limits.hostHandoverMs;
-  if (!host || hostLongAway) setHost(ctx, player.id);
   policy(ctx).playerReady(ctx, player, player.seat - 1);
 }
 
@@ -314,9 +322,10 @@ function passHost(ctx) {
 /**
  * @param {MatchContext} ctx
  * @param {string | null} id
+ * @param {string} [except]  a member who learns it otherwise (from the welcome)
  */
-function setHost(ctx, id) {
+function setHost(ctx, id, except) {
   if (ctx.state.hostId === id) return;
   ctx.state.hostId = id;
-  ctx.fx.broadcast({ type: SERVER.HOST_CHANGED, hostId: id });
+  ctx.fx.broadcast({ type: SERVER.HOST_CHANGED, hostId: id }, except);
 }

@@ -330,3 +330,41 @@ describe('Match: who came and went', () => {
     expect([...second].length).toBe(24);
   });
 });
+
+describe('Match: names, colours and hosts', () => {
+  test('names that differ only by joiners, case or compatibility forms are the same name', () => {
+    const m = match();
+    m.join('AB');
+    m.run({ type: 'join', name: 'A\u200dB', tokenHash: 'x1' });
+    m.run({ type: 'join', name: 'ａｂ', tokenHash: 'x2' });
+    expect(m.state.players.map((p) => p.name)).toEqual(['AB', 'A\u200dB (2)', 'ａｂ (3)']);
+  });
+
+  test('a newcomer in a seat freed during the course gets a colour no row has', () => {
+    const m = match();
+    const a = m.join('Ada');
+    const b = m.join('Bob');
+    m.run({ type: 'start', playerId: a });
+    const bobColor = m.state.players[1].color;
+    m.run({ type: 'leave', memberId: b });
+    const c = m.join('Cy');
+    const cy = m.state.players.find((p) => p.id === c);
+    expect(cy.seat).toBe(1);
+    expect(cy.color).not.toBe(bobColor);
+    expect(new Set([...m.state.players, ...m.state.departed].map((p) => p.color)).size).toBe(3);
+  });
+
+  test('the first back after everyone was away long becomes host, and its welcome says so', () => {
+    const m = match({ hostHandoverMs: 1000 });
+    const a = m.join('Ada');
+    const b = m.join('Bob');
+    m.run({ type: 'disconnect', memberId: a });
+    m.run({ type: 'disconnect', memberId: b });
+    m.advance(5000);
+    const out = m.run({ type: 'resume', tokenHash: 'hash-Bob' });
+    const welcome = out.find((e) => e.kind === 'send' && e.message.type === 'welcome');
+    expect(welcome.message.room.hostId).toBe(b);
+    const changed = out.find((e) => e.kind === 'send' && e.message.type === 'hostChanged');
+    expect(changed).toMatchObject({ except: b, message: { hostId: b } });
+  });
+});

@@ -92,7 +92,7 @@ export const limits = {
 };
 
 export function makeRoom(overrides = {}) {
-  const clock = createManualClock();
+  const clock = createManualClock(undefined, { earlyMs: overrides.earlyMs ?? 0 });
   const counts = {
     accepted: 0,
     rejected: /** @type {string[]} */ ([]),

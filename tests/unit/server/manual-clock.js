@@ -2,7 +2,7 @@
  * A clock for tests: time stands still until `advance(ms)`, which runs every timer due
  * on the way in order, so minutes of game time take microseconds.
  */
-export function createManualClock(start = 1_700_000_000_000) {
+export function createManualClock(start = 1_700_000_000_000, { earlyMs = 0 } = {}) {
   let now = start;
   let seq = 0;
   /** @type {Map<number, { at: number, fn: () => void, seq: number }>} */
@@ -32,8 +32,11 @@ export function createManualClock(start = 1_700_000_000_000) {
         }
         if (!next) break;
         timers.delete(next.id);
-        now = next.t.at;
+        // earlyMs: like Node, where a timer may fire while the wall clock still reads a
+        // millisecond before its time.
+        now = next.t.at - earlyMs;
         next.t.fn();
+        now = next.t.at;
       }
       now = end;
     },

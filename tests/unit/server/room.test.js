@@ -395,6 +395,26 @@ describe('Room: reconnect', () => {
     expect(codeOf(() => room.resume(fakeConnection(), 'ABC234.secret2'))).toBe('TOKEN_INVALID');
   });
 
+  test('a drop, a quick resume and a second drop: the hole ends at the end of the grace', () => {
+    // A clock whose timers fire a millisecond early, as Node's may (match-timers.js).
+    const { room, conns, ids, clock } = seated(2, { earlyMs: 1 });
+    room.handle(conns[0], { type: 'start' });
+    room.disconnect(conns[1]);
+    clock.advance(300);
+    const back = fakeConnection();
+    room.resume(back, 'ABC234.secret2');
+    clock.advance(10);
+    room.disconnect(back);
+    room.handle(conns[0], FULL);
+    clock.advance(2000);
+    expect(conns[0].last('holeEnd')).toBeUndefined();
+    clock.advance(8310);
+    expect(conns[0].last('holeEnd').results[1]).toMatchObject({
+      playerId: ids[1],
+      status: 'absent',
+    });
+  });
+
   test('resuming a seat that is still connected closes the old connection with 4010', () => {
     const { room, conns } = seated(1);
     const second = fakeConnection();
