@@ -11,7 +11,6 @@
  */
 import { h, s, clear, byId, SVG_NS } from '../ui/dom.js';
 import { isSvg } from '@shared/level/dom.js';
-import { parseDeclarations } from '@shared/level/declarations.js';
 import { LIMITS as LEVEL_LIMITS } from '@shared/level/limits.js';
 import { uploadLevel, artworkUrl } from '../net/api.js';
 
@@ -38,6 +37,7 @@ const MAX_BYTES = LEVEL_LIMITS.maxBytes;
 
 /**
  * @typedef {{ code: string, message: string, element: string | null }} Problem
+ * @typedef {(style: string) => [string, string][]} ReadStyle  a style attribute's declarations
  */
 
 /**
@@ -64,7 +64,16 @@ export function createUploadScreen({ onUploaded, onFile }) {
     levelModule ??= Promise.all([
       import('@shared/level/index.js'),
       import('@shared/level/xml-dom.js'),
-    ]).then(([level, xml]) => ({ ...level, parseXml: xml.parseXml }));
+      import('@shared/level/css.js'),
+    ]).then(([level, xml, css]) => ({
+      ...level,
+      parseXml: xml.parseXml,
+      /** @type {ReadStyle} */
+      readStyle: (style) => {
+        const read = css.sanitizeDeclarationList(style);
+        return 'declarations' in read ? read.declarations : [];
+      },
+    }));
     return levelModule;
   }
 
@@ -142,7 +151,7 @@ export function createUploadScreen({ onUploaded, onFile }) {
       setStatus(`Could not read ${file.name}: ${err.message}`, 'bad');
       return;
     }
-    const { loadLevel, sanitizeSvg, parseXml } = await loadLevelModule();
+    const { loadLevel, sanitizeSvg, parseXml, readStyle } = await loadLevelModule();
     if (mine !== generation) return;
     const level = loadLevel(bytes, { parseXml, fileName: file.name });
     let text = null;
@@ -159,7 +168,7 @@ export function createUploadScreen({ onUploaded, onFile }) {
       } catch {
         // Unparseable XML: the loader reported it; no preview.
       }
-      if (safe) markers = drawPreview(safe, level, parseXml);
+      if (safe) markers = drawPreview(safe, level, parseXml, readStyle);
     }
     showProblems(level.errors ?? [], level.warnings ?? [], markers);
     if (!level.ok) {
@@ -207,9 +216,10 @@ export function createUploadScreen({ onUploaded, onFile }) {
    * @param {string} safeSvg
    * @param {any} level
    * @param {(text: string) => Document} parseXml  shared/level's browser parser
+   * @param {ReadStyle} readStyle  shared/level's reading of a style attribute
    * @returns {Map<string, { x: number, y: number, width: number, height: number }>}
    */
-  function drawPreview(safeSvg, level, parseXml) {
+  function drawPreview(safeSvg, level, parseXml, readStyle) {
     let doc;
     try {
       doc = parseXml(safeSvg);
@@ -239,7 +249,7 @@ export function createUploadScreen({ onUploaded, onFile }) {
       'aria-hidden': 'true',
     });
     for (const child of root.childNodes) {
-      const copy = inertCopy(child);
+      const copy = inertCopy(child, readStyle);
       if (copy) measure.append(copy);
     }
     const geometry = s('g', { class: 'preview-geometry' });
@@ -301,9 +311,10 @@ export function createUploadScreen({ onUploaded, onFile }) {
    * CSP reports no inline style): elements and their geometry attributes, without style
    * attributes or <style>, which the CSP forbids inline and which do not move a shape.
    * @param {Node} node
+   * @param {ReadStyle} readStyle
    * @returns {Element | null}
    */
-  function inertCopy(node) {
+  function inertCopy(node, readStyle) {
     if (node.nodeType !== 1) return null;
     const el = /** @type {Element} */ (node);
     if (!isSvg(el) || el.localName === 'style') return null;
@@ -312,7 +323,7 @@ export function createUploadScreen({ onUploaded, onFile }) {
       if (attr.name.startsWith('on')) continue;
       if (attr.name === 'style') {
         // Only what moves or sizes a shape, as presentation attributes.
-        for (const [property, value] of parseDeclarations(attr.value)) {
+        for (const [property, value] of readStyle(attr.value)) {
           if (GEOMETRY_PROPERTIES.has(property) && !/[<>"\\]|url\(/i.test(value)) {
             copy.setAttribute(property, value);
           }
@@ -333,7 +344,7 @@ export function createUploadScreen({ onUploaded, onFile }) {
         copy.append(document.createTextNode(child.nodeValue ?? ''));
         continue;
       }
-      const inner = inertCopy(child);
+      const inner = inertCopy(child, readStyle);
       if (inner) copy.append(inner);
     }
     return copy;

@@ -6,13 +6,16 @@
  * the bare specifiers with an inline import map:
  *   { "imports": { "three": "/vendor/three/three.module.js",
  *                  "three/addons/": "/vendor/three/addons/", "@shared/": "/shared/",
- *                  "svg-path-parser": "/vendor/svg-path-parser.js" } }
+ *                  "svg-path-parser": "/vendor/svg-path-parser.js",
+ *                  "@csstools/css-tokenizer": "/vendor/csstools/css-tokenizer.mjs",
+ *                  "@csstools/css-parser-algorithms":
+ *                    "/vendor/csstools/css-parser-algorithms.mjs" } }
  */
 import express from 'express';
 import { fileURLToPath } from 'node:url';
 import { securityHeaders, pageCsp, scriptHash } from './security.js';
 import { collectImportMaps } from './inline-scripts.js';
-import { svgPathParserModule } from './vendor.js';
+import { esModulePackages, svgPathParserModule } from './vendor.js';
 import { levelsApi } from './levels-api.js';
 import { guides, serverPage, GUIDE_PATH } from './guides.js';
 import { escapeHtml } from './markdown.js';
@@ -88,6 +91,11 @@ export function createApp({ version, startedAt, config, catalog, metrics, logger
   app.get('/vendor/svg-path-parser.js', (_req, res) => {
     res.type('text/javascript').send(pathParser);
   });
+  for (const { path, file } of esModulePackages()) {
+    app.get(path, (_req, res) => {
+      res.type('text/javascript').sendFile(file, { maxAge: 0 });
+    });
+  }
 
   const statics = { index: 'index.html', fallthrough: true, maxAge: 0 };
   app.use('/shared', express.static(`${root}shared`, statics));

@@ -1,7 +1,9 @@
 /**
- * Browser copies of CommonJS packages that shared/ imports. svg-path-parser ships
- * only CommonJS; the browser gets it as an ES module whose default export is the
- * same object Node's `import pathParser from 'svg-path-parser'` gives, so
+ * The npm packages shared/ imports, for the browser, which reaches them through the pages'
+ * import maps. svg-path-parser ships only CommonJS; the browser gets it as an ES module
+ * whose default export is the same object Node's `import pathParser from 'svg-path-parser'`
+ * gives. The @csstools CSS tokenizer and parser ship as ES modules with no dependencies but
+ * each other (which the import map resolves), so they are served as they are. Either way
  * shared/level runs unchanged in both.
  */
 import { readFileSync } from 'node:fs';
@@ -46,4 +48,17 @@ export function svgPathParserModule() {
     '.': readFileSync(join(dir, 'index.js'), 'utf8'),
     './parser.js': readFileSync(join(dir, 'parser.js'), 'utf8'),
   });
+}
+
+/**
+ * The ES-module packages served as they are: the URL path each page's import map points its
+ * bare specifier at, and the file Node resolves that specifier to.
+ * @returns {{ specifier: string, path: string, file: string }[]}
+ */
+export function esModulePackages() {
+  return ['@csstools/css-tokenizer', '@csstools/css-parser-algorithms'].map((specifier) => ({
+    specifier,
+    path: `/vendor/${specifier.slice(1)}.mjs`,
+    file: require.resolve(specifier),
+  }));
 }

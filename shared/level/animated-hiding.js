@@ -1,6 +1,8 @@
 /**
  * Animations that hide: an <animate> or <set> of display, visibility or opacity with a value
- * that hides (style-sheet.js hides). The display sanitizer keeps such animations (they change
+ * that hides (hiding.js). Each value is read as the sanitizer reads it (styles.js): one it
+ * would not keep (calc(0), an escape it decodes) removes the animation from the artwork, and
+ * one it keeps is judged as written. The display sanitizer keeps such animations (they change
  * presentation only), so the element they target would vanish for players while the ball
  * still hits it: for a gameplay object, that is the same error as hiding it by style. The
  * target is the element named by href (or xlink:href) "#id", else the animation's parent, as
@@ -8,7 +10,9 @@
  * still hides.
  */
 import { NS, attr, isSvg } from './dom.js';
-import { HIDING, hides } from './style-sheet.js';
+import { HIDING, hides } from './hiding.js';
+
+/** @typedef {import('./styles.js').Styles} Styles */
 
 const ELEMENT_NODE = 1;
 
@@ -31,9 +35,10 @@ function collect(el, animations, byId) {
 /**
  * The elements hidden by an animation, each with why.
  * @param {Element} root
+ * @param {Styles} styles
  * @returns {Map<Element, string>}  e.g. "an <animate> of opacity to 0"
  */
-export function readAnimatedHiding(root) {
+export function readAnimatedHiding(root, styles) {
   /** @type {Element[]} */
   const animations = [];
   /** @type {Map<string, Element>} */
@@ -49,8 +54,9 @@ export function readAnimatedHiding(root) {
       attr(anim, 'from'),
       ...(attr(anim, 'values') ?? '').split(';'),
     ]
-      .filter((v) => v !== null)
-      .map((v) => /** @type {string} */ (v).trim().toLowerCase());
+      .filter((v) => v !== null && v.trim() !== '')
+      .map((v) => styles.value(anim, name, /** @type {string} */ (v)))
+      .map((kept) => (kept !== null && 'value' in kept ? kept.value : ''));
     const hiding = values.find((v) => v !== '' && hides(name, v));
     if (hiding === undefined) continue;
     const href = (attr(anim, 'href') ?? attr(anim, 'href', NS.xlink))?.trim() ?? null;

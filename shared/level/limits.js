@@ -34,6 +34,13 @@ export const LIMITS = Object.freeze({
    * tolerance is an error (CURVE_TOO_FINE), never a coarser outline.
    */
   maxSegmentsPerCurve: 4096,
+  /**
+   * Nesting of brackets, blocks and functions in CSS: a <style> sheet, a style attribute, a
+   * presentation attribute (`@media all { rect { fill: rgb(0 0 0) } }` is 3). Inkscape writes
+   * 2 at most. Bounds the recursion of the CSS parser and of every walk over its tree, so the
+   * answer never depends on a thread's stack size (STYLE_TOO_DEEP).
+   */
+  maxCssDepth: 32,
 });
 
 /** Curves and arcs are flattened to within this many ball radii (the issue asks for r/20 or less). */

@@ -3,9 +3,11 @@
  * plus `settings`). Never throws on bad input: every problem becomes an error
  * or a warning with a stable code (problems.js).
  *
- *   raw checks ─► injected parseXml ─► DOM walk (parse.js) ─► settings
- *     ─► tee/cup circles ─► walls and zones (shapes → path → flatten) ─► placement
- *     ─► what the display sanitizer would remove (warnings)
+ *   raw checks ─► injected parseXml ─► DOM walk (parse.js) ─► the display sanitizer
+ *     (what it removes: warnings) ─► settings ─► tee/cup circles ─► walls and zones
+ *     (shapes → path → flatten) ─► placement
+ * The DOM walk's hiding checks and the sanitizer share one reading of the document's CSS
+ * (styles.js), so they judge what players get; CSS nested too deep is STYLE_TOO_DEEP.
  */
 import { attr } from './dom.js';
 import { FLATTEN_TOLERANCE_RADII, resolveLimits } from './limits.js';
@@ -16,6 +18,7 @@ import { checkRaw } from './raw.js';
 import { malformed, sanitizeDocument } from './sanitize.js';
 import { circleOf, outlineOf, reportedId, wallSegments, zonePolygons } from './scene.js';
 import { readSettings, readZoneMultiplier } from './settings.js';
+import { createStyles } from './styles.js';
 import { validatePlacement } from './validate.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
@@ -176,7 +179,8 @@ function run(input, parseXml, limits, state, totalBytes) {
     errors.push(malformed(err));
     return;
   }
-  const read = readDocument(doc, limits);
+  const styles = createStyles(limits);
+  const read = readDocument(doc, limits, styles);
   state.viewBox = read.viewBox;
   state.name = read.name;
   errors.push(...read.errors);
@@ -187,6 +191,10 @@ function run(input, parseXml, limits, state, totalBytes) {
     )
   )
     return;
+  // What the display sanitizer removes, on the same reading of the CSS as the checks above;
+  // the warnings go last.
+  const artwork = sanitizeDocument(doc, { styles });
+  errors.push(...styles.problems);
 
   const settings = readSettings(read.root);
   state.par = settings.par;
@@ -393,6 +401,5 @@ function run(input, parseXml, limits, state, totalBytes) {
     warnings.push(...placement.warnings);
   }
 
-  // What the display sanitizer removes.
-  warnings.push(...sanitizeDocument(doc).removed);
+  warnings.push(...artwork.removed);
 }

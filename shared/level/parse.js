@@ -16,6 +16,7 @@ import { SHAPES } from './shapes.js';
 import { hiddenBy, visibilityOf } from './style.js';
 import { readAnimatedHiding } from './animated-hiding.js';
 import { readStyleSheets } from './style-sheet.js';
+import { createStyles } from './styles.js';
 import { IDENTITY, determinant, multiply, parseTransform } from './transform.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
@@ -68,9 +69,11 @@ const ordinal = (n) => ORDINAL[n - 1] ?? `${n}th`;
 
 /**
  * @param {Document} doc
- * @param {{ maxDepth: number, maxElements: number }} limits
+ * @param {{ maxDepth: number, maxElements: number, maxCssDepth: number }} limits
+ * @param {import('./styles.js').Styles} [styles]  the document's CSS as the sanitizer reads it;
+ *   pass the sanitizer's own (loadLevel does) so both read each piece once
  */
-export function readDocument(doc, limits) {
+export function readDocument(doc, limits, styles = createStyles(limits)) {
   /** @type {Problem[]} */
   const errors = [];
   /** @type {Problem[]} */
@@ -112,8 +115,8 @@ export function readDocument(doc, limits) {
 
   result.viewBox = readViewBox(root, errors);
   result.name = readName(root);
-  const sheets = readStyleSheets(root);
-  const animated = readAnimatedHiding(root);
+  const sheets = readStyleSheets(root, styles);
+  const animated = readAnimatedHiding(root, styles);
   for (const rule of sheets.unchecked) {
     errors.push(
       problem(

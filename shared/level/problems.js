@@ -37,6 +37,9 @@ export const CODES = Object.freeze({
     hint: 'Delete it in a text editor; only the <?xml ...?> declaration at the very start is allowed.',
   },
   TOO_DEEP: { hint: 'Ungroup nested groups (select them, Object > Ungroup).' },
+  STYLE_TOO_DEEP: {
+    hint: 'In Edit > XML Editor, flatten the CSS it names: put nested @media and @supports blocks one after the other, and remove extra brackets; Inkscape never writes CSS this deep.',
+  },
   TOO_MANY_ELEMENTS: {
     hint: 'Simplify the artwork: combine shapes (Path > Combine) and delete hidden or unused objects (File > Clean Up Document).',
   },
@@ -186,6 +189,9 @@ export const CODES = Object.freeze({
   ANIMATION_REMOVED: { hint: 'Animations may change presentation attributes only, never links.' },
   STYLE_IMPORT_REMOVED: {
     hint: 'Copy the imported styles into the file, or set them with Object > Fill and Stroke.',
+  },
+  STYLE_RULE_REMOVED: {
+    hint: 'Write each rule on its own at the top of the <style> sheet (or inside @media or @supports), with selectors of element names, #ids, .classes, attributes and simple pseudo-classes; see docs/levels.md, "Style sheets".',
   },
   ELEMENT_REMOVED: { hint: 'Replace it with plain shapes, text or images embedded in the file.' },
   ATTRIBUTE_REMOVED: {

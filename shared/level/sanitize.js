@@ -11,22 +11,23 @@
  * references of any kind (images, url(), CSS imports), animation of links or of
  * anything but presentation and geometry, Inkscape's editor data, comments.
  * Clones are capped so nested <use> cannot multiply the artwork's size.
+ *
+ * CSS (<style> sheets, style attributes, presentation attributes, animated values of
+ * properties) is parsed as browsers parse it and written out from the parse by css.js,
+ * through the document's one reading of it (styles.js), which the loader's hiding checks
+ * share.
  */
-import {
-  PROPERTIES,
-  checkValue,
-  safeDeclarations,
-  sanitizeStyleSheet,
-  serializeDeclarations,
-} from './css.js';
+import { PROPERTIES, checkValue, serializeDeclarations } from './css.js';
 import { NS, attr, attributes, childElements, isSvg } from './dom.js';
 import { layerName } from './parse.js';
 import { problem, quote } from './problems.js';
-import { resolveLimits } from './limits.js';
+import { LIMITS, resolveLimits } from './limits.js';
 import { checkRaw } from './raw.js';
+import { createStyles } from './styles.js';
 import { parseTransform } from './transform.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
+/** @typedef {import('./styles.js').Styles} Styles */
 
 /** SVG elements rebuilt as themselves. */
 const ELEMENTS = new Set([
@@ -282,10 +283,13 @@ function hrefOf(el) {
 
 /**
  * @param {Document} doc  parsed by a shared/level XML adapter, after the raw checks
- * @param {{ dropLayers?: string[] }} [options]  layer names (walls, tee, ...) to leave out
+ * @param {{ dropLayers?: string[], styles?: Styles }} [options]  dropLayers: layer names (walls,
+ *   tee, ...) to leave out; styles: the document's CSS reading, to share with the loader (CSS
+ *   nested too deep is in its `problems`, and left out of the artwork)
  * @returns {{ svg: string, removed: Problem[] }}
  */
 export function sanitizeDocument(doc, options = {}) {
+  const styles = options.styles ?? createStyles(LIMITS);
   const root = doc.documentElement;
   const drop = new Set((options.dropLayers ?? []).map((n) => n.trim().toLowerCase()));
   /** @type {Problem[]} */
@@ -422,13 +426,13 @@ export function sanitizeDocument(doc, options = {}) {
       }
       cloned += c;
     }
-    if (ANIMATIONS.has(name) && !animationAllowed(el, report)) return '';
+    if (ANIMATIONS.has(name) && !animationAllowed(el, report, styles)) return '';
 
-    attributeList(el, out, report);
+    attributeList(el, out, report, styles);
     const open = el === root ? `<svg xmlns="${NS.svg}"${out.join('')}` : `<${name}${out.join('')}`;
 
     if (name === 'style') {
-      const sheet = sanitizeStyleSheet(el.textContent ?? '');
+      const sheet = styles.sheet(el);
       if (sheet.report.imports > 0) {
         report(
           'STYLE_IMPORT_REMOVED',
@@ -446,7 +450,14 @@ export function sanitizeDocument(doc, options = {}) {
       if (sheet.report.unsafe > 0) {
         report(
           'ATTRIBUTE_REMOVED',
-          'A style sheet had rules that are not allowed; they were removed.',
+          `A style sheet had ${sheet.report.unsafe} declaration(s) with values that are not allowed; they were removed.`,
+          el,
+        );
+      }
+      if (sheet.report.rules > 0) {
+        report(
+          'STYLE_RULE_REMOVED',
+          `A style sheet had ${sheet.report.rules} rule(s) that are not kept (rules nested in rules, at-rules other than @media, @supports and @keyframes, selectors or conditions that are not allowed); they were removed.`,
           el,
         );
       }
@@ -480,7 +491,7 @@ export function sanitizeDocument(doc, options = {}) {
     const tag = inText ? 'tspan' : 'g';
     /** @type {string[]} */
     const out = [];
-    attributeList(el, out, report);
+    attributeList(el, out, report, styles);
     let inner = '';
     for (let child = el.firstChild; child; child = child.nextSibling) {
       if (child.nodeType === 1) inner += element(/** @type {Element} */ (child), inText);
@@ -518,8 +529,9 @@ function idOf(el) {
  * @param {Element} el
  * @param {string[]} out
  * @param {(code: string, what: string, el: Element | null) => void} report
+ * @param {Styles} styles
  */
-function attributeList(el, out, report) {
+function attributeList(el, out, report, styles) {
   const list = el.attributes;
   for (let k = 0; k < list.length; k += 1) {
     const item = /** @type {Attr} */ (list.item(k));
@@ -542,14 +554,24 @@ function attributeList(el, out, report) {
     }
     if (name === 'href') continue;
     if (name === 'style') {
-      const kept = safeDeclarations(value, (kind, property) => {
+      const kept = styles.styleAttribute(el);
+      for (const { kind, property } of kept.dropped) {
         report(
           kind === 'external' ? 'EXTERNAL_REFERENCE_REMOVED' : 'ATTRIBUTE_REMOVED',
           `The style property ${property} of ${quote(idOf(el) ?? el.localName)} was removed: ${kind === 'external' ? 'it refers to something outside the file' : 'its value is not allowed'}.`,
           el,
         );
-      });
-      if (kept.length > 0) out.push(` style="${escapeAttribute(serializeDeclarations(kept))}"`);
+      }
+      if (kept.rules > 0) {
+        report(
+          'STYLE_RULE_REMOVED',
+          `The style attribute of ${quote(idOf(el) ?? el.localName)} held ${kept.rules} rule(s), which a style attribute cannot hold; they were removed.`,
+          el,
+        );
+      }
+      if (kept.declarations.length > 0) {
+        out.push(` style="${escapeAttribute(serializeDeclarations(kept.declarations))}"`);
+      }
       continue;
     }
     if (TRANSFORMS.has(name)) {
@@ -568,7 +590,21 @@ function attributeList(el, out, report) {
       out.push(` id="${escapeAttribute(value)}"`);
       continue;
     }
-    if (!ATTRIBUTES.has(name) && !PROPERTIES.has(name)) continue;
+    if (PROPERTIES.has(name)) {
+      // A presentation attribute is a CSS value: written out from its parse, like a style.
+      const kept = styles.value(el, name, value);
+      if (kept === null) continue;
+      if ('value' in kept) out.push(` ${name}="${escapeAttribute(kept.value)}"`);
+      else {
+        report(
+          kept.drop === 'external' ? 'EXTERNAL_REFERENCE_REMOVED' : 'ATTRIBUTE_REMOVED',
+          `The attribute ${name}=${quote(value, 40)} of ${quote(idOf(el) ?? el.localName)} was removed.`,
+          el,
+        );
+      }
+      continue;
+    }
+    if (!ATTRIBUTES.has(name)) continue;
     const verdict = checkValue(value);
     if (verdict === 'ok') out.push(` ${name}="${escapeAttribute(value)}"`);
     else {
@@ -582,17 +618,22 @@ function attributeList(el, out, report) {
 }
 
 /**
- * Animations may change presentation and geometry only, to safe values.
+ * Animations may change presentation and geometry only, to safe values: each value of a
+ * property as the property would be kept (styles.js), any other value by checkValue.
  * @param {Element} el
  * @param {(code: string, what: string, el: Element | null) => void} report
+ * @param {Styles} styles
  */
-function animationAllowed(el, report) {
+function animationAllowed(el, report, styles) {
   let target = null;
+  /** @type {string[]} */
   const values = [];
   for (const a of attributes(el)) {
     if (a.ns !== null) continue;
     if (a.localName === 'attributeName') target = a.value.trim();
-    if (['from', 'to', 'by', 'values'].includes(a.localName)) values.push(a.value);
+    if (['from', 'to', 'by'].includes(a.localName)) values.push(a.value);
+    // SMIL splits values at every ";", then reads each as a value of the attribute.
+    if (a.localName === 'values') values.push(...a.value.split(';'));
   }
   const name = el.localName;
   if (name === 'animateMotion') target = 'transform';
@@ -608,7 +649,14 @@ function animationAllowed(el, report) {
     );
     return false;
   }
-  if (values.some((v) => checkValue(v) !== 'ok')) {
+  const property = PROPERTIES.has(target);
+  const allowed = (/** @type {string} */ v) => {
+    if (!property) return checkValue(v) === 'ok';
+    if (v.trim() === '') return true;
+    const kept = styles.value(el, /** @type {string} */ (target), v);
+    return kept !== null && 'value' in kept;
+  };
+  if (!values.every(allowed)) {
     report(
       'ANIMATION_REMOVED',
       `The <${name}> of ${quote(target, 32)} was removed: its values are not allowed.`,
@@ -636,7 +684,8 @@ export class LevelSanitizeError extends Error {
 /**
  * The level's artwork as a safe SVG string: the raw checks, the injected
  * parser, then the allowlist rebuild. Throws LevelSanitizeError (with a
- * stable `code`) when the file cannot be read; run loadLevel first to get
+ * stable `code`) when the file cannot be read or is over a limit (STYLE_TOO_DEEP too), and
+ * nothing else but the TypeError of a call without parseXml; run loadLevel first to get
  * every problem at once.
  * @param {unknown} input  string or bytes
  * @param {{ parseXml: (text: string) => Document, limits?: Partial<typeof import('./limits.js').LIMITS>,
@@ -650,20 +699,34 @@ export function sanitizeSvg(input, options) {
     );
   }
   const limits = resolveLimits(options.limits);
-  const raw = checkRaw(input, limits);
-  if ('problem' in raw) throw new LevelSanitizeError(raw.problem);
-  let doc;
   try {
-    doc = options.parseXml(raw.text);
+    const raw = checkRaw(input, limits);
+    if ('problem' in raw) throw new LevelSanitizeError(raw.problem);
+    let doc;
+    try {
+      doc = options.parseXml(raw.text);
+    } catch (err) {
+      throw new LevelSanitizeError(malformed(err));
+    }
+    if (!doc.documentElement || !isSvg(doc.documentElement, 'svg')) {
+      throw new LevelSanitizeError(
+        problem('NOT_SVG', 'The root element is not an SVG <svg> element.'),
+      );
+    }
+    const styles = createStyles(limits);
+    const { svg } = sanitizeDocument(doc, { dropLayers: options.dropLayers, styles });
+    if (styles.problems.length > 0) throw new LevelSanitizeError(styles.problems[0]);
+    return svg;
   } catch (err) {
-    throw new LevelSanitizeError(malformed(err));
-  }
-  if (!doc.documentElement || !isSvg(doc.documentElement, 'svg')) {
+    if (err instanceof LevelSanitizeError) throw err;
+    // A bug, not bad input: still a coded answer, never a bare error (a RangeError) for callers.
     throw new LevelSanitizeError(
-      problem('NOT_SVG', 'The root element is not an SVG <svg> element.'),
+      problem(
+        'INTERNAL_ERROR',
+        `The sanitizer failed: ${quote(err instanceof Error ? err.message : String(err), 120)}.`,
+      ),
     );
   }
-  return sanitizeDocument(doc, { dropLayers: options.dropLayers }).svg;
 }
 
 /**

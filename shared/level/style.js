@@ -2,12 +2,13 @@
  * The few properties the loader needs to know whether a gameplay object is
  * visible, from the style attribute (where Inkscape writes display and
  * opacity), the document's style sheets and the presentation attributes, in
- * CSS's order of precedence.
+ * CSS's order of precedence. Each is read as the sanitizer keeps it (styles.js):
+ * a value the sanitizer drops hides nothing, and one it keeps is judged as written.
  */
-import { parseDeclarations } from './declarations.js';
 import { attr } from './dom.js';
+import { hides } from './hiding.js';
 import { quote } from './problems.js';
-import { hides, sheetProperty } from './style-sheet.js';
+import { sheetProperty } from './style-sheet.js';
 
 /** @typedef {import('./style-sheet.js').StyleSheets} StyleSheets */
 
@@ -21,17 +22,16 @@ import { hides, sheetProperty } from './style-sheet.js';
  * @returns {{ value: string, rule: string | null } | null}  rule: the selector of the rule
  */
 function ownValue(el, name, sheets) {
-  const style = attr(el, 'style');
-  // Parsed only when the property can be in it (names are case-insensitive).
-  if (style && style.toLowerCase().includes(name)) {
-    let found = null;
-    for (const [key, value] of parseDeclarations(style)) if (key === name) found = value;
-    if (found !== null) return { value: found.toLowerCase(), rule: null };
+  let found = null;
+  for (const [key, value] of sheets.styles.styleAttribute(el).declarations) {
+    if (key === name) found = value;
   }
+  if (found !== null) return { value: found, rule: null };
   const fromSheet = sheetProperty(el, name, sheets);
   if (fromSheet) return { value: fromSheet.value, rule: fromSheet.selector };
   const presentation = attr(el, name);
-  return presentation === null ? null : { value: presentation.trim().toLowerCase(), rule: null };
+  const kept = presentation === null ? null : sheets.styles.value(el, name, presentation);
+  return kept !== null && 'value' in kept ? { value: kept.value, rule: null } : null;
 }
 
 /**

@@ -22,24 +22,28 @@ test('the home page loads from the real server, reports it healthy and resolves 
     'join-button',
   );
 
-  // The bare specifiers resolve in the page: three, shared/, and svg-path-parser with the
-  // same API Node sees.
+  // The bare specifiers resolve in the page: three, shared/, svg-path-parser with the
+  // same API Node sees, and the CSS parser (whose parser imports its tokenizer by name).
   const resolved = await page.evaluate(async () => {
     const three = await import('three');
     const gpu = await import('@shared/gpu/gl-compute.js');
     const protocol = await import('@shared/protocol.js');
     const { default: pathParser } = await import('svg-path-parser');
+    const { tokenize } = await import('@csstools/css-tokenizer');
+    const { parseListOfComponentValues } = await import('@csstools/css-parser-algorithms');
     return {
       three: three.REVISION,
       gpu: gpu.GlComputeError.name,
       ws: protocol.WS_PATH,
       path: pathParser.parseSVG('M0 0l10 10z'),
+      css: parseListOfComponentValues(tokenize({ css: 'a{b:c}' })).length,
     };
   });
   expect(resolved).toMatchObject({
     three: expect.stringMatching(/^\d+$/),
     gpu: 'GlComputeError',
     ws: '/ws',
+    css: 2,
   });
   expect(resolved.path.map((c) => c.code)).toEqual(['M', 'l', 'Z']);
   expect(resolved.path[1]).toMatchObject({ relative: true, x: 10, y: 10 });

@@ -277,7 +277,7 @@ describe('scripts and external references are stripped from the artwork', () => 
       'EXTERNAL_REFERENCE_REMOVED',
       ['evil'],
     );
-    check('<style>@\\69mport "https://evil.example/x.css";</style>', 'ATTRIBUTE_REMOVED', [
+    check('<style>@\\69mport "https://evil.example/x.css";</style>', 'STYLE_IMPORT_REMOVED', [
       'evil',
       'mport',
     ]);

@@ -1,5 +1,6 @@
 import { readFileSync } from 'node:fs';
-import { CODES } from '../../../shared/level/index.js';
+import { CODES, sanitizeSvg } from '../../../shared/level/index.js';
+import { parseXml } from '../../../shared/level/xml-xmldom.js';
 import { allSegments, errorCodes, hole, layer, load, warningCodes } from './svg.js';
 
 const fixture = (name) => readFileSync(new URL(`../../fixtures/levels/${name}`, import.meta.url));
@@ -276,9 +277,69 @@ describe('gameplay objects hidden by a style sheet are errors too', () => {
     expect(level.errors).toEqual([]);
   });
 
-  test('only what the sanitizer lets through counts: a sheet it drops hides nothing', () => {
-    // CSS escapes make the sanitizer drop the whole sheet, so players never see the rule.
-    expect(load(styled('#gh\\6fst { display: none }')).errors).toEqual([]);
+  test('rules are read as browsers read them: escapes, comments, case, bad strings', () => {
+    for (const css of [
+      '#gh\\6fst { display: none }',
+      '#ghost { display: n\\6f ne }',
+      '#ghost { display: /* x */ NONE }',
+      '#ghost { opacity: 0e3 }',
+      '#ghost { opacity: -1 }',
+      '#ghost { display: none !important }',
+      // A string ends at a newline (a bad string): the next line is a rule again.
+      'text { font-family: "a\n } #ghost { display: none }',
+      '@media all { @supports (display: grid) { #ghost { display: none } } }',
+    ]) {
+      const level = load(styled(css));
+      expect([css, errorCodes(level)]).toEqual([css, ['OBJECT_HIDDEN']]);
+    }
+  });
+
+  test('only what the sanitizer lets through counts: a declaration or rule it drops hides nothing', () => {
+    for (const css of [
+      // Values the checks could not judge are dropped, not guessed at.
+      '#ghost { opacity: calc(0) }',
+      '#ghost { display: var(--hide, none) }',
+      '#ghost { display: nonsense }',
+      // Nested rules are dropped.
+      'g { #ghost { display: none } }',
+      'g { & line { display: none } }',
+      // A declaration hidden in a string on one line is no declaration.
+      'text { font-family: "a; } #ghost { display: none }" }',
+    ]) {
+      const level = load(styled(css));
+      expect([css, level.errors]).toEqual([css, []]);
+      expect(sanitizeSvg(styled(css), { parseXml })).not.toMatch(/display:none|opacity:0[;}]/);
+    }
+  });
+
+  test('a value the browser would reject cannot stand in for the one before it', () => {
+    // "display:none; display:nonsense" hides in a browser, which ignores the second: the
+    // sanitizer drops the second too, so the checks see the first.
+    const level = load(styled('#ghost { display: none; display: nonsense }'));
+    expect(errorCodes(level)).toEqual(['OBJECT_HIDDEN']);
+    const own = load(
+      hole({ walls }).replace('id="ghost"', 'id="ghost" style="display:none;display:nonsense"'),
+    );
+    expect(errorCodes(own)).toEqual(['OBJECT_HIDDEN']);
+  });
+
+  test('presentation attributes and animated values are read as the sanitizer keeps them', () => {
+    const withGhost = (attrs) =>
+      hole({ walls: walls.replace('id="ghost"', `id="ghost" ${attrs}`) });
+    expect(errorCodes(load(withGhost('display="n\\6f ne"')))).toEqual(['OBJECT_HIDDEN']);
+    // calc(0) would hide in a browser; the sanitizer drops it, so the artwork shows the wall.
+    const calc = withGhost('opacity="calc(0)"');
+    expect(load(calc).errors).toEqual([]);
+    expect(sanitizeSvg(calc, { parseXml })).not.toContain('calc');
+    const animated = hole({
+      walls: walls.replace(
+        'y2="80"/>',
+        'y2="80"><animate attributeName="opacity" values="1;calc(0)" dur="1s"/></line>',
+      ),
+    });
+    expect(animated).toContain('<animate');
+    expect(load(animated).errors).toEqual([]);
+    expect(sanitizeSvg(animated, { parseXml })).not.toContain('<animate');
   });
 
   test.each([

@@ -52,7 +52,8 @@ describe('the sanitizer rebuilds the artwork', () => {
       '<radialGradient href="#g1" id="g2" cx="5" cy="5" r="5" gradientUnits="userSpaceOnUse"/>',
     );
     expect(svg).toContain('patternTransform="rotate(30)"');
-    expect(svg).toContain('style="fill:url(#g2);stroke:url(\'#p\') red;filter:url(#f)"');
+    // Written out from the parse: url('#p') and url(#p) are the same to CSS.
+    expect(svg).toContain('style="fill:url(#g2);stroke:url(#p) red;filter:url(#f)"');
     expect(svg).toContain('<use href="#shape" x="3"/>');
     expect(svg).toContain('<feGaussianBlur stdDeviation="2" in="SourceAlpha"/>');
   });
@@ -70,11 +71,15 @@ describe('the sanitizer rebuilds the artwork', () => {
     const svg = sanitize(
       hole({
         title: 'Fish &amp; &lt;Chips&gt;',
-        layers: layer('Art', '<text font-family="&quot;A&quot; &amp; B">1 &lt; 2</text>'),
+        layers: layer(
+          'Art',
+          '<text font-family="&quot;A&amp;B&lt;&quot;" lang="a&quot;b">1 &lt; 2</text>',
+        ),
       }),
     );
     expect(svg).toContain('<title>Fish &amp; &lt;Chips&gt;</title>');
-    expect(svg).toContain('font-family="&quot;A&quot; &amp; B"');
+    expect(svg).toContain(`font-family="'A&amp;B&lt;'"`);
+    expect(svg).toContain('lang="a&quot;b"');
     expect(svg).toContain('>1 &lt; 2</text>');
     expect(inventory(svg).root).toBeTruthy();
   });
@@ -217,17 +222,22 @@ describe('whatever goes in, only allowlisted markup comes out', () => {
   });
 });
 
-describe('presentation values', () => {
+describe('attribute values that are not CSS (points, values of a geometry animation...)', () => {
   test.each([
     ['10', 'ok'],
     ['#ff0000', 'ok'],
     ['url(#lg1)', 'ok'],
     ["url('#lg1')", 'ok'],
+    ['url(#a', 'ok'], // an unclosed url() is still one url token, to #a
     ['rgb(1, 2, 3)', 'ok'],
     ['url(https://evil.example/p.svg#g)', 'external'],
+    ['URL( "https://evil.example/p.svg#g" )', 'external'],
     ['url(#a) url(x.svg)', 'external'],
-    ['url(#a', 'external'],
+    ['url("#a" x)', 'external'],
+    ['url(a"b)', 'external'], // a bad url
     ['image-set("a.png" 1x)', 'external'],
+    ['-WEBKIT-image-set("a.png" 1x)', 'external'],
+    ['src("a.png")', 'external'],
     ['expression(alert(1))', 'unsafe'],
     ['JavaScript:alert(1)', 'unsafe'],
     ['-MOZ-BINDING', 'unsafe'],
@@ -237,6 +247,11 @@ describe('presentation values', () => {
     ['<b>', 'unsafe'],
   ])('%s is %s', (value, verdict) => {
     expect(checkValue(value)).toBe(verdict);
+  });
+
+  test('are read in one linear pass (a value of 30,000 unclosed url( is no longer quadratic)', () => {
+    expect(checkValue('url('.repeat(30000))).toBe('external');
+    expect(checkValue(`${'(a '.repeat(30000)}`)).toBe('ok');
   });
 });
 
@@ -248,14 +263,18 @@ describe('style sheets', () => {
     expect(css).toBe(
       '.wall, #a > b:hover{stroke:#333;stroke-width:2px}@media (max-width: 600px){.x{fill:red}}@keyframes spin{from{opacity:0}50%{opacity:1}}',
     );
-    expect(report.imports).toBe(1);
+    expect(report).toEqual({ imports: 1, external: 1, unsafe: 0, rules: 1 });
   });
 
-  test('drop a sheet that uses CSS escapes, and rules with unusual selectors', () => {
-    expect(sanitizeStyleSheet('@\\69mport "x.css"; rect{fill:red}').css).toBe('');
+  test('read escapes as CSS does, and drop rules with selectors that are not allowed', () => {
+    // "@\69mport" is @import to a browser, so it is one here: dropped as one, the rest kept.
+    expect(sanitizeStyleSheet('@\\69mport "x.css"; rect{fill:red}')).toMatchObject({
+      css: 'rect{fill:red}',
+      report: { imports: 1 },
+    });
     expect(
       sanitizeStyleSheet('rect{fill:red} a[href^="javascript"]{fill:red} @x {} b{fill:blue}').css,
-    ).toBe('rect{fill:red}a[href^="javascript"]{fill:red}b{fill:blue}');
+    ).toBe("rect{fill:red}a[href^='javascript']{fill:red}b{fill:blue}");
     expect(sanitizeStyleSheet('x<y{fill:red}').css).toBe('');
   });
 
