@@ -109,11 +109,14 @@ export function serializeUrl(url) {
 
 /**
  * A number as CSS reads it back: JavaScript's shortest round-trip form is valid CSS number
- * syntax ("1e+21", "1e-7", "0.5"); callers refuse non-finite values first.
+ * syntax ("1e+21", "1e-7", "0.5"); callers refuse non-finite values first. A "+" written in
+ * the source is kept: An+B reads "2n+1" and "2n 1" differently.
  * @param {number} n
+ * @param {string | undefined} sign  the sign character the source had
  */
-function serializeNumber(n) {
-  return String(Object.is(n, -0) ? 0 : n);
+function serializeNumber(n, sign) {
+  const text = String(Object.is(n, -0) ? 0 : n);
+  return sign === '+' && n >= 0 ? `+${text}` : text;
 }
 
 /**
@@ -190,7 +193,8 @@ const TOKEN_EDGE = {
  * The serialization of one token, with its edges; null for a token that is never written
  * (comments, bad strings and URLs, EOF: the checkers refuse them before anything is written).
  * @param {CSSToken} token
- * @returns {{ text: string, edge: Edge } | null}
+ * @returns {{ text: string, edge: Edge, first?: Edge } | null}  first: how it starts, when that
+ *   differs from how it ends (a "+" number runs together with nothing before it)
  */
 export function serializeToken(token) {
   const data = /** @type {any} */ (token[4]);
@@ -215,13 +219,13 @@ export function serializeToken(token) {
       text = serializeUrl(data.value);
       break;
     case TokenType.Number:
-      text = serializeNumber(data.value);
+      text = serializeNumber(data.value, data.signCharacter);
       break;
     case TokenType.Percentage:
-      text = `${serializeNumber(data.value)}%`;
+      text = `${serializeNumber(data.value, data.signCharacter)}%`;
       break;
     case TokenType.Dimension:
-      text = `${serializeNumber(data.value)}${serializeUnit(data.unit)}`;
+      text = `${serializeNumber(data.value, data.signCharacter)}${serializeUnit(data.unit)}`;
       break;
     case TokenType.Delim:
       if (data.value === '\\') return null; // a backslash that escapes nothing
@@ -267,7 +271,7 @@ export function serializeToken(token) {
   }
   const edge =
     TOKEN_EDGE[token[0]] ?? (token[0] === TokenType.Delim ? `delim${data.value}` : token[0]);
-  return { text, edge };
+  return text.startsWith('+') ? { text, edge, first: 'signed' } : { text, edge };
 }
 
 /**
@@ -311,7 +315,7 @@ export function serializeValues(values) {
       const t = serializeToken(v.value);
       if (t === null) continue;
       if (t.edge === 'ws') space = true;
-      else put(t.text, t.edge, t.edge);
+      else put(t.text, t.first ?? t.edge, t.edge);
     } else if (isFunctionNode(v)) {
       const url = urlOf(v);
       if (url !== null) put(serializeUrl(url), 'url', ')');

@@ -17,9 +17,11 @@
  * (style.js ownValue), and when several rules set a property, a hiding one is assumed
  * to win, so that specificity never lets a hidden object through.
  *
- * Matching is linear in the sheet and the elements: the hiding rules are indexed by the id, a
- * class or the element name each compound requires (its most selective), so an element is
- * tried only against the rules that could match it.
+ * Matching stays near linear in the sheets and the document however they are built: equal
+ * compounds are merged, and each is indexed under the one thing it requires (an id, a class
+ * or the element name) that the fewest elements of the document have, so an element is tried
+ * only against rules that could match it, and a rule only against the elements that have its
+ * rarest part.
  */
 import { attr, isSvg } from './dom.js';
 import { HIDING, hides } from './hiding.js';
@@ -27,42 +29,51 @@ import { HIDING, hides } from './hiding.js';
 /** @typedef {import('./css-selector.js').Compound} Compound */
 /** @typedef {import('./styles.js').Styles} Styles */
 /**
- * @typedef {{ selector: string, compound: Compound, declarations: [string, string][],
- *   order: number }} Rule
- *   one compound of a hiding rule's list; declarations: the hiding properties the rule sets, the
- *   last of each; order: the rule's place in the document's sheets
+ * @typedef {{ value: string, selector: string, order: number }} Setting
+ *   a value of one property from one rule; order: the rule's place in the document's sheets
+ * @typedef {{ compound: Compound, hiding: Map<string, Setting>, last: Map<string, Setting> }} Rule
+ *   the hiding rules with one compound, merged: per property, the first rule that hides
+ *   through it, and the last that sets it without hiding
  * @typedef {{ selector: string, declaration: string, styleEl: Element }} UncheckedRule
  * @typedef {{ rules: Map<string, Rule[]>, unchecked: UncheckedRule[], styles: Styles }} StyleSheets
- *   rules: by key ("#id", ".class", "type" or "*"), each compound under one key
+ *   rules: by the key ("#id", ".class" or the element name; "*" for none) each is indexed under
  */
 
 const ELEMENT_NODE = 1;
 
 /**
- * Every <style> element of the document, in document order, into `out`. Recursive: the raw
- * check (raw.js) has already bounded the depth.
- * @param {Element} el
- * @param {Element[]} out
+ * Every <style> element of the document, in document order, and how many elements have each
+ * id ("#id"), class (".class") and name. Iterative.
+ * @param {Element} root
  */
-function styleElements(el, out) {
-  if (isSvg(el, 'style')) {
-    out.push(el);
-    return out;
+function survey(root) {
+  /** @type {Element[]} */
+  const styleEls = [];
+  /** @type {Map<string, number>} */
+  const counts = new Map();
+  const count = (/** @type {string} */ key) => counts.set(key, (counts.get(key) ?? 0) + 1);
+  /** @type {Element[]} */
+  const stack = [root];
+  while (stack.length > 0) {
+    const el = /** @type {Element} */ (stack.pop());
+    if (isSvg(el, 'style')) {
+      styleEls.push(el);
+      continue;
+    }
+    count(el.localName);
+    const id = attr(el, 'id');
+    if (id !== null) count(`#${id}`);
+    for (const c of new Set(classesOf(el))) count(`.${c}`);
+    for (let child = el.lastChild; child; child = child.previousSibling) {
+      if (child.nodeType === ELEMENT_NODE) stack.push(/** @type {Element} */ (child));
+    }
   }
-  for (let child = el.firstChild; child; child = child.nextSibling) {
-    if (child.nodeType === ELEMENT_NODE) styleElements(/** @type {Element} */ (child), out);
-  }
-  return out;
+  return { styleEls, counts };
 }
 
-/**
- * The key a compound is indexed under: the one thing an element must have for it to match.
- * @param {Compound} c
- */
-function keyOf(c) {
-  if (c.ids.length > 0) return `#${c.ids[0]}`;
-  if (c.classes.length > 0) return `.${c.classes[0]}`;
-  return c.type ?? '*';
+/** @param {Element} el */
+function classesOf(el) {
+  return (attr(el, 'class') ?? '').split(/\s+/).filter(Boolean);
 }
 
 /**
@@ -73,20 +84,20 @@ function keyOf(c) {
  * @returns {StyleSheets}
  */
 export function readStyleSheets(root, styles) {
-  /** @type {Map<string, Rule[]>} */
-  const rules = new Map();
+  const { styleEls, counts } = survey(root);
+  /** @type {Map<string, Rule>} */
+  const merged = new Map();
   /** @type {UncheckedRule[]} */
   const unchecked = [];
   let order = 0;
-  for (const styleEl of styleElements(root, [])) {
+  for (const styleEl of styleEls) {
     for (const rule of styles.sheet(styleEl).rules) {
       order += 1;
       // Per property, the last declaration wins, as in CSS.
       /** @type {Map<string, string>} */
       const last = new Map();
       for (const [name, value] of rule.declarations) if (HIDING.has(name)) last.set(name, value);
-      const declarations = [...last];
-      const hiding = declarations.find(([name, value]) => hides(name, value));
+      const hiding = [...last].find(([name, value]) => hides(name, value));
       if (!hiding) continue;
       if (rule.compounds.some((c) => c === null)) {
         unchecked.push({
@@ -97,12 +108,39 @@ export function readStyleSheets(root, styles) {
         continue;
       }
       for (const compound of /** @type {Compound[]} */ (rule.compounds)) {
-        const key = keyOf(compound);
-        const list = rules.get(key) ?? [];
-        rules.set(key, list);
-        list.push({ selector: rule.selector, compound, declarations, order });
+        const key = JSON.stringify([
+          compound.type,
+          [...compound.ids].sort(),
+          [...compound.classes].sort(),
+        ]);
+        let entry = merged.get(key);
+        if (!entry) {
+          entry = { compound, hiding: new Map(), last: new Map() };
+          merged.set(key, entry);
+        }
+        for (const [name, value] of last) {
+          const setting = { value, selector: rule.selector, order };
+          if (hides(name, value)) {
+            if (!entry.hiding.has(name)) entry.hiding.set(name, setting);
+          } else entry.last.set(name, setting);
+        }
       }
     }
+  }
+  /** @type {Map<string, Rule[]>} */
+  const rules = new Map();
+  for (const entry of merged.values()) {
+    const { type, ids, classes } = entry.compound;
+    const keys = [...ids.map((id) => `#${id}`), ...classes.map((c) => `.${c}`)];
+    if (type !== null) keys.push(type);
+    // The rarest thing it requires; a compound that requires nothing ("*") goes under "*".
+    const key = keys.reduce(
+      (best, k) => ((counts.get(k) ?? 0) < (counts.get(best) ?? 0) ? k : best),
+      keys[0] ?? '*',
+    );
+    const list = rules.get(key) ?? [];
+    rules.set(key, list);
+    list.push(entry);
   }
   return { rules, unchecked, styles };
 }
@@ -131,23 +169,18 @@ function matches(el, c, id, classes) {
 export function sheetProperty(el, name, sheets) {
   if (sheets.rules.size === 0) return null;
   const id = attr(el, 'id');
-  const classes = (attr(el, 'class') ?? '').split(/\s+/).filter(Boolean);
-  const keys = new Set([
-    '*',
-    el.localName,
-    ...(id === null ? [] : [`#${id}`]),
-    ...classes.map((c) => `.${c}`),
-  ]);
-  /** @type {{ value: string, selector: string, order: number } | null} */
+  const classes = classesOf(el);
+  const keys = new Set(['*', el.localName, ...classes.map((c) => `.${c}`)]);
+  if (id !== null) keys.add(`#${id}`);
+  /** @type {Setting | null} */
   let found = null;
   for (const key of keys) {
     for (const rule of sheets.rules.get(key) ?? []) {
-      const own = rule.declarations.find(([n]) => n === name);
-      if (!own || !matches(el, rule.compound, id, classes)) continue;
-      const value = own[1];
-      if (hides(name, value)) return { value, selector: rule.selector };
-      if (found === null || rule.order > found.order)
-        found = { value, selector: rule.selector, order: rule.order };
+      const hiding = rule.hiding.get(name);
+      const last = rule.last.get(name);
+      if ((!hiding && !last) || !matches(el, rule.compound, id, classes)) continue;
+      if (hiding) return { value: hiding.value, selector: hiding.selector };
+      if (last && (found === null || last.order > found.order)) found = last;
     }
   }
   return found && { value: found.value, selector: found.selector };
