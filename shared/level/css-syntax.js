@@ -51,26 +51,73 @@ const CLOSER = new Map([
  * @returns {{ values: ComponentValue[] } | TooDeep}
  */
 export function parseValues(text, maxDepth) {
+  /** @type {ComponentValue[]} */
+  let values = [];
+  const tooDeep = readItems(text, maxDepth, 'whole', (v) => {
+    values = v;
+  });
+  return tooDeep ?? { values };
+}
+
+/**
+ * Reads CSS text one item at a time, checking the nesting as it goes: the tokens of each item
+ * are parsed into component values on their own and handed to `onItem`, so that a sheet of
+ * 150,000 rules never holds more than one rule's tree (held all at once, collecting their
+ * garbage cost seconds). An item is
+ *   - 'sheet': a rule: up to a ";" outside any block when it is an at-rule, or up to where the
+ *     {} block it opened at the top closes;
+ *   - 'declarations': up to a ";" outside any block;
+ *   - 'whole': the whole text.
+ * The algorithms below stop at those same places, so reading item by item gives the same
+ * rules and declarations as reading the whole.
+ * @param {string} text
+ * @param {number} maxDepth
+ * @param {'sheet' | 'declarations' | 'whole'} mode
+ * @param {(values: ComponentValue[]) => void} onItem
+ * @returns {TooDeep | null}
+ */
+function readItems(text, maxDepth, mode, onItem) {
   const reader = tokenizer({ css: text });
   /** @type {CSSToken[]} */
-  const tokens = [];
+  let item = [];
+  /** Whether the item so far has a token other than whitespace, CDO and CDC, and its first. */
+  let firstType = null;
   /** The closers the open blocks and functions wait for, innermost last. */
   const open = [];
+  const flush = () => {
+    if (item.length > 0) onItem(parseListOfComponentValues(item));
+    item = [];
+    firstType = null;
+  };
   while (!reader.endOfFile()) {
     const token = reader.nextToken();
     const type = token[0];
     if (type === TokenType.Comment) continue;
+    item.push(token);
+    if (
+      firstType === null &&
+      type !== TokenType.Whitespace &&
+      type !== TokenType.CDO &&
+      type !== TokenType.CDC
+    ) {
+      firstType = type;
+    }
     const closer = CLOSER.get(type);
     if (closer !== undefined) {
       if (open.length >= maxDepth) return { tooDeep: token[2] };
       open.push(closer);
     } else if (open.length > 0 && type === open[open.length - 1]) {
-      open.pop(); // any other closer is an ordinary token inside the block, as the parser reads it
+      // Any other closer is an ordinary token inside the block, as the parser reads it.
+      open.pop();
+      if (mode === 'sheet' && open.length === 0 && type === TokenType.CloseCurly) flush();
+    } else if (open.length === 0 && type === TokenType.Semicolon) {
+      if (mode === 'declarations' || (mode === 'sheet' && firstType === TokenType.AtKeyword)) {
+        flush();
+      }
     }
-    tokens.push(token);
   }
-  tokens.push(reader.nextToken()); // EOF
-  return { values: parseListOfComponentValues(tokens) };
+  flush();
+  return null;
 }
 
 /**
@@ -140,42 +187,46 @@ export function splitCommas(values) {
 }
 
 /**
- * A style sheet's rules ("consume a stylesheet's contents": CDO and CDC ignored at the top).
+ * A style sheet's rules, one at a time ("consume a stylesheet's contents": CDO and CDC ignored
+ * at the top). Rules handed out before the nesting is found too deep are to be discarded.
  * @param {string} text
  * @param {number} maxDepth
- * @returns {{ rules: Rule[] } | TooDeep}
+ * @param {(rule: Rule) => void} onRule
+ * @returns {TooDeep | null}
  */
-export function parseStyleSheet(text, maxDepth) {
-  const parsed = parseValues(text, maxDepth);
-  if ('tooDeep' in parsed) return parsed;
-  const values = parsed.values;
-  /** @type {Rule[]} */
-  const rules = [];
-  let i = 0;
-  while (i < values.length) {
-    const v = values[i];
-    if (isWhitespaceNode(v) || isToken(v, TokenType.CDO) || isToken(v, TokenType.CDC)) {
-      i += 1;
-      continue;
+export function parseStyleSheet(text, maxDepth, onRule) {
+  return readItems(text, maxDepth, 'sheet', (values) => {
+    let i = 0;
+    while (i < values.length) {
+      const v = values[i];
+      if (isWhitespaceNode(v) || isToken(v, TokenType.CDO) || isToken(v, TokenType.CDC)) {
+        i += 1;
+        continue;
+      }
+      const read = isToken(v, TokenType.AtKeyword)
+        ? atRule(values, i)
+        : qualifiedRule(values, i, false);
+      if (read.rule) onRule(read.rule);
+      i = read.next;
     }
-    const read = isToken(v, TokenType.AtKeyword)
-      ? atRule(values, i)
-      : qualifiedRule(values, i, false);
-    if (read.rule) rules.push(read.rule);
-    i = read.next;
-  }
-  return { rules };
+  });
 }
 
 /**
- * A declaration list, as in a style attribute.
+ * A declaration list, as in a style attribute, one declaration (or nested rule) at a time.
+ * What was handed out before the nesting is found too deep is to be discarded.
  * @param {string} text
  * @param {number} maxDepth
- * @returns {BlockContents | TooDeep}
+ * @param {(declaration: Declaration) => void} onDeclaration
+ * @param {(rule: Rule) => void} onRule
+ * @returns {TooDeep | null}
  */
-export function parseDeclarationList(text, maxDepth) {
-  const parsed = parseValues(text, maxDepth);
-  return 'tooDeep' in parsed ? parsed : blockContents(parsed.values);
+export function parseDeclarationList(text, maxDepth, onDeclaration, onRule) {
+  return readItems(text, maxDepth, 'declarations', (values) => {
+    const contents = blockContents(values);
+    contents.declarations.forEach(onDeclaration);
+    contents.rules.forEach(onRule);
+  });
 }
 
 /**

@@ -288,13 +288,10 @@ export function checkDeclaration(name, value) {
 
 /**
  * @param {Declaration[]} list
- * @returns {{ declarations: [string, string][], dropped: { kind: Drop, property: string }[] }}
+ * @param {[string, string][]} [declarations]  out: the kept ones, written out
+ * @param {{ kind: Drop, property: string }[]} [dropped]  out: the dropped ones, and why
  */
-function keepDeclarations(list) {
-  /** @type {[string, string][]} */
-  const declarations = [];
-  /** @type {{ kind: Drop, property: string }[]} */
-  const dropped = [];
+function keepDeclarations(list, declarations = [], dropped = []) {
   for (const d of list) {
     const kept = checkDeclaration(d.name, d.value);
     if (kept === null) continue;
@@ -316,9 +313,20 @@ export function serializeDeclarations(declarations) {
  * @returns {SanitizedDeclarations | TooDeep}
  */
 export function sanitizeDeclarationList(text, maxDepth = LIMITS.maxCssDepth) {
-  const parsed = parseDeclarationList(text, maxDepth);
-  if ('tooDeep' in parsed) return parsed;
-  return { ...keepDeclarations(parsed.declarations), rules: parsed.rules.length };
+  /** @type {[string, string][]} */
+  const declarations = [];
+  /** @type {{ kind: Drop, property: string }[]} */
+  const dropped = [];
+  let rules = 0;
+  const tooDeep = parseDeclarationList(
+    text,
+    maxDepth,
+    (d) => keepDeclarations([d], declarations, dropped),
+    () => {
+      rules += 1;
+    },
+  );
+  return tooDeep ?? { declarations, dropped, rules };
 }
 
 /**
@@ -387,14 +395,15 @@ function conditionAllowed(values) {
  * @returns {SanitizedSheet | TooDeep}
  */
 export function sanitizeStyleSheet(text, maxDepth = LIMITS.maxCssDepth) {
-  const parsed = parseStyleSheet(text, maxDepth);
-  if ('tooDeep' in parsed) return parsed;
   /** @type {CssReport} */
   const report = { imports: 0, external: 0, unsafe: 0, rules: 0 };
   /** @type {StyleRule[]} */
   const rules = [];
-  const css = ruleList(parsed.rules, report, rules);
-  return { css, rules, report };
+  let css = '';
+  const tooDeep = parseStyleSheet(text, maxDepth, (rule) => {
+    css += ruleList([rule], report, rules);
+  });
+  return tooDeep ?? { css, rules, report };
 }
 
 /**
@@ -449,12 +458,14 @@ function ruleList(list, report, styleRules) {
  * @param {StyleRule[]} styleRules
  */
 function styleRule(rule, report, styleRules) {
+  const body = blockContents(rule.block.value);
+  // An empty rule changes nothing whatever its selector: left out unread.
+  if (body.declarations.length === 0 && body.rules.length === 0) return '';
   const selectors = readSelectorList(trim(rule.prelude));
   if (selectors === null) {
     dropRule(rule, report);
     return '';
   }
-  const body = blockContents(rule.block.value);
   for (const nested of body.rules) dropRule(nested, report);
   const { declarations, dropped } = keepDeclarations(body.declarations);
   for (const d of dropped) report[d.kind] += 1;
