@@ -13,6 +13,7 @@ import { KeyedLimiter } from '../net/rate-limit.js';
 import { LevelError } from '../levels/catalog.js';
 import { boundaryOf, parseParts, isFile } from './multipart.js';
 import { API_ERROR, LEVEL_ID_PATTERN } from '../../shared/protocol.js';
+import { problem } from '../../shared/level/problems.js';
 import { httpStatus, sendApiError } from './http-status.js';
 
 /** flagstick_level_uploads_total's `result` for the refusals that are not plain invalid. */
@@ -164,13 +165,15 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
     }
     const limit = config.uploadMaxBytes + (multipart ? MULTIPART_OVERHEAD_BYTES : 0);
     const declared = Number(req.headers['content-length']);
+    // The loader's answer to a file over its size limit, so that level-check and the server
+    // refuse an oversized file with the same code, whichever of them reads it first.
     const tooLarge = () => {
       countUpload('too_large');
-      sendApiError(
-        res,
-        API_ERROR.PAYLOAD_TOO_LARGE,
-        `a level may have at most ${config.uploadMaxBytes} bytes`,
+      const p = problem(
+        'FILE_TOO_LARGE',
+        `The file is larger than this server's limit of ${Math.ceil(config.uploadMaxBytes / 1024)} KB (${config.uploadMaxBytes} bytes); it was read no further.`,
       );
+      sendApiError(res, p.code, p.message);
     };
     let body =
       Number.isFinite(declared) && declared > limit * 8 ? null : await readBody(req, limit);

@@ -140,7 +140,11 @@ describe('the levels API', () => {
     const big = holeSvg({ extra: `<!--${'x'.repeat(600 * 1024)}-->` });
     const res = await upload(server.url, big);
     expect(res.status).toBe(413);
-    expect((await res.json()).error.code).toBe('PAYLOAD_TOO_LARGE');
+    // The loader's code for it, as level-check gives (the body is not read to its end).
+    expect((await res.json()).error).toMatchObject({
+      code: 'FILE_TOO_LARGE',
+      message: expect.stringMatching(/limit of 512 KB \(524288 bytes\)[\s\S]*Fix: /),
+    });
     const { body, contentType } = multipart(big);
     expect((await upload(server.url, body, contentType)).status).toBe(413);
   });
