@@ -14,7 +14,12 @@
  *     Node's start-up and runs everything cold: the least wall and CPU time (/usr/bin/time) of
  *     CLI_RUNS runs, with the exit code and the first error code checked against the fixture;
  *   - the route checks (shared/level/reach.js) alone, on every case that reaches them: the
- *     time per unit of their work budget (MAX_WORK), which the budget's size rests on.
+ *     time per unit of their work budget (MAX_WORK), which the budget's size rests on;
+ *   - time against input size (tests/fixtures/levels/nesting.js): each hostile construct nested
+ *     or repeated 10 to 100,000 times, the answer at the real limits and the least CPU time of
+ *     loadLevel and sanitizeSvg with the size limit lifted (so that the largest are timed on
+ *     the construct, not refused by size), in time per kilobyte at each tenfold step, and the
+ *     CLI's cold time at the real limits.
  * The server checks an upload (loadLevel) and sanitizes it (sanitizeSvg) as separate jobs on
  * pooled worker threads, each with its own time limit, so a case's cost is the worst of its
  * first in-process load, first in-process sanitize and least CLI run. Each of those is taken
@@ -36,6 +41,7 @@ import { checkRoutes, routeScene } from '../shared/level/reach.js';
 import { MAX_WORK } from '../shared/level/route-grid.js';
 import { parseXml } from '../shared/level/xml-xmldom.js';
 import { HOSTILE, holeWith } from '../tests/fixtures/levels/hostile.js';
+import { NESTING, NESTING_DEPTHS } from '../tests/fixtures/levels/nesting.js';
 
 const QUICK = process.argv.includes('--quick');
 const ROUNDS = QUICK ? 1 : 5;
@@ -267,6 +273,45 @@ const mainThreadMs = (t) => Math.min(t.wallMs, t.cpuMs);
 
 const ms = (/** @type {number} */ v) => (v < 10 ? v.toFixed(1) : Math.round(v).toString());
 
+/** The size limit lifted for the time-against-size rows: room for 100,000 of each construct. */
+const LIFTED = { maxBytes: 8 * 1024 * 1024 };
+
+/**
+ * Each construct at each depth: the answer and the CLI's time at the real limits, and the least
+ * CPU time of ROUNDS loads and sanitizes with the size limit lifted.
+ * @param {string} dir
+ */
+function nesting(dir) {
+  return NESTING.map((construct) => ({
+    construct,
+    rows: NESTING_DEPTHS.map((n) => {
+      const text = construct.text(n);
+      const level = loadLevel(text, { parseXml });
+      const code =
+        level.errors[0]?.code ?? (level.warnings[0] ? `(${level.warnings[0].code})` : 'ok');
+      let loadMs = Infinity;
+      let sanitizeMs = Infinity;
+      for (let round = 0; round < ROUNDS; round += 1) {
+        loadMs = Math.min(loadMs, timed(() => loadLevel(text, { parseXml, limits: LIFTED })).cpuMs);
+        const s = timed(() => {
+          try {
+            return sanitizeSvg(text, { parseXml, limits: LIFTED });
+          } catch (err) {
+            return /** @type {any} */ (err).code;
+          }
+        });
+        sanitizeMs = Math.min(sanitizeMs, s.cpuMs);
+      }
+      const lifted = loadLevel(text, { parseXml, limits: LIFTED }).errors[0]?.code ?? 'ok';
+      const run = cli(
+        { name: construct.name, group: 'hostile', text, error: level.errors[0]?.code ?? null },
+        dir,
+      );
+      return { n, bytes: Buffer.byteLength(text), code, lifted, loadMs, sanitizeMs, cli: run };
+    }),
+  }));
+}
+
 function main() {
   const all = cases();
   const load0 = loadavg();
@@ -276,6 +321,9 @@ function main() {
   const cliRows = all.map((c) => cli(c, dir));
   rmSync(dir, { recursive: true, force: true });
   const routeRows = rows.map((r) => (r.level ? routes(r.level) : null));
+  const nestDir = mkdtempSync(join(tmpdir(), 'flagstick-levels-'));
+  const nestRows = nesting(nestDir);
+  rmSync(nestDir, { recursive: true, force: true });
   const load1 = loadavg();
 
   const baseline = cliRows[0];
@@ -300,6 +348,24 @@ function main() {
   const wrong = all
     .map((c, k) => [c.name, rows[k].wrong ?? cliRows[k].wrong])
     .filter(([, w]) => w !== null);
+  for (const { construct, rows: nr } of nestRows) {
+    for (const r of nr) if (r.cli.wrong) wrong.push([`${construct.name} ×${r.n}`, r.cli.wrong]);
+  }
+  const slowestCli = Math.max(
+    ...nestRows.flatMap(({ rows: nr }) => nr.map((r) => mainThreadMs(r.cli))),
+  );
+  /** Per construct, the largest ratio of time per byte between a size and the next (10x). */
+  const worstStep = (/** @type {typeof nestRows[number]['rows']} */ nr) => {
+    let worst = 0;
+    for (let k = 1; k < nr.length; k += 1) {
+      const prev = (nr[k - 1].loadMs + nr[k - 1].sanitizeMs) / nr[k - 1].bytes;
+      const here = (nr[k].loadMs + nr[k].sanitizeMs) / nr[k].bytes;
+      // Below a millisecond, CPU time is mostly clock granularity and start-up: not a step.
+      if (nr[k].loadMs + nr[k].sanitizeMs >= 1) worst = Math.max(worst, here / prev);
+    }
+    return worst;
+  };
+  const steepest = Math.max(...nestRows.map(({ rows: nr }) => worstStep(nr)));
 
   const cpu = cpus();
   const lines = [
@@ -364,6 +430,31 @@ function main() {
     }),
     '',
     `At the slowest rate measured here, the whole budget costs about ${ms(Math.max(...measured.map(({ r }) => /** @type {any} */ (r).cpuMs / /** @type {any} */ (r).work)) * MAX_WORK || 0)} ms of CPU.`,
+    '',
+    '## Time against input size: constructs nested or repeated 10 to 100,000 times',
+    '',
+    `Each construct of tests/fixtures/levels/nesting.js in a valid hole, n times (nested, for blocks, functions, brackets and groups; in a row, for clones, transforms and path commands). **answer**: the first error (or warning) at the real limits, which level-check and the server give alike (tests/integration/nesting.integration.js); **level-check**: its least wall time of ${CLI_RUNS} fresh processes at the real limits (CPU in brackets), Node's start-up included. **load**, **sanitize**: the least CPU ms of ${ROUNDS} with the size limit lifted to ${LIFTED.maxBytes / 1024 / 1024} MB, so that the large ones are timed on the construct itself (their answer then in brackets when it differs), and **µs/KB**: the two together per kilobyte of file. Linear work keeps µs/KB flat (or falling, as fixed costs spread) from one tenfold step to the next; **step** is that ratio, which stays near 1 or below for linear work and would be near 10 for quadratic work.`,
+    '',
+    `**Verdict:** the slowest level-check of any row takes ${ms(slowestCli)} ms (under the 1 s budget${slowestCli > BUDGET_MS ? ': NOT MET' : ''}); the steepest step of any construct is ${steepest.toFixed(2)}x for ten times the input.`,
+    '',
+    '| construct | n | bytes | answer | level-check | load | sanitize | µs/KB | step |',
+    '| --------- | -: | ----: | ------ | ----------: | ---: | -------: | ----: | ---: |',
+    ...nestRows.flatMap(({ construct, rows: nr }) =>
+      nr.map((r, k) => {
+        const perKb = ((r.loadMs + r.sanitizeMs) * 1000) / (r.bytes / 1024);
+        const prev = nr[k - 1];
+        const step = prev
+          ? (r.loadMs + r.sanitizeMs) / r.bytes / ((prev.loadMs + prev.sanitizeMs) / prev.bytes)
+          : null;
+        const answer =
+          r.lifted === r.code || r.code.startsWith('(')
+            ? `\`${r.code}\``
+            : `\`${r.code}\` (\`${r.lifted}\`)`;
+        return `| ${construct.name.replace(/</g, '&lt;')} | ${r.n.toLocaleString('en')} | ${r.bytes.toLocaleString('en')} | ${answer} | ${ms(r.cli.wallMs)} (${ms(r.cli.cpuMs)}) | ${ms(r.loadMs)} | ${ms(r.sanitizeMs)} | ${perKb.toFixed(0)} | ${step === null ? '' : `${step.toFixed(2)}x`} |`;
+      }),
+    ),
+    '',
+    'Nesting is refused at the limits before any recursion (64 elements deep: TOO_DEEP; 32 brackets, blocks or functions in CSS: STYLE_TOO_DEEP), so the work on a refused file is the scan up to the refusal and grows with the file at most linearly; clone chains are bounded by the 100000 elements clones may draw, and transforms and path commands are read in one pass (path data in batches of 256 commands, under the 65536-character limit of the gameplay layers).',
     '',
   );
   mkdirSync(OUT_DIR, { recursive: true });
