@@ -50,7 +50,10 @@ describe('loadConfig', () => {
     const read = new Set(
       [...source.matchAll(/\(env, '([A-Z_]+)'|env\.([A-Z_]+)/g)].map((m) => m[1] ?? m[2]),
     );
-    const documented = new Set([...docs.matchAll(/^\| `([A-Z_]+)`/gm)].map((m) => m[1]));
+    // The variables' tables are those of "## Configuration" (the API's error codes, in their own
+    // table further on, look the same).
+    const section = docs.slice(docs.indexOf('\n## Configuration'), docs.indexOf('\n## Endpoints'));
+    const documented = new Set([...section.matchAll(/^\| `([A-Z_]+)`/gm)].map((m) => m[1]));
     expect([...read].sort()).toEqual([...documented].sort());
   });
 
