@@ -178,6 +178,30 @@ describe('the sanitizer rebuilds the artwork', () => {
     );
     expect(() => sanitizeSvg(hole(), {})).toThrow(TypeError);
   });
+
+  test('throws nothing but a LevelSanitizeError: a failure inside it is INTERNAL_ERROR', () => {
+    // A parser whose document breaks on the walk stands in for any bug below sanitizeSvg.
+    const broken = (text) => {
+      const doc = parseXml(text);
+      Object.defineProperty(doc.documentElement, 'attributes', {
+        get() {
+          throw new RangeError('Maximum call stack size exceeded');
+        },
+      });
+      return doc;
+    };
+    let thrown;
+    try {
+      sanitizeSvg(hole(), { parseXml: broken });
+    } catch (err) {
+      thrown = err;
+    }
+    expect(thrown).toBeInstanceOf(LevelSanitizeError);
+    expect(thrown).toMatchObject({
+      code: 'INTERNAL_ERROR',
+      message: expect.stringMatching(/The sanitizer failed: "Maximum call stack size exceeded"/),
+    });
+  });
 });
 
 describe('whatever goes in, only allowlisted markup comes out', () => {
