@@ -17,9 +17,9 @@
  *     time per unit of their work budget (MAX_WORK), which the budget's size rests on;
  *   - time against input size (tests/fixtures/levels/nesting.js): each hostile construct nested
  *     or repeated 10 to 100,000 times, the answer at the real limits and the least CPU time of
- *     loadLevel and sanitizeSvg with the size limit lifted (so that the largest are timed on
- *     the construct, not refused by size), in time per kilobyte at each tenfold step, and the
- *     CLI's cold time at the real limits.
+ *     loadLevel and sanitizeSvg with the size and element limits lifted (so that the largest
+ *     are timed on the construct, not refused by a count), in time per kilobyte at each
+ *     tenfold step, and the CLI's cold time at the real limits.
  * The server checks an upload (loadLevel) and sanitizes it (sanitizeSvg) as separate jobs on
  * pooled worker threads, each with its own time limit, so a case's cost is the worst of its
  * first in-process load, first in-process sanitize and least CLI run. Each of those is taken
@@ -273,8 +273,11 @@ const mainThreadMs = (t) => Math.min(t.wallMs, t.cpuMs);
 
 const ms = (/** @type {number} */ v) => (v < 10 ? v.toFixed(1) : Math.round(v).toString());
 
-/** The size limit lifted for the time-against-size rows: room for 100,000 of each construct. */
-const LIFTED = { maxBytes: 8 * 1024 * 1024 };
+/**
+ * The size and element limits lifted for the time-against-size rows: room for 100,000 of each
+ * construct, so that the largest are timed on the construct, not refused by a count.
+ */
+const LIFTED = { maxBytes: 8 * 1024 * 1024, maxElements: 200000 };
 
 /**
  * Each construct at each depth: the answer and the CLI's time at the real limits, and the least
@@ -433,7 +436,7 @@ function main() {
     '',
     '## Time against input size: constructs nested or repeated 10 to 100,000 times',
     '',
-    `Each construct of tests/fixtures/levels/nesting.js in a valid hole, n times (nested, for blocks, functions, brackets and groups; in a row, for clones, transforms and path commands). **answer**: the first error (or warning) at the real limits, which level-check and the server give alike (tests/integration/nesting.integration.js); **level-check**: its least wall time of ${CLI_RUNS} fresh processes at the real limits (CPU in brackets), Node's start-up included. **load**, **sanitize**: the least CPU ms of ${ROUNDS} with the size limit lifted to ${LIFTED.maxBytes / 1024 / 1024} MB, so that the large ones are timed on the construct itself (their answer then in brackets when it differs), and **µs/KB**: the two together per kilobyte of file. Linear work keeps µs/KB flat (or falling, as fixed costs spread) from one tenfold step to the next; **step** is that ratio, which stays near 1 or below for linear work and would be near 10 for quadratic work.`,
+    `Each construct of tests/fixtures/levels/nesting.js in a valid hole, n times (nested, for blocks, functions, brackets and groups; in a row, for clones, transforms and path commands). **answer**: the first error (or warning) at the real limits, which level-check and the server give alike (tests/integration/nesting.integration.js); **level-check**: its least wall time of ${CLI_RUNS} fresh processes at the real limits (CPU in brackets), Node's start-up included. **load**, **sanitize**: the least CPU ms of ${ROUNDS} with the size limit lifted to ${LIFTED.maxBytes / 1024 / 1024} MB and the element limit to ${LIFTED.maxElements.toLocaleString('en')}, so that the large ones are timed on the construct itself (their answer then in brackets when it differs), and **µs/KB**: the two together per kilobyte of file. Linear work keeps µs/KB flat (or falling, as fixed costs spread) from one tenfold step to the next; **step** is that ratio, which stays near 1 or below for linear work and would be near 10 for quadratic work.`,
     '',
     `**Verdict:** the slowest level-check of any row takes ${ms(slowestCli)} ms (under the 1 s budget${slowestCli > BUDGET_MS ? ': NOT MET' : ''}); the steepest step of any construct is ${steepest.toFixed(2)}x for ten times the input.`,
     '',
@@ -454,7 +457,7 @@ function main() {
       }),
     ),
     '',
-    'Nesting is refused at the limits before any recursion (64 elements deep: TOO_DEEP; 32 brackets, blocks or functions in CSS: STYLE_TOO_DEEP), so the work on a refused file is the scan up to the refusal and grows with the file at most linearly; clone chains are bounded by the 100000 elements clones may draw, and transforms and path commands are read in one pass (path data in batches of 256 commands, under the 65536-character limit of the gameplay layers).',
+    'Nesting is refused at the limits before any recursion (64 elements deep: TOO_DEEP; 32 brackets, blocks or functions in CSS: STYLE_TOO_DEEP), so the work on a refused file is the scan up to the refusal and grows with the file at most linearly; clone chains are bounded by the 100000 elements clones may draw, and transforms and path commands are read in one pass (path data in batches of 256 commands, under the 65536-character limit of the gameplay layers). A step above 1 between the smaller sizes is fixed costs and the first growth of the heap (xmldom builds every element, attribute and text node as objects); linearity shows in the step between the largest sizes, near 1.',
     '',
   );
   mkdirSync(OUT_DIR, { recursive: true });
