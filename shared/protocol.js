@@ -8,6 +8,8 @@
  * directions carries `v` (PROTOCOL_VERSION) and `type`.
  */
 
+import { ZONE_OUTCOMES } from './zone-kinds.js';
+
 /** Bumped on any incompatible change of a message's fields or meaning. */
 export const PROTOCOL_VERSION = 1;
 
@@ -117,8 +119,8 @@ export const HOLE_STATUS = Object.freeze({
   ABSENT: 'absent',
 });
 
-/** The shot outcomes of shared/physics, as carried by shotResult. */
-export const OUTCOMES = Object.freeze(['rest', 'holed', 'water', 'out', 'timeout']);
+/** The shot outcomes of shared/physics, as carried by shotResult (the zones' from their table). */
+export const OUTCOMES = Object.freeze(['rest', 'holed', ...ZONE_OUTCOMES, 'out', 'timeout']);
 
 /** Why a player left the room (playerLeft.reason). */
 export const LEAVE_REASON = Object.freeze({ LEFT: 'left', EXPIRED: 'expired' });

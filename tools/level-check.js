@@ -14,8 +14,9 @@
 import { closeSync, fstatSync, openSync, readSync, realpathSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { LIMITS, loadLevel } from '../shared/level/index.js';
-import { BIDI_CHARS, CONTROL_CHARS } from '../shared/level/name.js';
+import { BIDI_CHARS, CONTROL_CHARS } from '../shared/characters.js';
 import { parseXml } from '../shared/level/xml-xmldom.js';
+import { ZONE_KINDS } from '../shared/zone-kinds.js';
 
 const USAGE = `Usage: node tools/level-check.js FILE.svg [--json]
 
@@ -81,13 +82,14 @@ export function report(level, file) {
       `${printable(file)}: valid: "${printable(level.name)}"${level.par === null ? '' : `, par ${level.par}`}`,
     );
     const segments = level.walls.reduce((sum, w) => sum + w.segments.length, 0);
-    const sand = level.zones.filter((z) => z.kind === 'sand').length;
-    const water = level.zones.length - sand;
+    const zoneCounts = ZONE_KINDS.map(
+      (kind) => `${level.zones.filter((z) => z.kind === kind).length} ${kind}`,
+    ).join(', ');
     lines.push(`  page    viewBox ${level.viewBox?.join(' ')}`);
     lines.push(`  tee     (${level.ball?.x}, ${level.ball?.y}), ball radius ${level.ball?.r}`);
     lines.push(`  cup     (${level.cup?.x}, ${level.cup?.y}), radius ${level.cup?.r}`);
     lines.push(`  walls   ${n(level.walls.length, 'wall')}, ${n(segments, 'segment')}`);
-    lines.push(`  zones   ${sand} sand, ${water} water`);
+    lines.push(`  zones   ${zoneCounts}`);
     const s = level.settings;
     const parts = [];
     if (s.restitution !== undefined) parts.push(`restitution ${s.restitution}`);

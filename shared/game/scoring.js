@@ -3,22 +3,31 @@
  * decides with and a client may show, as pure functions.
  */
 import { HOLE_STATUS } from '../protocol.js';
+import { ZONE_KIND } from '../zone-kinds.js';
 
 /** @typedef {'holed' | 'capped' | 'timeout' | 'missed' | 'absent'} HoleStatus */
 
-/** Outcomes that put the ball back where the shot started, with 1 penalty stroke. */
-const PENALTY_OUTCOMES = new Set(['water', 'out']);
+/**
+ * Outcomes that put the ball back where the shot started, with their penalty strokes: the
+ * zones' (shared/zone-kinds.js), and leaving the page, 1.
+ */
+const PENALTIES = new Map([
+  ...Object.values(ZONE_KIND).flatMap((k) =>
+    k.outcome === null ? [] : [/** @type {[string, number]} */ ([k.outcome, k.penalty])],
+  ),
+  ['out', 1],
+]);
 
 /**
  * Scores the end of one shot.
  * @param {{ strokes: number, maxStrokes: number, outcome: string }} shot
  *   `strokes` already counts this shot (it is counted when accepted).
- * @returns {{ strokes: number, penalty: 0 | 1, status: HoleStatus | null, backToStart: boolean }}
+ * @returns {{ strokes: number, penalty: number, status: HoleStatus | null, backToStart: boolean }}
  *   Strokes include the penalty and never exceed maxStrokes. Holing out on the last allowed
  *   stroke is "holed", not "capped".
  */
 export function scoreShot({ strokes, maxStrokes, outcome }) {
-  const penalty = PENALTY_OUTCOMES.has(outcome) ? 1 : 0;
+  const penalty = PENALTIES.get(outcome) ?? 0;
   const total = Math.min(strokes + penalty, maxStrokes);
   /** @type {HoleStatus | null} */
   let status = null;
@@ -26,7 +35,7 @@ export function scoreShot({ strokes, maxStrokes, outcome }) {
   else if (total >= maxStrokes) status = HOLE_STATUS.CAPPED;
   return {
     strokes: total,
-    penalty: /** @type {0 | 1} */ (penalty),
+    penalty,
     status,
     backToStart: penalty > 0,
   };

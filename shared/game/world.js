@@ -12,7 +12,7 @@ import { GAME_DEFAULTS } from './defaults.js';
  * @property {{ x: number, y: number, r: number }} ball
  * @property {{ x: number, y: number, r: number }} cup
  * @property {Array<{ id?: string, segments: Array<[number, number, number, number]> }>} walls
- * @property {Array<{ kind: 'sand' | 'water', id?: string, polygon: Array<[number, number]>, decelMultiplier?: number }>} zones
+ * @property {Array<{ kind: string, id?: string, polygon: Array<[number, number]>, decelMultiplier?: number }>} zones  kind: shared/zone-kinds.js
  * @property {{ restitution?: number, rollDecel?: number }} [settings]
  */
 
@@ -24,7 +24,7 @@ import { GAME_DEFAULTS } from './defaults.js';
  * @property {number} rollDecelPerS2
  * @property {number} captureSpeed
  * @property {{ x: number, y: number, r: number } | null} cup
- * @property {Array<{ kind: 'sand' | 'water', polygon: Array<[number, number]>, decelMultiplier?: number }>} zones
+ * @property {Array<{ kind: string, polygon: Array<[number, number]>, decelMultiplier?: number }>} zones
  * @property {number} sandDecelMultiplier
  * @property {{ minX: number, minY: number, maxX: number, maxY: number } | null} bounds
  * @property {'swept' | 'discrete'} solver

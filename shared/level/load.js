@@ -13,6 +13,7 @@ import { attr } from './dom.js';
 import { FLATTEN_TOLERANCE_RADII, resolveLimits } from './limits.js';
 import { cleanName } from './name.js';
 import { KINDS, readDocument } from './parse.js';
+import { ZONE_KIND } from '../zone-kinds.js';
 import { CODES, capRepeats, problem, quote } from './problems.js';
 import { checkRaw } from './raw.js';
 import { malformed, sanitizeDocument } from './sanitize.js';
@@ -27,8 +28,9 @@ import { validatePlacement } from './validate.js';
  * @typedef {{ ok: boolean, name: string, viewBox: number[] | null,
  *   ball: { x: number, y: number, r: number } | null, cup: { x: number, y: number, r: number } | null,
  *   walls: { id: string, segments: number[][] }[],
- *   zones: { kind: 'sand' | 'water', id: string, polygon: number[][], decelMultiplier?: number }[],
+ *   zones: { kind: string, id: string, polygon: number[][], decelMultiplier?: number }[],
  *   par: number | null, errors: Problem[], warnings: Problem[], settings: LevelSettings }} Level
+ *   zones[i].kind: a zone kind of shared/zone-kinds.js
  */
 
 const MAX_NAME_CHARS = 60;
@@ -41,8 +43,9 @@ const SUSPICIOUS = new Map([
   ['start', 'tee'],
   ['cups', 'cup'],
   ['hole', 'cup'],
-  ['bunker', 'sand'],
-  ['pond', 'water'],
+  ...Object.values(ZONE_KIND).flatMap((k) =>
+    k.misspellings.map((m) => /** @type {[string, string]} */ ([m, k.layer])),
+  ),
 ]);
 
 /**
@@ -357,7 +360,7 @@ function run(input, parseXml, limits, state, totalBytes) {
       errors.push(...multiplier.errors);
       warnings.push(...multiplier.warnings);
       const id = reportedId(obj, counters);
-      const kind = /** @type {'sand' | 'water'} */ (obj.kind);
+      const kind = obj.kind;
       for (const polygon of zone.polygons) {
         state.zones.push(
           multiplier.value === null

@@ -18,10 +18,11 @@ import { readAnimatedHiding } from './animated-hiding.js';
 import { readStyleSheets } from './style-sheet.js';
 import { createStyles } from './styles.js';
 import { IDENTITY, determinant, multiply, parseTransform } from './transform.js';
+import { ZONE_KIND } from '../zone-kinds.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
 /** @typedef {import('./transform.js').Matrix} Matrix */
-/** @typedef {'walls' | 'tee' | 'cup' | 'sand' | 'water'} Kind */
+/** @typedef {string} Kind  'walls', 'tee', 'cup', or a zone kind (shared/zone-kinds.js) */
 /**
  * @typedef {{ kind: Kind | null, name: string, label: string, id: string | null,
  *   el: Element, hidden: boolean, quoted: string }} Layer
@@ -30,9 +31,15 @@ import { IDENTITY, determinant, multiply, parseTransform } from './transform.js'
  *   id: string | null, index: number }} GameplayObject
  */
 
-export const KINDS = /** @type {readonly Kind[]} */ (
-  Object.freeze(['walls', 'tee', 'cup', 'sand', 'water'])
-);
+/** The gameplay layers, by their names: the three every hole has, then one per zone kind. */
+const LAYER_KINDS = new Map([
+  ['walls', 'walls'],
+  ['tee', 'tee'],
+  ['cup', 'cup'],
+  ...Object.values(ZONE_KIND).map((k) => /** @type {[string, string]} */ ([k.layer, k.name])),
+]);
+
+export const KINDS = /** @type {readonly Kind[]} */ (Object.freeze([...LAYER_KINDS.values()]));
 
 /** Elements that draw nothing by themselves: never walked for gameplay. */
 const NOT_RENDERED = new Set([
@@ -204,9 +211,7 @@ export function readDocument(doc, limits, styles = createStyles(limits)) {
     if (name === 'g' && isLayerCandidate(el, root)) {
       const label = (attr(el, 'label', NS.inkscape) ?? id ?? '').trim();
       const layerName = label.toLowerCase();
-      const kind = /** @type {Kind | null} */ (
-        KINDS.includes(/** @type {Kind} */ (layerName)) ? layerName : null
-      );
+      const kind = LAYER_KINDS.get(layerName) ?? null;
       const isLayer = attr(el, 'groupmode', NS.inkscape) === 'layer' || el.parentNode === root;
       if (isLayer) {
         const hidden = Boolean(here.hidden) || here.visibility.value !== 'visible';

@@ -13,7 +13,7 @@
  * characters); it does not make it HTML and need not.
  */
 
-import { BIDI_CHARS, CONTROL_CHARS } from './name.js';
+import { BIDI_CHARS, CONTROL_CHARS } from '../characters.js';
 
 /**
  * Every code, with the hint that tells a designer how to fix it. docs/levels.md

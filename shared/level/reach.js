@@ -42,6 +42,7 @@
 import { MAX_CELLS, MAX_WORK, buildRouteGrid } from './route-grid.js';
 import { floodMaybe } from './route-flood.js';
 import { provedRoute } from './route-proof.js';
+import { ZONE_KIND } from '../zone-kinds.js';
 
 const { ceil, max, min } = Math;
 
@@ -82,7 +83,8 @@ export function routeScene(level) {
     tee: level.ball,
     cup: level.cup,
     segments: level.walls.flatMap((w) => w.segments),
-    water: level.zones.filter((z) => z.kind === 'water').map((z) => z.polygon),
+    // Zones that end a shot end a route too (shared/zone-kinds.js blocksRoute).
+    water: level.zones.filter((z) => ZONE_KIND[z.kind]?.blocksRoute).map((z) => z.polygon),
   };
 }
 

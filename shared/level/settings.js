@@ -19,6 +19,7 @@
 import { attr, attributes } from './dom.js';
 import { parseNumber, parseNumberList } from './numbers.js';
 import { problem, quote } from './problems.js';
+import { ZONE_KIND } from '../zone-kinds.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
 /**
@@ -142,11 +143,12 @@ export function readZoneMultiplier(obj) {
     if (text !== null || el === obj.layer.el) break;
   }
   if (text === null) return { value: null, errors, warnings };
-  if (obj.kind !== 'sand') {
+  if (!ZONE_KIND[obj.kind]?.slows) {
+    const slowing = Object.values(ZONE_KIND).filter((k) => k.slows);
     warnings.push(
       problem(
         'SETTING_UNKNOWN',
-        `${ZONE_MULTIPLIER} on ${obj.describe} is ignored: only sand slows the ball.`,
+        `${ZONE_MULTIPLIER} on ${obj.describe} is ignored: only ${slowing.map((k) => k.name).join(' and ')} slows the ball.`,
         obj.id,
       ),
     );

@@ -9,11 +9,12 @@
 import { distanceToSegment, pointInPolygon, round6 } from './geometry.js';
 import { problem, quote } from './problems.js';
 import { checkRoutes, routeScene } from './reach.js';
+import { ZONE_KIND } from '../zone-kinds.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
 /** @typedef {{ x: number, y: number, r: number }} Circle */
 /** @typedef {{ id: string, segments: number[][] }} Wall */
-/** @typedef {{ kind: 'sand' | 'water', id: string, polygon: number[][] }} Zone */
+/** @typedef {{ kind: string, id: string, polygon: number[][] }} Zone  kind: shared/zone-kinds.js */
 
 /**
  * @param {{ viewBox: number[], ball: Circle, cup: Circle, walls: Wall[], zones: Zone[],
@@ -66,9 +67,14 @@ export function validatePlacement(scene) {
       );
     }
     for (const zone of zones) {
-      if (zone.kind === 'water' && pointInPolygon(circle.x, circle.y, zone.polygon)) {
+      // The tee and the cup must be clear of every zone that ends a shot (keepClear).
+      if (ZONE_KIND[zone.kind]?.keepClear && pointInPolygon(circle.x, circle.y, zone.polygon)) {
         errors.push(
-          problem('IN_WATER', `${label} at ${at} is inside the water ${quote(zone.id)}.`, id),
+          problem(
+            'IN_WATER',
+            `${label} at ${at} is inside the ${zone.kind} ${quote(zone.id)}.`,
+            id,
+          ),
         );
       }
     }

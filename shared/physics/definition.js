@@ -6,9 +6,10 @@
  * PhysicsDefinitionError naming it (`segments[3][2]`, `cup.r`, ...).
  */
 import { PhysicsDefinitionError } from './errors.js';
+import { ZONE_KIND, ZONE_KINDS } from '../zone-kinds.js';
 
 export const SOLVERS = Object.freeze(['swept', 'discrete']);
-export const ZONE_KINDS = Object.freeze(['sand', 'water']);
+export { ZONE_KINDS };
 
 /**
  * Defaults of the optional fields, with their units. `segments` and `radius` are required.
@@ -31,7 +32,7 @@ export const DEFAULTS = Object.freeze({
 /**
  * @typedef {{ x: number, y: number, r: number }} Cup
  * @typedef {{ minX: number, minY: number, maxX: number, maxY: number }} Bounds
- * @typedef {{ kind: 'sand' | 'water', polygon: Float64Array, decelMultiplier: number }} Zone
+ * @typedef {{ kind: string, polygon: Float64Array, decelMultiplier: number }} Zone  kind: shared/zone-kinds.js
  *   polygon: x0 y0 x1 y1 ...; decelMultiplier: the zone's multiplier of a (sand: the zone's
  *   own `decelMultiplier`, else the world's sandDecelMultiplier; water: 1, as it ends the shot)
  * @typedef {{
@@ -208,11 +209,12 @@ function normalizeZones(value, sandDecelMultiplier) {
       zone.decelMultiplier === undefined
         ? undefined
         : finiteNumber(zone.decelMultiplier, `${field}.decelMultiplier`, { min: 0 });
-    const kind = /** @type {'sand' | 'water'} */ (zone.kind);
+    const kind = /** @type {string} */ (zone.kind);
     return {
       kind,
       polygon: Float64Array.from(coords),
-      decelMultiplier: kind === 'sand' ? (own ?? sandDecelMultiplier) : 1,
+      // A kind that slows the ball (shared/zone-kinds.js) by its own multiplier or the world's.
+      decelMultiplier: ZONE_KIND[kind].slows ? (own ?? sandDecelMultiplier) : 1,
     };
   });
 }

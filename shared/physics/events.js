@@ -20,6 +20,7 @@ import { buildGrid, cellAt, rayBegin, rayNext } from './broadphase.js';
 import * as queryLayout from './broadphase.js';
 import { freeDistances, pathIsFree } from './free-space.js';
 import * as kinematicsConstants from './kinematics.js';
+import { ZONE_KIND } from '../zone-kinds.js';
 
 // Constants are bound here once as module-local constants: V8 compiles those into the
 // code, but reads an imported binding from its module cell at every use, and a step
@@ -31,8 +32,9 @@ const { NEVER } = kinematicsConstants;
 // lookup per call is slow in VM contexts such as the test runner's.
 const { abs, max, min, sqrt } = Math;
 
-export const ZONE_SAND = 1;
-export const ZONE_WATER = 2;
+/** The physics' codes of the zone kinds (shared/zone-kinds.js): water ends the shot, sand slows. */
+export const ZONE_SAND = ZONE_KIND.sand.code;
+export const ZONE_WATER = ZONE_KIND.water.code;
 
 /**
  * Zone geometry, built once per world:
@@ -70,7 +72,7 @@ export function buildZones(zones, tolLen) {
   for (let z = 0; z < count; z++) {
     const poly = zones[z].polygon;
     const n = poly.length / 2;
-    kind[z] = zones[z].kind === 'water' ? ZONE_WATER : ZONE_SAND;
+    kind[z] = ZONE_KIND[zones[z].kind].code;
     decel[z] = zones[z].decelMultiplier;
     if (kind[z] === ZONE_SAND) minDecel = min(minDecel, decel[z]);
     start[z] = e;

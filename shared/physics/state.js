@@ -27,6 +27,7 @@
  *               WALL_HIT is the distance of the first wall contact if that is known (then
  *               WALL_HIT = WALL_CLEAR), else Infinity.
  */
+import { ZONE_KIND } from '../zone-kinds.js';
 export const X = 0;
 export const Y = 1;
 export const UX = 2;
@@ -68,7 +69,7 @@ export const IN_WATER = 3;
 export const OUT_OF_BOUNDS = 4;
 
 /** Outcome names, indexed by the codes above (MOVING at the end of the shot is a timeout). */
-export const OUTCOMES = Object.freeze(['timeout', 'rest', 'holed', 'water', 'out']);
+export const OUTCOMES = Object.freeze(['timeout', 'rest', 'holed', ZONE_KIND.water.outcome, 'out']);
 
 /**
  * Most contacts one shot lists (2^18). A contact that goes on (sliding, resting, wedged) is
