@@ -62,6 +62,8 @@ export class Connection {
     this.now = options.now;
     /** When the socket was last read: every message read later arrived after it. */
     this.readAt = options.now();
+    /** When the chunk being handled now was read (it becomes readAt once handled). */
+    this.chunkAt = this.readAt;
     /** @type {import('../game/room.js').Room | null} */
     this.room = null;
     this.alive = true;
@@ -102,11 +104,18 @@ export class Connection {
   }
 
   /**
-   * The socket delivered bytes and the messages in them have been handled: later messages
-   * arrived after now.
+   * The socket delivered a chunk of bytes, read from the kernel just now: messages in later
+   * chunks arrived after this moment. Taken when the chunk arrives, not once its messages
+   * are handled: the process may stall while it handles them (a stop, a long collection,
+   * the machine's other work), and messages that arrive meanwhile must not look newer.
    */
-  read() {
-    this.readAt = this.now();
+  chunkRead() {
+    this.chunkAt = this.now();
+  }
+
+  /** The chunk's messages have been handled: the next chunk's arrived after it was read. */
+  chunkHandled() {
+    this.readAt = this.chunkAt;
   }
 
   /** Counts one incoming message; false (and the connection closing) when it floods. */

@@ -113,9 +113,11 @@ export function createSocketServer({
       conn.alive = true;
     });
     ws.on('message', (data, isBinary) => onMessage(conn, data, isBinary));
-    // After ws's own listener, which parses the chunk and emits its messages at once: the
-    // messages of the next chunk arrived after this moment (the flood limit's lower bound).
-    socket.on('data', () => conn.read());
+    // The flood limit's lower bound of each message's arrival: the time the chunk before its
+    // own was read. Before ws's listener, which parses a chunk and emits its messages at
+    // once, note when this chunk was read; after it, make that the bound of the next.
+    socket.prependListener('data', () => conn.chunkRead());
+    socket.on('data', () => conn.chunkHandled());
     ws.on('error', (err) => logger.debug({ event: 'ws_error', err, ip }, 'socket error'));
     ws.on('close', (code) => {
       clearInterval(heartbeat);

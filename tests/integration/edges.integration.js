@@ -93,9 +93,10 @@ test('a stall of the server never closes clients that keep to the limit; a flood
   const stalled = await startGameServer();
   try {
     const clients = await Promise.all(Array.from({ length: 40 }, () => connect(stalled.url)));
-    let sent = 0;
+    let ticks = 0;
     const timer = setInterval(() => {
-      for (const c of clients) c.send({ type: 'ping', t: (sent += 1) });
+      ticks += 1;
+      for (const c of clients) c.send({ type: 'ping', t: ticks });
     }, 1000 / 15);
     const pause = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
     await pause(800);
@@ -110,10 +111,13 @@ test('a stall of the server never closes clients that keep to the limit; a flood
     for (let i = 0; i < 30; i += 1) flooder.send({ type: 'ping', t: i });
     expect((await flooder.closed).code).toBe(4008);
     await pause(300);
-    const open = clients.filter((c) => c.ws.readyState === c.ws.OPEN).length;
-    expect(open).toBe(40);
-    // Every message was answered: nothing was dropped either.
-    expect(clients.every((c) => c.all('pong').length >= 15 * 4)).toBe(true);
+    const closed = await Promise.all(
+      clients.filter((c) => c.ws.readyState !== c.ws.OPEN).map(async (c) => (await c.closed).code),
+    );
+    expect(closed).toEqual([]);
+    // Every ping was answered: nothing was dropped either.
+    for (const c of clients) await c.next('pong', (m) => m.t === ticks, 5000);
+    expect(clients.map((c) => c.all('pong').length)).toEqual(clients.map(() => ticks));
     await Promise.all(clients.map((c) => c.close()));
   } finally {
     await stalled.stop();

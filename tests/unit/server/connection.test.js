@@ -99,15 +99,21 @@ describe('Connection.admit', () => {
     const ws = fakeSocket();
     let t = 0;
     const conn = connection(ws, [], () => t);
-    for (let i = 0; i < 15; i++) {
-      t = i * 66;
-      expect(conn.admit()).toBe(true);
-      conn.read();
-    }
+    /** One chunk read at `at` holding `count` messages, handled `handleMs` later. */
+    const chunk = (at, count, handleMs = 0) => {
+      t = at;
+      conn.chunkRead();
+      t = at + handleMs;
+      for (let i = 0; i < count; i++) expect([at, conn.admit()]).toEqual([at, true]);
+      conn.chunkHandled();
+    };
+    for (let i = 0; i < 15; i++) chunk(i * 66, 1);
     // The server stalls for 1.5 s: the client's next 22 messages are read at once.
-    t = 924 + 1500;
-    for (let i = 0; i < 22; i++) expect(conn.admit()).toBe(true);
-    conn.read();
+    chunk(924 + 1500, 22);
+    // It stalls again while it handles a chunk: the 22 messages that came meanwhile were read
+    // after it, and arrived after it was read, not after it was handled.
+    chunk(2500, 1, 1500);
+    chunk(4000, 22);
     expect(ws.closed).toEqual([]);
   });
 });
