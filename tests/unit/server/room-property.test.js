@@ -14,20 +14,9 @@ import { memoryEventLog } from '../../../server/game/event-log.js';
 import { Room } from '../../../server/game/room.js';
 import { createManualClock } from './manual-clock.js';
 import { holeDef } from './fake-room-deps.js';
+import { rng } from '../../fixtures/random.js';
 
 const GAMES = 10_000;
-
-/** mulberry32: a small seeded generator, so a failing game can be replayed by its seed. */
-function rng(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const COURSES = [
   { id: 'one', name: 'One', holes: [holeDef('h-1', 'One', 50)] },
