@@ -2,8 +2,8 @@
  * One client socket as the game sees it: `send(text)` and `close(code, reason)`, with the
  * limits a public server needs applied at the edge:
  *  - flooding: more than LIMITS.maxMessagesPerS messages in a second closes with 4008, by
- *    when they arrived (at the latest, the socket's previous read), so a stall of the
- *    server never closes a client that kept to the limit (rate-limit.js SlidingWindow);
+ *    when they arrived (proved bounds, see chunkRead), so a stall of the server never
+ *    closes a client that kept to the limit (rate-limit.js SlidingWindow);
  *  - slow readers: when the bytes queued for the socket (ws `bufferedAmount`) pass the
  *    limit, the connection is closed with 4009 instead of growing memory without bound;
  *    the player's seat is kept and `resume` brings a fresh snapshot;
@@ -15,6 +15,12 @@ import { SlidingWindow, TokenBucket } from './rate-limit.js';
 
 /** A closing socket that does not finish its close handshake in this time is destroyed. */
 const CLOSE_TIMEOUT_MS = 2000;
+
+/**
+ * What Node asks the kernel for in one read of a TCP socket (libuv's 64 KiB): a shorter chunk
+ * means the read emptied the socket's receive queue.
+ */
+export const READ_BYTES = 64 * 1024;
 
 /**
  * The last text sent and its UTF-8 bytes. A room broadcasts one text to each of its members
@@ -36,6 +42,7 @@ export class Connection {
    * @param {number} options.syncBurst        `sync` messages at once
    * @param {number} options.syncIntervalMs   then one per this long (0 = no limit)
    * @param {() => number} options.now
+   * @param {number} [options.openedAt]  a time before the upgrade was answered (default: now)
    * @param {(conn: Connection, reason: string) => void} options.onLimit  flood or slow reader
    */
   constructor(ws, options) {
@@ -60,10 +67,14 @@ export class Connection {
           })
         : null;
     this.now = options.now;
-    /** When the socket was last read: every message read later arrived after it. */
-    this.readAt = options.now();
-    /** When the chunk being handled now was read (it becomes readAt once handled). */
-    this.chunkAt = this.readAt;
+    // The arrival bounds (see chunkRead). The client cannot send before the upgrade is
+    // answered, and every read from now on comes after this constructor has run.
+    /** The earliest the messages of the chunk being handled can have arrived. */
+    this.bound = options.openedAt ?? options.now();
+    /** The same for the next chunk. */
+    this.nextBound = this.bound;
+    /** When the last chunk was handled (the next read of the socket comes after it). */
+    this.handledAt = options.now();
     /** @type {import('../game/room.js').Room | null} */
     this.room = null;
     this.alive = true;
@@ -104,24 +115,30 @@ export class Connection {
   }
 
   /**
-   * The socket delivered a chunk of bytes, read from the kernel just now: messages in later
-   * chunks arrived after this moment. Taken when the chunk arrives, not once its messages
-   * are handled: the process may stall while it handles them (a stop, a long collection,
-   * the machine's other work), and messages that arrive meanwhile must not look newer.
+   * The socket delivered a chunk of `bytes` (before ws parses it). The earliest its messages
+   * can have arrived, proved from what JavaScript can see: chunks are handled one after the
+   * other, each read of the kernel's queue coming after the previous chunk was handled.
+   * When read k emptied the queue (a chunk shorter than READ_BYTES), what chunk k + 1
+   * holds came after that read, so after chunk k − 1 was handled. A time taken when a chunk
+   * arrives is no bound for the next one: the process may stop between the kernel's read
+   * and this call (a stop, a long collection), while the next chunk's messages arrive. After
+   * a full read the bound stays where it was: the queue may still hold older bytes.
+   * @param {number} bytes
    */
-  chunkRead() {
-    this.chunkAt = this.now();
+  chunkRead(bytes) {
+    this.bound = this.nextBound;
+    if (bytes < READ_BYTES) this.nextBound = this.handledAt;
   }
 
-  /** The chunk's messages have been handled: the next chunk's arrived after it was read. */
+  /** The chunk's messages have been handled. */
   chunkHandled() {
-    this.readAt = this.chunkAt;
+    this.handledAt = this.now();
   }
 
   /** Counts one incoming message; false (and the connection closing) when it floods. */
   admit() {
     if (this.closing) return false;
-    if (this.messages.take(this.readAt)) return true;
+    if (this.messages.take(this.bound)) return true;
     this.onLimit(this, 'flooding');
     this.close(CLOSE.FLOODING, 'flooding');
     return false;

@@ -55,15 +55,17 @@ export class TokenBucket {
  * disk, a stop of the whole process), and a client that kept to the limit is never closed
  * for the server's stall.
  *
- * Each event comes with the earliest time it can have arrived (for a socket: the time the
- * socket was last read before, since anything read now came after that), and is handled at
- * `now`, the latest. With the lower bounds of the last `limit × spans` events in a ring:
- * if the events from the (j·limit)-th previous one to this one, j·limit + 1 of them, all
- * arrived within less than j windows (now − its lower bound < j·windowMs), then one of
- * those j windows held at least limit + 1 of them (pigeonhole): a flood, proved. j = 1 is
- * the plain sliding window, exact when events are read as they arrive (a token bucket of N
- * refilled at N/s lets up to 2N − 1 through in one second); j up to `spans` proves a flood
- * read in one go after a stall of up to `spans` windows.
+ * Each event comes with the earliest time it can have arrived (for a socket, see
+ * connection.js), and is handled at `now`, the latest. Two pigeonhole proofs of a flood:
+ *  - the ring: with the lower bounds of the last `limit × spans` events, if the events from
+ *    the (j·limit)-th previous one to this one, j·limit + 1 of them, all arrived within
+ *    less than j windows (now − its lower bound < j·windowMs), one of those j windows held
+ *    at least limit + 1 of them. j = 1 is the plain sliding window, exact when events are
+ *    read as they arrive (a token bucket of N refilled at N/s lets up to 2N − 1 through in
+ *    one second); j up to `spans` proves a flood spread over a few reads after a stall;
+ *  - the run: the events in a row that share one lower bound b (one read of a socket) all
+ *    arrived within now − b, which k whole windows and a part cover (k = ⌊(now − b)/window⌋);
+ *    more than (k + 1)·limit of them is a flood, however long the stall before the read.
  */
 export class SlidingWindow {
   /**
@@ -76,6 +78,9 @@ export class SlidingWindow {
     this.spans = spans;
     this.times = new Float64Array(limit * spans).fill(-Infinity);
     this.head = 0;
+    /** The lower bound the last events shared, and how many of them in a row. */
+    this.runBound = NaN;
+    this.runCount = 0;
   }
 
   /**
@@ -84,12 +89,17 @@ export class SlidingWindow {
    */
   take(arrivedAfter) {
     const now = this.now();
+    const bound = Math.min(arrivedAfter ?? now, now);
     const size = this.times.length;
     for (let j = 1; j <= this.spans; j += 1) {
       const earlier = this.times[(this.head - j * this.limit + size * j) % size];
       if (now - earlier < j * this.windowMs) return false;
     }
-    this.times[this.head] = Math.min(arrivedAfter ?? now, now);
+    const run = bound === this.runBound ? this.runCount : 0;
+    if (run >= (Math.floor((now - bound) / this.windowMs) + 1) * this.limit) return false;
+    this.runBound = bound;
+    this.runCount = run + 1;
+    this.times[this.head] = bound;
     this.head = (this.head + 1) % size;
     return true;
   }

@@ -63,21 +63,23 @@ export function createSocketServer({
   let shuttingDown = false;
 
   httpServer.on('upgrade', (req, socket, head) => {
+    const openedAt = now();
     const path = (req.url ?? '').split('?')[0];
     if (path !== WS_PATH || shuttingDown) {
       socket.end(`HTTP/1.1 ${shuttingDown ? '503 Service Unavailable' : '404 Not Found'}\r\n\r\n`);
       return;
     }
     socket.on('error', () => socket.destroy());
-    wss.handleUpgrade(req, socket, head, (ws) => accept(ws, req, socket));
+    wss.handleUpgrade(req, socket, head, (ws) => accept(ws, req, socket, openedAt));
   });
 
   /**
    * @param {import('ws').WebSocket} ws
    * @param {import('node:http').IncomingMessage} req
    * @param {import('node:stream').Duplex} socket
+   * @param {number} openedAt  before the upgrade was answered
    */
-  function accept(ws, req, socket) {
+  function accept(ws, req, socket, openedAt) {
     const ip = clientIp(req, config.trustProxy);
     const conn = new Connection(ws, {
       ip,
@@ -87,6 +89,7 @@ export function createSocketServer({
       syncBurst: config.wsSyncBurst,
       syncIntervalMs: config.wsSyncIntervalMs,
       now,
+      openedAt,
       onLimit: (c, reason) => {
         metrics.closedForLimit(reason);
         logger.warn({ event: 'ws_limit', reason, ip: c.ip }, `connection closed: ${reason}`);
@@ -113,10 +116,9 @@ export function createSocketServer({
       conn.alive = true;
     });
     ws.on('message', (data, isBinary) => onMessage(conn, data, isBinary));
-    // The flood limit's lower bound of each message's arrival: the time the chunk before its
-    // own was read. Before ws's listener, which parses a chunk and emits its messages at
-    // once, note when this chunk was read; after it, make that the bound of the next.
-    socket.prependListener('data', () => conn.chunkRead());
+    // The flood limit's lower bounds of arrival (Connection.chunkRead): before ws's listener,
+    // which parses a chunk and emits its messages at once, and after it.
+    socket.prependListener('data', (chunk) => conn.chunkRead(chunk.length));
     socket.on('data', () => conn.chunkHandled());
     ws.on('error', (err) => logger.debug({ event: 'ws_error', err, ip }, 'socket error'));
     ws.on('close', (code) => {

@@ -71,17 +71,18 @@ describe('SlidingWindow', () => {
   test('a stall of the reader never closes a client that kept to the limit', () => {
     let now = 0;
     const window = new SlidingWindow({ limit: 20, windowMs: 1000, now: () => now });
-    // 15 a second, evenly; the reader stalls for 400 ms, then for 1.5 s, then for 3.5 s, and
-    // reads what came meanwhile at once, each knowing only when the socket was last read.
-    const sent = Array.from({ length: 150 }, (_, i) => Math.round(i * (1000 / 15)));
+    // 15 a second, evenly; the reader stalls for 400 ms, 1.5 s, 3.5 s and 10 s, and reads
+    // what came meanwhile at once, each knowing only when the socket was last read.
+    const sent = Array.from({ length: 330 }, (_, i) => Math.round(i * (1000 / 15)));
     const stalls = [
       [2000, 2400],
       [4000, 5500],
       [6000, 9500],
+      [10_000, 20_000],
     ];
     let lastRead = 0;
     let i = 0;
-    for (now = 0; now <= 10_000; now += 10) {
+    for (now = 0; now <= 22_000; now += 10) {
       if (stalls.some(([from, to]) => now >= from && now < to)) continue;
       const batch = [];
       while (i < sent.length && sent[i] <= now) batch.push(sent[i++]);
@@ -91,8 +92,9 @@ describe('SlidingWindow', () => {
     expect(i).toBe(sent.length);
   });
 
-  test('a flood read in one go after a stall is still a flood, up to `spans` windows', () => {
-    for (const stallMs of [400, 1500, 3500]) {
+  test('a flood read in one go after a stall is still a flood, however long the stall', () => {
+    // Up to `spans` windows the ring proves it; beyond, the run of one read's events does.
+    for (const stallMs of [400, 1500, 3500, 10_000, 60_000]) {
       let now = 0;
       const window = new SlidingWindow({ limit: 20, windowMs: 1000, now: () => now });
       // 100 a second during the stall, read at its end with the read before it as the bound.
