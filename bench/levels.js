@@ -32,7 +32,7 @@
  *   node bench/levels.js [--quick]   (--quick: one round and one CLI run, to a temp dir)
  */
 import { spawnSync } from 'node:child_process';
-import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { cpus, loadavg, platform, release, tmpdir, totalmem } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -42,6 +42,7 @@ import { MAX_WORK } from '../shared/level/route-grid.js';
 import { parseXml } from '../shared/level/xml-xmldom.js';
 import { HOSTILE, holeWith } from '../tests/fixtures/levels/hostile.js';
 import { NESTING, NESTING_DEPTHS } from '../tests/fixtures/levels/nesting.js';
+import { RENDER_SECTION, sectionOf, withSection } from './sections.js';
 
 const QUICK = process.argv.includes('--quick');
 const ROUNDS = QUICK ? 1 : 5;
@@ -462,7 +463,9 @@ function main() {
   );
   mkdirSync(OUT_DIR, { recursive: true });
   const out = join(OUT_DIR, 'levels.md');
-  writeFileSync(out, lines.join('\n'));
+  // bench/render.js writes the "Render budget" section of the same report: it stays.
+  const kept = existsSync(out) ? sectionOf(readFileSync(out, 'utf8'), RENDER_SECTION) : '';
+  writeFileSync(out, kept ? withSection(lines.join('\n'), RENDER_SECTION, kept) : lines.join('\n'));
   console.log(lines.slice(0, 6).join('\n'));
   console.log(`wrote ${out}`);
   if (wrong.length > 0) process.exitCode = 1;

@@ -52,7 +52,8 @@ import { LIMITS } from './limits.js';
 /**
  * @typedef {{ selector: string, compounds: (Compound | null)[], declarations: [string, string][] }} StyleRule
  *   a kept style rule, wherever it is in the sheet (@media and @supports flattened away)
- * @typedef {{ imports: number, external: number, unsafe: number, rules: number }} CssReport
+ * @typedef {{ imports: number, external: number, unsafe: number, rules: number,
+ *   effects: number }} CssReport  effects: declarations the caller's keep() left out
  *   how many @imports, fetching values, other values and rules were dropped
  * @typedef {{ css: string, rules: StyleRule[], report: CssReport }} SanitizedSheet
  * @typedef {{ declarations: [string, string][], dropped: { kind: Drop, property: string }[],
@@ -387,21 +388,25 @@ function conditionAllowed(values) {
   });
 }
 
+/** @typedef {(name: string, value: string) => boolean} Keep */
+
 /**
  * A <style> sheet through the allowlist: the CSS written out, its style rules (for the
  * loader's hiding checks), and what was dropped.
  * @param {string} text
  * @param {number} [maxDepth]
+ * @param {Keep} [keep]  the caller's own verdict on each allowed declaration of a rule (the
+ *   render budget leaves out filters and masks set by rules: render-style.js)
  * @returns {SanitizedSheet | TooDeep}
  */
-export function sanitizeStyleSheet(text, maxDepth = LIMITS.maxCssDepth) {
+export function sanitizeStyleSheet(text, maxDepth = LIMITS.maxCssDepth, keep = () => true) {
   /** @type {CssReport} */
-  const report = { imports: 0, external: 0, unsafe: 0, rules: 0 };
+  const report = { imports: 0, external: 0, unsafe: 0, rules: 0, effects: 0 };
   /** @type {StyleRule[]} */
   const rules = [];
   let css = '';
   const tooDeep = parseStyleSheet(text, maxDepth, (rule) => {
-    css += ruleList([rule], report, rules);
+    css += ruleList([rule], report, rules, keep);
   });
   return tooDeep ?? { css, rules, report };
 }
@@ -423,13 +428,14 @@ function dropRule(rule, report) {
  * @param {Rule[]} list
  * @param {CssReport} report
  * @param {StyleRule[]} styleRules  out: every style rule kept
+ * @param {Keep} keep
  * @returns {string}
  */
-function ruleList(list, report, styleRules) {
+function ruleList(list, report, styleRules, keep) {
   let out = '';
   for (const rule of list) {
     if (rule.kind === 'qualified') {
-      out += styleRule(rule, report, styleRules);
+      out += styleRule(rule, report, styleRules, keep);
       continue;
     }
     const prelude = trim(rule.prelude);
@@ -442,11 +448,11 @@ function ruleList(list, report, styleRules) {
         continue;
       }
       // Declarations straight inside a group rule at the top belong to no rule: ignored.
-      const inner = ruleList(blockContents(rule.block.value).rules, report, styleRules);
+      const inner = ruleList(blockContents(rule.block.value).rules, report, styleRules, keep);
       const condition = prelude.length > 0 ? ` ${serializeValues(prelude)}` : '';
       if (inner) out += `@${rule.name}${condition}{${inner}}`;
     } else if ((rule.name === 'keyframes' || rule.name === '-webkit-keyframes') && rule.block) {
-      out += keyframes(rule.name, prelude, rule.block.value, report);
+      out += keyframes(rule.name, prelude, rule.block.value, report, keep);
     } else dropRule(rule, report);
   }
   return out;
@@ -456,8 +462,9 @@ function ruleList(list, report, styleRules) {
  * @param {import('./css-syntax.js').QualifiedRule} rule
  * @param {CssReport} report
  * @param {StyleRule[]} styleRules
+ * @param {Keep} keep
  */
-function styleRule(rule, report, styleRules) {
+function styleRule(rule, report, styleRules, keep) {
   const body = blockContents(rule.block.value);
   // An empty rule changes nothing whatever its selector: left out unread.
   if (body.declarations.length === 0 && body.rules.length === 0) return '';
@@ -467,8 +474,9 @@ function styleRule(rule, report, styleRules) {
     return '';
   }
   for (const nested of body.rules) dropRule(nested, report);
-  const { declarations, dropped } = keepDeclarations(body.declarations);
+  const { declarations: allowed, dropped } = keepDeclarations(body.declarations);
   for (const d of dropped) report[d.kind] += 1;
+  const declarations = keptBy(allowed, keep, report);
   if (declarations.length === 0) return '';
   styleRules.push({ selector: selectors.text, compounds: selectors.compounds, declarations });
   return `${selectors.text}{${serializeDeclarations(declarations)}}`;
@@ -479,8 +487,9 @@ function styleRule(rule, report, styleRules) {
  * @param {ComponentValue[]} prelude
  * @param {ComponentValue[]} block
  * @param {CssReport} report
+ * @param {Keep} keep
  */
-function keyframes(name, prelude, block, report) {
+function keyframes(name, prelude, block, report, keep) {
   const t = tokenOf(prelude[0]);
   const named =
     prelude.length === 1 &&
@@ -500,13 +509,26 @@ function keyframes(name, prelude, block, report) {
       dropRule(frame, report);
       continue;
     }
-    const { declarations, dropped } = keepDeclarations(
+    const { declarations: allowed, dropped } = keepDeclarations(
       blockContents(frame.block.value).declarations,
     );
     for (const d of dropped) report[d.kind] += 1;
+    const declarations = keptBy(allowed, keep, report);
     if (declarations.length > 0) frames += `${selector}{${serializeDeclarations(declarations)}}`;
   }
   return frames ? `@${name} ${serializeValues(prelude)}{${frames}}` : '';
+}
+
+/**
+ * The declarations `keep` keeps, the others counted as report.effects.
+ * @param {[string, string][]} declarations
+ * @param {Keep} keep
+ * @param {CssReport} report
+ */
+function keptBy(declarations, keep, report) {
+  const kept = declarations.filter(([name, value]) => keep(name, value));
+  report.effects += declarations.length - kept.length;
+  return kept;
 }
 
 /** A character or word without which a plain attribute value cannot be unsafe or fetch. */

@@ -196,7 +196,7 @@ function run(input, parseXml, limits, state, totalBytes) {
     return;
   // What the display sanitizer removes, on the same reading of the CSS as the checks above;
   // the warnings go last.
-  const artwork = sanitizeDocument(doc, { styles });
+  const artwork = sanitizeDocument(doc, { styles, limits });
   errors.push(...styles.problems);
 
   const settings = readSettings(read.root);
@@ -405,4 +405,7 @@ function run(input, parseXml, limits, state, totalBytes) {
   }
 
   warnings.push(...artwork.removed);
+  // What is over the artwork's render budget (after the placement checks, which run only on
+  // an otherwise valid level).
+  errors.push(...artwork.refused);
 }

@@ -186,7 +186,9 @@ export const CODES = Object.freeze({
   FOREIGN_OBJECT_REMOVED: {
     hint: 'Replace the embedded HTML with SVG shapes or text (flowed text: Text > Convert to Text).',
   },
-  ANIMATION_REMOVED: { hint: 'Animations may change presentation attributes only, never links.' },
+  ANIMATION_REMOVED: {
+    hint: 'Animations may change presentation attributes only: never links, filters, or which filter, mask, clip path or marker an object uses.',
+  },
   STYLE_IMPORT_REMOVED: {
     hint: 'Copy the imported styles into the file, or set them with Object > Fill and Stroke.',
   },
@@ -196,6 +198,32 @@ export const CODES = Object.freeze({
   ELEMENT_REMOVED: { hint: 'Replace it with plain shapes, text or images embedded in the file.' },
   ATTRIBUTE_REMOVED: {
     hint: 'Use plain colours, numbers and url(#id) references in attributes and styles.',
+  },
+  FILTER_SIMPLIFIED: {
+    hint: 'Nothing to do: the picture is the same. To silence it, set numOctaves to 10 or less in Filters > Filter Editor.',
+  },
+  EFFECT_REMOVED: {
+    hint: 'Apply filters, masks and clip paths to objects or groups on the page (Filters menu, Object > Mask, Object > Clip), not in a <style> rule, inside a pattern, marker, mask or clip path, or on the root; for a blur use Filters > Blurs, not a CSS blur().',
+  },
+
+  // The render budget: what the artwork may cost to paint (errors: the file is refused).
+  RENDER_BUDGET_EXCEEDED: {
+    hint: 'Simplify the artwork: fewer objects and nodes (Path > Simplify), smaller filtered, masked or patterned areas, fewer clones; or move detail into an embedded image (Edit > Make a Bitmap Copy).',
+  },
+  FILTER_TOO_COMPLEX: {
+    hint: 'In Filters > Filter Editor, use fewer primitives or smaller values (blur, morphology radius, displacement scale, kernel order), or draw the object smaller.',
+  },
+  TOO_MANY_FILTERED_OBJECTS: {
+    hint: 'Group the objects and apply the filter to the group once (Object > Group, then the filter), instead of to each object or clone.',
+  },
+  REFERENCE_TOO_DEEP: {
+    hint: 'Flatten it: unlink clones (Edit > Clone > Unlink Clone), and use patterns, masks, clip paths, markers and gradients that do not refer to one another in long chains or to themselves.',
+  },
+  GRADIENT_TOO_COMPLEX: {
+    hint: 'Remove stops in the gradient editor (a smooth gradient needs few), or use an embedded image.',
+  },
+  IMAGE_TOO_LARGE: {
+    hint: 'Scale the image down before embedding it, to at most a million pixels (such as 1250 × 800) in an image editor, then embed it (Extensions > Images > Embed Images).',
   },
 
   INTERNAL_ERROR: {

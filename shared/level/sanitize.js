@@ -10,7 +10,8 @@
  * url(#id)). Removed: scripts, event handlers, links, foreignObject, external
  * references of any kind (images, url(), CSS imports), animation of links or of
  * anything but presentation and geometry, Inkscape's editor data, comments.
- * Clones are capped so nested <use> cannot multiply the artwork's size.
+ * What it keeps stays within the render budget (render-budget.js): filters, clones,
+ * patterns, masks and everything else drawn cost at most LIMITS.renderBudgetMs to paint.
  *
  * CSS (<style> sheets, style attributes, presentation attributes, animated values of
  * properties) is parsed as browsers parse it and written out from the parse by css.js,
@@ -18,11 +19,12 @@
  * share.
  */
 import { PROPERTIES, checkValue, serializeDeclarations } from './css.js';
-import { NS, attr, attributes, childElements, isSvg } from './dom.js';
+import { NS, attr, attributes, isSvg } from './dom.js';
 import { layerName } from './parse.js';
 import { problem, quote } from './problems.js';
 import { LIMITS, resolveLimits } from './limits.js';
 import { checkRaw } from './raw.js';
+import { planRender } from './render-budget.js';
 import { createStyles } from './styles.js';
 import { parseTransform } from './transform.js';
 
@@ -250,10 +252,6 @@ const LOCAL_HREF = new Set([
 const LOCAL_REF = /^#[^\s()"'\\<>]+$/;
 /** Embedded raster images only: an SVG image could nest anything. */
 const DATA_IMAGE = /^data:image\/(?:png|jpe?g|gif|webp);base64,[A-Za-z0-9+/=\s]*$/i;
-/** Clones may draw at most this many elements in total. */
-const MAX_CLONED_ELEMENTS = 100000;
-/** Deeper chains of clones of clones are dropped. */
-const MAX_CLONE_CHAIN = 32;
 /** At most this many warnings per code; one more line says how many were left out. */
 const MAX_REPORTS_PER_CODE = 10;
 
@@ -283,67 +281,43 @@ function hrefOf(el) {
 
 /**
  * @param {Document} doc  parsed by a shared/level XML adapter, after the raw checks
- * @param {{ dropLayers?: string[], styles?: Styles }} [options]  dropLayers: layer names (walls,
- *   tee, ...) to leave out; styles: the document's CSS reading, to share with the loader (CSS
- *   nested too deep is in its `problems`, and left out of the artwork)
- * @returns {{ svg: string, removed: Problem[] }}
+ * @param {{ dropLayers?: string[], styles?: Styles, limits?: typeof LIMITS }} [options]
+ *   dropLayers: layer names (walls, tee, ...) to leave out; styles: the document's CSS reading,
+ *   to share with the loader (CSS nested too deep is in its `problems`, and left out of the
+ *   artwork); limits: the render budget's among them
+ * @returns {{ svg: string, removed: Problem[], refused: Problem[] }}  removed: what was left
+ *   out or simplified (warnings); refused: what makes the file unacceptable, though it was left
+ *   out here too (errors: over the render budget)
  */
 export function sanitizeDocument(doc, options = {}) {
-  const styles = options.styles ?? createStyles(LIMITS);
+  const limits = options.limits ?? LIMITS;
+  const styles = options.styles ?? createStyles(limits);
   const root = doc.documentElement;
   const drop = new Set((options.dropLayers ?? []).map((n) => n.trim().toLowerCase()));
   /** @type {Problem[]} */
   const removed = [];
+  /** @type {Problem[]} */
+  const refused = [];
   /** @type {Map<string, number>} */
   const counts = new Map();
   /**
-   * @param {string} code
-   * @param {string} what
-   * @param {Element | null} el
+   * @param {Problem[]} list
+   * @returns {(code: string, what: string, el: Element | null) => void}
    */
-  const report = (code, what, el) => {
+  const reporter = (list) => (code, what, el) => {
     const n = (counts.get(code) ?? 0) + 1;
     counts.set(code, n);
-    if (n <= MAX_REPORTS_PER_CODE) removed.push(problem(code, what, el ? idOf(el) : null));
+    if (n <= MAX_REPORTS_PER_CODE) list.push(problem(code, what, el ? idOf(el) : null));
   };
+  const report = reporter(removed);
 
-  /** Elements by id, for clone costs. */
-  /** @type {Map<string, Element>} */
-  const byId = new Map();
-  /** @type {Element[]} */
-  const stack = [root];
-  while (stack.length > 0) {
-    const el = /** @type {Element} */ (stack.pop());
-    const id = idOf(el);
-    if (id !== null && !byId.has(id)) byId.set(id, el);
-    stack.push(...childElements(el));
-  }
-  /** @type {Map<Element, number>} */
-  const costs = new Map();
-  /**
-   * Elements an element draws, clones expanded; Infinity for a cycle or too deep a chain.
-   * @param {Element} el
-   * @param {Set<Element>} path
-   * @param {number} chain
-   * @returns {number}
-   */
-  const cost = (el, path, chain) => {
-    const known = costs.get(el);
-    if (known !== undefined) return known;
-    if (path.has(el) || chain > MAX_CLONE_CHAIN) return Infinity;
-    path.add(el);
-    let total = 1;
-    for (const child of childElements(el)) total += cost(child, path, chain);
-    if (isSvg(el, 'use')) {
-      const href = hrefOf(el);
-      const target = href && LOCAL_REF.test(href) ? byId.get(href.slice(1)) : undefined;
-      if (target) total += cost(target, path, chain + 1);
-    }
-    path.delete(el);
-    costs.set(el, total);
-    return total;
-  };
-  let cloned = 0;
+  const plan = planRender(root, {
+    dropLayers: drop,
+    limits,
+    styles,
+    warn: report,
+    refuse: reporter(refused),
+  });
 
   /**
    * @param {Element} el
@@ -389,6 +363,7 @@ export function sanitizeDocument(doc, options = {}) {
       const layer = layerName(el, root);
       if (layer !== null && drop.has(layer)) return '';
     }
+    if (plan.dropped.has(el)) return ''; // over the render budget: reported by the plan
     const href = hrefOf(el);
     /** @type {string[]} */
     const out = [];
@@ -414,21 +389,9 @@ export function sanitizeDocument(doc, options = {}) {
         if (name === 'use' || ANIMATIONS.has(name)) return '';
       }
     }
-    if (name === 'use') {
-      const c = cost(el, new Set(), 0);
-      if (cloned + c > MAX_CLONED_ELEMENTS) {
-        report(
-          'ELEMENT_REMOVED',
-          `The clone ${quote(idOf(el) ?? '(no id)')} was removed: the clones draw too many elements.`,
-          el,
-        );
-        return '';
-      }
-      cloned += c;
-    }
     if (ANIMATIONS.has(name) && !animationAllowed(el, report, styles)) return '';
 
-    attributeList(el, out, report, styles);
+    attributeList(el, out, report, styles, plan.attribute);
     const open = el === root ? `<svg xmlns="${NS.svg}"${out.join('')}` : `<${name}${out.join('')}`;
 
     if (name === 'style') {
@@ -491,7 +454,7 @@ export function sanitizeDocument(doc, options = {}) {
     const tag = inText ? 'tspan' : 'g';
     /** @type {string[]} */
     const out = [];
-    attributeList(el, out, report, styles);
+    attributeList(el, out, report, styles, plan.attribute);
     let inner = '';
     for (let child = el.firstChild; child; child = child.nextSibling) {
       if (child.nodeType === 1) inner += element(/** @type {Element} */ (child), inText);
@@ -513,7 +476,7 @@ export function sanitizeDocument(doc, options = {}) {
       );
     }
   }
-  return { svg, removed };
+  return { svg, removed, refused };
 }
 
 /**
@@ -530,8 +493,10 @@ function idOf(el) {
  * @param {string[]} out
  * @param {(code: string, what: string, el: Element | null) => void} report
  * @param {Styles} styles
+ * @param {import('./render-budget.js').RenderPlan['attribute']} budget  the render budget's
+ *   value for an attribute or style property (null: leave it out)
  */
-function attributeList(el, out, report, styles) {
+function attributeList(el, out, report, styles, budget) {
   const list = el.attributes;
   for (let k = 0; k < list.length; k += 1) {
     const item = /** @type {Attr} */ (list.item(k));
@@ -569,8 +534,14 @@ function attributeList(el, out, report, styles) {
           el,
         );
       }
-      if (kept.declarations.length > 0) {
-        out.push(` style="${escapeAttribute(serializeDeclarations(kept.declarations))}"`);
+      /** @type {[string, string][]} */
+      const within = [];
+      for (const [property, v] of kept.declarations) {
+        const value = budget(el, property, v);
+        if (value !== null) within.push([property, value]);
+      }
+      if (within.length > 0) {
+        out.push(` style="${escapeAttribute(serializeDeclarations(within))}"`);
       }
       continue;
     }
@@ -594,8 +565,10 @@ function attributeList(el, out, report, styles) {
       // A presentation attribute is a CSS value: written out from its parse, like a style.
       const kept = styles.value(el, name, value);
       if (kept === null) continue;
-      if ('value' in kept) out.push(` ${name}="${escapeAttribute(kept.value)}"`);
-      else {
+      if ('value' in kept) {
+        const within = budget(el, name, kept.value);
+        if (within !== null) out.push(` ${name}="${escapeAttribute(within)}"`);
+      } else {
         report(
           kept.drop === 'external' ? 'EXTERNAL_REFERENCE_REMOVED' : 'ATTRIBUTE_REMOVED',
           `The attribute ${name}=${quote(value, 40)} of ${quote(idOf(el) ?? el.localName)} was removed.`,
@@ -605,8 +578,10 @@ function attributeList(el, out, report, styles) {
       continue;
     }
     if (!ATTRIBUTES.has(name)) continue;
-    const verdict = checkValue(value);
-    if (verdict === 'ok') out.push(` ${name}="${escapeAttribute(value)}"`);
+    const within = budget(el, name, value);
+    if (within === null) continue;
+    const verdict = checkValue(within);
+    if (verdict === 'ok') out.push(` ${name}="${escapeAttribute(within)}"`);
     else {
       report(
         verdict === 'external' ? 'EXTERNAL_REFERENCE_REMOVED' : 'ATTRIBUTE_REMOVED',
@@ -714,7 +689,7 @@ export function sanitizeSvg(input, options) {
       );
     }
     const styles = createStyles(limits);
-    const { svg } = sanitizeDocument(doc, { dropLayers: options.dropLayers, styles });
+    const { svg } = sanitizeDocument(doc, { dropLayers: options.dropLayers, styles, limits });
     if (styles.problems.length > 0) throw new LevelSanitizeError(styles.problems[0]);
     return svg;
   } catch (err) {

@@ -11,6 +11,7 @@
 import { attr } from './dom.js';
 import { sanitizeDeclarationList, sanitizeStyleSheet, sanitizeValue } from './css.js';
 import { problem, quote } from './problems.js';
+import { sheetDeclarationKept } from './render-style.js';
 
 /** @typedef {import('./css.js').SanitizedSheet} SanitizedSheet */
 /** @typedef {import('./css.js').SanitizedDeclarations} SanitizedDeclarations */
@@ -32,7 +33,7 @@ import { problem, quote } from './problems.js';
 const NO_SHEET = Object.freeze({
   css: '',
   rules: [],
-  report: Object.freeze({ imports: 0, external: 0, unsafe: 0, rules: 0 }),
+  report: Object.freeze({ imports: 0, external: 0, unsafe: 0, rules: 0, effects: 0 }),
 });
 /** @type {SanitizedDeclarations} */
 const NO_DECLARATIONS = Object.freeze({ declarations: [], dropped: [], rules: 0 });
@@ -78,7 +79,9 @@ export function createStyles(limits) {
     sheet(el) {
       let sheet = sheets.get(el);
       if (sheet === undefined) {
-        const read = sanitizeStyleSheet(el.textContent ?? '', max);
+        // Rules may not set filters, masks, clip paths or markers: the render budget costs
+        // each where it is drawn (render-style.js).
+        const read = sanitizeStyleSheet(el.textContent ?? '', max, sheetDeclarationKept);
         if ('tooDeep' in read) tooDeep(el, 'style sheet', read.tooDeep);
         sheet = 'tooDeep' in read ? NO_SHEET : read;
         sheets.set(el, sheet);

@@ -253,7 +253,7 @@ describe('style sheets', () => {
     );
     expect(sheet.css).toBe('g{fill:red}@media screen{@supports (display: grid){.a{fill:green}}}');
     expect(sheet.rules.map((r) => r.selector)).toEqual(['g', '.a']);
-    expect(sheet.report).toEqual({ imports: 0, external: 0, unsafe: 0, rules: 3 });
+    expect(sheet.report).toEqual({ imports: 0, external: 0, unsafe: 0, rules: 3, effects: 0 });
   });
 
   test('every spelling of @import is one, and dropped; other at-rules are dropped as rules', () => {
@@ -266,7 +266,11 @@ describe('style sheets', () => {
     ]) {
       expect([css, sanitizeStyleSheet(css)]).toEqual([
         css,
-        { css: '', rules: [], report: { imports: 1, external: 0, unsafe: 0, rules: 0 } },
+        {
+          css: '',
+          rules: [],
+          report: { imports: 1, external: 0, unsafe: 0, rules: 0, effects: 0 },
+        },
       ]);
     }
     const other = sanitizeStyleSheet(
@@ -275,7 +279,7 @@ describe('style sheets', () => {
     expect(other).toEqual({
       css: '',
       rules: [],
-      report: { imports: 0, external: 2, unsafe: 0, rules: 5 },
+      report: { imports: 0, external: 2, unsafe: 0, rules: 5, effects: 0 },
     });
   });
 
@@ -284,7 +288,7 @@ describe('style sheets', () => {
       '@media (min-width: 100px) and (400px <= width <= 700px) { a { fill: red } } @supports (background: url(https://evil.example/)) { b { fill: red } } @supports selector(a) { c { fill: red } } @media url(x) { d { fill: red } } e:not(url(x)) { fill: red }',
     );
     expect(sheet.css).toBe('@media (min-width: 100px) and (400px <= width <= 700px){a{fill:red}}');
-    expect(sheet.report).toEqual({ imports: 0, external: 3, unsafe: 0, rules: 4 });
+    expect(sheet.report).toEqual({ imports: 0, external: 3, unsafe: 0, rules: 4, effects: 0 });
   });
 
   test('a bad string ends at the newline, as in a browser', () => {

@@ -264,6 +264,7 @@ describe('a curve the tolerance cannot follow, and the segment budget', () => {
     const level = load(arcBomb(60, 3600));
     expect(level.errors).toEqual([
       expect.objectContaining({ code: 'TOO_MANY_SEGMENTS', element: 'bomb' }),
+      expect.objectContaining({ code: 'RENDER_BUDGET_EXCEEDED', element: 'bomb' }),
     ]);
     expect(level.walls.map((w) => w.id)).toEqual(['border']);
     expect(allSegments(level).length).toBeLessThanOrEqual(20000);

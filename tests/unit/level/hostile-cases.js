@@ -167,7 +167,9 @@ const LOCAL = [
     name: 'a 2 MB d string with the size limit lifted: too long a path',
     options: { limits: { maxBytes: 4 * 1024 * 1024 } },
     error: 'PATH_TOO_LONG',
-    sanitized: { gone: [/inkscape/], kept: [/<path id="huge" d="M 10 10 l 1 0/] },
+    // 2 MB of path data also takes a browser a second to read: over the render budget, so
+    // what is served leaves the path out.
+    sanitized: { gone: [/inkscape/, /<path id="huge"/] },
     text: () =>
       hole({
         walls: `<rect id="border" x="10" y="10" width="380" height="180"/><path id="huge" d="M 10 10 ${'l 1 0 '.repeat(350000)}"/>`,
@@ -175,6 +177,7 @@ const LOCAL = [
     level: (level) =>
       expect(level.errors).toEqual([
         expect.objectContaining({ code: 'PATH_TOO_LONG', element: 'huge' }),
+        expect.objectContaining({ code: 'RENDER_BUDGET_EXCEEDED', element: 'huge' }),
       ]),
   },
   {

@@ -103,8 +103,10 @@ describe('node tools/level-check.js FILE.svg [--json]', () => {
     expect(r.stderr).toBe('');
     const out = JSON.parse(r.stdout);
     expect(out.ok).toBe(false);
+    // 3600 filled circles of radius 60 in one path are also far too costly to paint.
     expect(out.errors).toEqual([
       expect.objectContaining({ code: 'TOO_MANY_SEGMENTS', element: 'bomb' }),
+      expect.objectContaining({ code: 'RENDER_BUDGET_EXCEEDED', element: 'bomb' }),
     ]);
     expect(out.walls.map((w) => w.id)).toEqual(['border']);
     const text = run(file('arc-fine.svg', arcBomb(900, 3000)));

@@ -626,7 +626,7 @@ describe('placement', () => {
     const lines = Array.from(
       { length: 800 },
       (_, i) =>
-        `<polyline points="${Array.from({ length: 11 }, (_, k) => (k % 2 ? `390,${188 - (i % 30)}` : `10,${125 + (i % 30)}`)).join(' ')}"/>`,
+        `<polyline fill="none" points="${Array.from({ length: 11 }, (_, k) => (k % 2 ? `390,${188 - (i % 30)}` : `10,${125 + (i % 30)}`)).join(' ')}"/>`,
     ).join('');
     const long = load(
       hole({ walls: `<rect id="border" x="10" y="10" width="380" height="180"/>${lines}` }),

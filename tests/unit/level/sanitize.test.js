@@ -2,7 +2,7 @@ import { readFileSync, readdirSync } from 'node:fs';
 import { LevelSanitizeError, sanitizeSvg } from '../../../shared/level/index.js';
 import { checkValue, sanitizeStyleSheet } from '../../../shared/level/css.js';
 import { parseXml } from '../../../shared/level/xml-xmldom.js';
-import { hole, layer, load, warningCodes } from './svg.js';
+import { errorCodes, hole, layer, load } from './svg.js';
 
 const sanitize = (text, options = {}) => sanitizeSvg(text, { parseXml, ...options });
 const art = (content, root = '') => sanitize(hole({ root, layers: layer('Art', content) }));
@@ -137,7 +137,7 @@ describe('the sanitizer rebuilds the artwork', () => {
     expect(svg).toContain('id="art"');
   });
 
-  test('caps clones so nested <use> cannot multiply the artwork', () => {
+  test('keeps clones within the render budget, so nested <use> cannot multiply the artwork', () => {
     const levels = ['<rect id="u0" width="1" height="1"/>'];
     for (let i = 1; i <= 12; i += 1)
       levels.push(`<g id="u${i}">${`<use href="#u${i - 1}"/>`.repeat(10)}</g>`);
@@ -147,7 +147,7 @@ describe('the sanitizer rebuilds the artwork', () => {
     const svg = sanitize(text);
     expect(svg).toContain('<use href="#u1"/>');
     expect(svg).not.toContain('<use href="#u12"/>');
-    expect(warningCodes(load(text))).toContain('ELEMENT_REMOVED');
+    expect(errorCodes(load(text))).toContain('RENDER_BUDGET_EXCEEDED');
     // A clone of its own ancestor is a cycle: removed.
     expect(art('<g id="loop"><use href="#loop"/></g>')).not.toContain('<use');
   });
@@ -287,7 +287,7 @@ describe('style sheets', () => {
     expect(css).toBe(
       '.wall, #a > b:hover{stroke:#333;stroke-width:2px}@media (max-width: 600px){.x{fill:red}}@keyframes spin{from{opacity:0}50%{opacity:1}}',
     );
-    expect(report).toEqual({ imports: 1, external: 1, unsafe: 0, rules: 1 });
+    expect(report).toEqual({ imports: 1, external: 1, unsafe: 0, rules: 1, effects: 0 });
   });
 
   test('read escapes as CSS does, and drop rules with selectors that are not allowed', () => {
