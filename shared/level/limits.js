@@ -126,13 +126,13 @@ export const RENDER_COSTS = Object.freeze({
   maxDashesPerPath: 1_000_000,
   /** The first text of an artwork: fonts looked up (11 ms). */
   textMs: 15,
-  /** A character of text, shaped and drawn from the glyph cache (1.1 µs). */
-  characterMs: 0.0014,
+  /** A character of text, shaped and drawn (1.1 µs alone; lines of text at the budget: 1.6). */
+  characterMs: 0.002,
   /**
    * Each distinct character past Latin (U+024F): the default font may lack it, and a font
-   * that has it is looked up (fontconfig, in the browser process; 25 µs, mixed scripts).
+   * that has it is looked up (fontconfig, in the browser process; 25 to 40 µs, mixed scripts).
    */
-  fallbackCharacterMs: 0.03,
+  fallbackCharacterMs: 0.05,
   /** Glyphs larger than this (px) are drawn as paths each time (64 px and less: no cost)... */
   glyphCachePx: 64,
   /** ...at this cost per px of their size, ns (405 and 882 at 128 px, 150 to 180 above). */
@@ -151,8 +151,8 @@ export const RENDER_COSTS = Object.freeze({
   /** A masked object (91 µs), and each px of its mask region, ns (3.2); its content too. */
   maskMs: 0.12,
   maskNsPerPx: 4.5,
-  /** Each px of a mask drawn inside another mask's content, ns (45): redrawn per tile. */
-  nestedMaskNsPerPx: 60,
+  /** Each px of a mask drawn inside another mask's content, ns (45, 67): redrawn per tile. */
+  nestedMaskNsPerPx: 80,
   /** A group drawn as a layer (opacity, blending): 32 µs, and each px of it, ns (0.69). */
   layerMs: 0.04,
   layerNsPerPx: 0.9,
