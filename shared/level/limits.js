@@ -130,9 +130,13 @@ export const RENDER_COSTS = Object.freeze({
   characterMs: 0.002,
   /**
    * Each distinct character past Latin (U+024F): the default font may lack it, and a font
-   * that has it is looked up (fontconfig, in the browser process; 25 to 40 µs, mixed scripts).
+   * that has it is looked up (fontconfig, in the browser process), and many scripts are shaped
+   * by rules of their own: 0.08 to 0.14 ms each, one character from each of 190 Unicode blocks
+   * or 1700 from U+0400 on...
    */
-  fallbackCharacterMs: 0.05,
+  fallbackCharacterMs: 0.15,
+  /** ...but CJK ideographs, kana and Hangul syllables share one font each (1500: 2 ms). */
+  cjkCharacterMs: 0.005,
   /** Glyphs larger than this (px) are drawn as paths each time (64 px and less: no cost)... */
   glyphCachePx: 64,
   /** ...at this cost per px of their size, ns (405 and 882 at 128 px, 150 to 180 above). */
@@ -146,8 +150,8 @@ export const RENDER_COSTS = Object.freeze({
   markerMs: 0.04,
   /** A clipped object (38 µs; the clip path's content is charged too). */
   clipMs: 0.05,
-  /** The first mask of an artwork (6.3 ms). */
-  maskSetupMs: 8,
+  /** The first mask of an artwork (1, 6 and 11 ms in three runs). */
+  maskSetupMs: 12,
   /** A masked object (91 µs), and each px of its mask region, ns (3.2); its content too. */
   maskMs: 0.12,
   maskNsPerPx: 4.5,

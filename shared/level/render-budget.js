@@ -836,7 +836,7 @@ export function planRender(root, options) {
         const paid = rareCharacters.get(code);
         if (paid && !paid.owner.gone) continue;
         rareCharacters.set(code, f);
-        rare += 1;
+        rare += isCjk(code) ? C.cjkCharacterMs : C.fallbackCharacterMs;
       }
     }
     if (chars === 0) return;
@@ -849,7 +849,7 @@ export function planRender(root, options) {
     const outline =
       sizePx > C.glyphCachePx ? Math.min(sizePx, page[3] * scale) * C.glyphNsPerFontPx : 0;
     charge(f, chars * (C.characterMs + paints * (glyph * C.areaNsPerPx + outline) * 1e-6));
-    charge(f, (rare * C.fallbackCharacterMs) / f.mult);
+    charge(f, rare / f.mult);
     if (f.gone) return;
     paint(
       f,
@@ -1267,6 +1267,20 @@ export function planRender(root, options) {
       return rewrite.get(el)?.get(property) ?? value;
     },
   };
+}
+
+/**
+ * CJK ideographs (and extension A), kana, CJK punctuation, Hangul syllables and full-width
+ * forms: each script one font.
+ * @param {number} code  a UTF-16 code unit
+ */
+function isCjk(code) {
+  return (
+    (code >= 0x3000 && code <= 0x30ff) ||
+    (code >= 0x3400 && code <= 0x9fff) ||
+    (code >= 0xac00 && code <= 0xd7af) ||
+    (code >= 0xff00 && code <= 0xffef)
+  );
 }
 
 /**
