@@ -48,11 +48,12 @@ export const LIMITS = Object.freeze({
   // 1920 × 1080 screen (RENDER_COSTS.referenceWidthPx), where the game draws it.
   /**
    * Estimated paint time of the whole artwork at full size, ms (RENDER_COSTS says what each
-   * object costs). The estimate is an upper bound, about a quarter above what Chromium takes,
-   * so an artwork at the budget paints in about 120 ms of CPU: a third of the 200 ms the issue
-   * allows is left to the noise of a machine shared with other work.
+   * object costs). The estimate is meant as an upper bound, about a quarter above what Chromium
+   * takes, but one mix of everything measured 177 ms of CPU against 144 estimated under a
+   * budget of 150: at 140, artworks at the budget measure 60 to 165 ms, under the 183 ms of CPU
+   * that 200 ms less one frame allows.
    */
-  renderBudgetMs: 150,
+  renderBudgetMs: 140,
   /** Primitives of one filter, feMergeNode inputs included (Inkscape's presets use up to 12). */
   maxFilterPrimitives: 16,
   /** Objects drawn with a filter, clones included: each is an offscreen layer (0.25 ms). */

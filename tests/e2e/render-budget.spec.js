@@ -16,7 +16,7 @@
  * run, a paint waits for a core (its wall time has been 1 to 3 times its CPU time at a load
  * average of 6), and even its CPU time grows (117 to 230 ms for one artwork at a load average
  * of 10), but only ever grows: the least of the runs is the artwork's own cost. The margin is
- * in the budget: an artwork at it is estimated at 150 ms and the estimate is an upper bound
+ * in the budget: an artwork at it is estimated at 140 ms and the estimate is an upper bound
  * (bench:render measures such artworks at 60 to 175 ms of CPU in a median of 5). Every run's
  * CPU and wall time is attached to the test's report.
  */
