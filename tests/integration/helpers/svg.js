@@ -31,12 +31,17 @@ export function holeWithoutTee() {
   return holeSvg().replace(/<g [^>]*inkscape:label="tee"[\s\S]*?<\/g>/, '');
 }
 
-/** A wall of `n` zig-zag segments along the top edge: a large world in every snapshot. */
+/**
+ * A wall of `n` zig-zag segments, one unit high, along the top edge: a large world in every
+ * snapshot. Its points are small integers, scaled into place, so that 19,000 segments still
+ * paint within the artwork's render budget (shared/level/render-budget.js charges point data
+ * by its length and each edge by the height it spans).
+ */
 export function zigzag(n) {
-  const points = [];
-  for (let i = 0; i <= n; i += 1)
-    points.push(`${(20 + (i * 340) / n).toFixed(4)},${i % 2 ? 20 : 30}`);
-  return `<polyline id="zigzag" points="${points.join(' ')}" style="fill:none;stroke:#000"/>`;
+  let points = '';
+  for (let i = 0; i <= n; i += 1) points += `${i === 0 ? '' : ' '}${i},${i % 2}`;
+  const sx = 340 / n;
+  return `<polyline id="zigzag" transform="translate(20 20) scale(${sx} 1)" points="${points}" style="fill:none;stroke:#000;stroke-width:0.5"/>`;
 }
 
 /**
