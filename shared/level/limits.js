@@ -132,12 +132,17 @@ export const RENDER_COSTS = Object.freeze({
   /**
    * Each distinct character past Latin (U+024F): the default font may lack it, and a font
    * that has it is looked up (fontconfig, in the browser process), and many scripts are shaped
-   * by rules of their own: 0.08 to 0.14 ms each, one character from each of 190 Unicode blocks
-   * or 1700 from U+0400 on...
+   * by rules of their own: 0.08 to 0.14 ms of CPU each, one character from each of 190 Unicode
+   * blocks or 1700 from U+0400 on. Charged twice that: the renderer waits for those lookups,
+   * and at 0.15 an artwork of them at the budget took 151 ms of CPU but 272 ms to paint on a
+   * quiet machine...
    */
-  fallbackCharacterMs: 0.15,
-  /** ...but CJK ideographs, kana and Hangul syllables share one font each (1500: 2 ms). */
-  cjkCharacterMs: 0.005,
+  fallbackCharacterMs: 0.3,
+  /**
+   * ...but CJK ideographs, kana and Hangul syllables share one font each (1500: 2 ms; yet
+   * lines of 8000 distinct ideographs at 0.005 took 100 ms more than a blank page).
+   */
+  cjkCharacterMs: 0.01,
   /** Glyphs larger than this (px) are drawn as paths each time (64 px and less: no cost)... */
   glyphCachePx: 64,
   /** ...at this cost per px of their size, ns (405 and 882 at 128 px, 150 to 180 above). */

@@ -77,10 +77,15 @@ test('a restart keeps a heavy upload: loaded again on a worker, refused while ov
   const dataDir = mkdtempSync(join(tmpdir(), 'flagstick-heavy-restart-'));
   try {
     const first = await startGameServer({ UPLOADS_PER_IP_PER_HOUR: '0' }, { dataDir });
-    const res = await upload(first.url, heavy('Kept heavy'));
-    expect(res.status).toBe(201);
-    const { id } = await res.json();
-    expect(await first.stop()).toBe(0);
+    let id;
+    try {
+      const res = await upload(first.url, heavy('Kept heavy'));
+      expect(res.status).toBe(201);
+      ({ id } = await res.json());
+    } finally {
+      // Stopped on a failure too: a server left running keeps jest from exiting.
+      expect(await first.stop()).toBe(0);
+    }
 
     // Restarted with a time limit the level no longer fits in: listed, refused, kept.
     const strict = await startGameServer({ LEVEL_JOB_TIMEOUT_MS: '20' }, { dataDir });
