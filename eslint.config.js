@@ -25,7 +25,8 @@ export default [
     languageOptions: { globals: { ...globals.node } },
   },
   {
-    files: ['tests/unit/**', 'tests/integration/**', 'tests/gpu/**'],
+    // Jest's globals: its suites, and the contract suites they share (tests/helpers/*-contract.js).
+    files: ['tests/unit/**', 'tests/integration/**', 'tests/gpu/**', 'tests/helpers/*-contract.js'],
     languageOptions: { globals: { ...globals.jest } },
   },
   {

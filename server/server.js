@@ -125,7 +125,13 @@ export async function startServer({ config, logger, store, engines: injected, le
   const address = httpServer.address();
   const port = typeof address === 'object' && address ? address.port : config.port;
   logger.info(
-    { event: 'listening', host: config.host, port, version, levels: catalog.listLevels().length },
+    {
+      event: 'listening',
+      host: config.host,
+      port,
+      version,
+      levels: (await catalog.listLevels()).length,
+    },
     'Flagstick listening',
   );
 

@@ -2,7 +2,8 @@
 # Installs everything the test suites need, then leaves `npm test` ready to run.
 #
 #   - Debian packages: Chromium for the browser suite, Xvfb for the GPU suite
-#     (headless-gl needs an X server), and the build headers headless-gl compiles
+#     (headless-gl needs an X server), redis-server for the cluster tests (each test
+#     starts its own on a free port), and the build headers headless-gl compiles
 #     ANGLE against. As root they are installed with apt; as anyone else the
 #     missing ones are listed and the script stops.
 #   - npm packages, from the lockfile, including the optional `gl`, which the
@@ -14,8 +15,9 @@ set -eu
 cd "$(dirname "$0")/.."
 
 # chromium: the browser suite. xvfb, xauth: an X server for headless-gl. fonts-liberation:
-# text in screenshots and on the flag. The rest builds headless-gl (node-gyp compiles ANGLE).
-PACKAGES="chromium xvfb xauth fonts-liberation libxi-dev libglu1-mesa-dev libglew-dev pkg-config python3 make g++"
+# text in screenshots and on the flag. redis-server: the Redis stores and the cluster. The rest
+# builds headless-gl (node-gyp compiles ANGLE).
+PACKAGES="chromium xvfb xauth fonts-liberation redis-server libxi-dev libglu1-mesa-dev libglew-dev pkg-config python3 make g++"
 
 missing=""
 for pkg in $PACKAGES; do

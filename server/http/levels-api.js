@@ -110,8 +110,10 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
     now,
   });
 
-  router.get('/api/levels', (_req, res) => {
-    res.json({ courses: catalog.courses(), levels: catalog.listLevels() });
+  router.get('/api/levels', async (_req, res) => {
+    const levels = await answering(res, () => catalog.listLevels());
+    if (levels === undefined) return;
+    res.json({ courses: catalog.courses(), levels });
   });
 
   router.get('/api/levels/:id', async (req, res) => {

@@ -299,7 +299,7 @@ export async function createCatalog({
   async function loadUpload(id) {
     const cached = uploads.get(id);
     if (cached) return cached;
-    if (!store.has(id)) return null;
+    if (!(await store.has(id))) return null;
     const refused = tooComplex.get(id);
     if (refused && refused.until > now()) throw refused.error;
     return once(`load:${id}`, async () => {
@@ -373,7 +373,7 @@ export async function createCatalog({
     courses: () => courses.map((c) => ({ ...c, holes: [...c.holes] })),
 
     /** Every level: built-ins first (course order), then uploads (oldest first). */
-    listLevels() {
+    async listLevels() {
       const list = [];
       for (const course of courses) {
         for (const id of course.holes) {
@@ -381,7 +381,7 @@ export async function createCatalog({
           list.push({ id, name: e.name, par: e.par, builtin: true, course: course.id });
         }
       }
-      for (const meta of store.list()) {
+      for (const meta of await store.list()) {
         list.push({ id: meta.id, name: meta.name, par: meta.par, builtin: false, course: null });
       }
       return list;
@@ -520,11 +520,11 @@ export async function createCatalog({
     async upload(bytes) {
       const sha256 = createHash('sha256').update(bytes).digest('hex');
       let id = `u-${sha256.slice(0, 16)}`;
-      const existing = store.has(id) ? (await store.get(id))?.meta : null;
+      const existing = (await store.get(id))?.meta ?? null;
       // 64 bits make a collision of different files practically impossible; if one ever
       // happens, the longer address keeps both.
       if (existing && existing.sha256 !== sha256) id = `u-${sha256.slice(0, 40)}`;
-      if (store.has(id)) {
+      if (await store.has(id)) {
         const loaded = await loadUpload(id);
         if (loaded) {
           const { entry } = loaded;
@@ -564,7 +564,7 @@ export async function createCatalog({
         }
         const name = checked.name || 'Untitled hole';
         const par = checked.par;
-        if (!store.has(id) && store.size >= maxStoredLevels) {
+        if (!(await store.has(id)) && (await store.size()) >= maxStoredLevels) {
           throw new LevelError(
             API_ERROR.STORE_FULL,
             `this server stores at most ${maxStoredLevels} levels`,

@@ -11,6 +11,7 @@ import { mkdir, open, readdir, readFile, rename, rm } from 'node:fs/promises';
 import { join } from 'node:path';
 import { randomBytes } from 'node:crypto';
 import { LEVEL_ID_PATTERN } from '../../shared/protocol.js';
+import { byAge } from './level-store.js';
 
 const TEMP = /\.tmp-[0-9a-f]+$/;
 
@@ -55,17 +56,15 @@ export async function openFileLevelStore(dataDir, { log } = {}) {
       await rm(join(dir, name), { force: true }); // an upload interrupted before its metadata
     }
   }
-  const ordered = () =>
-    [...index.values()].sort(
-      (a, b) => a.createdAt.localeCompare(b.createdAt) || a.id.localeCompare(b.id),
-    );
   log?.info({ event: 'store_opened', dir, levels: index.size }, 'level store opened');
+  /** @type {Map<string, Promise<void>>} ids being written */
+  const inFlight = new Map();
 
   /** @type {import('./level-store.js').LevelStore} */
   const store = {
     kind: 'files',
-    list: () => ordered().map((m) => ({ ...m })),
-    has: (id) => index.has(id),
+    list: async () => [...index.values()].sort(byAge).map((m) => ({ ...m })),
+    has: async (id) => index.has(id),
     async get(id) {
       const meta = index.get(id);
       if (!meta) return null;
@@ -74,18 +73,26 @@ export async function openFileLevelStore(dataDir, { log } = {}) {
     },
     async put(meta, svg) {
       if (!LEVEL_ID_PATTERN.test(meta.id)) throw new Error(`bad level id "${meta.id}"`);
+      // A put of an id already being written waits for that one, and creates nothing.
+      for (let writing; (writing = inFlight.get(meta.id));) await writing.catch(() => {});
       if (index.has(meta.id)) return { created: false };
-      await writeAtomically(join(dir, `${meta.id}.svg`), svg);
-      await writeAtomically(
-        join(dir, `${meta.id}.json`),
-        Buffer.from(JSON.stringify(meta, null, 2)),
-      );
-      index.set(meta.id, { ...meta });
+      const write = (async () => {
+        await writeAtomically(join(dir, `${meta.id}.svg`), svg);
+        await writeAtomically(
+          join(dir, `${meta.id}.json`),
+          Buffer.from(JSON.stringify(meta, null, 2)),
+        );
+        index.set(meta.id, { ...meta });
+      })();
+      inFlight.set(meta.id, write);
+      try {
+        await write;
+      } finally {
+        inFlight.delete(meta.id);
+      }
       return { created: true };
     },
-    get size() {
-      return index.size;
-    },
+    size: async () => index.size,
   };
   return store;
 }

@@ -1,16 +1,19 @@
 /**
- * Where uploaded levels live. The game needs only this small interface, so a shared
- * store (PostgreSQL, an S3-compatible bucket) can replace the embedded one when one host
- * is not enough:
+ * Where uploaded levels live. The game needs only this small interface, asynchronous
+ * throughout, so that a shared store can replace the embedded one: the files of one data
+ * directory (file-level-store.js), or Redis for a cluster (redis-level-store.js).
  *
- *   list(): LevelMeta[]                          every stored level, oldest first
- *   has(id): boolean
+ *   list(): Promise<LevelMeta[]>                   every stored level, oldest first
+ *   has(id): Promise<boolean>
  *   get(id): Promise<{ meta, svg: Uint8Array } | null>
  *   put(meta, svg): Promise<{ created: boolean }>  idempotent: an existing id is kept as is
- *   size: number
+ *   size(): Promise<number>
+ *   close?(): Promise<void>
  *
  * Ids are content addresses (see server/levels/catalog.js), so `put` of an id already
- * stored is a no-op and two stores can never disagree about what an id holds.
+ * stored is a no-op and two stores can never disagree about what an id holds. A damaged
+ * entry is skipped (and logged) by `list`, `has` and `get`, never thrown: one bad level must
+ * not take the others with it (`size` may still count it). tests/unit/server/level-store-contract.js holds every store to this.
  *
  * @typedef {object} LevelMeta
  * @property {string} id
@@ -22,12 +25,22 @@
  *
  * @typedef {object} LevelStore
  * @property {string} kind
- * @property {() => LevelMeta[]} list
- * @property {(id: string) => boolean} has
+ * @property {() => Promise<LevelMeta[]>} list
+ * @property {(id: string) => Promise<boolean>} has
  * @property {(id: string) => Promise<{ meta: LevelMeta, svg: Uint8Array } | null>} get
  * @property {(meta: LevelMeta, svg: Uint8Array) => Promise<{ created: boolean }>} put
- * @property {number} size
+ * @property {() => Promise<number>} size
+ * @property {() => Promise<void>} [close]
  */
+
+import { LEVEL_ID_PATTERN } from '../../shared/protocol.js';
+
+/**
+ * The order of `list`: oldest first, ties by id.
+ * @param {LevelMeta} a
+ * @param {LevelMeta} b
+ */
+export const byAge = (a, b) => a.createdAt.localeCompare(b.createdAt) || a.id.localeCompare(b.id);
 
 /** An in-memory store: for tests, and the model of the interface. */
 export function createMemoryLevelStore() {
@@ -36,20 +49,19 @@ export function createMemoryLevelStore() {
   /** @type {LevelStore} */
   const store = {
     kind: 'memory',
-    list: () =>
-      [...levels.values()]
-        .map((l) => ({ ...l.meta }))
-        .sort((a, b) => a.createdAt.localeCompare(b.createdAt) || a.id.localeCompare(b.id)),
-    has: (id) => levels.has(id),
-    get: async (id) => levels.get(id) ?? null,
+    list: async () => [...levels.values()].map((l) => ({ ...l.meta })).sort(byAge),
+    has: async (id) => levels.has(id),
+    get: async (id) => {
+      const level = levels.get(id);
+      return level ? { meta: { ...level.meta }, svg: Uint8Array.from(level.svg) } : null;
+    },
     put: async (meta, svg) => {
+      if (!LEVEL_ID_PATTERN.test(meta.id)) throw new Error(`bad level id "${meta.id}"`);
       if (levels.has(meta.id)) return { created: false };
       levels.set(meta.id, { meta: { ...meta }, svg: Uint8Array.from(svg) });
       return { created: true };
     },
-    get size() {
-      return levels.size;
-    },
+    size: async () => levels.size,
   };
   return store;
 }

@@ -46,7 +46,7 @@ describe('the built-in courses', () => {
         holes: ['classic-course-01-start', 'classic-course-02'],
       },
     ]);
-    expect(catalog.listLevels()).toEqual([
+    expect(await catalog.listLevels()).toEqual([
       {
         id: 'classic-course-01-start',
         name: 'Start',
@@ -114,9 +114,9 @@ describe('upload', () => {
       created: false,
       id: first.id,
     });
-    expect(store.size).toBe(1);
+    expect(await store.size()).toBe(1);
     expect((await catalog.getHole(first.id))?.name).toBe('Mine');
-    expect(catalog.listLevels().at(-1)).toMatchObject({ id: first.id, builtin: false });
+    expect((await catalog.listLevels()).at(-1)).toMatchObject({ id: first.id, builtin: false });
     expect(await catalog.sanitizedSvg(first.id)).toMatch(/^<svg/);
   });
 
@@ -242,8 +242,8 @@ describe('level jobs (checks of uploads, off the main thread)', () => {
     });
     expect(jobs.calls).toBe(1);
     expect(logs.map((l) => l.event)).toContain('stored_too_complex');
-    expect(store.has(id)).toBe(true);
-    expect(catalog.listLevels().map((l) => l.id)).toContain(id);
+    expect(await store.has(id)).toBe(true);
+    expect((await catalog.listLevels()).map((l) => l.id)).toContain(id);
     now += 61_000;
     jobs.failWith = null;
     expect((await catalog.getHole(id))?.name).toBe('Heavy');

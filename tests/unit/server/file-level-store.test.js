@@ -2,7 +2,6 @@ import { mkdtempSync, rmSync, readdirSync, writeFileSync, readFileSync } from 'n
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { openFileLevelStore, writeAtomically } from '../../../server/store/file-level-store.js';
-import { createMemoryLevelStore } from '../../../server/store/level-store.js';
 
 const meta = (id, createdAt = '2026-01-01T00:00:00.000Z') => ({
   id,
@@ -11,35 +10,6 @@ const meta = (id, createdAt = '2026-01-01T00:00:00.000Z') => ({
   par: 3,
   bytes: 6,
   createdAt,
-});
-
-describe.each([
-  ['the file store', async (dir) => openFileLevelStore(dir)],
-  ['the memory store', async () => createMemoryLevelStore()],
-])('%s', (_name, open) => {
-  let dir;
-  beforeEach(() => {
-    dir = mkdtempSync(join(tmpdir(), 'flagstick-store-'));
-  });
-  afterEach(() => rmSync(dir, { recursive: true, force: true }));
-
-  test('puts, gets and lists levels, oldest first; a second put of an id is a no-op', async () => {
-    const store = await open(dir);
-    expect(await store.put(meta('u-b', '2026-01-02T00:00:00.000Z'), Buffer.from('<svg/>'))).toEqual(
-      {
-        created: true,
-      },
-    );
-    await store.put(meta('u-a', '2026-01-01T00:00:00.000Z'), Buffer.from('<svg a/>'));
-    expect(await store.put(meta('u-b'), Buffer.from('other'))).toEqual({ created: false });
-    expect(store.list().map((m) => m.id)).toEqual(['u-a', 'u-b']);
-    expect(store.has('u-a')).toBe(true);
-    expect(store.size).toBe(2);
-    const got = await store.get('u-b');
-    expect(Buffer.from(got.svg).toString()).toBe('<svg/>');
-    expect(got.meta.name).toBe('Level u-b');
-    expect(await store.get('u-zz')).toBeNull();
-  });
 });
 
 describe('the file store on disk', () => {
@@ -54,7 +24,7 @@ describe('the file store on disk', () => {
     await store.put(meta('u-a'), Buffer.from('<svg/>'));
     expect(readdirSync(join(dir, 'levels')).sort()).toEqual(['u-a.json', 'u-a.svg']);
     const again = await openFileLevelStore(dir);
-    expect(again.list()).toEqual([meta('u-a')]);
+    expect(await again.list()).toEqual([meta('u-a')]);
     expect(Buffer.from((await again.get('u-a')).svg).toString()).toBe('<svg/>');
   });
 
@@ -70,7 +40,7 @@ describe('the file store on disk', () => {
     const reopened = await openFileLevelStore(dir, {
       log: { warn: (obj) => warnings.push(obj), info: () => {} },
     });
-    expect(reopened.list().map((m) => m.id)).toEqual(['u-a']);
+    expect((await reopened.list()).map((m) => m.id)).toEqual(['u-a']);
     expect(readdirSync(levels).sort()).toEqual(['u-a.json', 'u-a.svg', 'u-d.json', 'u-e.json']);
     expect(warnings.map((w) => w.file).sort()).toEqual(['u-d.json', 'u-e.json']);
   });

@@ -139,10 +139,10 @@ describe('level checks on worker threads', () => {
       message: expect.stringMatching(/took longer than this server allows \(0\.1 s\)/),
       element: null,
     });
-    expect(server.store.size).toBe(0);
+    expect(await server.store.size()).toBe(0);
     expect(await metric(server.url, 'flagstick_level_jobs_total{result="timeout"}')).toBe(1);
     expect(await metric(server.url, 'flagstick_level_uploads_total{result="too_complex"}')).toBe(1);
     expect((await upload(server.url, '<svg><title>Quick</title></svg>')).status).toBe(201);
-    expect(server.store.size).toBe(1);
+    expect(await server.store.size()).toBe(1);
   });
 });

@@ -1,0 +1,71 @@
+/**
+ * The level-store contract (tests/helpers/level-store-contract.js) for the Redis store,
+ * against a real redis-server started for this file (tests/helpers/redis-server.js). Each
+ * test gets its own key prefix, so the tests never see each other's levels.
+ */
+import Redis from 'ioredis';
+import { createRedisLevelStore } from '../../server/store/redis-level-store.js';
+import { levelStoreContract, meta } from '../helpers/level-store-contract.js';
+import { startRedis } from '../helpers/redis-server.js';
+
+/** @type {Awaited<ReturnType<typeof startRedis>>} */
+let server;
+/** @type {Redis} */
+let redis;
+beforeAll(async () => {
+  server = await startRedis();
+  redis = new Redis(server.url, { lazyConnect: true });
+  await redis.connect();
+});
+afterAll(async () => {
+  redis?.disconnect();
+  await server?.close();
+});
+
+let tests = 0;
+levelStoreContract('the Redis store', {
+  setup: async () => `test${(tests += 1)}:`,
+  open: async (prefix, log) => createRedisLevelStore({ redis, prefix, log }),
+  damage: async (prefix, id) => {
+    await redis.set(`${prefix}level:${id}:meta`, '{ broken');
+  },
+  teardown: async () => {},
+});
+
+test('two processes share one Redis store: what one puts, the other lists and gets', async () => {
+  const other = new Redis(server.url);
+  try {
+    const mine = createRedisLevelStore({ redis, prefix: 'shared:' });
+    const theirs = createRedisLevelStore({ redis: other, prefix: 'shared:' });
+    await mine.put(meta('u-a'), Buffer.from('<svg/>'));
+    expect((await theirs.list()).map((m) => m.id)).toEqual(['u-a']);
+    expect(await theirs.put(meta('u-a'), Buffer.from('<svg other/>'))).toEqual({ created: false });
+    expect(Buffer.from(/** @type {any} */ (await theirs.get('u-a')).svg).toString()).toBe('<svg/>');
+  } finally {
+    other.disconnect();
+  }
+});
+
+test('a level written by a put is whole: its metadata, bytes and index entry together', async () => {
+  const store = createRedisLevelStore({ redis, prefix: 'whole:' });
+  await store.put(meta('u-a'), Buffer.from('<svg/>'));
+  const keys = (await redis.keys('whole:*')).sort();
+  expect(keys).toEqual(['whole:level:u-a:meta', 'whole:level:u-a:svg', 'whole:levels']);
+  expect(await redis.zscore('whole:levels', 'u-a')).toBe(
+    String(Date.parse('2026-01-01T00:00:00.000Z')),
+  );
+});
+
+test('metadata naming another id is damage too: skipped, naming its key', async () => {
+  const warnings = [];
+  const store = createRedisLevelStore({
+    redis,
+    prefix: 'swap:',
+    log: { warn: (o) => warnings.push(o) },
+  });
+  await store.put(meta('u-a'), Buffer.from('<svg/>'));
+  await redis.set('swap:level:u-a:meta', JSON.stringify(meta('u-b')));
+  expect(await store.list()).toEqual([]);
+  expect(await store.get('u-a')).toBeNull();
+  expect(warnings.map((w) => w.key)).toEqual(['swap:level:u-a:meta', 'swap:level:u-a:meta']);
+});
