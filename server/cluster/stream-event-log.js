@@ -1,0 +1,114 @@
+/**
+ * Rooms' event logs in Redis Streams, for a cluster: one stream a room,
+ * `<prefix>log:<CODE>-<createdAt>` (named as the file logs are: a code may be used again
+ * once its room has ended), one entry an event, its JSON in the field `e`. Any process can
+ * read a room's log back and rebuild the room (tools/replay-room.js `rebuild`).
+ *
+ * `append` resolves once Redis has the event: the owner of a room carries out an event's
+ * effects only then (an event is logged before anyone hears of it). Appends made one after
+ * another on one connection are stored in that order, awaited or not. A log that cannot be
+ * read back (an entry without the field, or not JSON) is an error naming the key and the
+ * entry, never a room rebuilt from part of its log.
+ */
+
+/** Entries read at once. */
+const PAGE = 1000;
+
+/** A stored log that does not read back as a room's events. */
+export class RoomLogError extends Error {
+  /**
+   * @param {string} key
+   * @param {string} entry  the stream entry id
+   * @param {string} why
+   */
+  constructor(key, entry, why) {
+    super(`room log ${key}, entry ${entry}: ${why}`);
+    this.key = key;
+    this.entry = entry;
+  }
+}
+
+/**
+ * @param {object} options
+ * @param {import('ioredis').Redis} options.redis
+ * @param {string} [options.prefix]  namespace of every key (default `flagstick:`)
+ */
+export function createStreamEventLogs({ redis, prefix = 'flagstick:' }) {
+  /**
+   * @param {string} code
+   * @param {number} createdAt
+   */
+  const keyOf = (code, createdAt) => `${prefix}log:${code}-${createdAt}`;
+
+  return {
+    keyOf,
+
+    /**
+     * A room's log to append to.
+     * @param {string} code
+     * @param {number} createdAt
+     */
+    open(code, createdAt) {
+      const key = keyOf(code, createdAt);
+      return {
+        key,
+        /**
+         * @param {Record<string, any>} event
+         * @returns {Promise<string>}  the entry's id
+         */
+        async append(event) {
+          return /** @type {string} */ (await redis.xadd(key, '*', 'e', JSON.stringify(event)));
+        },
+      };
+    },
+
+    /**
+     * Every event of a room's log, in order.
+     * @param {string} code
+     * @param {number} createdAt
+     * @returns {Promise<Array<{ entry: string, event: Record<string, any> }>>}
+     */
+    async read(code, createdAt) {
+      const key = keyOf(code, createdAt);
+      /** @type {Array<{ entry: string, event: Record<string, any> }>} */
+      const events = [];
+      let from = '-';
+      for (;;) {
+        const page = await redis.xrange(key, from, '+', 'COUNT', PAGE);
+        for (const [entry, fields] of page) {
+          let text = null;
+          for (let k = 0; k + 1 < fields.length; k += 2)
+            if (fields[k] === 'e') text = fields[k + 1];
+          if (text === null) {
+            throw new RoomLogError(key, entry, 'the entry has no event (field "e")');
+          }
+          let event;
+          try {
+            event = JSON.parse(text);
+          } catch (err) {
+            throw new RoomLogError(
+              key,
+              entry,
+              `not a JSON event: ${/** @type {Error} */ (err).message}`,
+            );
+          }
+          if (event === null || typeof event !== 'object' || Array.isArray(event)) {
+            throw new RoomLogError(key, entry, 'the event is not a JSON object');
+          }
+          events.push({ entry, event });
+        }
+        if (page.length < PAGE) return events;
+        from = `(${page[page.length - 1][0]}`;
+      }
+    },
+
+    /**
+     * Removes a room's log (its room has ended and its log is kept elsewhere, or not at all).
+     * @param {string} code
+     * @param {number} createdAt
+     */
+    async remove(code, createdAt) {
+      await redis.del(keyOf(code, createdAt));
+    },
+  };
+}

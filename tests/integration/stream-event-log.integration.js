@@ -1,0 +1,92 @@
+/**
+ * Rooms' event logs in Redis Streams (server/cluster/stream-event-log.js) against a real
+ * redis-server: a played room's log reads back event for event and rebuilds the room to the
+ * live room's state hash; appends not awaited one by one keep their order; a damaged entry
+ * is an error naming the key and the entry.
+ */
+import Redis from 'ioredis';
+import { createStreamEventLogs, RoomLogError } from '../../server/cluster/stream-event-log.js';
+import { memoryEventLog } from '../../server/game/event-log.js';
+import { rebuild } from '../../tools/replay-room.js';
+import { stateHash } from '../../shared/game/match/index.js';
+import { makeRoom, fakeConnection } from '../unit/server/fake-room-deps.js';
+import { startRedis } from '../helpers/redis-server.js';
+
+/** @type {Awaited<ReturnType<typeof startRedis>>} */
+let server;
+/** @type {Redis} */
+let redis;
+beforeAll(async () => {
+  server = await startRedis();
+  redis = new Redis(server.url);
+});
+afterAll(async () => {
+  redis?.disconnect();
+  await server?.close();
+});
+
+test("a played room's log reads back event for event and rebuilds the live room", async () => {
+  const logs = createStreamEventLogs({ redis, prefix: 'played:' });
+  const stream = logs.open('ABC234', 1);
+  const memory = memoryEventLog();
+  /** @type {Promise<string>[]} */
+  const appended = [];
+  const eventLog = {
+    append(/** @type {Record<string, any>} */ event) {
+      memory.append(event);
+      appended.push(stream.append(event));
+    },
+  };
+  const { room, clock } = makeRoom({ eventLog });
+  const a = fakeConnection();
+  const b = fakeConnection();
+  room.join(a, { name: 'Ada' });
+  room.join(b, { name: 'Bob' });
+  room.handle(a, { type: 'start' });
+  room.handle(a, { type: 'shot', vx: 1, vy: 0 });
+  room.handle(b, { type: 'shot', vx: 0.2, vy: 0 });
+  room.disconnect(b);
+  clock.advance(1500);
+  room.resume(fakeConnection(), 'ABC234.secret2');
+  clock.advance(6000);
+  const ids = await Promise.all(appended);
+  expect(new Set(ids).size).toBe(ids.length);
+
+  const read = await logs.read('ABC234', 1);
+  expect(read.map((r) => r.entry)).toEqual(ids);
+  expect(read.map((r) => JSON.stringify(r.event))).toEqual(memory.lines);
+  const state = rebuild(read.map((r, k) => ({ line: k + 1, event: r.event })));
+  expect(stateHash(state)).toBe(room.stateHash());
+});
+
+test('appends not awaited one by one are stored in order, across pages', async () => {
+  const logs = createStreamEventLogs({ redis, prefix: 'order:' });
+  const log = logs.open('K7M2QX', 2);
+  const events = Array.from({ length: 2500 }, (_, k) => ({ type: 'tick', at: k }));
+  await Promise.all(events.map((e) => log.append(e)));
+  const read = await logs.read('K7M2QX', 2);
+  expect(read.map((r) => r.event.at)).toEqual(events.map((e) => e.at));
+  // Another room of the same code (made after the first ended) is another log.
+  expect(await logs.read('K7M2QX', 3)).toEqual([]);
+  await logs.remove('K7M2QX', 2);
+  expect(await logs.read('K7M2QX', 2)).toEqual([]);
+});
+
+test('a damaged entry is an error naming the key and the entry', async () => {
+  const logs = createStreamEventLogs({ redis, prefix: 'bad:' });
+  const key = logs.keyOf('ROOM22', 4);
+  for (const [field, value, why] of [
+    ['x', '{}', /no event/],
+    ['e', '{"type":"join"', /not a JSON event/],
+    ['e', '[1,2]', /not a JSON object/],
+  ]) {
+    await redis.del(key);
+    await logs.open('ROOM22', 4).append({ type: 'create' });
+    const entry = await redis.xadd(key, '*', field, value);
+    const error = await logs.read('ROOM22', 4).catch((e) => e);
+    expect(error).toBeInstanceOf(RoomLogError);
+    expect([error.key, error.entry]).toEqual([key, entry]);
+    expect(error.message).toMatch(why);
+    expect(error.message).toContain(key);
+  }
+});
