@@ -3,6 +3,10 @@
  * `s1` for a spectator) for every attached connection, and back. A seat has at most one
  * connection; resuming it on another replaces the first.
  *
+ * A connection attached by a join or resume hears nothing until its welcome is sent
+ * (`welcomed`): with an event log that answers later, the broadcasts of events applied
+ * before its join are still on their way, and its welcome already holds what they say.
+ *
  * A connection is anything with `send(text)` and `close(code, reason)`: the socket layer's
  * (server/net/connection.js), or a test's.
  * @typedef {object} Connection
@@ -15,6 +19,8 @@ export class Members {
     this.ids = new Map();
     /** @type {Map<string, Connection>} */
     this.conns = new Map();
+    /** @type {Set<Connection>} attached, not yet welcomed */
+    this.waiting = new Set();
   }
 
   get size() {
@@ -34,16 +40,23 @@ export class Members {
   attach(conn, id) {
     const previous = this.conns.get(id);
     const replaced = previous && previous !== conn ? previous : null;
-    if (replaced) this.ids.delete(replaced);
+    if (replaced) this.detach(replaced);
     this.ids.set(conn, id);
     this.conns.set(id, conn);
+    this.waiting.add(conn);
     return replaced;
+  }
+
+  /** @param {Connection} conn  its welcome is being sent: from now on it hears everything */
+  welcomed(conn) {
+    this.waiting.delete(conn);
   }
 
   /** @param {Connection} conn */
   detach(conn) {
     const id = this.ids.get(conn);
     this.ids.delete(conn);
+    this.waiting.delete(conn);
     if (id !== undefined && this.conns.get(id) === conn) this.conns.delete(id);
   }
 
@@ -54,7 +67,9 @@ export class Members {
    */
   sendAll(text, except) {
     const skip = except === undefined ? undefined : this.conns.get(except);
-    for (const conn of this.ids.keys()) if (conn !== skip) conn.send(text);
+    for (const conn of this.ids.keys()) {
+      if (conn !== skip && !this.waiting.has(conn)) conn.send(text);
+    }
   }
 
   /**
@@ -65,5 +80,6 @@ export class Members {
     for (const conn of this.ids.keys()) conn.close(code, reason);
     this.ids.clear();
     this.conns.clear();
+    this.waiting.clear();
   }
 }

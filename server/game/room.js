@@ -5,7 +5,7 @@
  * connections, timers to set or cancel.
  *
  *   socket message ─► event ─► apply(state, event) ─► log ─► out ─► sockets, timers
- *                               (refused: GameError to the sender, nothing logged)
+ *                       (refused: GameError to the sender, nothing logged; out waits for the log)
  *
  * What stays here is what a process has and a log must not: connections (members.js),
  * reconnect tokens (the match keeps their hashes), the compiled worlds shots are simulated
@@ -27,6 +27,8 @@ import { roomText, serverMessageText } from './message-text.js';
 import { hashToken as sha256Token } from './secrets.js';
 import { courseInfo } from './course-info.js';
 import { MatchTimers } from './match-timers.js';
+import { EmptyTimer } from './empty-timer.js';
+import { LoggedEffects } from './logged-effects.js';
 import { Members } from './members.js';
 import { ReplayReports } from './replay-reports.js';
 import { simulatePlannedShot } from './shot-simulation.js';
@@ -75,7 +77,6 @@ export class Room {
     const { emptyTtlMs, ...limits } = deps.limits;
     this.code = deps.code;
     this.clock = deps.clock;
-    this.emptyTtlMs = emptyTtlMs;
     this.simulate = deps.simulate;
     this.newSecret = deps.newSecret;
     this.hashToken = deps.hashToken ?? sha256Token;
@@ -89,8 +90,11 @@ export class Room {
     /** @type {Map<string, HoleDef>} every hole this room has been given, by level id */
     this.defs = new Map();
     this.reports = new ReplayReports(this.metrics, this.log, this.code);
-    /** @type {unknown} */
-    this.emptyTimer = null;
+    this.effects = new LoggedEffects((err) => {
+      this.log?.error({ event: 'room_log_failed', room: this.code, err }, 'event log failed');
+      this.dispose();
+    });
+    this.empty = new EmptyTimer(this.clock, emptyTtlMs, () => this.dispose());
     this.#remember(deps.course);
     const create = {
       type: 'create',
@@ -101,7 +105,7 @@ export class Room {
       course: courseInfo(deps.course),
     };
     this.state = apply(null, create).state;
-    this.eventLog?.append(create);
+    this.effects.after(this.eventLog?.append(create), () => {});
     this.#updateEmpty();
   }
 
@@ -254,8 +258,7 @@ export class Room {
     if (this.disposed) return;
     this.disposed = true;
     this.timers.clear();
-    if (this.emptyTimer) this.clock.clearTimeout(this.emptyTimer);
-    this.emptyTimer = null;
+    this.empty.stop();
     this.members.closeAll(CLOSE.ROOM_CLOSED, 'room closed');
     this.eventLog?.close?.();
     this.log?.info({ event: 'room_disposed', room: this.code }, 'room disposed');
@@ -283,28 +286,36 @@ export class Room {
   }
 
   /**
-   * Applies one event, logs it and carries out what the match asks. The reply (welcome,
-   * left) goes to `from.conn`, which a join or resume attaches first.
+   * Applies one event, logs it and, once it is logged, carries out what the match asks
+   * (logged-effects.js). The reply (welcome, left) goes to `from.conn`, which a join or
+   * resume attaches at once, to hear nothing before its welcome (members.js).
    * @param {Record<string, any>} event
    * @param {{ conn?: Connection, ref?: unknown, token?: string }} [from]
    * @returns {string | undefined}  the member the reply is for
    */
   #run(event, from = {}) {
     const { out } = apply(this.state, event); // a GameError leaves the state as it was
-    this.eventLog?.append(event);
+    const logged = this.eventLog?.append(event);
     const reply = out.find((e) => e.kind === 'send' && e.reply);
     const replyTo = reply?.kind === 'send' ? reply.to : undefined;
-    if (from.conn && replyTo !== undefined && (event.type === 'join' || event.type === 'resume')) {
+    const seats = event.type === 'join' || event.type === 'resume';
+    if (from.conn && replyTo !== undefined && seats) {
       const replaced = this.members.attach(from.conn, replyTo);
       replaced?.close(CLOSE.REPLACED, 'seat resumed on another connection');
       this.#updateEmpty();
     }
-    for (const effect of out) {
-      if (effect.kind === 'timer') this.timers.set(effect.key, effect.at, effect.event);
-      else if (effect.kind === 'cancel') this.timers.cancel(effect.key);
-      else if (effect.reply) this.#reply(from, effect.message);
-      else this.#broadcast(effect.message, effect.except);
-    }
+    this.effects.after(logged, () => {
+      if (this.disposed) return;
+      if (from.conn) this.members.welcomed(from.conn);
+      // A welcome goes only to a connection still attached (it may have dropped meanwhile).
+      if (seats && from.conn && this.members.idOf(from.conn) !== replyTo) from = {};
+      for (const effect of out) {
+        if (effect.kind === 'timer') this.timers.set(effect.key, effect.at, effect.event);
+        else if (effect.kind === 'cancel') this.timers.cancel(effect.key);
+        else if (effect.reply) this.#reply(from, effect.message);
+        else this.#broadcast(effect.message, effect.except);
+      }
+    });
     return replyTo;
   }
 
@@ -380,16 +391,7 @@ export class Room {
   }
 
   #updateEmpty() {
-    if (this.disposed) return;
-    if (this.members.size > 0) {
-      if (this.emptyTimer) this.clock.clearTimeout(this.emptyTimer);
-      this.emptyTimer = null;
-    } else if (!this.emptyTimer) {
-      this.emptyTimer = this.clock.setTimeout(() => {
-        this.emptyTimer = null;
-        this.dispose();
-      }, this.emptyTtlMs);
-    }
+    if (!this.disposed) this.empty.update(this.members.size === 0);
   }
 
   #alive() {

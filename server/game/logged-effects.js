@@ -1,0 +1,65 @@
+/**
+ * An event's effects wait for its log: a room carries out what an event asks (messages,
+ * timers, a seat's connection attached or detached) only once the event is in the room's
+ * event log, and in the order the events were applied. With a log that appends at once
+ * (memory, files: `append` returns nothing) every effect runs at once, as if this were not
+ * here; with one that answers later (Redis: a promise) the effects queue behind it.
+ *
+ * When an append fails, the event was applied but never logged: no one hears of it, and
+ * `onLost` ends the room (its log, without that event, is what a rebuild starts from).
+ */
+export class LoggedEffects {
+  /** @param {(err: unknown) => void} onLost */
+  constructor(onLost) {
+    this.onLost = onLost;
+    /** @type {Promise<void> | null} the last queued work, while any is waiting */
+    this.tail = null;
+    this.waiting = 0;
+    this.lost = false;
+  }
+
+  /**
+   * Runs `work` once `logged` (what the log's append returned) has settled, after every
+   * work queued before it; at once when nothing waits and the append was synchronous.
+   * @param {unknown} logged
+   * @param {() => void} work
+   */
+  after(logged, work) {
+    if (this.lost) return;
+    const later = typeof (/** @type {any} */ (logged)?.then) === 'function';
+    if (!later && this.waiting === 0) {
+      work();
+      return;
+    }
+    this.waiting += 1;
+    const previous = this.tail ?? Promise.resolve();
+    this.tail = previous
+      .then(() => logged)
+      .then(
+        () => {
+          if (this.lost) return;
+          try {
+            work();
+          } catch (err) {
+            // An effect that cannot be carried out leaves the room in no known state.
+            this.lost = true;
+            this.onLost(err);
+          }
+        },
+        (err) => {
+          if (this.lost) return;
+          this.lost = true;
+          this.onLost(err);
+        },
+      )
+      .finally(() => {
+        this.waiting -= 1;
+        if (this.waiting === 0) this.tail = null;
+      });
+  }
+
+  /** Settles once every queued work has run (tests, shutdown). */
+  async idle() {
+    while (this.tail) await this.tail;
+  }
+}
