@@ -19,7 +19,8 @@
  */
 import { readFile } from 'node:fs/promises';
 import { pathToFileURL } from 'node:url';
-import { apply, scoreboardView, stateHash } from '../shared/game/match/index.js';
+import { scoreboardView, stateHash } from '../shared/game/match/index.js';
+import { RebuildError, rebuild as rebuildMatch } from '../shared/game/match/rebuild.js';
 
 const USAGE = 'usage: node tools/replay-room.js LOG.jsonl [--json]';
 
@@ -61,32 +62,22 @@ export function parseLog(text) {
 }
 
 /**
- * Applies a log's events in order.
+ * Applies a log's events in order (shared/game/match/rebuild.js), naming the line of one
+ * that does not apply.
  * @param {Array<{ line: number, event: Record<string, any> }>} events
  * @param {(state: import('../shared/game/match/state.js').MatchState, index: number) => void} [after]
  *   called after each event, with the state it made
  */
 export function rebuild(events, after) {
-  if (events.length === 0) throw new LogError(1, 'the log is empty: a room starts with create');
-  /** @type {any} */
-  let state = null;
-  events.forEach(({ line, event }, index) => {
-    if (index === 0 && event?.type !== 'create') {
-      throw new LogError(
-        line,
-        `a room's log starts with create, not ${JSON.stringify(event?.type)}`,
-      );
-    }
-    try {
-      state = apply(state, event).state;
-    } catch (err) {
-      const e = /** @type {any} */ (err);
-      if (!e?.code) throw err;
-      throw new LogError(line, `${event.type} does not apply: ${e.code}: ${e.message}`);
-    }
-    after?.(state, index);
-  });
-  return state;
+  try {
+    return rebuildMatch(
+      events.map((e) => e.event),
+      after,
+    );
+  } catch (err) {
+    if (!(err instanceof RebuildError)) throw err;
+    throw new LogError(events[err.index]?.line ?? 1, err.message);
+  }
 }
 
 /**

@@ -7,7 +7,7 @@
 import Redis from 'ioredis';
 import { createStreamEventLogs, RoomLogError } from '../../server/cluster/stream-event-log.js';
 import { memoryEventLog } from '../../server/game/event-log.js';
-import { rebuild } from '../../tools/replay-room.js';
+import { rebuild } from '../../shared/game/match/rebuild.js';
 import { stateHash } from '../../shared/game/match/index.js';
 import { makeRoom, fakeConnection } from '../unit/server/fake-room-deps.js';
 import { startRedis } from '../helpers/redis-server.js';
@@ -55,7 +55,7 @@ test("a played room's log reads back event for event and rebuilds the live room"
   const read = await logs.read('ABC234', 1);
   expect(read.map((r) => r.entry)).toEqual(ids);
   expect(read.map((r) => JSON.stringify(r.event))).toEqual(memory.lines);
-  const state = rebuild(read.map((r, k) => ({ line: k + 1, event: r.event })));
+  const state = rebuild(read.map((r) => r.event));
   expect(stateHash(state)).toBe(room.stateHash());
 });
 
