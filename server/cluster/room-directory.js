@@ -1,7 +1,7 @@
 /**
  * The room directory of a cluster, in Redis: which process owns each join code. Ownership is
- * a lease (`<prefix>room:<CODE>` holds the owner's node id and expires after `leaseMs`) that
- * the owner renews on every heartbeat; a node itself holds a lease too (`<prefix>node:<ID>`),
+ * a lease (a room key holds the owner's node id and expires after `leaseMs`; the layout is
+ * keys.js) that the owner renews on every heartbeat; a node itself holds a lease too,
  * so that a room whose owner has died can be taken over before its own lease runs out. Every
  * change is one command or one Lua script, so it is atomic: two nodes never both own a code,
  * and a node never renews or releases a code it has lost.
@@ -46,16 +46,19 @@ redis.call('SET', KEYS[1], ARGV[1], 'PX', ARGV[2])
 return 1
 `;
 
+import { redisKeys } from './keys.js';
+
 /**
  * @param {object} options
  * @param {import('ioredis').Redis} options.redis
  * @param {string} options.nodeId
- * @param {string} [options.prefix]   namespace of every key (default `flagstick:`)
+ * @param {string} [options.prefix]   what every key starts with (keys.js)
  * @param {number} [options.leaseMs]  how long a lease lasts without renewal
  */
-export function createRoomDirectory({ redis, nodeId, prefix = 'flagstick:', leaseMs = 5000 }) {
-  const roomKey = (/** @type {string} */ code) => `${prefix}room:${code}`;
-  const nodePrefix = `${prefix}node:`;
+export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 5000 }) {
+  const keys = redisKeys(prefix);
+  const roomKey = keys.room;
+  const nodePrefix = keys.nodePrefix;
 
   return {
     nodeId,
@@ -63,12 +66,12 @@ export function createRoomDirectory({ redis, nodeId, prefix = 'flagstick:', leas
 
     /** Renews this node's own lease: it is alive. */
     async heartbeat() {
-      await redis.set(`${nodePrefix}${nodeId}`, String(Date.now()), 'PX', leaseMs);
+      await redis.set(keys.node(nodeId), String(Date.now()), 'PX', leaseMs);
     },
 
     /** This node ends: its lease goes now, so its rooms can be taken over at once. */
     async leave() {
-      await redis.del(`${nodePrefix}${nodeId}`);
+      await redis.del(keys.node(nodeId));
     },
 
     /**
@@ -76,7 +79,7 @@ export function createRoomDirectory({ redis, nodeId, prefix = 'flagstick:', leas
      * @param {string} id
      */
     async alive(id) {
-      return (await redis.exists(`${nodePrefix}${id}`)) === 1;
+      return (await redis.exists(keys.node(id))) === 1;
     },
 
     /**

@@ -1,7 +1,7 @@
 /**
- * Rooms' event logs in Redis Streams, for a cluster: one stream a room,
- * `<prefix>log:<CODE>-<createdAt>` (named as the file logs are: a code may be used again
- * once its room has ended), one entry an event, its JSON in the field `e`. Any process can
+ * Rooms' event logs in Redis Streams, for a cluster: one stream a room, named by its code
+ * and creation time as the file logs are (a code may be used again once its room has
+ * ended; keys.js), one entry an event, its JSON in the field `e`. Any process can
  * read a room's log back and rebuild the room (tools/replay-room.js `rebuild`).
  *
  * `append` resolves once Redis has the event: the owner of a room carries out an event's
@@ -10,6 +10,8 @@
  * read back (an entry without the field, or not JSON) is an error naming the key and the
  * entry, never a room rebuilt from part of its log.
  */
+
+import { redisKeys } from './keys.js';
 
 /** Entries read at once. */
 const PAGE = 1000;
@@ -31,14 +33,10 @@ export class RoomLogError extends Error {
 /**
  * @param {object} options
  * @param {import('ioredis').Redis} options.redis
- * @param {string} [options.prefix]  namespace of every key (default `flagstick:`)
+ * @param {string} [options.prefix]  what every key starts with (keys.js)
  */
-export function createStreamEventLogs({ redis, prefix = 'flagstick:' }) {
-  /**
-   * @param {string} code
-   * @param {number} createdAt
-   */
-  const keyOf = (code, createdAt) => `${prefix}log:${code}-${createdAt}`;
+export function createStreamEventLogs({ redis, prefix }) {
+  const keyOf = redisKeys(prefix).log;
 
   return {
     keyOf,

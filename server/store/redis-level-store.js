@@ -1,8 +1,8 @@
 /**
  * The level store of a cluster: uploaded levels in Redis, shared by every process. Per level
- * two keys, `<prefix>level:<id>:svg` (the bytes as uploaded) and `<prefix>level:<id>:meta`
- * (its metadata, JSON), and one sorted set `<prefix>levels` of the ids by upload time (score:
- * milliseconds; equal times sort by id, as `byAge` does). A put is one Lua script, so it is
+ * two keys, its bytes as uploaded and its metadata (JSON), and one sorted set of the ids by
+ * upload time (score: milliseconds; equal times sort by id, as `byAge` does): the layout is
+ * server/cluster/keys.js. A put is one Lua script, so it is
  * atomic: the metadata and the index entry exist together or not at all, and of two
  * processes putting the same id at once exactly one creates it.
  *
@@ -12,6 +12,7 @@
  */
 import { LEVEL_ID_PATTERN } from '../../shared/protocol.js';
 import { byAge } from './level-store.js';
+import { redisKeys } from '../cluster/keys.js';
 
 /** KEYS: meta, svg, index; ARGV: meta JSON, svg bytes, score, id. 1 when created. */
 const PUT = `
@@ -28,14 +29,15 @@ const BATCH = 500;
 /**
  * @param {object} options
  * @param {import('ioredis').Redis} options.redis
- * @param {string} [options.prefix]  namespace of every key (default `flagstick:`)
+ * @param {string} [options.prefix]  what every key starts with (server/cluster/keys.js)
  * @param {{ warn: Function }} [options.log]
  * @returns {import('./level-store.js').LevelStore}
  */
-export function createRedisLevelStore({ redis, prefix = 'flagstick:', log }) {
-  const index = `${prefix}levels`;
-  const metaKey = (/** @type {string} */ id) => `${prefix}level:${id}:meta`;
-  const svgKey = (/** @type {string} */ id) => `${prefix}level:${id}:svg`;
+export function createRedisLevelStore({ redis, prefix, log }) {
+  const keys = redisKeys(prefix);
+  const index = keys.levels;
+  const metaKey = keys.levelMeta;
+  const svgKey = keys.levelSvg;
 
   /**
    * The metadata stored for id, or null when it is missing or damaged (logged).
