@@ -9,7 +9,13 @@
 import { createWriteStream, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 
-/** @typedef {{ append: (event: Record<string, any>) => void, close?: () => void }} EventLog */
+/**
+ * @typedef {object} EventLog
+ * @property {(event: Record<string, any>) => unknown} append  nothing, or a promise that
+ *   settles once the event is stored (the room's effects wait for it: logged-effects.js)
+ * @property {() => boolean} [ready]  false while the log cannot take events (log-gate.js)
+ * @property {() => void} [close]
+ */
 
 /** @returns {EventLog & { lines: string[], text: () => string }} */
 export function memoryEventLog() {

@@ -28,6 +28,7 @@ import { hashToken as sha256Token } from './secrets.js';
 import { courseInfo } from './course-info.js';
 import { MatchTimers } from './match-timers.js';
 import { EmptyTimer } from './empty-timer.js';
+import { LogGate } from './log-gate.js';
 import { LoggedEffects } from './logged-effects.js';
 import { Members } from './members.js';
 import { ReplayReports } from './replay-reports.js';
@@ -86,7 +87,12 @@ export class Room {
     this.log = deps.log;
     this.disposed = false;
     this.members = new Members();
-    this.timers = new MatchTimers(this.clock, (event) => this.#fire(event));
+    this.gate = new LogGate(this.eventLog, this.clock, (event) => {
+      if (!this.disposed) this.#run(event);
+    });
+    this.gate.onFailed = (err, event) =>
+      this.log?.error({ event: 'event_failed', room: this.code, err, type: event.type }, 'failed');
+    this.timers = new MatchTimers(this.clock, (event) => this.gate.submit(event));
     /** @type {Map<string, HoleDef>} every hole this room has been given, by level id */
     this.defs = new Map();
     this.reports = new ReplayReports(this.metrics, this.log, this.code);
@@ -131,6 +137,7 @@ export class Room {
    */
   join(conn, { name, spectator = false }, ref) {
     this.#alive();
+    this.gate.check();
     const token = spectator ? undefined : `${this.code}.${this.newSecret()}`;
     const seat = token ? { tokenHash: this.hashToken(token) } : { spectator: true };
     const id = this.#run(
@@ -149,6 +156,7 @@ export class Room {
    */
   resume(conn, token, ref) {
     this.#alive();
+    this.gate.check();
     const event = { type: 'resume', at: this.clock.now(), tokenHash: this.hashToken(token) };
     const id = this.#run(event, { conn, ref, token });
     return { id, role: ROLE.PLAYER, token };
@@ -162,7 +170,7 @@ export class Room {
     const memberId = this.members.idOf(conn);
     if (memberId === undefined || this.disposed) return;
     this.members.detach(conn);
-    this.#run({ type: 'disconnect', at: this.clock.now(), memberId });
+    this.gate.submit({ type: 'disconnect', at: this.clock.now(), memberId });
     this.#updateEmpty();
   }
 
@@ -174,6 +182,7 @@ export class Room {
   leave(conn, ref) {
     const memberId = this.members.idOf(conn);
     if (memberId === undefined) throw new GameError(ERROR.NOT_IN_ROOM, 'not in a room');
+    this.gate.check();
     this.#run({ type: 'leave', at: this.clock.now(), memberId }, { conn, ref });
     this.members.detach(conn);
     this.log?.info({ event: 'player_left', room: this.code, player: memberId }, 'left');
@@ -194,6 +203,7 @@ export class Room {
       return;
     }
     const memberId = this.#player(conn, msg.type);
+    if (msg.type !== 'desync') this.gate.check();
     const at = this.clock.now();
     switch (msg.type) {
       case 'desync':
@@ -258,6 +268,7 @@ export class Room {
     if (this.disposed) return;
     this.disposed = true;
     this.timers.clear();
+    this.gate.stop();
     this.empty.stop();
     this.members.closeAll(CLOSE.ROOM_CLOSED, 'room closed');
     this.eventLog?.close?.();
@@ -345,19 +356,6 @@ export class Room {
       this.log?.info({ event: 'course_finished', room: this.code }, 'course finished');
     }
     if (this.members.size > 0) this.members.sendAll(this.#text(message), except);
-  }
-
-  /** @param {Record<string, any>} event  a timer the match set, now due */
-  #fire(event) {
-    if (this.disposed) return;
-    try {
-      this.#run(event);
-    } catch (err) {
-      this.log?.error(
-        { event: 'timer_failed', room: this.code, err, timer: event.type },
-        'timer failed',
-      );
-    }
   }
 
   /**
