@@ -36,6 +36,8 @@ export class RoomLogError extends Error {
  * @param {string} [options.prefix]  what every key starts with (keys.js)
  */
 export function createStreamEventLogs({ redis, prefix }) {
+  /** Whether Redis answers now: a room does not apply what it cannot log (log-gate.js). */
+  const ready = () => redis.status === 'ready';
   const keyOf = redisKeys(prefix).log;
 
   return {
@@ -50,6 +52,7 @@ export function createStreamEventLogs({ redis, prefix }) {
       const key = keyOf(code, createdAt);
       return {
         key,
+        ready,
         /**
          * @param {Record<string, any>} event
          * @returns {Promise<string>}  the entry's id

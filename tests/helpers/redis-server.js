@@ -27,13 +27,14 @@ function freePort() {
 }
 
 /**
- * @param {{ timeoutMs?: number }} [options]
+ * @param {{ timeoutMs?: number, persist?: boolean }} [options]  persist: an append-only file
+ *   written at every command, so that what was stored survives a stop and a start
  * @returns {Promise<{ url: string, port: number, stop: () => Promise<void>,
  *   start: () => Promise<void>, close: () => Promise<void> }>}
  *   stop: SIGTERM, and wait for it to exit (the port stays reserved for start);
- *   start: again on the same port, empty; close: stop and remove its directory
+ *   start: again on the same port (empty, unless persist); close: stop and remove its directory
  */
-export async function startRedis({ timeoutMs = 10_000 } = {}) {
+export async function startRedis({ timeoutMs = 10_000, persist = false } = {}) {
   const found = spawnSync(BINARY, ['--version'], { encoding: 'utf8' });
   if (found.error || found.status !== 0) {
     throw new Error(
@@ -56,7 +57,9 @@ export async function startRedis({ timeoutMs = 10_000 } = {}) {
         '--save',
         '',
         '--appendonly',
-        'no',
+        persist ? 'yes' : 'no',
+        '--appendfsync',
+        'always',
         '--dir',
         dir,
         '--loglevel',
