@@ -72,6 +72,18 @@ export function formatToPar(toPar) {
 }
 
 /**
+ * A scoreboard row's total and strokes to par as shown. A row that has finished no hole and
+ * is not playing one (a player who left during the first hole) has no total: a dash, not a
+ * total of 0 that reads as even par.
+ * @param {{ scores: Array<number | null>, total: number, toPar: number, live?: unknown }} row
+ * @returns {{ total: string, toPar: string }}
+ */
+export function totalText(row) {
+  if (!row.live && row.scores.every((s) => s === null)) return { total: '–', toPar: '–' };
+  return { total: String(row.total), toPar: formatToPar(row.toPar) };
+}
+
+/**
  * The lines of the toast at a hole's end, best first.
  * @param {Array<{ playerId: string, strokes: number, status: string | null }>} results
  * @param {Map<string, string> | Record<string, string>} names  player id -> name

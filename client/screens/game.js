@@ -19,7 +19,7 @@ import { createBallMotion } from '../game/ball-motion.js';
 import { createHoleReplay } from '../game/replay.js';
 import { createFlagSlot } from '../game/flag-slot.js';
 import { shownScoreboard } from '../game/scoreboard-model.js';
-import { holeToastLines, shotOutcomeText, formatToPar } from '../game/results.js';
+import { holeToastLines, shotOutcomeText, formatToPar, totalText } from '../game/results.js';
 import { shownAnnouncement } from '../game/announcements.js';
 import { me, findPlayer, shootability, serverNow, leaveNeedsConfirm } from '../game/room-state.js';
 import { secondsLeft, formatCountdown } from '../net/clock.js';
@@ -152,7 +152,9 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
               'data-left': row.left ? 'true' : null,
               class: row.left ? 'left' : null,
             },
-            `${row.name}: ${row.total} (${formatToPar(row.toPar)})`,
+            totalText(row).total === '–'
+              ? `${row.name}: no hole finished`
+              : `${row.name}: ${row.total} (${formatToPar(row.toPar)})`,
             row.left ? h('span', { class: 'row-note' }, 'left') : null,
           ),
         ),

@@ -7,7 +7,7 @@
  * data-status so that tests and assistive tech can read them exactly.
  */
 import { h, clear } from './dom.js';
-import { formatToPar, resultName, statusLabel } from '../game/results.js';
+import { resultName, statusLabel, totalText } from '../game/results.js';
 
 /**
  * @param {HTMLTableElement} table
@@ -79,14 +79,14 @@ export function renderScoreboard(table, board, myId) {
             row.left ? h('span', { class: 'row-note', 'data-testid': 'left-mark' }, 'left') : null,
           ),
           holes.map((hole, i) => scoreCell(row, hole, i, currentHole)),
-          h('td', { class: 'total', 'data-total': row.total }, String(row.total)),
+          h('td', { class: 'total', 'data-total': row.total }, totalText(row).total),
           h(
             'td',
             {
               class: row.toPar < 0 ? 'under' : row.toPar > 0 ? 'over' : null,
               'data-to-par': row.toPar,
             },
-            formatToPar(row.toPar),
+            totalText(row).toPar,
           ),
         ),
       ),

@@ -310,7 +310,8 @@ export async function readScoreboard(page) {
         }),
         notes: cells.map((td) => td.querySelector('.status-note')?.textContent ?? null),
         left: tr.getAttribute('data-left') === 'true',
-        total: Number(tr.querySelector('td.total')?.textContent),
+        total: Number(tr.querySelector('td.total')?.getAttribute('data-total')),
+        shownTotal: tr.querySelector('td.total')?.textContent ?? null,
       };
     }
     return { par, rows };

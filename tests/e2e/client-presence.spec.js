@@ -192,9 +192,10 @@ test('players who left or whose seat expired keep their rows and scores, marked 
   await expect(ada.page.getByTestId('final-results')).toBeVisible();
   const board = await readScoreboard(ada.page);
   expect(board.rows).toEqual({
-    Ada: { scores: [1, 1], notes: [null, null], left: false, total: 2 },
-    Grace: { scores: [null, null], notes: [null, null], left: true, total: 0 },
-    Lin: { scores: [10, null], notes: ['absent', null], left: true, total: 10 },
+    Ada: { scores: [1, 1], notes: [null, null], left: false, total: 2, shownTotal: '2' },
+    // Grace finished no hole: no total to show, rather than a 0 that reads as even par.
+    Grace: { scores: [null, null], notes: [null, null], left: true, total: 0, shownTotal: '–' },
+    Lin: { scores: [10, null], notes: ['absent', null], left: true, total: 10, shownTotal: '10' },
   });
   // Ranked after everyone who stayed, whatever their totals: Grace's 0 is no win.
   const order = await ada.page
@@ -205,6 +206,7 @@ test('players who left or whose seat expired keep their rows and scores, marked 
   const finalLeft = ada.page.locator('[data-testid="final-results"] li[data-left="true"]');
   await expect(finalLeft).toHaveCount(2);
   await expect(finalLeft.filter({ hasText: 'Grace' })).toContainText('left');
+  await expect(finalLeft.filter({ hasText: 'Grace' })).toContainText('Grace: no hole finished');
   await saveScreenshot(ada.page, 'results-with-left');
 
   // What the server decided, as the spectator read it.

@@ -1,8 +1,15 @@
 import { mapShared } from './import-map.js';
 
 mapShared('protocol.js', 'game/announcements.js');
-const { resultName, statusLabel, isBigScore, formatToPar, holeToastLines, shotOutcomeText } =
-  await import('../../../client/game/results.js');
+const {
+  resultName,
+  statusLabel,
+  isBigScore,
+  formatToPar,
+  totalText,
+  holeToastLines,
+  shotOutcomeText,
+} = await import('../../../client/game/results.js');
 const { scoreName, BIG_SCORES } = await import('../../../shared/game/announcements.js');
 
 describe('score words', () => {
@@ -59,6 +66,19 @@ describe('score words', () => {
     expect(formatToPar(0)).toBe('E');
     expect(formatToPar(3)).toBe('+3');
     expect(formatToPar(-2)).toBe('-2');
+  });
+
+  test('a row that finished no hole has no total, not "0 (E)"; one in play or scored has', () => {
+    const left = { scores: [null, null], total: 0, toPar: 0, live: null };
+    expect(totalText(left)).toEqual({ total: '–', toPar: '–' });
+    expect(totalText({ ...left, live: { strokes: 2, status: null } })).toEqual({
+      total: '0',
+      toPar: 'E',
+    });
+    expect(totalText({ scores: [4, null], total: 4, toPar: 1, live: null })).toEqual({
+      total: '4',
+      toPar: '+1',
+    });
   });
 
   test('the hole toast lists players best first with their names', () => {
