@@ -131,6 +131,7 @@ test('two players create a room, join by link and play a 2-hole course to the en
       notes: row.scores.map(() => null),
       left: false,
       total: row.total,
+      shownTotal: String(row.total),
     });
   }
   // Every shot was the computed hole in one: the drags aimed where they meant to.
