@@ -32,7 +32,9 @@ import { layerName } from './parse.js';
 import { quote } from './problems.js';
 import { createStyles } from './styles.js';
 import { boxUnder, emptyBox, grow, isEmpty, shapeExtent, unite } from './render-geometry.js';
+import { SHAPES } from './shapes.js';
 import {
+  EFFECT_PROPERTIES,
   INITIAL,
   dashPeriodOf,
   fontShorthandSize,
@@ -76,7 +78,7 @@ const GRAPHICS = new Set([
   'text',
   'image',
 ]);
-const SHAPES = new Set(['path', 'rect', 'circle', 'ellipse', 'line', 'polyline', 'polygon']);
+const SHAPE_TAGS = new Set(SHAPES);
 const MARKABLE = new Set(['path', 'line', 'polyline', 'polygon']);
 /** Children of text that hold text. */
 const TEXT_CONTENT = new Set(['tspan', 'textPath', 'a']);
@@ -84,16 +86,6 @@ const ANIMATIONS = new Set(['animate', 'animateTransform', 'animateMotion', 'set
 /** What a filter is made of: an animation of any of these redraws the filter every frame. */
 const FILTER_PARTS =
   /^(?:filter|fe[A-Z][A-Za-z]*|feDistantLight|fePointLight|feSpotLight|feFunc[RGBA])$/;
-/** Properties an animation may not switch: what they refer to is costed where it is set. */
-const SWITCHED = new Set([
-  'filter',
-  'mask',
-  'clip-path',
-  'marker',
-  'marker-start',
-  'marker-mid',
-  'marker-end',
-]);
 /** A filter value the budget can cost: none, or one reference. */
 const ONE_FILTER = /^\s*(?:none|url\(\s*(["']?)#[^\s()"'\\<>]+\1\s*\))\s*$/i;
 /** Attributes whose animation moves what an element draws. */
@@ -239,7 +231,7 @@ export function planRender(root, options) {
       );
       return;
     }
-    if (SWITCHED.has(what)) {
+    if (EFFECT_PROPERTIES.has(what)) {
       dropped.add(a);
       warn(
         'ANIMATION_REMOVED',
@@ -982,7 +974,7 @@ export function planRender(root, options) {
       const y = tag === 'svg' ? lengthOf(attr(el, 'y') ?? '0', f.vp[1], 16) || 0 : 0;
       viewport(f, size('width', f.vp[0]), size('height', f.vp[1]), x, y);
     }
-    if (SHAPES.has(tag)) shape(f);
+    if (SHAPE_TAGS.has(tag)) shape(f);
     else if (tag === 'text' || (TEXT_CONTENT.has(tag) && inText(f))) text(f);
     else if (tag === 'image') image(f);
     else if (tag === 'use') clone(f);
@@ -1157,7 +1149,7 @@ export function planRender(root, options) {
       }
     }
     const opacity = parseNumber(f.props.get('opacity') ?? null);
-    const group = !SHAPES.has(f.el.localName) && f.el.localName !== 'image';
+    const group = !SHAPE_TAGS.has(f.el.localName) && f.el.localName !== 'image';
     const fades = opacity < 1 || animated(f.el, 'opacity').length > 0;
     const blends = (f.props.get('mix-blend-mode') ?? 'normal').trim() !== 'normal';
     const isolates = (f.props.get('isolation') ?? '').trim() === 'isolate';

@@ -151,8 +151,12 @@ export function dashPeriodOf(text, percentOf, fontSize) {
   return sum > 0 ? sum : Infinity;
 }
 
-/** Properties whose url() a <style> rule may not set: what they are costed by is per object. */
-const SET_PER_OBJECT = new Set([
+/**
+ * The effect properties: what each refers to (a filter, mask, clip path, marker) is costed per
+ * object where it is set, so a <style> rule may not set their url() and an animation may not
+ * switch them (render-budget.js).
+ */
+export const EFFECT_PROPERTIES = new Set([
   'filter',
   'mask',
   'clip-path',
@@ -173,7 +177,7 @@ const SET_PER_OBJECT = new Set([
  */
 export function sheetDeclarationKept(name, value) {
   if (name === 'filter') return isNone(value);
-  return !(SET_PER_OBJECT.has(name) && /url\(/i.test(value));
+  return !(EFFECT_PROPERTIES.has(name) && /url\(/i.test(value));
 }
 
 /**
