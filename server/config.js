@@ -6,7 +6,7 @@
  * docs/hosting.md lists every variable.
  */
 import { resolve } from 'node:path';
-import { availableParallelism } from 'node:os';
+import { availableParallelism, hostname } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { LIMITS } from '../shared/protocol.js';
 import { LIMITS as LEVEL_LIMITS } from '../shared/level/limits.js';
@@ -51,6 +51,11 @@ const repoRoot = fileURLToPath(new URL('../', import.meta.url));
  * @property {number} wsSyncBurst        `sync` messages one connection may send at once.
  * @property {number} wsSyncIntervalMs   Then one `sync` per this long (0 = no limit).
  * @property {boolean} metricsEnabled    Whether GET /metrics answers.
+ * @property {string | null} redisUrl    REDIS_URL: run as one node of a cluster on this Redis.
+ * @property {string} nodeId             NODE_ID: this process's name in the cluster.
+ * @property {string} redisPrefix        REDIS_PREFIX: what every key in Redis starts with.
+ * @property {number} clusterLeaseMs     How long a node and its rooms stay owned unrenewed:
+ *   a dead node's rooms are adopted by the others after about this long.
  */
 
 /** The largest level file the loader reads: the upload limit's default and its ceiling. */
@@ -123,6 +128,56 @@ function origin(env, name) {
 }
 
 /** One core stays with the event loop; a few workers are plenty for uploads. */
+/**
+ * REDIS_URL: a redis:// or rediss:// URL, or null when unset.
+ * @param {Record<string, string | undefined>} env
+ */
+function redisUrl(env) {
+  const text = env.REDIS_URL?.trim();
+  if (!text) return null;
+  let url;
+  try {
+    url = new URL(text);
+  } catch {
+    throw new ConfigError('REDIS_URL', `must be a URL like redis://host:6379, got "${text}"`);
+  }
+  if (url.protocol !== 'redis:' && url.protocol !== 'rediss:') {
+    throw new ConfigError('REDIS_URL', `must start with redis:// or rediss://, got "${text}"`);
+  }
+  return text;
+}
+
+/**
+ * NODE_ID: letters, digits and . _ - (it names Redis keys), by default hostname-pid.
+ * @param {Record<string, string | undefined>} env
+ */
+function nodeId(env) {
+  const text =
+    env.NODE_ID?.trim() || `${hostname()}-${process.pid}`.replace(/[^A-Za-z0-9._-]/g, '_');
+  if (!/^[A-Za-z0-9._-]{1,100}$/.test(text)) {
+    throw new ConfigError(
+      'NODE_ID',
+      `must be 1 to 100 letters, digits, ".", "_" or "-", got "${text}"`,
+    );
+  }
+  return text;
+}
+
+/**
+ * REDIS_PREFIX: one Redis may hold several deployments (server/cluster/keys.js).
+ * @param {Record<string, string | undefined>} env
+ */
+function redisPrefix(env) {
+  const text = env.REDIS_PREFIX?.trim() || 'flagstick:';
+  if (!/^[A-Za-z0-9:._-]{1,64}$/.test(text)) {
+    throw new ConfigError(
+      'REDIS_PREFIX',
+      `must be 1 to 64 letters, digits, ":", ".", "_" or "-", got "${text}"`,
+    );
+  }
+  return text;
+}
+
 function defaultLevelWorkers() {
   return Math.max(1, Math.min(4, availableParallelism() - 1));
 }
@@ -184,5 +239,9 @@ export function loadConfig(env, { cwd = process.cwd() } = {}) {
     wsSyncBurst: integer(env, 'WS_SYNC_BURST', LIMITS.syncBurst, 1, 1000),
     wsSyncIntervalMs: integer(env, 'WS_SYNC_INTERVAL_MS', LIMITS.syncIntervalMs, 0, 3600000),
     metricsEnabled: boolean(env, 'METRICS_ENABLED', true),
+    redisUrl: redisUrl(env),
+    nodeId: nodeId(env),
+    redisPrefix: redisPrefix(env),
+    clusterLeaseMs: integer(env, 'CLUSTER_LEASE_MS', 3000, 200, 60000),
   });
 }

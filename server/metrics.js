@@ -57,6 +57,18 @@ export class Metrics {
   }
 
   /**
+   * A counter kept by someone else, read when scraped.
+   * @param {string} name
+   * @param {string} help
+   * @param {() => number} read
+   */
+  counterFrom(name, help, read) {
+    this.families.push({
+      render: () => `# HELP ${name} ${help}\n# TYPE ${name} counter\n${name} ${num(read())}\n`,
+    });
+  }
+
+  /**
    * @param {string} name
    * @param {string} help
    * @param {number[]} buckets  upper bounds, ascending
@@ -116,7 +128,9 @@ export class Metrics {
  * The server's metrics, wired to the registry and the socket server when they exist.
  * @param {{ stats: () => { rooms: number, players: number, connected: number, spectators: number },
  *   connections: () => number,
- *   levelJobs?: () => { workers: number, running: number, queued: number } }} sources
+ *   levelJobs?: () => { workers: number, running: number, queued: number },
+ *   cluster?: { relayedHere: number, counts: { relayedIn: number, relayedOut: number,
+ *     takeovers: number }, ready: () => boolean, rttMs: () => number | null } }} sources
  */
 export function createServerMetrics(sources) {
   const m = new Metrics();
@@ -168,6 +182,38 @@ export function createServerMetrics(sources) {
     'Level checks finished, by result (ok, timeout, memory, busy, failed, crashed, closed).',
     'result',
   );
+  const cluster = sources.cluster;
+  if (cluster) {
+    m.gauge('flagstick_cluster_rooms_owned', 'Rooms this node owns.', () => sources.stats().rooms);
+    m.gauge(
+      'flagstick_cluster_players_here',
+      'Player and spectator sockets connected to this node (its rooms or relayed).',
+      () => sources.connections(),
+    );
+    m.gauge(
+      'flagstick_cluster_relayed_sockets',
+      'Sockets here whose room another node owns.',
+      () => cluster.relayedHere,
+    );
+    m.counterFrom(
+      'flagstick_cluster_relayed_messages_total',
+      'Items relayed between nodes, sent and received.',
+      () => cluster.counts.relayedIn + cluster.counts.relayedOut,
+    );
+    m.counterFrom(
+      'flagstick_cluster_takeovers_total',
+      'Rooms this node adopted, rebuilt from their logs.',
+      () => cluster.counts.takeovers,
+    );
+    m.gauge('flagstick_cluster_redis_up', '1 while Redis answers, else 0.', () =>
+      cluster.ready() ? 1 : 0,
+    );
+    m.gauge(
+      'flagstick_cluster_redis_rtt_seconds',
+      'Round trip of the last PING to Redis.',
+      () => (cluster.rttMs() ?? NaN) / 1000,
+    );
+  }
   m.gauge(
     'process_resident_memory_bytes',
     'Resident memory size in bytes.',

@@ -15,6 +15,8 @@ import { createCatalog } from './levels/catalog.js';
 import { createLevelWorkers, inlineLevelJobs } from './levels/level-jobs.js';
 import { createServerMetrics } from './metrics.js';
 import { fileEventLogs } from './game/event-log.js';
+import { startClusterNode } from './cluster/cluster-node.js';
+import { createRedisLevelStore } from './store/redis-level-store.js';
 
 const { version } = JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8'));
 
@@ -39,6 +41,16 @@ const { version } = JSON.parse(readFileSync(new URL('../package.json', import.me
  */
 export async function startServer({ config, logger, store, engines: injected, levelWorkerUrl }) {
   const engines = injected ?? (await import('./levels/engines.js')).engines;
+  // REDIS_URL: one node of a cluster (server/cluster/); else one process on its own files.
+  const cluster = config.redisUrl
+    ? await startClusterNode({
+        url: config.redisUrl,
+        nodeId: config.nodeId,
+        leaseMs: config.clusterLeaseMs,
+        prefix: config.redisPrefix,
+        log: logger,
+      })
+    : null;
   /** @type {ReturnType<typeof createServerMetrics> | null} */
   let metrics = null;
   const jobs =
@@ -53,7 +65,15 @@ export async function startServer({ config, logger, store, engines: injected, le
           onSettled: (result) => metrics?.levelJob(result),
           log: logger,
         });
-  const levelStore = store ?? (await openFileLevelStore(config.dataDir, { log: logger }));
+  const levelStore =
+    store ??
+    (cluster
+      ? createRedisLevelStore({
+          redis: cluster.redis,
+          prefix: config.redisPrefix,
+          log: logger,
+        })
+      : await openFileLevelStore(config.dataDir, { log: logger }));
   const catalog = await createCatalog({
     levelsDir: config.levelsDir,
     store: levelStore,
@@ -72,6 +92,7 @@ export async function startServer({ config, logger, store, engines: injected, le
     stats,
     connections: () => sockets?.connectionCount ?? 0,
     levelJobs: () => jobs.stats(),
+    cluster: cluster ?? undefined,
   });
   registry = new Registry({
     clock: systemClock,
@@ -86,11 +107,16 @@ export async function startServer({ config, logger, store, engines: injected, le
     },
     maxRooms: config.maxRooms,
     simulate: timedSimulate(engines.simulateShot, (seconds) => metrics?.room.simulated(seconds)),
-    eventLog: config.roomLogs ? fileEventLogs(join(config.dataDir, 'rooms'), logger) : undefined,
+    eventLog:
+      config.roomLogs && !cluster
+        ? fileEventLogs(join(config.dataDir, 'rooms'), logger)
+        : undefined,
+    cluster: cluster ?? undefined,
     defaultCourse: () => catalog.defaultCourse(),
     metrics: metrics.room,
     log: logger,
   });
+  cluster?.attach({ registry, catalog });
 
   const app = createApp({
     version,
@@ -103,6 +129,15 @@ export async function startServer({ config, logger, store, engines: injected, le
       const s = stats();
       return { rooms: s.rooms, players: s.players };
     },
+    health: cluster
+      ? () => ({
+          ok: cluster.ready() && !cluster.draining,
+          node: cluster.nodeId,
+          redis: cluster.ready() ? 'up' : 'down',
+          ...(cluster.ready() ? {} : { message: 'Redis (REDIS_URL) does not answer' }),
+          ...(cluster.draining ? { draining: true } : {}),
+        })
+      : undefined,
   });
   const httpServer = http.createServer(app);
   sockets = createSocketServer({
@@ -113,6 +148,7 @@ export async function startServer({ config, logger, store, engines: injected, le
     logger,
     metrics: metrics.socket,
     clock: systemClock,
+    cluster: cluster ?? undefined,
   });
 
   await new Promise((resolve, reject) => {
@@ -130,6 +166,7 @@ export async function startServer({ config, logger, store, engines: injected, le
       host: config.host,
       port,
       version,
+      ...(cluster ? { node: cluster.nodeId, cluster: true } : {}),
       levels: (await catalog.listLevels()).length,
     },
     'Flagstick listening',
@@ -142,8 +179,11 @@ export async function startServer({ config, logger, store, engines: injected, le
       force.unref();
       const httpClosed = new Promise((resolve) => httpServer.close(() => resolve(undefined)));
       httpServer.closeIdleConnections();
+      // A cluster node hands its rooms over first: its clients resume on the other nodes.
+      await cluster?.drain();
       await sockets?.close(Math.min(2000, config.shutdownGraceMs));
       registry?.disposeAll();
+      await cluster?.close();
       await jobs.close(); // a level check still running is answered 503 and its worker stopped
       await httpClosed;
       clearTimeout(force);

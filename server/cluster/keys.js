@@ -6,9 +6,13 @@
  *   <prefix>levels                   sorted set: uploaded level ids by upload time
  *   <prefix>level:<id>:meta          string: a level's metadata (JSON)
  *   <prefix>level:<id>:svg           string: a level's bytes as uploaded
+ *   <prefix>rooms                    hash: every live room's code to its createdAt (its log)
  *   <prefix>room:<CODE>              string: the node that owns a room (a lease)
  *   <prefix>node:<ID>                string: a live node (a lease)
+ *   <prefix>nodes                    set: every node that may still own rooms
+ *   <prefix>owned:<ID>               set: the codes a node owns (its rooms, once it dies)
  *   <prefix>log:<CODE>-<createdAt>   stream: a room's event log, one event an entry
+ *   <prefix>relay:<ID>               pub/sub channel: messages relayed to a node
  */
 export const DEFAULT_PREFIX = 'flagstick:';
 
@@ -20,8 +24,16 @@ export function redisKeys(prefix = DEFAULT_PREFIX) {
     levelMeta: (id) => `${prefix}level:${id}:meta`,
     /** @param {string} id */
     levelSvg: (id) => `${prefix}level:${id}:svg`,
+    rooms: `${prefix}rooms`,
     /** @param {string} code */
     room: (code) => `${prefix}room:${code}`,
+    nodes: `${prefix}nodes`,
+    /** What every owned-set key starts with (a script adds the id). */
+    ownedPrefix: `${prefix}owned:`,
+    /** @param {string} id */
+    owned: (id) => `${prefix}owned:${id}`,
+    /** @param {string} id */
+    relay: (id) => `${prefix}relay:${id}`,
     /** What every node key starts with (a script adds the id). */
     nodePrefix: `${prefix}node:`,
     /** @param {string} id */

@@ -16,6 +16,7 @@ const PING_EVERY_MS = 5000;
 /**
  * @param {string} url  redis://host:port[/db]
  * @param {{ log?: { info: Function, warn: Function }, pingEveryMs?: number }} [options]
+ *   pingEveryMs 0: no round trips measured (a subscriber connection)
  */
 export function connectRedis(url, { log, pingEveryMs = PING_EVERY_MS } = {}) {
   const redis = new Redis(url, {
@@ -27,15 +28,17 @@ export function connectRedis(url, { log, pingEveryMs = PING_EVERY_MS } = {}) {
   });
   let ready = false;
   let down = false;
+  let since = 0;
   /** @type {number | null} */
   let rtt = null;
   const where = url.replace(/\/\/[^@/]*@/, '//'); // no password in the logs
 
   redis.on('ready', () => {
     ready = true;
+    since = Date.now();
     if (down) log?.info({ event: 'redis_back', redis: where }, 'Redis is back');
     down = false;
-    measure();
+    if (pingEveryMs > 0) measure();
   });
   const lost = (/** @type {unknown} */ err) => {
     ready = false;
@@ -56,8 +59,8 @@ export function connectRedis(url, { log, pingEveryMs = PING_EVERY_MS } = {}) {
       // Counted as an outage by the connection's own events.
     }
   }
-  const pinger = setInterval(measure, pingEveryMs);
-  pinger.unref();
+  const pinger = pingEveryMs > 0 ? setInterval(measure, pingEveryMs) : null;
+  pinger?.unref();
 
   return {
     redis,
@@ -65,8 +68,13 @@ export function connectRedis(url, { log, pingEveryMs = PING_EVERY_MS } = {}) {
     ready: () => ready,
     /** The last PING round trip, ms (null before the first). */
     rttMs: () => rtt,
+    /** When the connection last became ready (epoch ms; 0 before it ever did). */
+    readySince: () => since,
+    /** Settles once the connection is ready (the first time). */
+    whenReady: () =>
+      ready ? Promise.resolve() : new Promise((resolve) => redis.once('ready', resolve)),
     async close() {
-      clearInterval(pinger);
+      if (pinger) clearInterval(pinger);
       redis.removeAllListeners('close');
       try {
         await redis.quit();

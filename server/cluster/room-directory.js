@@ -1,52 +1,126 @@
 /**
- * The room directory of a cluster, in Redis: which process owns each join code. Ownership is
- * a lease (a room key holds the owner's node id and expires after `leaseMs`; the layout is
- * keys.js) that the owner renews on every heartbeat; a node itself holds a lease too,
- * so that a room whose owner has died can be taken over before its own lease runs out. Every
- * change is one command or one Lua script, so it is atomic: two nodes never both own a code,
- * and a node never renews or releases a code it has lost.
+ * The room directory of a cluster, in Redis: which rooms exist (code to creation time, which
+ * names the room's log) and which process owns each (the layout is keys.js).
  *
- * Codes are unique across the cluster: `claim` fails for a code that any live node owns.
+ * Ownership is a lease: a room key holds the owner's node id and expires after `leaseMs`
+ * unless the owner renews it, and every node holds a lease of its own, renewed by its
+ * heartbeat. A node's set of owned codes outlives it, so that when its lease is gone the
+ * other nodes know which rooms to adopt. Every change is one Lua script, atomic in Redis:
+ * two nodes never both own a code, a code is never claimed while its room lives, and a node
+ * never renews, releases or logs to (stream-event-log.js) a room it has lost.
+ *
+ * The scripts read keys they are not given (a node's lease, an owned set), which one Redis
+ * allows and Redis Cluster would not: a Flagstick cluster runs on one Redis (docs/hosting.md).
  */
+import { redisKeys } from './keys.js';
 
-/** KEYS: room keys; ARGV: node id, lease ms. 1 per key still ours (and renewed), else 0. */
+/** KEYS: room, rooms, owned:me, nodes; ARGV: code, me, lease, createdAt. */
+const CLAIM = `
+if redis.call('HEXISTS', KEYS[2], ARGV[1]) == 1 then return 0 end
+if not redis.call('SET', KEYS[1], ARGV[2], 'PX', ARGV[3], 'NX') then return 0 end
+redis.call('HSET', KEYS[2], ARGV[1], ARGV[4])
+redis.call('SADD', KEYS[3], ARGV[1])
+redis.call('SADD', KEYS[4], ARGV[2])
+return 1
+`;
+
+/**
+ * KEYS: owned:me; ARGV: me, lease, room key prefix, codes... Per code 1 when it is still
+ * this node's (renewed, or taken back if its lease ran out while nobody else took it: Redis
+ * was away), else 0 (and it leaves the owned set).
+ */
 const RENEW = `
 local kept = {}
-for i, key in ipairs(KEYS) do
-  if redis.call('GET', key) == ARGV[1] then
+for i = 4, #ARGV do
+  local key = ARGV[3] .. ARGV[i]
+  local owner = redis.call('GET', key)
+  if owner == ARGV[1] then
     redis.call('PEXPIRE', key, ARGV[2])
-    kept[i] = 1
+    kept[i - 3] = 1
+  elseif (not owner) and redis.call('SISMEMBER', KEYS[1], ARGV[i]) == 1 then
+    redis.call('SET', key, ARGV[1], 'PX', ARGV[2])
+    kept[i - 3] = 1
   else
-    kept[i] = 0
+    redis.call('SREM', KEYS[1], ARGV[i])
+    kept[i - 3] = 0
   end
 end
 return kept
 `;
 
-/** KEYS: room key; ARGV: node id. 1 when it was ours and is gone. */
+/** KEYS: room, rooms, owned:me; ARGV: code, me. The room has ended: 1 if it was ours. */
 const RELEASE = `
-if redis.call('GET', KEYS[1]) == ARGV[1] then return redis.call('DEL', KEYS[1]) end
-return 0
-`;
-
-/**
- * KEYS: room key; ARGV: node id, lease ms, node key prefix. Takes the room over when its
- * owner's node lease is gone (or when nobody owns it): 1, else 0. It reads a key it is not
- * given (the owner's node lease), which one Redis allows and Redis Cluster would not: the
- * cluster runs on one Redis (docs/hosting.md).
- */
-const TAKE_OVER = `
 local owner = redis.call('GET', KEYS[1])
-if owner == ARGV[1] then
-  redis.call('PEXPIRE', KEYS[1], ARGV[2])
-  return 1
+if owner ~= ARGV[2] and (owner or redis.call('SISMEMBER', KEYS[3], ARGV[1]) == 0) then
+  return 0
 end
-if owner and redis.call('EXISTS', ARGV[3] .. owner) == 1 then return 0 end
-redis.call('SET', KEYS[1], ARGV[1], 'PX', ARGV[2])
+redis.call('DEL', KEYS[1])
+redis.call('HDEL', KEYS[2], ARGV[1])
+redis.call('SREM', KEYS[3], ARGV[1])
 return 1
 `;
 
-import { redisKeys } from './keys.js';
+/**
+ * KEYS: room, rooms, owned:me; ARGV: code, me, lease, node prefix, owned prefix, mayAdopt.
+ * Where a room is: {'none'} (no such room), {'mine', createdAt}, {'remote', createdAt,
+ * owner} (a live node owns it), {'orphan', createdAt} (its owner is dead and mayAdopt is
+ * not '1'), or {'adopted', createdAt}: this node owns it now and must rebuild it.
+ */
+const LOCATE = `
+local createdAt = redis.call('HGET', KEYS[2], ARGV[1])
+if not createdAt then return {'none'} end
+local owner = redis.call('GET', KEYS[1])
+if owner == ARGV[2] then return {'mine', createdAt} end
+if owner and redis.call('EXISTS', ARGV[4] .. owner) == 1 then
+  return {'remote', createdAt, owner}
+end
+if ARGV[6] ~= '1' then return {'orphan', createdAt} end
+redis.call('SET', KEYS[1], ARGV[2], 'PX', ARGV[3])
+if owner then redis.call('SREM', ARGV[5] .. owner, ARGV[1]) end
+redis.call('SADD', KEYS[3], ARGV[1])
+return {'adopted', createdAt}
+`;
+
+/**
+ * KEYS: nodes; ARGV: me, node prefix, owned prefix. The dead nodes that still own rooms,
+ * flattened as id, count, codes...; a dead node that owns none is forgotten.
+ */
+const DEAD = `
+local out = {}
+for _, id in ipairs(redis.call('SMEMBERS', KEYS[1])) do
+  if id ~= ARGV[1] and redis.call('EXISTS', ARGV[2] .. id) == 0 then
+    local codes = redis.call('SMEMBERS', ARGV[3] .. id)
+    if #codes == 0 then
+      redis.call('SREM', KEYS[1], id)
+    else
+      table.insert(out, id)
+      table.insert(out, #codes)
+      for _, code in ipairs(codes) do table.insert(out, code) end
+    end
+  end
+end
+return out
+`;
+
+/**
+ * @typedef {{ status: 'none' } |
+ *   { status: 'mine' | 'orphan' | 'adopted', createdAt: number } |
+ *   { status: 'remote', createdAt: number, owner: string }} Location
+ */
+
+/**
+ * A directory entry that does not read as one: the key and what is wrong.
+ */
+export class DirectoryError extends Error {
+  /**
+   * @param {string} key
+   * @param {string} why
+   */
+  constructor(key, why) {
+    super(`${key}: ${why}`);
+    this.key = key;
+  }
+}
 
 /**
  * @param {object} options
@@ -55,21 +129,45 @@ import { redisKeys } from './keys.js';
  * @param {string} [options.prefix]   what every key starts with (keys.js)
  * @param {number} [options.leaseMs]  how long a lease lasts without renewal
  */
-export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 5000 }) {
+export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 3000 }) {
   const keys = redisKeys(prefix);
-  const roomKey = keys.room;
-  const nodePrefix = keys.nodePrefix;
+  const r = /** @type {any} */ (redis);
+  const scripts = { CLAIM: [4, CLAIM], RENEW: [1, RENEW], RELEASE: [3, RELEASE] };
+  Object.assign(scripts, { LOCATE: [3, LOCATE], DEAD: [1, DEAD] });
+  for (const [name, [numberOfKeys, lua]] of Object.entries(scripts)) {
+    if (!r[`flagstick${name}`]) redis.defineCommand(`flagstick${name}`, { numberOfKeys, lua });
+  }
+  const roomPrefix = keys.room('');
+
+  /**
+   * @param {string} code
+   * @param {string} text  a rooms hash value
+   */
+  function createdAtOf(code, text) {
+    const createdAt = Number(text);
+    if (!/^\d{1,15}$/.test(text) || !Number.isSafeInteger(createdAt)) {
+      throw new DirectoryError(
+        `${keys.rooms} field ${code}`,
+        `the room's creation time ${JSON.stringify(text)} is not a time in ms`,
+      );
+    }
+    return createdAt;
+  }
 
   return {
     nodeId,
     leaseMs,
 
-    /** Renews this node's own lease: it is alive. */
+    /** Renews this node's own lease: it is alive (and may own rooms). */
     async heartbeat() {
-      await redis.set(keys.node(nodeId), String(Date.now()), 'PX', leaseMs);
+      await redis
+        .multi()
+        .set(keys.node(nodeId), String(Date.now()), 'PX', leaseMs)
+        .sadd(keys.nodes, nodeId)
+        .exec();
     },
 
-    /** This node ends: its lease goes now, so its rooms can be taken over at once. */
+    /** This node stops: its lease goes now, so that the others adopt its rooms at once. */
     async leave() {
       await redis.del(keys.node(nodeId));
     },
@@ -83,11 +181,13 @@ export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 5000 }) {
     },
 
     /**
-     * Owns a code nobody owns: true, or false when it is taken.
+     * Creates a room under a code nobody uses: true, or false when the code is taken.
      * @param {string} code
+     * @param {number} createdAt
      */
-    async claim(code) {
-      return (await redis.set(roomKey(code), nodeId, 'PX', leaseMs, 'NX')) === 'OK';
+    async claim(code, createdAt) {
+      const args = [keys.room(code), keys.rooms, keys.owned(nodeId), keys.nodes];
+      return (await r.flagstickCLAIM(...args, code, nodeId, leaseMs, createdAt)) === 1;
     },
 
     /**
@@ -98,17 +198,29 @@ export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 5000 }) {
     async renew(codes) {
       if (codes.length === 0) return [];
       const kept = /** @type {number[]} */ (
-        await redis.eval(RENEW, codes.length, ...codes.map(roomKey), nodeId, leaseMs)
+        await r.flagstickRENEW(keys.owned(nodeId), nodeId, leaseMs, roomPrefix, ...codes)
       );
       return codes.filter((_, k) => kept[k] !== 1);
     },
 
     /**
-     * Gives a code up, if this node owns it.
+     * The room has ended: its code is free again. True if this node owned it.
      * @param {string} code
      */
     async release(code) {
-      return (await redis.eval(RELEASE, 1, roomKey(code), nodeId)) === 1;
+      const args = [keys.room(code), keys.rooms, keys.owned(nodeId)];
+      return (await r.flagstickRELEASE(...args, code, nodeId)) === 1;
+    },
+
+    /**
+     * Forgets a room whose entry or log is broken, whoever owned it (the code is free).
+     * @param {string} code
+     * @param {string | null} [owner]
+     */
+    async forget(code, owner) {
+      const tx = redis.multi().del(keys.room(code)).hdel(keys.rooms, code);
+      if (owner) tx.srem(keys.owned(owner), code);
+      await tx.srem(keys.owned(nodeId), code).exec();
     },
 
     /**
@@ -117,16 +229,44 @@ export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 5000 }) {
      * @returns {Promise<string | null>}
      */
     owner(code) {
-      return redis.get(roomKey(code));
+      return redis.get(keys.room(code));
     },
 
     /**
-     * Owns a code whose owner is dead (its node lease gone) or that nobody owns: true; false
-     * while its owner is alive.
+     * Where a room is, adopting it when its owner is dead and `mayAdopt`.
      * @param {string} code
+     * @param {boolean} mayAdopt
+     * @returns {Promise<Location>}
      */
-    async takeOver(code) {
-      return (await redis.eval(TAKE_OVER, 1, roomKey(code), nodeId, leaseMs, nodePrefix)) === 1;
+    async locate(code, mayAdopt) {
+      const args = [keys.room(code), keys.rooms, keys.owned(nodeId), code, nodeId, leaseMs];
+      const reply = /** @type {string[]} */ (
+        await r.flagstickLOCATE(...args, keys.node(''), keys.ownedPrefix, mayAdopt ? '1' : '0')
+      );
+      const [status, createdAt, owner] = reply;
+      if (status === 'none') return { status };
+      const at = createdAtOf(code, createdAt);
+      if (status === 'remote') return { status, createdAt: at, owner };
+      return { status: /** @type {'mine' | 'orphan' | 'adopted'} */ (status), createdAt: at };
+    },
+
+    /**
+     * The dead nodes that still own rooms, with their codes.
+     * @returns {Promise<Map<string, string[]>>}
+     */
+    async deadNodes() {
+      const flat = /** @type {Array<string | number>} */ (
+        await r.flagstickDEAD(keys.nodes, nodeId, keys.node(''), keys.ownedPrefix)
+      );
+      /** @type {Map<string, string[]>} */
+      const dead = new Map();
+      for (let k = 0; k < flat.length;) {
+        const id = String(flat[k]);
+        const count = Number(flat[k + 1]);
+        dead.set(id, flat.slice(k + 2, k + 2 + count).map(String));
+        k += 2 + count;
+      }
+      return dead;
     },
   };
 }

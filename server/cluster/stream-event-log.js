@@ -13,6 +13,22 @@
 
 import { redisKeys } from './keys.js';
 
+/**
+ * KEYS: room, owned:me, log; ARGV: me, lease, code, event. Appends only while this node owns
+ * the room (taking a lapsed lease back if nobody else took the room), so that a node that has
+ * lost a room can never write to its log after the new owner has read it.
+ */
+const FENCED_APPEND = `
+local owner = redis.call('GET', KEYS[1])
+if owner ~= ARGV[1] then
+  if owner or redis.call('SISMEMBER', KEYS[2], ARGV[3]) == 0 then
+    return redis.error_reply('NOTOWNER room ' .. ARGV[3] .. ' is not owned by ' .. ARGV[1])
+  end
+  redis.call('SET', KEYS[1], ARGV[1], 'PX', ARGV[2])
+end
+return redis.call('XADD', KEYS[3], '*', 'e', ARGV[4])
+`;
+
 /** Entries read at once. */
 const PAGE = 1000;
 
@@ -34,11 +50,18 @@ export class RoomLogError extends Error {
  * @param {object} options
  * @param {import('ioredis').Redis} options.redis
  * @param {string} [options.prefix]  what every key starts with (keys.js)
+ * @param {{ nodeId: string, leaseMs: number }} [options.owner]  a cluster node: it appends
+ *   only to the logs of rooms it owns (room-directory.js); without it, appends are not fenced
  */
-export function createStreamEventLogs({ redis, prefix }) {
+export function createStreamEventLogs({ redis, prefix, owner }) {
   /** Whether Redis answers now: a room does not apply what it cannot log (log-gate.js). */
   const ready = () => redis.status === 'ready';
-  const keyOf = redisKeys(prefix).log;
+  const keys = redisKeys(prefix);
+  const keyOf = keys.log;
+  const r = /** @type {any} */ (redis);
+  if (owner && !r.flagstickAPPEND) {
+    redis.defineCommand('flagstickAPPEND', { numberOfKeys: 3, lua: FENCED_APPEND });
+  }
 
   return {
     keyOf,
@@ -58,7 +81,13 @@ export function createStreamEventLogs({ redis, prefix }) {
          * @returns {Promise<string>}  the entry's id
          */
         async append(event) {
-          return /** @type {string} */ (await redis.xadd(key, '*', 'e', JSON.stringify(event)));
+          const text = JSON.stringify(event);
+          if (!owner) return /** @type {string} */ (await redis.xadd(key, '*', 'e', text));
+          const { nodeId, leaseMs } = owner;
+          const fence = [keys.room(code), keys.owned(nodeId), key];
+          return /** @type {string} */ (
+            await r.flagstickAPPEND(...fence, nodeId, leaseMs, code, text)
+          );
         },
       };
     },

@@ -14,6 +14,8 @@ import { join } from 'node:path';
  * @property {(event: Record<string, any>) => unknown} append  nothing, or a promise that
  *   settles once the event is stored (the room's effects wait for it: logged-effects.js)
  * @property {() => boolean} [ready]  false while the log cannot take events (log-gate.js)
+ * @property {boolean} [rebuildable]  another process can rebuild the room from this log (a
+ *   cluster's stream): a room whose append failed hands itself over instead of closing
  * @property {() => void} [close]
  */
 

@@ -1,7 +1,8 @@
 /**
- * The room registry: every live room by join code. The only process-wide game state; a
- * room directory shared between processes (for example in Redis) would replace this one
- * object when one host is not enough (docs/hosting.md, "Scaling out").
+ * The room registry: every live room of this process by join code. The only process-wide
+ * game state. In a cluster (server/cluster/) a code is claimed in the cluster's directory
+ * before its room is made here, each room logs to its Redis stream, and rooms adopted from a
+ * dead process are put here rebuilt (`restore`).
  */
 import { ERROR } from '../../shared/protocol.js';
 import { GameError } from '../../shared/game/game-error.js';
@@ -23,6 +24,10 @@ export class Registry {
    * @param {() => string} [deps.newSecret]  for tests
    * @param {(code: string, createdAt: number) => import('./event-log.js').EventLog | null} [deps.eventLog]
    *   where each room's accepted events go (server/game/event-log.js); none by default
+   * @param {{ claim: (code: string, createdAt: number) => Promise<boolean>,
+   *   openLog: (code: string, createdAt: number) => import('./event-log.js').EventLog,
+   *   ended: (code: string, createdAt: number) => void }} [deps.cluster]  a cluster node:
+   *   codes are claimed there (create answers a promise), logs are its streams
    */
   constructor(deps) {
     this.deps = deps;
@@ -39,11 +44,22 @@ export class Registry {
    * @param {{ shareOrigin?: string, ref?: unknown }} [context]
    */
   create(conn, { name }, { shareOrigin, ref } = {}) {
-    if (this.rooms.size >= this.deps.maxRooms) {
-      throw new GameError(
-        ERROR.SERVER_FULL,
-        `this server holds its maximum of ${this.deps.maxRooms} rooms`,
-      );
+    this.#checkFull();
+    const cluster = this.deps.cluster;
+    if (cluster) {
+      return (async () => {
+        for (let tries = 0; ; tries += 1) {
+          if (tries > 100) throw new GameError(ERROR.SERVER_FULL, 'no free join code');
+          const code = this.newCode();
+          const createdAt = this.deps.clock.now();
+          if (this.rooms.has(code) || !(await cluster.claim(code, createdAt))) continue;
+          this.#checkFull();
+          return this.#open(code, createdAt, cluster.openLog(code, createdAt), conn, name, {
+            shareOrigin,
+            ref,
+          });
+        }
+      })();
     }
     let code = this.newCode();
     // 7.3e8 codes: a collision is rare even with many rooms, but it must never pair two rooms.
@@ -51,25 +67,83 @@ export class Registry {
       if (tries > 100) throw new GameError(ERROR.SERVER_FULL, 'no free join code');
       code = this.newCode();
     }
-    const room = new Room({
-      code,
+    const createdAt = this.deps.clock.now();
+    const log = this.deps.eventLog?.(code, createdAt) ?? null;
+    return this.#open(code, createdAt, log, conn, name, { shareOrigin, ref });
+  }
+
+  #checkFull() {
+    if (this.rooms.size >= this.deps.maxRooms) {
+      throw new GameError(
+        ERROR.SERVER_FULL,
+        `this server holds its maximum of ${this.deps.maxRooms} rooms`,
+      );
+    }
+  }
+
+  /**
+   * @param {string} code
+   * @param {number} createdAt
+   * @param {import('./event-log.js').EventLog | null} eventLog
+   * @param {import('./members.js').Connection} conn
+   * @param {string} name
+   * @param {{ shareOrigin?: string, ref?: unknown }} context
+   */
+  #open(code, createdAt, eventLog, conn, name, { shareOrigin, ref }) {
+    const room = this.#room(code, createdAt, eventLog, {
       shareUrl: shareOrigin ? `${shareOrigin}/join/${code}` : undefined,
-      clock: this.deps.clock,
-      limits: this.deps.limits,
       course: this.deps.defaultCourse(),
-      simulate: this.deps.simulate,
-      newSecret: this.newSecret,
-      eventLog: this.deps.eventLog?.(code, this.deps.clock.now()) ?? null,
-      metrics: this.deps.metrics,
-      log: this.deps.log,
-      onDispose: (disposed) => {
-        if (this.rooms.get(disposed.code) === disposed) this.rooms.delete(disposed.code);
-      },
     });
-    this.rooms.set(code, room);
     this.deps.log?.info({ event: 'room_created', room: code }, 'room created');
     const you = room.join(conn, { name }, ref);
     return { room, you };
+  }
+
+  /**
+   * Puts a room rebuilt from its log here (a cluster node adopting it).
+   * @param {string} code
+   * @param {number} createdAt
+   * @param {NonNullable<ConstructorParameters<typeof Room>[0]['restored']>} restored
+   */
+  restore(code, createdAt, restored) {
+    const cluster = /** @type {NonNullable<typeof this.deps.cluster>} */ (this.deps.cluster);
+    this.rooms.get(code)?.dispose('handover');
+    return this.#room(code, createdAt, cluster.openLog(code, createdAt), {
+      course: null,
+      restored,
+    });
+  }
+
+  /**
+   * @param {string} code
+   * @param {number} createdAt
+   * @param {import('./event-log.js').EventLog | null} eventLog
+   * @param {{ shareUrl?: string, course: any, restored?: any }} made
+   */
+  #room(code, createdAt, eventLog, made) {
+    const room = new Room({
+      code,
+      ...made,
+      clock: this.deps.clock,
+      limits: this.deps.limits,
+      simulate: this.deps.simulate,
+      newSecret: this.newSecret,
+      eventLog,
+      metrics: this.deps.metrics,
+      log: this.deps.log,
+      onDispose: (disposed, reason) => {
+        if (this.rooms.get(disposed.code) !== disposed) return;
+        this.rooms.delete(disposed.code);
+        if (reason === 'ended') this.deps.cluster?.ended(disposed.code, createdAt);
+      },
+    });
+    this.rooms.set(code, room);
+    return room;
+  }
+
+  /** The codes of the rooms here. */
+  codes() {
+    return [...this.rooms.keys()];
   }
 
   /** @param {string} code  normalized (upper case) */
@@ -106,6 +180,6 @@ export class Registry {
 
   /** Shutdown: every room ends (their connections are closed by the caller first). */
   disposeAll() {
-    for (const room of [...this.rooms.values()]) room.dispose();
+    for (const room of [...this.rooms.values()]) room.dispose('shutdown');
   }
 }

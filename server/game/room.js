@@ -70,7 +70,9 @@ export class Room {
    * @param {() => string} deps.newSecret  an unguessable string for reconnect tokens
    * @param {(token: string) => string} [deps.hashToken]
    * @param {EventLog | null} [deps.eventLog]  where accepted events go (none by default)
-   * @param {(room: Room) => void} [deps.onDispose]
+   * @param {{ state: any, timers: Array<{ key: string, at: number, event: any }>,
+   *   defs: HoleDef[] }} [deps.restored]  a room rebuilt from its log (no create is logged)
+   * @param {(room: Room, reason: string) => void} [deps.onDispose]
    * @param {RoomMetrics} [deps.metrics]
    * @param {{ info: Function, warn: Function, error: Function, debug: Function }} [deps.log]
    */
@@ -98,20 +100,34 @@ export class Room {
     this.reports = new ReplayReports(this.metrics, this.log, this.code);
     this.effects = new LoggedEffects((err) => {
       this.log?.error({ event: 'room_log_failed', room: this.code, err }, 'event log failed');
-      this.dispose();
+      // A cluster's room is rebuilt from its log by whoever its clients resume at.
+      this.dispose(this.eventLog?.rebuildable ? 'handover' : 'log_failed');
     });
-    this.empty = new EmptyTimer(this.clock, emptyTtlMs, () => this.dispose());
+    this.empty = new EmptyTimer(this.clock, emptyTtlMs, () => this.dispose('ended'));
     this.#remember(deps.course);
-    const create = {
-      type: 'create',
-      at: this.clock.now(),
-      code: deps.code,
-      shareUrl: deps.shareUrl ?? `${SHARE_PATH_PREFIX}${deps.code}`,
-      limits,
-      course: courseInfo(deps.course),
-    };
-    this.state = apply(null, create).state;
-    this.effects.after(this.eventLog?.append(create), () => {});
+    for (const def of deps.restored?.defs ?? []) this.defs.set(def.levelId, def);
+    if (deps.restored) {
+      // Rebuilt from its log by another process (server/cluster/adoption.js): the timers it
+      // was waiting for are set again, and every member's connection died with that process.
+      this.state = deps.restored.state;
+      for (const { key, at, event } of deps.restored.timers) this.timers.set(key, at, event);
+      for (const id of [
+        ...this.state.players.filter((p) => p.connected),
+        ...this.state.spectators,
+      ].map((m) => m.id))
+        this.gate.submit({ type: 'disconnect', at: this.clock.now(), memberId: id });
+    } else {
+      const create = {
+        type: 'create',
+        at: this.clock.now(),
+        code: deps.code,
+        shareUrl: deps.shareUrl ?? `${SHARE_PATH_PREFIX}${deps.code}`,
+        limits,
+        course: courseInfo(deps.course),
+      };
+      this.state = apply(null, create).state;
+      this.effects.after(this.eventLog?.append(create), () => {});
+    }
     this.#updateEmpty();
   }
 
@@ -263,17 +279,24 @@ export class Room {
     return memberId;
   }
 
-  /** Ends the room: every timer stops, every connection is closed with 4011. */
-  dispose() {
+  /**
+   * Ends the room here: every timer stops, every connection is closed. `ended` (the room
+   * has ended: 4011), `log_failed` (4011), `shutdown` (a lone server stops: 4011), or
+   * `handover` (a cluster node gives the room to another: 1001, the clients resume there).
+   * @param {'ended' | 'log_failed' | 'shutdown' | 'handover'} [reason]
+   */
+  dispose(reason = 'ended') {
     if (this.disposed) return;
     this.disposed = true;
     this.timers.clear();
     this.gate.stop();
     this.empty.stop();
-    this.members.closeAll(CLOSE.ROOM_CLOSED, 'room closed');
+    if (reason === 'handover')
+      this.members.closeAll(CLOSE.GOING_AWAY, 'room moving to another server');
+    else this.members.closeAll(CLOSE.ROOM_CLOSED, 'room closed');
     this.eventLog?.close?.();
-    this.log?.info({ event: 'room_disposed', room: this.code }, 'room disposed');
-    this.onDispose(this);
+    this.log?.info({ event: 'room_disposed', room: this.code, reason }, 'room disposed');
+    this.onDispose(this, reason);
   }
 
   /** Counts for metrics. */

@@ -40,9 +40,11 @@ const shareLink = new RegExp(`^${SHARE_PATH_PREFIX}[A-Za-z0-9-]{1,32}/?$`);
  * @param {any} [deps.metrics]        createServerMetrics() result
  * @param {import('pino').Logger} [deps.logger]
  * @param {() => { rooms: number, players: number }} [deps.stats]
+ * @param {() => { ok: boolean } & Record<string, unknown>} [deps.health]  what /healthz adds:
+ *   not ok (503) while a cluster node cannot reach Redis or drains
  * @returns {import('express').Express}
  */
-export function createApp({ version, startedAt, config, catalog, metrics, logger, stats }) {
+export function createApp({ version, startedAt, config, catalog, metrics, logger, stats, health }) {
   const app = express();
   app.disable('x-powered-by');
   if (config?.trustProxy) app.set('trust proxy', true);
@@ -51,8 +53,10 @@ export function createApp({ version, startedAt, config, catalog, metrics, logger
 
   app.get('/healthz', (_req, res) => {
     res.setHeader('Cache-Control', 'no-store');
-    res.json({
-      status: 'ok',
+    const { ok = true, ...more } = health?.() ?? {};
+    res.status(ok ? 200 : 503).json({
+      status: ok ? 'ok' : 'unavailable',
+      ...more,
       version,
       uptimeS: Math.round((Date.now() - startedAt) / 1000),
       ...(stats ? stats() : {}),

@@ -77,6 +77,13 @@ export class Connection {
     this.handledAt = options.now();
     /** @type {import('../game/room.js').Room | null} */
     this.room = null;
+    /** In a cluster, while this socket's room is on another node (cluster-node.js). */
+    /** @type {{ node: string, id: string } | null} */
+    this.relay = null;
+    /** Joins and resumes relayed to a node that did not have the room. */
+    this.moves = 0;
+    /** False here; true for a member relayed from another node (remote-connection.js). */
+    this.remote = false;
     this.alive = true;
     this.closing = false;
     /** Messages are handled one after another, even when one waits for storage. */
@@ -96,6 +103,11 @@ export class Connection {
       lastBytes = Buffer.from(text, 'utf8');
     }
     this.ws.send(lastBytes, TEXT_FRAME);
+  }
+
+  /** Whether the socket is closing or closed (by either side). */
+  get closed() {
+    return this.closing || this.ws.readyState >= WebSocket.CLOSING;
   }
 
   /**

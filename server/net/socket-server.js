@@ -26,6 +26,9 @@ import { Connection } from './connection.js';
  * @param {import('pino').Logger} deps.logger
  * @param {SocketMetrics} deps.metrics
  * @param {{ now: () => number }} deps.clock
+ * @param {Awaited<ReturnType<typeof import('../cluster/cluster-node.js').startClusterNode>>} [deps.cluster]
+ *   a cluster node: joins and resumes for rooms elsewhere are relayed to their owner, and
+ *   messages relayed here from other nodes run as if from sockets here
  */
 export function createSocketServer({
   httpServer,
@@ -35,6 +38,7 @@ export function createSocketServer({
   logger,
   metrics,
   clock,
+  cluster,
 }) {
   const wss = new WebSocketServer({
     noServer: true,
@@ -61,6 +65,10 @@ export function createSocketServer({
     now,
   });
   let shuttingDown = false;
+  cluster?.serve(
+    (conn, msg) => enqueue(/** @type {any} */ (conn), msg),
+    (conn, msg) => lookAgain(/** @type {any} */ (conn), msg),
+  );
 
   httpServer.on('upgrade', (req, socket, head) => {
     const openedAt = now();
@@ -130,6 +138,7 @@ export function createSocketServer({
       const room = conn.room;
       conn.room = null;
       if (room) room.disconnect(conn);
+      cluster?.gone(conn);
       logger.debug({ event: 'ws_closed', code, ip }, 'connection closed');
     });
   }
@@ -209,6 +218,7 @@ export function createSocketServer({
    */
   function dispatch(conn, msg) {
     const ref = msg.ref;
+    if (conn.relay && msg.type !== 'ping') return relayed(conn, msg);
     switch (msg.type) {
       case 'ping':
         conn.send(
@@ -228,41 +238,51 @@ export function createSocketServer({
             retryAfterMs: allowed.retryAfterMs,
           });
         }
-        const { room } = registry.create(
+        const made = registry.create(
           conn,
           { name: msg.name },
           { shareOrigin: conn.origin ?? undefined, ref },
         );
-        conn.room = room;
-        return;
+        if (!('then' in made)) {
+          conn.room = made.room;
+          return;
+        }
+        return made.then(({ room }) => seated(conn, room));
       }
       case 'join': {
         notInRoom(conn);
-        const allowed = guessLimiter.check(conn.ip);
+        const allowed = conn.remote ? { ok: true } : guessLimiter.check(conn.ip);
         if (!allowed.ok) {
           throw new GameError(ERROR.RATE_LIMITED, 'too many unknown room codes tried', {
             retryAfterMs: allowed.retryAfterMs,
           });
         }
         const code = msg.code; // parsed by the schema (parseJoinCode)
-        const room = registry.get(code);
-        if (!room) {
-          guessLimiter.take(conn.ip);
-          throw new GameError(ERROR.ROOM_NOT_FOUND, `no room has the code ${code}`, {
-            field: 'code',
-          });
-        }
-        room.join(conn, { name: msg.name, spectator: msg.spectator === true }, ref);
-        conn.room = room;
-        return;
+        return seat(
+          conn,
+          code,
+          msg,
+          (room) => room.join(conn, { name: msg.name, spectator: msg.spectator === true }, ref),
+          () => {
+            guessLimiter.take(conn.ip);
+            throw new GameError(ERROR.ROOM_NOT_FOUND, `no room has the code ${code}`, {
+              field: 'code',
+            });
+          },
+        );
       }
       case 'resume': {
         notInRoom(conn);
-        const room = registry.roomForToken(msg.token);
-        if (!room) throw new GameError(ERROR.TOKEN_INVALID, 'reconnect token unknown or expired');
-        room.resume(conn, msg.token, ref);
-        conn.room = room;
-        return;
+        const dot = msg.token.indexOf('.');
+        return seat(
+          conn,
+          dot > 0 ? msg.token.slice(0, dot) : '',
+          msg,
+          (room) => room.resume(conn, msg.token, ref),
+          () => {
+            throw new GameError(ERROR.TOKEN_INVALID, 'reconnect token unknown or expired');
+          },
+        );
       }
       case 'leave': {
         const room = inRoom(conn);
@@ -273,7 +293,7 @@ export function createSocketServer({
       }
       case 'sync': {
         const room = inRoom(conn);
-        const waitMs = conn.takeSync();
+        const waitMs = conn.remote ? 0 : conn.takeSync();
         if (waitMs > 0) {
           throw new GameError(
             ERROR.RATE_LIMITED,
@@ -297,6 +317,87 @@ export function createSocketServer({
     }
   }
 
+  /**
+   * Seats a connection in the room with this code: here, or (in a cluster) on the node that
+   * owns it, through the relay; `missing` when there is no such room.
+   * @param {Connection} conn
+   * @param {string} code
+   * @param {Record<string, any>} msg
+   * @param {(room: import('../game/room.js').Room) => void} use
+   * @param {() => void} missing
+   * @returns {Promise<void> | void}
+   */
+  function seat(conn, code, msg, use, missing) {
+    const here = registry.get(code);
+    if (here || !cluster) {
+      if (!here) return missing();
+      use(here);
+      conn.room = here;
+      return;
+    }
+    return cluster.locate(code).then((where) => {
+      if (!where) return missing();
+      if ('node' in where) {
+        if (conn.remote) return cluster.moved(/** @type {any} */ (conn), msg);
+        return cluster.forward(conn, where.node, msg);
+      }
+      use(where);
+      seated(conn, where);
+    });
+  }
+
+  /**
+   * A connection seated after a wait: if it closed meanwhile, its seat is dropped at once.
+   * @param {Connection} conn
+   * @param {import('../game/room.js').Room} room
+   */
+  function seated(conn, room) {
+    conn.room = room;
+    if (conn.closed) {
+      conn.room = null;
+      room.disconnect(conn);
+    }
+  }
+
+  /**
+   * A message of a socket whose room is on another node (a cluster's edge): limits that are
+   * the edge's are applied here, the rest is the owner's.
+   * @param {Connection} conn
+   * @param {Record<string, any>} msg
+   */
+  function relayed(conn, msg) {
+    const c = /** @type {NonNullable<typeof cluster>} */ (cluster);
+    if (msg.type === 'create' || msg.type === 'join' || msg.type === 'resume') {
+      throw new GameError(ERROR.ALREADY_IN_ROOM, 'already in a room');
+    }
+    if (msg.type === 'sync') {
+      const waitMs = conn.takeSync();
+      if (waitMs > 0) {
+        throw new GameError(ERROR.RATE_LIMITED, `sync: at most ${config.wsSyncBurst} at once`, {
+          retryAfterMs: waitMs,
+        });
+      }
+    }
+    c.forward(conn, /** @type {{ node: string }} */ (conn.relay).node, msg);
+  }
+
+  /**
+   * A join or resume whose room was not on the node it was relayed to (it moved, or that
+   * node died): looked up again, a few times, then refused.
+   * @param {Connection} conn
+   * @param {Record<string, any>} msg
+   */
+  function lookAgain(conn, msg) {
+    conn.moves = (conn.moves ?? 0) + 1;
+    if (conn.moves > 8) {
+      fail(conn, new GameError(ERROR.SERVICE_UNAVAILABLE, 'the room is moving: try again'), msg);
+      return;
+    }
+    setTimeout(() => {
+      if (!conn.closed) enqueue(conn, msg);
+    }, 100 * conn.moves).unref();
+  }
+
   /** @param {Connection} conn */
   function inRoom(conn) {
     if (!conn.room) {
@@ -308,6 +409,7 @@ export function createSocketServer({
   /** @param {Connection} conn */
   function notInRoom(conn) {
     if (conn.room) throw new GameError(ERROR.ALREADY_IN_ROOM, `already in room ${conn.room.code}`);
+    if (conn.relay) throw new GameError(ERROR.ALREADY_IN_ROOM, 'already in a room');
   }
 
   /**

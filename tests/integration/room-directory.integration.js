@@ -1,7 +1,8 @@
 /**
  * The room directory (server/cluster/room-directory.js) against a real redis-server: leases
- * that two nodes never share, renewals that only the owner makes, and rooms of a dead node
- * taken over before their own leases run out.
+ * that two nodes never share, renewals that only the owner makes, codes never reused while
+ * their room lives, and rooms of a dead node adopted, by one node, before their own leases
+ * run out.
  */
 import Redis from 'ioredis';
 import { createRoomDirectory } from '../../server/cluster/room-directory.js';
@@ -33,67 +34,103 @@ const pause = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 
 test('a code has one owner across the cluster; of two claims at once exactly one wins', async () => {
   const [a, b] = nodes();
-  const claims = await Promise.all([a.claim('K7M2QX'), b.claim('K7M2QX')]);
+  const claims = await Promise.all([a.claim('K7M2QX', 1), b.claim('K7M2QX', 2)]);
   expect(claims.filter(Boolean)).toHaveLength(1);
   const winner = claims[0] ? 'node-a' : 'node-b';
   expect(await a.owner('K7M2QX')).toBe(winner);
-  expect(await b.claim('K7M2QX')).toBe(false);
+  expect(await b.claim('K7M2QX', 3)).toBe(false);
   expect(await a.owner('ZZZZZZ')).toBeNull();
+  expect(await a.locate('ZZZZZZ', true)).toEqual({ status: 'none' });
+});
+
+test('a code is not claimed again while its room lives, even with its lease run out', async () => {
+  const [a, b] = nodes(300);
+  expect(await a.claim('AAAAAA', 11)).toBe(true);
+  await pause(400); // the lease ran out (Redis away, say) but the room was never released
+  expect(await a.owner('AAAAAA')).toBeNull();
+  expect(await b.claim('AAAAAA', 12)).toBe(false);
+  // The owner renews it again, since nobody else took it.
+  expect(await a.renew(['AAAAAA'])).toEqual([]);
+  expect(await a.owner('AAAAAA')).toBe('node-a');
+  expect(await a.release('AAAAAA')).toBe(true);
+  expect(await b.claim('AAAAAA', 13)).toBe(true);
 });
 
 test('only the owner renews or releases; renew names the codes it has lost', async () => {
   const [a, b] = nodes();
-  await a.claim('AAAAAA');
-  await b.claim('BBBBBB');
+  await a.claim('AAAAAA', 1);
+  await b.claim('BBBBBB', 1);
   expect(await a.renew(['AAAAAA', 'BBBBBB', 'CCCCCC'])).toEqual(['BBBBBB', 'CCCCCC']);
   expect(await b.release('AAAAAA')).toBe(false);
   expect(await a.owner('AAAAAA')).toBe('node-a');
   expect(await a.release('AAAAAA')).toBe(true);
   expect(await a.owner('AAAAAA')).toBeNull();
-  expect(await b.claim('AAAAAA')).toBe(true);
+  expect(await b.claim('AAAAAA', 2)).toBe(true);
   expect(await a.renew([])).toEqual([]);
 });
 
-test('a lease that is not renewed runs out; one that is renewed does not', async () => {
+test('a room lease that is renewed does not run out', async () => {
   const [a, b] = nodes(1000);
-  await a.claim('AAAAAA');
-  await a.claim('BBBBBB');
-  for (let i = 0; i < 4; i += 1) {
+  await a.heartbeat();
+  await a.claim('AAAAAA', 1);
+  for (let i = 0; i < 6; i += 1) {
     await pause(200);
+    await a.heartbeat();
     expect(await a.renew(['AAAAAA'])).toEqual([]);
   }
-  await pause(400);
-  // 1.2 s on: AAAAAA was renewed 0.4 s ago, BBBBBB ran out at 1 s.
-  expect(await b.claim('AAAAAA')).toBe(false);
-  expect(await b.claim('BBBBBB')).toBe(true);
-  expect(await a.renew(['BBBBBB'])).toEqual(['BBBBBB']);
+  expect(await b.locate('AAAAAA', true)).toEqual({
+    status: 'remote',
+    createdAt: 1,
+    owner: 'node-a',
+  });
 });
 
-test("a dead node's rooms are taken over at once; a live node's are not", async () => {
+test("a dead node's rooms are adopted at once, by one node; a live node's are not", async () => {
   const [a, b] = nodes(5000);
-  await a.heartbeat();
-  await b.heartbeat();
-  await a.claim('AAAAAA');
-  expect([await b.alive('node-a'), await b.takeOver('AAAAAA')]).toEqual([true, false]);
-  expect(await a.owner('AAAAAA')).toBe('node-a');
-  // node-a dies: its node lease ends (as when it expires), its room lease is still 5 s.
+  const prefix = `dir${runs}:`;
+  const c = createRoomDirectory({ redis, prefix, nodeId: 'node-c', leaseMs: 5000 });
+  await Promise.all([a.heartbeat(), b.heartbeat(), c.heartbeat()]);
+  await a.claim('AAAAAA', 7);
+  await a.claim('AAAAA2', 8);
+  expect(await b.locate('AAAAAA', true)).toMatchObject({ status: 'remote', owner: 'node-a' });
+  expect(await b.deadNodes()).toEqual(new Map());
+  // node-a dies: its node lease ends (as when it expires); its room leases are still 5 s.
   await a.leave();
   expect(await b.alive('node-a')).toBe(false);
-  expect(await b.takeOver('AAAAAA')).toBe(true);
-  expect(await b.owner('AAAAAA')).toBe('node-b');
-  // node-a comes back: it has lost the room, and cannot take it back from a live node.
+  expect(await b.deadNodes()).toEqual(
+    new Map([['node-a', expect.arrayContaining(['AAAAAA', 'AAAAA2'])]]),
+  );
+  expect(await b.locate('AAAAAA', false)).toEqual({ status: 'orphan', createdAt: 7 });
+  const both = await Promise.all([b.locate('AAAAAA', true), c.locate('AAAAAA', true)]);
+  expect(both.map((w) => w.status).sort()).toEqual(['adopted', 'remote']);
+  const adopter = both[0].status === 'adopted' ? 'node-b' : 'node-c';
+  expect(await a.owner('AAAAAA')).toBe(adopter);
+  await b.locate('AAAAA2', true);
+  // Once every room of node-a is adopted, it is forgotten.
+  expect(await b.deadNodes()).toEqual(new Map());
+  // node-a comes back: it has lost the rooms, and cannot take them back from a live node.
   await a.heartbeat();
-  expect(await a.renew(['AAAAAA'])).toEqual(['AAAAAA']);
-  expect(await a.takeOver('AAAAAA')).toBe(false);
-  // A code nobody owns can be taken over too (its owner's lease ran out first).
-  expect(await b.takeOver('NOBODY')).toBe(true);
+  expect(await a.renew(['AAAAAA', 'AAAAA2'])).toEqual(['AAAAAA', 'AAAAA2']);
+  expect(await a.locate('AAAAAA', true)).toMatchObject({ status: 'remote', owner: adopter });
 });
 
 test('a directory entry for a node that never had a lease is a dead node', async () => {
   const [, b] = nodes();
   const prefix = `dir${runs}:`;
+  await redis.hset(`${prefix}rooms`, 'GHOST1', '5');
   await redis.set(`${prefix}room:GHOST1`, 'node-gone', 'PX', 60_000);
   expect(await b.owner('GHOST1')).toBe('node-gone');
-  expect(await b.takeOver('GHOST1')).toBe(true);
+  expect(await b.locate('GHOST1', true)).toEqual({ status: 'adopted', createdAt: 5 });
   expect(await b.owner('GHOST1')).toBe('node-b');
+});
+
+test('a rooms entry that is not a time is an error naming the key', async () => {
+  const [, b] = nodes();
+  const prefix = `dir${runs}:`;
+  await redis.hset(`${prefix}rooms`, 'BROKEN', 'yesterday');
+  await expect(b.locate('BROKEN', true)).rejects.toThrow(
+    `${prefix}rooms field BROKEN: the room's creation time "yesterday" is not a time in ms`,
+  );
+  await b.forget('BROKEN');
+  expect(await b.locate('BROKEN', true)).toEqual({ status: 'none' });
 });

@@ -6,6 +6,7 @@
  */
 import Redis from 'ioredis';
 import { createStreamEventLogs, RoomLogError } from '../../server/cluster/stream-event-log.js';
+import { createRoomDirectory } from '../../server/cluster/room-directory.js';
 import { memoryEventLog } from '../../server/game/event-log.js';
 import { rebuild } from '../../shared/game/match/rebuild.js';
 import { stateHash } from '../../shared/game/match/index.js';
@@ -89,4 +90,29 @@ test('a damaged entry is an error naming the key and the entry', async () => {
     expect(error.message).toMatch(why);
     expect(error.message).toContain(key);
   }
+});
+
+test('a node appends only to the logs of rooms it owns: one that lost a room cannot', async () => {
+  const prefix = 'fenced:';
+  const dirOf = (nodeId) => createRoomDirectory({ redis, prefix, nodeId, leaseMs: 5000 });
+  const [a, b] = [dirOf('node-a'), dirOf('node-b')];
+  const logsOf = (nodeId) =>
+    createStreamEventLogs({ redis, prefix, owner: { nodeId, leaseMs: 5000 } });
+  await a.heartbeat();
+  await b.heartbeat();
+  await a.claim('FENCE1', 9);
+  const logA = logsOf('node-a').open('FENCE1', 9);
+  await logA.append({ type: 'create', n: 1 });
+  await expect(logsOf('node-b').open('FENCE1', 9).append({ type: 'x' })).rejects.toThrow(
+    'NOTOWNER room FENCE1 is not owned by node-b',
+  );
+  await a.leave(); // node-a is taken for dead; node-b adopts the room
+  expect(await b.locate('FENCE1', true)).toEqual({ status: 'adopted', createdAt: 9 });
+  await expect(logA.append({ type: 'late' })).rejects.toThrow('NOTOWNER');
+  await logsOf('node-b').open('FENCE1', 9).append({ type: 'next', n: 2 });
+  const events = (await logsOf('node-b').read('FENCE1', 9)).map((e) => e.event);
+  expect(events).toEqual([
+    { type: 'create', n: 1 },
+    { type: 'next', n: 2 },
+  ]);
 });

@@ -24,7 +24,22 @@ export class RebuildError extends Error {
  * @returns {import('./state.js').MatchState}
  */
 export function rebuild(events, after) {
+  return restore(events, after).state;
+}
+
+/**
+ * A room rebuilt with the timers it was waiting for: the ones its events set and neither
+ * cancelled, replaced nor fired (a fired timer's event is in the log: its `event` with the
+ * time it fired), so that whoever rebuilds the room sets them again.
+ * @param {Array<Record<string, any>>} events
+ * @param {(state: import('./state.js').MatchState, index: number) => void} [after]
+ * @returns {{ state: import('./state.js').MatchState,
+ *   timers: Array<{ key: string, at: number, event: Record<string, any> }> }}
+ */
+export function restore(events, after) {
   if (events.length === 0) throw new RebuildError(0, 'the log is empty: a room starts with create');
+  /** @type {Map<string, { key: string, at: number, event: Record<string, any>, text: string }>} */
+  const timers = new Map();
   /** @type {any} */
   let state = null;
   events.forEach((event, index) => {
@@ -34,14 +49,31 @@ export function rebuild(events, after) {
         `a room's log starts with create, not ${JSON.stringify(event?.type)}`,
       );
     }
+    if (index > 0 && event && typeof event === 'object') {
+      const { at: _at, ...rest } = event;
+      const text = JSON.stringify(rest);
+      for (const [key, timer] of timers) {
+        if (timer.text === text) {
+          timers.delete(key);
+          break;
+        }
+      }
+    }
+    let out;
     try {
-      state = apply(state, event).state;
+      ({ state, out } = apply(state, event));
     } catch (err) {
       const e = /** @type {any} */ (err);
       if (!e?.code) throw err;
       throw new RebuildError(index, `${event.type} does not apply: ${e.code}: ${e.message}`);
     }
+    for (const effect of out) {
+      if (effect.kind === 'timer') {
+        const { key, at, event: due } = effect;
+        timers.set(key, { key, at, event: due, text: JSON.stringify(due) });
+      } else if (effect.kind === 'cancel') timers.delete(effect.key);
+    }
     after?.(state, index);
   });
-  return state;
+  return { state, timers: [...timers.values()].map(({ key, at, event }) => ({ key, at, event })) };
 }

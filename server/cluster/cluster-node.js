@@ -1,0 +1,472 @@
+/**
+ * One process of a cluster (REDIS_URL set): its place in the room directory, its rooms'
+ * logs in Redis streams, the relay to the other processes, and what it does when one of
+ * them dies. docs/hosting.md ("Cluster") tells the story; in short:
+ *
+ *  - A room lives on the process that created it (its owner), which appends every event to
+ *    the room's stream before anyone hears of it (fenced: only the owner can append).
+ *  - A player may reach any process (the edge). For a room it does not own, the edge relays
+ *    the player's messages to the owner and the owner's messages back (relay.js), so a
+ *    round-robin load balancer in front needs no sticky sessions.
+ *  - Every `leaseMs / 4` a node renews its lease and its rooms' leases, and adopts the rooms
+ *    of nodes whose lease is gone: it rebuilds each from its stream (Match `restore`), with
+ *    the timers it was waiting for. The clients of a dead node reconnect by themselves and
+ *    `resume` at any process; an edge whose owner died closes its relayed sockets with 1001,
+ *    so its clients resume too.
+ *  - A node that stops (SIGTERM) drains: no new rooms, its lease goes, its rooms are handed
+ *    over (their clients told to resume: 1001) and adopted at once by the others.
+ *
+ * Relayed items (relay.js): edge to owner ['in', conn, message, ip, origin] and
+ * ['gone', conn]; owner to edge ['out', conn, text], ['close', conn, code, reason] and
+ * ['moved', conn, message] (the room is not here: the edge looks it up again).
+ */
+import { ERROR, CLOSE, SERVER, encodeMessage } from '../../shared/protocol.js';
+import { GameError } from '../../shared/game/game-error.js';
+import { restore, RebuildError } from '../../shared/game/match/rebuild.js';
+import { connectRedis } from './redis.js';
+import { createRoomDirectory, DirectoryError } from './room-directory.js';
+import { createStreamEventLogs, RoomLogError } from './stream-event-log.js';
+import { createRelay } from './relay.js';
+import { RemoteConnection } from './remote-connection.js';
+
+/** Rooms rebuilt at once while adopting a dead node's rooms. */
+const ADOPT_AT_ONCE = 32;
+
+/**
+ * @typedef {object} EdgeConnection  what the cluster needs of a socket's Connection
+ * @property {string} ip
+ * @property {string | null} origin
+ * @property {{ node: string, id: string } | null} [relay]  set while its room is elsewhere
+ * @property {(text: string) => void} send
+ * @property {(code: number, reason: string) => void} close
+ */
+
+/**
+ * @param {object} options
+ * @param {string} options.url      REDIS_URL
+ * @param {string} options.nodeId   NODE_ID
+ * @param {number} options.leaseMs  CLUSTER_LEASE_MS
+ * @param {string} [options.prefix] keys.js
+ * @param {any} options.log
+ */
+export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
+  const main = connectRedis(url, { log });
+  const sub = connectRedis(url, { log, pingEveryMs: 0 });
+  const redis = main.redis;
+  const directory = createRoomDirectory({ redis, nodeId, prefix, leaseMs });
+  const logs = createStreamEventLogs({ redis, prefix, owner: { nodeId, leaseMs } });
+
+  /** @type {import('../game/registry.js').Registry | null} */
+  let registry = null;
+  /** @type {{ resolveCourse: (spec: any) => Promise<any> } | null} */
+  let catalog = null;
+  /** @type {(conn: RemoteConnection, msg: Record<string, any>) => void} */
+  let handleRelayed = () => {};
+  /** @type {(conn: EdgeConnection, msg: Record<string, any>) => void} */
+  let onMoved = () => {};
+
+  /** Sockets here whose room is elsewhere, by relay id. */
+  /** @type {Map<string, EdgeConnection>} */
+  const relayed = new Map();
+  /** Members of rooms here whose sockets are elsewhere, by relay id. */
+  /** @type {Map<string, RemoteConnection>} */
+  const remotes = new Map();
+  /** @type {Map<string, Promise<import('../game/room.js').Room | null>>} */
+  const adopting = new Map();
+  const counts = { relayedIn: 0, relayedOut: 0, takeovers: 0 };
+  let sequence = 0;
+  let draining = false;
+
+  const relay = createRelay({
+    redis,
+    subscriber: sub.redis,
+    nodeId,
+    prefix,
+    log,
+    onItems: received,
+    onUndelivered: undelivered,
+    onResubscribed: resubscribed,
+  });
+
+  const ready = () => main.ready() && sub.ready();
+  // After an outage every lease may have run out: a node waits one lease before it takes
+  // any other node for dead, so that every live node has renewed its own by then.
+  const stable = () =>
+    ready() && Date.now() - Math.max(main.readySince(), sub.readySince()) >= leaseMs;
+
+  /**
+   * @param {string} from
+   * @param {any[][]} items
+   * @param {string[]} texts
+   */
+  function received(from, items, texts) {
+    for (const item of items) {
+      const [kind, id] = item;
+      if (kind === 'in') {
+        counts.relayedIn += 1;
+        let conn = remotes.get(id);
+        if (!conn) {
+          conn = new RemoteConnection({
+            edge: from,
+            id,
+            ip: String(item[3] ?? 'unknown'),
+            origin: typeof item[4] === 'string' ? item[4] : null,
+            send: sendRelayed,
+            onClose: (c) => remotes.delete(c.id),
+          });
+          remotes.set(id, conn);
+        }
+        handleRelayed(conn, item[2]);
+      } else if (kind === 'gone') remotes.get(id)?.gone();
+      else {
+        const conn = relayed.get(id);
+        if (!conn) continue;
+        if (kind === 'out') conn.send(texts[item[2]]);
+        else if (kind === 'close') {
+          unrelay(conn);
+          conn.close(item[2], String(item[3] ?? ''));
+        } else if (kind === 'moved') {
+          unrelay(conn);
+          onMoved(conn, item[2]);
+        }
+      }
+    }
+  }
+
+  /**
+   * @param {string} node
+   * @param {any[]} item
+   * @param {string} [text]
+   */
+  function sendRelayed(node, item, text) {
+    counts.relayedOut += 1;
+    relay.send(node, item, text);
+  }
+
+  /** @param {EdgeConnection} conn */
+  function unrelay(conn) {
+    if (conn.relay) relayed.delete(conn.relay.id);
+    conn.relay = null;
+  }
+
+  /**
+   * A batch nobody heard (its node is dead) or Redis refused.
+   * @param {string} node
+   * @param {any[][]} items
+   */
+  function undelivered(node, items) {
+    for (const item of items) {
+      const [kind, id] = item;
+      if (kind === 'in') {
+        const conn = relayed.get(id);
+        if (!conn || conn.relay?.node !== node) continue;
+        const msg = item[2];
+        unrelay(conn);
+        if (msg.type === 'join' || msg.type === 'resume') {
+          onMoved(conn, msg); // looked up again: its owner died, the room will be adopted
+          continue;
+        }
+        conn.send(
+          encodeMessage({
+            type: SERVER.ERROR,
+            code: ERROR.SERVICE_UNAVAILABLE,
+            message: 'the server holding this room went away: resume, then send it again',
+            ...(msg.ref === undefined ? {} : { ref: msg.ref }),
+          }),
+        );
+        conn.close(CLOSE.GOING_AWAY, 'room moving to another server');
+      } else if (kind === 'out' || kind === 'close') remotes.get(id)?.gone();
+    }
+  }
+
+  /** This node's subscriber reconnected: relayed messages may have been lost both ways. */
+  function resubscribed() {
+    log.warn({ event: 'relay_resubscribed' }, 'relay reconnected: relayed clients resume');
+    for (const conn of [...relayed.values()]) {
+      unrelay(conn);
+      conn.close(CLOSE.GOING_AWAY, 'connection to the room lost');
+    }
+    for (const conn of [...remotes.values()]) {
+      conn.close(CLOSE.GOING_AWAY, 'connection to the room lost');
+      conn.gone();
+    }
+  }
+
+  /**
+   * Rebuilds a room this node now owns from its stream.
+   * @param {string} code
+   * @param {number} createdAt
+   * @returns {Promise<import('../game/room.js').Room | null>}
+   */
+  function adopt(code, createdAt) {
+    const known = adopting.get(code);
+    if (known) return known;
+    const work = (async () => {
+      const began = Date.now();
+      try {
+        const entries = await logs.read(code, createdAt);
+        const restored = restore(entries.map((e) => e.event));
+        if (restored.state.code !== code) {
+          throw new RoomLogError(logs.keyOf(code, createdAt), entries[0].entry, 'not this room');
+        }
+        const course = restored.state.course;
+        const defs = course
+          ? (
+              await /** @type {any} */ (catalog).resolveCourse(
+                course.id ? { id: course.id } : { holes: course.holes.map((h) => h.levelId) },
+              )
+            ).holes
+          : [];
+        const room = /** @type {any} */ (registry).restore(code, createdAt, { ...restored, defs });
+        counts.takeovers += 1;
+        log.info(
+          { event: 'room_adopted', room: code, events: entries.length, ms: Date.now() - began },
+          'room adopted',
+        );
+        return room;
+      } catch (err) {
+        const key = logs.keyOf(code, createdAt);
+        if (
+          err instanceof RoomLogError ||
+          err instanceof RebuildError ||
+          err instanceof GameError
+        ) {
+          // A log that does not rebuild the room: the room is closed, every other goes on.
+          log.error(
+            { event: 'room_unrecoverable', room: code, key, err },
+            `room ${code} lost: ${err.message}`,
+          );
+          await directory.forget(code).catch(() => {});
+          return null;
+        }
+        log.warn({ event: 'room_adoption_failed', room: code, key, err }, 'adoption failed');
+        throw new GameError(ERROR.SERVICE_UNAVAILABLE, `room ${code} is moving: try again shortly`);
+      } finally {
+        adopting.delete(code);
+      }
+    })();
+    adopting.set(code, work);
+    return work;
+  }
+
+  /**
+   * Where a room is: here (a Room, adopted if its owner died), on another node, or nowhere.
+   * Waits while its owner is dead and not yet replaced (at most two leases).
+   * @param {string} code
+   * @returns {Promise<import('../game/room.js').Room | { node: string } | null>}
+   */
+  async function locate(code) {
+    const until = Date.now() + 2 * leaseMs + 1000;
+    for (;;) {
+      const here = registry?.get(code) ?? (await adopting.get(code));
+      if (here) return here;
+      if (!ready()) throw unavailable();
+      let where;
+      try {
+        where = await directory.locate(code, stable());
+      } catch (err) {
+        if (!(err instanceof DirectoryError)) throw unavailable();
+        log.error({ event: 'room_unrecoverable', room: code, key: err.key, err }, err.message);
+        await directory.forget(code).catch(() => {});
+        return null;
+      }
+      if (where.status === 'none') return null;
+      if (where.status === 'remote') return { node: where.owner };
+      if (where.status !== 'orphan') return adopt(code, where.createdAt);
+      if (Date.now() > until) throw unavailable();
+      await new Promise((resolve) => setTimeout(resolve, 200));
+    }
+  }
+
+  const unavailable = () =>
+    new GameError(ERROR.SERVICE_UNAVAILABLE, 'the cluster cannot reach Redis: try again shortly');
+
+  let ticking = false;
+  async function tick() {
+    if (ticking || draining || !registry || !ready()) return;
+    ticking = true;
+    try {
+      await directory.heartbeat();
+      const reg = /** @type {any} */ (registry);
+      const lost = await directory.renew(reg.codes());
+      for (const code of lost) {
+        log.warn({ event: 'room_lost', room: code }, 'another node owns this room now');
+        reg.get(code)?.dispose('handover');
+      }
+      if (stable()) await adoptOrphans();
+      await checkOwners();
+    } catch (err) {
+      log.warn({ event: 'cluster_tick_failed', err }, 'cluster heartbeat failed');
+    } finally {
+      ticking = false;
+    }
+  }
+
+  async function adoptOrphans() {
+    const dead = await directory.deadNodes();
+    const codes = [...dead.values()].flat();
+    for (let k = 0; k < codes.length; k += ADOPT_AT_ONCE) {
+      await Promise.all(
+        codes.slice(k, k + ADOPT_AT_ONCE).map(async (code) => {
+          const where = await directory.locate(code, true).catch(() => null);
+          if (where && (where.status === 'adopted' || where.status === 'mine')) {
+            if (!registry?.get(code)) await adopt(code, where.createdAt).catch(() => null);
+          }
+        }),
+      );
+    }
+  }
+
+  /** Relayed sockets whose owner has died: their clients resume, at whoever adopts. */
+  async function checkOwners() {
+    const owners = new Set([...relayed.values()].map((c) => c.relay?.node));
+    for (const node of owners) {
+      if (!node || (await directory.alive(node))) continue;
+      for (const conn of [...relayed.values()]) {
+        if (conn.relay?.node !== node) continue;
+        unrelay(conn);
+        conn.close(CLOSE.GOING_AWAY, 'room moving to another server');
+      }
+    }
+  }
+
+  await Promise.all([main.whenReady(), sub.whenReady()]);
+  await relay.listen();
+  await directory.heartbeat();
+  const timer = setInterval(tick, Math.max(50, Math.floor(leaseMs / 4)));
+  timer.unref();
+
+  return {
+    nodeId,
+    leaseMs,
+    directory,
+    /** The command connection, for the level store. */
+    redis,
+    /** Whether Redis answers (both connections). */
+    ready,
+    get draining() {
+      return draining;
+    },
+    rttMs: main.rttMs,
+    counts,
+    get relayedHere() {
+      return relayed.size;
+    },
+
+    /**
+     * @param {object} parts
+     * @param {import('../game/registry.js').Registry} parts.registry
+     * @param {{ resolveCourse: (spec: any) => Promise<any> }} parts.catalog
+     */
+    attach(parts) {
+      registry = parts.registry;
+      catalog = parts.catalog;
+    },
+
+    /**
+     * @param {(conn: RemoteConnection, msg: Record<string, any>) => void} relayedHandler
+     *   runs a message relayed from an edge, as if from a socket here
+     * @param {(conn: EdgeConnection, msg: Record<string, any>) => void} movedHandler
+     *   runs again a join or resume whose room was not where it was looked up
+     */
+    serve(relayedHandler, movedHandler) {
+      handleRelayed = relayedHandler;
+      onMoved = movedHandler;
+    },
+
+    /**
+     * A new room's code, unique in the cluster: true once claimed.
+     * @param {string} code
+     * @param {number} createdAt
+     */
+    async claim(code, createdAt) {
+      if (draining) throw new GameError(ERROR.SERVICE_UNAVAILABLE, 'this server is restarting');
+      if (!ready()) throw unavailable();
+      try {
+        return await directory.claim(code, createdAt);
+      } catch {
+        throw unavailable();
+      }
+    },
+
+    /**
+     * @param {string} code
+     * @param {number} createdAt
+     */
+    openLog(code, createdAt) {
+      return { ...logs.open(code, createdAt), rebuildable: true };
+    },
+
+    /**
+     * A room here has ended: its code is free and its log goes.
+     * @param {string} code
+     * @param {number} createdAt
+     */
+    ended(code, createdAt) {
+      directory
+        .release(code)
+        .then(() => logs.remove(code, createdAt))
+        .catch((err) => log.warn({ event: 'room_release_failed', room: code, err }, 'release'));
+    },
+
+    locate,
+
+    /**
+     * The edge relays a message of a socket here to its room's owner.
+     * @param {EdgeConnection} conn
+     * @param {string} node
+     * @param {Record<string, any>} msg
+     */
+    forward(conn, node, msg) {
+      if (!ready()) throw unavailable();
+      if (!conn.relay) {
+        conn.relay = { node, id: `${nodeId}#${(sequence += 1)}` };
+        relayed.set(conn.relay.id, conn);
+      }
+      sendRelayed(conn.relay.node, ['in', conn.relay.id, msg, conn.ip, conn.origin]);
+    },
+
+    /**
+     * A relayed socket closed: its owner hears it as a dropped connection.
+     * @param {EdgeConnection} conn
+     */
+    gone(conn) {
+      if (!conn.relay) return;
+      sendRelayed(conn.relay.node, ['gone', conn.relay.id]);
+      unrelay(conn);
+    },
+
+    /**
+     * A join or resume relayed here for a room this node does not hold: the edge looks again.
+     * @param {RemoteConnection} conn
+     * @param {Record<string, any>} msg
+     */
+    moved(conn, msg) {
+      remotes.delete(conn.id);
+      conn.closed = true;
+      sendRelayed(conn.edge, ['moved', conn.id, msg]);
+    },
+
+    /**
+     * SIGTERM: stop taking rooms, give this node's lease up, and hand every room over (their
+     * events are all in their logs; their clients are told to resume elsewhere).
+     */
+    async drain() {
+      if (draining) return;
+      draining = true;
+      clearInterval(timer);
+      const reg = /** @type {any} */ (registry);
+      const rooms = reg ? reg.codes().map((/** @type {string} */ c) => reg.get(c)) : [];
+      await Promise.all(rooms.map((/** @type {any} */ room) => room?.effects.idle()));
+      await directory.leave().catch(() => {});
+      for (const room of rooms) room?.dispose('handover');
+      log.info({ event: 'drained', rooms: rooms.length }, 'rooms handed over');
+      await new Promise((resolve) => setTimeout(resolve, 50)); // the last relayed batches
+    },
+
+    async close() {
+      clearInterval(timer);
+      await Promise.all([main.close(), sub.close()]);
+    },
+  };
+}
