@@ -2,7 +2,7 @@
  * shared/game/match/rebuild.js: a room's events rebuild it, and a log that does not is a
  * RebuildError naming the place of the event that fails.
  */
-import { RebuildError, rebuild } from '../../../shared/game/match/rebuild.js';
+import { RebuildError, rebuild, restore } from '../../../shared/game/match/rebuild.js';
 import { stateHash } from '../../../shared/game/match/index.js';
 import { memoryEventLog } from '../../../server/game/event-log.js';
 import { makeRoom, fakeConnection } from '../server/fake-room-deps.js';
@@ -46,4 +46,37 @@ test.each([
   })();
   expect(error).toBeInstanceOf(RebuildError);
   expect([error.index, error.message]).toEqual([index, expect.stringMatching(message)]);
+});
+
+test('restore gives the timers the live room waits for: set, not cancelled, replaced or fired', () => {
+  const log = memoryEventLog();
+  const { room, clock } = makeRoom({ eventLog: log });
+  const events = () => log.lines.map((line) => JSON.parse(line));
+  const pending = () => restore(events()).timers.map((t) => t.key).sort();
+  const live = () => [...room.timers.handles.keys()].sort();
+  const a = fakeConnection();
+  const b = fakeConnection();
+  room.join(a, { name: 'Ada' });
+  const bob = room.join(b, { name: 'Bob' });
+  room.handle(a, { type: 'start' });
+  const seen = [];
+  const check = () => {
+    expect(pending()).toEqual(live());
+    seen.push(live().join(','));
+  };
+  check();
+  room.handle(a, { type: 'shot', vx: 1, vy: 0 });
+  check(); // the shot's end is due
+  clock.advance(20_000);
+  check(); // it fired
+  room.disconnect(b);
+  check(); // Bob's seat expiry
+  room.resume(fakeConnection(), bob.token);
+  check(); // cancelled
+  room.disconnect(a);
+  check(); // Ada is host: a hand-over too
+  const { state, timers } = restore(events());
+  expect(stateHash(state)).toBe(room.stateHash());
+  for (const t of timers) expect(t.at).toBeGreaterThanOrEqual(clock.now());
+  expect(new Set(seen).size).toBeGreaterThan(3); // the checks saw different sets of timers
 });

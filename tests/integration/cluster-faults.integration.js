@@ -1,0 +1,272 @@
+/**
+ * A cluster's faults, on real processes and a real redis-server (issue 12): a node killed
+ * with SIGKILL mid-hole and mid-shot, a rolling restart with SIGTERM, bad data in Redis.
+ * Players sit on different nodes (a round-robin balancer's spread), clients reconnect to any
+ * live node and `resume`, and the rooms' streams are read to prove that no accepted shot is
+ * lost and none is applied twice. Redis going away is cluster-redis.integration.js.
+ */
+import { jest } from '@jest/globals';
+import Redis from 'ioredis';
+import { connect, ask } from './helpers/ws-client.js';
+import { startCluster, until } from '../helpers/cluster.js';
+
+jest.setTimeout(60_000);
+
+/** @type {Awaited<ReturnType<typeof startCluster>>} */
+let cluster;
+/** @type {Redis} */
+let redis;
+beforeEach(async () => {
+  cluster = await startCluster({ nodes: 3 });
+  redis = new Redis(cluster.redis.url);
+});
+afterEach(async () => {
+  redis?.disconnect();
+  await cluster?.close();
+});
+
+/** @typedef {Awaited<ReturnType<typeof connect>>} Client */
+
+/**
+ * The events of a room's stream.
+ * @param {string} code
+ */
+async function streamOf(code) {
+  const [key] = await redis.keys(`flagstick:log:${code}-*`);
+  const entries = await redis.xrange(key, '-', '+');
+  return entries.map(([, fields]) => JSON.parse(fields[1]));
+}
+
+/**
+ * A room of three, one player on each node, playing in turns; the hole has begun.
+ * @returns {Promise<{ code: string, clients: Client[], tokens: string[] }>}
+ */
+async function roomOfThree() {
+  const [n0, n1, n2] = cluster.nodes;
+  const ada = await connect(n0.url);
+  const made = await ask(ada, { type: 'create', name: 'Ada' }, 'welcome');
+  const code = made.room.code;
+  expect((await ask(ada, { type: 'configure', mode: 'turns' }, 'options')).type).toBe('options');
+  const bob = await connect(n1.url);
+  const cy = await connect(n2.url);
+  const joined = [
+    await ask(bob, { type: 'join', code, name: 'Bob' }, 'welcome'),
+    await ask(cy, { type: 'join', code, name: 'Cy' }, 'welcome'),
+  ];
+  expect(joined.map((w) => w.type)).toEqual(['welcome', 'welcome']);
+  expect((await ask(ada, { type: 'start' }, 'holeStart')).type).toBe('holeStart');
+  return { code, clients: [ada, bob, cy], tokens: [made, ...joined].map((w) => w.you.token) };
+}
+
+/**
+ * One shot, seen to its end by every client.
+ * @param {Client} shooter
+ * @param {Client[]} everyone
+ * @param {number} vx
+ */
+async function shootToRest(shooter, everyone, vx = 0.3) {
+  const shot = await ask(shooter, { type: 'shot', vx, vy: 0.05 }, 'shot');
+  expect(shot.type).toBe('shot');
+  for (const c of everyone) await c.next('shotResult', (m) => m.shotId === shot.shot.shotId, 15_000);
+  return shot;
+}
+
+/**
+ * @param {Client} client
+ */
+async function snapshot(client) {
+  return (await ask(client, { type: 'sync' }, 'snapshot')).room;
+}
+
+/** What a resume must give back: seat, strokes and ball of each player, and the turn. */
+function seats(room) {
+  return {
+    players: room.players.map((p) => ({
+      id: p.id,
+      seat: p.seat,
+      strokes: p.strokes,
+      ball: p.ball,
+    })),
+    turn: room.turn?.playerId ?? null,
+  };
+}
+
+test('a node killed mid-hole: its room is adopted within 5 s and every player resumes seat, strokes, ball and turn', async () => {
+  const [, n1, n2] = cluster.nodes;
+  const { code, clients, tokens } = await roomOfThree();
+  const [ada, bob, cy] = clients;
+  await shootToRest(ada, clients);
+  await shootToRest(bob, clients);
+  const before = seats(await snapshot(cy));
+  expect(before.turn).toBe('p3');
+
+  cluster.nodes[0].child.kill('SIGKILL'); // it owns the room
+  const killedAt = Date.now();
+  // Ada's socket dies with it; Bob's and Cy's nodes close theirs (1001) once it is seen dead.
+  expect((await ada.closed).code).toBe(1006);
+  expect([(await bob.closed).code, (await cy.closed).code]).toEqual([1001, 1001]);
+  const owner = await until('adopted', async () => {
+    const who = await redis.get(`flagstick:room:${code}`);
+    return who && who !== 'node1' ? who : null;
+  });
+  const recoveredMs = Date.now() - killedAt;
+  expect(['node2', 'node3']).toContain(owner);
+  expect(recoveredMs).toBeLessThanOrEqual(5000);
+
+  // Each client reconnects to some live node and resumes.
+  const again = [await connect(n1.url), await connect(n2.url), await connect(n1.url)];
+  const welcomes = [];
+  for (const [k, c] of again.entries()) {
+    welcomes.push(await ask(c, { type: 'resume', token: tokens[k] }, 'welcome'));
+  }
+  expect(welcomes.map((w) => [w.type, w.you?.id])).toEqual([
+    ['welcome', 'p1'],
+    ['welcome', 'p2'],
+    ['welcome', 'p3'],
+  ]);
+  expect(seats(welcomes[2].room)).toEqual(before);
+
+  // Play goes on where it stood: Cy's turn, then Ada's.
+  await shootToRest(again[2], again);
+  await shootToRest(again[0], again);
+  const events = await streamOf(code);
+  const shots = events.filter((e) => e.type === 'shot');
+  expect(shots.map((e) => e.playerId)).toEqual(['p1', 'p2', 'p3', 'p1']);
+  expect(events.filter((e) => e.type === 'create')).toHaveLength(1);
+  const after = seats(await snapshot(again[1]));
+  expect(after.players.map((p) => p.strokes)).toEqual([2, 1, 1]);
+});
+
+test('a node killed mid-shot: the rolling shot ends once, and a shot never answered is applied once or refused', async () => {
+  const [, n1, n2] = cluster.nodes;
+  const { code, clients, tokens } = await roomOfThree();
+  const [ada, bob] = clients;
+  // Ada's shot is accepted and rolling (its end is due later) when the owner dies.
+  const rolling = await ask(ada, { type: 'shot', vx: 0.95, vy: 0.05 }, 'shot');
+  expect(rolling.type).toBe('shot');
+  cluster.nodes[0].child.kill('SIGKILL');
+  await Promise.all(clients.map((c) => c.closed));
+
+  const again = [await connect(n2.url), await connect(n1.url), await connect(n2.url)];
+  for (const [k, c] of again.entries()) {
+    expect((await ask(c, { type: 'resume', token: tokens[k] }, 'welcome')).type).toBe('welcome');
+  }
+  // The adopted room ends Ada's shot at its time, for everyone, once.
+  for (const c of again) {
+    const end = await c.next('shotResult', (m) => m.shotId === rolling.shot.shotId, 15_000);
+    expect(end.shotId).toBe(rolling.shot.shotId);
+  }
+  // Bob's shot is sent through his node and the owner is killed before any answer.
+  await until('Bob to play', async () => (await snapshot(again[1])).turn?.playerId === 'p2');
+  const owner = await redis.get(`flagstick:room:${code}`);
+  const ownerNode = cluster.all.find((n) => n.logs.some((l) => l.node === owner));
+  const bobsNode = ownerNode === cluster.nodes[1] ? n2 : n1;
+  const bob2 = await connect(bobsNode.url);
+  again[1].close();
+  expect((await ask(bob2, { type: 'resume', token: tokens[1] }, 'welcome')).type).toBe('welcome');
+  bob2.send({ type: 'shot', vx: 0.3, vy: 0.05, ref: 'unanswered' });
+  ownerNode.child.kill('SIGKILL');
+  const closed = await bob2.closed;
+  expect([1001, 1006]).toContain(closed.code);
+  const answer = bob2.messages.find((m) => m.ref === 'unanswered');
+  // Answered (the shot, or a clear refusal), or not at all: never anything else.
+  if (answer) expect(['shot', 'error']).toContain(answer.type);
+  if (answer?.type === 'error') expect(answer.code).toBe('SERVICE_UNAVAILABLE');
+
+  const live = cluster.nodes.find((n) => n !== ownerNode && n !== cluster.nodes[0]);
+  const bob3 = await connect(live.url);
+  const back = await ask(bob3, { type: 'resume', token: tokens[1] }, 'welcome');
+  const bobBack = back.room.players.find((p) => p.id === 'p2');
+  const logged = (await streamOf(code)).filter((e) => e.type === 'shot' && e.playerId === 'p2');
+  // Applied once (in the log, counted once), or not applied, and then sent again.
+  expect(logged.length).toBe(bobBack.strokes);
+  expect(logged.length).toBeLessThanOrEqual(1);
+  if (logged.length === 0) {
+    expect((await ask(bob3, { type: 'shot', vx: 0.3, vy: 0.05 }, 'shot')).type).toBe('shot');
+    const shots = (await streamOf(code)).filter((e) => e.type === 'shot' && e.playerId === 'p2');
+    expect(shots).toHaveLength(1);
+  }
+  const shots = (await streamOf(code)).filter((e) => e.type === 'shot');
+  expect(shots.map((e) => e.playerId)).toEqual(['p1', 'p2']);
+});
+
+test('a rolling restart (SIGTERM each node in turn during play) loses no game and restarts none', async () => {
+  const { code, clients, tokens } = await roomOfThree();
+  let players = clients;
+  for (let k = 0; k < 3; k += 1) {
+    // Node k drains and exits 0; a new node takes its place (as a deploy would).
+    expect(await cluster.nodes[k].stop('SIGTERM')).toBe(0);
+    await new Promise((resolve) => setTimeout(resolve, 300));
+    await cluster.startNode();
+    const live = cluster.all.filter((n) => n.child.exitCode === null);
+    // The clients that were told to go (1001) resume at a live node, as the client does.
+    const next = [];
+    for (const [i, c] of players.entries()) {
+      if (c.ws.readyState === c.ws.OPEN) {
+        next.push(c);
+        continue;
+      }
+      expect((await c.closed).code).toBe(1001);
+      const again = await connect(live[(i + k) % live.length].url);
+      const w = await ask(again, { type: 'resume', token: tokens[i] }, 'welcome');
+      expect([w.type, w.code]).toEqual(['welcome', undefined]);
+      next.push(again);
+    }
+    players = next;
+    await shootToRest(players[k], players);
+  }
+  const events = await streamOf(code);
+  expect(events.filter((e) => e.type === 'create')).toHaveLength(1);
+  expect(events.filter((e) => e.type === 'start')).toHaveLength(1);
+  expect(events.filter((e) => e.type === 'shot').map((e) => e.playerId)).toEqual([
+    'p1',
+    'p2',
+    'p3',
+  ]);
+  const room = await snapshot(players[0]);
+  expect(room.players.map((p) => p.strokes)).toEqual([1, 1, 1]);
+  expect(room.hole.index).toBe(0);
+});
+
+test('bad data in Redis: a log that does not parse and an entry for a dead node close that room only, naming the key', async () => {
+  const [n0, n1] = cluster.nodes;
+  // Two rooms on node1; one's log gets an entry that is not an event.
+  const ada = await connect(n0.url);
+  const good = (await ask(ada, { type: 'create', name: 'Ada' }, 'welcome')).room.code;
+  const eve = await connect(n0.url);
+  const badMade = await ask(eve, { type: 'create', name: 'Eve' }, 'welcome');
+  const bad = badMade.room.code;
+  const [badKey] = await redis.keys(`flagstick:log:${bad}-*`);
+  await redis.xadd(badKey, '*', 'e', '{not json');
+  // A room entry whose owner never lived, and whose log is missing.
+  await redis.hset('flagstick:rooms', 'GHQST2', '1700000000000');
+  await redis.set('flagstick:room:GHQST2', 'node-that-never-was');
+
+  n0.child.kill('SIGKILL');
+  await Promise.all([ada.closed, eve.closed]);
+  const adaAgain = await connect(n1.url);
+  const adopter = await until('the good room adopted', async () => {
+    const who = await redis.get(`flagstick:room:${good}`);
+    return who && who !== 'node1' ? who : null;
+  });
+  expect(['node2', 'node3']).toContain(adopter);
+  const logs = () => cluster.all.flatMap((n) => n.logs);
+  const lost = await until('the bad room reported', () =>
+    logs().find((l) => l.event === 'room_unrecoverable' && l.room === bad),
+  );
+  expect(lost.key).toBe(badKey);
+  expect(lost.msg).toMatch(/not a JSON event/);
+  expect(await redis.hexists('flagstick:rooms', bad)).toBe(0);
+  const eveAgain = await connect(n1.url);
+  const refused = await ask(eveAgain, { type: 'resume', token: badMade.you.token }, 'welcome');
+  expect(refused.code).toBe('TOKEN_INVALID');
+
+  const ghost = await ask(adaAgain, { type: 'join', code: 'GHQST2', name: 'Gus' }, 'welcome');
+  expect(ghost.code).toBe('ROOM_NOT_FOUND');
+  const ghostLog = logs().find((l) => l.event === 'room_unrecoverable' && l.room === 'GHQST2');
+  expect(ghostLog.key).toMatch(/^flagstick:log:GHQST2-1700000000000$/);
+  // Every node is alive and serves the good room.
+  expect(cluster.nodes.slice(1).map((n) => n.child.exitCode)).toEqual([null, null]);
+  const joined = await ask(adaAgain, { type: 'join', code: good, name: 'Bob' }, 'welcome');
+  expect(joined.type).toBe('welcome');
+});
