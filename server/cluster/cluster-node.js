@@ -100,10 +100,10 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
    * @param {string[]} texts
    */
   function received(from, items, texts) {
+    counts.relayedIn += items.length;
     for (const item of items) {
       const [kind, id] = item;
       if (kind === 'in') {
-        counts.relayedIn += 1;
         let conn = remotes.get(id);
         if (!conn) {
           conn = new RemoteConnection({

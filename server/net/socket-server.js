@@ -288,8 +288,10 @@ export function createSocketServer({
         const room = inRoom(conn);
         room.leave(conn, ref);
         conn.room = null;
-        conn.close(CLOSE.NORMAL, 'left');
-        return;
+        const close = () => conn.close(CLOSE.NORMAL, 'left');
+        // With a log that answers later (Redis), `left` is sent once the leave is logged.
+        if (room.effects.waiting === 0) return close();
+        return room.effects.idle().then(close);
       }
       case 'sync': {
         const room = inRoom(conn);

@@ -67,7 +67,8 @@ async function roomOfThree() {
 async function shootToRest(shooter, everyone, vx = 0.3) {
   const shot = await ask(shooter, { type: 'shot', vx, vy: 0.05 }, 'shot');
   expect(shot.type).toBe('shot');
-  for (const c of everyone) await c.next('shotResult', (m) => m.shotId === shot.shot.shotId, 15_000);
+  for (const c of everyone)
+    await c.next('shotResult', (m) => m.shotId === shot.shot.shotId, 15_000);
   return shot;
 }
 

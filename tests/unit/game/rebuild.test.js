@@ -52,7 +52,10 @@ test('restore gives the timers the live room waits for: set, not cancelled, repl
   const log = memoryEventLog();
   const { room, clock } = makeRoom({ eventLog: log });
   const events = () => log.lines.map((line) => JSON.parse(line));
-  const pending = () => restore(events()).timers.map((t) => t.key).sort();
+  const pending = () =>
+    restore(events())
+      .timers.map((t) => t.key)
+      .sort();
   const live = () => [...room.timers.handles.keys()].sort();
   const a = fakeConnection();
   const b = fakeConnection();
