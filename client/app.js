@@ -209,6 +209,16 @@ export function startApp() {
   /** @param {any} msg */
   function intentFailed(msg) {
     const failed = intent;
+    if (msg.code === ERROR.SERVICE_UNAVAILABLE && state.room && attempts < 12) {
+      // The server cannot take the seat back this moment (its cluster's Redis is away, or the
+      // room is moving to another server): keep trying, as after a drop.
+      showBanner('The game is moving to another server. Reconnecting…');
+      reconnectTimer = window.setTimeout(
+        () => (conn?.open ? sendIntent() : connect()),
+        reconnectDelayMs(attempts++),
+      );
+      return;
+    }
     intent = null;
     intentRef = null;
     hideBanner();

@@ -144,6 +144,12 @@ function redisUrl(env) {
   if (url.protocol !== 'redis:' && url.protocol !== 'rediss:') {
     throw new ConfigError('REDIS_URL', `must start with redis:// or rediss://, got "${text}"`);
   }
+  if (!url.hostname) {
+    throw new ConfigError(
+      'REDIS_URL',
+      `must be a URL like redis://host:6379 (no host in "${text}")`,
+    );
+  }
   return text;
 }
 

@@ -27,6 +27,11 @@ export class Members {
     return this.ids.size;
   }
 
+  /** @param {string} id  whether a member has a connection */
+  has(id) {
+    return this.conns.has(id);
+  }
+
   /** @param {Connection} conn */
   idOf(conn) {
     return this.ids.get(conn);

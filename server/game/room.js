@@ -88,6 +88,8 @@ export class Room {
     this.metrics = deps.metrics ?? noMetrics;
     this.log = deps.log;
     this.disposed = false;
+    /** @type {unknown} a restored room's grace for its members to come back */
+    this.returning = null;
     this.members = new Members();
     this.gate = new LogGate(this.eventLog, this.clock, (event) => {
       if (!this.disposed) this.#run(event);
@@ -107,15 +109,17 @@ export class Room {
     this.#remember(deps.course);
     for (const def of deps.restored?.defs ?? []) this.defs.set(def.levelId, def);
     if (deps.restored) {
-      // Rebuilt from its log by another process (server/cluster/adoption.js): the timers it
-      // was waiting for are set again, and every member's connection died with that process.
+      // Rebuilt from its log by another process (server/cluster/cluster-node.js): the timers
+      // it was waiting for are set again. Its members' sockets died with that process; their
+      // clients come back by themselves, so a player counts as connected for a reload's grace
+      // (the turn and the hole wait for them as for a reload), then as dropped.
       this.state = deps.restored.state;
       for (const { key, at, event } of deps.restored.timers) this.timers.set(key, at, event);
-      for (const id of [
-        ...this.state.players.filter((p) => p.connected),
-        ...this.state.spectators,
-      ].map((m) => m.id))
-        this.gate.submit({ type: 'disconnect', at: this.clock.now(), memberId: id });
+      for (const { id } of this.state.spectators) this.#drop(id);
+      this.returning = this.clock.setTimeout(() => {
+        for (const p of this.state.players)
+          if (p.connected && !this.members.has(p.id)) this.#drop(p.id);
+      }, this.state.limits.resumeGraceMs);
     } else {
       const create = {
         type: 'create',
@@ -289,6 +293,7 @@ export class Room {
     if (this.disposed) return;
     this.disposed = true;
     this.timers.clear();
+    if (this.returning) this.clock.clearTimeout(this.returning);
     this.gate.stop();
     this.empty.stop();
     if (reason === 'handover')
@@ -409,6 +414,11 @@ export class Room {
   /** @param {Course | null} course */
   #remember(course) {
     for (const def of course?.holes ?? []) this.defs.set(def.levelId, def);
+  }
+
+  /** @param {string} memberId  a member with no connection here */
+  #drop(memberId) {
+    this.gate.submit({ type: 'disconnect', at: this.clock.now(), memberId });
   }
 
   #updateEmpty() {

@@ -67,6 +67,6 @@ export async function until(what, check, timeoutMs = 10_000) {
     const value = await check();
     if (value) return value;
     if (Date.now() - start > timeoutMs) throw new Error(`not ${what} after ${timeoutMs} ms`);
-    await new Promise((resolve) => setTimeout(resolve, 25));
+    await new Promise((resolve) => setTimeout(resolve, 100)); // a check may be a message: under the flood limit
   }
 }

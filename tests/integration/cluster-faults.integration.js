@@ -17,7 +17,8 @@ let cluster;
 /** @type {Redis} */
 let redis;
 beforeEach(async () => {
-  cluster = await startCluster({ nodes: 3 });
+  // No limit on sync: the tests ask for the room's state as often as they check it.
+  cluster = await startCluster({ nodes: 3, env: { WS_SYNC_INTERVAL_MS: '0' } });
   redis = new Redis(cluster.redis.url);
 });
 afterEach(async () => {
@@ -143,7 +144,7 @@ test('a node killed mid-shot: the rolling shot ends once, and a shot never answe
   const { code, clients, tokens } = await roomOfThree();
   const [ada, bob] = clients;
   // Ada's shot is accepted and rolling (its end is due later) when the owner dies.
-  const rolling = await ask(ada, { type: 'shot', vx: 0.95, vy: 0.05 }, 'shot');
+  const rolling = await ask(ada, { type: 'shot', vx: 0.6, vy: 0.05 }, 'shot');
   expect(rolling.type).toBe('shot');
   cluster.nodes[0].child.kill('SIGKILL');
   await Promise.all(clients.map((c) => c.closed));
@@ -152,10 +153,16 @@ test('a node killed mid-shot: the rolling shot ends once, and a shot never answe
   for (const [k, c] of again.entries()) {
     expect((await ask(c, { type: 'resume', token: tokens[k] }, 'welcome')).type).toBe('welcome');
   }
-  // The adopted room ends Ada's shot at its time, for everyone, once.
+  // The adopted room ends Ada's shot at its time, once: where the logged simulation put it.
+  // (Its shotResult may have gone out before a client was back: its welcome then shows it.)
+  const [rolled] = (await streamOf(code)).filter((e) => e.type === 'shot');
+  expect([rolled.playerId, rolled.vx, rolled.result.outcome]).toEqual(['p1', 0.6, 'rest']);
   for (const c of again) {
-    const end = await c.next('shotResult', (m) => m.shotId === rolling.shot.shotId, 15_000);
-    expect(end.shotId).toBe(rolling.shot.shotId);
+    const ended = await until('the shot ended', async () => {
+      const ada = (await snapshot(c)).players.find((p) => p.id === 'p1');
+      return ada.shot ? null : ada;
+    });
+    expect([ended.strokes, ended.ball]).toEqual([1, { x: rolled.result.x, y: rolled.result.y }]);
   }
   // Bob's shot is sent through his node and the owner is killed before any answer.
   await until('Bob to play', async () => (await snapshot(again[1])).turn?.playerId === 'p2');

@@ -40,7 +40,28 @@ describe('loadConfig', () => {
       wsSyncBurst: 3,
       wsSyncIntervalMs: 5000,
       metricsEnabled: true,
+      redisUrl: null,
+      nodeId: expect.stringMatching(new RegExp(`-${process.pid}$`)),
+      redisPrefix: 'flagstick:',
+      clusterLeaseMs: 3000,
     });
+  });
+
+  test('REDIS_URL makes a cluster node, named by NODE_ID (by default host and pid)', () => {
+    const config = loadConfig({
+      REDIS_URL: ' redis://cache.internal:6380/2 ',
+      NODE_ID: 'golf-1',
+      REDIS_PREFIX: 'golf:',
+      CLUSTER_LEASE_MS: '1500',
+    });
+    expect(config).toMatchObject({
+      redisUrl: 'redis://cache.internal:6380/2',
+      nodeId: 'golf-1',
+      redisPrefix: 'golf:',
+      clusterLeaseMs: 1500,
+    });
+    expect(loadConfig({ REDIS_URL: 'rediss://h:1' }).redisUrl).toBe('rediss://h:1');
+    expect(loadConfig({}).nodeId).toMatch(/^[A-Za-z0-9._-]+$/);
   });
 
   test('every variable documented in docs/hosting.md is read, and every one read is documented', async () => {
@@ -121,6 +142,12 @@ describe('loadConfig', () => {
     ['LEVEL_WORKER_MEMORY_MB', '32', /^LEVEL_WORKER_MEMORY_MB: must be between 64/],
     ['WS_SYNC_BURST', '0', /^WS_SYNC_BURST: must be between 1/],
     ['WS_SYNC_INTERVAL_MS', 'soon', /^WS_SYNC_INTERVAL_MS: expected an integer/],
+    ['REDIS_URL', 'localhost:6379', /^REDIS_URL: must start with redis:\/\/ or rediss:\/\//],
+    ['REDIS_URL', 'http://localhost:6379', /^REDIS_URL: must start with redis:\/\//],
+    ['REDIS_URL', 'redis://', /^REDIS_URL: must be a URL like redis:\/\/host:6379/],
+    ['NODE_ID', 'node 1', /^NODE_ID: must be 1 to 100 letters/],
+    ['REDIS_PREFIX', 'a b', /^REDIS_PREFIX: must be 1 to 64/],
+    ['CLUSTER_LEASE_MS', '100', /^CLUSTER_LEASE_MS: must be between 200/],
   ])('rejects %s=%s with an error naming the variable', (name, value, message) => {
     expect(() => loadConfig({ [name]: value })).toThrow(ConfigError);
     expect(() => loadConfig({ [name]: value })).toThrow(message);

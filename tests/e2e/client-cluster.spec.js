@@ -1,0 +1,84 @@
+/**
+ * End to end on a cluster (issue 12): two players in Chromium reach a cluster of two real
+ * server processes through a plain round-robin balancer (no sticky sessions), so their
+ * page loads and sockets land on either node. Mid-hole the node that owns the room is
+ * killed with SIGKILL: both pages reconnect by themselves, resume their seats with their
+ * strokes, and the hole is played on.
+ */
+import Redis from 'ioredis';
+import {
+  test as base,
+  expect,
+  uploadFixture,
+  shortPutt,
+  dragShot,
+  createRoom,
+  pickHoles,
+  openPlayer,
+  joinByLink,
+  saveScreenshot,
+} from './client-fixtures.js';
+import { startCluster } from '../helpers/cluster.js';
+import { startRoundRobinProxy } from '../helpers/round-robin-proxy.js';
+
+const test = base.extend({
+  cluster: [
+    // eslint-disable-next-line no-empty-pattern
+    async ({}, use) => {
+      const cluster = await startCluster({
+        nodes: 2,
+        env: { ROOMS_PER_IP_PER_MIN: '200', UPLOADS_PER_IP_PER_HOUR: '500' },
+      });
+      const alive = () =>
+        cluster.all.filter((n) => n.child.exitCode === null && n.child.signalCode === null);
+      const proxy = await startRoundRobinProxy(() => alive().map((n) => n.port));
+      await use({ cluster, proxy });
+      await proxy.close();
+      await cluster.close();
+    },
+    { scope: 'worker' },
+  ],
+  baseURL: async ({ cluster }, use) => use(cluster.proxy.url),
+});
+
+test('two players behind a round-robin balancer play on after the node owning their room is killed', async ({
+  browser,
+  cluster,
+}) => {
+  const { proxy } = cluster;
+  const id = await uploadFixture(proxy.url, 'e2e-straight.svg');
+  const putt = shortPutt('e2e-straight.svg');
+  const ada = await openPlayer(browser);
+  const bob = await openPlayer(browser);
+  const code = await createRoom(ada.page, 'Ada');
+  await joinByLink(bob.page, code, 'Bob');
+  await expect(ada.page.getByTestId('player-list').locator('li')).toHaveCount(2);
+  await pickHoles(ada.page, [id]);
+  await ada.page.getByTestId('start-game').click();
+  await dragShot(ada.page, putt);
+  await expect(ada.page.getByTestId('stroke-count')).toHaveText('1');
+
+  const redis = new Redis(cluster.cluster.redis.url);
+  const owner = await redis.get(`flagstick:room:${code}`);
+  const node = cluster.cluster.all.find((n) => n.logs.some((l) => l.node === owner));
+  expect(node).toBeDefined();
+  node?.child.kill('SIGKILL');
+
+  // Both pages notice, reconnect through the balancer to the node left, and resume.
+  for (const player of [ada, bob]) {
+    await expect(player.page.locator('#connection-banner')).toBeVisible({ timeout: 10_000 });
+    await expect(player.page.locator('#connection-banner')).toBeHidden({ timeout: 20_000 });
+  }
+  await expect(ada.page.getByTestId('stroke-count')).toHaveText('1');
+  await dragShot(bob.page, putt);
+  await expect(bob.page.getByTestId('stroke-count')).toHaveText('1');
+  const adopter = await redis.get(`flagstick:room:${code}`);
+  expect(adopter).not.toBe(owner);
+  redis.disconnect();
+  await saveScreenshot(bob.page, 'cluster-after-failover');
+  expect([...ada.errors, ...bob.errors].filter((e) => !/WebSocket|ERR_CONNECTION/.test(e))).toEqual(
+    [],
+  );
+  await ada.context.close();
+  await bob.context.close();
+});
