@@ -142,7 +142,7 @@ test('a node killed mid-hole: its room is adopted within 5 s and every player re
 test('a node killed mid-shot: the rolling shot ends once, and a shot never answered is applied once or refused', async () => {
   const [, n1, n2] = cluster.nodes;
   const { code, clients, tokens } = await roomOfThree();
-  const [ada, bob] = clients;
+  const [ada] = clients;
   // Ada's shot is accepted and rolling (its end is due later) when the owner dies.
   const rolling = await ask(ada, { type: 'shot', vx: 0.6, vy: 0.05 }, 'shot');
   expect(rolling.type).toBe('shot');

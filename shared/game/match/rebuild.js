@@ -50,8 +50,7 @@ export function restore(events, after) {
       );
     }
     if (index > 0 && event && typeof event === 'object') {
-      const { at: _at, ...rest } = event;
-      const text = JSON.stringify(rest);
+      const text = JSON.stringify({ ...event, at: undefined }); // as set: without its time
       for (const [key, timer] of timers) {
         if (timer.text === text) {
           timers.delete(key);
@@ -70,7 +69,7 @@ export function restore(events, after) {
     for (const effect of out) {
       if (effect.kind === 'timer') {
         const { key, at, event: due } = effect;
-        timers.set(key, { key, at, event: due, text: JSON.stringify(due) });
+        timers.set(key, { key, at, event: due, text: JSON.stringify({ ...due, at: undefined }) });
       } else if (effect.kind === 'cancel') timers.delete(effect.key);
     }
     after?.(state, index);
