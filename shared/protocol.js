@@ -190,7 +190,10 @@ export const API_ERROR = Object.freeze({
 export const CLOSE = Object.freeze({
   /** `leave` answered, or the client closed. */
   NORMAL: 1000,
-  /** Server shutting down: reconnect later (rooms do not survive a restart). */
+  /**
+   * Server shutting down (a lone server's rooms end with it), or a cluster's room moving to
+   * another node: reconnect and resume.
+   */
   GOING_AWAY: 1001,
   /** A text frame that is not valid UTF-8 (sent by the ws library). */
   INVALID_UTF8: 1007,
