@@ -18,7 +18,8 @@
  *
  * Relayed items (relay.js): edge to owner ['in', conn, message, ip, origin] and
  * ['gone', conn]; owner to edge ['out', conn, text], ['close', conn, code, reason] and
- * ['moved', conn, message] (the room is not here: the edge looks it up again).
+ * ['moved', conn, message] (the room is not here: the edge looks it up again) and
+ * ['unseated', conn] (a relayed join or resume was refused: the socket is in no room).
  */
 import { ERROR, CLOSE, SERVER, encodeMessage } from '../../shared/protocol.js';
 import { GameError } from '../../shared/game/game-error.js';
@@ -128,7 +129,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
         } else if (kind === 'moved') {
           unrelay(conn);
           onMoved(conn, item[2]);
-        }
+        } else if (kind === 'unseated') unrelay(conn);
       }
     }
   }
@@ -226,11 +227,8 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
         return room;
       } catch (err) {
         const key = logs.keyOf(code, createdAt);
-        if (
-          err instanceof RoomLogError ||
-          err instanceof RebuildError ||
-          err instanceof GameError
-        ) {
+        const lasting = err instanceof GameError && !(/** @type {any} */ (err).retryAfterMs > 0);
+        if (err instanceof RoomLogError || err instanceof RebuildError || lasting) {
           // A log that does not rebuild the room: the room is closed, every other goes on.
           log.error(
             { event: 'room_unrecoverable', room: code, key, err },
@@ -445,6 +443,18 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
       remotes.delete(conn.id);
       conn.closed = true;
       sendRelayed(conn.edge, ['moved', conn.id, msg]);
+    },
+
+    /**
+     * A join or resume relayed here seated no one (refused: the error is on its way): the
+     * edge may send this socket's next join or resume anywhere.
+     * @param {RemoteConnection} conn
+     */
+    unseated(conn) {
+      if (conn.room || !remotes.has(conn.id)) return;
+      remotes.delete(conn.id);
+      conn.closed = true;
+      sendRelayed(conn.edge, ['unseated', conn.id]);
     },
 
     /**

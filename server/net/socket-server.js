@@ -420,6 +420,11 @@ export function createSocketServer({
    * @param {Record<string, any>} msg
    */
   function fail(conn, err, msg) {
+    // A join or resume relayed from another node that seated no one: that node forgets
+    // where it sent this socket, so that it may join or resume again.
+    if (conn.remote && !conn.room && (msg.type === 'join' || msg.type === 'resume')) {
+      queueMicrotask(() => cluster?.unseated(/** @type {any} */ (conn)));
+    }
     if (err instanceof GameError) {
       sendError(conn, err.code, err.message, err, msg.ref);
       return;

@@ -40,6 +40,9 @@ test('players of one room on three nodes hear one game, in the same order', asyn
   const code = made.room.code;
   const bob = await connect(n1.url);
   const cy = await connect(n2.url);
+  // A relayed request the owner refuses leaves the socket free to try again.
+  const refused = await ask(bob, { type: 'resume', token: `${code}.not-a-secret` }, 'welcome');
+  expect(refused.code).toBe('TOKEN_INVALID');
   await ask(bob, { type: 'join', code, name: 'Bob' }, 'welcome');
   const spectator = await ask(cy, { type: 'join', code, name: 'Cy', spectator: true }, 'welcome');
   expect(spectator.you.role).toBe('spectator');
