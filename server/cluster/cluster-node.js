@@ -280,6 +280,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     new GameError(ERROR.SERVICE_UNAVAILABLE, 'the cluster cannot reach Redis: try again shortly');
 
   let ticking = false;
+  let leftoversAdopted = false;
   async function tick() {
     if (ticking || draining || !registry || !ready()) return;
     ticking = true;
@@ -291,7 +292,13 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
         log.warn({ event: 'room_lost', room: code }, 'another node owns this room now');
         reg.get(code)?.dispose('handover');
       }
-      if (stable()) await adoptOrphans();
+      if (!leftoversAdopted) {
+        // A node started again under the same NODE_ID (a container restarted) still owns
+        // the rooms of its previous life: it rebuilds them.
+        await adoptAll(await directory.owned());
+        leftoversAdopted = true;
+      }
+      if (stable()) await adoptAll([...(await directory.deadNodes()).values()].flat());
       await checkOwners();
     } catch (err) {
       log.warn({ event: 'cluster_tick_failed', err }, 'cluster heartbeat failed');
@@ -300,9 +307,11 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     }
   }
 
-  async function adoptOrphans() {
-    const dead = await directory.deadNodes();
-    const codes = [...dead.values()].flat();
+  /**
+   * Adopts these rooms, those it can (a few at a time).
+   * @param {string[]} codes
+   */
+  async function adoptAll(codes) {
     for (let k = 0; k < codes.length; k += ADOPT_AT_ONCE) {
       await Promise.all(
         codes.slice(k, k + ADOPT_AT_ONCE).map(async (code) => {

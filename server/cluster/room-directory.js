@@ -251,6 +251,15 @@ export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 3000 }) {
     },
 
     /**
+     * The codes this node owns in the directory (after a restart under the same NODE_ID,
+     * rooms it has no longer rebuilt).
+     * @returns {Promise<string[]>}
+     */
+    owned() {
+      return redis.smembers(keys.owned(nodeId));
+    },
+
+    /**
      * The dead nodes that still own rooms, with their codes.
      * @returns {Promise<Map<string, string[]>>}
      */

@@ -278,3 +278,24 @@ test('bad data in Redis: a log that does not parse and an entry for a dead node 
   const joined = await ask(adaAgain, { type: 'join', code: good, name: 'Bob' }, 'welcome');
   expect(joined.type).toBe('welcome');
 });
+
+test('a node killed and started again at once under the same NODE_ID (a container restart) rebuilds its own rooms', async () => {
+  const [n0, n1] = cluster.nodes;
+  const ada = await connect(n0.url);
+  const made = await ask(ada, { type: 'create', name: 'Ada' }, 'welcome');
+  const code = made.room.code;
+  expect((await ask(ada, { type: 'start' }, 'holeStart')).type).toBe('holeStart');
+  await shootToRest(ada, [ada]);
+  n0.child.kill('SIGKILL');
+  await ada.closed;
+  const again = await cluster.startNode({ NODE_ID: 'node1' }); // its lease has not run out
+  await until('rebuilt by itself', () =>
+    again.logs.find((l) => l.event === 'room_adopted' && l.room === code),
+  );
+  expect(await redis.get(`flagstick:room:${code}`)).toBe('node1');
+  const back = await connect(n1.url); // any node: relayed to node1
+  const w = await ask(back, { type: 'resume', token: made.you.token }, 'welcome');
+  expect([w.type, w.room.players[0].strokes]).toEqual(['welcome', 1]);
+  await shootToRest(back, [back]);
+  expect((await streamOf(code)).filter((e) => e.type === 'shot')).toHaveLength(2);
+});
