@@ -106,6 +106,13 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
       const [kind, id] = item;
       if (kind === 'in') {
         let conn = remotes.get(id);
+        const seats = item[2]?.type === 'join' || item[2]?.type === 'resume';
+        if (!conn && !seats) {
+          // A socket relayed to this node's previous life (restarted under its NODE_ID):
+          // its client resumes, and finds its room wherever it is now.
+          sendRelayed(from, ['close', id, CLOSE.GOING_AWAY, 'room moving to another server']);
+          continue;
+        }
         if (!conn) {
           conn = new RemoteConnection({
             edge: from,

@@ -284,8 +284,10 @@ test('a node killed and started again at once under the same NODE_ID (a containe
   const ada = await connect(n0.url);
   const made = await ask(ada, { type: 'create', name: 'Ada' }, 'welcome');
   const code = made.room.code;
+  const bob = await connect(n1.url); // relayed to node1
+  const bobs = await ask(bob, { type: 'join', code, name: 'Bob' }, 'welcome');
   expect((await ask(ada, { type: 'start' }, 'holeStart')).type).toBe('holeStart');
-  await shootToRest(ada, [ada]);
+  await shootToRest(ada, [ada, bob]);
   n0.child.kill('SIGKILL');
   await ada.closed;
   const again = await cluster.startNode({ NODE_ID: 'node1' }); // its lease has not run out
@@ -296,6 +298,14 @@ test('a node killed and started again at once under the same NODE_ID (a containe
   const back = await connect(n1.url); // any node: relayed to node1
   const w = await ask(back, { type: 'resume', token: made.you.token }, 'welcome');
   expect([w.type, w.room.players[0].strokes]).toEqual(['welcome', 1]);
-  await shootToRest(back, [back]);
+  // Bob's socket was relayed to node1's previous life: his next message closes it (1001),
+  // and his client resumes.
+  if (bob.ws.readyState === bob.ws.OPEN) bob.send({ type: 'sync' });
+  expect((await bob.closed).code).toBe(1001);
+  const bob2 = await connect(n1.url);
+  expect((await ask(bob2, { type: 'resume', token: bobs.you.token }, 'welcome')).type).toBe(
+    'welcome',
+  );
+  await shootToRest(back, [back, bob2]);
   expect((await streamOf(code)).filter((e) => e.type === 'shot')).toHaveLength(2);
 });
