@@ -39,12 +39,13 @@
  */
 import { execFileSync, spawn } from 'node:child_process';
 import { readFileSync, writeFileSync, mkdtempSync, rmSync, mkdirSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { tmpdir, cpus, totalmem, release, platform, loadavg } from 'node:os';
 import { Worker } from 'node:worker_threads';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { performance } from 'node:perf_hooks';
+import { freePort, processStats, scheduling } from './proc-stats.js';
+import { summary, countAtMost } from './percentiles.js';
 
 const root = fileURLToPath(new URL('../', import.meta.url));
 
@@ -84,37 +85,6 @@ function parseArgs(argv) {
 }
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-async function freePort() {
-  return new Promise((resolvePort) => {
-    const s = createServer();
-    s.listen(0, '127.0.0.1', () => {
-      const { port } = /** @type {import('node:net').AddressInfo} */ (s.address());
-      s.close(() => resolvePort(port));
-    });
-  });
-}
-
-/** The server process's CPU seconds and memory, from /proc (Linux). */
-function processStats(pid) {
-  const stat = readFileSync(`/proc/${pid}/stat`, 'utf8');
-  const fields = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
-  const ticks = Number(fields[11]) + Number(fields[12]); // utime + stime
-  const status = readFileSync(`/proc/${pid}/status`, 'utf8');
-  const kb = (name) => Number(new RegExp(`^${name}:\\s+(\\d+)`, 'm').exec(status)?.[1] ?? 0);
-  // schedstat of the main thread: ns on the CPU, ns waiting for a CPU (run queue).
-  const sched = readFileSync(`/proc/${pid}/task/${pid}/schedstat`, 'utf8').split(' ').map(Number);
-  return {
-    cpuS: ticks / 100,
-    runQueueWaitS: sched[1] / 1e9,
-    rssBytes: kb('VmRSS') * 1024,
-    peakRssBytes: kb('VmHWM') * 1024,
-  };
-}
-
-/** @param {number[]} sorted */
-const pct = (sorted, p) =>
-  sorted.length ? sorted[Math.min(sorted.length - 1, Math.floor((p / 100) * sorted.length))] : NaN;
 
 /** @type {import('node:child_process').ChildProcess | null} */
 let serverChild = null;
@@ -427,49 +397,6 @@ function keptSection(path) {
   }
   const at = current.indexOf('<!-- bench/load-heavy.js:');
   return at >= 0 ? `\n${current.slice(at)}` : '';
-}
-
-/**
- * A process's scheduling as the kernel reports it: its session's group and its nice value,
- * e.g. "autogroup-42 nice 0, process nice 0".
- * @param {number | 'self'} pid
- */
-function scheduling(pid) {
-  let group = 'no autogroup information';
-  try {
-    group = readFileSync(`/proc/${pid}/autogroup`, 'utf8').trim().replace(/^\//, '');
-  } catch {
-    // no autogroup (kernel option off)
-  }
-  const stat = readFileSync(`/proc/${pid}/stat`, 'utf8');
-  const nice = stat.slice(stat.lastIndexOf(')') + 2).split(' ')[16];
-  return `${group}, process nice ${nice}`;
-}
-
-/**
- * How many values of an ascending array are at most `limit` (binary search).
- * @param {number[]} sorted
- * @param {number} limit
- */
-function countAtMost(sorted, limit) {
-  let lo = 0;
-  let hi = sorted.length;
-  while (lo < hi) {
-    const mid = (lo + hi) >> 1;
-    if (sorted[mid] <= limit) lo = mid + 1;
-    else hi = mid;
-  }
-  return lo;
-}
-
-/** @param {number[]} sorted */
-function summary(sorted) {
-  return {
-    n: sorted.length,
-    p50: pct(sorted, 50),
-    p99: pct(sorted, 99),
-    max: sorted.at(-1) ?? NaN,
-  };
 }
 
 /** @param {string} text */
