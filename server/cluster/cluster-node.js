@@ -8,8 +8,8 @@
  *  - A player may reach any process (the edge). For a room it does not own, the edge relays
  *    the player's messages to the owner and the owner's messages back (relay.js), so a
  *    round-robin load balancer in front needs no sticky sessions.
- *  - Every `leaseMs / 4` a node renews its lease and its rooms' leases, and adopts the rooms
- *    of nodes whose lease is gone: it rebuilds each from its stream (Match `restore`), with
+ *  - Every `leaseMs / 4` a node renews its lease and its rooms' leases (the beat), and adopts
+ *    the rooms of nodes whose lease is gone (the sweep, which never holds up the beat): it rebuilds each from its stream (Match `restore`), with
  *    the timers it was waiting for. The clients of a dead node reconnect by themselves and
  *    `resume` at any process; an edge whose owner died closes its relayed sockets with 1001,
  *    so its clients resume too.
@@ -286,19 +286,36 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   const unavailable = () =>
     new GameError(ERROR.SERVICE_UNAVAILABLE, 'the cluster cannot reach Redis: try again shortly');
 
-  let ticking = false;
+  // Two loops on one period, each never running twice at once: the beat (this node's lease
+  // and its rooms' leases, which nothing may hold up: a node that adopts many rooms must not
+  // let its own leases lapse) and the sweep (adopting, and relayed sockets of dead owners).
+  /** @type {Promise<void> | null} */
+  let beating = null;
+  /** @type {Promise<void> | null} */
+  let sweeping = null;
   let leftoversAdopted = false;
-  async function tick() {
-    if (ticking || draining || !registry || !ready()) return;
-    ticking = true;
-    try {
+
+  function beat() {
+    if (beating || draining || !registry || !ready()) return;
+    beating = (async () => {
       await directory.heartbeat();
-      const reg = /** @type {any} */ (registry);
-      const lost = await directory.renew(reg.codes());
+      const reg = /** @type {import('../game/registry.js').Registry} */ (registry);
+      // Rooms being rebuilt are this node's too: their leases are renewed as well.
+      const lost = await directory.renew([...new Set([...reg.codes(), ...adopting.keys()])]);
       for (const code of lost) {
         log.warn({ event: 'room_lost', room: code }, 'another node owns this room now');
         reg.get(code)?.dispose('handover');
       }
+    })()
+      .catch((err) => log.warn({ event: 'cluster_beat_failed', err }, 'cluster heartbeat failed'))
+      .finally(() => {
+        beating = null;
+      });
+  }
+
+  function sweep() {
+    if (sweeping || draining || !registry || !ready()) return;
+    sweeping = (async () => {
       if (!leftoversAdopted) {
         // A node started again under the same NODE_ID (a container restarted) still owns
         // the rooms of its previous life: it rebuilds them.
@@ -307,11 +324,11 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
       }
       if (stable()) await adoptAll([...(await directory.deadNodes()).values()].flat());
       await checkOwners();
-    } catch (err) {
-      log.warn({ event: 'cluster_tick_failed', err }, 'cluster heartbeat failed');
-    } finally {
-      ticking = false;
-    }
+    })()
+      .catch((err) => log.warn({ event: 'cluster_sweep_failed', err }, 'cluster sweep failed'))
+      .finally(() => {
+        sweeping = null;
+      });
   }
 
   /**
@@ -347,7 +364,13 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   await Promise.all([main.whenReady(), sub.whenReady()]);
   await relay.listen();
   await directory.heartbeat();
-  const timer = setInterval(tick, Math.max(50, Math.floor(leaseMs / 4)));
+  const timer = setInterval(
+    () => {
+      beat();
+      sweep();
+    },
+    Math.max(50, Math.floor(leaseMs / 4)),
+  );
   timer.unref();
 
   return {
@@ -481,6 +504,8 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
       if (draining) return;
       draining = true;
       clearInterval(timer);
+      await Promise.all([beating, sweeping]); // rooms being adopted are here before the hand-over
+      await Promise.all([...adopting.values()].map((p) => p.catch(() => null)));
       const reg = /** @type {any} */ (registry);
       const rooms = reg ? reg.codes().map((/** @type {string} */ c) => reg.get(c)) : [];
       await Promise.all(rooms.map((/** @type {any} */ room) => room?.effects.idle()));
