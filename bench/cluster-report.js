@@ -227,7 +227,7 @@ ${
         k.leases.some((/** @type {any} */ l) => l.gone > 0)
           ? ': the lease of a live node ran out (table above), so the other took it for dead and adopted its rooms too'
           : ''
-      }. Those rooms' players had to resume as well (more 1001 closes than the ${2 * k.toRecover} relayed players of ${k.node}'s rooms), and more rooms were adopted than ${k.node} owned. In \`server/cluster/cluster-node.js\` one \`tick\` renews the node's leases and then adopts every orphaned room before it returns, and no other tick runs meanwhile (\`ticking\`): a node that takes longer than \`CLUSTER_LEASE_MS\` to adopt its share stops renewing its own lease and its rooms'.
+      }. Those rooms' players had to resume as well (more 1001 closes than the ${2 * k.toRecover} relayed players of ${k.node}'s rooms), and more rooms were adopted than ${k.node} owned. A live node must never lose its lease: this run shows a defect of the cluster, not a limit of the machine.
 
 `
     : ''

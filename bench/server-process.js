@@ -23,7 +23,9 @@ export async function startServerProcess({ root, env, logFile, startTimeoutMs = 
   const port = await freePort();
   const dataDir = mkdtempSync(join(tmpdir(), 'flagstick-bench-data-'));
   const out = openSync(logFile, 'a');
-  const child = spawn(process.execPath, [join(root, 'server/index.js')], {
+  // Diagnostics, as in bench/load.js: BENCH_SERVER_NODE_ARGS (e.g. "--cpu-prof") go to node.
+  const nodeArgs = (process.env.BENCH_SERVER_NODE_ARGS ?? '').split(/\s+/).filter(Boolean);
+  const child = spawn(process.execPath, [...nodeArgs, join(root, 'server/index.js')], {
     env: { ...process.env, PORT: String(port), HOST: '127.0.0.1', DATA_DIR: dataDir, ...env },
     stdio: ['ignore', out, out],
     detached: true, // a session of its own (setsid), hence its own scheduling group

@@ -322,8 +322,11 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
         await adoptAll(await directory.owned());
         leftoversAdopted = true;
       }
-      if (stable()) await adoptAll([...(await directory.deadNodes()).values()].flat());
-      await checkOwners();
+      const dead = stable() ? await directory.deadNodes() : new Map();
+      // First the relayed sockets of dead owners (their clients resume, and a resume adopts
+      // its room at once), then the rooms nobody has asked for yet.
+      await checkOwners(new Set(dead.keys()));
+      await adoptAll([...dead.values()].flat());
     })()
       .catch((err) => log.warn({ event: 'cluster_sweep_failed', err }, 'cluster sweep failed'))
       .finally(() => {
@@ -348,11 +351,14 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     }
   }
 
-  /** Relayed sockets whose owner has died: their clients resume, at whoever adopts. */
-  async function checkOwners() {
+  /**
+   * Relayed sockets whose owner has died: their clients resume, at whoever adopts.
+   * @param {Set<string>} dead  nodes known to be dead
+   */
+  async function checkOwners(dead) {
     const owners = new Set([...relayed.values()].map((c) => c.relay?.node));
     for (const node of owners) {
-      if (!node || (await directory.alive(node))) continue;
+      if (!node || (!dead.has(node) && (await directory.alive(node)))) continue;
       for (const conn of [...relayed.values()]) {
         if (conn.relay?.node !== node) continue;
         unrelay(conn);

@@ -80,8 +80,8 @@ export class Connection {
     /** In a cluster, while this socket's room is on another node (cluster-node.js). */
     /** @type {{ node: string, id: string } | null} */
     this.relay = null;
-    /** Joins and resumes relayed to a node that did not have the room. */
-    this.moves = 0;
+    /** Since when a join or resume has been looked up again (0: it is not). */
+    this.movedSince = 0;
     /** False here; true for a member relayed from another node (remote-connection.js). */
     this.remote = false;
     this.alive = true;

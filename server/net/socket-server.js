@@ -65,6 +65,8 @@ export function createSocketServer({
     now,
   });
   let shuttingDown = false;
+  /** Joins and resumes being looked up again (lookAgain), as opposed to new ones. */
+  const lookingAgain = new WeakSet();
   cluster?.serve(
     (conn, msg) => enqueue(/** @type {any} */ (conn), msg),
     (conn, msg) => lookAgain(/** @type {any} */ (conn), msg),
@@ -330,6 +332,7 @@ export function createSocketServer({
    * @returns {Promise<void> | void}
    */
   function seat(conn, code, msg, use, missing) {
+    if (!lookingAgain.has(msg)) conn.movedSince = 0; // a join or resume of its own
     const here = registry.get(code);
     if (here || !cluster) {
       if (!here) return missing();
@@ -385,19 +388,23 @@ export function createSocketServer({
 
   /**
    * A join or resume whose room was not on the node it was relayed to (it moved, or that
-   * node died): looked up again, a few times, then refused.
+   * node died and its lease has not run out yet): looked up again every 200 ms, for as long
+   * as a dead node's rooms take to be adopted (two leases), then refused.
    * @param {Connection} conn
    * @param {Record<string, any>} msg
    */
   function lookAgain(conn, msg) {
-    conn.moves = (conn.moves ?? 0) + 1;
-    if (conn.moves > 8) {
+    const c = /** @type {NonNullable<typeof cluster>} */ (cluster);
+    lookingAgain.add(msg);
+    conn.movedSince ||= now();
+    if (now() - conn.movedSince > 2 * c.leaseMs + 1000) {
+      conn.movedSince = 0;
       fail(conn, new GameError(ERROR.SERVICE_UNAVAILABLE, 'the room is moving: try again'), msg);
       return;
     }
     setTimeout(() => {
       if (!conn.closed) enqueue(conn, msg);
-    }, 100 * conn.moves).unref();
+    }, 200).unref();
   }
 
   /** @param {Connection} conn */
