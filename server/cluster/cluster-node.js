@@ -30,8 +30,15 @@ import { createStreamEventLogs, RoomLogError } from './stream-event-log.js';
 import { createRelay } from './relay.js';
 import { RemoteConnection } from './remote-connection.js';
 
-/** Rooms rebuilt at once while adopting a dead node's rooms. */
+/** Rooms looked up at once while adopting a dead node's rooms. */
 const ADOPT_AT_ONCE = 32;
+
+/**
+ * Rooms rebuilt at once. A rebuild is synchronous work (the room's events applied again), and
+ * a thousand of them answered by Redis in one read would hold the event loop for seconds: the
+ * node's own lease would lapse. A few at a time, with the event loop let run in between.
+ */
+const REBUILDS_AT_ONCE = 4;
 
 /**
  * @typedef {object} EdgeConnection  what the cluster needs of a socket's Connection
@@ -210,6 +217,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     const known = adopting.get(code);
     if (known) return known;
     const work = (async () => {
+      await rebuildSlot();
       const began = Date.now();
       try {
         const entries = await logs.read(code, createdAt);
@@ -248,10 +256,30 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
         throw new GameError(ERROR.SERVICE_UNAVAILABLE, `room ${code} is moving: try again shortly`);
       } finally {
         adopting.delete(code);
+        freeSlot();
       }
     })();
     adopting.set(code, work);
     return work;
+  }
+
+  let rebuilding = 0;
+  /** @type {Array<() => void>} */
+  const waitingToRebuild = [];
+  /** Waits for a rebuild slot (REBUILDS_AT_ONCE), on a later turn of the event loop. */
+  async function rebuildSlot() {
+    await new Promise((resolve) => setImmediate(resolve));
+    if (rebuilding < REBUILDS_AT_ONCE) {
+      rebuilding += 1;
+      return;
+    }
+    await new Promise((resolve) => waitingToRebuild.push(() => resolve(undefined))); // handed over
+  }
+  /** A rebuild is done: its slot goes to the next waiting one, or is free. */
+  function freeSlot() {
+    const next = waitingToRebuild.shift();
+    if (next) setImmediate(next);
+    else rebuilding -= 1;
   }
 
   /**
