@@ -38,7 +38,7 @@ const ADOPT_AT_ONCE = 32;
  * a thousand of them answered by Redis in one read would hold the event loop for seconds: the
  * node's own lease would lapse. A few at a time, with the event loop let run in between.
  */
-const REBUILDS_AT_ONCE = 4;
+const REBUILDS_AT_ONCE = 2;
 
 /**
  * @typedef {object} EdgeConnection  what the cluster needs of a socket's Connection
@@ -217,10 +217,12 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     const known = adopting.get(code);
     if (known) return known;
     const work = (async () => {
-      await rebuildSlot();
       const began = Date.now();
+      let slot = false;
       try {
         const entries = await logs.read(code, createdAt);
+        await rebuildSlot(); // reading waits on Redis; rebuilding is what holds the loop
+        slot = true;
         const restored = restore(entries.map((e) => e.event));
         if (restored.state.code !== code) {
           throw new RoomLogError(logs.keyOf(code, createdAt), entries[0].entry, 'not this room');
@@ -256,7 +258,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
         throw new GameError(ERROR.SERVICE_UNAVAILABLE, `room ${code} is moving: try again shortly`);
       } finally {
         adopting.delete(code);
-        freeSlot();
+        if (slot) freeSlot();
       }
     })();
     adopting.set(code, work);
