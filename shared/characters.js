@@ -37,3 +37,14 @@ export function graphemes(text) {
   for (const { segment } of segmenter.segment(text)) out.push(segment);
   return out;
 }
+
+const UNSHOWN = new RegExp(`[${CONTROL_CHARS}${BIDI_CHARS}]`, 'g');
+
+/**
+ * Text from a file or a player, for a terminal: controls (escape sequences) and bidi
+ * controls shown as "?".
+ * @param {unknown} value
+ */
+export function printable(value) {
+  return String(value).replace(UNSHOWN, '?');
+}

@@ -14,7 +14,7 @@
 import { closeSync, fstatSync, openSync, readSync, realpathSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { LIMITS, loadLevel } from '../shared/level/index.js';
-import { BIDI_CHARS, CONTROL_CHARS } from '../shared/characters.js';
+import { printable } from '../shared/characters.js';
 import { parseXml } from '../shared/level/xml-xmldom.js';
 import { ZONE_KINDS } from '../shared/zone-kinds.js';
 
@@ -41,16 +41,6 @@ const JSON_KEYS = [
   'errors',
   'warnings',
 ];
-
-const UNSHOWN = new RegExp(`[${CONTROL_CHARS}${BIDI_CHARS}]`, 'g');
-
-/**
- * Text from the file goes to a terminal: no escape sequences or other controls.
- * @param {unknown} value
- */
-function printable(value) {
-  return String(value).replace(UNSHOWN, '?');
-}
 
 /**
  * @param {string[]} argv

@@ -73,6 +73,8 @@ export class Room {
    * @param {{ state: any, timers: Array<{ key: string, at: number, event: any }>,
    *   defs: HoleDef[] }} [deps.restored]  a room rebuilt from its log (no create is logged)
    * @param {(room: Room, reason: string) => void} [deps.onDispose]
+   * @param {(replay: import('../../shared/game/replay/replay.js').HoleReplay,
+   *   def: HoleDef | undefined) => void} [deps.onReplay]  a hole has ended: its replay
    * @param {RoomMetrics} [deps.metrics]
    * @param {{ info: Function, warn: Function, error: Function, debug: Function }} [deps.log]
    */
@@ -85,6 +87,7 @@ export class Room {
     this.hashToken = deps.hashToken ?? sha256Token;
     this.eventLog = deps.eventLog ?? null;
     this.onDispose = deps.onDispose ?? (() => {});
+    this.onReplay = deps.onReplay ?? (() => {});
     this.metrics = deps.metrics ?? noMetrics;
     this.log = deps.log;
     this.disposed = false;
@@ -351,6 +354,8 @@ export class Room {
       for (const effect of out) {
         if (effect.kind === 'timer') this.timers.set(effect.key, effect.at, effect.event);
         else if (effect.kind === 'cancel') this.timers.cancel(effect.key);
+        else if (effect.kind === 'replay')
+          this.onReplay(effect.replay, this.defOf(effect.replay.levelId));
         else if (effect.reply) this.#reply(from, effect.message);
         else this.#broadcast(effect.message, effect.except);
       }

@@ -10,6 +10,8 @@
  *       time it fires. Setting a key again replaces the earlier timer.
  *   { kind: 'cancel', key }
  *       the timer with this key, if any, is not to fire.
+ *   { kind: 'replay', replay }
+ *       a hole has ended: its replay (shared/game/replay/replay.js) is to be kept.
  *
  * Hole views in messages carry no `world`: the shell splices in the hole's world, which it
  * encodes once per level (server/game/message-text.js).
@@ -18,7 +20,8 @@
 /**
  * @typedef {{ kind: 'send', to: string, except?: string, reply?: boolean, message: Record<string, any> } |
  *   { kind: 'timer', key: string, at: number, event: Record<string, any> } |
- *   { kind: 'cancel', key: string }} Effect
+ *   { kind: 'cancel', key: string } |
+ *   { kind: 'replay', replay: import('../replay/replay.js').HoleReplay }} Effect
  */
 
 export class Effects {
@@ -60,6 +63,14 @@ export class Effects {
   /** @param {string} key */
   cancel(key) {
     this.out.push({ kind: 'cancel', key });
+  }
+
+  /**
+   * A hole has ended: its replay is to be kept (the shell stores it).
+   * @param {import('../replay/replay.js').HoleReplay} replay
+   */
+  replay(replay) {
+    this.out.push({ kind: 'replay', replay });
   }
 }
 

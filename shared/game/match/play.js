@@ -22,6 +22,7 @@ import { shotRefusal, isTimeUp } from '../shootability.js';
 import { modePolicy } from '../modes/index.js';
 import { ANNOUNCE, announcementText, scoreName } from '../announcements.js';
 import { TIMER } from './effects.js';
+import { holeReplay } from '../replay/replay.js';
 import { frozenCourse, isWaitedFor, playerById, recordScore, resetScores } from './state.js';
 import { courseView, holeView, playerView, scoreboardView, shotView, turnView } from './views.js';
 
@@ -144,6 +145,7 @@ function startHole(ctx, index) {
     dtS: info.dtS,
     maxTimeS: info.maxTimeS,
     maxShotSpeed: info.maxShotSpeed,
+    shots: [],
   };
   for (const p of state.players) {
     if (p.shot) fx.cancel(TIMER.shot(p.id));
@@ -208,6 +210,7 @@ function endHole(ctx) {
   state.phase = last ? PHASE.FINISHED : PHASE.BETWEEN;
   state.nextHoleAt = last ? null : at + state.limits.betweenHolesMs;
   const scoreboard = scoreboardView(state);
+  fx.replay(holeReplay(state));
   fx.broadcast({
     type: SERVER.HOLE_END,
     index: hole.index,
@@ -309,6 +312,14 @@ export function shot(ctx, { playerId, vx, vy, result }) {
     },
   };
   player.shot = shotState;
+  hole.shots.push({
+    playerId,
+    tick: shotState.tick,
+    vx: plan.velocity.vx,
+    vy: plan.velocity.vy,
+    outcome: result.outcome,
+    hash: result.hash ?? null,
+  });
   policy(ctx).shotStarted(ctx, player);
   fx.broadcast({ type: SERVER.SHOT, shot: shotView(shotState) });
   // The ball comes to rest on every screen when it would in real time.

@@ -97,6 +97,17 @@ import { DEFAULT_OPTIONS } from '../options.js';
  * @property {number} count
  * @property {number} startedAt
  * @property {number | null} deadline  the hole time limit's end, once it runs
+ * @property {HoleShot[]} shots  every shot of this hole, in order: its replay (shared/game/replay)
+ */
+
+/**
+ * @typedef {object} HoleShot  a shot as a replay keeps it: enough to simulate it again
+ * @property {string} playerId
+ * @property {number} tick     hole ticks (of dtS) from the hole's start to the shot
+ * @property {number} vx       the velocity, scene units per second
+ * @property {number} vy
+ * @property {string} outcome  the server's simulation: 'rest' | 'holed' | 'water' | 'out' | 'timeout'
+ * @property {string | null} hash  the state hash the server's simulation ended with
  */
 
 /**

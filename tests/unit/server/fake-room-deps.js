@@ -113,6 +113,7 @@ export function makeRoom(overrides = {}) {
     eventLog: overrides.eventLog ?? null,
     newSecret: () => `secret${++secret}`,
     onDispose: (r) => disposed.push(r),
+    onReplay: overrides.onReplay,
     metrics: {
       shotAccepted: () => (counts.accepted += 1),
       shotRejected: (code) => counts.rejected.push(code),

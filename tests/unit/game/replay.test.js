@@ -1,0 +1,220 @@
+/**
+ * Replays (shared/game/replay): the Match makes one when a hole ends, with every shot in
+ * order; simulating it again with the real physics gives every stored outcome and state
+ * hash; a replay changed by hand is caught at the shot that was changed, and scores that do
+ * not follow from the shots are caught too; tools/verify-replay.js says so with its exit
+ * codes, and refuses a missing level, another level and a file that is not a replay.
+ */
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { loadLevel } from '../../../shared/level/index.js';
+import { parseXml } from '../../../shared/level/xml-xmldom.js';
+import { holePhysics } from '../../../shared/game/world.js';
+import { createWorld, simulateShot } from '../../../shared/physics/index.js';
+import { replayProblem, REPLAY_VERSION } from '../../../shared/game/replay/replay.js';
+import { verifyReplay } from '../../../shared/game/replay/verify.js';
+import { levelHash } from '../../../shared/game/replay/level-hash.js';
+import { main } from '../../../tools/verify-replay.js';
+import { makeRoom, fakeConnection } from '../server/fake-room-deps.js';
+
+const levels = fileURLToPath(new URL('../../../levels/classic/', import.meta.url));
+const file = (name) => join(levels, name);
+
+/** A Classic hole as the server plays it: its HoleDef with the compiled world. */
+function realHole(name) {
+  const level = loadLevel(readFileSync(file(name)), { parseXml, fileName: name });
+  const physics = holePhysics(level);
+  return {
+    levelId: `classic-${name}`,
+    name: level.name,
+    par: level.par,
+    physics,
+    world: createWorld(physics.world),
+  };
+}
+
+/**
+ * Two players play a real hole with the real physics until the stroke cap ends it.
+ * @returns {{ replay: any, ended: any, def: any }}
+ */
+function playedHole(name = '02-dogleg.svg') {
+  const def = realHole(name);
+  const replays = [];
+  const { room, clock } = makeRoom({
+    course: { id: null, name: 'Real', holes: [def] },
+    simulate: simulateShot,
+    onReplay: (replay) => replays.push(replay),
+  });
+  const a = fakeConnection('a');
+  const b = fakeConnection('b');
+  room.join(a, { name: 'Ada' });
+  room.join(b, { name: 'Bob' });
+  room.handle(a, { type: 'configure', maxStrokes: 3 });
+  room.handle(a, { type: 'start' });
+  const aims = [
+    [0.9, -0.3],
+    [0.4, 0.55],
+    [-0.7, 0.2],
+    [0.25, 0.95],
+    [0.6, 0.6],
+    [-0.2, -0.9],
+  ];
+  for (const [k, [vx, vy]] of aims.entries()) {
+    const who = k % 2 === 0 ? a : b;
+    if (room.phase !== 'playing') break;
+    try {
+      room.handle(who, { type: 'shot', vx, vy });
+    } catch {
+      // holed already, or capped: the other plays on
+    }
+    clock.advance(20_000);
+  }
+  expect(replays).toHaveLength(1);
+  return { replay: replays[0], ended: a.last('holeEnd'), def };
+}
+
+test('a hole that ends gives its replay: every shot in order, the players and their results', () => {
+  const { replay, ended, def } = playedHole();
+  expect(replayProblem(replay)).toBeNull();
+  expect(replay).toMatchObject({
+    v: REPLAY_VERSION,
+    levelId: def.levelId,
+    levelName: def.name,
+    maxStrokes: 3,
+    hole: { tee: def.physics.tee, dtS: def.physics.dtS, maxShotSpeed: def.physics.maxShotSpeed },
+    players: [
+      { id: 'p1', name: 'Ada' },
+      { id: 'p2', name: 'Bob' },
+    ],
+  });
+  expect(replay.results).toEqual(ended.results);
+  expect(replay.shots.length).toBeGreaterThanOrEqual(4);
+  expect(replay.shots[0]).toEqual({
+    playerId: 'p1',
+    tick: 0,
+    vx: 0.9 * def.physics.maxShotSpeed,
+    vy: -0.3 * def.physics.maxShotSpeed,
+    outcome: expect.any(String),
+    hash: expect.stringMatching(/^[0-9a-f]+$/),
+  });
+  expect(replay.shots.every((s, k) => k === 0 || s.tick > replay.shots[k - 1].tick)).toBe(true);
+});
+
+test('simulated again, every shot ends with its stored outcome and hash, and the scores follow', () => {
+  const { replay, def } = playedHole();
+  const checked = verifyReplay(replay, createWorld(def.physics.world), simulateShot);
+  expect(checked.firstMismatch).toBeNull();
+  expect(checked.shots.every((s) => s.ok)).toBe(true);
+  expect(checked.scores.map((s) => [s.playerId, s.strokes, s.ok])).toEqual(
+    replay.results.map((r) => [r.playerId, r.strokes, true]),
+  );
+  expect(checked.ok).toBe(true);
+});
+
+test.each([
+  ["a shot's velocity", (r) => (r.shots[2].vx += 1e-9), 2],
+  [
+    "one player's shots in another order",
+    (r) => r.shots.splice(0, 3, r.shots[2], r.shots[1], r.shots[0]),
+    0,
+  ],
+  ['a stored hash', (r) => (r.shots[3].hash = '0123456789abcdef'), 3],
+])('a replay with %s changed is caught at that shot', (_what, edit, at) => {
+  const { replay, def } = playedHole();
+  edit(replay);
+  const checked = verifyReplay(replay, createWorld(def.physics.world), simulateShot);
+  expect([checked.ok, checked.firstMismatch]).toEqual([false, at]);
+});
+
+test("the order of different players' shots does not matter: each ball is its own", () => {
+  const { replay, def } = playedHole();
+  replay.shots.splice(0, 2, replay.shots[1], replay.shots[0]);
+  expect(verifyReplay(replay, createWorld(def.physics.world), simulateShot).ok).toBe(true);
+});
+
+test('a replay whose result was changed (fewer strokes) is caught in the scores', () => {
+  const { replay, def } = playedHole();
+  replay.results[1].strokes -= 1;
+  const checked = verifyReplay(replay, createWorld(def.physics.world), simulateShot);
+  expect(checked.firstMismatch).toBeNull();
+  expect(checked.scores.map((s) => s.ok)).toEqual([true, false]);
+  expect(checked.ok).toBe(false);
+});
+
+describe('tools/verify-replay.js', () => {
+  const dir = mkdtempSync(join(tmpdir(), 'flagstick-replay-'));
+  async function run(argv) {
+    const out = [];
+    const err = [];
+    const code = await main(argv, { stdout: (s) => out.push(s), stderr: (s) => err.push(s) });
+    return { code, out: out.join(''), err: err.join('') };
+  }
+  async function replayFile(edit = (r) => r) {
+    const { replay, def } = playedHole();
+    replay.levelHash = await levelHash(def.physics);
+    const path = join(dir, `r${Math.random()}.json`);
+    writeFileSync(path, JSON.stringify(edit(replay)));
+    return path;
+  }
+
+  test('a replay as played: exit 0, each shot and the scores, as text and as JSON', async () => {
+    const path = await replayFile();
+    const text = await run([path, '--level', file('02-dogleg.svg')]);
+    expect([text.code, text.err]).toEqual([0, '']);
+    expect(text.out).toMatch(
+      /shot 1 {2}p1 {2}\w+ +at \(-?\d+\.\d{3}, -?\d+\.\d{3}\) {2}hash [0-9a-f]+\n/,
+    );
+    expect(text.out).toMatch(/OK: the replay is what was played\n$/);
+    const json = await run([path, '--level', file('02-dogleg.svg'), '--json']);
+    const report = JSON.parse(json.out);
+    expect([json.code, report.ok, report.firstMismatch]).toEqual([0, true, null]);
+    expect(report.scores.map((s) => s.name)).toEqual(['Ada', 'Bob']);
+  });
+
+  test('an edited replay: exit 1, naming the shot', async () => {
+    const path = await replayFile((r) => {
+      r.shots[1].vy *= 1.01;
+      return r;
+    });
+    const { code, err, out } = await run([path, '--level', file('02-dogleg.svg')]);
+    expect(code).toBe(1);
+    expect(err).toMatch(/shot 2 \(of \d+\) does not replay as stored/);
+    expect(out).toMatch(/shot 2 .* DIFFERS from the replay/);
+  });
+
+  test('a missing level, another level, or a file that is not a replay: exit 1 saying which', async () => {
+    const path = await replayFile();
+    const missing = await run([path, '--level', join(dir, 'nowhere.svg')]);
+    expect([missing.code, missing.err]).toEqual([
+      1,
+      expect.stringMatching(/level classic-02-dogleg.svg is missing/),
+    ]);
+    const other = await run([path, '--level', file('01-first-putt.svg')]);
+    expect([other.code, other.err]).toEqual([
+      1,
+      expect.stringMatching(
+        /not the level this replay was played on: its content hash is [0-9a-f]{64}/,
+      ),
+    ]);
+    const broken = await replayFile((r) => {
+      delete r.shots[0].tick;
+      return r;
+    });
+    const bad = await run([broken, '--level', file('02-dogleg.svg')]);
+    expect([bad.code, bad.err]).toEqual([
+      1,
+      expect.stringMatching(/is not a replay: shots\[0\]\.tick: expected an integer >= 0/),
+    ]);
+  });
+
+  test('usage errors and unreadable files: exit 2', async () => {
+    expect((await run([])).code).toBe(2);
+    expect((await run([join(dir, 'x.json')])).err).toMatch(/no level given/);
+    const notJson = join(dir, 'not.json');
+    writeFileSync(notJson, '{');
+    const read = await run([notJson, '--level', file('02-dogleg.svg')]);
+    expect([read.code, read.err]).toEqual([2, expect.stringMatching(/cannot read .*not JSON/)]);
+  });
+});
