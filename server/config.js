@@ -51,6 +51,8 @@ const repoRoot = fileURLToPath(new URL('../', import.meta.url));
  * @property {number} wsSyncBurst        `sync` messages one connection may send at once.
  * @property {number} wsSyncIntervalMs   Then one `sync` per this long (0 = no limit).
  * @property {boolean} metricsEnabled    Whether GET /metrics answers.
+ * @property {number} replaysPerLevel    Replays kept per level (the oldest go first).
+ * @property {number} replaysMaxBytes    Replays kept in all, in bytes.
  * @property {string | null} redisUrl    REDIS_URL: run as one node of a cluster on this Redis.
  * @property {string} nodeId             NODE_ID: this process's name in the cluster.
  * @property {string} redisPrefix        REDIS_PREFIX: what every key in Redis starts with.
@@ -245,6 +247,8 @@ export function loadConfig(env, { cwd = process.cwd() } = {}) {
     wsSyncBurst: integer(env, 'WS_SYNC_BURST', LIMITS.syncBurst, 1, 1000),
     wsSyncIntervalMs: integer(env, 'WS_SYNC_INTERVAL_MS', LIMITS.syncIntervalMs, 0, 3600000),
     metricsEnabled: boolean(env, 'METRICS_ENABLED', true),
+    replaysPerLevel: integer(env, 'REPLAYS_PER_LEVEL', 1000, 1, 10000000),
+    replaysMaxBytes: integer(env, 'REPLAYS_MAX_BYTES', 268435456, 65536, 1099511627776),
     redisUrl: redisUrl(env),
     nodeId: nodeId(env),
     redisPrefix: redisPrefix(env),

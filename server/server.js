@@ -17,6 +17,9 @@ import { createServerMetrics } from './metrics.js';
 import { fileEventLogs } from './game/event-log.js';
 import { startClusterNode } from './cluster/cluster-node.js';
 import { createRedisLevelStore } from './store/redis-level-store.js';
+import { openFileReplayStore } from './store/file-replay-store.js';
+import { createRedisReplayStore } from './store/redis-replay-store.js';
+import { createReplays } from './replays/replays.js';
 
 const { version } = JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8'));
 
@@ -74,6 +77,18 @@ export async function startServer({ config, logger, store, engines: injected, le
           log: logger,
         })
       : await openFileLevelStore(config.dataDir, { log: logger }));
+  const retention = { perLevel: config.replaysPerLevel, maxBytes: config.replaysMaxBytes };
+  const replays = createReplays({
+    store: cluster
+      ? createRedisReplayStore({
+          redis: cluster.redis,
+          retention,
+          prefix: config.redisPrefix,
+          log: logger,
+        })
+      : await openFileReplayStore(config.dataDir, retention, { log: logger }),
+    log: logger,
+  });
   const catalog = await createCatalog({
     levelsDir: config.levelsDir,
     store: levelStore,
@@ -113,6 +128,7 @@ export async function startServer({ config, logger, store, engines: injected, le
         : undefined,
     cluster: cluster ?? undefined,
     defaultCourse: () => catalog.defaultCourse(),
+    onReplay: (replay, def) => replays.record(replay, def),
     metrics: metrics.room,
     log: logger,
   });
@@ -129,6 +145,7 @@ export async function startServer({ config, logger, store, engines: injected, le
       const s = stats();
       return { rooms: s.rooms, players: s.players };
     },
+    replays,
     health: cluster
       ? () => ({
           ok: cluster.ready() && !cluster.draining,

@@ -173,6 +173,7 @@ export const API_ERROR = Object.freeze({
   NOT_FOUND: 'NOT_FOUND',
   BAD_REQUEST: 'BAD_REQUEST',
   LEVEL_NOT_FOUND: 'LEVEL_NOT_FOUND',
+  REPLAY_NOT_FOUND: 'REPLAY_NOT_FOUND',
   UPLOADS_DISABLED: 'UPLOADS_DISABLED',
   RATE_LIMITED: 'RATE_LIMITED',
   UNSUPPORTED_MEDIA_TYPE: 'UNSUPPORTED_MEDIA_TYPE',
@@ -213,6 +214,9 @@ export const CLOSE = Object.freeze({
 
 /** Level ids: lower-case letters, digits and dashes, starting with a letter or digit. */
 export const LEVEL_ID_PATTERN = /^[a-z0-9][a-z0-9-]{0,63}$/;
+
+/** A replay's id: `r-` and 16 hex digits of its content's SHA-256 (server/replays/). */
+export const REPLAY_ID_PATTERN = /^r-[0-9a-f]{16}$/;
 
 /*
  * Schemas of the client messages, as data. Each field is

@@ -13,6 +13,11 @@
  *   <prefix>owned:<ID>               set: the codes a node owns (its rooms, once it dies)
  *   <prefix>log:<CODE>-<createdAt>   stream: a room's event log, one event an entry
  *   <prefix>relay:<ID>               pub/sub channel: messages relayed to a node
+ *   <prefix>replay:<ID>              string: a replay (JSON)
+ *   <prefix>replays:time             sorted set: replay ids by the time their hole started
+ *   <prefix>replays:level:<LEVEL>    sorted set: one level's replay ids, the same way
+ *   <prefix>replays:sizes            hash: replay id to its size in bytes
+ *   <prefix>replays:bytes            string: the replays' size in all
  */
 export const DEFAULT_PREFIX = 'flagstick:';
 
@@ -34,6 +39,13 @@ export function redisKeys(prefix = DEFAULT_PREFIX) {
     owned: (id) => `${prefix}owned:${id}`,
     /** @param {string} id */
     relay: (id) => `${prefix}relay:${id}`,
+    /** @param {string} id */
+    replay: (id) => `${prefix}replay:${id}`,
+    replaysByTime: `${prefix}replays:time`,
+    /** @param {string} levelId */
+    replaysOfLevel: (levelId) => `${prefix}replays:level:${levelId}`,
+    replaySizes: `${prefix}replays:sizes`,
+    replayBytes: `${prefix}replays:bytes`,
     /** What every node key starts with (a script adds the id). */
     nodePrefix: `${prefix}node:`,
     /** @param {string} id */

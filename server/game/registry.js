@@ -22,6 +22,8 @@ export class Registry {
    * @param {any} [deps.log]
    * @param {() => string} [deps.newCode]    for tests
    * @param {() => string} [deps.newSecret]  for tests
+   * @param {(replay: any, def: any) => string | null} [deps.onReplay]  a hole ended: its
+   *   replay stored, its id returned (server/replays/)
    * @param {(code: string, createdAt: number) => import('./event-log.js').EventLog | null} [deps.eventLog]
    *   where each room's accepted events go (server/game/event-log.js); none by default
    * @param {{ claim: (code: string, createdAt: number) => Promise<boolean>,
@@ -131,6 +133,7 @@ export class Registry {
       eventLog,
       metrics: this.deps.metrics,
       log: this.deps.log,
+      onReplay: this.deps.onReplay,
       onDispose: (disposed, reason) => {
         if (this.rooms.get(disposed.code) !== disposed) return;
         this.rooms.delete(disposed.code);

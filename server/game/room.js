@@ -74,7 +74,8 @@ export class Room {
    *   defs: HoleDef[] }} [deps.restored]  a room rebuilt from its log (no create is logged)
    * @param {(room: Room, reason: string) => void} [deps.onDispose]
    * @param {(replay: import('../../shared/game/replay/replay.js').HoleReplay,
-   *   def: HoleDef | undefined) => void} [deps.onReplay]  a hole has ended: its replay
+   *   def: HoleDef | undefined) => string | null | void} [deps.onReplay]  a hole has ended:
+   *   its replay, to keep; the id it is kept under, which the hole's end names
    * @param {RoomMetrics} [deps.metrics]
    * @param {{ info: Function, warn: Function, error: Function, debug: Function }} [deps.log]
    */
@@ -351,12 +352,16 @@ export class Room {
       if (from.conn) this.members.welcomed(from.conn);
       // A welcome goes only to a connection still attached (it may have dropped meanwhile).
       if (seats && from.conn && this.members.idOf(from.conn) !== replyTo) from = {};
+      /** @type {string | null} */
+      let replayId = null;
       for (const effect of out) {
         if (effect.kind === 'timer') this.timers.set(effect.key, effect.at, effect.event);
         else if (effect.kind === 'cancel') this.timers.cancel(effect.key);
-        else if (effect.kind === 'replay')
-          this.onReplay(effect.replay, this.defOf(effect.replay.levelId));
-        else if (effect.reply) this.#reply(from, effect.message);
+        else if (effect.kind === 'replay') {
+          replayId = this.onReplay(effect.replay, this.defOf(effect.replay.levelId)) ?? null;
+        } else if (replayId && effect.message.type === SERVER.HOLE_END) {
+          this.#broadcast({ ...effect.message, replayId }); // the hole's end names its replay
+        } else if (effect.reply) this.#reply(from, effect.message);
         else this.#broadcast(effect.message, effect.except);
       }
     });

@@ -17,6 +17,7 @@ import { securityHeaders, pageCsp, scriptHash } from './security.js';
 import { collectImportMaps } from './inline-scripts.js';
 import { esModulePackages, svgPathParserModule } from './vendor.js';
 import { levelsApi } from './levels-api.js';
+import { replaysApi } from './replays-api.js';
 import { guides, serverPage, GUIDE_PATH } from './guides.js';
 import { escapeHtml } from './markdown.js';
 import { API_ERROR, SHARE_PATH_PREFIX, JOIN_CODE_LENGTH } from '../../shared/protocol.js';
@@ -40,11 +41,22 @@ const shareLink = new RegExp(`^${SHARE_PATH_PREFIX}[A-Za-z0-9-]{1,32}/?$`);
  * @param {any} [deps.metrics]        createServerMetrics() result
  * @param {import('pino').Logger} [deps.logger]
  * @param {() => { rooms: number, players: number }} [deps.stats]
+ * @param {{ get: (id: string) => Promise<any> }} [deps.replays]  the replays (server/replays/)
  * @param {() => { ok: boolean } & Record<string, unknown>} [deps.health]  what /healthz adds:
  *   not ok (503) while a cluster node cannot reach Redis or drains
  * @returns {import('express').Express}
  */
-export function createApp({ version, startedAt, config, catalog, metrics, logger, stats, health }) {
+export function createApp({
+  version,
+  startedAt,
+  config,
+  catalog,
+  metrics,
+  logger,
+  stats,
+  health,
+  replays,
+}) {
   const app = express();
   app.disable('x-powered-by');
   if (config?.trustProxy) app.set('trust proxy', true);
@@ -82,6 +94,8 @@ export function createApp({ version, startedAt, config, catalog, metrics, logger
       }),
     );
   }
+
+  if (replays && logger) app.use(replaysApi({ replays, logger }));
 
   app.use(guides({ root, logger }));
 

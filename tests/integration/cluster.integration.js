@@ -113,7 +113,7 @@ test('codes are unique across the cluster, and a room that ends frees its code a
   late.close();
 });
 
-test('a level uploaded to one node is listed by every node and played in a room on another', async () => {
+test('a level uploaded to one node is listed by every node and played in a room on another, whose replay any node serves', async () => {
   const [n0, n1, n2] = cluster.nodes;
   const res = await uploadLevel(n0.url, holeSvg({ title: 'Shared hole' }));
   expect(res.status).toBe(201);
@@ -126,12 +126,23 @@ test('a level uploaded to one node is listed by every node and played in a room 
   const code = (await ask(host, { type: 'create', name: 'Host' }, 'welcome')).room.code;
   const guest = await connect(n2.url);
   await ask(guest, { type: 'join', code, name: 'Guest' }, 'welcome');
-  const options = await ask(host, { type: 'configure', course: { holes: [id] } }, 'options');
+  const options = await ask(
+    host,
+    { type: 'configure', course: { holes: [id] }, maxStrokes: 1 },
+    'options',
+  );
   expect(options.type).toBe('options');
   const start = await ask(host, { type: 'start' }, 'holeStart');
   expect(start.hole.name).toBe('Shared hole');
   const guestStart = await guest.next('holeStart');
   expect(guestStart.hole.levelId).toBe(id);
+  // One stroke each ends the hole; its replay is kept in Redis, so any node serves it.
+  await ask(host, { type: 'shot', vx: 0.2, vy: 0 }, 'shot');
+  await ask(guest, { type: 'shot', vx: 0.2, vy: 0.1 }, 'shot');
+  const end = await guest.next('holeEnd', () => true, 15_000);
+  const served = await fetch(`${n0.url}/api/replays/${end.replayId}`);
+  expect(served.status).toBe(200);
+  expect((await served.json()).shots).toHaveLength(2);
   host.close();
   guest.close();
 });

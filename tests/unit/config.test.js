@@ -40,6 +40,8 @@ describe('loadConfig', () => {
       wsSyncBurst: 3,
       wsSyncIntervalMs: 5000,
       metricsEnabled: true,
+      replaysPerLevel: 1000,
+      replaysMaxBytes: 268435456,
       redisUrl: null,
       nodeId: expect.stringMatching(new RegExp(`-${process.pid}$`)),
       redisPrefix: 'flagstick:',

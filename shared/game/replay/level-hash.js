@@ -11,8 +11,17 @@ import { canonicalJson } from '../match/hash.js';
  *   maxShotSpeed: number }} physics  holePhysics's fields (shared/game/world.js)
  * @returns {Promise<string>}  64 hex digits
  */
-export async function levelHash({ world, tee, dtS, maxTimeS, maxShotSpeed }) {
-  const text = canonicalJson({ world, tee: { x: tee.x, y: tee.y }, dtS, maxTimeS, maxShotSpeed });
+export async function levelHash(physics) {
+  const text = levelHashText(physics);
   const digest = await globalThis.crypto.subtle.digest('SHA-256', new TextEncoder().encode(text));
   return [...new Uint8Array(digest)].map((b) => b.toString(16).padStart(2, '0')).join('');
+}
+
+/**
+ * The text levelHash digests (the server hashes it with node:crypto, synchronously).
+ * @param {{ world: object, tee: { x: number, y: number }, dtS: number, maxTimeS: number,
+ *   maxShotSpeed: number }} physics
+ */
+export function levelHashText({ world, tee, dtS, maxTimeS, maxShotSpeed }) {
+  return canonicalJson({ world, tee: { x: tee.x, y: tee.y }, dtS, maxTimeS, maxShotSpeed });
 }

@@ -1,0 +1,42 @@
+/**
+ * Replays as the server keeps them: a hole's replay from its room (shared/game/replay) is
+ * given the level's content hash and its id, a content address (`r-` and 16 hex digits of the
+ * SHA-256 of the replay), and stored (server/store/replay-store.js). The id is known at once,
+ * so the hole's end can name its replay; storing finishes later, and a failure is logged,
+ * never the room's.
+ */
+import { createHash } from 'node:crypto';
+import { canonicalJson } from '../../shared/game/match/hash.js';
+import { levelHashText } from '../../shared/game/replay/level-hash.js';
+
+/**
+ * @param {object} deps
+ * @param {import('../store/replay-store.js').ReplayStore} deps.store
+ * @param {{ warn: Function }} [deps.log]
+ */
+export function createReplays({ store, log }) {
+  const sha256 = (/** @type {string} */ text) => createHash('sha256').update(text).digest('hex');
+  return {
+    store,
+    /**
+     * @param {import('../../shared/game/replay/replay.js').HoleReplay} replay
+     * @param {import('../game/course-info.js').HoleDef | undefined} def  the hole it was played on
+     * @returns {string | null}  its id, or null without the hole (nothing is stored)
+     */
+    record(replay, def) {
+      if (!def) return null;
+      const world = def.physics.world ?? JSON.parse(/** @type {string} */ (def.worldText));
+      const levelHash = sha256(levelHashText({ ...def.physics, world }));
+      const content = { ...replay, levelHash };
+      const id = `r-${sha256(canonicalJson(content)).slice(0, 16)}`;
+      store
+        .put({ id, ...content })
+        .catch((err) =>
+          log?.warn({ event: 'replay_store_failed', replay: id, err }, 'replay not stored'),
+        );
+      return id;
+    },
+    /** @param {string} id */
+    get: (id) => store.get(id),
+  };
+}

@@ -1,0 +1,103 @@
+/**
+ * Where replays live (shared/game/replay): files in DATA_DIR/replays by default
+ * (file-replay-store.js), Redis in a cluster (redis-replay-store.js), memory in tests. The
+ * interface, asynchronous throughout:
+ *
+ *   put(replay): Promise<{ created: boolean }>  idempotent: ids are content addresses
+ *   get(id): Promise<HoleReplay | null>
+ *   stats(): Promise<{ count: number, bytes: number }>
+ *   close?(): Promise<void>
+ *
+ * Kept and bounded: after each put, the store forgets replays by `replaysToForget` (at most
+ * `perLevel` replays of one level and `maxBytes` in all, the oldest first), never one that
+ * `kept(id)` says a record points at. tests/helpers/replay-store-contract.js holds every
+ * store to this.
+ *
+ * @typedef {import('../../shared/game/replay/replay.js').HoleReplay & { id: string }} StoredReplay
+ * @typedef {{ id: string, levelId: string, at: number, bytes: number }} ReplayEntry
+ * @typedef {{ perLevel: number, maxBytes: number, kept?: (id: string) => boolean }} Retention
+ *
+ * @typedef {object} ReplayStore
+ * @property {string} kind
+ * @property {(replay: StoredReplay) => Promise<{ created: boolean }>} put
+ * @property {(id: string) => Promise<StoredReplay | null>} get
+ * @property {() => Promise<{ count: number, bytes: number }>} stats
+ * @property {() => Promise<void>} [close]
+ */
+import { REPLAY_ID_PATTERN } from '../../shared/protocol.js';
+
+/**
+ * The replays to forget so that the rest fit the retention: per level, then in all, the
+ * oldest first (ties by id); never a kept one.
+ * @param {ReplayEntry[]} entries
+ * @param {Retention} retention
+ * @returns {string[]}
+ */
+export function replaysToForget(entries, { perLevel, maxBytes, kept = () => false }) {
+  const oldestFirst = [...entries].sort((a, b) => a.at - b.at || a.id.localeCompare(b.id));
+  const forget = new Set();
+  /** @type {Map<string, number>} */
+  const left = new Map();
+  for (const e of oldestFirst) left.set(e.levelId, (left.get(e.levelId) ?? 0) + 1);
+  for (const e of oldestFirst) {
+    const count = /** @type {number} */ (left.get(e.levelId));
+    if (count > perLevel && !kept(e.id)) {
+      forget.add(e.id);
+      left.set(e.levelId, count - 1);
+    }
+  }
+  let bytes = oldestFirst.reduce((sum, e) => (forget.has(e.id) ? sum : sum + e.bytes), 0);
+  for (const e of oldestFirst) {
+    if (bytes <= maxBytes) break;
+    if (forget.has(e.id) || kept(e.id)) continue;
+    forget.add(e.id);
+    bytes -= e.bytes;
+  }
+  return [...forget];
+}
+
+/** @param {string} id */
+export function checkReplayId(id) {
+  if (!REPLAY_ID_PATTERN.test(id)) throw new Error(`bad replay id "${id}"`);
+}
+
+/**
+ * An in-memory store: for tests, and the model of the interface.
+ * @param {Retention} retention
+ * @returns {ReplayStore}
+ */
+export function createMemoryReplayStore(retention) {
+  /** @type {Map<string, { text: string, entry: ReplayEntry }>} */
+  const replays = new Map();
+  return {
+    kind: 'memory',
+    async put(replay) {
+      checkReplayId(replay.id);
+      if (replays.has(replay.id)) return { created: false };
+      const text = JSON.stringify(replay);
+      const entry = {
+        id: replay.id,
+        levelId: replay.levelId,
+        at: replay.startedAt,
+        bytes: Buffer.byteLength(text),
+      };
+      replays.set(replay.id, { text, entry });
+      for (const id of replaysToForget(
+        [...replays.values()].map((r) => r.entry),
+        retention,
+      )) {
+        replays.delete(id);
+      }
+      return { created: true };
+    },
+    async get(id) {
+      const found = replays.get(id);
+      return found ? JSON.parse(found.text) : null;
+    },
+    async stats() {
+      let bytes = 0;
+      for (const r of replays.values()) bytes += r.entry.bytes;
+      return { count: replays.size, bytes };
+    },
+  };
+}
