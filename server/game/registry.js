@@ -22,8 +22,8 @@ export class Registry {
    * @param {any} [deps.log]
    * @param {() => string} [deps.newCode]    for tests
    * @param {() => string} [deps.newSecret]  for tests
-   * @param {(replay: any, def: any) => string | null} [deps.onReplay]  a hole ended: its
-   *   replay stored, its id returned (server/replays/)
+   * @param {(replay: any, def: any) => Promise<string | null> | null} [deps.onReplay]  a hole
+   *   ended: its replay to store, its id once stored (server/replays/)
    * @param {(code: string, createdAt: number) => import('./event-log.js').EventLog | null} [deps.eventLog]
    *   where each room's accepted events go (server/game/event-log.js); none by default
    * @param {{ claim: (code: string, createdAt: number) => Promise<boolean>,

@@ -74,8 +74,9 @@ export class Room {
    *   defs: HoleDef[] }} [deps.restored]  a room rebuilt from its log (no create is logged)
    * @param {(room: Room, reason: string) => void} [deps.onDispose]
    * @param {(replay: import('../../shared/game/replay/replay.js').HoleReplay,
-   *   def: HoleDef | undefined) => string | null | void} [deps.onReplay]  a hole has ended:
-   *   its replay, to keep; the id it is kept under, which the hole's end names
+   *   def: HoleDef | undefined) => Promise<string | null> | null | void} [deps.onReplay]  a
+   *   hole has ended: its replay, to keep; settles with the id it is kept under (which the
+   *   hole's end names) once it is stored
    * @param {RoomMetrics} [deps.metrics]
    * @param {{ info: Function, warn: Function, error: Function, debug: Function }} [deps.log]
    */
@@ -352,20 +353,43 @@ export class Room {
       if (from.conn) this.members.welcomed(from.conn);
       // A welcome goes only to a connection still attached (it may have dropped meanwhile).
       if (seats && from.conn && this.members.idOf(from.conn) !== replyTo) from = {};
-      /** @type {string | null} */
-      let replayId = null;
-      for (const effect of out) {
-        if (effect.kind === 'timer') this.timers.set(effect.key, effect.at, effect.event);
-        else if (effect.kind === 'cancel') this.timers.cancel(effect.key);
-        else if (effect.kind === 'replay') {
-          replayId = this.onReplay(effect.replay, this.defOf(effect.replay.levelId)) ?? null;
-        } else if (replayId && effect.message.type === SERVER.HOLE_END) {
-          this.#broadcast({ ...effect.message, replayId }); // the hole's end names its replay
-        } else if (effect.reply) this.#reply(from, effect.message);
-        else this.#broadcast(effect.message, effect.except);
-      }
+      this.#carryOut(out, from, 0, null);
     });
     return replyTo;
+  }
+
+  /**
+   * Carries out an event's effects from `start` on. A hole's replay is stored before the
+   * rest (the hole's end, which names it, then never names one that cannot be fetched yet);
+   * the rest waits for it in the effects' queue, so that later events still come after.
+   * @param {import('../../shared/game/match/effects.js').Effect[]} out
+   * @param {{ conn?: Connection, ref?: unknown, token?: string }} from
+   * @param {number} start
+   * @param {string | null} replayId  the replay stored for this event, if any
+   */
+  #carryOut(out, from, start, replayId) {
+    for (let k = start; k < out.length; k += 1) {
+      const effect = out[k];
+      if (effect.kind === 'timer') this.timers.set(effect.key, effect.at, effect.event);
+      else if (effect.kind === 'cancel') this.timers.cancel(effect.key);
+      else if (effect.kind === 'replay') {
+        const stored = this.onReplay(effect.replay, this.defOf(effect.replay.levelId));
+        if (!stored) continue;
+        let id = null;
+        // A replay that could not be stored is not named; it never takes the room down.
+        const kept = stored.then(
+          (value) => (id = value),
+          () => null,
+        );
+        this.effects.after(kept, () => {
+          if (!this.disposed) this.#carryOut(out, from, k + 1, id);
+        });
+        return;
+      } else if (replayId && effect.message.type === SERVER.HOLE_END) {
+        this.#broadcast({ ...effect.message, replayId }); // the hole's end names its replay
+      } else if (effect.reply) this.#reply(from, effect.message);
+      else this.#broadcast(effect.message, effect.except);
+    }
   }
 
   /**

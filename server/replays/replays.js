@@ -1,9 +1,8 @@
 /**
  * Replays as the server keeps them: a hole's replay from its room (shared/game/replay) is
  * given the level's content hash and its id, a content address (`r-` and 16 hex digits of the
- * SHA-256 of the replay), and stored (server/store/replay-store.js). The id is known at once,
- * so the hole's end can name its replay; storing finishes later, and a failure is logged,
- * never the room's.
+ * SHA-256 of the replay), and stored (server/store/replay-store.js). The room sends the hole's
+ * end, which names the replay, once it is stored; a failure is logged, never the room's.
  */
 import { createHash } from 'node:crypto';
 import { canonicalJson } from '../../shared/game/match/hash.js';
@@ -21,7 +20,8 @@ export function createReplays({ store, log }) {
     /**
      * @param {import('../../shared/game/replay/replay.js').HoleReplay} replay
      * @param {import('../game/course-info.js').HoleDef | undefined} def  the hole it was played on
-     * @returns {string | null}  its id, or null without the hole (nothing is stored)
+     * @returns {Promise<string | null> | null}  its id once stored (null when it could not
+     *   be: logged), or null at once without the hole
      */
     record(replay, def) {
       if (!def) return null;
@@ -29,12 +29,13 @@ export function createReplays({ store, log }) {
       const levelHash = sha256(levelHashText({ ...def.physics, world }));
       const content = { ...replay, levelHash };
       const id = `r-${sha256(canonicalJson(content)).slice(0, 16)}`;
-      store
-        .put({ id, ...content })
-        .catch((err) =>
-          log?.warn({ event: 'replay_store_failed', replay: id, err }, 'replay not stored'),
-        );
-      return id;
+      return store.put({ id, ...content }).then(
+        () => id,
+        (err) => {
+          log?.warn({ event: 'replay_store_failed', replay: id, err }, 'replay not stored');
+          return null;
+        },
+      );
     },
     /** @param {string} id */
     get: (id) => store.get(id),

@@ -45,7 +45,10 @@ function playedHole(name = '02-dogleg.svg') {
   const { room, clock } = makeRoom({
     course: { id: null, name: 'Real', holes: [def] },
     simulate: simulateShot,
-    onReplay: (replay) => replays.push(replay),
+    onReplay: (replay) => {
+      replays.push(replay);
+      return null; // kept nowhere: the hole ends at once, naming no replay
+    },
   });
   const a = fakeConnection('a');
   const b = fakeConnection('b');
@@ -216,5 +219,41 @@ describe('tools/verify-replay.js', () => {
     writeFileSync(notJson, '{');
     const read = await run([notJson, '--level', file('02-dogleg.svg')]);
     expect([read.code, read.err]).toEqual([2, expect.stringMatching(/cannot read .*not JSON/)]);
+  });
+});
+
+describe('the room and its replay store', () => {
+  /** A room of one whose hole ends at its first stroke (cap 1), with the store's answer given. */
+  function oneStrokeHole(onReplay) {
+    const { room } = makeRoom({ onReplay });
+    const a = fakeConnection('a');
+    room.join(a, { name: 'Ada' });
+    room.handle(a, { type: 'configure', maxStrokes: 1 });
+    room.handle(a, { type: 'start' });
+    return { room, a };
+  }
+  const settle = () => new Promise((resolve) => setImmediate(resolve));
+
+  test('the hole ends once its replay is stored, and names it', async () => {
+    let store;
+    const stored = new Promise((resolve) => (store = resolve));
+    const { room, a } = oneStrokeHole(() => stored);
+    room.handle(a, { type: 'shot', vx: 0.2, vy: 0 });
+    room.clock.advance(5000); // the shot's end: the hole is over
+    expect(a.of('holeEnd')).toEqual([]); // the store has not answered yet
+    store('r-0123456789abcdef');
+    await settle();
+    expect(a.last('holeEnd').replayId).toBe('r-0123456789abcdef');
+    expect(room.phase).toBe('between');
+  });
+
+  test('a replay that could not be stored is not named, and the room plays on', async () => {
+    const { room, a } = oneStrokeHole(() => Promise.resolve(null));
+    room.handle(a, { type: 'shot', vx: 0.2, vy: 0 });
+    room.clock.advance(5000);
+    await settle();
+    expect(a.last('holeEnd')).toBeDefined();
+    expect(a.last('holeEnd').replayId).toBeUndefined();
+    expect(room.disposed).toBe(false);
   });
 });
