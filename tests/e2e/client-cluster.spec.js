@@ -58,6 +58,19 @@ test('two players behind a round-robin balancer play on after the node owning th
   await dragShot(ada.page, putt);
   await expect(ada.page.getByTestId('stroke-count')).toHaveText('1');
 
+  // The reconnect banner shows for as long as the page has no server: it may come and go
+  // on one page while the other is looked at, so each page notes that it was shown.
+  for (const player of [ada, bob]) {
+    await player.page.evaluate(() => {
+      const banner = /** @type {HTMLElement} */ (document.getElementById('connection-banner'));
+      const w = /** @type {any} */ (window);
+      w.sawReconnecting = false;
+      new MutationObserver(() => {
+        if (!banner.hidden && /Reconnecting/.test(banner.textContent ?? ''))
+          w.sawReconnecting = true;
+      }).observe(banner, { attributes: true, childList: true, characterData: true, subtree: true });
+    });
+  }
   const redis = new Redis(cluster.cluster.redis.url);
   const owner = await redis.get(`flagstick:room:${code}`);
   const node = cluster.cluster.all.find((n) => n.logs.some((l) => l.node === owner));
@@ -66,7 +79,11 @@ test('two players behind a round-robin balancer play on after the node owning th
 
   // Both pages notice, reconnect through the balancer to the node left, and resume.
   for (const player of [ada, bob]) {
-    await expect(player.page.locator('#connection-banner')).toBeVisible({ timeout: 10_000 });
+    await expect
+      .poll(() => player.page.evaluate(() => /** @type {any} */ (window).sawReconnecting), {
+        timeout: 15_000,
+      })
+      .toBe(true);
     await expect(player.page.locator('#connection-banner')).toBeHidden({ timeout: 20_000 });
   }
   await expect(ada.page.getByTestId('stroke-count')).toHaveText('1');
