@@ -6,36 +6,25 @@
 import Redis from 'ioredis';
 import { createRedisLevelStore } from '../../server/store/redis-level-store.js';
 import { levelStoreContract, meta } from '../helpers/level-store-contract.js';
-import { startRedis } from '../helpers/redis-server.js';
+import { useRedis } from '../helpers/use-redis.js';
 
-/** @type {Awaited<ReturnType<typeof startRedis>>} */
-let server;
-/** @type {Redis} */
-let redis;
-beforeAll(async () => {
-  server = await startRedis();
-  redis = new Redis(server.url, { lazyConnect: true });
-  await redis.connect();
-});
-afterAll(async () => {
-  redis?.disconnect();
-  await server?.close();
-});
+/** This file's redis-server and a client of it. */
+const db = useRedis();
 
 let tests = 0;
 levelStoreContract('the Redis store', {
   setup: async () => `test${(tests += 1)}:`,
-  open: async (prefix, log) => createRedisLevelStore({ redis, prefix, log }),
+  open: async (prefix, log) => createRedisLevelStore({ redis: db.redis, prefix, log }),
   damage: async (prefix, id) => {
-    await redis.set(`${prefix}level:${id}:meta`, '{ broken');
+    await db.redis.set(`${prefix}level:${id}:meta`, '{ broken');
   },
   teardown: async () => {},
 });
 
 test('two processes share one Redis store: what one puts, the other lists and gets', async () => {
-  const other = new Redis(server.url);
+  const other = new Redis(db.server.url);
   try {
-    const mine = createRedisLevelStore({ redis, prefix: 'shared:' });
+    const mine = createRedisLevelStore({ redis: db.redis, prefix: 'shared:' });
     const theirs = createRedisLevelStore({ redis: other, prefix: 'shared:' });
     await mine.put(meta('u-a'), Buffer.from('<svg/>'));
     expect((await theirs.list()).map((m) => m.id)).toEqual(['u-a']);
@@ -47,11 +36,11 @@ test('two processes share one Redis store: what one puts, the other lists and ge
 });
 
 test('a level written by a put is whole: its metadata, bytes and index entry together', async () => {
-  const store = createRedisLevelStore({ redis, prefix: 'whole:' });
+  const store = createRedisLevelStore({ redis: db.redis, prefix: 'whole:' });
   await store.put(meta('u-a'), Buffer.from('<svg/>'));
-  const keys = (await redis.keys('whole:*')).sort();
+  const keys = (await db.redis.keys('whole:*')).sort();
   expect(keys).toEqual(['whole:level:u-a:meta', 'whole:level:u-a:svg', 'whole:levels']);
-  expect(await redis.zscore('whole:levels', 'u-a')).toBe(
+  expect(await db.redis.zscore('whole:levels', 'u-a')).toBe(
     String(Date.parse('2026-01-01T00:00:00.000Z')),
   );
 });
@@ -59,12 +48,12 @@ test('a level written by a put is whole: its metadata, bytes and index entry tog
 test('metadata naming another id is damage too: skipped, naming its key', async () => {
   const warnings = [];
   const store = createRedisLevelStore({
-    redis,
+    redis: db.redis,
     prefix: 'swap:',
     log: { warn: (o) => warnings.push(o) },
   });
   await store.put(meta('u-a'), Buffer.from('<svg/>'));
-  await redis.set('swap:level:u-a:meta', JSON.stringify(meta('u-b')));
+  await db.redis.set('swap:level:u-a:meta', JSON.stringify(meta('u-b')));
   expect(await store.list()).toEqual([]);
   expect(await store.get('u-a')).toBeNull();
   expect(warnings.map((w) => w.key)).toEqual(['swap:level:u-a:meta', 'swap:level:u-a:meta']);

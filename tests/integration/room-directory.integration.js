@@ -4,30 +4,19 @@
  * their room lives, and rooms of a dead node adopted, by one node, before their own leases
  * run out.
  */
-import Redis from 'ioredis';
 import { createRoomDirectory } from '../../server/cluster/room-directory.js';
-import { startRedis } from '../helpers/redis-server.js';
+import { useRedis } from '../helpers/use-redis.js';
 
-/** @type {Awaited<ReturnType<typeof startRedis>>} */
-let server;
-/** @type {Redis} */
-let redis;
-beforeAll(async () => {
-  server = await startRedis();
-  redis = new Redis(server.url);
-});
-afterAll(async () => {
-  redis?.disconnect();
-  await server?.close();
-});
+/** This file's redis-server and a client of it. */
+const db = useRedis();
 
 let runs = 0;
 /** Two nodes on one fresh prefix. */
 function nodes(leaseMs = 5000) {
   const prefix = `dir${(runs += 1)}:`;
   return [
-    createRoomDirectory({ redis, prefix, nodeId: 'node-a', leaseMs }),
-    createRoomDirectory({ redis, prefix, nodeId: 'node-b', leaseMs }),
+    createRoomDirectory({ redis: db.redis, prefix, nodeId: 'node-a', leaseMs }),
+    createRoomDirectory({ redis: db.redis, prefix, nodeId: 'node-b', leaseMs }),
   ];
 }
 const pause = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
@@ -88,7 +77,7 @@ test('a room lease that is renewed does not run out', async () => {
 test("a dead node's rooms are adopted at once, by one node; a live node's are not", async () => {
   const [a, b] = nodes(5000);
   const prefix = `dir${runs}:`;
-  const c = createRoomDirectory({ redis, prefix, nodeId: 'node-c', leaseMs: 5000 });
+  const c = createRoomDirectory({ redis: db.redis, prefix, nodeId: 'node-c', leaseMs: 5000 });
   await Promise.all([a.heartbeat(), b.heartbeat(), c.heartbeat()]);
   await a.claim('AAAAAA', 7);
   await a.claim('AAAAA2', 8);
@@ -117,8 +106,8 @@ test("a dead node's rooms are adopted at once, by one node; a live node's are no
 test('a directory entry for a node that never had a lease is a dead node', async () => {
   const [, b] = nodes();
   const prefix = `dir${runs}:`;
-  await redis.hset(`${prefix}rooms`, 'GHOST1', '5');
-  await redis.set(`${prefix}room:GHOST1`, 'node-gone', 'PX', 60_000);
+  await db.redis.hset(`${prefix}rooms`, 'GHOST1', '5');
+  await db.redis.set(`${prefix}room:GHOST1`, 'node-gone', 'PX', 60_000);
   expect(await b.owner('GHOST1')).toBe('node-gone');
   expect(await b.locate('GHOST1', true)).toEqual({ status: 'adopted', createdAt: 5 });
   expect(await b.owner('GHOST1')).toBe('node-b');
@@ -127,7 +116,7 @@ test('a directory entry for a node that never had a lease is a dead node', async
 test('a rooms entry that is not a time is an error naming the key', async () => {
   const [, b] = nodes();
   const prefix = `dir${runs}:`;
-  await redis.hset(`${prefix}rooms`, 'BROKEN', 'yesterday');
+  await db.redis.hset(`${prefix}rooms`, 'BROKEN', 'yesterday');
   await expect(b.locate('BROKEN', true)).rejects.toThrow(
     `${prefix}rooms field BROKEN: the room's creation time "yesterday" is not a time in ms`,
   );

@@ -4,30 +4,19 @@
  * live room's state hash; appends not awaited one by one keep their order; a damaged entry
  * is an error naming the key and the entry.
  */
-import Redis from 'ioredis';
 import { createStreamEventLogs, RoomLogError } from '../../server/cluster/stream-event-log.js';
 import { createRoomDirectory } from '../../server/cluster/room-directory.js';
 import { memoryEventLog } from '../../server/game/event-log.js';
 import { rebuild } from '../../shared/game/match/rebuild.js';
 import { stateHash } from '../../shared/game/match/index.js';
 import { makeRoom, fakeConnection } from '../unit/server/fake-room-deps.js';
-import { startRedis } from '../helpers/redis-server.js';
+import { useRedis } from '../helpers/use-redis.js';
 
-/** @type {Awaited<ReturnType<typeof startRedis>>} */
-let server;
-/** @type {Redis} */
-let redis;
-beforeAll(async () => {
-  server = await startRedis();
-  redis = new Redis(server.url);
-});
-afterAll(async () => {
-  redis?.disconnect();
-  await server?.close();
-});
+/** This file's redis-server and a client of it. */
+const db = useRedis();
 
 test("a played room's log reads back event for event and rebuilds the live room", async () => {
-  const logs = createStreamEventLogs({ redis, prefix: 'played:' });
+  const logs = createStreamEventLogs({ redis: db.redis, prefix: 'played:' });
   const stream = logs.open('ABC234', 1);
   const memory = memoryEventLog();
   /** @type {Promise<string>[]} */
@@ -61,7 +50,7 @@ test("a played room's log reads back event for event and rebuilds the live room"
 });
 
 test('appends not awaited one by one are stored in order, across pages', async () => {
-  const logs = createStreamEventLogs({ redis, prefix: 'order:' });
+  const logs = createStreamEventLogs({ redis: db.redis, prefix: 'order:' });
   const log = logs.open('K7M2QX', 2);
   const events = Array.from({ length: 2500 }, (_, k) => ({ type: 'tick', at: k }));
   await Promise.all(events.map((e) => log.append(e)));
@@ -74,16 +63,16 @@ test('appends not awaited one by one are stored in order, across pages', async (
 });
 
 test('a damaged entry is an error naming the key and the entry', async () => {
-  const logs = createStreamEventLogs({ redis, prefix: 'bad:' });
+  const logs = createStreamEventLogs({ redis: db.redis, prefix: 'bad:' });
   const key = logs.keyOf('ROOM22', 4);
   for (const [field, value, why] of [
     ['x', '{}', /no event/],
     ['e', '{"type":"join"', /not a JSON event/],
     ['e', '[1,2]', /not a JSON object/],
   ]) {
-    await redis.del(key);
+    await db.redis.del(key);
     await logs.open('ROOM22', 4).append({ type: 'create' });
-    const entry = await redis.xadd(key, '*', field, value);
+    const entry = await db.redis.xadd(key, '*', field, value);
     const error = await logs.read('ROOM22', 4).catch((e) => e);
     expect(error).toBeInstanceOf(RoomLogError);
     expect([error.key, error.entry]).toEqual([key, entry]);
@@ -94,10 +83,10 @@ test('a damaged entry is an error naming the key and the entry', async () => {
 
 test('a node appends only to the logs of rooms it owns: one that lost a room cannot', async () => {
   const prefix = 'fenced:';
-  const dirOf = (nodeId) => createRoomDirectory({ redis, prefix, nodeId, leaseMs: 5000 });
+  const dirOf = (nodeId) => createRoomDirectory({ redis: db.redis, prefix, nodeId, leaseMs: 5000 });
   const [a, b] = [dirOf('node-a'), dirOf('node-b')];
   const logsOf = (nodeId) =>
-    createStreamEventLogs({ redis, prefix, owner: { nodeId, leaseMs: 5000 } });
+    createStreamEventLogs({ redis: db.redis, prefix, owner: { nodeId, leaseMs: 5000 } });
   await a.heartbeat();
   await b.heartbeat();
   await a.claim('FENCE1', 9);
