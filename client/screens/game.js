@@ -14,6 +14,7 @@ import { createAnnouncer } from '../ui/announcer.js';
 import { createConfirm } from '../ui/confirm.js';
 import { renderScoreboard } from '../ui/scoreboard.js';
 import { createCourseView } from '../course/course-view.js';
+import { courseGeometry } from '../course/course-geometry.js';
 import { attachAimController } from '../input/aim-controller.js';
 import { createBallMotion } from '../game/ball-motion.js';
 import { createHoleReplay } from '../game/replay.js';
@@ -192,17 +193,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
       if (holeKey !== key) return; // A newer hole started meanwhile.
       aim?.dispose();
       view?.dispose();
-      const bounds = hole.world.bounds;
-      const level = {
-        name: hole.name,
-        viewBox: bounds
-          ? [bounds.minX, bounds.minY, bounds.maxX - bounds.minX, bounds.maxY - bounds.minY]
-          : await viewBoxOf(hole),
-        ball: { x: hole.tee.x, y: hole.tee.y, r: hole.world.radius },
-        cup: hole.world.cup ?? { x: -1e6, y: -1e6, r: 0 },
-        // The walls drawn are the physics segments themselves: what you see is what you hit.
-        walls: [{ id: 'physics', segments: hole.world.segments }],
-      };
+      const level = courseGeometry(hole, hole.world.bounds ? undefined : await viewBoxOf(hole));
       view = createCourseView(stage, {
         level,
         artworkUrl: artworkUrl(hole.levelId),
