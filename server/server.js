@@ -20,6 +20,9 @@ import { createRedisLevelStore } from './store/redis-level-store.js';
 import { openFileReplayStore } from './store/file-replay-store.js';
 import { createRedisReplayStore } from './store/redis-replay-store.js';
 import { createReplays } from './replays/replays.js';
+import { openFileRecordStore } from './store/file-record-store.js';
+import { createRedisRecordStore } from './store/redis-record-store.js';
+import { createRecords } from './records/records.js';
 
 const { version } = JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8'));
 
@@ -35,14 +38,22 @@ const { version } = JSON.parse(readFileSync(new URL('../package.json', import.me
  * @param {{ config: import('./config.js').Config, logger: import('pino').Logger,
  *   store?: import('./store/level-store.js').LevelStore,
  *   engines?: import('./levels/catalog.js').Engines & { simulateShot: Function },
- *   levelWorkerUrl?: URL }} deps
- *   `store` and `engines` default to the file store in DATA_DIR and shared/level + physics.
+ *   levelWorkerUrl?: URL, clock?: import('./game/clock.js').Clock }} deps
+ *   `store` and `engines` default to the file store in DATA_DIR and shared/level + physics,
+ *   `clock` (the rooms' and the records' time) to the system's.
  *   Uploads are checked on worker threads running server/levels/level-worker.js (or
  *   `levelWorkerUrl`, a module with the same jobs); with injected `engines` and no
  *   `levelWorkerUrl` they are checked in place.
  * @returns {Promise<RunningServer>}
  */
-export async function startServer({ config, logger, store, engines: injected, levelWorkerUrl }) {
+export async function startServer({
+  config,
+  logger,
+  store,
+  engines: injected,
+  levelWorkerUrl,
+  clock = systemClock,
+}) {
   const engines = injected ?? (await import('./levels/engines.js')).engines;
   // REDIS_URL: one node of a cluster (server/cluster/); else one process on its own files.
   const cluster = config.redisUrl
@@ -77,7 +88,19 @@ export async function startServer({ config, logger, store, engines: injected, le
           log: logger,
         })
       : await openFileLevelStore(config.dataDir, { log: logger }));
-  const retention = { perLevel: config.replaysPerLevel, maxBytes: config.replaysMaxBytes };
+  // The records first: the replay retention keeps the replays their tables point at.
+  const records = createRecords({
+    store: cluster
+      ? createRedisRecordStore({ redis: cluster.redis, prefix: config.redisPrefix, log: logger })
+      : await openFileRecordStore(config.dataDir, { log: logger }),
+    now: clock.now,
+    log: logger,
+  });
+  const retention = {
+    perLevel: config.replaysPerLevel,
+    maxBytes: config.replaysMaxBytes,
+    kept: records.kept,
+  };
   const replays = createReplays({
     store: cluster
       ? createRedisReplayStore({
@@ -110,7 +133,7 @@ export async function startServer({ config, logger, store, engines: injected, le
     cluster: cluster ?? undefined,
   });
   registry = new Registry({
-    clock: systemClock,
+    clock,
     limits: {
       maxPlayers: config.maxPlayers,
       maxSpectators: config.maxSpectators,
@@ -128,7 +151,15 @@ export async function startServer({ config, logger, store, engines: injected, le
         : undefined,
     cluster: cluster ?? undefined,
     defaultCourse: () => catalog.defaultCourse(),
-    onReplay: (replay, def) => replays.record(replay, def),
+    // A hole's replay is stored, then its finishes counted for the records.
+    onReplay: (replay, def, { at, identities }) =>
+      replays
+        .record(replay, def)
+        ?.then(async (replayId) =>
+          replayId === null
+            ? null
+            : { replayId, records: await records.record(replay, replayId, at, identities) },
+        ) ?? null,
     metrics: metrics.room,
     log: logger,
   });
@@ -146,6 +177,7 @@ export async function startServer({ config, logger, store, engines: injected, le
       return { rooms: s.rooms, players: s.players };
     },
     replays,
+    records,
     health: cluster
       ? () => ({
           ok: cluster.ready() && !cluster.draining,
@@ -164,7 +196,7 @@ export async function startServer({ config, logger, store, engines: injected, le
     config,
     logger,
     metrics: metrics.socket,
-    clock: systemClock,
+    clock,
     cluster: cluster ?? undefined,
   });
 
@@ -202,6 +234,7 @@ export async function startServer({ config, logger, store, engines: injected, le
       registry?.disposeAll();
       await cluster?.close();
       await jobs.close(); // a level check still running is answered 503 and its worker stopped
+      await records.store.close?.();
       await httpClosed;
       clearTimeout(force);
       logger.info({ event: 'closed' }, 'Flagstick stopped');

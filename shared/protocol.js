@@ -215,6 +215,12 @@ export const CLOSE = Object.freeze({
 /** Level ids: lower-case letters, digits and dashes, starting with a letter or digit. */
 export const LEVEL_ID_PATTERN = /^[a-z0-9][a-z0-9-]{0,63}$/;
 
+/**
+ * A device's identity token: a random string the client makes once and keeps (localStorage)
+ * to be known again for its personal bests. Only its hash is kept on the server.
+ */
+export const IDENTITY_PATTERN = /^[A-Za-z0-9_-]{16,64}$/;
+
 /** A replay's id: `r-` and 16 hex digits of its content's SHA-256 (server/replays/). */
 export const REPLAY_ID_PATTERN = /^r-[0-9a-f]{16}$/;
 
@@ -235,10 +241,11 @@ export const REPLAY_ID_PATTERN = /^r-[0-9a-f]{16}$/;
 const code = { type: 'string', required: true, maxLength: 32, format: 'joinCode' };
 const name = { type: 'string', required: true, maxLength: 256, format: 'playerName' };
 const levelId = { type: 'string', maxLength: LIMITS.levelIdMaxChars, pattern: LEVEL_ID_PATTERN };
+const identity = { type: 'string', maxLength: LIMITS.tokenMaxChars, pattern: IDENTITY_PATTERN };
 
 export const CLIENT_SCHEMAS = Object.freeze({
-  [CLIENT.CREATE]: { name },
-  [CLIENT.JOIN]: { code, name, spectator: { type: 'boolean' } },
+  [CLIENT.CREATE]: { name, identity },
+  [CLIENT.JOIN]: { code, name, spectator: { type: 'boolean' }, identity },
   [CLIENT.RESUME]: { token: { type: 'string', required: true, maxLength: LIMITS.tokenMaxChars } },
   [CLIENT.LEAVE]: {},
   [CLIENT.CONFIGURE]: {

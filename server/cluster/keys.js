@@ -18,6 +18,9 @@
  *   <prefix>replays:level:<LEVEL>    sorted set: one level's replay ids, the same way
  *   <prefix>replays:sizes            hash: replay id to its size in bytes
  *   <prefix>replays:bytes            string: the replays' size in all
+ *   <prefix>records:level:<LEVEL>    string: a level's record tables (JSON)
+ *   <prefix>best:<LEVEL>:<WHO>       string: a player's personal best on a level (JSON, expires)
+ *   <prefix>records:replays          set: the replay ids the record tables point at
  */
 export const DEFAULT_PREFIX = 'flagstick:';
 
@@ -46,6 +49,14 @@ export function redisKeys(prefix = DEFAULT_PREFIX) {
     replaysOfLevel: (levelId) => `${prefix}replays:level:${levelId}`,
     replaySizes: `${prefix}replays:sizes`,
     replayBytes: `${prefix}replays:bytes`,
+    /** @param {string} levelId */
+    records: (levelId) => `${prefix}records:level:${levelId}`,
+    /**
+     * @param {string} levelId
+     * @param {string} who  an identity hash
+     */
+    best: (levelId, who) => `${prefix}best:${levelId}:${who}`,
+    recordedReplays: `${prefix}records:replays`,
     /** What every node key starts with (a script adds the id). */
     nodePrefix: `${prefix}node:`,
     /** @param {string} id */

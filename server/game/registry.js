@@ -22,8 +22,8 @@ export class Registry {
    * @param {any} [deps.log]
    * @param {() => string} [deps.newCode]    for tests
    * @param {() => string} [deps.newSecret]  for tests
-   * @param {(replay: any, def: any) => Promise<string | null> | null} [deps.onReplay]  a hole
-   *   ended: its replay to store, its id once stored (server/replays/)
+   * @param {ConstructorParameters<typeof Room>[0]['onReplay']} [deps.onReplay]  a hole ended:
+   *   its replay to store and count for the records (server/replays/, server/records/)
    * @param {(code: string, createdAt: number) => import('./event-log.js').EventLog | null} [deps.eventLog]
    *   where each room's accepted events go (server/game/event-log.js); none by default
    * @param {{ claim: (code: string, createdAt: number) => Promise<boolean>,
@@ -42,10 +42,10 @@ export class Registry {
   /**
    * Creates a room and seats its creator as host.
    * @param {import('./members.js').Connection} conn
-   * @param {{ name: string }} who
+   * @param {{ name: string, identity?: string }} who
    * @param {{ shareOrigin?: string, ref?: unknown }} [context]
    */
-  create(conn, { name }, { shareOrigin, ref } = {}) {
+  create(conn, who, { shareOrigin, ref } = {}) {
     this.#checkFull();
     const cluster = this.deps.cluster;
     if (cluster) {
@@ -56,7 +56,7 @@ export class Registry {
           const createdAt = this.deps.clock.now();
           if (this.rooms.has(code) || !(await cluster.claim(code, createdAt))) continue;
           this.#checkFull();
-          return this.#open(code, createdAt, cluster.openLog(code, createdAt), conn, name, {
+          return this.#open(code, createdAt, cluster.openLog(code, createdAt), conn, who, {
             shareOrigin,
             ref,
           });
@@ -71,7 +71,7 @@ export class Registry {
     }
     const createdAt = this.deps.clock.now();
     const log = this.deps.eventLog?.(code, createdAt) ?? null;
-    return this.#open(code, createdAt, log, conn, name, { shareOrigin, ref });
+    return this.#open(code, createdAt, log, conn, who, { shareOrigin, ref });
   }
 
   #checkFull() {
@@ -88,16 +88,16 @@ export class Registry {
    * @param {number} createdAt
    * @param {import('./event-log.js').EventLog | null} eventLog
    * @param {import('./members.js').Connection} conn
-   * @param {string} name
+   * @param {{ name: string, identity?: string }} who
    * @param {{ shareOrigin?: string, ref?: unknown }} context
    */
-  #open(code, createdAt, eventLog, conn, name, { shareOrigin, ref }) {
+  #open(code, createdAt, eventLog, conn, who, { shareOrigin, ref }) {
     const room = this.#room(code, createdAt, eventLog, {
       shareUrl: shareOrigin ? `${shareOrigin}/join/${code}` : undefined,
       course: this.deps.defaultCourse(),
     });
     this.deps.log?.info({ event: 'room_created', room: code }, 'room created');
-    const you = room.join(conn, { name }, ref);
+    const you = room.join(conn, who, ref);
     return { room, you };
   }
 

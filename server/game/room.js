@@ -38,6 +38,10 @@ import { simulatePlannedShot } from './shot-simulation.js';
 /** @typedef {import('./course-info.js').HoleDef} HoleDef */
 /** @typedef {import('./course-info.js').Course} Course */
 /** @typedef {import('./event-log.js').EventLog} EventLog */
+/**
+ * A hole's replay once kept: its id, and what its finishes set (server/records/records.js).
+ * @typedef {{ replayId: string, records: import('../records/records.js').RecordNews[] }} HoleKept
+ */
 
 /**
  * @typedef {import('../../shared/game/match/state.js').MatchLimits & { emptyTtlMs: number }} RoomLimits
@@ -74,9 +78,10 @@ export class Room {
    *   defs: HoleDef[] }} [deps.restored]  a room rebuilt from its log (no create is logged)
    * @param {(room: Room, reason: string) => void} [deps.onDispose]
    * @param {(replay: import('../../shared/game/replay/replay.js').HoleReplay,
-   *   def: HoleDef | undefined) => Promise<string | null> | null | void} [deps.onReplay]  a
-   *   hole has ended: its replay, to keep; settles with the id it is kept under (which the
-   *   hole's end names) once it is stored
+   *   def: HoleDef | undefined, finish: { at: number, identities: Record<string, string | null> })
+   *   => Promise<HoleKept | null> | null | void} [deps.onReplay]  a hole has ended: its replay,
+   *   to keep and count for the records; settles, once stored, with the id it is kept under
+   *   and the records it set (which the hole's end names)
    * @param {RoomMetrics} [deps.metrics]
    * @param {{ info: Function, warn: Function, error: Function, debug: Function }} [deps.log]
    */
@@ -156,15 +161,21 @@ export class Room {
   /**
    * Seats a player (or adds a spectator) and answers `welcome`.
    * @param {Connection} conn
-   * @param {{ name: string, spectator?: boolean }} who
+   * @param {{ name: string, spectator?: boolean, identity?: string }} who  identity: the
+   *   device's identity token (shared/protocol.js IDENTITY_PATTERN), for personal bests
    * @param {unknown} [ref]
    * @returns {{ id: string, role: string, token?: string }}
    */
-  join(conn, { name, spectator = false }, ref) {
+  join(conn, { name, spectator = false, identity }, ref) {
     this.#alive();
     this.gate.check();
     const token = spectator ? undefined : `${this.code}.${this.newSecret()}`;
-    const seat = token ? { tokenHash: this.hashToken(token) } : { spectator: true };
+    const seat = token
+      ? {
+          tokenHash: this.hashToken(token),
+          ...(identity ? { identityHash: this.hashToken(`identity:${identity}`) } : {}),
+        }
+      : { spectator: true };
     const id = this.#run(
       { type: 'join', at: this.clock.now(), name, ...seat },
       { conn, ref, token },
@@ -365,28 +376,31 @@ export class Room {
    * @param {import('../../shared/game/match/effects.js').Effect[]} out
    * @param {{ conn?: Connection, ref?: unknown, token?: string }} from
    * @param {number} start
-   * @param {string | null} replayId  the replay stored for this event, if any
+   * @param {HoleKept | null} kept  the replay stored for this event, if any
    */
-  #carryOut(out, from, start, replayId) {
+  #carryOut(out, from, start, kept) {
     for (let k = start; k < out.length; k += 1) {
       const effect = out[k];
       if (effect.kind === 'timer') this.timers.set(effect.key, effect.at, effect.event);
       else if (effect.kind === 'cancel') this.timers.cancel(effect.key);
       else if (effect.kind === 'replay') {
-        const stored = this.onReplay(effect.replay, this.defOf(effect.replay.levelId));
+        const { replay, at, identities } = effect;
+        const stored = this.onReplay(replay, this.defOf(replay.levelId), { at, identities });
         if (!stored) continue;
-        let id = null;
+        /** @type {HoleKept | null} */
+        let done = null;
         // A replay that could not be stored is not named; it never takes the room down.
-        const kept = stored.then(
-          (value) => (id = value),
+        const settled = stored.then(
+          (value) => (done = value),
           () => null,
         );
-        this.effects.after(kept, () => {
-          if (!this.disposed) this.#carryOut(out, from, k + 1, id);
+        this.effects.after(settled, () => {
+          if (!this.disposed) this.#carryOut(out, from, k + 1, done);
         });
         return;
-      } else if (replayId && effect.message.type === SERVER.HOLE_END) {
-        this.#broadcast({ ...effect.message, replayId }); // the hole's end names its replay
+      } else if (kept && effect.message.type === SERVER.HOLE_END) {
+        // The hole's end names its replay and the records it set.
+        this.#broadcast({ ...effect.message, replayId: kept.replayId, records: kept.records });
       } else if (effect.reply) this.#reply(from, effect.message);
       else this.#broadcast(effect.message, effect.except);
     }

@@ -242,7 +242,7 @@ export function createSocketServer({
         }
         const made = registry.create(
           conn,
-          { name: msg.name },
+          { name: msg.name, identity: msg.identity },
           { shareOrigin: conn.origin ?? undefined, ref },
         );
         if (!('then' in made)) {
@@ -264,7 +264,12 @@ export function createSocketServer({
           conn,
           code,
           msg,
-          (room) => room.join(conn, { name: msg.name, spectator: msg.spectator === true }, ref),
+          (room) =>
+            room.join(
+              conn,
+              { name: msg.name, spectator: msg.spectator === true, identity: msg.identity },
+              ref,
+            ),
           () => {
             guessLimiter.take(conn.ip);
             throw new GameError(ERROR.ROOM_NOT_FOUND, `no room has the code ${code}`, {

@@ -7,7 +7,7 @@
 import { mkdir, readdir, readFile, rm } from 'node:fs/promises';
 import { join } from 'node:path';
 import { writeAtomically } from './file-level-store.js';
-import { checkReplayId, replaysToForget } from './replay-store.js';
+import { checkReplayId, replaysToForget, keptOf } from './replay-store.js';
 import { REPLAY_ID_PATTERN } from '../../shared/protocol.js';
 
 /**
@@ -46,8 +46,15 @@ export async function openFileReplayStore(dataDir, retention, { log } = {}) {
   }
   const file = (/** @type {string} */ id) => join(dir, `${id}.json`);
 
-  async function prune() {
-    for (const id of replaysToForget([...index.values()], retention)) {
+  /** @param {string | null} [justPut] */
+  async function prune(justPut = null) {
+    const entries = [...index.values()];
+    const kept = await keptOf(
+      retention,
+      entries.map((e) => e.id),
+      justPut,
+    );
+    for (const id of replaysToForget(entries, retention, kept)) {
       index.delete(id);
       await rm(file(id), { force: true });
     }
@@ -67,7 +74,7 @@ export async function openFileReplayStore(dataDir, retention, { log } = {}) {
         at: replay.startedAt,
         bytes: Buffer.byteLength(text),
       });
-      await prune();
+      await prune(replay.id);
       return { created: true };
     },
     async get(id) {

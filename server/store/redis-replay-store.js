@@ -5,7 +5,7 @@
  * (replay-store.js) reads the oldest ids from the sorted sets instead of the whole index.
  */
 import { redisKeys } from '../cluster/keys.js';
-import { checkReplayId } from './replay-store.js';
+import { checkReplayId, keptOf } from './replay-store.js';
 import { REPLAY_ID_PATTERN } from '../../shared/protocol.js';
 
 /** KEYS: replay, byTime, ofLevel, sizes, bytes; ARGV: json, at, id, size. 1 when created. */
@@ -45,7 +45,7 @@ export function createRedisReplayStore({ redis, retention, prefix, log }) {
     redis.defineCommand('flagstickReplayPut', { numberOfKeys: 5, lua: PUT });
     redis.defineCommand('flagstickReplayForget', { numberOfKeys: 5, lua: FORGET });
   }
-  const { perLevel, maxBytes, kept = () => false } = retention;
+  const { perLevel, maxBytes } = retention;
   /**
    * @param {string} id
    * @param {string} levelId
@@ -60,16 +60,20 @@ export function createRedisReplayStore({ redis, retention, prefix, log }) {
       id,
     );
 
-  /** @param {string} levelId */
-  async function prune(levelId) {
+  /**
+   * @param {string} levelId
+   * @param {string} justPut
+   */
+  async function prune(levelId, justPut) {
     const ofLevel = keys.replaysOfLevel(levelId);
     const over = (await redis.zcard(ofLevel)) - perLevel;
     if (over > 0) {
       const oldest = await redis.zrange(ofLevel, 0, over - 1 + 1000);
+      const kept = await keptOf(retention, oldest, justPut);
       let left = over;
       for (const id of oldest) {
         if (left === 0) break;
-        if (kept(id)) continue;
+        if (kept.has(id)) continue;
         await forget(id, levelId);
         left -= 1;
       }
@@ -80,7 +84,7 @@ export function createRedisReplayStore({ redis, retention, prefix, log }) {
     while ((Number(await redis.get(keys.replayBytes)) || 0) > maxBytes) {
       const [id] = await redis.zrange(keys.replaysByTime, skip, skip);
       if (id === undefined) break;
-      if (kept(id)) {
+      if ((await keptOf(retention, [id], justPut)).has(id)) {
         skip += 1;
         continue;
       }
@@ -111,7 +115,7 @@ export function createRedisReplayStore({ redis, retention, prefix, log }) {
           replay.id,
           Buffer.byteLength(text),
         )) === 1;
-      if (created) await prune(replay.levelId);
+      if (created) await prune(replay.levelId, replay.id);
       return { created };
     },
     async get(id) {

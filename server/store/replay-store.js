@@ -10,12 +10,13 @@
  *
  * Kept and bounded: after each put, the store forgets replays by `replaysToForget` (at most
  * `perLevel` replays of one level and `maxBytes` in all, the oldest first), never one that
- * `kept(id)` says a record points at. tests/helpers/replay-store-contract.js holds every
+ * a record points at (`kept(ids)` answers which of the ids: server/store/record-store.js). tests/helpers/replay-store-contract.js holds every
  * store to this.
  *
  * @typedef {import('../../shared/game/replay/replay.js').HoleReplay & { id: string }} StoredReplay
  * @typedef {{ id: string, levelId: string, at: number, bytes: number }} ReplayEntry
- * @typedef {{ perLevel: number, maxBytes: number, kept?: (id: string) => boolean }} Retention
+ * @typedef {{ perLevel: number, maxBytes: number,
+ *   kept?: (ids: string[]) => Promise<ReadonlySet<string>> }} Retention
  *
  * @typedef {object} ReplayStore
  * @property {string} kind
@@ -30,10 +31,12 @@ import { REPLAY_ID_PATTERN } from '../../shared/protocol.js';
  * The replays to forget so that the rest fit the retention: per level, then in all, the
  * oldest first (ties by id); never a kept one.
  * @param {ReplayEntry[]} entries
- * @param {Retention} retention
+ * @param {{ perLevel: number, maxBytes: number }} retention
+ * @param {ReadonlySet<string>} [keptIds]  those a record points at
  * @returns {string[]}
  */
-export function replaysToForget(entries, { perLevel, maxBytes, kept = () => false }) {
+export function replaysToForget(entries, { perLevel, maxBytes }, keptIds = new Set()) {
+  const kept = (/** @type {string} */ id) => keptIds.has(id);
   const oldestFirst = [...entries].sort((a, b) => a.at - b.at || a.id.localeCompare(b.id));
   const forget = new Set();
   /** @type {Map<string, number>} */
@@ -54,6 +57,21 @@ export function replaysToForget(entries, { perLevel, maxBytes, kept = () => fals
     bytes -= e.bytes;
   }
   return [...forget];
+}
+
+/**
+ * The kept ones among `ids` (none without a `kept`), and the replay just put, if any: a put
+ * never forgets its own replay, which the records have not seen yet (they count a hole once
+ * its replay is stored); the next put forgets it if no record points at it by then.
+ * @param {Retention} retention
+ * @param {string[]} ids
+ * @param {string | null} [justPut]
+ * @returns {Promise<ReadonlySet<string>>}
+ */
+export async function keptOf(retention, ids, justPut = null) {
+  const kept = new Set(retention.kept ? await retention.kept(ids) : []);
+  if (justPut !== null) kept.add(justPut);
+  return kept;
 }
 
 /** @param {string} id */
@@ -82,12 +100,13 @@ export function createMemoryReplayStore(retention) {
         bytes: Buffer.byteLength(text),
       };
       replays.set(replay.id, { text, entry });
-      for (const id of replaysToForget(
-        [...replays.values()].map((r) => r.entry),
+      const entries = [...replays.values()].map((r) => r.entry);
+      const kept = await keptOf(
         retention,
-      )) {
-        replays.delete(id);
-      }
+        entries.map((e) => e.id),
+        replay.id,
+      );
+      for (const id of replaysToForget(entries, retention, kept)) replays.delete(id);
       return { created: true };
     },
     async get(id) {

@@ -77,13 +77,32 @@ export function replayStoreContract(name, kind) {
       expect((await store.stats()).count).toBe(3);
     });
 
+    test('a put never forgets its own replay (the records see it next); the next put may', async () => {
+      const kept = new Set([storedReplay(1, 'a', 1).id]);
+      const store = await kind.open(backing, {
+        perLevel: 1,
+        maxBytes: 1e9,
+        kept: async (ids) => new Set(ids.filter((id) => kept.has(id))),
+      });
+      const left = async () => {
+        const found = [];
+        for (const n of [1, 2, 3]) if (await store.get(storedReplay(n, '', 0).id)) found.push(n);
+        return found;
+      };
+      await store.put(storedReplay(1, 'a', 1));
+      await store.put(storedReplay(2, 'a', 2));
+      expect(await left()).toEqual([1, 2]); // 1 is kept, 2 was just put
+      await store.put(storedReplay(3, 'a', 3));
+      expect(await left()).toEqual([1, 3]); // no record took 2
+    });
+
     test('at most maxBytes in all: the oldest go first, whatever their level; kept ones stay', async () => {
       const one = Buffer.byteLength(JSON.stringify(storedReplay(1, 'a', 10)));
       const kept = new Set([storedReplay(1, 'a', 1).id]);
       const store = await kind.open(backing, {
         perLevel: 100,
         maxBytes: 2 * one + 10,
-        kept: (id) => kept.has(id),
+        kept: async (ids) => new Set(ids.filter((id) => kept.has(id))),
       });
       for (const [n, level, at] of [
         [1, 'a', 10],

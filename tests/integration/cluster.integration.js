@@ -9,6 +9,7 @@ import Redis from 'ioredis';
 import { connect, ask } from './helpers/ws-client.js';
 import { uploadLevel, readMetric } from './helpers/http.js';
 import { holeSvg } from './helpers/svg.js';
+import { aimAt } from './helpers/game.js';
 import { startCluster, until } from '../helpers/cluster.js';
 
 jest.setTimeout(60_000);
@@ -113,7 +114,7 @@ test('codes are unique across the cluster, and a room that ends frees its code a
   late.close();
 });
 
-test('a level uploaded to one node is listed by every node and played in a room on another, whose replay any node serves', async () => {
+test('a level uploaded to one node is listed by every node and played in a room on another, whose replay and record any node serves', async () => {
   const [n0, n1, n2] = cluster.nodes;
   const res = await uploadLevel(n0.url, holeSvg({ title: 'Shared hole' }));
   expect(res.status).toBe(201);
@@ -136,13 +137,21 @@ test('a level uploaded to one node is listed by every node and played in a room 
   expect(start.hole.name).toBe('Shared hole');
   const guestStart = await guest.next('holeStart');
   expect(guestStart.hole.levelId).toBe(id);
-  // One stroke each ends the hole; its replay is kept in Redis, so any node serves it.
-  await ask(host, { type: 'shot', vx: 0.2, vy: 0 }, 'shot');
+  // One stroke each ends the hole (the host's in the cup); its replay is kept in Redis, so
+  // any node serves it, and its record is in every node's tables.
+  await ask(host, { type: 'shot', ...aimAt(start.hole.tee, start.hole) }, 'shot');
   await ask(guest, { type: 'shot', vx: 0.2, vy: 0.1 }, 'shot');
   const end = await guest.next('holeEnd', () => true, 15_000);
+  expect(end.results.map((r) => r.status)).toEqual(['holed', 'capped']);
+  expect(end.records).toEqual([{ playerId: 'p1', record: 'allTime', personalBest: false }]);
   const served = await fetch(`${n0.url}/api/replays/${end.replayId}`);
   expect(served.status).toBe(200);
   expect((await served.json()).shots).toHaveLength(2);
+  const records = await (await fetch(`${n2.url}/api/levels/${id}/records`)).json();
+  expect(records.allTime).toEqual([
+    { name: 'Host', strokes: 1, at: expect.any(Number), replayId: end.replayId },
+  ]);
+  expect(records.day).toEqual(records.allTime);
   host.close();
   guest.close();
 });

@@ -10,8 +10,10 @@
  *       time it fires. Setting a key again replaces the earlier timer.
  *   { kind: 'cancel', key }
  *       the timer with this key, if any, is not to fire.
- *   { kind: 'replay', replay }
- *       a hole has ended: its replay (shared/game/replay/replay.js) is to be kept.
+ *   { kind: 'replay', replay, at, identities }
+ *       a hole has ended at `at`: its replay (shared/game/replay/replay.js) is to be kept,
+ *       and its finishes counted for the records under the players' identity hashes
+ *       (kept out of the replay, which anyone may fetch).
  *
  * Hole views in messages carry no `world`: the shell splices in the hole's world, which it
  * encodes once per level (server/game/message-text.js).
@@ -21,7 +23,8 @@
  * @typedef {{ kind: 'send', to: string, except?: string, reply?: boolean, message: Record<string, any> } |
  *   { kind: 'timer', key: string, at: number, event: Record<string, any> } |
  *   { kind: 'cancel', key: string } |
- *   { kind: 'replay', replay: import('../replay/replay.js').HoleReplay }} Effect
+ *   { kind: 'replay', replay: import('../replay/replay.js').HoleReplay, at: number,
+ *     identities: Record<string, string | null> }} Effect
  */
 
 export class Effects {
@@ -66,11 +69,14 @@ export class Effects {
   }
 
   /**
-   * A hole has ended: its replay is to be kept (the shell stores it).
+   * A hole has ended: its replay is to be kept (the shell stores it), and its finishes
+   * counted for the records, at the hole's end, under each player's identity.
    * @param {import('../replay/replay.js').HoleReplay} replay
+   * @param {number} at  the hole's end (server ms)
+   * @param {Record<string, string | null>} identities  player id: identity hash
    */
-  replay(replay) {
-    this.out.push({ kind: 'replay', replay });
+  replay(replay, at, identities) {
+    this.out.push({ kind: 'replay', replay, at, identities });
   }
 }
 

@@ -5,7 +5,8 @@
  * events; the match never reads a clock or draws a random number.
  *
  *   create          { code, shareUrl?, limits, course }       the room, with its server's limits
- *   join            { name, spectator?, tokenHash? }           a seat (tokenHash) or a spectator
+ *   join            { name, spectator?, tokenHash?, identityHash? }  a seat (tokenHash) or a
+ *                   spectator; identityHash: the device's identity (personal bests)
  *   resume          { tokenHash }                              a dropped seat taken back
  *   disconnect      { memberId }                               a connection went away
  *   leave           { memberId }
@@ -28,7 +29,7 @@ import { OUTCOMES } from '../../protocol.js';
 /** @type {Record<string, Record<string, string>>} field: kind ('?' = optional) */
 const FIELDS = {
   create: { code: 'string', shareUrl: 'string?', limits: 'limits', course: 'course?' },
-  join: { name: 'string', spectator: 'boolean?', tokenHash: 'string?' },
+  join: { name: 'string', spectator: 'boolean?', tokenHash: 'string?', identityHash: 'string?' },
   resume: { tokenHash: 'string' },
   disconnect: { memberId: 'string' },
   leave: { memberId: 'string' },

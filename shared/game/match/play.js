@@ -210,7 +210,14 @@ function endHole(ctx) {
   state.phase = last ? PHASE.FINISHED : PHASE.BETWEEN;
   state.nextHoleAt = last ? null : at + state.limits.betweenHolesMs;
   const scoreboard = scoreboardView(state);
-  fx.replay(holeReplay(state));
+  const replay = holeReplay(state);
+  const played = new Set(replay.players.map((p) => p.id));
+  const identities = Object.fromEntries(
+    [...state.players, ...state.departed]
+      .filter((p) => played.has(p.id))
+      .map((p) => [p.id, p.identityHash ?? null]),
+  );
+  fx.replay(replay, at, identities);
   fx.broadcast({
     type: SERVER.HOLE_END,
     index: hole.index,

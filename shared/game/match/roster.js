@@ -48,9 +48,9 @@ function welcome(ctx, memberId, you) {
 
 /**
  * @param {MatchContext} ctx
- * @param {{ name: string, spectator?: boolean, tokenHash?: string }} event
+ * @param {{ name: string, spectator?: boolean, tokenHash?: string, identityHash?: string }} event
  */
-export function join(ctx, { name, spectator = false, tokenHash }) {
+export function join(ctx, { name, spectator = false, tokenHash, identityHash }) {
   const { state, fx, at } = ctx;
   if (spectator) {
     if (state.spectators.length >= state.limits.maxSpectators) {
@@ -85,6 +85,7 @@ export function join(ctx, { name, spectator = false, tokenHash }) {
     color,
     seat,
     tokenHash,
+    identityHash: identityHash ?? null,
     connected: true,
     awaySince: null,
     expiresAt: null,
@@ -288,6 +289,7 @@ function removePlayer(ctx, player, reason) {
       color: player.color,
       seat: player.seat,
       reason,
+      identityHash: player.identityHash ?? null,
       scores: player.scores,
       statuses: player.statuses,
     });

@@ -69,6 +69,8 @@ import { DEFAULT_OPTIONS } from '../options.js';
  * @property {string} color
  * @property {number} seat
  * @property {string} tokenHash        the reconnect token's hash (the token itself is never kept)
+ * @property {string | null} identityHash  the hash of the device's identity token, which its
+ *   personal bests are kept under (server/records/); null without one
  * @property {boolean} connected
  * @property {number | null} awaySince when the connection dropped
  * @property {number | null} expiresAt when the seat is freed unless resumed
@@ -87,6 +89,7 @@ import { DEFAULT_OPTIONS } from '../options.js';
  * @property {string} color
  * @property {number} seat
  * @property {string} reason  'left' | 'expired'
+ * @property {string | null} identityHash
  * @property {Array<number | null>} scores
  * @property {Array<string | null>} statuses
  */

@@ -234,17 +234,48 @@ describe('the room and its replay store', () => {
   }
   const settle = () => new Promise((resolve) => setImmediate(resolve));
 
-  test('the hole ends once its replay is stored, and names it', async () => {
+  test('the hole ends once its replay is stored, and names it and the records it set', async () => {
     let store;
     const stored = new Promise((resolve) => (store = resolve));
-    const { room, a } = oneStrokeHole(() => stored);
+    const finishes = [];
+    const { room, a } = oneStrokeHole((_replay, _def, finish) => {
+      finishes.push(finish);
+      return stored;
+    });
+    const shotAt = room.clock.now();
     room.handle(a, { type: 'shot', vx: 0.2, vy: 0 });
     room.clock.advance(5000); // the shot's end: the hole is over
     expect(a.of('holeEnd')).toEqual([]); // the store has not answered yet
-    store('r-0123456789abcdef');
+    const records = [{ playerId: 'p1', record: 'allTime', personalBest: false }];
+    store({ replayId: 'r-0123456789abcdef', records });
     await settle();
-    expect(a.last('holeEnd').replayId).toBe('r-0123456789abcdef');
+    expect(a.last('holeEnd')).toMatchObject({ replayId: 'r-0123456789abcdef', records });
     expect(room.phase).toBe('between');
+    // The hole's end (when the ball stopped) and the player's identity (none: no token was
+    // given) come with it.
+    expect(finishes).toEqual([{ at: expect.any(Number), identities: { p1: null } }]);
+    expect(finishes[0].at).toBeGreaterThan(shotAt);
+    expect(finishes[0].at).toBeLessThanOrEqual(room.clock.now());
+  });
+
+  test("a player's identity token reaches the records only as its hash", () => {
+    const finishes = [];
+    const { room } = makeRoom({
+      onReplay: (_replay, _def, finish) => {
+        finishes.push(finish);
+        return null;
+      },
+    });
+    const a = fakeConnection('a');
+    room.join(a, { name: 'Ada', identity: 'device-token-0123456789' });
+    room.handle(a, { type: 'configure', maxStrokes: 1 });
+    room.handle(a, { type: 'start' });
+    room.handle(a, { type: 'shot', vx: 0.2, vy: 0 });
+    room.clock.advance(5000);
+    const hash = finishes[0].identities.p1;
+    expect(hash).toMatch(/^[A-Za-z0-9_-]{43}$/); // a SHA-256, base64url
+    expect(hash).not.toContain('device-token');
+    expect(JSON.stringify(room.state)).not.toContain('device-token');
   });
 
   test('a replay that could not be stored is not named, and the room plays on', async () => {

@@ -43,10 +43,13 @@ test('the retention forgets per level, then by size, the oldest first, never a k
   const entries = [e('a1', 'a', 1), e('a2', 'a', 2), e('a3', 'a', 3), e('b1', 'b', 0)];
   expect(replaysToForget(entries, { perLevel: 2, maxBytes: 1e9 })).toEqual(['a1']);
   expect(replaysToForget(entries, { perLevel: 9, maxBytes: 25 })).toEqual(['b1', 'a1']);
-  const kept = (id) => id === 'b1';
-  expect(replaysToForget(entries, { perLevel: 9, maxBytes: 25, kept })).toEqual(['a1', 'a2']);
+  expect(replaysToForget(entries, { perLevel: 9, maxBytes: 25 }, new Set(['b1']))).toEqual([
+    'a1',
+    'a2',
+  ]);
   // a1 is kept: its level is still over, so both others go.
-  expect(
-    replaysToForget(entries, { perLevel: 1, maxBytes: 1e9, kept: (id) => id === 'a1' }),
-  ).toEqual(['a2', 'a3']);
+  expect(replaysToForget(entries, { perLevel: 1, maxBytes: 1e9 }, new Set(['a1']))).toEqual([
+    'a2',
+    'a3',
+  ]);
 });
