@@ -1,6 +1,6 @@
 /**
  * The HTTP application: static client, shared modules for the browser, share links,
- * the levels API, health and metrics.
+ * the levels and replays APIs, the replay page, health and metrics.
  *
  * The browser gets `shared/`, `shaders/` and three.js as plain files; pages map
  * the bare specifiers with an inline import map:
@@ -18,6 +18,7 @@ import { collectImportMaps } from './inline-scripts.js';
 import { esModulePackages, svgPathParserModule } from './vendor.js';
 import { levelsApi } from './levels-api.js';
 import { replaysApi } from './replays-api.js';
+import { replayPage } from './replay-page.js';
 import { guides, serverPage, GUIDE_PATH } from './guides.js';
 import { escapeHtml } from './markdown.js';
 import { API_ERROR, SHARE_PATH_PREFIX, JOIN_CODE_LENGTH } from '../../shared/protocol.js';
@@ -124,6 +125,8 @@ export function createApp({
   );
   app.use('/vendor/three', express.static(`${root}node_modules/three/build`, statics));
   app.use(express.static(`${root}client`, statics));
+  // After the client's files (client/replay/*.js are the page's modules): /replay/ID.
+  if (replays && logger) app.use(replayPage({ root, replays, logger }));
 
   // Not found: a page for a person's browser, JSON for programs (fetch and curl send */*).
   app.use((req, res) => {
