@@ -51,11 +51,11 @@ export function startApp() {
     rememberedName: () => store.loadName(),
     onCreate: (name) => {
       store.saveName(name);
-      begin({ type: CLIENT.CREATE, name });
+      begin({ type: CLIENT.CREATE, name, identity: store.identity() });
     },
     onJoin: (code, name) => {
       store.saveName(name);
-      begin({ type: CLIENT.JOIN, code, name });
+      begin({ type: CLIENT.JOIN, code, name, identity: store.identity() });
     },
   });
   const lobby = createLobbyScreen({ getState: () => state, send, onLeave: leave });
@@ -348,7 +348,9 @@ export function startApp() {
     route();
     home.show({ code: place.code });
     const name = store.loadName();
-    if (place.code && name) begin({ type: CLIENT.JOIN, code: place.code, name });
+    if (place.code && name) {
+      begin({ type: CLIENT.JOIN, code: place.code, name, identity: store.identity() });
+    }
   }
   return {
     get state() {

@@ -254,6 +254,7 @@ export const CLIENT_SCHEMAS = Object.freeze({
     holeTimeLimitS: { type: 'integer' },
     turnTimeLimitS: { type: 'integer' },
     maxPlayers: { type: 'integer' },
+    raceRecord: { type: 'boolean' },
     course: {
       type: 'object',
       fields: {

@@ -34,6 +34,8 @@ const AIM_MIN_PX = 60;
  * @property {boolean} [mine]
  * @property {boolean} [holed]
  * @property {boolean} [offline]
+ * @property {boolean} [ghost]  the record holder's ghost ("Race the record"): translucent,
+ *   data-testid "ghost-ball" rather than "ball"
  */
 
 /**
@@ -215,7 +217,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
           const group = /** @type {SVGGElement} */ (
             s(
               'g',
-              { class: 'ball', 'data-testid': 'ball' },
+              { class: 'ball', 'data-testid': view.ghost ? 'ghost-ball' : 'ball' },
               s('circle', { class: 'halo', r: 1, fill: 'none' }),
               s('circle', { class: 'body', r }),
               labelGroup,
@@ -234,7 +236,8 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
         node.group.classList.toggle('mine', !!view.mine);
         node.group.classList.toggle('holed', !!view.holed);
         node.group.classList.toggle('offline', !!view.offline);
-        node.group.setAttribute('aria-label', `${view.name}'s ball`);
+        node.group.classList.toggle('ghost', !!view.ghost);
+        node.group.setAttribute('aria-label', view.ghost ? view.name : `${view.name}'s ball`);
         body.setAttribute('fill', view.color);
         halo.setAttribute('stroke', view.color);
         halo.setAttribute('stroke-opacity', view.mine ? '0.9' : '0.45');

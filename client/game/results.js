@@ -83,14 +83,39 @@ export function totalText(row) {
   return { total: String(row.total), toPar: formatToPar(row.toPar) };
 }
 
+/** What leading a record table is called (server/records: `holeEnd.records[].record`). */
+const RECORD_WORDS = Object.freeze({
+  allTime: 'New hole record',
+  week: 'Best this week',
+  day: 'Best today',
+});
+
 /**
- * The lines of the toast at a hole's end, best first.
+ * The badges a player's finish earned (docs/protocol.md, `holeEnd`'s `records`).
+ * @param {{ record?: string | null, personalBest?: boolean } | undefined} news
+ * @returns {string[]}
+ */
+export function recordBadges(news) {
+  if (!news) return [];
+  const badges = [];
+  const word = news.record
+    ? RECORD_WORDS[/** @type {keyof typeof RECORD_WORDS} */ (news.record)]
+    : null;
+  if (word) badges.push(word);
+  if (news.personalBest) badges.push('New personal best');
+  return badges;
+}
+
+/**
+ * The lines of the toast at a hole's end, best first, with the records each set.
  * @param {Array<{ playerId: string, strokes: number, status: string | null }>} results
  * @param {Map<string, string> | Record<string, string>} names  player id -> name
  * @param {number | null} par
- * @returns {Array<{ playerId: string, name: string, strokes: number, text: string }>}
+ * @param {Array<{ playerId: string, record: string | null, personalBest: boolean }>} [records]
+ * @returns {Array<{ playerId: string, name: string, strokes: number, text: string,
+ *   badges: string[] }>}
  */
-export function holeToastLines(results, names, par) {
+export function holeToastLines(results, names, par, records = []) {
   const nameOf = (id) => (names instanceof Map ? names.get(id) : names[id]) ?? 'Someone';
   return [...results]
     .sort((a, b) => a.strokes - b.strokes)
@@ -99,6 +124,7 @@ export function holeToastLines(results, names, par) {
       name: nameOf(r.playerId),
       strokes: r.strokes,
       text: resultName(r.strokes, par, r.status),
+      badges: recordBadges(records.find((n) => n.playerId === r.playerId)),
     }));
 }
 

@@ -16,11 +16,19 @@ import { shotRefusal } from '@shared/game/shootability.js';
  *   the players who left it since the last snapshot, as scoreboard rows (the snapshot's own
  *   scoreboard carries the earlier ones, marked `left`)
  * @property {number} clockOffsetMs  server time minus local time (Date.now())
+ * @property {HoleKept[]} kept  the holes of this course seen to their end here, with the
+ *   replay each is kept as and the records it set (by hole index; a reload starts afresh)
+ */
+
+/**
+ * @typedef {{ index: number, name: string, replayId: string,
+ *   records: Array<{ playerId: string, name: string, record: string | null,
+ *     personalBest: boolean }> }} HoleKept
  */
 
 /** @returns {RoomState} */
 export function createRoomState() {
-  return { you: null, room: null, clockOffsetMs: 0 };
+  return { you: null, room: null, clockOffsetMs: 0, kept: [] };
 }
 
 /**
@@ -46,6 +54,7 @@ export function me(state) {
 export function applyMessage(state, msg, localNowMs = Date.now()) {
   switch (msg.type) {
     case SERVER.WELCOME:
+      if (state.room?.code !== msg.room?.code) state.kept = [];
       state.you = { ...msg.you };
       state.room = structuredClone(msg.room);
       if (typeof msg.serverTime === 'number') state.clockOffsetMs = msg.serverTime - localNowMs;
@@ -112,8 +121,9 @@ export function applyMessage(state, msg, localNowMs = Date.now()) {
       room.players = structuredClone(msg.players).sort((a, b) => a.seat - b.seat);
       room.turn = msg.turn ? { ...msg.turn } : null;
       room.nextHoleAt = null;
-      // A new course starts without the players who left the last one.
+      // A new course starts without the players who left the last one, and its own replays.
       if (msg.hole.index === 0) {
+        state.kept = [];
         room.scoreboard = null;
         room.departed = [];
       }
@@ -144,6 +154,20 @@ export function applyMessage(state, msg, localNowMs = Date.now()) {
       if (room.hole) room.hole.deadline = msg.deadline;
       break;
     case SERVER.HOLE_END: {
+      if (typeof msg.replayId === 'string') {
+        const names = new Map(room.players.map((/** @type {any} */ p) => [p.id, p.name]));
+        state.kept = state.kept.filter((k) => k.index !== msg.index);
+        state.kept.push({
+          index: msg.index,
+          name: room.hole?.name ?? `Hole ${msg.index + 1}`,
+          replayId: msg.replayId,
+          records: (msg.records ?? []).map((/** @type {any} */ n) => ({
+            ...n,
+            name: names.get(n.playerId) ?? 'Someone',
+          })),
+        });
+        state.kept.sort((a, b) => a.index - b.index);
+      }
       room.phase = PHASE.BETWEEN;
       room.scoreboard = structuredClone(msg.scoreboard);
       room.nextHoleAt = msg.nextHoleAt ?? null;

@@ -1,12 +1,28 @@
 /**
  * The seat this tab holds, kept in sessionStorage so a reload (or a network drop) resumes
- * it with the secret token; and the player's name, kept in localStorage so a share link
- * opened later joins without asking again. Storage is injected so the rules are testable;
- * a browser that refuses storage (private mode quotas) still plays, without resume.
+ * it with the secret token; and, in localStorage, the player's name, so a share link opened
+ * later joins without asking again, and the device's identity token, which the server knows
+ * the player's personal bests by (docs/protocol.md, `create`). Storage is injected so the
+ * rules are testable; a browser that refuses storage (private mode quotas) still plays,
+ * without resume, and with an identity for this page only.
  */
+import { IDENTITY_PATTERN } from '@shared/protocol.js';
 
 const SESSION_KEY = 'flagstick.session';
 const NAME_KEY = 'flagstick.name';
+const IDENTITY_KEY = 'flagstick.identity';
+
+/**
+ * A new identity token: 16 random bytes, base64url (22 characters).
+ * @param {(bytes: Uint8Array) => Uint8Array} [random]
+ */
+export function newIdentity(random = (bytes) => crypto.getRandomValues(bytes)) {
+  const bytes = random(new Uint8Array(16));
+  return btoa(String.fromCharCode(...bytes))
+    .replace(/\+/g, '-')
+    .replace(/\//g, '_')
+    .replace(/=+$/, '');
+}
 
 /**
  * @typedef {{ code: string, token: string, playerId: string, name: string, spectator: boolean }} Session
@@ -34,7 +50,20 @@ export function createSessionStore(sessionStore, nameStore) {
       // Storage full or forbidden: the game goes on, only a reload will not resume.
     }
   };
+  /** The identity of a browser that keeps nothing: this page's own. */
+  let unkept = '';
   return {
+    /**
+     * The device's identity token, made on first use.
+     * @returns {string}
+     */
+    identity() {
+      const kept = read(nameStore, IDENTITY_KEY);
+      if (kept && IDENTITY_PATTERN.test(kept)) return kept;
+      unkept ||= newIdentity();
+      write(nameStore, IDENTITY_KEY, unkept);
+      return unkept;
+    },
     /** @returns {Session | null} */
     load() {
       const text = read(sessionStore, SESSION_KEY);

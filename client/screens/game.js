@@ -13,18 +13,21 @@ import { showToast, clearToasts } from '../ui/toast.js';
 import { createAnnouncer } from '../ui/announcer.js';
 import { createConfirm } from '../ui/confirm.js';
 import { renderScoreboard } from '../ui/scoreboard.js';
+import { createHoleReplays } from '../ui/hole-replays.js';
 import { createCourseView } from '../course/course-view.js';
 import { courseGeometry } from '../course/course-geometry.js';
 import { attachAimController } from '../input/aim-controller.js';
 import { createBallMotion } from '../game/ball-motion.js';
 import { createHoleReplay } from '../game/replay.js';
+import { loadGhost } from '../game/ghost.js';
+import { loadReplay } from '../replay/replay-source.js';
 import { createFlagSlot } from '../game/flag-slot.js';
 import { shownScoreboard } from '../game/scoreboard-model.js';
 import { holeToastLines, shotOutcomeText, formatToPar, totalText } from '../game/results.js';
 import { shownAnnouncement } from '../game/announcements.js';
 import { me, findPlayer, shootability, serverNow, leaveNeedsConfirm } from '../game/room-state.js';
 import { secondsLeft, formatCountdown } from '../net/clock.js';
-import { getLevel, artworkUrl } from '../net/api.js';
+import { getLevel, artworkUrl, getRecords } from '../net/api.js';
 import { CLIENT, SERVER, PHASE, HOLE_STATUS } from '@shared/protocol.js';
 import { buildScoreboard, shotVelocity } from '@shared/game/index.js';
 
@@ -36,6 +39,9 @@ import { buildScoreboard, shotVelocity } from '@shared/game/index.js';
 function setText(el, text) {
   if (el.textContent !== text) el.textContent = text;
 }
+
+/** The ghost ball's id in the course view (player ids are p1, p2, …). */
+const GHOST_ID = 'ghost';
 
 /** How often the HUD's text (timers, turn) is refreshed, in ms. */
 const HUD_REFRESH_MS = 250;
@@ -66,6 +72,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
   const rematch = /** @type {HTMLButtonElement} */ (byId('rematch'));
   const newCourse = /** @type {HTMLButtonElement} */ (byId('back-to-lobby'));
   const finalHint = byId('final-hint');
+  const holeReplays = createHoleReplays(byId('hole-replays'), byId('hole-replay-list'));
   const flag = createFlagSlot(byId('flag-banner'));
   const announcer = createAnnouncer(byId('announcements'));
   const leaveButton = byId('leave-game');
@@ -84,6 +91,11 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
   let motion = null;
   /** Identifies the hole on screen: level, index and start time. */
   let holeKey = '';
+  /** "Race the record": the record holder's ghost on this hole, once loaded. */
+  let ghost = /** @type {import('../game/ghost.js').Ghost | null} */ (null);
+  /** When the local player's first shot of the hole was hit (performance.now), or null. */
+  let ghostStartMs = /** @type {number | null} */ (null);
+  let ghostHoled = false;
   /** The local player's shot sent but not yet answered: its message ref. */
   let pendingShotRef = /** @type {number | null} */ (null);
   let queue = Promise.resolve();
@@ -120,6 +132,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
     if (!state.room) return;
     const board = shownScoreboard(state.room, buildScoreboard);
     renderScoreboard(table, board, state.you?.id ?? null);
+    holeReplays.render(state.kept);
     renderFinal(board.rows);
   }
 
@@ -229,6 +242,16 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
         onRefused: () => {},
       });
       showBanner(hole, levelInfo);
+      ghost = null;
+      ghostStartMs = null;
+      ghostHoled = false;
+      if (getState().room?.options?.raceRecord) {
+        loadGhost(hole.levelId, replay, { getRecords, loadReplay }).then((found) => {
+          if (holeKey !== key) return;
+          ghost = found;
+          syncBalls();
+        });
+      }
     }
     motion?.reset(players, performance.now());
     syncBalls();
@@ -287,6 +310,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
       return;
     }
     pendingShotRef = ref;
+    ghostStartMs ??= performance.now(); // the race starts with your first shot
     // The same multiplication the server does (shared/game), so the replay starts from
     // the same numbers and this ball moves at once.
     const velocity = shotVelocity(vector.vx, vector.vy, hole.maxShotSpeed);
@@ -297,8 +321,8 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
   function syncBalls() {
     const { room, you } = getState();
     if (!view || !room) return;
-    view.setBalls(
-      room.players.map((p) => {
+    view.setBalls([
+      ...room.players.map((p) => {
         const position = view?.ballPosition(p.id) ?? p.ball;
         return {
           id: p.id,
@@ -311,8 +335,27 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
           y: position.y,
         };
       }),
-    );
+      ...(ghost ? [ghostView(ghost)] : []),
+    ]);
   }
+
+  /** @param {import('../game/ghost.js').Ghost} g */
+  function ghostView(g) {
+    const at = g.positionAt(ghostElapsedS());
+    ghostHoled = at.holed;
+    return {
+      id: GHOST_ID,
+      name: `${g.name}'s record (${g.strokes})`,
+      color: '#ffffff',
+      ghost: true,
+      holed: at.holed,
+      x: at.x,
+      y: at.y,
+    };
+  }
+
+  const ghostElapsedS = () =>
+    ghostStartMs === null ? 0 : (performance.now() - ghostStartMs) / 1000;
 
   function tick() {
     frame = requestAnimationFrame(tick);
@@ -322,6 +365,12 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
     for (const [id, p] of positions) {
       view.setBallPosition(id, p.x, p.y);
       anyMoving ||= p.moving;
+    }
+    if (ghost) {
+      // The ghost does not count as moving: nobody waits for it.
+      const at = ghost.positionAt(ghostElapsedS());
+      if (at.holed !== ghostHoled) syncBalls();
+      view.setBallPosition(GHOST_ID, at.x, at.y);
     }
     view.layoutLabels();
     const moving = String(anyMoving);
@@ -468,7 +517,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
         case SERVER.HOLE_END: {
           const names = new Map((room?.players ?? []).map((p) => [p.id, p.name]));
           const par = msg.scoreboard?.holes?.[msg.index]?.par ?? null;
-          const lines = holeToastLines(msg.results ?? [], names, par);
+          const lines = holeToastLines(msg.results ?? [], names, par, msg.records ?? []);
           showToast(
             toasts,
             [
@@ -478,6 +527,9 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
                   'div',
                   { 'data-player': line.name },
                   `${line.name}: ${line.text} (${line.strokes})`,
+                  line.badges.map((badge) =>
+                    h('span', { class: 'record-badge', 'data-testid': 'record-badge' }, badge),
+                  ),
                 ),
               ),
             ],
@@ -538,6 +590,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
       aim = null;
       view = null;
       motion = null;
+      ghost = null;
       holeKey = '';
       pendingShotRef = null;
       setPanel(false);

@@ -6,8 +6,10 @@
  */
 import { h, clear, byId } from '../ui/dom.js';
 import { createAnnouncer } from '../ui/announcer.js';
+import { attachCopy } from '../ui/copy.js';
 import { shownAnnouncement } from '../game/announcements.js';
-import { listLevels, artworkUrl } from '../net/api.js';
+import { listLevels, artworkUrl, getRecords } from '../net/api.js';
+import { replayPath } from '../ui/hole-replays.js';
 import { CLIENT, LIMITS, PHASE } from '@shared/protocol.js';
 import { DEFAULT_OPTIONS } from '@shared/game/options.js';
 import { modePolicy, MODE_POLICIES } from '@shared/game/modes/index.js';
@@ -40,6 +42,8 @@ export function createLobbyScreen({ getState, send, onLeave }) {
   const turnLimitField = byId('opt-turn-limit-field');
   const modeHelp = byId('opt-mode-help');
   const maxPlayers = /** @type {HTMLInputElement} */ (byId('opt-max-players'));
+  const raceRecord = /** @type {HTMLInputElement} */ (byId('opt-race-record'));
+  const courseRecords = byId('course-records');
   const errorLine = byId('lobby-error');
   const start = /** @type {HTMLButtonElement} */ (byId('start-game'));
   const startHint = byId('start-hint');
@@ -64,21 +68,13 @@ export function createLobbyScreen({ getState, send, onLeave }) {
   timeLimit.max = String(LIMITS.holeTimeLimitSMax);
   turnLimit.max = String(LIMITS.turnTimeLimitSMax);
 
-  copyButton.addEventListener('click', async () => {
-    try {
-      await navigator.clipboard.writeText(shareLink.value);
-      copyButton.textContent = 'Copied!';
-    } catch {
-      shareLink.select();
-      copyButton.textContent = 'Press Ctrl+C';
-    }
-    window.setTimeout(() => (copyButton.textContent = 'Copy link'), 1800);
-  });
+  attachCopy(copyButton, () => shareLink.value, shareLink);
   shareLink.addEventListener('focus', () => shareLink.select());
   byId('leave-room').addEventListener('click', () => onLeave());
 
   form.addEventListener('submit', (event) => event.preventDefault());
   mode.addEventListener('change', () => configure({ mode: mode.value }));
+  raceRecord.addEventListener('change', () => configure({ raceRecord: raceRecord.checked }));
   for (const [input, field, min, max] of /** @type {const} */ ([
     [maxStrokes, 'maxStrokes', LIMITS.maxStrokesMin, LIMITS.maxStrokesMax],
     [timeLimit, 'holeTimeLimitS', 0, LIMITS.holeTimeLimitSMax],
@@ -271,6 +267,47 @@ export function createLobbyScreen({ getState, send, onLeave }) {
     }
   }
 
+  /** The holes whose records are on screen (their level ids, in order). */
+  let recordsShown = '';
+
+  /**
+   * Each hole of the course and its record (the best of all time), or that it has none.
+   * @param {any} course  the room's course
+   */
+  async function renderRecords(course) {
+    const holes = course?.holes ?? [];
+    const key = holes.map((/** @type {any} */ hole) => hole.levelId).join(' ');
+    if (key === recordsShown) return;
+    recordsShown = key;
+    const tables = await Promise.all(
+      holes.map((/** @type {any} */ hole) => getRecords(hole.levelId)),
+    );
+    if (recordsShown !== key) return; // another course meanwhile
+    clear(courseRecords);
+    holes.forEach((/** @type {any} */ hole, i) => {
+      const best = tables[i]?.allTime?.[0];
+      courseRecords.append(
+        h(
+          'li',
+          { 'data-level-id': hole.levelId, 'data-record': best ? String(best.strokes) : null },
+          h('span', { class: 'record-hole' }, hole.name),
+          best
+            ? h(
+                'span',
+                { class: 'record-holder' },
+                `${best.name}, ${best.strokes} ${best.strokes === 1 ? 'stroke' : 'strokes'} `,
+                h(
+                  'a',
+                  { href: replayPath(best.replayId), target: '_blank', rel: 'noopener' },
+                  'watch',
+                ),
+              )
+            : h('span', { class: 'muted' }, 'no record yet'),
+        ),
+      );
+    });
+  }
+
   function renderOptions(room, host) {
     const options = room.options ?? {};
     // Do not overwrite a field the host is typing in.
@@ -283,10 +320,11 @@ export function createLobbyScreen({ getState, send, onLeave }) {
     if (active !== turnLimit)
       turnLimit.value = String(options.turnTimeLimitS ?? DEFAULT_OPTIONS.turnTimeLimitS);
     if (active !== maxPlayers) maxPlayers.value = String(options.maxPlayers ?? LIMITS.maxPlayers);
+    raceRecord.checked = options.raceRecord === true;
     const policy = modePolicy(options.mode ?? DEFAULT_OPTIONS.mode);
     turnLimitField.hidden = !policy?.usesTurnTimeLimit;
     modeHelp.textContent = policy?.description ?? '';
-    for (const input of [mode, maxStrokes, timeLimit, turnLimit, maxPlayers])
+    for (const input of [mode, maxStrokes, timeLimit, turnLimit, maxPlayers, raceRecord])
       input.disabled = !host;
   }
 
@@ -300,6 +338,7 @@ export function createLobbyScreen({ getState, send, onLeave }) {
     picker.disabled = !host;
     picker.setAttribute('aria-disabled', String(!host));
     renderCourses(room, host);
+    void renderRecords(room.course);
     renderOptions(room, host);
     const hostName = room.players.find((p) => p.id === room.hostId)?.name ?? 'the host';
     start.disabled = !host || !room.course;
@@ -319,6 +358,7 @@ export function createLobbyScreen({ getState, send, onLeave }) {
       return;
     }
     catalogue = { courses: answer.courses, levels: answer.levels };
+    recordsShown = ''; // records change as holes are played: read them again too
     render();
   }
 

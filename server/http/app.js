@@ -19,6 +19,7 @@ import { esModulePackages, svgPathParserModule } from './vendor.js';
 import { levelsApi } from './levels-api.js';
 import { replaysApi } from './replays-api.js';
 import { replayPage } from './replay-page.js';
+import { recordsApi } from './records-api.js';
 import { guides, serverPage, GUIDE_PATH } from './guides.js';
 import { escapeHtml } from './markdown.js';
 import { API_ERROR, SHARE_PATH_PREFIX, JOIN_CODE_LENGTH } from '../../shared/protocol.js';
@@ -43,6 +44,8 @@ const shareLink = new RegExp(`^${SHARE_PATH_PREFIX}[A-Za-z0-9-]{1,32}/?$`);
  * @param {import('pino').Logger} [deps.logger]
  * @param {() => { rooms: number, players: number }} [deps.stats]
  * @param {{ get: (id: string) => Promise<any> }} [deps.replays]  the replays (server/replays/)
+ * @param {{ tables: (levelId: string) => Promise<any> }} [deps.records]  the records
+ *   (server/records/)
  * @param {() => { ok: boolean } & Record<string, unknown>} [deps.health]  what /healthz adds:
  *   not ok (503) while a cluster node cannot reach Redis or drains
  * @returns {import('express').Express}
@@ -57,6 +60,7 @@ export function createApp({
   stats,
   health,
   replays,
+  records,
 }) {
   const app = express();
   app.disable('x-powered-by');
@@ -97,6 +101,10 @@ export function createApp({
   }
 
   if (replays && logger) app.use(replaysApi({ replays, logger }));
+  if (records && catalog && logger) {
+    const levelExists = async (/** @type {string} */ id) => (await catalog.getLevel(id)) !== null;
+    app.use(recordsApi({ records, levelExists, logger }));
+  }
 
   app.use(guides({ root, logger }));
 

@@ -13,6 +13,7 @@ export const DEFAULT_OPTIONS = Object.freeze({
   maxStrokes: 10,
   holeTimeLimitS: 60,
   turnTimeLimitS: 60,
+  raceRecord: false,
 });
 
 /** The options a `configure` may set. */
@@ -22,6 +23,7 @@ export const OPTION_KEYS = Object.freeze([
   'holeTimeLimitS',
   'turnTimeLimitS',
   'maxPlayers',
+  'raceRecord',
 ]);
 
 /**
@@ -31,6 +33,8 @@ export const OPTION_KEYS = Object.freeze([
  * @property {number} holeTimeLimitS  after the first hole-out; 0 = none
  * @property {number} turnTimeLimitS  per turn, turn-based modes only; 0 = none
  * @property {number} maxPlayers      seats, 1 to the server's limit
+ * @property {boolean} raceRecord     "Race the record": each hole shows its record holder's
+ *   shots as a ghost ball (in the clients only: a replay, client/game/ghost.js)
  */
 
 /**
@@ -74,6 +78,9 @@ export function optionsRefusal(options, { serverMaxPlayers, seated }) {
   }
   if (!within(options.turnTimeLimitS, 0, LIMITS.turnTimeLimitSMax)) {
     return bad('turnTimeLimitS', `an integer from 0 (none) to ${LIMITS.turnTimeLimitSMax}`);
+  }
+  if (options.raceRecord !== undefined && typeof options.raceRecord !== 'boolean') {
+    return bad('raceRecord', 'true or false');
   }
   if (!within(options.maxPlayers, 1, serverMaxPlayers)) {
     return bad('maxPlayers', `this server allows 1 to ${serverMaxPlayers}`);

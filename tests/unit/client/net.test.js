@@ -1,11 +1,11 @@
 import { mapShared } from './import-map.js';
-import { createSessionStore } from '../../../client/net/session.js';
 import { reconnectDelayMs, shouldReconnect } from '../../../client/net/reconnect.js';
 import { clockOffsetMs, secondsLeft, formatCountdown } from '../../../client/net/clock.js';
-import { SHARE_PATH_PREFIX } from '../../../shared/protocol.js';
+import { SHARE_PATH_PREFIX, IDENTITY_PATTERN } from '../../../shared/protocol.js';
 
 mapShared('protocol.js');
 const { parseLocation, roomPath } = await import('../../../client/net/links.js');
+const { createSessionStore, newIdentity } = await import('../../../client/net/session.js');
 const at = (pathname, search = '', hash = '') => parseLocation({ pathname, search, hash });
 
 describe('links', () => {
@@ -77,6 +77,24 @@ describe('the seat kept for reconnects', () => {
     sessions.setItem('flagstick.session', '{not json');
     expect(store.load()).toBeNull();
     expect(store.loadName()).toBe('');
+  });
+
+  test('the identity token is made once, kept in localStorage, and remade if damaged', () => {
+    const names = memoryStorage();
+    const store = createSessionStore(memoryStorage(), names);
+    const identity = store.identity();
+    expect(identity).toMatch(IDENTITY_PATTERN);
+    expect(names.getItem('flagstick.identity')).toBe(identity);
+    expect(createSessionStore(memoryStorage(), names).identity()).toBe(identity); // another tab
+    names.setItem('flagstick.identity', 'bad token!');
+    const fresh = createSessionStore(memoryStorage(), names).identity();
+    expect(fresh).toMatch(IDENTITY_PATTERN);
+    expect(fresh).not.toBe(identity);
+    // 16 random bytes, base64url: 22 characters, never + / or =.
+    expect(newIdentity((b) => b.fill(0xfb))).toBe('-_v7-_v7-_v7-_v7-_v7-w');
+    // A browser that keeps nothing has one identity for the page.
+    const forgetful = createSessionStore(null, null);
+    expect(forgetful.identity()).toBe(forgetful.identity());
   });
 
   test('storage that throws (private mode, quota) never breaks the game', () => {

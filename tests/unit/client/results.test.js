@@ -8,6 +8,7 @@ const {
   formatToPar,
   totalText,
   holeToastLines,
+  recordBadges,
   shotOutcomeText,
 } = await import('../../../client/game/results.js');
 const { scoreName, BIG_SCORES } = await import('../../../shared/game/announcements.js');
@@ -94,9 +95,34 @@ describe('score words', () => {
       3,
     );
     expect(lines).toEqual([
-      { playerId: 'p1', name: 'Ada', strokes: 2, text: 'Birdie' },
-      { playerId: 'p2', name: 'Grace', strokes: 4, text: 'Bogey' },
+      { playerId: 'p1', name: 'Ada', strokes: 2, text: 'Birdie', badges: [] },
+      { playerId: 'p2', name: 'Grace', strokes: 4, text: 'Bogey', badges: [] },
     ]);
+  });
+
+  test('the hole toast names the records each finish set', () => {
+    const lines = holeToastLines(
+      [
+        { playerId: 'p1', strokes: 2, status: 'holed' },
+        { playerId: 'p2', strokes: 3, status: 'holed' },
+        { playerId: 'p3', strokes: 4, status: 'holed' },
+      ],
+      { p1: 'Ada', p2: 'Grace', p3: 'Cy' },
+      3,
+      [
+        { playerId: 'p1', record: 'allTime', personalBest: true },
+        { playerId: 'p2', record: 'day', personalBest: false },
+        { playerId: 'p3', record: null, personalBest: true },
+      ],
+    );
+    expect(lines.map((l) => [l.name, l.badges])).toEqual([
+      ['Ada', ['New hole record', 'New personal best']],
+      ['Grace', ['Best today']],
+      ['Cy', ['New personal best']],
+    ]);
+    expect(recordBadges({ record: 'week', personalBest: false })).toEqual(['Best this week']);
+    expect(recordBadges(undefined)).toEqual([]);
+    expect(recordBadges({ record: 'bogus', personalBest: false })).toEqual([]);
   });
 
   test('shot outcomes worth a toast of their own', () => {

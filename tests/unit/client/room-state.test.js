@@ -259,6 +259,45 @@ describe('room state', () => {
     expect(state.room.scoreboard.rows[0].playerId).toBe('p1');
   });
 
+  test("each hole's replay and the records it set are kept for the course, named", () => {
+    const state = welcomed('playing');
+    const end = (index, extra) => ({
+      type: 'holeEnd',
+      index,
+      results: [],
+      scoreboard: { holes: [], rows: [] },
+      nextHoleAt: 1,
+      ...extra,
+    });
+    applyMessage(state, end(0, {}));
+    expect(state.kept).toEqual([]); // no replay kept: nothing to share
+    applyMessage(
+      state,
+      end(0, {
+        replayId: 'r-0123456789abcdef',
+        records: [{ playerId: 'p2', record: 'allTime', personalBest: true }],
+      }),
+    );
+    expect(state.kept).toEqual([
+      {
+        index: 0,
+        name: 'Hole 0',
+        replayId: 'r-0123456789abcdef',
+        records: [{ playerId: 'p2', name: 'P1', record: 'allTime', personalBest: true }],
+      },
+    ]);
+    // A reconnect to the same room keeps them; a new course starts afresh.
+    applyMessage(state, { type: 'welcome', you: state.you, room: state.room });
+    expect(state.kept).toHaveLength(1);
+    applyMessage(state, {
+      type: 'holeStart',
+      hole: hole(0),
+      players: [player('p1', 0)],
+      turn: null,
+    });
+    expect(state.kept).toEqual([]);
+  });
+
   test('turn-based: the turn that follows holeStart (the same one) changes nothing', () => {
     const turns = { mode: 'turns' };
     const start = {
