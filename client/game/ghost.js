@@ -50,12 +50,12 @@ export function ghostOf(replay, record, simulate) {
  * @param {string} levelId
  * @param {import('../replay/timeline.js').Simulate} simulate
  * @param {object} deps
- * @param {(id: string, options?: { fresh?: boolean }) => Promise<any>} deps.getRecords
+ * @param {(id: string) => Promise<any>} deps.getRecords
  * @param {(id: string) => Promise<any>} deps.loadReplay
  * @returns {Promise<Ghost | null>}
  */
 export async function loadGhost(levelId, simulate, { getRecords, loadReplay }) {
-  const tables = await getRecords(levelId, { fresh: true });
+  const tables = await getRecords(levelId);
   const record = tables?.allTime?.[0];
   if (!record) return null;
   const loaded = await loadReplay(record.replayId);

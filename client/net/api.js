@@ -89,29 +89,18 @@ export function getLevel(id) {
   return /** @type {Promise<any>} */ (levelCache.get(id));
 }
 
-/** How long a level's records are taken as they are, in ms. */
-const RECORDS_FRESH_MS = 10_000;
-
-/** @type {Map<string, { at: number, request: Promise<any> }>} */
-const recordsCache = new Map();
-
 /**
  * A level's record tables (GET /api/levels/:id/records): `{ allTime, week, day }`, or null
- * when they cannot be read. Asked again after RECORDS_FRESH_MS, or at once with `fresh`.
+ * when they cannot be read. Never cached: they change with every hole played.
  * @param {string} id
- * @param {{ fresh?: boolean }} [options]
  * @returns {Promise<{ allTime: any[], week: any[], day: any[] } | null>}
  */
-export function getRecords(id, { fresh = false } = {}) {
-  const cached = recordsCache.get(id);
-  if (cached && !fresh && Date.now() - cached.at < RECORDS_FRESH_MS) return cached.request;
-  const request = fetch(`/api/levels/${encodeURIComponent(id)}/records`, {
+export function getRecords(id) {
+  return fetch(`/api/levels/${encodeURIComponent(id)}/records`, {
     headers: { Accept: 'application/json' },
   })
     .then((res) => (res.ok ? res.json() : null))
     .catch(() => null);
-  recordsCache.set(id, { at: Date.now(), request });
-  return request;
 }
 
 /** @param {string} id */

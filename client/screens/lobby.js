@@ -290,7 +290,7 @@ export function createLobbyScreen({ getState, send, onLeave }) {
         h(
           'li',
           { 'data-level-id': hole.levelId, 'data-record': best ? String(best.strokes) : null },
-          h('span', { class: 'record-hole' }, hole.name),
+          h('span', { class: 'record-hole' }, `${i + 1}. ${hole.name}`),
           best
             ? h(
                 'span',

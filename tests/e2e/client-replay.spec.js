@@ -41,6 +41,15 @@ async function resultOf(client, shotId, timeoutMs = 15_000) {
   }
 }
 
+/**
+ * Shoots, and answers the `shot` message of this player's shot: everyone hears every shot,
+ * so the next `shot` a client gets may be another player's.
+ */
+async function shoot(client, playerId, shotVector) {
+  client.send({ type: 'shot', ...shotVector });
+  return client.next('shot', (m) => m.shot.playerId === playerId, 10_000);
+}
+
 /** A shot message's vector for a scene direction and power (docs/protocol.md `shot`). */
 const vector = ({ dirX, dirY, power }) => ({ vx: dirX * power, vy: dirY * power });
 
@@ -56,16 +65,12 @@ test.beforeAll(async ({ server }) => {
     const start = await ask(ada, { type: 'start' }, 'holeStart');
     const ids = { Ada: 'p1', Bob: 'p2' };
     // Ada putts short while Bob's ace rolls; then Ada holes out from where she rests.
-    const adaShot = await ask(ada, { type: 'shot', ...vector(shortPutt(HOLE)) }, 'shot');
-    const bobShot = await ask(bob, { type: 'shot', ...vector(holeInOne(HOLE)) }, 'shot');
+    const adaShot = await shoot(ada, ids.Ada, vector(shortPutt(HOLE)));
+    const bobShot = await shoot(bob, ids.Bob, vector(holeInOne(HOLE)));
     const adaRest = await resultOf(ada, adaShot.shot.shotId);
     await resultOf(ada, bobShot.shot.shotId);
     expect(adaRest.outcome).toBe('rest');
-    const second = await ask(
-      ada,
-      { type: 'shot', ...vector(holeOutFrom(HOLE, adaRest.ball)) },
-      'shot',
-    );
+    const second = await shoot(ada, ids.Ada, vector(holeOutFrom(HOLE, adaRest.ball)));
     await resultOf(ada, second.shot.shotId);
     const end = await ada.next('holeEnd', () => true, 30_000);
     expect(end.replayId).toMatch(/^r-[0-9a-f]{16}$/);

@@ -104,7 +104,7 @@ test('loading: the record of all time, its replay, and nothing when either is mi
   const loadReplay = jest.fn(async () => ({ ok: true, replay, level: {} }));
   const ghost = await loadGhost(replay.levelId, simulate, { getRecords, loadReplay });
   expect(ghost?.name).toBe('Bob');
-  expect(getRecords).toHaveBeenCalledWith(replay.levelId, { fresh: true });
+  expect(getRecords).toHaveBeenCalledWith(replay.levelId);
   expect(loadReplay).toHaveBeenCalledWith(record.replayId);
   const none = async () => ({ allTime: [], week: [], day: [] });
   expect(await loadGhost(replay.levelId, simulate, { getRecords: none, loadReplay })).toBeNull();
