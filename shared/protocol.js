@@ -50,6 +50,12 @@ export const LIMITS = Object.freeze({
   maxPlayers: 8,
   /** Holes in one course. */
   maxHoles: 36,
+  /**
+   * Players who may take part in one hole, those who left it included: later joiners play
+   * from the next hole (this one is "missed"). Seats bound the players at once; this bounds
+   * a hole's shots (and its replay) when players keep leaving and joining.
+   */
+  maxPlayersPerHole: 16,
   /** Options: strokes per hole. */
   maxStrokesMin: 1,
   maxStrokesMax: 20,

@@ -19,11 +19,18 @@ import { createCourseView } from '../course/course-view.js';
 import { courseGeometry } from '../course/course-geometry.js';
 import { createHoleReplay } from '../game/replay.js';
 import { resultName } from '../game/results.js';
-import { artworkUrl } from '../net/api.js';
+import { artworkUrl, getRecords } from '../net/api.js';
+import { renderRecordTables } from '../ui/record-tables.js';
 import { h, clear } from '../ui/dom.js';
 import { buildTimeline } from './timeline.js';
 import { createPlaybackClock } from './playback-clock.js';
 import { loadReplay, replayIdFromPath, REPLAY_ERROR } from './replay-source.js';
+
+/**
+ * The longest a playback shows nothing moving, in seconds: a hole may wait minutes (hours)
+ * between shots; the viewer sees a pause, not the wait (timeline.js `maxIdleS`).
+ */
+const MAX_IDLE_S = 2;
 
 /** Scrubber steps per second of the hole: an arrow key moves it a tenth of a second. */
 const SCRUB_STEPS_PER_S = 10;
@@ -70,10 +77,13 @@ async function start() {
   }
   const { replay, level } = loaded;
   showHeading(replay);
+  getRecords(replay.levelId).then((tables) =>
+    renderRecordTables(byId('replay-records'), tables, { current: id }),
+  );
   const simulate = await createHoleReplay(level.physics);
   let timeline;
   try {
-    timeline = buildTimeline(replay, simulate);
+    timeline = buildTimeline(replay, simulate, { maxIdleS: MAX_IDLE_S });
   } catch (err) {
     // A shot the physics refuses (a ball placed in a wall): the replay was made up.
     showError({

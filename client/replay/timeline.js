@@ -16,6 +16,11 @@
  *     player who ran out of time scored the cap, which no shot says).
  * A later shot of the same ball takes over from an earlier one even if that one had not
  * quite ended (the server's clock rounds to whole milliseconds, the ticks down to a step).
+ *
+ * With `maxIdleS`, a stretch in which no ball moves lasts at most that long: a hole may last
+ * hours (no limit runs until someone holes out), and a viewer wants the shots, not the
+ * waiting. Only the waiting is cut, never a rolling ball, so shots that overlapped still do;
+ * each shot keeps its hole time as `holeS`.
  */
 import { verifyReplay } from '@shared/game/replay/verify.js';
 import { scoreShot } from '@shared/game/scoring.js';
@@ -33,8 +38,9 @@ import { createPlayback, sampleAt } from '../course/playback.js';
  * @typedef {object} TimelineShot
  * @property {number} index
  * @property {string} playerId
- * @property {number} startS     when it was hit (s from the hole's start)
- * @property {number} endS       when its simulation ended
+ * @property {number} holeS      when it was hit (s from the hole's start)
+ * @property {number} startS     when it is hit in the playback (holeS, less the waiting cut)
+ * @property {number} endS       when its simulation ends in the playback
  * @property {Point} start
  * @property {Point} end         where the simulation ended
  * @property {Point} rest        where the ball then rests: `end`, or `start` after a penalty
@@ -70,11 +76,30 @@ import { createPlayback, sampleAt } from '../course/playback.js';
  */
 
 /**
+ * When each shot is hit in a playback in which no stretch without a moving ball lasts more
+ * than `maxIdleS` (pure).
+ * @param {Array<{ startS: number, durationS: number }>} shots  in the order they were hit
+ * @param {number} maxIdleS
+ * @returns {number[]}  each shot's start in the playback
+ */
+export function withIdleCut(shots, maxIdleS) {
+  let busyUntilS = 0; // hole time until which some ball moves
+  let cutS = 0; // the waiting cut so far
+  return shots.map(({ startS, durationS }) => {
+    if (startS - busyUntilS > maxIdleS) cutS += startS - busyUntilS - maxIdleS;
+    busyUntilS = Math.max(busyUntilS, startS + durationS);
+    return startS - cutS;
+  });
+}
+
+/**
  * @param {import('@shared/game/replay/replay.js').HoleReplay} replay  checked (replayProblem)
  * @param {Simulate} simulate  in the replay's level (its hash checked) with its hole parameters
+ * @param {{ maxIdleS?: number }} [options]  the longest stretch without a moving ball
+ *   (none by default: the hole's own pace)
  * @returns {Timeline}
  */
-export function buildTimeline(replay, simulate) {
+export function buildTimeline(replay, simulate, { maxIdleS = Infinity } = {}) {
   const { tee, dtS } = replay.hole;
   /** @type {Array<ReturnType<Simulate>>} */
   const results = [];
@@ -94,6 +119,10 @@ export function buildTimeline(replay, simulate) {
   const byPlayer = new Map(
     replay.players.map((p) => [p.id, { strokes: 0, shots: [], playbacks: [] }]),
   );
+  const starts = withIdleCut(
+    replay.shots.map((shot, i) => ({ startS: shot.tick * dtS, durationS: results[i].t })),
+    maxIdleS,
+  );
   /** @type {TimelineShot[]} */
   const shots = verified.shots.map((v, index) => {
     const stored = replay.shots[index];
@@ -107,11 +136,12 @@ export function buildTimeline(replay, simulate) {
       outcome: v.outcome,
     });
     player.strokes = score.strokes;
-    const startS = stored.tick * dtS;
+    const startS = starts[index];
     /** @type {TimelineShot} */
     const shot = {
       index,
       playerId: v.playerId,
+      holeS: stored.tick * dtS,
       startS,
       endS: startS + result.t,
       start: v.start,

@@ -109,6 +109,12 @@ test('two players finish a hole; its shared replay ends where the game did; the 
   for (const name of ['Ada', 'Bob']) {
     expect(await endOf(viewer.page, name)).toEqual(game[name]);
   }
+  // The page shows the hole's records: the best of the two first, this replay marked.
+  const allTime = viewer.page.locator('[data-testid="replay-records"] [data-period="allTime"] li');
+  await expect(allTime).toHaveCount(2);
+  await expect(allTime.first()).toHaveAttribute('data-player', 'Ada');
+  await expect(allTime.first()).toHaveAttribute('data-strokes', '1');
+  await expect(allTime.first()).toHaveClass(/current/);
   const strokes = viewer.page.getByTestId('replay-strokes');
   await expect(strokes.locator('li[data-player="Ada"]')).toHaveAttribute('data-strokes', '1');
   await expect(strokes.locator('li[data-player="Bob"]')).toHaveAttribute('data-strokes', '2');

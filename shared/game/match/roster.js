@@ -15,7 +15,7 @@
  * @typedef {import('./state.js').Player} Player
  * @typedef {import('../modes/index.js').MatchContext} MatchContext
  */
-import { ERROR, PHASE, ROLE, SERVER } from '../../protocol.js';
+import { ERROR, LIMITS, PHASE, ROLE, SERVER } from '../../protocol.js';
 import { GameError } from '../game-error.js';
 import { PLAYER_COLORS } from '../defaults.js';
 import { missedScore } from '../scoring.js';
@@ -108,6 +108,12 @@ export function join(ctx, { name, spectator = false, tokenHash, identityHash }) 
     player.strokes = player.scores[hole.index] ?? 0;
   } else if (hole && isTimeUp(hole, at)) {
     timeOut(state, player); // too late for this hole: it ends when the rolling balls stop
+  } else if (hole && holeIsFull(state)) {
+    // So many have played this hole that it takes no one more: the next hole is theirs.
+    const score = missedScore(state.options.maxStrokes);
+    player.strokes = score.strokes;
+    player.holeStatus = score.status;
+    recordScore(player, hole.index, score);
   }
   state.players.push(player);
   state.players.sort((a, b) => a.seat - b.seat);
@@ -115,6 +121,18 @@ export function join(ctx, { name, spectator = false, tokenHash, identityHash }) 
   welcome(ctx, player.id, { id: player.id, role: ROLE.PLAYER, name: player.name });
   fx.broadcast({ type: SERVER.PLAYER_JOINED, player: playerView(state, player, at) }, player.id);
   policy(ctx).playerReady(ctx, player, -1);
+}
+
+/**
+ * Whether the hole being played has had LIMITS.maxPlayersPerHole players: those seated and
+ * those who left it after a shot.
+ * @param {MatchState} state
+ */
+function holeIsFull(state) {
+  const hole = /** @type {NonNullable<MatchState['hole']>} */ (state.hole);
+  const played = new Set(hole.shots.map((s) => s.playerId));
+  for (const p of state.players) played.add(p.id);
+  return played.size >= LIMITS.maxPlayersPerHole;
 }
 
 /** @param {MatchState} state */

@@ -45,10 +45,15 @@ export const PHYSICS_VERSION = 'swept-1';
 export function holeReplay(state) {
   const hole = /** @type {NonNullable<typeof state.hole>} */ (state.hole);
   const index = hole.index;
+  // The players who left are in it if they finished the hole or shot in it (a player who
+  // left before finishing has shots and no result).
+  const shot = new Set(hole.shots.map((s) => s.playerId));
   const players = [
     ...state.players.map((p) => ({ id: p.id, name: p.name, color: p.color })),
     ...state.departed
-      .filter((d) => d.statuses[index] !== null && d.statuses[index] !== undefined)
+      .filter(
+        (d) => (d.statuses[index] !== null && d.statuses[index] !== undefined) || shot.has(d.id),
+      )
       .map((d) => ({ id: d.id, name: d.name, color: d.color })),
   ];
   const results = [

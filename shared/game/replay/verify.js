@@ -73,14 +73,16 @@ export function verifyReplay(replay, world, simulateShot) {
   // A player the hole ended for without their ball in (timed out, absent, missed) scored
   // the cap by the rules, whatever their shots: only the others' strokes follow from them.
   const byRule = new Set([HOLE_STATUS.TIMEOUT, HOLE_STATUS.ABSENT, HOLE_STATUS.MISSED]);
+  // A player who left before finishing has no result: their shots must not have finished.
   const scores = replay.players.map((p) => {
     const played = /** @type {NonNullable<ReturnType<typeof players.get>>} */ (players.get(p.id));
     const stored = replay.results.find((r) => r.playerId === p.id) ?? null;
     const ok =
-      stored !== null &&
-      (byRule.has(/** @type {any} */ (stored.status))
-        ? played.status === null || played.status === HOLE_STATUS.CAPPED
-        : stored.strokes === played.strokes && stored.status === played.status);
+      stored === null
+        ? played.status === null
+        : byRule.has(/** @type {any} */ (stored.status))
+          ? played.status === null || played.status === HOLE_STATUS.CAPPED
+          : stored.strokes === played.strokes && stored.status === played.status;
     return { playerId: p.id, strokes: played.strokes, status: played.status, stored, ok };
   });
   return {

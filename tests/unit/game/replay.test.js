@@ -5,35 +5,18 @@
  * not follow from the shots are caught too; tools/verify-replay.js says so with its exit
  * codes, and refuses a missing level, another level and a file that is not a replay.
  */
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { loadLevel } from '../../../shared/level/index.js';
-import { parseXml } from '../../../shared/level/xml-xmldom.js';
-import { holePhysics } from '../../../shared/game/world.js';
 import { createWorld, simulateShot } from '../../../shared/physics/index.js';
 import { replayProblem, REPLAY_VERSION } from '../../../shared/game/replay/replay.js';
 import { verifyReplay } from '../../../shared/game/replay/verify.js';
 import { levelHash } from '../../../shared/game/replay/level-hash.js';
 import { main } from '../../../tools/verify-replay.js';
 import { makeRoom, fakeConnection } from '../server/fake-room-deps.js';
+import { realHole, classicFile } from './real-hole.js';
 
-const levels = fileURLToPath(new URL('../../../levels/classic/', import.meta.url));
-const file = (name) => join(levels, name);
-
-/** A Classic hole as the server plays it: its HoleDef with the compiled world. */
-function realHole(name) {
-  const level = loadLevel(readFileSync(file(name)), { parseXml, fileName: name });
-  const physics = holePhysics(level);
-  return {
-    levelId: `classic-${name}`,
-    name: level.name,
-    par: level.par,
-    physics,
-    world: createWorld(physics.world),
-  };
-}
+const file = classicFile;
 
 /**
  * Two players play a real hole with the real physics until the stroke cap ends it.
@@ -220,6 +203,46 @@ describe('tools/verify-replay.js', () => {
     const read = await run([notJson, '--level', file('02-dogleg.svg')]);
     expect([read.code, read.err]).toEqual([2, expect.stringMatching(/cannot read .*not JSON/)]);
   });
+});
+
+test('a player who left before finishing is in the replay with their shots, and it verifies', () => {
+  const def = realHole('02-dogleg.svg');
+  const replays = [];
+  const { room, clock } = makeRoom({
+    course: { id: null, name: 'Real', holes: [def] },
+    simulate: simulateShot,
+    onReplay: (replay) => {
+      replays.push(replay);
+      return null;
+    },
+  });
+  const a = fakeConnection('a');
+  const b = fakeConnection('b');
+  room.join(a, { name: 'Ada' });
+  room.join(b, { name: 'Bob' });
+  room.handle(a, { type: 'configure', maxStrokes: 2 });
+  room.handle(a, { type: 'start' });
+  room.handle(b, { type: 'shot', vx: 0.3, vy: 0.2 });
+  clock.advance(20_000);
+  room.leave(b); // one stroke of two, then gone
+  for (const [vx, vy] of [
+    [0.9, -0.3],
+    [0.4, 0.55],
+  ]) {
+    if (room.phase !== 'playing') break;
+    room.handle(a, { type: 'shot', vx, vy });
+    clock.advance(20_000);
+  }
+  expect(replays).toHaveLength(1);
+  const [replay] = replays;
+  expect(replayProblem(replay)).toBeNull();
+  expect(replay.players.map((p) => p.name)).toEqual(['Ada', 'Bob']);
+  expect(replay.results.map((r) => r.playerId)).toEqual(['p1']); // Bob has no result
+  const checked = verifyReplay(replay, createWorld(def.physics.world), simulateShot);
+  expect(checked.ok).toBe(true);
+  // A result taken out of the replay for a player whose shots did finish is caught.
+  const edited = { ...replay, results: [] };
+  expect(verifyReplay(edited, createWorld(def.physics.world), simulateShot).ok).toBe(false);
 });
 
 describe('the room and its replay store', () => {
