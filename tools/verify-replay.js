@@ -3,10 +3,13 @@
  * verify-replay: simulate a replay again and say whether it is what the server played
  * (shared/game/replay, docs/protocol.md "Replays").
  *
- *   node tools/verify-replay.js REPLAY.json --level LEVEL.svg [--json]
+ *   node tools/verify-replay.js REPLAY.json [--level LEVEL.svg] [--json]
  *
- * Loads the level (the Inkscape file the hole was played on), checks that its content hash
- * is the replay's, simulates every shot again with the game's physics, and prints each
+ * Loads the level (the Inkscape file the hole was played on): the replay's level id looked up
+ * as the server would, among the built-in courses of LEVELS_DIR and the uploads in DATA_DIR
+ * (the same variables and defaults as the server: docs/hosting.md), or the file given with
+ * --level. Checks that its content hash is the replay's, simulates every shot again with the
+ * game's physics, and prints each
  * shot's end position, outcome and state hash, then the final scores: as lines for people,
  * or one JSON object with --json:
  *
@@ -18,7 +21,8 @@
  * level is missing, invalid or not the one it was played on (another content hash), or the
  * replay is not a valid replay (the field named); 2 a usage error or an unreadable file.
  */
-import { readFileSync, realpathSync } from 'node:fs';
+import { existsSync, readFileSync, realpathSync } from 'node:fs';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { loadLevel, LIMITS } from '../shared/level/index.js';
 import { parseXml } from '../shared/level/xml-xmldom.js';
@@ -28,8 +32,12 @@ import { replayProblem } from '../shared/game/replay/replay.js';
 import { verifyReplay } from '../shared/game/replay/verify.js';
 import { levelHash } from '../shared/game/replay/level-hash.js';
 import { printable } from '../shared/characters.js';
+import { LEVEL_ID_PATTERN } from '../shared/protocol.js';
+import { loadConfig } from '../server/config.js';
+import { builtinCourses } from '../server/levels/builtin-courses.js';
+import { uploadedLevelFile } from '../server/store/file-level-store.js';
 
-const USAGE = 'usage: node tools/verify-replay.js REPLAY.json --level LEVEL.svg [--json]';
+const USAGE = 'usage: node tools/verify-replay.js REPLAY.json [--level LEVEL.svg] [--json]';
 
 /** @param {string[]} argv */
 function parseArgs(argv) {
@@ -46,16 +54,36 @@ function parseArgs(argv) {
     else args.file = a;
   }
   if (!args.file) return { ...args, usage: 'no replay file given' };
-  if (!args.level) return { ...args, usage: 'no level given (--level LEVEL.svg)' };
   return args;
+}
+
+/**
+ * The file of a level, by its id, where the server keeps it: a built-in course's hole in
+ * LEVELS_DIR, or an upload in DATA_DIR (a cluster keeps uploads in Redis: pass --level).
+ * @param {string} levelId
+ * @param {NodeJS.ProcessEnv} env
+ * @returns {Promise<{ path: string } | { missing: string }>}
+ */
+async function findLevel(levelId, env) {
+  const { levelsDir, dataDir } = loadConfig(env);
+  for (const course of await builtinCourses(levelsDir)) {
+    const hole = course.holes.find((h) => h.id === levelId);
+    if (hole) return { path: hole.path };
+  }
+  const upload = uploadedLevelFile(dataDir, levelId);
+  if (LEVEL_ID_PATTERN.test(levelId) && existsSync(upload)) return { path: upload };
+  return {
+    missing: `it is no built-in level of ${levelsDir} (LEVELS_DIR) and no upload in ${join(dataDir, 'levels')} (DATA_DIR); give its file with --level`,
+  };
 }
 
 /**
  * @param {string[]} argv
  * @param {{ stdout: (s: string) => void, stderr: (s: string) => void }} io
+ * @param {NodeJS.ProcessEnv} [env]  LEVELS_DIR and DATA_DIR, where levels are looked up
  * @returns {Promise<number>}  the exit code
  */
-export async function main(argv, io) {
+export async function main(argv, io, env = process.env) {
   const args = parseArgs(argv);
   if (args.usage) {
     io.stderr(`verify-replay: ${args.usage}\n\n${USAGE}\n`);
@@ -76,7 +104,17 @@ export async function main(argv, io) {
     io.stderr(`verify-replay: ${printable(file)} is not a replay: ${printable(problem)}\n`);
     return 1;
   }
-  const levelFile = /** @type {string} */ (args.level);
+  let levelFile = args.level;
+  if (levelFile === undefined) {
+    const found = await findLevel(replay.levelId, env);
+    if ('missing' in found) {
+      io.stderr(
+        `verify-replay: the replay's level ${printable(replay.levelId)} is missing: ${printable(found.missing)}\n`,
+      );
+      return 1;
+    }
+    levelFile = found.path;
+  }
   let bytes;
   try {
     bytes = readFileSync(levelFile);

@@ -13,8 +13,8 @@
  * The level loader and the physics are injected (shared/level, shared/physics), so this
  * module is tested on its own.
  */
-import { readdir, readFile } from 'node:fs/promises';
-import { join, basename } from 'node:path';
+import { readFile } from 'node:fs/promises';
+import { basename } from 'node:path';
 import { createHash } from 'node:crypto';
 import { API_ERROR, ERROR } from '../../shared/protocol.js';
 import { holeCountRefusal } from '../../shared/game/options.js';
@@ -22,6 +22,7 @@ import { GameError } from '../../shared/game/game-error.js';
 import { checkLevel, sanitizeLevel } from './prepare.js';
 import { JsonText, objectText } from '../game/message-text.js';
 import { inlineLevelJobs } from './level-jobs.js';
+import { builtinCourses } from './builtin-courses.js';
 
 /** Parsed uploads and compiled worlds kept in memory, most recently used last. */
 const CACHE_ENTRIES = 256;
@@ -140,16 +141,6 @@ class Cache {
   }
 }
 
-/** A file or course name as an id: lower case letters, digits and dashes. */
-function slug(text) {
-  return text
-    .toLowerCase()
-    .replace(/\.svg$/, '')
-    .replace(/[^a-z0-9]+/g, '-')
-    .replace(/^-+|-+$/g, '')
-    .slice(0, 40);
-}
-
 /**
  * @param {object} deps
  * @param {string} deps.levelsDir
@@ -191,37 +182,10 @@ export async function createCatalog({
   await loadBuiltins();
 
   async function loadBuiltins() {
-    let dirs;
-    try {
-      dirs = (await readdir(levelsDir, { withFileTypes: true }))
-        .filter((d) => d.isDirectory())
-        .map((d) => d.name)
-        .sort();
-    } catch (err) {
-      log?.warn({ event: 'builtin_missing', levelsDir, err: String(err) }, 'no built-in levels');
-      return;
-    }
-    for (const dir of dirs) {
-      const file = join(levelsDir, dir, 'course.json');
-      let course;
-      try {
-        course = JSON.parse(await readFile(file, 'utf8'));
-      } catch (err) {
-        if (/** @type {any} */ (err).code !== 'ENOENT') {
-          log?.error({ event: 'course_invalid', file, err: String(err) }, 'course.json unreadable');
-        }
-        continue;
-      }
-      const courseId = slug(typeof course.id === 'string' ? course.id : dir);
-      const list = Array.isArray(course.holes) ? course.holes : [];
+    for (const course of await builtinCourses(levelsDir, log)) {
+      const courseId = course.id;
       const ids = [];
-      for (const [i, hole] of list.entries()) {
-        const fileName = typeof hole === 'string' ? hole : (hole?.file ?? hole?.svg ?? hole?.path);
-        if (typeof fileName !== 'string') {
-          log?.error({ event: 'course_invalid', file, hole: i }, 'course.json hole without a file');
-          continue;
-        }
-        const path = join(levelsDir, dir, fileName);
+      for (const [i, { id, path, hole }] of course.holes.entries()) {
         let bytes;
         try {
           bytes = await readFile(path);
@@ -242,7 +206,6 @@ export async function createCatalog({
           );
           continue;
         }
-        const id = `${courseId}-${slug(basename(fileName))}`;
         const par = typeof hole?.par === 'number' ? hole.par : checked.par;
         const name = typeof hole?.name === 'string' ? hole.name : checked.name || `Hole ${i + 1}`;
         /** @type {LevelEntry} */
@@ -252,8 +215,7 @@ export async function createCatalog({
         ids.push(id);
       }
       if (ids.length === 0) continue;
-      const name = typeof course.name === 'string' ? course.name : dir;
-      courses.push({ id: courseId, name, holes: ids });
+      courses.push({ id: courseId, name: course.name, holes: ids });
       log?.info({ event: 'course_loaded', course: courseId, holes: ids.length }, 'course loaded');
     }
   }

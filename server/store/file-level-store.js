@@ -16,6 +16,13 @@ import { byAge } from './level-store.js';
 const TEMP = /\.tmp-[0-9a-f]+$/;
 
 /**
+ * Where an uploaded level's bytes are kept (tools read them there too).
+ * @param {string} dataDir
+ * @param {string} id
+ */
+export const uploadedLevelFile = (dataDir, id) => join(dataDir, 'levels', `${id}.svg`);
+
+/**
  * @param {string} dataDir
  * @param {{ log?: { warn: Function, info: Function } }} [options]
  * @returns {Promise<import('./level-store.js').LevelStore>}

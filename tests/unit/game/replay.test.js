@@ -5,7 +5,7 @@
  * not follow from the shots are caught too; tools/verify-replay.js says so with its exit
  * codes, and refuses a missing level, another level and a file that is not a replay.
  */
-import { mkdtempSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, writeFileSync, mkdirSync, copyFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { createWorld, simulateShot } from '../../../shared/physics/index.js';
@@ -131,10 +131,12 @@ test('a replay whose result was changed (fewer strokes) is caught in the scores'
 
 describe('tools/verify-replay.js', () => {
   const dir = mkdtempSync(join(tmpdir(), 'flagstick-replay-'));
-  async function run(argv) {
+  afterAll(() => rmSync(dir, { recursive: true, force: true }));
+  async function run(argv, env = {}) {
     const out = [];
     const err = [];
-    const code = await main(argv, { stdout: (s) => out.push(s), stderr: (s) => err.push(s) });
+    const io = { stdout: (s) => out.push(s), stderr: (s) => err.push(s) };
+    const code = await main(argv, io, env);
     return { code, out: out.join(''), err: err.join('') };
   }
   async function replayFile(edit = (r) => r) {
@@ -195,9 +197,31 @@ describe('tools/verify-replay.js', () => {
     ]);
   });
 
+  test('without --level, the level is found by its id: a built-in of LEVELS_DIR, an upload in DATA_DIR', async () => {
+    const builtin = await replayFile((r) => ({ ...r, levelId: 'classic-02-dogleg' }));
+    expect(await run([builtin])).toMatchObject({ code: 0, err: '' });
+    const dataDir = join(dir, 'data');
+    mkdirSync(join(dataDir, 'levels'), { recursive: true });
+    copyFileSync(file('02-dogleg.svg'), join(dataDir, 'levels', 'u-0123456789abcdef.svg'));
+    const upload = await replayFile((r) => ({ ...r, levelId: 'u-0123456789abcdef' }));
+    expect(await run([upload], { DATA_DIR: dataDir })).toMatchObject({ code: 0, err: '' });
+    // Elsewhere (another DATA_DIR) it is missing, and the tool says where it looked.
+    const elsewhere = await run([upload], { DATA_DIR: dir });
+    expect(elsewhere.code).toBe(1);
+    expect(elsewhere.err).toMatch(
+      /level u-0123456789abcdef is missing: it is no built-in level of .*levels \(LEVELS_DIR\) and no upload in .* \(DATA_DIR\); give its file with --level/,
+    );
+    // A built-in id of another hole: found, and refused as another level.
+    const other = await replayFile((r) => ({ ...r, levelId: 'classic-01-first-putt' }));
+    expect((await run([other])).err).toMatch(/is not the level this replay was played on/);
+  });
+
   test('usage errors and unreadable files: exit 2', async () => {
     expect((await run([])).code).toBe(2);
-    expect((await run([join(dir, 'x.json')])).err).toMatch(/no level given/);
+    expect(await run([join(dir, 'x.json')])).toMatchObject({
+      code: 2,
+      err: expect.stringMatching(/cannot read/),
+    });
     const notJson = join(dir, 'not.json');
     writeFileSync(notJson, '{');
     const read = await run([notJson, '--level', file('02-dogleg.svg')]);
