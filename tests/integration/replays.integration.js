@@ -1,8 +1,8 @@
 /**
  * Replays end to end (issue 17), on the real server: two players play a hole of the Classic
  * course to its end, the `holeEnd` names its replay, `GET /api/replays/:id` answers it (after
- * a restart too), and tools/verify-replay.js, run on it with the level's file, finds every
- * shot as the server played it.
+ * a restart too), and tools/verify-replay.js, run on it, finds every shot as the server
+ * played it, the shot a hand changed, and a replay whose level is not there (orphaned).
  */
 import { jest } from '@jest/globals';
 import { execFile } from 'node:child_process';
@@ -61,22 +61,41 @@ test('a hole played to its end is a replay: named by holeEnd, served, kept, and 
       ['p1', 'p2', 'p1', 'p2'].slice(0, replay.shots.length),
     );
 
-    // The tool, from the replay as served and the level's file alone.
+    // The tool, from the replay as served: it finds the level by its id as the server does
+    // (here a built-in hole), or takes its file.
     const file = join(dataDir, 'replay.json');
     writeFileSync(file, JSON.stringify(replay));
+    const tool = join(root, 'tools/verify-replay.js');
     const level = join(root, 'levels/classic/01-first-putt.svg');
-    const { stdout } = await run(process.execPath, [
-      join(root, 'tools/verify-replay.js'),
-      file,
-      '--level',
-      level,
-      '--json',
+    for (const args of [
+      [file, '--json'],
+      [file, '--level', level, '--json'],
+    ]) {
+      const { stdout } = await run(process.execPath, [tool, ...args]);
+      const report = JSON.parse(stdout);
+      expect([report.ok, report.firstMismatch, report.levelHash]).toEqual([
+        true,
+        null,
+        replay.levelHash,
+      ]);
+    }
+    // Edited by hand: exit 1, naming the shot.
+    const edited = join(dataDir, 'edited.json');
+    const changed = structuredClone(replay);
+    changed.shots[0].vx *= 0.9;
+    writeFileSync(edited, JSON.stringify(changed));
+    const refused = await run(process.execPath, [tool, edited]).catch((err) => err);
+    expect([refused.code, refused.stderr]).toEqual([
+      1,
+      expect.stringMatching(/shot 1 \(of \d+\) does not replay as stored/),
     ]);
-    const report = JSON.parse(stdout);
-    expect([report.ok, report.firstMismatch, report.levelHash]).toEqual([
-      true,
-      null,
-      replay.levelHash,
+    // Orphaned: its level is not on this machine (another LEVELS_DIR): exit 1, saying so.
+    const orphan = await run(process.execPath, [tool, file], {
+      env: { ...process.env, LEVELS_DIR: dataDir, DATA_DIR: dataDir },
+    }).catch((err) => err);
+    expect([orphan.code, orphan.stderr]).toEqual([
+      1,
+      expect.stringMatching(new RegExp(`level ${start.hole.levelId} is missing`)),
     ]);
 
     for (const bad of ['r-0000000000000000', 'not-a-replay']) {
