@@ -54,13 +54,14 @@ export function me(state) {
 export function applyMessage(state, msg, localNowMs = Date.now()) {
   switch (msg.type) {
     case SERVER.WELCOME:
-      if (state.room?.code !== msg.room?.code) state.kept = [];
       state.you = { ...msg.you };
       state.room = structuredClone(msg.room);
+      state.kept = keptOf(state.room);
       if (typeof msg.serverTime === 'number') state.clockOffsetMs = msg.serverTime - localNowMs;
       break;
     case SERVER.SNAPSHOT:
       state.room = structuredClone(msg.room);
+      state.kept = keptOf(state.room);
       if (typeof msg.room?.serverTime === 'number') {
         state.clockOffsetMs = msg.room.serverTime - localNowMs;
       }
@@ -155,18 +156,9 @@ export function applyMessage(state, msg, localNowMs = Date.now()) {
       break;
     case SERVER.HOLE_END: {
       if (typeof msg.replayId === 'string') {
-        const names = new Map(room.players.map((/** @type {any} */ p) => [p.id, p.name]));
-        state.kept = state.kept.filter((k) => k.index !== msg.index);
-        state.kept.push({
-          index: msg.index,
-          name: room.hole?.name ?? `Hole ${msg.index + 1}`,
-          replayId: msg.replayId,
-          records: (msg.records ?? []).map((/** @type {any} */ n) => ({
-            ...n,
-            name: names.get(n.playerId) ?? 'Someone',
-          })),
-        });
-        state.kept.sort((a, b) => a.index - b.index);
+        const kept = { index: msg.index, replayId: msg.replayId, records: msg.records ?? [] };
+        const others = state.kept.filter((k) => k.index !== msg.index);
+        state.kept = [...others, namedKept(room, kept)].sort((a, b) => a.index - b.index);
       }
       room.phase = PHASE.BETWEEN;
       room.scoreboard = structuredClone(msg.scoreboard);
@@ -192,6 +184,37 @@ export function applyMessage(state, msg, localNowMs = Date.now()) {
       break;
   }
   return state;
+}
+
+/**
+ * A kept hole (the snapshot's `replays`, a `holeEnd`) with the names it is shown with: the
+ * hole's, and each player's (seated, or a scoreboard row of one who left).
+ * @param {any} room
+ * @param {{ index: number, replayId: string, records: any[] }} kept
+ * @returns {HoleKept}
+ */
+function namedKept(room, kept) {
+  const names = new Map();
+  for (const row of room.scoreboard?.rows ?? []) names.set(row.playerId, row.name);
+  for (const p of room.players ?? []) names.set(p.id, p.name);
+  // The scoreboard's holes are the course played (room.course may be the next one).
+  const hole =
+    room.scoreboard?.holes?.[kept.index] ?? (room.hole?.index === kept.index ? room.hole : null);
+  return {
+    index: kept.index,
+    name: hole?.name ?? `Hole ${kept.index + 1}`,
+    replayId: kept.replayId,
+    records: kept.records.map((n) => ({ ...n, name: names.get(n.playerId) ?? 'Someone' })),
+  };
+}
+
+/**
+ * The kept holes a snapshot names.
+ * @param {any} room
+ * @returns {HoleKept[]}
+ */
+function keptOf(room) {
+  return (room?.replays ?? []).map((/** @type {any} */ k) => namedKept(room, k));
 }
 
 /** Copies the scoreboard's per-hole scores onto the players. */

@@ -79,9 +79,9 @@ export class Room {
    * @param {(room: Room, reason: string) => void} [deps.onDispose]
    * @param {(replay: import('../../shared/game/replay/replay.js').HoleReplay,
    *   def: HoleDef | undefined, finish: { at: number, identities: Record<string, string | null> })
-   *   => Promise<HoleKept | null> | null | void} [deps.onReplay]  a hole has ended: its replay,
-   *   to keep and count for the records; settles, once stored, with the id it is kept under
-   *   and the records it set (which the hole's end names)
+   *   => Promise<HoleKept | null> | HoleKept | null | void} [deps.onReplay]  a hole has ended:
+   *   its replay, to keep and count for the records; settles, once stored, with the id it is
+   *   kept under and the records it set (which the hole's end names), or gives them at once
    * @param {RoomMetrics} [deps.metrics]
    * @param {{ info: Function, warn: Function, error: Function, debug: Function }} [deps.log]
    */
@@ -384,9 +384,22 @@ export class Room {
       if (effect.kind === 'timer') this.timers.set(effect.key, effect.at, effect.event);
       else if (effect.kind === 'cancel') this.timers.cancel(effect.key);
       else if (effect.kind === 'replay') {
-        const { replay, at, identities } = effect;
+        const { replay, at, index, identities } = effect;
         const stored = this.onReplay(replay, this.defOf(replay.levelId), { at, identities });
         if (!stored) continue;
+        /** @param {HoleKept | null} done */
+        const carryOn = (done) => {
+          if (this.disposed) return;
+          // The room remembers it (its log too), for the snapshots of the rest of the course.
+          if (done) {
+            const { replayId, records } = done;
+            const { startedAt } = replay;
+            const event = { type: 'holeKept', at: this.clock.now(), index, startedAt };
+            this.gate.submit({ ...event, replayId, records });
+          }
+          this.#carryOut(out, from, k + 1, done);
+        };
+        if (!('then' in stored)) return carryOn(stored); // kept at once (a store in memory)
         /** @type {HoleKept | null} */
         let done = null;
         // A replay that could not be stored is not named; it never takes the room down.
@@ -394,9 +407,7 @@ export class Room {
           (value) => (done = value),
           () => null,
         );
-        this.effects.after(settled, () => {
-          if (!this.disposed) this.#carryOut(out, from, k + 1, done);
-        });
+        this.effects.after(settled, () => carryOn(done));
         return;
       } else if (kept && effect.message.type === SERVER.HOLE_END) {
         // The hole's end names its replay and the records it set.

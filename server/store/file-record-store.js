@@ -10,7 +10,7 @@
  *   {"tables":"<levelId>","doc":{…}}          a level's tables (server/records/tables.js)
  *   {"best":["<levelId>","<who>"],"doc":{…}}  a personal best
  */
-import { appendFile, readFile } from 'node:fs/promises';
+import { appendFile, mkdir, readFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { writeAtomically } from './file-level-store.js';
 import { createMemoryRecordStore, BESTS_KEPT } from './record-store.js';
@@ -26,6 +26,7 @@ const COMPACT_SLACK_LINES = 1000;
  * @returns {Promise<import('./record-store.js').RecordStore>}
  */
 export async function openFileRecordStore(dataDir, { log, bestsKept = BESTS_KEPT } = {}) {
+  await mkdir(dataDir, { recursive: true });
   const path = join(dataDir, 'records.jsonl');
   let lines = 0;
   /** Appends (and compactions) one at a time, in order. */

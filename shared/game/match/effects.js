@@ -10,10 +10,10 @@
  *       time it fires. Setting a key again replaces the earlier timer.
  *   { kind: 'cancel', key }
  *       the timer with this key, if any, is not to fire.
- *   { kind: 'replay', replay, at, identities }
- *       a hole has ended at `at`: its replay (shared/game/replay/replay.js) is to be kept,
- *       and its finishes counted for the records under the players' identity hashes
- *       (kept out of the replay, which anyone may fetch).
+ *   { kind: 'replay', replay, at, index, identities }
+ *       hole `index` has ended at `at`: its replay (shared/game/replay/replay.js) is to be
+ *       kept, and its finishes counted for the records under the players' identity hashes
+ *       (kept out of the replay, which anyone may fetch); the shell then applies `holeKept`.
  *
  * Hole views in messages carry no `world`: the shell splices in the hole's world, which it
  * encodes once per level (server/game/message-text.js).
@@ -24,7 +24,7 @@
  *   { kind: 'timer', key: string, at: number, event: Record<string, any> } |
  *   { kind: 'cancel', key: string } |
  *   { kind: 'replay', replay: import('../replay/replay.js').HoleReplay, at: number,
- *     identities: Record<string, string | null> }} Effect
+ *     index: number, identities: Record<string, string | null> }} Effect
  */
 
 export class Effects {
@@ -72,11 +72,11 @@ export class Effects {
    * A hole has ended: its replay is to be kept (the shell stores it), and its finishes
    * counted for the records, at the hole's end, under each player's identity.
    * @param {import('../replay/replay.js').HoleReplay} replay
-   * @param {number} at  the hole's end (server ms)
-   * @param {Record<string, string | null>} identities  player id: identity hash
+   * @param {{ at: number, index: number, identities: Record<string, string | null> }} hole
+   *   its end (server ms), its index in the course, each player's identity hash
    */
-  replay(replay, at, identities) {
-    this.out.push({ kind: 'replay', replay, at, identities });
+  replay(replay, { at, index, identities }) {
+    this.out.push({ kind: 'replay', replay, at, index, identities });
   }
 }
 

@@ -13,6 +13,8 @@
  *   configure       { playerId, options, course? }             course: resolved by the server
  *   start           { playerId }
  *   shot            { playerId, vx, vy, result }               result: the server's simulation
+ *   holeKept        { index, startedAt, replayId, records }    the shell stored a hole's replay
+ *                   and counted its records (server/records): what its end named
  * and the timers the match set (effects.js), with the time they fired:
  *   shotEnd         { playerId, shotId }                       the ball comes to rest
  *   turnDeadline    { seq }                                    the turn time limit
@@ -36,6 +38,7 @@ const FIELDS = {
   configure: { playerId: 'string', options: 'object?', course: 'course?' },
   start: { playerId: 'string' },
   shot: { playerId: 'string', vx: 'number', vy: 'number', result: 'result' },
+  holeKept: { index: 'integer', startedAt: 'number', replayId: 'string', records: 'records' },
   shotEnd: { playerId: 'string', shotId: 'integer' },
   turnDeadline: { seq: 'integer' },
   holeDeadline: { index: 'integer' },
@@ -119,6 +122,16 @@ function valueProblem(value, kind) {
       for (let i = 0; i < c.holes.length; i += 1) {
         const problem = holeProblem(c.holes[i]);
         if (problem) return `holes[${i}].${problem}`;
+      }
+      return null;
+    }
+    case 'records': {
+      if (!Array.isArray(value)) return 'expected an array';
+      for (const [i, n] of value.entries()) {
+        if (!isObject(n) || typeof n.playerId !== 'string') return `[${i}].playerId: a string`;
+        if (n.record !== null && typeof n.record !== 'string')
+          return `[${i}].record: a string or null`;
+        if (typeof n.personalBest !== 'boolean') return `[${i}].personalBest: true or false`;
       }
       return null;
     }

@@ -58,6 +58,7 @@ const HANDLERS = {
   holeDeadline: play.holeDeadline,
   nextHole: play.nextHole,
   turnDeadline: play.modeTimer,
+  holeKept: play.holeKept,
 };
 
 /**

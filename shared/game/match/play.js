@@ -117,6 +117,8 @@ export function start(ctx, { playerId }) {
   }
   state.played = course;
   state.departed = [];
+  state.kept = [];
+  state.courseStartedAt = ctx.at;
   for (const p of state.players) resetScores(p, course);
   startHole(ctx, 0);
 }
@@ -217,7 +219,7 @@ function endHole(ctx) {
       .filter((p) => played.has(p.id))
       .map((p) => [p.id, p.identityHash ?? null]),
   );
-  fx.replay(replay, at, identities);
+  fx.replay(replay, { at, index: hole.index, identities });
   fx.broadcast({
     type: SERVER.HOLE_END,
     index: hole.index,
@@ -437,4 +439,21 @@ export function timeOut(state, p) {
  */
 export function modeTimer(ctx, event) {
   policy(ctx).timer(ctx, event);
+}
+
+/**
+ * The shell kept a hole's replay and counted its records: the room remembers them for the
+ * course, so that a snapshot (a reload, a late joiner) still names every hole's replay. A
+ * hole of a course no longer played (the store answered after a rematch began) is not kept.
+ * @param {MatchContext} ctx
+ * @param {{ index: number, startedAt: number, replayId: string,
+ *   records: import('./state.js').HoleKept['records'] }} event
+ */
+export function holeKept(ctx, { index, startedAt, replayId, records }) {
+  const { state } = ctx;
+  if (!state.played || startedAt < (state.courseStartedAt ?? 0)) return;
+  if (index < 0 || index >= state.played.holes.length) return;
+  const kept = (state.kept ?? []).filter((k) => k.index !== index);
+  kept.push({ index, replayId, records: records.map((n) => ({ ...n })) });
+  state.kept = kept.sort((a, b) => a.index - b.index);
 }

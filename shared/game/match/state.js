@@ -135,6 +135,15 @@ import { DEFAULT_OPTIONS } from '../options.js';
  * @property {{ playerId: string | null, deadline: number | null, seq: number } | null} turn
  *   the turn-based modes' state (shared/game/modes/turns.js); null in others
  * @property {number | null} nextHoleAt
+ * @property {HoleKept[]} [kept]  the course's holes whose replay the shell kept (holeKept)
+ * @property {number} [courseStartedAt]  when the course being played started
+ */
+
+/**
+ * @typedef {object} HoleKept
+ * @property {number} index
+ * @property {string} replayId
+ * @property {Array<{ playerId: string, record: string | null, personalBest: boolean }>} records
  */
 
 /**
@@ -182,6 +191,8 @@ export function initialState(event) {
     hole: null,
     turn: null,
     nextHoleAt: null,
+    kept: [],
+    courseStartedAt: 0,
   };
 }
 

@@ -138,6 +138,7 @@ export function snapshotView(state, at) {
     turn: turnView(state),
     scoreboard: state.hole ? scoreboardView(state) : null,
     nextHoleAt: state.nextHoleAt,
+    replays: (state.kept ?? []).map((k) => ({ ...k, records: k.records.map((n) => ({ ...n })) })),
     serverTime: at,
   };
 }

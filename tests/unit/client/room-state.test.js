@@ -286,8 +286,39 @@ describe('room state', () => {
         records: [{ playerId: 'p2', name: 'P1', record: 'allTime', personalBest: true }],
       },
     ]);
-    // A reconnect to the same room keeps them; a new course starts afresh.
-    applyMessage(state, { type: 'welcome', you: state.you, room: state.room });
+    // A reload: the snapshot names the holes kept (the room remembers them), by the names
+    // of the course played and of its players, a player who left included.
+    const room = {
+      ...state.room,
+      scoreboard: {
+        holes: [{ index: 0, name: 'Loop', par: 2 }],
+        rows: [{ playerId: 'p9', name: 'Gone', scores: [3], statuses: ['holed'] }],
+      },
+      replays: [
+        {
+          index: 0,
+          replayId: 'r-0123456789abcdef',
+          records: [
+            { playerId: 'p2', record: 'allTime', personalBest: true },
+            { playerId: 'p9', record: null, personalBest: true },
+          ],
+        },
+      ],
+    };
+    const reloaded = createRoomState();
+    applyMessage(reloaded, { type: 'welcome', you: state.you, room });
+    expect(reloaded.kept).toEqual([
+      {
+        index: 0,
+        name: 'Loop',
+        replayId: 'r-0123456789abcdef',
+        records: [
+          { playerId: 'p2', name: 'P1', record: 'allTime', personalBest: true },
+          { playerId: 'p9', name: 'Gone', record: null, personalBest: true },
+        ],
+      },
+    ]);
+    applyMessage(state, { type: 'snapshot', room });
     expect(state.kept).toHaveLength(1);
     applyMessage(state, {
       type: 'holeStart',

@@ -13,8 +13,11 @@ import { replayProblem, REPLAY_VERSION } from '../../../shared/game/replay/repla
 import { verifyReplay } from '../../../shared/game/replay/verify.js';
 import { levelHash } from '../../../shared/game/replay/level-hash.js';
 import { main } from '../../../tools/verify-replay.js';
-import { makeRoom, fakeConnection } from '../server/fake-room-deps.js';
+import { makeRoom, fakeConnection, twoHoleCourse } from '../server/fake-room-deps.js';
 import { realHole, classicFile } from './real-hole.js';
+import { memoryEventLog } from '../../../server/game/event-log.js';
+import { rebuild } from '../../../shared/game/match/rebuild.js';
+import { stateHash } from '../../../shared/game/match/hash.js';
 
 const file = classicFile;
 
@@ -323,6 +326,52 @@ describe('the room and its replay store', () => {
     expect(hash).toMatch(/^[A-Za-z0-9_-]{43}$/); // a SHA-256, base64url
     expect(hash).not.toContain('device-token');
     expect(JSON.stringify(room.state)).not.toContain('device-token');
+  });
+
+  test('the room remembers each kept hole in its log: a reload names it, a rebuild has it', async () => {
+    const log = memoryEventLog();
+    const two = twoHoleCourse();
+    const { room } = makeRoom({
+      course: { ...two, holes: [two.holes[0]] },
+      eventLog: log,
+      onReplay: () =>
+        Promise.resolve({
+          replayId: 'r-0123456789abcdef',
+          records: [{ playerId: 'p1', record: 'day', personalBest: false }],
+        }),
+    });
+    const a = fakeConnection('a');
+    const { token } = room.join(a, { name: 'Ada' });
+    room.handle(a, { type: 'configure', maxStrokes: 1 });
+    room.handle(a, { type: 'start' });
+    room.handle(a, { type: 'shot', vx: 0.2, vy: 0 });
+    room.clock.advance(5000);
+    await settle();
+    await settle();
+    const kept = {
+      index: 0,
+      replayId: 'r-0123456789abcdef',
+      records: [{ playerId: 'p1', record: 'day', personalBest: false }],
+    };
+    // Ada reloads: her welcome names the hole's replay and its records.
+    room.disconnect(a);
+    const again = fakeConnection('again');
+    room.resume(again, /** @type {string} */ (token));
+    expect(again.last('welcome').room.replays).toEqual([kept]);
+    // The log has it, so the room rebuilt from it (another process) has it too.
+    const events = log.lines.map((line) => JSON.parse(line));
+    expect(events.filter((e) => e.type === 'holeKept')).toEqual([
+      expect.objectContaining({ type: 'holeKept', ...kept, startedAt: expect.any(Number) }),
+    ]);
+    expect(stateHash(rebuild(events))).toBe(room.stateHash());
+    // A hole kept for a course that is over (the store answered after a rematch began) is
+    // not taken for the new course's.
+    const rematch = rebuild([
+      ...events,
+      { type: 'start', at: room.clock.now() + 10, playerId: 'p1' },
+      { type: 'holeKept', at: room.clock.now() + 20, ...kept, startedAt: 0 },
+    ]);
+    expect(rematch.kept).toEqual([]);
   });
 
   test('a replay that could not be stored is not named, and the room plays on', async () => {

@@ -3,7 +3,7 @@
  * through the live Room (random joins, drops, resumes, second tabs, leaves, spectators,
  * host changes, options, starts, shots good and bad, and time passing so that every timer
  * fires: shot ends, turn and hole deadlines, reload graces, seat expiries, host hand-overs,
- * the next hole), in both modes with 1 to 8 players. Each game's log is read back from its
+ * the next hole; and the holes' replays kept), in both modes with 1 to 8 players. Each game's log is read back from its
  * JSON lines and applied event by event with nothing but the Match: after every prefix the
  * rebuilt state hash equals the live room's at that point, while Date.now, performance.now
  * and Math.random throw (nothing in the Match reads a clock or draws a random number).
@@ -79,6 +79,24 @@ function playRandomGame(seed) {
     simulate: fakeSimulate,
     newSecret: () => `s${++secret}`,
     eventLog,
+    // A store in memory: the hole is kept at once (holeKept logged), now and then not at all.
+    onReplay: (replay) =>
+      chance(0.2)
+        ? null
+        : {
+            replayId:
+              `r-${String(seed).padStart(8, '0')}${String(replay.startedAt % 1e8).padStart(8, '0')}`.slice(
+                0,
+                18,
+              ),
+            records: replay.results
+              .filter((r) => r.status === 'holed')
+              .map((r) => ({
+                playerId: r.playerId,
+                record: pick(['allTime', 'week', 'day', null]),
+                personalBest: chance(0.5),
+              })),
+          },
   });
   live.room = room;
   hashes[0] = room.stateHash(); // the create event was logged while the room was being made
