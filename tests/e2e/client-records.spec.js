@@ -11,7 +11,7 @@ import {
   test,
   expect,
   collectErrors,
-  uploadFixture,
+  fixture,
   holeInOne,
   holeOutFrom,
   shortPutt,
@@ -26,6 +26,7 @@ import {
   DESKTOP,
   PHONE,
 } from './client-fixtures.js';
+import { readFileSync } from 'node:fs';
 import { connect, ask } from '../integration/helpers/ws-client.js';
 
 const HOLE = 'e2e-straight.svg';
@@ -34,7 +35,16 @@ const HOLE = 'e2e-straight.svg';
 let levelId = '';
 
 test.beforeAll(async ({ server }) => {
-  levelId = await uploadFixture(server.url, HOLE);
+  // A copy of the hole of its own (a comment more: another id, the same physics), so that the
+  // records of other specs on this worker's server are not this file's.
+  const bytes = readFileSync(fixture(HOLE), 'utf8').replace('</svg>', '<!-- records --></svg>');
+  const res = await fetch(`${server.url}/api/levels`, {
+    method: 'POST',
+    headers: { 'Content-Type': 'image/svg+xml' },
+    body: bytes,
+  });
+  expect(res.status).toBe(201);
+  levelId = (await res.json()).id;
 });
 
 /**
