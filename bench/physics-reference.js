@@ -13,16 +13,41 @@ const { abs, hypot, max, min, sqrt } = Math;
 /**
  * @param {{ segments: number[][], radius: number, restitution: number, rollDecelPerS2: number,
  *   captureSpeed?: number, cup?: { x: number, y: number, r: number } | null,
- *   zones?: { kind: string, polygon: number[][] }[], sandDecelMultiplier?: number }} def
+ *   zones?: { kind: string, polygon: number[][] }[], sandDecelMultiplier?: number,
+ *   walls?: { segment: number[], restitution?: number, kick?: number }[],
+ *   maxBumperSpeed?: number }} def
  * @param {{ x: number, y: number, vx: number, vy: number }} shot
  * @param {{ maxTimeS: number, maxEvents?: number }} options
  */
 export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
   const r = def.radius;
-  const k = def.restitution;
   const zones = def.zones ?? [];
   const sandMult = def.sandDecelMultiplier ?? 4;
-  const scale = max(r, ...def.segments.flat().map((v) => abs(v)));
+  const maxSpeed = def.maxBumperSpeed ?? 1e9;
+  // Every wall with its restitution k and kick u (docs/physics.md, "Bumpers"): the plain
+  // segments have the world's k and no kick; a wall end takes the largest k and u of the
+  // walls that end there.
+  const walls = [
+    ...def.segments.map((segment) => ({ segment, k: def.restitution, u: 0 })),
+    ...(def.walls ?? []).map((w) => ({
+      segment: w.segment,
+      k: w.restitution ?? def.restitution,
+      u: w.kick ?? 0,
+    })),
+  ];
+  const endOf = (x, y) => {
+    let k = 0;
+    let u = 0;
+    for (const w of walls) {
+      const [x1, y1, x2, y2] = w.segment;
+      if ((x1 === x && y1 === y) || (x2 === x && y2 === y)) {
+        k = max(k, w.k);
+        u = max(u, w.u);
+      }
+    }
+    return { k, u };
+  };
+  const scale = max(r, ...walls.flatMap((w) => w.segment).map((v) => abs(v)));
   const eps = 1e-12 * scale;
   let px = shot.x;
   let py = shot.y;
@@ -67,7 +92,10 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
       kind = 'zone';
     }
     let normal = null;
-    for (const [x1, y1, x2, y2] of def.segments) {
+    let bump = { k: def.restitution, u: 0 };
+    let feature = 'face';
+    for (const wall of walls) {
+      const [x1, y1, x2, y2] = wall.segment;
       const len = hypot(x2 - x1, y2 - y1);
       const tx = (x2 - x1) / len;
       const ty = (y2 - y1) / len;
@@ -86,6 +114,8 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
           best = s;
           kind = 'wall';
           normal = [nx, ny];
+          bump = wall;
+          feature = 'face';
         }
       }
       for (const [ex, ey] of [
@@ -103,6 +133,8 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
           best = s;
           kind = 'wall';
           normal = [(mx + ux * s) / r, (my + uy * s) / r];
+          bump = endOf(ex, ey);
+          feature = 'end';
         }
       }
     }
@@ -137,11 +169,17 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
       return finish('holed');
     }
     if (kind === 'wall') {
+      // v' = v - (1 + k)(v . n) n + u n, at most maxBumperSpeed fast.
       const [nx, ny] = /** @type {number[]} */ (normal);
       const vn = vx * nx + vy * ny;
-      vx -= (1 + k) * vn * nx;
-      vy -= (1 + k) * vn * ny;
-      contacts.push({ t, x: px, y: py, vx, vy });
+      vx += -(1 + bump.k) * vn * nx + bump.u * nx;
+      vy += -(1 + bump.k) * vn * ny + bump.u * ny;
+      const speed = hypot(vx, vy);
+      if (speed > maxSpeed) {
+        vx *= maxSpeed / speed;
+        vy *= maxSpeed / speed;
+      }
+      contacts.push({ t, x: px, y: py, vx, vy, feature });
     }
   }
   return finish('events');

@@ -9,8 +9,11 @@
  *
  * input   { solver?: "swept" | "discrete" (default "swept"), dt, radius, restitution,
  *           rollDecel, captureSpeed?, cup?: { x, y, r }, segments: [[x1, y1, x2, y2], ...],
+ *           walls?: [{ segment: [x1, y1, x2, y2], restitution?, kick? }] (bumpers),
+ *           zones?: [{ kind: "sand" | "water", polygon: [[x, y], ...], decelMultiplier? }],
+ *           bounds?: { minX, minY, maxX, maxY }, maxBumperSpeed?,
  *           ball: { x, y, vx, vy }, duration, record?: boolean }
- * output  { x, y, vx, vy, t, steps, atRest, holed, restTime, contacts: [{ t, x, y }],
+ * output  { outcome, x, y, vx, vy, t, steps, atRest, holed, restTime, contacts: [{ t, x, y }],
  *           trajectory?: [[t, x, y], ...] (one row per step: the state after it),
  *           contactsOmitted?: n (only when more than MAX_CONTACTS contacts were made) }
  *
@@ -31,6 +34,10 @@ const FIELDS = [
   'captureSpeed',
   'cup',
   'segments',
+  'walls',
+  'zones',
+  'bounds',
+  'maxBumperSpeed',
   'ball',
   'duration',
   'record',
@@ -153,6 +160,10 @@ export function runScenario(scenario, warn = () => {}) {
       rollDecelPerS2: sc.rollDecel,
       captureSpeed: sc.captureSpeed,
       cup: sc.cup,
+      walls: sc.walls,
+      zones: sc.zones,
+      bounds: sc.bounds,
+      maxBumperSpeed: sc.maxBumperSpeed,
       solver: sc.solver,
     });
     const result = simulateShot(
@@ -162,6 +173,7 @@ export function runScenario(scenario, warn = () => {}) {
     );
     /** @type {Record<string, unknown>} */
     const out = {
+      outcome: result.outcome,
       x: result.x,
       y: result.y,
       vx: result.vx,

@@ -38,19 +38,21 @@ export const MAX_TOUCHING = 16;
 /**
  * Collects into the world's scratch.normals (2 doubles each) the unit normals of every
  * feature touching the ball at its position, starting with the feature just hit (scratch
- * hitFeature and hitNormal, from the solver's query). Feature ids: face of segment i is i;
- * circle of vertex v is segCount + v.
+ * hitFeature and hitNormal, from the solver's query), and their ids into scratch.touchIds.
+ * Feature ids: face of segment i is i; circle of vertex v is segCount + v.
  * @param {import('./world.js').World} w
  * @param {Float64Array} st  ball state (state.js)
  * @returns {number} the number of normals written
  */
 export function gatherTouching(w, st) {
   const out = w.scratch.normals;
+  const ids = w.scratch.touchIds;
   const px = st[X];
   const py = st[Y];
   const hitFeature = w.scratch.hitFeature;
   out[0] = w.scratch.hitNormal[0];
   out[1] = w.scratch.hitNormal[1];
+  ids[0] = hitFeature;
   let count = 1;
   const cell = cellAt(w.wallGrid, px, py);
   if (cell < 0) return count;
@@ -73,6 +75,7 @@ export function gatherTouching(w, st) {
       if (side !== 0) {
         out[2 * count] = side * seg[i * SEG_STRIDE + 4];
         out[2 * count + 1] = side * seg[i * SEG_STRIDE + 5];
+        ids[count] = i;
         count++;
       }
     }
@@ -86,7 +89,10 @@ export function gatherTouching(w, st) {
       if (dist > reach || dist === 0) continue;
       out[2 * count] = mx / dist;
       out[2 * count + 1] = my / dist;
-      if (capNormalValid(w, v, out, count)) count++;
+      if (capNormalValid(w, v, out, count)) {
+        ids[count] = segCount + v;
+        count++;
+      }
     }
   }
   return count;

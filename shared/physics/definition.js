@@ -27,7 +27,16 @@ export const DEFAULTS = Object.freeze({
   sandDecelMultiplier: 4,
   /** 'swept' (exact continuous collision) or 'discrete' (the seed's algorithm). */
   solver: 'swept',
+  /**
+   * scene units / s: the speed a bumper (a wall with a restitution above 1, or a kick) may
+   * give the ball at most, so that a bumper slot cannot make it overflow. Walls of the
+   * world's own restitution and no kick never reach it.
+   */
+  maxBumperSpeed: 1e9,
 });
+
+/** A wall's restitution lies in [0, MAX_WALL_RESTITUTION]: above 1 a wall gives energy. */
+export const MAX_WALL_RESTITUTION = 2;
 
 /**
  * @typedef {{ x: number, y: number, r: number }} Cup
@@ -35,11 +44,16 @@ export const DEFAULTS = Object.freeze({
  * @typedef {{ kind: string, polygon: Float64Array, decelMultiplier: number }} Zone  kind: shared/zone-kinds.js
  *   polygon: x0 y0 x1 y1 ...; decelMultiplier: the zone's multiplier of a (sand: the zone's
  *   own `decelMultiplier`, else the world's sandDecelMultiplier; water: 1, as it ends the shot)
+ * @typedef {{ restitution: Float64Array, kick: Float64Array }} WallProperties  per kept
+ *   segment, in segment order: its restitution k and its kick u (scene units / s)
  * @typedef {{
  *   segments: Float64Array, droppedZeroLength: number, droppedDuplicate: number,
+ *   wallProperties: WallProperties | null,
  *   radius: number, restitution: number, rollDecelPerS2: number, captureSpeed: number,
  *   cup: Cup | null, zones: Zone[], sandDecelMultiplier: number, bounds: Bounds | null,
- *   solver: 'swept' | 'discrete' }} Definition
+ *   solver: 'swept' | 'discrete', maxBumperSpeed: number }} Definition
+ *   wallProperties: null when every wall has the world's restitution and no kick (then
+ *   nothing of bumpers is computed at all)
  */
 
 /**
@@ -122,21 +136,72 @@ function optional(def, key, fallback) {
 }
 
 /**
+ * The walls given with properties of their own: `walls: [{ segment, restitution?, kick? }]`,
+ * after the plain `segments`. Each becomes a segment with its restitution (the world's by
+ * default) and kick (0 by default).
+ * @param {unknown} value
+ * @param {number} restitution  the world's
+ * @returns {Array<{ seg: unknown, field: string, k: number, u: number }>}
+ */
+function wallEntries(value, restitution) {
+  return array(value, 'walls').map((item, j) => {
+    const field = `walls[${j}]`;
+    const wall = object(item, field);
+    if (wall.oneWay !== undefined) {
+      throw new PhysicsDefinitionError(
+        `${field}.oneWay`,
+        'one-way walls are not simulated yet: leave the field out',
+      );
+    }
+    for (const key of Object.keys(wall)) {
+      if (!['segment', 'restitution', 'kick'].includes(key)) {
+        throw new PhysicsDefinitionError(
+          `${field}.${key}`,
+          'is not a wall field (segment, restitution, kick)',
+        );
+      }
+    }
+    return {
+      seg: wall.segment,
+      field: `${field}.segment`,
+      k: finiteNumber(optional(wall, 'restitution', restitution), `${field}.restitution`, {
+        min: 0,
+        max: MAX_WALL_RESTITUTION,
+      }),
+      u: finiteNumber(optional(wall, 'kick', 0), `${field}.kick`, { min: 0 }),
+    };
+  });
+}
+
+/**
  * Checks the walls and drops the degenerate ones: zero-length segments, and duplicates (the
  * same two endpoints in either order), keeping the first occurrence so indices stay in input
  * order. Overlapping collinear pieces are kept: they are harmless to both solvers.
- * @param {unknown} value
+ * @param {unknown} value  `segments`
+ * @param {unknown} wallsValue  `walls` (undefined: none)
+ * @param {number} restitution  the world's
  */
-function normalizeSegments(value) {
-  const list = array(value, 'segments');
+function normalizeSegments(value, wallsValue, restitution) {
+  const plain = array(value, 'segments').map((seg, i) => ({
+    seg,
+    field: `segments[${i}]`,
+    k: restitution,
+    u: 0,
+  }));
+  const list =
+    wallsValue === undefined || wallsValue === null
+      ? plain
+      : [...plain, ...wallEntries(wallsValue, restitution)];
   const out = new Float64Array(list.length * 4);
+  const ks = new Float64Array(list.length);
+  const us = new Float64Array(list.length);
   const seen = new Set();
   let kept = 0;
   let zeroLength = 0;
   let duplicate = 0;
-  for (let i = 0; i < list.length; i++) {
-    const field = `segments[${i}]`;
-    const seg = array(list[i], field);
+  let bumpers = false;
+  for (const { seg: value, field, k, u } of list) {
+    const seg = array(value, field);
     if (seg.length !== 4) {
       throw new PhysicsDefinitionError(field, `must be [x1, y1, x2, y2] (got ${seg.length} items)`);
     }
@@ -156,12 +221,16 @@ function normalizeSegments(value) {
     }
     seen.add(key);
     out.set([x1, y1, x2, y2], kept * 4);
+    ks[kept] = k;
+    us[kept] = u;
+    bumpers ||= k !== restitution || u !== 0;
     kept++;
   }
   return {
     segments: out.slice(0, kept * 4),
     droppedZeroLength: zeroLength,
     droppedDuplicate: duplicate,
+    wallProperties: bumpers ? { restitution: ks.slice(0, kept), kick: us.slice(0, kept) } : null,
   };
 }
 
@@ -231,12 +300,17 @@ export function normalizeDefinition(input) {
   if (def.radius === undefined) {
     throw new PhysicsDefinitionError('radius', 'is required (the ball radius, scene units)');
   }
-  const walls = normalizeSegments(def.segments);
   const radius = finiteNumber(def.radius, 'radius', { above: 0 });
   const restitution = finiteNumber(
     optional(def, 'restitution', DEFAULTS.restitution),
     'restitution',
     { min: 0, max: 1 },
+  );
+  const walls = normalizeSegments(def.segments, def.walls, restitution);
+  const maxBumperSpeed = finiteNumber(
+    optional(def, 'maxBumperSpeed', DEFAULTS.maxBumperSpeed),
+    'maxBumperSpeed',
+    { above: 0 },
   );
   const rollDecelPerS2 = finiteNumber(
     optional(def, 'rollDecelPerS2', DEFAULTS.rollDecelPerS2),
@@ -300,5 +374,6 @@ export function normalizeDefinition(input) {
     sandDecelMultiplier,
     bounds,
     solver: /** @type {'swept' | 'discrete'} */ (solver),
+    maxBumperSpeed,
   };
 }

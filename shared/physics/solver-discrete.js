@@ -184,6 +184,7 @@ export function stepDiscrete(w, st, tick) {
   }
   const r = w.radius;
   const k = w.restitution;
+  const bumpers = w.bumpers;
   const a = w.rollDecelPerS2 * st[ZONE_DECEL];
   if (a !== st[AA]) {
     st[T_NOW] = tStartS;
@@ -247,12 +248,19 @@ export function stepDiscrete(w, st, tick) {
     resolved = true;
     const sign = d >= 0 ? 1 : -1;
     const p = d - r * sign;
-    x -= p * (1 + k) * la;
-    y -= p * (1 + k) * lb;
+    // A bumper (bumpers.js) has its own k and kicks along the normal towards the ball; a
+    // vertex line takes its segment's.
+    const kk = bumpers === null ? k : bumpers.k[segment];
+    x -= p * (1 + kk) * la;
+    y -= p * (1 + kk) * lb;
     const vn = vx * la + vy * lb;
     if (sign * vn < 0) {
-      vx -= vn * (1 + k) * la;
-      vy -= vn * (1 + k) * lb;
+      vx -= vn * (1 + kk) * la;
+      vy -= vn * (1 + kk) * lb;
+      if (bumpers !== null) {
+        vx += sign * bumpers.u[segment] * la;
+        vy += sign * bumpers.u[segment] * lb;
+      }
       turned = true;
     }
   }
@@ -264,7 +272,7 @@ export function stepDiscrete(w, st, tick) {
     // Back to direction and speed. For k = 1 eq. 4.11 is a reflection, which keeps |v|
     // exactly; keeping the speed bit-exact stops rounding from drifting the energy.
     const norm = sqrt(vx * vx + vy * vy);
-    s1 = k === 1 ? speed : norm;
+    s1 = bumpers !== null ? min(norm, w.maxBumperSpeed) : k === 1 ? speed : norm;
     if (norm > 0) {
       st[UX] = vx / norm;
       st[UY] = vy / norm;

@@ -27,6 +27,7 @@
  */
 import { capNormalValid, capToi, faceToi, slidesAlongIncidentFace } from './capsule.js';
 import { gatherTouching, nextStamp, resolveImpact } from './contact.js';
+import { bumperImpact, kicked } from './bumpers.js';
 import * as geometryLayout from './geometry.js';
 import { distanceIn, stopsWithin, timeToCover } from './kinematics.js';
 import * as kinematicsConstants from './kinematics.js';
@@ -481,11 +482,29 @@ export function stepSwept(w, st, tick) {
         const io = sc.impact;
         io[0] = ux;
         io[1] = uy;
-        io[2] = contacts < MAX_ELASTIC_CONTACTS ? w.restitution : 0;
-        resolveImpact(sc.normals, n, io);
-        st[UX] = io[0];
-        st[UY] = io[1];
-        st[SPEED] *= io[2];
+        const elastic = contacts < MAX_ELASTIC_CONTACTS;
+        const bumpers = w.bumpers;
+        if (bumpers === null) {
+          io[2] = elastic ? w.restitution : 0;
+          resolveImpact(sc.normals, n, io);
+          st[UX] = io[0];
+          st[UY] = io[1];
+          st[SPEED] *= io[2];
+        } else {
+          // Walls of their own restitution and kick (bumpers.js).
+          const kick = sc.kick;
+          bumperImpact(bumpers, sc.normals, sc.touchIds, n, ux, uy, io, kick);
+          if (!elastic) {
+            io[2] = 0;
+            kick[0] = 0;
+            kick[1] = 0;
+          }
+          resolveImpact(sc.normals, n, io);
+          kicked(st[SPEED] * io[2], io[0], io[1], kick, w.maxBumperSpeed, io);
+          st[UX] = io[0];
+          st[UY] = io[1];
+          st[SPEED] = io[2];
+        }
         newLine(st);
         recordContact(w, st);
         contacts++;

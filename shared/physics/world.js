@@ -10,6 +10,7 @@ import { normalizeDefinition } from './definition.js';
 import { DISCRETE_LINES_LENGTH } from './solver-discrete.js';
 import { buildZones } from './events.js';
 import { buildWallGeometry, maxAbs } from './geometry.js';
+import { buildBumpers } from './bumpers.js';
 import { STATE_LENGTH } from './state.js';
 import { lengthTolerance } from './tolerance.js';
 
@@ -23,9 +24,11 @@ const FREE_CELLS_PER_DIAMETER = 2;
  *   ray: Float64Array, query: Float64Array, wallQuery: Float64Array, zoneOut: Float64Array,
  *   hitFeature: number,
  *   hitNormal: Float64Array, capNormal: Float64Array,
- *   normals: Float64Array, impact: Float64Array, lines: Float64Array, contactTick: Int32Array,
+ *   normals: Float64Array, touchIds: Int32Array, kick: Float64Array,
+ *   impact: Float64Array, lines: Float64Array, contactTick: Int32Array,
  *   contacts: Float64Array, contactCount: number, contactsOmitted: number,
  *   state: Float64Array }} Scratch
+ *   touchIds: the feature ids of normals (contact.js); kick: a bumper impact's kick vector
  *   contacts: t x y per wall contact of the current shot (state.js, recordContact)
  *   contactTick: discrete solver only: the last tick each segment was in contact
  *
@@ -39,7 +42,9 @@ const FREE_CELLS_PER_DIAMETER = 2;
  *   walls: import('./geometry.js').WallGeometry, wallGrid: import('./broadphase.js').Grid,
  *   freeGrid: import('./broadphase.js').Grid, wallFree: Float64Array,
  *   eventFree: Float64Array | null,
- *   zoneGeometry: import('./events.js').ZoneGeometry | null, scratch: Scratch }} World
+ *   zoneGeometry: import('./events.js').ZoneGeometry | null,
+ *   bumpers: import('./bumpers.js').Bumpers | null, maxBumperSpeed: number,
+ *   scratch: Scratch }} World
  *   segments:  the walls as kept (x1 y1 x2 y2 each): what the client should draw
  *   scale:     largest absolute coordinate of the geometry, or the radius (tolerance.js)
  *   tolLen:    the length tolerance, scene units; coneTol = tolLen / radius
@@ -111,6 +116,8 @@ export function createWorld(definition) {
     hitNormal: new Float64Array(2),
     capNormal: new Float64Array(2),
     normals: new Float64Array(2 * MAX_TOUCHING),
+    touchIds: new Int32Array(MAX_TOUCHING),
+    kick: new Float64Array(2),
     impact: new Float64Array(3),
     lines: new Float64Array(DISCRETE_LINES_LENGTH),
     contactTick: new Int32Array(walls.segCount),
@@ -142,6 +149,8 @@ export function createWorld(definition) {
     wallFree,
     eventFree,
     zoneGeometry,
+    bumpers: def.wallProperties ? buildBumpers(def.wallProperties, walls) : null,
+    maxBumperSpeed: def.maxBumperSpeed,
     scratch,
   };
 }

@@ -34,6 +34,44 @@ const scenario = {
 };
 
 describe('node tools/simulate.js < scenario.json', () => {
+  test('takes bumpers, zones and bounds: a kick off a bumper into the water', () => {
+    const { code, stdout, stderr } = run(
+      JSON.stringify({
+        ...scenario,
+        cup: undefined,
+        captureSpeed: undefined,
+        segments: [],
+        walls: [{ segment: [100, -100, 100, 100], restitution: 2, kick: 50 }],
+        zones: [
+          {
+            kind: 'water',
+            polygon: [
+              [-80, -60],
+              [-40, -60],
+              [-40, 60],
+              [-80, 60],
+            ],
+          },
+        ],
+        bounds: { minX: -200, minY: -200, maxX: 200, maxY: 200 },
+        ball: { x: 50, y: 0, vx: 100, vy: 0 },
+      }),
+    );
+    expect([code, stderr]).toEqual([0, '']);
+    const out = JSON.parse(stdout);
+    expect(out.outcome).toBe('water');
+    expect(out.contacts).toHaveLength(1);
+    expect(out.contacts[0].x).toBeCloseTo(95, 9);
+  });
+
+  test('a bad bumper value exits 2 naming its field', () => {
+    const bad = run(
+      JSON.stringify({ ...scenario, walls: [{ segment: [0, 0, 10, 0], restitution: 3 }] }),
+    );
+    expect(bad.code).toBe(2);
+    expect(bad.stderr).toMatch(/walls\[0\]\.restitution: must be at most 2/);
+  });
+
   test('prints one JSON object with exactly the contract fields', () => {
     const { code, stdout, stderr } = run(JSON.stringify(scenario));
     expect(code).toBe(0);
@@ -41,6 +79,7 @@ describe('node tools/simulate.js < scenario.json', () => {
     expect(stdout.trim().split('\n')).toHaveLength(1);
     const out = JSON.parse(stdout);
     expect(Object.keys(out)).toEqual([
+      'outcome',
       'x',
       'y',
       'vx',
@@ -68,6 +107,7 @@ describe('node tools/simulate.js < scenario.json', () => {
     });
     const result = simulateShot(world, scenario.ball, { dtS: scenario.dt, maxTimeS: 10 });
     expect(out).toEqual({
+      outcome: result.outcome,
       x: result.x,
       y: result.y,
       vx: result.vx,
