@@ -19,7 +19,13 @@ export function courseGeometry(hole, viewBox = [0, 0, 1000, 1000]) {
       : viewBox,
     ball: { x: hole.tee.x, y: hole.tee.y, r: hole.world.radius },
     cup: hole.world.cup ?? { x: -1e6, y: -1e6, r: 0 },
-    // The walls drawn are the physics segments themselves: what you see is what you hit.
-    walls: [{ id: 'physics', segments: hole.world.segments }],
+    // The walls drawn are the physics segments themselves: what you see is what you hit;
+    // bumpers (walls of their own restitution or kick) apart, so they can look it.
+    walls: [
+      { id: 'physics', segments: hole.world.segments },
+      ...(hole.world.walls?.length
+        ? [{ id: 'bumpers', segments: hole.world.walls.map((/** @type {any} */ w) => w.segment) }]
+        : []),
+    ],
   };
 }

@@ -24,6 +24,8 @@ export const GAME_DEFAULTS = Object.freeze({
   dtS: 1 / 120,
   /** A shot still rolling after this long ends where it is (outcome 'timeout'). */
   maxShotTimeS: 60,
+  /** The fastest a bumper may send the ball: twice a full-power shot. */
+  maxBumperSpeedRadiiPerS: 300,
   solver: /** @type {'swept'} */ ('swept'),
 });
 

@@ -11,7 +11,9 @@ import { GAME_DEFAULTS } from './defaults.js';
  * @property {[number, number, number, number]} viewBox
  * @property {{ x: number, y: number, r: number }} ball
  * @property {{ x: number, y: number, r: number }} cup
- * @property {Array<{ id?: string, segments: Array<[number, number, number, number]> }>} walls
+ * @property {Array<{ id?: string, segments: Array<[number, number, number, number]>,
+ *   restitution?: number, kick?: number }>} walls  a bumper's restitution and kick (ball radii
+ *   per second)
  * @property {Array<{ kind: string, id?: string, polygon: Array<[number, number]>, decelMultiplier?: number }>} zones  kind: shared/zone-kinds.js
  * @property {{ restitution?: number, rollDecel?: number }} [settings]
  */
@@ -28,6 +30,9 @@ import { GAME_DEFAULTS } from './defaults.js';
  * @property {number} sandDecelMultiplier
  * @property {{ minX: number, minY: number, maxX: number, maxY: number } | null} bounds
  * @property {'swept' | 'discrete'} solver
+ * @property {Array<{ segment: [number, number, number, number], restitution: number,
+ *   kick: number }>} [walls]  the bumpers (only when the level has any)
+ * @property {number} [maxBumperSpeed]  with bumpers: the fastest they may send the ball
  */
 
 /**
@@ -53,13 +58,25 @@ export function holePhysics(level, overrides = {}) {
   const r = level.ball.r;
   const [vx, vy, vw, vh] = level.viewBox;
   const rollDecelRadii = settings.rollDecel ?? defaults.rollDecelRadiiPerS2;
+  const restitution = settings.restitution ?? defaults.restitution;
+  const isBumper = (/** @type {LoadedLevel['walls'][number]} */ wall) =>
+    wall.restitution !== undefined || wall.kick !== undefined;
+  const bumpers = level.walls.filter(isBumper).flatMap((wall) =>
+    wall.segments.map((s) => ({
+      segment: /** @type {[number, number, number, number]} */ ([...s]),
+      restitution: wall.restitution ?? restitution,
+      kick: (wall.kick ?? 0) * r,
+    })),
+  );
   /** @type {WorldDefinition} */
   const world = {
-    segments: level.walls.flatMap((wall) =>
-      wall.segments.map((s) => /** @type {[number, number, number, number]} */ ([...s])),
-    ),
+    segments: level.walls
+      .filter((wall) => !isBumper(wall))
+      .flatMap((wall) =>
+        wall.segments.map((s) => /** @type {[number, number, number, number]} */ ([...s])),
+      ),
     radius: r,
-    restitution: settings.restitution ?? defaults.restitution,
+    restitution,
     rollDecelPerS2: rollDecelRadii * r,
     captureSpeed: defaults.captureSpeedRadiiPerS * r,
     cup: { x: level.cup.x, y: level.cup.y, r: level.cup.r },
@@ -73,6 +90,10 @@ export function holePhysics(level, overrides = {}) {
     // Leaving the drawing's viewBox ends the shot as "out" (a ball over a gap in the walls).
     bounds: { minX: vx, minY: vy, maxX: vx + vw, maxY: vy + vh },
     solver: defaults.solver,
+    // Bumpers only where the level has some, so a level without keeps its world (and hash).
+    ...(bumpers.length > 0
+      ? { walls: bumpers, maxBumperSpeed: defaults.maxBumperSpeedRadiiPerS * r }
+      : {}),
   };
   return {
     world,

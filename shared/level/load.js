@@ -18,7 +18,7 @@ import { CODES, capRepeats, problem, quote } from './problems.js';
 import { checkRaw } from './raw.js';
 import { malformed, sanitizeDocument } from './sanitize.js';
 import { circleOf, outlineOf, reportedId, wallSegments, zonePolygons } from './scene.js';
-import { readSettings, readZoneMultiplier } from './settings.js';
+import { readSettings, readZoneMultiplier, readWallBumper } from './settings.js';
 import { createStyles } from './styles.js';
 import { validatePlacement } from './validate.js';
 
@@ -27,9 +27,10 @@ import { validatePlacement } from './validate.js';
 /**
  * @typedef {{ ok: boolean, name: string, viewBox: number[] | null,
  *   ball: { x: number, y: number, r: number } | null, cup: { x: number, y: number, r: number } | null,
- *   walls: { id: string, segments: number[][] }[],
+ *   walls: { id: string, segments: number[][], restitution?: number, kick?: number }[],
  *   zones: { kind: string, id: string, polygon: number[][], decelMultiplier?: number }[],
  *   par: number | null, errors: Problem[], warnings: Problem[], settings: LevelSettings }} Level
+ *   walls[i].restitution, kick: a bumper's (settings.js readWallBumper; kick in radii / s)
  *   zones[i].kind: a zone kind of shared/zone-kinds.js
  */
 
@@ -338,7 +339,14 @@ function run(input, parseXml, limits, state, totalBytes) {
         );
         continue;
       }
-      state.walls.push({ id: reportedId(obj, counters), segments });
+      const bumper = readWallBumper(obj);
+      errors.push(...bumper.errors);
+      state.walls.push({
+        id: reportedId(obj, counters),
+        segments,
+        ...(bumper.restitution === null ? {} : { restitution: bumper.restitution }),
+        ...(bumper.kick === null ? {} : { kick: bumper.kick }),
+      });
     } else {
       if (outline.empty) {
         errors.push(

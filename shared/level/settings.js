@@ -13,6 +13,10 @@
  * A sand shape (or its group inside the sand layer) may carry data-decel-multiplier: how many
  * times faster than on the green the ball slows down on it (1..50, default the game's).
  *
+ * A wall (or its group inside the walls layer) may be a bumper: data-restitution, its own k
+ * (0..2: above 1 it gives energy), and data-kick, a push away from it at every contact, in
+ * ball radii per second (0..150, a full-power shot's speed at most).
+ *
  * Wind direction is where the wind blows towards, clockwise from the +x axis
  * of the page (0 = to the right, 90 = down the page), default 0.
  */
@@ -34,7 +38,13 @@ export const SETTING_RANGES = Object.freeze({
   windSpeedMps: { min: 0, max: 30 },
   windDirectionDeg: { min: 0, max: 360 },
   decelMultiplier: { min: 1, max: 50 },
+  wallRestitution: { min: 0, max: 2 },
+  wallKickRadiiPerS: { min: 0, max: 150 },
 });
+
+/** The attributes on a wall that make it a bumper (shared/physics/bumpers.js). */
+export const WALL_RESTITUTION = 'data-restitution';
+export const WALL_KICK = 'data-kick';
 
 /** The attribute on a sand shape that sets its own multiplier of the rolling deceleration. */
 export const ZONE_MULTIPLIER = 'data-decel-multiplier';
@@ -163,6 +173,40 @@ export function readZoneMultiplier(obj) {
     ' times the rolling deceleration',
   );
   return { value, errors, warnings };
+}
+
+/**
+ * A wall's bumper attributes, read from the shape or the nearest group above it inside the
+ * walls layer (each attribute on its own: the nearest that has it).
+ * @param {{ el: Element, layer: { el: Element }, id: string | null, describe: string }} obj
+ * @returns {{ restitution: number | null, kick: number | null, errors: Problem[] }}
+ */
+export function readWallBumper(obj) {
+  /** @type {Problem[]} */
+  const errors = [];
+  /** @param {string} name */
+  const nearest = (name) => {
+    for (let el = obj.el; el; el = /** @type {Element} */ (el.parentNode)) {
+      const text = attr(el, name);
+      if (text !== null || el === obj.layer.el) return text;
+    }
+    return null;
+  };
+  const read = (
+    /** @type {string} */ name,
+    /** @type {{ min: number, max: number }} */ range,
+    /** @type {string} */ unit,
+  ) => {
+    const text = nearest(name);
+    return text === null
+      ? null
+      : rangedNumber(errors, obj.id, `${name} of ${obj.describe}`, text, range, unit);
+  };
+  return {
+    restitution: read(WALL_RESTITUTION, SETTING_RANGES.wallRestitution, ''),
+    kick: read(WALL_KICK, SETTING_RANGES.wallKickRadiiPerS, ' ball radii per second'),
+    errors,
+  };
 }
 
 /**

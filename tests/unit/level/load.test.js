@@ -1,7 +1,9 @@
 import { readFileSync } from 'node:fs';
 import { CODES, sanitizeSvg } from '../../../shared/level/index.js';
 import { parseXml } from '../../../shared/level/xml-xmldom.js';
-import { allSegments, errorCodes, hole, layer, load, warningCodes } from './svg.js';
+import { allSegments, errorCodes, hole, layer, load, warningCodes, WALLS } from './svg.js';
+import { holePhysics } from '../../../shared/game/world.js';
+import { createWorld } from '../../../shared/physics/index.js';
 
 const fixture = (name) => readFileSync(new URL(`../../fixtures/levels/${name}`, import.meta.url));
 
@@ -821,6 +823,48 @@ describe('zones', () => {
       expect.objectContaining({ code: 'SETTING_UNKNOWN', element: 'pond' }),
     ]);
     expect(water.zones[0]).not.toHaveProperty('decelMultiplier');
+  });
+
+  test('a wall is a bumper with data-restitution and data-kick, on itself or its group', () => {
+    const walls =
+      WALLS +
+      '<line id="bumper" data-restitution="1.6" data-kick="40" x1="150" y1="60" x2="250" y2="60"/>' +
+      '<g data-kick="25"><line id="kicker" x1="150" y1="140" x2="250" y2="140"/></g>';
+    const level = load(hole({ walls }));
+    expect(level.errors).toEqual([]);
+    expect(level.walls.map((w) => [w.id, w.restitution, w.kick])).toEqual([
+      ['border', undefined, undefined],
+      ['bumper', 1.6, 40],
+      ['kicker', undefined, 25],
+    ]);
+    // The game's world: the bumpers apart, their kick in scene units (r = 5), and a cap.
+    const { world } = holePhysics(level);
+    expect(world.segments).toHaveLength(4);
+    expect(world.walls).toEqual([
+      { segment: [150, 60, 250, 60], restitution: 1.6, kick: 200 },
+      { segment: [150, 140, 250, 140], restitution: world.restitution, kick: 125 },
+    ]);
+    expect(world.maxBumperSpeed).toBe(300 * 5);
+    expect(() => createWorld(world)).not.toThrow();
+    // A level without bumpers has neither field: its world (and hash) are as they were.
+    expect(Object.keys(holePhysics(load(hole())).world)).not.toContain('walls');
+  });
+
+  test('a bad bumper value is an error naming the wall and the attribute', () => {
+    for (const [attrs, code, name] of [
+      ['data-restitution="2.5"', 'SETTING_OUT_OF_RANGE', 'data-restitution'],
+      ['data-restitution="bouncy"', 'SETTING_INVALID', 'data-restitution'],
+      ['data-kick="-1"', 'SETTING_OUT_OF_RANGE', 'data-kick'],
+      ['data-kick="151"', 'SETTING_OUT_OF_RANGE', 'data-kick'],
+      ['data-kick="1e999"', 'SETTING_OUT_OF_RANGE', 'data-kick'],
+    ]) {
+      const level = load(
+        hole({ walls: `${WALLS}<line id="b" ${attrs} x1="150" y1="60" x2="250" y2="60"/>` }),
+      );
+      expect(level.ok).toBe(false);
+      expect(level.errors).toEqual([expect.objectContaining({ code, element: 'b' })]);
+      expect(level.errors[0].message).toContain(name);
+    }
   });
 
   test('an outline whose last point meets its first counts as closed', () => {
