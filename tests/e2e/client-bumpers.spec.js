@@ -1,0 +1,70 @@
+/**
+ * End to end: a hole with a bumper (issue 13, docs/levels.md "Bumpers"), on desktop and on a
+ * phone. The course draws the bumper apart from the other walls; a putt hit back at it comes
+ * back faster than it went, past the tee and (this putt) into the cup, exactly where the
+ * server says (no desync); the same shot on the plain hole stops just past the tee.
+ */
+import {
+  test,
+  expect,
+  collectErrors,
+  uploadFixture,
+  createRoom,
+  pickHoles,
+  dragShot,
+  ballPosition,
+  openPlayer,
+  saveScreenshot,
+  DESKTOP,
+  PHONE,
+} from './client-fixtures.js';
+
+/** Straight back at the wall behind the tee, a third of full power. */
+const BACK = { dirX: -1, dirY: 0, power: 0.3 };
+
+/**
+ * Plays the shot alone on a hole; where the ball rests.
+ * @param {import('@playwright/test').Browser} browser
+ * @param {string} levelId
+ * @param {{ width: number, height: number }} viewport
+ * @param {string} [shot]  a screenshot's name
+ */
+async function putt(browser, levelId, viewport, shot) {
+  const { context, page } = await openPlayer(browser, viewport);
+  const errors = collectErrors(page);
+  await createRoom(page, 'Ada');
+  await pickHoles(page, [levelId]);
+  await page.getByTestId('start-game').click();
+  const course = page.getByTestId('course');
+  await expect(course).toHaveAttribute('data-can-shoot', 'true');
+  const bumpers = course.locator('[data-wall="bumpers"]');
+  const drawn = await bumpers.count();
+  if (shot) await saveScreenshot(page, shot);
+  await dragShot(page, BACK);
+  await expect(page.getByTestId('stroke-count')).toHaveText('1');
+  const rest = await ballPosition(page, 'Ada');
+  expect(await page.evaluate(() => document.body.dataset.desyncs ?? '0')).toBe('0');
+  expect(errors).toEqual([]);
+  await context.close();
+  return { rest, drawn };
+}
+
+test('a bumper is drawn apart and sends the ball back faster, where the server says', async ({
+  browser,
+  server,
+}) => {
+  const bumper = await uploadFixture(server.url, 'e2e-bumper.svg');
+  const plain = await uploadFixture(server.url, 'e2e-straight.svg');
+  const withBumper = await putt(browser, bumper, DESKTOP, 'bumper');
+  const without = await putt(browser, plain, DESKTOP);
+  expect(withBumper.drawn).toBe(1);
+  expect(without.drawn).toBe(0);
+  // Both came back off the wall behind the tee; the bumper (k 1.6 and a kick) sent the ball
+  // much further: to the cup (x = 340), the plain wall's ball just past the tee (x = 60).
+  expect(withBumper.rest.x).toBeGreaterThan(300);
+  expect(without.rest.x).toBeLessThan(150);
+  // The same on a phone held upright (the course turned): the same physics, the same rest.
+  const phone = await putt(browser, bumper, PHONE, 'bumper-phone');
+  expect(phone.drawn).toBe(1);
+  expect(phone.rest.x).toBeGreaterThan(60);
+});
