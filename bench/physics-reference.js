@@ -15,7 +15,8 @@ const { abs, hypot, max, min, sqrt } = Math;
  *   captureSpeed?: number, cup?: { x: number, y: number, r: number } | null,
  *   zones?: { kind: string, polygon: number[][] }[], sandDecelMultiplier?: number,
  *   walls?: { segment: number[], restitution?: number, kick?: number }[],
- *   maxBumperSpeed?: number }} def
+ *   maxBumperSpeed?: number,
+ *   teleports?: { entry: { x: number, y: number, r: number }, exit: { x: number, y: number } }[] }} def
  * @param {{ x: number, y: number, vx: number, vy: number }} shot
  * @param {{ maxTimeS: number, maxEvents?: number }} options
  */
@@ -55,7 +56,8 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
   let vy = shot.vy;
   let t = 0;
   const contacts = [];
-  const finish = (outcome) => ({ outcome, x: px, y: py, vx, vy, t, contacts });
+  const teleports = [];
+  const finish = (outcome) => ({ outcome, x: px, y: py, vx, vy, t, contacts, teleports });
   for (let event = 0; event < maxEvents; event++) {
     const s0 = hypot(vx, vy);
     if (s0 === 0) return finish(inCup(def, px, py) ? 'holed' : 'rest');
@@ -145,6 +147,24 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
         kind = 'cup';
       }
     }
+    // Teleporters: the first entry into an entry circle from outside (docs/physics.md).
+    let through = null;
+    for (const tp of def.teleports ?? []) {
+      const { x, y, r: R } = tp.entry;
+      const mx = px - x;
+      const my = py - y;
+      const c = mx * mx + my * my - R * R;
+      if (c < -eps * R) continue; // inside: it has to leave first
+      const b = mx * ux + my * uy;
+      const disc = b * b - c;
+      if (b >= 0 || disc <= 0) continue;
+      const s = max(0, -b - sqrt(disc));
+      if (s < best) {
+        best = s;
+        kind = 'teleport';
+        through = tp;
+      }
+    }
 
     // Advance.
     const dt =
@@ -167,6 +187,12 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
       vx = 0;
       vy = 0;
       return finish('holed');
+    }
+    if (kind === 'teleport') {
+      px = through.exit.x;
+      py = through.exit.y;
+      teleports.push({ t, x: px, y: py });
+      continue;
     }
     if (kind === 'wall') {
       // v' = v - (1 + k)(v . n) n + u n, at most maxBumperSpeed fast.

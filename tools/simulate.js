@@ -12,6 +12,7 @@
  *           walls?: [{ segment: [x1, y1, x2, y2], restitution?, kick? }] (bumpers),
  *           zones?: [{ kind: "sand" | "water", polygon: [[x, y], ...], decelMultiplier? }],
  *           bounds?: { minX, minY, maxX, maxY }, maxBumperSpeed?,
+ *           teleports?: [{ entry: { x, y, r }, exit: { x, y } }],
  *           ball: { x, y, vx, vy }, duration, record?: boolean }
  * output  { outcome, x, y, vx, vy, t, steps, atRest, holed, restTime, contacts: [{ t, x, y }],
  *           trajectory?: [[t, x, y], ...] (one row per step: the state after it),
@@ -38,6 +39,7 @@ const FIELDS = [
   'zones',
   'bounds',
   'maxBumperSpeed',
+  'teleports',
   'ball',
   'duration',
   'record',
@@ -164,6 +166,7 @@ export function runScenario(scenario, warn = () => {}) {
       zones: sc.zones,
       bounds: sc.bounds,
       maxBumperSpeed: sc.maxBumperSpeed,
+      teleports: sc.teleports,
       solver: sc.solver,
     });
     const result = simulateShot(

@@ -44,6 +44,7 @@ export const MAX_WALL_RESTITUTION = 2;
  * @typedef {{ kind: string, polygon: Float64Array, decelMultiplier: number }} Zone  kind: shared/zone-kinds.js
  *   polygon: x0 y0 x1 y1 ...; decelMultiplier: the zone's multiplier of a (sand: the zone's
  *   own `decelMultiplier`, else the world's sandDecelMultiplier; water: 1, as it ends the shot)
+ * @typedef {{ entry: Cup, exit: { x: number, y: number } }} Teleport  entry: x, y, r
  * @typedef {{ restitution: Float64Array, kick: Float64Array }} WallProperties  per kept
  *   segment, in segment order: its restitution k and its kick u (scene units / s)
  * @typedef {{
@@ -51,7 +52,7 @@ export const MAX_WALL_RESTITUTION = 2;
  *   wallProperties: WallProperties | null,
  *   radius: number, restitution: number, rollDecelPerS2: number, captureSpeed: number,
  *   cup: Cup | null, zones: Zone[], sandDecelMultiplier: number, bounds: Bounds | null,
- *   solver: 'swept' | 'discrete', maxBumperSpeed: number }} Definition
+ *   solver: 'swept' | 'discrete', maxBumperSpeed: number, teleports: Teleport[] }} Definition
  *   wallProperties: null when every wall has the world's restitution and no kick (then
  *   nothing of bumpers is computed at all)
  */
@@ -289,6 +290,89 @@ function normalizeZones(value, sandDecelMultiplier) {
 }
 
 /**
+ * Teleporters, each checked where its exit leaves the ball: never inside an entry circle,
+ * within the ball's radius of a wall (it would start overlapping it), or in water.
+ * @param {unknown} value
+ * @param {{ segments: Float64Array, radius: number, zones: Zone[] }} world
+ * @returns {Teleport[]}
+ */
+function normalizeTeleports(value, { segments, radius, zones }) {
+  const list = array(value, 'teleports').map((item, i) => {
+    const field = `teleports[${i}]`;
+    const t = object(item, field);
+    const entry = object(t.entry, `${field}.entry`);
+    const exit = object(t.exit, `${field}.exit`);
+    return {
+      entry: {
+        x: finiteNumber(entry.x, `${field}.entry.x`),
+        y: finiteNumber(entry.y, `${field}.entry.y`),
+        r: finiteNumber(entry.r, `${field}.entry.r`, { above: 0 }),
+      },
+      exit: {
+        x: finiteNumber(exit.x, `${field}.exit.x`),
+        y: finiteNumber(exit.y, `${field}.exit.y`),
+      },
+    };
+  });
+  list.forEach(({ exit }, i) => {
+    const field = `teleports[${i}].exit`;
+    const at = `(${exit.x}, ${exit.y})`;
+    list.forEach(({ entry }, j) => {
+      const dx = exit.x - entry.x;
+      const dy = exit.y - entry.y;
+      if (dx * dx + dy * dy <= entry.r * entry.r) {
+        throw new PhysicsDefinitionError(
+          field,
+          `${at} is inside the entry circle of teleports[${j}]: the ball would teleport again at once`,
+        );
+      }
+    });
+    for (let k = 0; k < segments.length / 4; k++) {
+      const [x1, y1, x2, y2] = segments.subarray(4 * k, 4 * k + 4);
+      const ex = x2 - x1;
+      const ey = y2 - y1;
+      const f = Math.max(
+        0,
+        Math.min(1, ((exit.x - x1) * ex + (exit.y - y1) * ey) / (ex * ex + ey * ey)),
+      );
+      const dx = exit.x - x1 - f * ex;
+      const dy = exit.y - y1 - f * ey;
+      if (dx * dx + dy * dy < radius * radius) {
+        throw new PhysicsDefinitionError(
+          field,
+          `${at} is closer than the ball's radius ${radius} to the wall [${x1}, ${y1}, ${x2}, ${y2}]: the ball would arrive inside it`,
+        );
+      }
+    }
+    zones.forEach((zone, z) => {
+      if (zone.kind === 'water' && insidePolygon(zone.polygon, exit.x, exit.y)) {
+        throw new PhysicsDefinitionError(field, `${at} is in the water of zones[${z}]`);
+      }
+    });
+  });
+  return list;
+}
+
+/**
+ * Even-odd point in polygon (x0 y0 x1 y1 ...), for the checks above.
+ * @param {Float64Array} poly
+ * @param {number} x
+ * @param {number} y
+ */
+function insidePolygon(poly, x, y) {
+  let inside = false;
+  const n = poly.length / 2;
+  for (let i = 0, j = n - 1; i < n; j = i++) {
+    const xi = poly[2 * i];
+    const yi = poly[2 * i + 1];
+    const xj = poly[2 * j];
+    const yj = poly[2 * j + 1];
+    if (yi > y !== yj > y && x < xi + ((y - yi) * (xj - xi)) / (yj - yi)) inside = !inside;
+  }
+  return inside;
+}
+
+/**
  * @param {unknown} input  the createWorld argument
  * @returns {Definition}
  */
@@ -355,6 +439,11 @@ export function normalizeDefinition(input) {
       ? []
       : normalizeZones(def.zones, sandDecelMultiplier);
 
+  const teleports =
+    def.teleports === undefined || def.teleports === null
+      ? []
+      : normalizeTeleports(def.teleports, { segments: walls.segments, radius, zones });
+
   const solver = optional(def, 'solver', DEFAULTS.solver);
   if (!SOLVERS.includes(/** @type {string} */ (solver))) {
     throw new PhysicsDefinitionError(
@@ -375,5 +464,6 @@ export function normalizeDefinition(input) {
     bounds,
     solver: /** @type {'swept' | 'discrete'} */ (solver),
     maxBumperSpeed,
+    teleports,
   };
 }

@@ -61,6 +61,7 @@ import {
   ZONE_DECEL,
 } from './state.js';
 import { DIR_TOL } from './tolerance.js';
+import { teleportAt } from './teleports.js';
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.
@@ -287,7 +288,19 @@ export function stepDiscrete(w, st, tick) {
     anchor(st);
   }
 
-  // 5. Events at the end of the step.
+  // 5. Events at the end of the step. A centre inside a teleporter's entry goes to its exit
+  // (teleports.js), velocity kept.
+  if (w.teleports !== null) {
+    const i = teleportAt(w.teleports, x, y);
+    if (i >= 0) {
+      x = w.teleports.exit[2 * i];
+      y = w.teleports.exit[2 * i + 1];
+      st[X] = x;
+      st[Y] = y;
+      st[T_NOW] = tEndS;
+      anchor(st);
+    }
+  }
   w.scratch.query[Q_AT_X] = x;
   w.scratch.query[Q_AT_Y] = y;
   if (outsideBounds(w, w.scratch.query)) {

@@ -28,6 +28,7 @@
 import { capNormalValid, capToi, faceToi, slidesAlongIncidentFace } from './capsule.js';
 import { gatherTouching, nextStamp, resolveImpact } from './contact.js';
 import { bumperImpact, kicked } from './bumpers.js';
+import { teleportDistance } from './teleports.js';
 import * as geometryLayout from './geometry.js';
 import { distanceIn, stopsWithin, timeToCover } from './kinematics.js';
 import * as kinematicsConstants from './kinematics.js';
@@ -103,6 +104,7 @@ const ZONE_CROSSING = 2;
 const LEAVE_BOUNDS = 3;
 const WALL = 4;
 const CUP = 5;
+const TELEPORT = 6;
 
 /**
  * Nearest wall contact along the wall query's path (scratch.wallQuery, broadphase.js): the
@@ -438,6 +440,16 @@ export function stepSwept(w, st, tick) {
           end = CUP;
         }
       }
+      if (w.teleports !== null) {
+        // A teleporter's entry (teleports.js); on a tie the wall, the cup or the step's end
+        // comes first.
+        q[Q_SMAX] = s;
+        teleportDistance(w.teleports, q, tolLen, sc.teleportFound);
+        if (q[Q_RESULT] < s) {
+          s = q[Q_RESULT];
+          end = TELEPORT;
+        }
+      }
     }
 
     // Advance exactly to it, from the anchor.
@@ -476,6 +488,16 @@ export function stepSwept(w, st, tick) {
         st[SPEED] = 0;
         st[EVENT_T] = tEvent;
         return HOLED;
+      case TELEPORT: {
+        // To the exit, at this time, with the same velocity: a new line from there.
+        const i = sc.teleportFound[0];
+        const exit = /** @type {import('./teleports.js').Teleports} */ (w.teleports).exit;
+        st[X] = exit[2 * i];
+        st[Y] = exit[2 * i + 1];
+        newLine(st);
+        if (zg !== null) st[ZONE_STALE] = 1;
+        break;
+      }
       default: {
         // WALL: every feature touching the ball here takes part in one impact.
         const n = gatherTouching(w, st);

@@ -11,6 +11,7 @@ import { DISCRETE_LINES_LENGTH } from './solver-discrete.js';
 import { buildZones } from './events.js';
 import { buildWallGeometry, maxAbs } from './geometry.js';
 import { buildBumpers } from './bumpers.js';
+import { buildTeleports } from './teleports.js';
 import { STATE_LENGTH } from './state.js';
 import { lengthTolerance } from './tolerance.js';
 
@@ -24,7 +25,7 @@ const FREE_CELLS_PER_DIAMETER = 2;
  *   ray: Float64Array, query: Float64Array, wallQuery: Float64Array, zoneOut: Float64Array,
  *   hitFeature: number,
  *   hitNormal: Float64Array, capNormal: Float64Array,
- *   normals: Float64Array, touchIds: Int32Array, kick: Float64Array,
+ *   normals: Float64Array, touchIds: Int32Array, kick: Float64Array, teleportFound: Int32Array,
  *   impact: Float64Array, lines: Float64Array, contactTick: Int32Array,
  *   contacts: Float64Array, contactCount: number, contactsOmitted: number,
  *   state: Float64Array }} Scratch
@@ -44,6 +45,7 @@ const FREE_CELLS_PER_DIAMETER = 2;
  *   eventFree: Float64Array | null,
  *   zoneGeometry: import('./events.js').ZoneGeometry | null,
  *   bumpers: import('./bumpers.js').Bumpers | null, maxBumperSpeed: number,
+ *   teleports: import('./teleports.js').Teleports | null,
  *   scratch: Scratch }} World
  *   segments:  the walls as kept (x1 y1 x2 y2 each): what the client should draw
  *   scale:     largest absolute coordinate of the geometry, or the radius (tolerance.js)
@@ -66,6 +68,10 @@ export function createWorld(definition) {
   let scale = Math.max(def.radius, maxAbs(def.segments));
   for (const zone of def.zones) scale = Math.max(scale, maxAbs(zone.polygon));
   if (def.cup) scale = Math.max(scale, Math.abs(def.cup.x), Math.abs(def.cup.y), def.cup.r);
+  for (const { entry, exit } of def.teleports) {
+    scale = Math.max(scale, Math.abs(entry.x), Math.abs(entry.y), entry.r);
+    scale = Math.max(scale, Math.abs(exit.x), Math.abs(exit.y));
+  }
   if (def.bounds) {
     const b = def.bounds;
     scale = Math.max(scale, Math.abs(b.minX), Math.abs(b.minY), Math.abs(b.maxX), Math.abs(b.maxY));
@@ -90,6 +96,10 @@ export function createWorld(definition) {
   if (zoneGeometry) events.push({ coords: zoneGeometry.edge, inflate: 2 * tolLen });
   if (def.cup) {
     const { x, y, r } = def.cup;
+    events.push({ coords: [x, y, x, y], inflate: r + 2 * tolLen });
+  }
+  for (const { entry } of def.teleports) {
+    const { x, y, r } = entry;
     events.push({ coords: [x, y, x, y], inflate: r + 2 * tolLen });
   }
   if (def.bounds) {
@@ -117,6 +127,7 @@ export function createWorld(definition) {
     capNormal: new Float64Array(2),
     normals: new Float64Array(2 * MAX_TOUCHING),
     touchIds: new Int32Array(MAX_TOUCHING),
+    teleportFound: new Int32Array(1),
     kick: new Float64Array(2),
     impact: new Float64Array(3),
     lines: new Float64Array(DISCRETE_LINES_LENGTH),
@@ -150,6 +161,7 @@ export function createWorld(definition) {
     eventFree,
     zoneGeometry,
     bumpers: def.wallProperties ? buildBumpers(def.wallProperties, walls) : null,
+    teleports: def.teleports.length > 0 ? buildTeleports(def.teleports) : null,
     maxBumperSpeed: def.maxBumperSpeed,
     scratch,
   };

@@ -64,6 +64,36 @@ describe('node tools/simulate.js < scenario.json', () => {
     expect(out.contacts[0].x).toBeCloseTo(95, 9);
   });
 
+  test('takes teleporters: in at one, out at the other', () => {
+    const { code, stdout } = run(
+      JSON.stringify({
+        ...scenario,
+        rollDecel: 0,
+        cup: undefined,
+        captureSpeed: undefined,
+        segments: [],
+        teleports: [{ entry: { x: 200, y: 0, r: 20 }, exit: { x: 0, y: 100 } }],
+        ball: { x: 0, y: 0, vx: 100, vy: 0 },
+        duration: 3,
+      }),
+    );
+    expect(code).toBe(0);
+    const out = JSON.parse(stdout);
+    expect(out.x).toBeCloseTo(120, 9);
+    expect(out.y).toBeCloseTo(100, 9);
+  });
+
+  test('an exit inside a wall exits 2 naming the teleporter', () => {
+    const bad = run(
+      JSON.stringify({
+        ...scenario,
+        teleports: [{ entry: { x: 0, y: 0, r: 5 }, exit: { x: 100, y: 0 } }],
+      }),
+    );
+    expect(bad.code).toBe(2);
+    expect(bad.stderr).toMatch(/teleports\[0\]\.exit: .*closer than the ball's radius/);
+  });
+
   test('a bad bumper value exits 2 naming its field', () => {
     const bad = run(
       JSON.stringify({ ...scenario, walls: [{ segment: [0, 0, 10, 0], restitution: 3 }] }),
