@@ -8,7 +8,8 @@
  * Exit codes: 0 valid, 1 invalid, 2 usage (bad arguments, unreadable file).
  * Without --json: a readable summary, then every error and warning.
  * With --json: one object on stdout,
- *   { ok, name, viewBox, ball, cup, walls, zones, par, errors, warnings }
+ *   { ok, name, viewBox, ball, cup, walls, zones, teleports?, par, errors, warnings }
+ * (teleports only when the hole has any)
  * with coordinates in root user units after all transforms (docs/levels.md).
  */
 import { closeSync, fstatSync, openSync, readSync, realpathSync } from 'node:fs';
@@ -80,6 +81,7 @@ export function report(level, file) {
     lines.push(`  cup     (${level.cup?.x}, ${level.cup?.y}), radius ${level.cup?.r}`);
     lines.push(`  walls   ${n(level.walls.length, 'wall')}, ${n(segments, 'segment')}`);
     lines.push(`  zones   ${zoneCounts}`);
+    if (level.teleports) lines.push(`  teleports ${n(level.teleports.length, 'teleporter')}`);
     const s = level.settings;
     const parts = [];
     if (s.restitution !== undefined) parts.push(`restitution ${s.restitution}`);
@@ -155,7 +157,15 @@ export function main(argv, io) {
     totalBytes: read.totalBytes,
   });
   if (args.json) {
-    const out = Object.fromEntries(JSON_KEYS.map((key) => [key, level[key]]));
+    const out = Object.fromEntries(
+      JSON_KEYS.flatMap((key) => {
+        if (key !== 'zones' || !level.teleports) return [[key, level[key]]];
+        return [
+          ['zones', level.zones],
+          ['teleports', level.teleports],
+        ];
+      }),
+    );
     io.stdout(`${JSON.stringify(out)}\n`);
   } else io.stdout(report(level, args.file));
   return level.ok ? 0 : 1;

@@ -21,6 +21,7 @@ export function courseGeometry(hole, viewBox = [0, 0, 1000, 1000]) {
     cup: hole.world.cup ?? { x: -1e6, y: -1e6, r: 0 },
     // The walls drawn are the physics segments themselves: what you see is what you hit;
     // bumpers (walls of their own restitution or kick) apart, so they can look it.
+    teleports: hole.world.teleports ?? [],
     walls: [
       { id: 'physics', segments: hole.world.segments },
       ...(hole.world.walls?.length

@@ -24,7 +24,11 @@ const AIM_MIN_PX = 60;
  * @property {{ x: number, y: number, r: number }} ball
  * @property {{ x: number, y: number, r: number }} cup
  * @property {{ id: string, segments: number[][] }[]} walls
+ * @property {{ entry: { x: number, y: number, r: number }, exit: { x: number, y: number } }[]} [teleports]
  */
+
+/** One colour per teleporter, its entry ring and its exit mark alike. */
+const TELEPORT_COLORS = ['#b388ff', '#40c4ff', '#ffab40', '#69f0ae', '#ff80ab', '#eeff41'];
 
 /**
  * @typedef {object} BallView
@@ -60,6 +64,29 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
     const d = wall.segments.map(([x1, y1, x2, y2]) => `M${x1} ${y1}L${x2} ${y2}`).join('');
     if (d) walls.append(s('path', { class: 'wall', d, 'data-wall': wall.id }));
   }
+  // Teleporters: each entry ringed and its exit marked in the pair's colour.
+  const teleports = s('g', { class: 'teleports', 'aria-hidden': 'true' });
+  (level.teleports ?? []).forEach(({ entry, exit }, i) => {
+    const color = TELEPORT_COLORS[i % TELEPORT_COLORS.length];
+    teleports.append(
+      s('circle', {
+        class: 'teleport-entry',
+        'data-teleport': String(i),
+        cx: entry.x,
+        cy: entry.y,
+        r: entry.r,
+        stroke: color,
+      }),
+      s('circle', {
+        class: 'teleport-exit',
+        'data-teleport': String(i),
+        cx: exit.x,
+        cy: exit.y,
+        r: r * 0.9,
+        stroke: color,
+      }),
+    );
+  });
   const cupRing = s('circle', {
     class: 'cup-ring',
     cx: level.cup.x,
@@ -70,7 +97,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
   const aimHead = s('path', { class: 'aim-head' });
   const aim = s('g', { class: 'aim', visibility: 'hidden' }, aimLine, aimHead);
   const balls = s('g', { class: 'balls' });
-  const scene = s('g', { class: 'scene' }, artwork, walls, cupRing, aim, balls);
+  const scene = s('g', { class: 'scene' }, artwork, walls, teleports, cupRing, aim, balls);
   const svg = s(
     'svg',
     {

@@ -16,6 +16,7 @@ import { GAME_DEFAULTS } from './defaults.js';
  *   per second)
  * @property {Array<{ kind: string, id?: string, polygon: Array<[number, number]>, decelMultiplier?: number }>} zones  kind: shared/zone-kinds.js
  * @property {{ restitution?: number, rollDecel?: number }} [settings]
+ * @property {Array<{ entry: { x: number, y: number, r: number }, exit: { x: number, y: number } }>} [teleports]
  */
 
 /**
@@ -33,6 +34,7 @@ import { GAME_DEFAULTS } from './defaults.js';
  * @property {Array<{ segment: [number, number, number, number], restitution: number,
  *   kick: number }>} [walls]  the bumpers (only when the level has any)
  * @property {number} [maxBumperSpeed]  with bumpers: the fastest they may send the ball
+ * @property {Array<{ entry: { x: number, y: number, r: number }, exit: { x: number, y: number } }>} [teleports]
  */
 
 /**
@@ -90,9 +92,18 @@ export function holePhysics(level, overrides = {}) {
     // Leaving the drawing's viewBox ends the shot as "out" (a ball over a gap in the walls).
     bounds: { minX: vx, minY: vy, maxX: vx + vw, maxY: vy + vh },
     solver: defaults.solver,
-    // Bumpers only where the level has some, so a level without keeps its world (and hash).
+    // Bumpers and teleporters only where the level has some, so a level without keeps its
+    // world (and hash).
     ...(bumpers.length > 0
       ? { walls: bumpers, maxBumperSpeed: defaults.maxBumperSpeedRadiiPerS * r }
+      : {}),
+    ...(level.teleports?.length
+      ? {
+          teleports: level.teleports.map((t) => ({
+            entry: { x: t.entry.x, y: t.entry.y, r: t.entry.r },
+            exit: { x: t.exit.x, y: t.exit.y },
+          })),
+        }
       : {}),
   };
   return {

@@ -21,6 +21,7 @@ import { circleOf, outlineOf, reportedId, wallSegments, zonePolygons } from './s
 import { readSettings, readZoneMultiplier, readWallBumper } from './settings.js';
 import { createStyles } from './styles.js';
 import { validatePlacement } from './validate.js';
+import { readTeleports } from './teleports.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
 /** @typedef {import('./settings.js').LevelSettings} LevelSettings */
@@ -29,7 +30,10 @@ import { validatePlacement } from './validate.js';
  *   ball: { x: number, y: number, r: number } | null, cup: { x: number, y: number, r: number } | null,
  *   walls: { id: string, segments: number[][], restitution?: number, kick?: number }[],
  *   zones: { kind: string, id: string, polygon: number[][], decelMultiplier?: number }[],
+ *   teleports?: { id: string, entry: { x: number, y: number, r: number },
+ *     exit: { x: number, y: number }, exitId: string }[],
  *   par: number | null, errors: Problem[], warnings: Problem[], settings: LevelSettings }} Level
+ *   teleports: only when the level has any (teleports.js readTeleports)
  *   walls[i].restitution, kick: a bumper's (settings.js readWallBumper; kick in radii / s)
  *   zones[i].kind: a zone kind of shared/zone-kinds.js
  */
@@ -94,6 +98,7 @@ export function loadLevel(input, options) {
     cup: /** @type {{ x: number, y: number, r: number } | null} */ (null),
     walls: /** @type {Level['walls']} */ ([]),
     zones: /** @type {Level['zones']} */ ([]),
+    teleports: /** @type {NonNullable<Level['teleports']>} */ ([]),
     par: /** @type {number | null} */ (null),
     settings: /** @type {LevelSettings} */ ({}),
     errors: /** @type {Problem[]} */ ([]),
@@ -155,6 +160,7 @@ export function loadLevel(input, options) {
     cup: state.cup,
     walls: state.walls,
     zones: state.zones,
+    ...(state.teleports.length > 0 ? { teleports: state.teleports } : {}),
     par: state.par,
     errors: capRepeats(state.errors),
     warnings: capRepeats(state.warnings),
@@ -279,6 +285,15 @@ function run(input, parseXml, limits, state, totalBytes) {
     }
   }
 
+  // Teleporters: entry circles, each naming the circle of its exit (teleports.js).
+  const teleports = readTeleports(
+    read.objects.filter((o) => o.kind === 'teleports'),
+    (obj) => circleOf(obj, limits),
+  );
+  state.teleports = teleports.teleports;
+  errors.push(...teleports.errors);
+  warnings.push(...teleports.warnings);
+
   const viewBox = state.viewBox;
   const tol = state.ball
     ? state.ball.r * FLATTEN_TOLERANCE_RADII
@@ -298,7 +313,9 @@ function run(input, parseXml, limits, state, totalBytes) {
 
   // Walls and zones.
   for (const obj of read.objects) {
-    if (obj.kind === 'tee' || obj.kind === 'cup' || overBudget) continue;
+    if (obj.kind === 'tee' || obj.kind === 'cup' || obj.kind === 'teleports' || overBudget) {
+      continue;
+    }
     if (obj.id) idUses.set(obj.id, (idUses.get(obj.id) ?? 0) + 1);
     if (obj.el.localName === 'path') {
       pathChars += (attr(obj.el, 'd') ?? '').length;
@@ -406,6 +423,7 @@ function run(input, parseXml, limits, state, totalBytes) {
       zones: state.zones,
       teeId: circleIds.tee,
       cupId: circleIds.cup,
+      teleports: state.teleports,
       reachability: errors.length === 0,
     });
     errors.push(...placement.errors);

@@ -22,7 +22,7 @@ import { ZONE_KIND } from '../zone-kinds.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
 /** @typedef {import('./transform.js').Matrix} Matrix */
-/** @typedef {string} Kind  'walls', 'tee', 'cup', or a zone kind (shared/zone-kinds.js) */
+/** @typedef {string} Kind  'walls', 'tee', 'cup', 'teleports', or a zone kind (shared/zone-kinds.js) */
 /**
  * @typedef {{ kind: Kind | null, name: string, label: string, id: string | null,
  *   el: Element, hidden: boolean, quoted: string }} Layer
@@ -31,11 +31,15 @@ import { ZONE_KIND } from '../zone-kinds.js';
  *   id: string | null, index: number }} GameplayObject
  */
 
-/** The gameplay layers, by their names: the three every hole has, then one per zone kind. */
+/**
+ * The gameplay layers, by their names: the three every hole has, the teleporters, then one
+ * per zone kind.
+ */
 const LAYER_KINDS = new Map([
   ['walls', 'walls'],
   ['tee', 'tee'],
   ['cup', 'cup'],
+  ['teleports', 'teleports'],
   ...Object.values(ZONE_KIND).map((k) => /** @type {[string, string]} */ ([k.layer, k.name])),
 ]);
 

@@ -146,6 +146,15 @@ export const CODES = Object.freeze({
   },
   TEE_ON_CUP: { hint: 'Move the tee and the cup apart so their circles do not touch.' },
   IN_WATER: { hint: 'Move it onto dry ground, outside every water shape.' },
+  TELEPORT_EXIT_MISSING: {
+    hint: 'Give the exit circle an id in the XML editor and set data-exit on the entry circle to that id; both circles go in the "teleports" layer.',
+  },
+  TELEPORT_EXIT_BLOCKED: {
+    hint: 'Move the exit circle onto open green: at least a ball radius from every wall, outside every entry circle and every water shape.',
+  },
+  TELEPORT_UNPAIRED: {
+    hint: "Give it data-exit naming its exit circle, name it as another entry's exit, or move it to a decoration layer.",
+  },
   COURSE_OPEN: {
     hint: 'Close the gap in the walls near that point, or leave it open on purpose (a ball that leaves the page is out of bounds).',
   },

@@ -18,7 +18,8 @@ import { ZONE_KIND } from '../zone-kinds.js';
 
 /**
  * @param {{ viewBox: number[], ball: Circle, cup: Circle, walls: Wall[], zones: Zone[],
- *   teeId: string | null, cupId: string | null, reachability?: boolean }} scene  reachability:
+ *   teeId: string | null, cupId: string | null, reachability?: boolean,
+ *   teleports?: import('./teleports.js').LevelTeleport[] }} scene  reachability:
  *   whether to run the grid checks (skipped when other errors make them meaningless)
  * @returns {{ errors: Problem[], warnings: Problem[] }}
  */
@@ -79,6 +80,33 @@ export function validatePlacement(scene) {
       }
     }
   }
+  // A teleporter's exit must leave the ball somewhere it can be (shared/physics/teleports.js).
+  for (const tp of scene.teleports ?? []) {
+    const { x, y } = tp.exit;
+    const label = `The exit ${quote(tp.exitId)} of the teleporter ${quote(tp.id)} at (${x}, ${y})`;
+    const blocked = (/** @type {string} */ why) =>
+      errors.push(problem('TELEPORT_EXIT_BLOCKED', `${label} ${why}.`, tp.id));
+    for (const wall of walls) {
+      const d = Math.min(...wall.segments.map((s) => distanceToSegment(x, y, s)));
+      if (d < ball.r) {
+        blocked(
+          `is ${round6(d)} from the wall ${quote(wall.id)}, closer than the ball's radius ${ball.r}`,
+        );
+        break;
+      }
+    }
+    for (const other of scene.teleports ?? []) {
+      const e = other.entry;
+      if ((x - e.x) ** 2 + (y - e.y) ** 2 <= e.r * e.r) {
+        blocked(`is inside the entry circle of the teleporter ${quote(other.id)}`);
+      }
+    }
+    for (const zone of zones) {
+      if (ZONE_KIND[zone.kind]?.keepClear && pointInPolygon(x, y, zone.polygon)) {
+        blocked(`is inside the ${zone.kind} ${quote(zone.id)}`);
+      }
+    }
+  }
   if (!(cup.r > ball.r)) {
     errors.push(
       problem(
@@ -110,7 +138,16 @@ export function validatePlacement(scene) {
       ),
     );
   }
-  if (routes.cup === 'no') {
+  if (routes.cup === 'no' && (scene.teleports ?? []).length > 0) {
+    // The route checker does not follow teleporters: a cup behind one is not an error.
+    warnings.push(
+      problem(
+        'REACH_UNCHECKED',
+        'The checker could not tell whether the ball can reach the cup: no way without a teleporter leads there, and it does not follow teleporters.',
+        scene.cupId,
+      ),
+    );
+  } else if (routes.cup === 'no') {
     errors.push(
       problem(
         'CUP_UNREACHABLE',

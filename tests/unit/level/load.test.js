@@ -867,6 +867,69 @@ describe('zones', () => {
     }
   });
 
+  test('teleporters: an entry circle names its exit circle with data-exit', () => {
+    const teleports = layer(
+      'teleports',
+      '<circle id="in-a" data-exit="out-a" cx="200" cy="60" r="15"/>' +
+        '<circle id="out-a" cx="300" cy="150" r="4"/>' +
+        '<circle id="in-b" data-exit="#out-a" cx="120" cy="150" r="12"/>',
+    );
+    const level = load(hole({ layers: teleports }));
+    expect(level.errors).toEqual([]);
+    expect(level.warnings).toEqual([]);
+    expect(level.teleports).toEqual([
+      { id: 'in-a', entry: { x: 200, y: 60, r: 15 }, exit: { x: 300, y: 150 }, exitId: 'out-a' },
+      { id: 'in-b', entry: { x: 120, y: 150, r: 12 }, exit: { x: 300, y: 150 }, exitId: 'out-a' },
+    ]);
+    const { world } = holePhysics(level);
+    expect(world.teleports).toEqual([
+      { entry: { x: 200, y: 60, r: 15 }, exit: { x: 300, y: 150 } },
+      { entry: { x: 120, y: 150, r: 12 }, exit: { x: 300, y: 150 } },
+    ]);
+    expect(() => createWorld(world)).not.toThrow();
+    // Without the layer, neither the level nor its world has the field.
+    expect(load(hole())).not.toHaveProperty('teleports');
+    expect(holePhysics(load(hole())).world).not.toHaveProperty('teleports');
+  });
+
+  test('a teleporter whose exit is missing or blocked is an error naming both; a stray object a warning', () => {
+    const with_ = (content) => load(hole({ layers: layer('teleports', content) }));
+    const missing = with_('<circle id="in" data-exit="nowhere" cx="200" cy="60" r="15"/>');
+    expect(missing.errors).toEqual([
+      expect.objectContaining({ code: 'TELEPORT_EXIT_MISSING', element: 'in' }),
+    ]);
+    expect(missing.errors[0].message).toContain('nowhere');
+    // Against the border wall (the rect from 10, 10): 2 units from it, the ball's radius is 5.
+    const walled = with_(
+      '<circle id="in" data-exit="out" cx="200" cy="60" r="15"/><circle id="out" cx="200" cy="12" r="3"/>',
+    );
+    expect(walled.errors).toEqual([
+      expect.objectContaining({ code: 'TELEPORT_EXIT_BLOCKED', element: 'in' }),
+    ]);
+    expect(walled.errors[0].message).toMatch(/"out".*"in".*the wall "border"/);
+    const looped = with_(
+      '<circle id="in" data-exit="out" cx="200" cy="60" r="15"/><circle id="out" cx="205" cy="62" r="3"/>',
+    );
+    expect(looped.errors[0]).toMatchObject({ code: 'TELEPORT_EXIT_BLOCKED', element: 'in' });
+    expect(looped.errors[0].message).toContain('inside the entry circle of the teleporter "in"');
+    const wet = load(
+      hole({
+        layers:
+          layer(
+            'teleports',
+            '<circle id="in" data-exit="out" cx="200" cy="60" r="15"/><circle id="out" cx="300" cy="150" r="3"/>',
+          ) + layer('water', '<rect id="pond" x="280" y="130" width="40" height="40"/>'),
+      }),
+    );
+    expect(wet.errors[0]).toMatchObject({ code: 'TELEPORT_EXIT_BLOCKED', element: 'in' });
+    expect(wet.errors[0].message).toContain('inside the water "pond"');
+    const stray = with_('<circle id="lonely" cx="200" cy="60" r="15"/>');
+    expect(stray.ok).toBe(true);
+    expect(stray.warnings).toEqual([
+      expect.objectContaining({ code: 'TELEPORT_UNPAIRED', element: 'lonely' }),
+    ]);
+  });
+
   test('an outline whose last point meets its first counts as closed', () => {
     const water = layer('water', '<polyline id="w" points="200,150 240,150 240,170 200,150"/>');
     expect(load(hole({ layers: water })).zones[0].polygon).toEqual([

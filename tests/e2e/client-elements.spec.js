@@ -1,6 +1,6 @@
 /**
- * End to end: a hole with a bumper (issue 13, docs/levels.md "Bumpers"), on desktop and on a
- * phone. The course draws the bumper apart from the other walls; a putt hit back at it comes
+ * End to end: the course elements of issue 13 as a player meets them. A hole with a bumper
+ * (docs/levels.md "Bumpers"), on desktop and on a phone, and one with a teleporter. The course draws the bumper apart from the other walls; a putt hit back at it comes
  * back faster than it went, past the tee and (this putt) into the cup, exactly where the
  * server says (no desync); the same shot on the plain hole stops just past the tee.
  */
@@ -9,6 +9,7 @@ import {
   expect,
   collectErrors,
   uploadFixture,
+  holeInOne,
   createRoom,
   pickHoles,
   dragShot,
@@ -67,4 +68,32 @@ test('a bumper is drawn apart and sends the ball back faster, where the server s
   const phone = await putt(browser, bumper, PHONE, 'bumper-phone');
   expect(phone.drawn).toBe(1);
   expect(phone.rest.x).toBeGreaterThan(60);
+});
+
+test('a teleporter is ringed on the course and carries a putt past the wall into the cup', async ({
+  browser,
+  server,
+}) => {
+  const id = await uploadFixture(server.url, 'e2e-teleport.svg');
+  const { context, page } = await openPlayer(browser, DESKTOP);
+  const errors = collectErrors(page);
+  await createRoom(page, 'Ada');
+  await pickHoles(page, [id]);
+  await page.getByTestId('start-game').click();
+  const course = page.getByTestId('course');
+  await expect(course).toHaveAttribute('data-can-shoot', 'true');
+  // The entry ringed and the exit marked, in the pair's one colour.
+  const entry = course.locator('.teleport-entry[data-teleport="0"]');
+  const exit = course.locator('.teleport-exit[data-teleport="0"]');
+  await expect(entry).toHaveCount(1);
+  await expect(exit).toHaveCount(1);
+  expect(await entry.getAttribute('stroke')).toBe(await exit.getAttribute('stroke'));
+  await saveScreenshot(page, 'teleport');
+  // Straight at the cup: into the portal at x = 125, out at (260, 100), on into the cup.
+  await dragShot(page, holeInOne('e2e-teleport.svg'));
+  await expect(page.getByTestId('final-results')).toBeVisible({ timeout: 10_000 });
+  await expect(page.getByTestId('stroke-count')).toHaveText('1');
+  expect(await page.evaluate(() => document.body.dataset.desyncs ?? '0')).toBe('0');
+  expect(errors).toEqual([]);
+  await context.close();
 });
