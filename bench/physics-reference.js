@@ -14,7 +14,7 @@ const { abs, hypot, max, min, sqrt } = Math;
  * @param {{ segments: number[][], radius: number, restitution: number, rollDecelPerS2: number,
  *   captureSpeed?: number, cup?: { x: number, y: number, r: number } | null,
  *   zones?: { kind: string, polygon: number[][] }[], sandDecelMultiplier?: number,
- *   walls?: { segment: number[], restitution?: number, kick?: number }[],
+ *   walls?: { segment: number[], restitution?: number, kick?: number, oneWay?: boolean }[],
  *   maxBumperSpeed?: number,
  *   teleports?: { entry: { x: number, y: number, r: number }, exit: { x: number, y: number } }[] }} def
  * @param {{ x: number, y: number, vx: number, vy: number }} shot
@@ -30,11 +30,13 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
   // walls that end there.
   const walls = [
     ...def.segments.map((segment) => ({ segment, k: def.restitution, u: 0 })),
-    ...(def.walls ?? []).map((w) => ({
-      segment: w.segment,
-      k: w.restitution ?? def.restitution,
-      u: w.kick ?? 0,
-    })),
+    ...(def.walls ?? [])
+      .filter((w) => !w.oneWay)
+      .map((w) => ({
+        segment: w.segment,
+        k: w.restitution ?? def.restitution,
+        u: w.kick ?? 0,
+      })),
   ];
   const endOf = (x, y) => {
     let k = 0;
@@ -145,6 +147,56 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
       if (sCup <= best) {
         best = sCup;
         kind = 'cup';
+      }
+    }
+    // One-way walls: met only from the side n = (y1 - y2, x2 - x1) / L points to, moving
+    // against n: the face offset r along n, and the halves of the end circles on that side.
+    for (const wall of def.walls ?? []) {
+      if (!wall.oneWay) continue;
+      const [x1, y1, x2, y2] = wall.segment;
+      const len = hypot(x2 - x1, y2 - y1);
+      const tx = (x2 - x1) / len;
+      const ty = (y2 - y1) / len;
+      const nx = -ty;
+      const ny = tx;
+      const closing = -(ux * nx + uy * ny);
+      if (closing <= 0) continue;
+      const d0 = (px - x1) * nx + (py - y1) * ny;
+      if (d0 <= 0) continue;
+      const bumpOf = { k: wall.restitution ?? def.restitution, u: wall.kick ?? 0 };
+      const sFace = max(0, (d0 - r) / closing);
+      const lambda = (px + ux * sFace - x1) * tx + (py + uy * sFace - y1) * ty;
+      if (lambda >= 0 && lambda <= len) {
+        if (sFace < best && (sFace > eps || d0 <= r)) {
+          best = sFace;
+          kind = 'wall';
+          normal = [nx, ny];
+          bump = bumpOf;
+          feature = 'face';
+        }
+        continue;
+      }
+      for (const [ex, ey] of [
+        [x1, y1],
+        [x2, y2],
+      ]) {
+        const mx = px - ex;
+        const my = py - ey;
+        const b = mx * ux + my * uy;
+        const c = mx * mx + my * my - r * r;
+        const disc = b * b - c;
+        if (b >= 0 || disc <= 0) continue;
+        const s = max(0, -b - sqrt(disc));
+        const cx = mx + ux * s;
+        const cy = my + uy * s;
+        if (cx * nx + cy * ny <= 0) continue;
+        if (s < best && s > eps) {
+          best = s;
+          kind = 'wall';
+          normal = [cx / hypot(cx, cy), cy / hypot(cx, cy)];
+          bump = bumpOf;
+          feature = 'end';
+        }
       }
     }
     // Teleporters: the first entry into an entry circle from outside (docs/physics.md).

@@ -45,11 +45,13 @@ export const MAX_WALL_RESTITUTION = 2;
  *   polygon: x0 y0 x1 y1 ...; decelMultiplier: the zone's multiplier of a (sand: the zone's
  *   own `decelMultiplier`, else the world's sandDecelMultiplier; water: 1, as it ends the shot)
  * @typedef {{ entry: Cup, exit: { x: number, y: number } }} Teleport  entry: x, y, r
+ * @typedef {{ segment: [number, number, number, number], restitution: number, kick: number }} OneWayWall
+ *   a wall passable along n = (y1 - y2, x2 - x1) / L (one-way.js)
  * @typedef {{ restitution: Float64Array, kick: Float64Array }} WallProperties  per kept
  *   segment, in segment order: its restitution k and its kick u (scene units / s)
  * @typedef {{
  *   segments: Float64Array, droppedZeroLength: number, droppedDuplicate: number,
- *   wallProperties: WallProperties | null,
+ *   wallProperties: WallProperties | null, oneWay: OneWayWall[],
  *   radius: number, restitution: number, rollDecelPerS2: number, captureSpeed: number,
  *   cup: Cup | null, zones: Zone[], sandDecelMultiplier: number, bounds: Bounds | null,
  *   solver: 'swept' | 'discrete', maxBumperSpeed: number, teleports: Teleport[] }} Definition
@@ -142,23 +144,23 @@ function optional(def, key, fallback) {
  * default) and kick (0 by default).
  * @param {unknown} value
  * @param {number} restitution  the world's
- * @returns {Array<{ seg: unknown, field: string, k: number, u: number }>}
+ * @returns {Array<{ seg: unknown, field: string, k: number, u: number, oneWay: boolean }>}
  */
 function wallEntries(value, restitution) {
   return array(value, 'walls').map((item, j) => {
     const field = `walls[${j}]`;
     const wall = object(item, field);
-    if (wall.oneWay !== undefined) {
+    if (wall.oneWay !== undefined && wall.oneWay !== true && wall.oneWay !== false) {
       throw new PhysicsDefinitionError(
         `${field}.oneWay`,
-        'one-way walls are not simulated yet: leave the field out',
+        `must be true or false (got ${describe(wall.oneWay)})`,
       );
     }
     for (const key of Object.keys(wall)) {
-      if (!['segment', 'restitution', 'kick'].includes(key)) {
+      if (!['segment', 'restitution', 'kick', 'oneWay'].includes(key)) {
         throw new PhysicsDefinitionError(
           `${field}.${key}`,
-          'is not a wall field (segment, restitution, kick)',
+          'is not a wall field (segment, restitution, kick, oneWay)',
         );
       }
     }
@@ -170,6 +172,7 @@ function wallEntries(value, restitution) {
         max: MAX_WALL_RESTITUTION,
       }),
       u: finiteNumber(optional(wall, 'kick', 0), `${field}.kick`, { min: 0 }),
+      oneWay: wall.oneWay === true,
     };
   });
 }
@@ -188,6 +191,7 @@ function normalizeSegments(value, wallsValue, restitution) {
     field: `segments[${i}]`,
     k: restitution,
     u: 0,
+    oneWay: false,
   }));
   const list =
     wallsValue === undefined || wallsValue === null
@@ -201,7 +205,9 @@ function normalizeSegments(value, wallsValue, restitution) {
   let zeroLength = 0;
   let duplicate = 0;
   let bumpers = false;
-  for (const { seg: value, field, k, u } of list) {
+  /** @type {OneWayWall[]} */
+  const oneWay = [];
+  for (const { seg: value, field, k, u, oneWay: passable } of list) {
     const seg = array(value, field);
     if (seg.length !== 4) {
       throw new PhysicsDefinitionError(field, `must be [x1, y1, x2, y2] (got ${seg.length} items)`);
@@ -210,6 +216,14 @@ function normalizeSegments(value, wallsValue, restitution) {
     const y1 = finiteNumber(seg[1], `${field}[1]`);
     const x2 = finiteNumber(seg[2], `${field}[2]`);
     const y2 = finiteNumber(seg[3], `${field}[3]`);
+    if (passable) {
+      // Its direction is its way through (one-way.js): it needs one.
+      if (x1 === x2 && y1 === y2) {
+        throw new PhysicsDefinitionError(field, 'a one-way wall must have a length');
+      }
+      oneWay.push({ segment: [x1, y1, x2, y2], restitution: k, kick: u });
+      continue;
+    }
     if (x1 === x2 && y1 === y2) {
       zeroLength++;
       continue;
@@ -232,6 +246,7 @@ function normalizeSegments(value, wallsValue, restitution) {
     droppedZeroLength: zeroLength,
     droppedDuplicate: duplicate,
     wallProperties: bumpers ? { restitution: ks.slice(0, kept), kick: us.slice(0, kept) } : null,
+    oneWay,
   };
 }
 

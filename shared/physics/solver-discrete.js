@@ -62,10 +62,11 @@ import {
 } from './state.js';
 import { DIR_TOL } from './tolerance.js';
 import { teleportAt } from './teleports.js';
+import { ONE_WAY_STRIDE } from './one-way.js';
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
 // lookup per call is slow in VM contexts such as the test runner's.
-const { abs, min, sqrt } = Math;
+const { abs, max, min, sqrt } = Math;
 
 /**
  * Collision lines found in one step (world scratch `lines`): LINE_STRIDE doubles per line, at
@@ -266,6 +267,38 @@ export function stepDiscrete(w, st, tick) {
     }
   }
 
+  // One-way walls (one-way.js), the seed's way: a centre within r of one, on the side its
+  // way n points to and moving against n, is put back out and reflected.
+  if (w.oneWay !== null) {
+    const ow = w.oneWay;
+    const g = ow.seg;
+    for (let i = 0; i < ow.count; i++) {
+      const o = ONE_WAY_STRIDE * i;
+      const side = (x - g[o]) * g[o + 6] + (y - g[o + 1]) * g[o + 7];
+      if (!(side > 0) || vx * g[o + 6] + vy * g[o + 7] >= 0) continue;
+      const along = max(0, min(g[o + 8], (x - g[o]) * g[o + 4] + (y - g[o + 1]) * g[o + 5]));
+      const cx = x - (g[o] + along * g[o + 4]);
+      const cy = y - (g[o + 1] + along * g[o + 5]);
+      const dist = sqrt(cx * cx + cy * cy);
+      if (!(dist < r) || dist === 0) continue;
+      const nx = cx / dist;
+      const ny = cy / dist;
+      const vn = vx * nx + vy * ny;
+      if (vn >= 0) continue;
+      const kk = ow.k[i];
+      x += (r - dist) * (1 + kk) * nx;
+      y += (r - dist) * (1 + kk) * ny;
+      vx += -(1 + kk) * vn * nx + ow.u[i] * nx;
+      vy += -(1 + kk) * vn * ny + ow.u[i] * ny;
+      resolved = true;
+      turned = true;
+      st[X] = x;
+      st[Y] = y;
+      st[T_NOW] = tEndS;
+      recordContact(w, st);
+    }
+  }
+
   st[X] = x;
   st[Y] = y;
   let s1 = speed;
@@ -273,7 +306,8 @@ export function stepDiscrete(w, st, tick) {
     // Back to direction and speed. For k = 1 eq. 4.11 is a reflection, which keeps |v|
     // exactly; keeping the speed bit-exact stops rounding from drifting the energy.
     const norm = sqrt(vx * vx + vy * vy);
-    s1 = bumpers !== null ? min(norm, w.maxBumperSpeed) : k === 1 ? speed : norm;
+    s1 =
+      bumpers !== null || w.oneWay !== null ? min(norm, w.maxBumperSpeed) : k === 1 ? speed : norm;
     if (norm > 0) {
       st[UX] = vx / norm;
       st[UY] = vy / norm;

@@ -29,6 +29,7 @@ import { capNormalValid, capToi, faceToi, slidesAlongIncidentFace } from './caps
 import { gatherTouching, nextStamp, resolveImpact } from './contact.js';
 import { bumperImpact, kicked } from './bumpers.js';
 import { teleportDistance } from './teleports.js';
+import { oneWayContact } from './one-way.js';
 import * as geometryLayout from './geometry.js';
 import { distanceIn, stopsWithin, timeToCover } from './kinematics.js';
 import * as kinematicsConstants from './kinematics.js';
@@ -105,6 +106,7 @@ const LEAVE_BOUNDS = 3;
 const WALL = 4;
 const CUP = 5;
 const TELEPORT = 6;
+const ONE_WAY = 7;
 
 /**
  * Nearest wall contact along the wall query's path (scratch.wallQuery, broadphase.js): the
@@ -431,6 +433,15 @@ export function stepSwept(w, st, tick) {
         s = max(0, st[WALL_HIT] - sigma0);
         end = WALL;
       }
+      if (w.oneWay !== null) {
+        // A one-way wall met from its stopping side (one-way.js); on a tie the others first.
+        q[Q_LIMIT] = s;
+        oneWayContact(w.oneWay, w.radius, tolLen, q, sc.oneWayFound, sc.oneWayNormal);
+        if (q[Q_RESULT] < s) {
+          s = q[Q_RESULT];
+          end = ONE_WAY;
+        }
+      }
       if (w.cup !== null) {
         q[Q_SPEED] = s0;
         q[Q_DECEL] = a;
@@ -488,6 +499,31 @@ export function stepSwept(w, st, tick) {
         st[SPEED] = 0;
         st[EVENT_T] = tEvent;
         return HOLED;
+      case ONE_WAY: {
+        // One impact with that wall alone: v' = v - (1 + k)(v . n) n + u n (bumpers.js).
+        const ow = /** @type {import('./one-way.js').OneWayWalls} */ (w.oneWay);
+        const i = sc.oneWayFound[0];
+        const nx = sc.oneWayNormal[0];
+        const ny = sc.oneWayNormal[1];
+        const elastic = contacts < MAX_ELASTIC_CONTACTS;
+        const k = elastic ? ow.k[i] : 0;
+        const kick = sc.kick;
+        const un = ux * nx + uy * ny;
+        const speed = st[SPEED];
+        const dx = ux - (1 + k) * un * nx;
+        const dy = uy - (1 + k) * un * ny;
+        kick[0] = elastic ? ow.u[i] * nx : 0;
+        kick[1] = elastic ? ow.u[i] * ny : 0;
+        kicked(speed, dx, dy, kick, w.maxBumperSpeed, sc.impact);
+        st[UX] = sc.impact[0];
+        st[UY] = sc.impact[1];
+        st[SPEED] = sc.impact[2];
+        newLine(st);
+        recordContact(w, st);
+        contacts++;
+        if (zg !== null) st[ZONE_STALE] = 1;
+        break;
+      }
       case TELEPORT: {
         // To the exit, at this time, with the same velocity: a new line from there.
         const i = sc.teleportFound[0];

@@ -12,6 +12,7 @@ import { buildZones } from './events.js';
 import { buildWallGeometry, maxAbs } from './geometry.js';
 import { buildBumpers } from './bumpers.js';
 import { buildTeleports } from './teleports.js';
+import { buildOneWay } from './one-way.js';
 import { STATE_LENGTH } from './state.js';
 import { lengthTolerance } from './tolerance.js';
 
@@ -26,6 +27,7 @@ const FREE_CELLS_PER_DIAMETER = 2;
  *   hitFeature: number,
  *   hitNormal: Float64Array, capNormal: Float64Array,
  *   normals: Float64Array, touchIds: Int32Array, kick: Float64Array, teleportFound: Int32Array,
+ *   oneWayFound: Int32Array, oneWayNormal: Float64Array,
  *   impact: Float64Array, lines: Float64Array, contactTick: Int32Array,
  *   contacts: Float64Array, contactCount: number, contactsOmitted: number,
  *   state: Float64Array }} Scratch
@@ -46,6 +48,7 @@ const FREE_CELLS_PER_DIAMETER = 2;
  *   zoneGeometry: import('./events.js').ZoneGeometry | null,
  *   bumpers: import('./bumpers.js').Bumpers | null, maxBumperSpeed: number,
  *   teleports: import('./teleports.js').Teleports | null,
+ *   oneWay: import('./one-way.js').OneWayWalls | null,
  *   scratch: Scratch }} World
  *   segments:  the walls as kept (x1 y1 x2 y2 each): what the client should draw
  *   scale:     largest absolute coordinate of the geometry, or the radius (tolerance.js)
@@ -68,6 +71,7 @@ export function createWorld(definition) {
   let scale = Math.max(def.radius, maxAbs(def.segments));
   for (const zone of def.zones) scale = Math.max(scale, maxAbs(zone.polygon));
   if (def.cup) scale = Math.max(scale, Math.abs(def.cup.x), Math.abs(def.cup.y), def.cup.r);
+  for (const { segment } of def.oneWay) scale = Math.max(scale, ...segment.map(Math.abs));
   for (const { entry, exit } of def.teleports) {
     scale = Math.max(scale, Math.abs(entry.x), Math.abs(entry.y), entry.r);
     scale = Math.max(scale, Math.abs(exit.x), Math.abs(exit.y));
@@ -102,6 +106,12 @@ export function createWorld(definition) {
     const { x, y, r } = entry;
     events.push({ coords: [x, y, x, y], inflate: r + 2 * tolLen });
   }
+  if (def.oneWay.length > 0) {
+    events.push({
+      coords: def.oneWay.flatMap((w) => w.segment),
+      inflate: def.radius + 2 * tolLen,
+    });
+  }
   if (def.bounds) {
     const { minX, minY, maxX, maxY } = def.bounds;
     const corners = [minX, minY, maxX, minY, maxX, maxY, minX, maxY, minX, minY];
@@ -128,6 +138,8 @@ export function createWorld(definition) {
     normals: new Float64Array(2 * MAX_TOUCHING),
     touchIds: new Int32Array(MAX_TOUCHING),
     teleportFound: new Int32Array(1),
+    oneWayFound: new Int32Array(1),
+    oneWayNormal: new Float64Array(2),
     kick: new Float64Array(2),
     impact: new Float64Array(3),
     lines: new Float64Array(DISCRETE_LINES_LENGTH),
@@ -162,6 +174,7 @@ export function createWorld(definition) {
     zoneGeometry,
     bumpers: def.wallProperties ? buildBumpers(def.wallProperties, walls) : null,
     teleports: def.teleports.length > 0 ? buildTeleports(def.teleports) : null,
+    oneWay: def.oneWay.length > 0 ? buildOneWay(def.oneWay) : null,
     maxBumperSpeed: def.maxBumperSpeed,
     scratch,
   };

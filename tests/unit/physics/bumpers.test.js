@@ -219,7 +219,6 @@ test('bad wall values are refused, naming the field', () => {
   );
   expect(error([{ segment: [0, 0, 1, 1], kick: -1 }])).toMatch(/walls\[0\]\.kick.*at least 0/);
   expect(error([{ segment: [0, 0, 1] }])).toMatch(/walls\[0\]\.segment/);
-  expect(error([{ segment: [0, 0, 1, 1], oneWay: true }])).toMatch(/walls\[0\]\.oneWay/);
   expect(error([{ segment: [0, 0, 1, 1], bounce: 1 }])).toMatch(/walls\[0\]\.bounce/);
   expect(error({})).toMatch(/walls/);
 });

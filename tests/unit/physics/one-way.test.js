@@ -1,0 +1,180 @@
+/**
+ * One-way walls (shared/physics/one-way.js, docs/physics.md "One-way walls"): a segment from
+ * (x1, y1) to (x2, y2) lets the ball through along n = (y1 - y2, x2 - x1) / L and stops it,
+ * like any wall, only from the side n points to. The swept solver against the independent
+ * reference on 200 random arenas at every dt to 1e-9; the way through and the way back; a
+ * grazing crossing; a ball that passed and comes back; the discrete solver; bad values.
+ */
+import { createWorld, simulateShot } from '../../../shared/physics/index.js';
+import { referenceShot } from '../../../bench/physics-reference.js';
+import { PhysicsDefinitionError } from '../../../shared/physics/errors.js';
+import { DTS, rectangle } from './helpers.js';
+import { rng } from '../../fixtures/random.js';
+
+const SIZE = 400;
+const SCENARIOS = 200;
+
+/**
+ * A 400 × 300 box with two one-way bars across it in random directions (some bumpers), and
+ * a random shot from the band at the top.
+ * @param {number} seed
+ */
+function arena(seed) {
+  const random = rng(seed);
+  const between = (lo, hi) => lo + (hi - lo) * random();
+  const bar = (y) => {
+    const [xa, xb] = [between(40, 160), between(240, 360)];
+    const [ya, yb] = [y + between(-30, 30), y + between(-30, 30)];
+    // Drawn either way: its way through is down the page or up it.
+    const segment = random() < 0.5 ? [xa, ya, xb, yb] : [xb, yb, xa, ya];
+    return random() < 0.3
+      ? { segment, oneWay: true, restitution: between(0, 1.5), kick: between(0, 100) }
+      : { segment, oneWay: true };
+  };
+  const def = {
+    segments: rectangle(0, 0, SIZE, 300),
+    walls: [bar(110), bar(200)],
+    radius: 5,
+    restitution: between(0.5, 1),
+    rollDecelPerS2: between(20, 120),
+  };
+  const shot = {
+    x: between(20, 380),
+    y: between(20, 60),
+    vx: between(-600, 600),
+    vy: between(-600, 600),
+  };
+  return { def, shot };
+}
+
+describe('the swept solver against the reference, on 200 random one-way arenas', () => {
+  const cases = Array.from({ length: SCENARIOS }, (_, i) => arena(9000 + i));
+  const references = cases.map(({ def, shot }) => referenceShot(def, shot, { maxTimeS: 4 }));
+  /** Contacts compared one by one: up to the first on a wall's end (a dispersing circle). */
+  const comparable = (ref) => {
+    const end = ref.contacts.findIndex((c) => c.feature === 'end');
+    return Math.min(20, end < 0 ? ref.contacts.length : end + 1);
+  };
+
+  test('the arenas cross one-way walls and bounce off them; most are compared to their end', () => {
+    const crossing = cases.filter(({ shot }, i) => {
+      const ref = references[i];
+      return Math.sign(ref.y - 155) !== Math.sign(shot.y - 155) || ref.contacts.length > 4;
+    });
+    expect(crossing.length).toBeGreaterThan(SCENARIOS / 4);
+    const whole = references.filter((ref) => comparable(ref) === ref.contacts.length);
+    expect(whole.length).toBeGreaterThan(SCENARIOS / 2);
+  });
+
+  test.each(DTS)('the same contacts, outcome and end to 1e-9 of the arena, dt = %f', (dtS) => {
+    cases.forEach(({ def, shot }, i) => {
+      const ref = references[i];
+      const result = simulateShot(createWorld(def), shot, { dtS, maxTimeS: 4 });
+      const n = comparable(ref);
+      expect(result.contacts.length).toBeGreaterThanOrEqual(n);
+      for (let c = 0; c < n; c++) {
+        const [got, want] = [result.contacts[c], ref.contacts[c]];
+        expect(Math.hypot(got.x - want.x, got.y - want.y)).toBeLessThan(1e-9 * SIZE);
+        expect(Math.abs(got.t - want.t)).toBeLessThan(1e-9);
+      }
+      if (n === ref.contacts.length) {
+        expect(result.outcome).toBe(ref.outcome);
+        expect(result.contacts).toHaveLength(n);
+        expect(Math.hypot(result.x - ref.x, result.y - ref.y)).toBeLessThan(1e-9 * SIZE);
+      }
+    });
+  });
+});
+
+describe('one one-way wall', () => {
+  // Drawn left to right at y = 50: its way through is n = (0, 1), down the page.
+  const wall = { segment: [0, 50, 100, 50], oneWay: true };
+  const def = (extra = {}) => ({
+    segments: [],
+    walls: [{ ...wall, ...extra }],
+    radius: 5,
+    restitution: 0.8,
+    rollDecelPerS2: 0,
+  });
+  const run = (d, shot, solver = 'swept', dtS = 1 / 120) =>
+    simulateShot(createWorld({ ...d, solver }), shot, { dtS, maxTimeS: 1 });
+
+  test.each(DTS)('passes along its way, bounces coming back, dt = %f', (dtS) => {
+    const through = run(def(), { x: 50, y: 0, vx: 0, vy: 100 }, 'swept', dtS);
+    expect(through.contacts).toHaveLength(0);
+    expect(through.y).toBeCloseTo(100, 9);
+    // From below, moving up: stopped at y = 55 (the face, r below the line), k = 0.8.
+    const back = run(def(), { x: 50, y: 100, vx: 0, vy: -100 }, 'swept', dtS);
+    expect(back.contacts).toHaveLength(1);
+    expect(back.contacts[0].y).toBeCloseTo(55, 9);
+    expect(back.contacts[0].t).toBeCloseTo(0.45, 9);
+    expect(back.vy).toBeCloseTo(80, 9);
+    // With its own restitution and kick: v' = v - (1 + k)(v . n) n + u n.
+    const kicked = run(def({ restitution: 1.5, kick: 20 }), { x: 50, y: 100, vx: 0, vy: -100 });
+    expect(kicked.vy).toBeCloseTo(170, 9);
+  });
+
+  test('its ends stop the ball only on the side its way points to', () => {
+    // Past the right end, just below the line, moving left and a little up (against n): the
+    // end circle's lower half is met.
+    const below = run(def(), { x: 200, y: 53, vx: -100, vy: -2 });
+    expect(below.contacts).toHaveLength(1);
+    expect(below.contacts[0].x).toBeGreaterThan(100);
+    // Just above the line (the way-through side), the same: the upper half is ignored.
+    const above = run(def(), { x: 200, y: 49, vx: -100, vy: -2 });
+    expect(above.contacts).toHaveLength(0);
+    // Moving along the wall (v . n = 0) is never stopped, not even by an end.
+    const along = run(def(), { x: 200, y: 52, vx: -100, vy: 0 });
+    expect(along.contacts).toHaveLength(0);
+  });
+
+  test('crossed at a grazing angle: through one way, a glancing bounce the other', () => {
+    const through = run(def(), { x: 0, y: 40, vx: 100, vy: 1 });
+    expect(through.contacts).toHaveLength(0);
+    expect(through.y).toBeCloseTo(41, 9);
+    const glance = run(def(), { x: 0, y: 56, vx: 100, vy: -1.5 });
+    expect(glance.contacts).toHaveLength(1);
+    expect(glance.vy).toBeCloseTo(1.2, 9);
+    expect(glance.vx).toBe(100);
+  });
+
+  test('a ball that passed and comes back is stopped by its near side', () => {
+    // Through the one-way wall at y = 50, off the wall at y = 120, back up: stopped at 55.
+    const world = createWorld({ ...def(), segments: [[-100, 120, 200, 120]], restitution: 1 });
+    const result = simulateShot(
+      world,
+      { x: 50, y: 0, vx: 0, vy: 100 },
+      { dtS: 1 / 120, maxTimeS: 3 },
+    );
+    const ys = result.contacts.map((c) => Math.round(c.y));
+    expect(ys.slice(0, 4)).toEqual([115, 55, 115, 55]);
+    expect(Math.min(result.y, ...result.contacts.map((c) => c.y))).toBeGreaterThan(54.999);
+  });
+
+  test("the discrete solver (the seed's) lets it through one way and bounces it the other", () => {
+    const through = run(def(), { x: 50, y: 0, vx: 0, vy: 100 }, 'discrete', 1 / 960);
+    expect(through.contacts).toHaveLength(0);
+    expect(through.y).toBeCloseTo(100, 6);
+    const back = run(def(), { x: 50, y: 100, vx: 0, vy: -100 }, 'discrete', 1 / 960);
+    expect(back.contacts).toHaveLength(1);
+    expect(back.vy).toBeCloseTo(80, 6);
+  });
+
+  test('bad values are refused, naming the field', () => {
+    const refused = (walls) => {
+      try {
+        createWorld({ segments: [], radius: 5, walls });
+      } catch (err) {
+        expect(err).toBeInstanceOf(PhysicsDefinitionError);
+        return /** @type {Error} */ (err).message;
+      }
+      throw new Error('accepted');
+    };
+    expect(refused([{ segment: [0, 0, 1, 1], oneWay: 'yes' }])).toMatch(
+      /walls\[0\]\.oneWay.*true or false/,
+    );
+    expect(refused([{ segment: [3, 3, 3, 3], oneWay: true }])).toMatch(
+      /walls\[0\]\.segment.*must have a length/,
+    );
+  });
+});
