@@ -9,7 +9,8 @@
  *
  * input   { solver?: "swept" | "discrete" (default "swept"), dt, radius, restitution,
  *           rollDecel, captureSpeed?, cup?: { x, y, r }, segments: [[x1, y1, x2, y2], ...],
- *           walls?: [{ segment: [x1, y1, x2, y2], restitution?, kick? }] (bumpers),
+ *           walls?: [{ segment: [x1, y1, x2, y2], restitution?, kick?, oneWay? }] (bumpers,
+ *             one-way walls),
  *           zones?: [{ kind: "sand" | "water", polygon: [[x, y], ...], decelMultiplier? }],
  *           bounds?: { minX, minY, maxX, maxY }, maxBumperSpeed?,
  *           teleports?: [{ entry: { x, y, r }, exit: { x, y } }],
