@@ -20,13 +20,17 @@ export function courseGeometry(hole, viewBox = [0, 0, 1000, 1000]) {
     ball: { x: hole.tee.x, y: hole.tee.y, r: hole.world.radius },
     cup: hole.world.cup ?? { x: -1e6, y: -1e6, r: 0 },
     // The walls drawn are the physics segments themselves: what you see is what you hit;
-    // bumpers (walls of their own restitution or kick) apart, so they can look it.
+    // bumpers (walls of their own restitution or kick) and one-way walls apart, so they can
+    // look it (course-view.js draws a one-way wall's way through as arrows).
     teleports: hole.world.teleports ?? [],
     walls: [
       { id: 'physics', segments: hole.world.segments },
-      ...(hole.world.walls?.length
-        ? [{ id: 'bumpers', segments: hole.world.walls.map((/** @type {any} */ w) => w.segment) }]
-        : []),
+      ...['bumpers', 'one-way'].map((id) => ({
+        id,
+        segments: (hole.world.walls ?? [])
+          .filter((/** @type {any} */ w) => (w.oneWay === true) === (id === 'one-way'))
+          .map((/** @type {any} */ w) => w.segment),
+      })),
     ],
   };
 }

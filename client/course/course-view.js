@@ -63,6 +63,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
   for (const wall of level.walls) {
     const d = wall.segments.map(([x1, y1, x2, y2]) => `M${x1} ${y1}L${x2} ${y2}`).join('');
     if (d) walls.append(s('path', { class: 'wall', d, 'data-wall': wall.id }));
+    if (wall.id === 'one-way' && d) walls.append(oneWayArrows(wall.segments, r));
   }
   // Teleporters: each entry ringed and its exit marked in the pair's colour.
   const teleports = s('g', { class: 'teleports', 'aria-hidden': 'true' });
@@ -346,4 +347,34 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
       ballNodes.clear();
     },
   };
+}
+
+/**
+ * Arrows across each one-way wall, pointing along its way through n = (y1 - y2, x2 - x1) / L
+ * (shared/physics/one-way.js): about a ball long, one per eight ball radii of wall.
+ * @param {number[][]} segments
+ * @param {number} r  the ball's radius
+ */
+function oneWayArrows(segments, r) {
+  const parts = segments.flatMap(([x1, y1, x2, y2]) => {
+    const len = Math.hypot(x2 - x1, y2 - y1);
+    const nx = (y1 - y2) / len;
+    const ny = (x2 - x1) / len;
+    // One arrow per eight ball radii of wall, evenly spread, at least one.
+    const count = Math.max(1, Math.floor(len / (8 * r)));
+    return Array.from({ length: count }, (_, i) => {
+      const f = (i + 0.5) / count;
+      const mx = x1 + (x2 - x1) * f;
+      const my = y1 + (y2 - y1) * f;
+      const tipX = mx + nx * 1.6 * r;
+      const tipY = my + ny * 1.6 * r;
+      // The head: back from the tip along n, out to both sides along the wall.
+      const bx = tipX - nx * 0.8 * r;
+      const by = tipY - ny * 0.8 * r;
+      const sx = ((x2 - x1) / len) * 0.6 * r;
+      const sy = ((y2 - y1) / len) * 0.6 * r;
+      return `M${mx - nx * 1.6 * r} ${my - ny * 1.6 * r}L${tipX} ${tipY}M${bx + sx} ${by + sy}L${tipX} ${tipY}L${bx - sx} ${by - sy}`;
+    });
+  });
+  return s('path', { class: 'one-way-arrow', 'data-testid': 'one-way-arrow', d: parts.join('') });
 }

@@ -12,8 +12,8 @@ import { GAME_DEFAULTS } from './defaults.js';
  * @property {{ x: number, y: number, r: number }} ball
  * @property {{ x: number, y: number, r: number }} cup
  * @property {Array<{ id?: string, segments: Array<[number, number, number, number]>,
- *   restitution?: number, kick?: number }>} walls  a bumper's restitution and kick (ball radii
- *   per second)
+ *   restitution?: number, kick?: number, oneWay?: boolean }>} walls  a bumper's restitution
+ *   and kick (ball radii per second); a one-way wall's flag
  * @property {Array<{ kind: string, id?: string, polygon: Array<[number, number]>, decelMultiplier?: number }>} zones  kind: shared/zone-kinds.js
  * @property {{ restitution?: number, rollDecel?: number }} [settings]
  * @property {Array<{ entry: { x: number, y: number, r: number }, exit: { x: number, y: number } }>} [teleports]
@@ -32,7 +32,8 @@ import { GAME_DEFAULTS } from './defaults.js';
  * @property {{ minX: number, minY: number, maxX: number, maxY: number } | null} bounds
  * @property {'swept' | 'discrete'} solver
  * @property {Array<{ segment: [number, number, number, number], restitution: number,
- *   kick: number }>} [walls]  the bumpers (only when the level has any)
+ *   kick: number, oneWay?: boolean }>} [walls]  the bumpers and one-way walls (only when the
+ *   level has any)
  * @property {number} [maxBumperSpeed]  with bumpers: the fastest they may send the ball
  * @property {Array<{ entry: { x: number, y: number, r: number }, exit: { x: number, y: number } }>} [teleports]
  */
@@ -61,13 +62,15 @@ export function holePhysics(level, overrides = {}) {
   const [vx, vy, vw, vh] = level.viewBox;
   const rollDecelRadii = settings.rollDecel ?? defaults.rollDecelRadiiPerS2;
   const restitution = settings.restitution ?? defaults.restitution;
+  // Walls of their own (bumpers, one-way walls) go in `walls`; the others are plain segments.
   const isBumper = (/** @type {LoadedLevel['walls'][number]} */ wall) =>
-    wall.restitution !== undefined || wall.kick !== undefined;
+    wall.restitution !== undefined || wall.kick !== undefined || wall.oneWay === true;
   const bumpers = level.walls.filter(isBumper).flatMap((wall) =>
     wall.segments.map((s) => ({
       segment: /** @type {[number, number, number, number]} */ ([...s]),
       restitution: wall.restitution ?? restitution,
       kick: (wall.kick ?? 0) * r,
+      ...(wall.oneWay ? { oneWay: true } : {}),
     })),
   );
   /** @type {WorldDefinition} */

@@ -28,13 +28,15 @@ import { readTeleports } from './teleports.js';
 /**
  * @typedef {{ ok: boolean, name: string, viewBox: number[] | null,
  *   ball: { x: number, y: number, r: number } | null, cup: { x: number, y: number, r: number } | null,
- *   walls: { id: string, segments: number[][], restitution?: number, kick?: number }[],
+ *   walls: { id: string, segments: number[][], restitution?: number, kick?: number,
+ *     oneWay?: true }[],
  *   zones: { kind: string, id: string, polygon: number[][], decelMultiplier?: number }[],
  *   teleports?: { id: string, entry: { x: number, y: number, r: number },
  *     exit: { x: number, y: number }, exitId: string }[],
  *   par: number | null, errors: Problem[], warnings: Problem[], settings: LevelSettings }} Level
  *   teleports: only when the level has any (teleports.js readTeleports)
- *   walls[i].restitution, kick: a bumper's (settings.js readWallBumper; kick in radii / s)
+ *   walls[i].restitution, kick: a bumper's (settings.js readWallBumper; kick in radii / s);
+ *   oneWay: a wall of the one-way layer, passable along its way (segments in drawing order)
  *   zones[i].kind: a zone kind of shared/zone-kinds.js
  */
 
@@ -344,7 +346,7 @@ function run(input, parseXml, limits, state, totalBytes) {
       if (obj.kind === 'walls') wallRejected = true;
       continue;
     }
-    if (obj.kind === 'walls') {
+    if (obj.kind === 'walls' || obj.kind === 'one-way') {
       const segments = wallSegments(outline.polylines);
       if (segments.length === 0) {
         warnings.push(
@@ -363,6 +365,8 @@ function run(input, parseXml, limits, state, totalBytes) {
         segments,
         ...(bumper.restitution === null ? {} : { restitution: bumper.restitution }),
         ...(bumper.kick === null ? {} : { kick: bumper.kick }),
+        // The one-way layer's walls let the ball through along their way (in drawing order).
+        ...(obj.kind === 'one-way' ? { oneWay: true } : {}),
       });
     } else {
       if (outline.empty) {

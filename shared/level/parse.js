@@ -22,7 +22,10 @@ import { ZONE_KIND } from '../zone-kinds.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
 /** @typedef {import('./transform.js').Matrix} Matrix */
-/** @typedef {string} Kind  'walls', 'tee', 'cup', 'teleports', or a zone kind (shared/zone-kinds.js) */
+/**
+ * @typedef {string} Kind  'walls', 'tee', 'cup', 'one-way', 'teleports', or a zone kind
+ *   (shared/zone-kinds.js)
+ */
 /**
  * @typedef {{ kind: Kind | null, name: string, label: string, id: string | null,
  *   el: Element, hidden: boolean, quoted: string }} Layer
@@ -39,6 +42,7 @@ const LAYER_KINDS = new Map([
   ['walls', 'walls'],
   ['tee', 'tee'],
   ['cup', 'cup'],
+  ['one-way', 'one-way'],
   ['teleports', 'teleports'],
   ...Object.values(ZONE_KIND).map((k) => /** @type {[string, string]} */ ([k.layer, k.name])),
 ]);

@@ -128,7 +128,18 @@ export function validatePlacement(scene) {
   }
   if (errors.length > 0 || scene.reachability === false) return { errors, warnings };
 
-  const routes = checkRoutes(routeScene({ viewBox, ball, cup, walls, zones }));
+  // One-way walls close a way in one direction only: the way off the page is looked for with
+  // them as walls, and the cup without them, so that neither claim is ever false.
+  const twoWay = walls.filter((w) => !(/** @type {any} */ (w).oneWay));
+  const closed = checkRoutes(routeScene({ viewBox, ball, cup, walls, zones }));
+  const routes =
+    twoWay.length === walls.length
+      ? closed
+      : {
+          ...checkRoutes(routeScene({ viewBox, ball, cup, walls: twoWay, zones })),
+          open: closed.open,
+          escape: closed.escape,
+        };
   if (routes.open === 'yes' && routes.escape) {
     warnings.push(
       problem(

@@ -97,3 +97,31 @@ test('a teleporter is ringed on the course and carries a putt past the wall into
   expect(errors).toEqual([]);
   await context.close();
 });
+
+test('a one-way gate shows its way through and lets a putt through it into the cup', async ({
+  browser,
+  server,
+}) => {
+  const id = await uploadFixture(server.url, 'e2e-one-way.svg');
+  const { context, page } = await openPlayer(browser, DESKTOP);
+  const errors = collectErrors(page);
+  await createRoom(page, 'Ada');
+  await pickHoles(page, [id]);
+  await page.getByTestId('start-game').click();
+  const course = page.getByTestId('course');
+  await expect(course).toHaveAttribute('data-can-shoot', 'true');
+  await expect(course.locator('[data-wall="one-way"]')).toHaveCount(1);
+  // The arrow points the way through: towards the cup (+x), the gate drawn bottom to top.
+  const arrow = course.getByTestId('one-way-arrow');
+  await expect(arrow).toHaveCount(1);
+  const d = (await arrow.getAttribute('d')) ?? '';
+  const [from, to] = [...d.matchAll(/[ML]([-\d.e]+) ([-\d.e]+)/g)].slice(0, 2);
+  expect(Number(to[1])).toBeGreaterThan(Number(from[1]));
+  await saveScreenshot(page, 'one-way');
+  await dragShot(page, holeInOne('e2e-one-way.svg'));
+  await expect(page.getByTestId('final-results')).toBeVisible({ timeout: 10_000 });
+  await expect(page.getByTestId('stroke-count')).toHaveText('1');
+  expect(await page.evaluate(() => document.body.dataset.desyncs ?? '0')).toBe('0');
+  expect(errors).toEqual([]);
+  await context.close();
+});

@@ -3,7 +3,7 @@ import { CODES, sanitizeSvg } from '../../../shared/level/index.js';
 import { parseXml } from '../../../shared/level/xml-xmldom.js';
 import { allSegments, errorCodes, hole, layer, load, warningCodes, WALLS } from './svg.js';
 import { holePhysics } from '../../../shared/game/world.js';
-import { createWorld } from '../../../shared/physics/index.js';
+import { createWorld, simulateShot } from '../../../shared/physics/index.js';
 
 const fixture = (name) => readFileSync(new URL(`../../fixtures/levels/${name}`, import.meta.url));
 
@@ -865,6 +865,36 @@ describe('zones', () => {
       expect(level.errors).toEqual([expect.objectContaining({ code, element: 'b' })]);
       expect(level.errors[0].message).toContain(name);
     }
+  });
+
+  test('the one-way layer holds walls passable along their way, in drawing order', () => {
+    const oneWay = layer(
+      'one-way',
+      '<line id="gate" x1="200" y1="10" x2="200" y2="190"/>' +
+        '<line id="kicker" data-kick="20" x1="100" y1="60" x2="150" y2="60"/>',
+    );
+    const level = load(hole({ layers: oneWay }));
+    expect(level.errors).toEqual([]);
+    expect(level.walls.map((w) => [w.id, w.oneWay, w.kick])).toEqual([
+      ['border', undefined, undefined],
+      ['gate', true, undefined],
+      ['kicker', true, 20],
+    ]);
+    const { world } = holePhysics(level);
+    expect(world.walls).toEqual([
+      { segment: [200, 10, 200, 190], restitution: world.restitution, kick: 0, oneWay: true },
+      { segment: [100, 60, 150, 60], restitution: world.restitution, kick: 100, oneWay: true },
+    ]);
+    // The gate (drawn down the page) lets the ball through leftwards only, n = (-1, 0): the
+    // cup (on the right) is not proved unreachable, and nothing is reported about it.
+    expect(level.warnings).toEqual([]);
+    const physics = createWorld(world);
+    const result = simulateShot(
+      physics,
+      { x: 50, y: 100, vx: 300, vy: 0 },
+      { dtS: 1 / 120, maxTimeS: 30 },
+    );
+    expect(result.contacts[0].x).toBeCloseTo(195, 6); // stopped by the gate
   });
 
   test('teleporters: an entry circle names its exit circle with data-exit', () => {
