@@ -170,6 +170,8 @@ describe('levels/template.svg', () => {
     expect(level.errors).toEqual([]);
     expect(level.warnings).toEqual([]);
     const labels = layersOf(parseXml(text)).map((g) => g.getAttributeNS(INKSCAPE, 'label'));
-    expect(labels).toEqual(expect.arrayContaining(['walls', 'tee', 'cup', 'sand', 'water']));
+    expect(labels).toEqual(
+      expect.arrayContaining(['walls', 'tee', 'cup', 'sand', 'water', 'one-way', 'teleports']),
+    );
   });
 });
