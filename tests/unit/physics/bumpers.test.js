@@ -10,63 +10,16 @@ import { createWorld, simulateShot } from '../../../shared/physics/index.js';
 import { referenceShot } from '../../../bench/physics-reference.js';
 import { PhysicsDefinitionError } from '../../../shared/physics/errors.js';
 import { DTS, rectangle } from './helpers.js';
-import { rng } from '../../fixtures/random.js';
+import { bumperArena, comparableContacts, ARENA_SIZE } from '../../fixtures/physics/arenas.js';
 
-const SIZE = 400;
+const SIZE = ARENA_SIZE;
 const SCENARIOS = 200;
 
-/**
- * A random arena: a 400 × 300 box whose four sides are bumpers or plain walls, and two
- * bumper bars inside, a ball somewhere free and a random shot.
- * @param {number} seed
- */
-function arena(seed) {
-  const random = rng(seed);
-  const between = (lo, hi) => lo + (hi - lo) * random();
-  const bumper = (segment) => ({
-    segment,
-    restitution: random() < 0.2 ? 2 : between(0, 2),
-    kick: random() < 0.3 ? 0 : between(0, 300),
-  });
-  const box = rectangle(0, 0, SIZE, 300);
-  const plain = box.filter(() => random() < 0.5);
-  const walls = [
-    ...box.filter((s) => !plain.includes(s)).map(bumper),
-    bumper([between(60, 160), between(60, 120), between(220, 340), between(60, 120)]),
-    bumper([between(60, 160), between(180, 240), between(220, 340), between(180, 240)]),
-  ];
-  const def = {
-    segments: plain,
-    walls,
-    radius: 5,
-    restitution: between(0.5, 1),
-    rollDecelPerS2: between(40, 200),
-    maxBumperSpeed: 3000,
-  };
-  // On the free band between the box and the bars.
-  const shot = {
-    x: between(20, 380),
-    y: between(20, 40),
-    vx: between(-600, 600),
-    vy: between(-600, 600),
-  };
-  return { def, shot };
-}
-
 describe('the swept solver against the reference, on 200 random bumper arenas', () => {
-  const cases = Array.from({ length: SCENARIOS }, (_, i) => arena(1000 + i));
+  const cases = Array.from({ length: SCENARIOS }, (_, i) => bumperArena(1000 + i));
   const references = cases.map(({ def, shot }) => referenceShot(def, shot, { maxTimeS: 2 }));
-  /**
-   * The contacts compared one by one: up to the first on a wall's end, and 12 at most. A wall
-   * end is a circle, which disperses (a difference grows about tenfold per hit) and a bumper
-   * above k = 1 doubles it at every bounce: past that point two exact solvers part by more
-   * than rounding, as the pillar field of reference.test.js does.
-   * @param {any} ref
-   */
-  const comparable = (ref) => {
-    const end = ref.contacts.findIndex((c) => c.feature === 'end');
-    return Math.min(12, end < 0 ? ref.contacts.length : end + 1);
-  };
+  /** Contacts compared one by one (arenas.js comparableContacts), 12 at most. */
+  const comparable = (ref) => comparableContacts(ref, 12);
 
   test('the arenas bounce off bumpers, giving energy and kicks; most are compared to their end', () => {
     const contacts = references.reduce((sum, r) => sum + r.contacts.length, 0);

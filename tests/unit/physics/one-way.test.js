@@ -8,53 +8,17 @@
 import { createWorld, simulateShot } from '../../../shared/physics/index.js';
 import { referenceShot } from '../../../bench/physics-reference.js';
 import { PhysicsDefinitionError } from '../../../shared/physics/errors.js';
-import { DTS, rectangle } from './helpers.js';
-import { rng } from '../../fixtures/random.js';
+import { DTS } from './helpers.js';
+import { oneWayArena, comparableContacts, ARENA_SIZE } from '../../fixtures/physics/arenas.js';
 
-const SIZE = 400;
+const SIZE = ARENA_SIZE;
 const SCENARIOS = 200;
 
-/**
- * A 400 × 300 box with two one-way bars across it in random directions (some bumpers), and
- * a random shot from the band at the top.
- * @param {number} seed
- */
-function arena(seed) {
-  const random = rng(seed);
-  const between = (lo, hi) => lo + (hi - lo) * random();
-  const bar = (y) => {
-    const [xa, xb] = [between(40, 160), between(240, 360)];
-    const [ya, yb] = [y + between(-30, 30), y + between(-30, 30)];
-    // Drawn either way: its way through is down the page or up it.
-    const segment = random() < 0.5 ? [xa, ya, xb, yb] : [xb, yb, xa, ya];
-    return random() < 0.3
-      ? { segment, oneWay: true, restitution: between(0, 1.5), kick: between(0, 100) }
-      : { segment, oneWay: true };
-  };
-  const def = {
-    segments: rectangle(0, 0, SIZE, 300),
-    walls: [bar(110), bar(200)],
-    radius: 5,
-    restitution: between(0.5, 1),
-    rollDecelPerS2: between(20, 120),
-  };
-  const shot = {
-    x: between(20, 380),
-    y: between(20, 60),
-    vx: between(-600, 600),
-    vy: between(-600, 600),
-  };
-  return { def, shot };
-}
-
 describe('the swept solver against the reference, on 200 random one-way arenas', () => {
-  const cases = Array.from({ length: SCENARIOS }, (_, i) => arena(9000 + i));
+  const cases = Array.from({ length: SCENARIOS }, (_, i) => oneWayArena(9000 + i));
   const references = cases.map(({ def, shot }) => referenceShot(def, shot, { maxTimeS: 4 }));
-  /** Contacts compared one by one: up to the first on a wall's end (a dispersing circle). */
-  const comparable = (ref) => {
-    const end = ref.contacts.findIndex((c) => c.feature === 'end');
-    return Math.min(20, end < 0 ? ref.contacts.length : end + 1);
-  };
+  /** Contacts compared one by one: up to the first on a wall's end (arenas.js), 20 at most. */
+  const comparable = (ref) => comparableContacts(ref, 20);
 
   test('the arenas cross one-way walls and bounce off them; most are compared to their end', () => {
     const crossing = cases.filter(({ shot }, i) => {

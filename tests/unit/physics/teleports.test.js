@@ -10,58 +10,16 @@ import { createWorld, simulateShot } from '../../../shared/physics/index.js';
 import { referenceShot } from '../../../bench/physics-reference.js';
 import { PhysicsDefinitionError } from '../../../shared/physics/errors.js';
 import { DTS, rectangle } from './helpers.js';
-import { rng } from '../../fixtures/random.js';
+import { teleportArena, comparableContacts, ARENA_SIZE } from '../../fixtures/physics/arenas.js';
 
-const SIZE = 400;
+const SIZE = ARENA_SIZE;
 const SCENARIOS = 200;
 
-/**
- * A 400 × 300 box with one to three teleporters whose exits are valid (away from the walls,
- * outside every entry circle), and a random shot from the free band at the top.
- * @param {number} seed
- */
-function arena(seed) {
-  const random = rng(seed);
-  const between = (lo, hi) => lo + (hi - lo) * random();
-  const teleports = [];
-  const count = 1 + Math.floor(random() * 3);
-  while (teleports.length < count) {
-    const entry = { x: between(60, 340), y: between(80, 240), r: between(20, 50) };
-    const exit = { x: between(20, 380), y: between(20, 280) };
-    const clear = [...teleports.map((t) => t.entry), entry].every(
-      (e) => Math.hypot(exit.x - e.x, exit.y - e.y) > e.r + 1,
-    );
-    const ok = [...teleports, { entry, exit }].every(({ exit: x }) =>
-      [...teleports.map((t) => t.entry), entry].every(
-        (e) => Math.hypot(x.x - e.x, x.y - e.y) > e.r + 1,
-      ),
-    );
-    if (clear && ok) teleports.push({ entry, exit });
-  }
-  const def = {
-    segments: rectangle(0, 0, SIZE, 300),
-    teleports,
-    radius: 5,
-    restitution: between(0.5, 1),
-    rollDecelPerS2: between(20, 80),
-  };
-  const shot = {
-    x: between(20, 380),
-    y: between(20, 60),
-    vx: between(-600, 600),
-    vy: between(-600, 600),
-  };
-  return { def, shot };
-}
-
 describe('the swept solver against the reference, on 200 random teleporter arenas', () => {
-  const cases = Array.from({ length: SCENARIOS }, (_, i) => arena(5000 + i));
+  const cases = Array.from({ length: SCENARIOS }, (_, i) => teleportArena(5000 + i));
   const references = cases.map(({ def, shot }) => referenceShot(def, shot, { maxTimeS: 6 }));
-  /** Contacts compared one by one: up to the first in a corner (a dispersing circle). */
-  const comparable = (ref) => {
-    const end = ref.contacts.findIndex((c) => c.feature === 'end');
-    return end < 0 ? ref.contacts.length : end + 1;
-  };
+  /** Contacts compared one by one: up to the first in a corner (arenas.js). */
+  const comparable = (ref) => comparableContacts(ref);
 
   test('the arenas teleport, most shots more than once', () => {
     const jumps = references.map((r) => r.teleports.length);
