@@ -16,6 +16,7 @@
  *           teleports?: [{ entry: { x, y, r }, exit: { x, y } }],
  *           ball: { x, y, vx, vy }, duration, record?: boolean }
  * output  { outcome, x, y, vx, vy, t, steps, atRest, holed, restTime, contacts: [{ t, x, y }],
+ *           events: [{ t, kind: "contact" | "teleport" | "zone", x, y }],
  *           trajectory?: [[t, x, y], ...] (one row per step: the state after it),
  *           contactsOmitted?: n (only when more than MAX_CONTACTS contacts were made) }
  *
@@ -173,7 +174,7 @@ export function runScenario(scenario, warn = () => {}) {
     const result = simulateShot(
       world,
       { x: sc.ball.x, y: sc.ball.y, vx: sc.ball.vx, vy: sc.ball.vy },
-      { dtS: sc.dt, maxTimeS: sc.duration, record: sc.record },
+      { dtS: sc.dt, maxTimeS: sc.duration, record: sc.record, events: true },
     );
     /** @type {Record<string, unknown>} */
     const out = {
@@ -188,6 +189,7 @@ export function runScenario(scenario, warn = () => {}) {
       holed: result.holed,
       restTime: result.restTime,
       contacts: result.contacts,
+      events: result.events,
     };
     if (result.contactsOmitted > 0) {
       out.contactsOmitted = result.contactsOmitted;

@@ -16,6 +16,7 @@ import { stepSwept } from './solver-swept.js';
 import {
   AA,
   DT,
+  EVENT_KINDS,
   EVENT_T,
   HOLED,
   IN_WATER,
@@ -43,14 +44,16 @@ export const MAX_STEPS = 4194304;
 
 /**
  * @typedef {{ x: number, y: number, vx: number, vy: number }} Shot
- * @typedef {{ dtS: number, maxTimeS: number, record?: boolean }} ShotOptions
+ * @typedef {{ dtS: number, maxTimeS: number, record?: boolean, events?: boolean }} ShotOptions
  * @typedef {{ t: number, x: number, y: number }} Contact
  * @typedef {{
  *   x: number, y: number, vx: number, vy: number, t: number, steps: number,
  *   atRest: boolean, holed: boolean,
  *   outcome: 'rest' | 'holed' | 'water' | 'out' | 'timeout',
  *   restTime: number | null, contacts: Contact[], trajectory?: Float64Array,
- *   limitedSteps: number, contactsOmitted: number, hash: string }} ShotResult
+ *   limitedSteps: number, contactsOmitted: number, hash: string,
+ *   events?: Array<{ t: number, kind: 'contact' | 'teleport' | 'zone', x: number, y: number }> }} ShotResult
+ *   events: with options.events, every contact, teleport and zone crossing in order
  */
 
 /**
@@ -69,7 +72,8 @@ export function stepsFor(maxTimeS, dtS) {
  * @param {import('./world.js').World} world  from createWorld
  * @param {Shot} shot  start position (scene units) and velocity (units/s)
  * @param {ShotOptions} options  dtS: step, seconds; maxTimeS: time limit, seconds;
- *   record: also return the trajectory, [t, x, y] per step from step 0
+ *   record: also return the trajectory, [t, x, y] per step from step 0; events: also return
+ *   every contact, teleport and zone crossing in order (`events`)
  * @returns {ShotResult}
  */
 export function simulateShot(world, shot, options) {
@@ -92,6 +96,9 @@ export function simulateShot(world, shot, options) {
     throw new PhysicsDefinitionError('options.record', 'must be true or false');
   }
   const record = options.record === true;
+  if (options.events !== undefined && typeof options.events !== 'boolean') {
+    throw new PhysicsDefinitionError('options.events', 'must be true or false');
+  }
   const speed0 = sqrt(vx0 * vx0 + vy0 * vy0);
   if (!Number.isFinite(speed0)) {
     throw new PhysicsDefinitionError('shot', `speed must be finite (got |v| = ${speed0})`);
@@ -128,6 +135,8 @@ export function simulateShot(world, shot, options) {
   st[DT] = dtS;
   world.scratch.contactCount = 0;
   world.scratch.contactsOmitted = 0;
+  world.scratch.eventCount = 0;
+  world.scratch.eventsOn = options.events === true;
   if (world.solver === 'discrete') resetOngoingContacts(world);
 
   const step = world.solver === 'swept' ? stepSwept : stepDiscrete;
@@ -178,6 +187,18 @@ export function simulateShot(world, shot, options) {
     contactsOmitted: sc.contactsOmitted,
     hash: '',
   };
+  if (sc.eventsOn) {
+    result.events = [];
+    for (let e = 0; e < sc.eventCount; e++) {
+      const o = 4 * e;
+      result.events.push({
+        t: sc.events[o + 1],
+        kind: EVENT_KINDS[sc.events[o]],
+        x: sc.events[o + 2],
+        y: sc.events[o + 3],
+      });
+    }
+  }
   if (trajectory) result.trajectory = trajectory.slice(0, 3 * tick + 3);
   result.hash = hashState(result);
   return result;

@@ -52,6 +52,9 @@ import {
   MOVING,
   OUT_OF_BOUNDS,
   recordContact,
+  recordEvent,
+  EVENT_TELEPORT,
+  EVENT_ZONE,
   RESTING,
   SPEED,
   UX,
@@ -332,6 +335,7 @@ export function stepDiscrete(w, st, tick) {
       st[X] = x;
       st[Y] = y;
       st[T_NOW] = tEndS;
+      recordEvent(w, EVENT_TELEPORT, tEndS, x, y);
       anchor(st);
     }
   }
@@ -343,6 +347,10 @@ export function stepDiscrete(w, st, tick) {
   }
   if (w.zoneGeometry !== null) {
     const zone = zoneAt(w.zoneGeometry, w.scratch.query);
+    if (w.zoneGeometry.found[0] !== st[ZONE_DECEL] || zone === ZONE_WATER) {
+      // Onto other ground (found at the step's end): a zone event.
+      recordEvent(w, EVENT_ZONE, tEndS, x, y);
+    }
     st[ZONE_DECEL] = w.zoneGeometry.found[0];
     if (zone === ZONE_WATER) {
       st[EVENT_T] = tEndS;

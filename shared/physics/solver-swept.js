@@ -38,7 +38,7 @@ import { freeDistanceAt, pointIsFree } from './free-space.js';
 import * as queryLayout from './broadphase.js';
 import { boundsExitDistance, cupDistance, insideCup, zoneAt, zoneCrossings } from './events.js';
 import * as eventCodes from './events.js';
-import { anchor, recordContact } from './state.js';
+import { anchor, recordContact, recordEvent } from './state.js';
 import * as stateLayout from './state.js';
 
 // Constants are bound here once as module-local constants: V8 compiles those into the
@@ -62,6 +62,7 @@ const {
   Q_SMIN,
 } = queryLayout;
 const { ZONE_WATER } = eventCodes;
+const { EVENT_TELEPORT, EVENT_ZONE } = stateLayout;
 const {
   AA,
   AS,
@@ -491,6 +492,7 @@ export function stepSwept(w, st, tick) {
         return RESTING;
       case ZONE_CROSSING:
         st[ZONE_STALE] = 1;
+        if (sc.eventsOn) recordEvent(w, EVENT_ZONE, st[T_NOW], st[X], st[Y]);
         break;
       case LEAVE_BOUNDS:
         st[EVENT_T] = tEvent;
@@ -530,6 +532,7 @@ export function stepSwept(w, st, tick) {
         const exit = /** @type {import('./teleports.js').Teleports} */ (w.teleports).exit;
         st[X] = exit[2 * i];
         st[Y] = exit[2 * i + 1];
+        if (sc.eventsOn) recordEvent(w, EVENT_TELEPORT, st[T_NOW], st[X], st[Y]);
         newLine(st);
         if (zg !== null) st[ZONE_STALE] = 1;
         break;

@@ -87,6 +87,7 @@ export const MAX_CONTACTS = 262144;
  */
 export function recordContact(w, st) {
   const s = w.scratch;
+  if (s.eventsOn) recordEvent(w, EVENT_CONTACT, st[T_NOW], st[X], st[Y]);
   if (s.contactCount >= MAX_CONTACTS) {
     s.contactsOmitted++;
     return;
@@ -101,4 +102,35 @@ export function recordContact(w, st) {
   s.contacts[o + 1] = st[X];
   s.contacts[o + 2] = st[Y];
   s.contactCount++;
+}
+
+/** The kinds of a shot's events (simulateShot with `events`), as recorded. */
+export const EVENT_CONTACT = 0;
+export const EVENT_TELEPORT = 1;
+export const EVENT_ZONE = 2;
+export const EVENT_KINDS = /** @type {const} */ (['contact', 'teleport', 'zone']);
+
+/**
+ * Records an event of the current shot (scratch.events: kind t x y each), when the shot asked
+ * for its events; at most MAX_CONTACTS, like the contacts.
+ * @param {import('./world.js').World} w
+ * @param {number} kind  EVENT_CONTACT, EVENT_TELEPORT or EVENT_ZONE
+ * @param {number} t  shot time, seconds
+ * @param {number} x  the ball's centre
+ * @param {number} y
+ */
+export function recordEvent(w, kind, t, x, y) {
+  const s = w.scratch;
+  if (!s.eventsOn || s.eventCount >= MAX_CONTACTS) return;
+  if (4 * s.eventCount + 4 > s.events.length) {
+    const grown = new Float64Array(2 * s.events.length);
+    grown.set(s.events);
+    s.events = grown;
+  }
+  const o = 4 * s.eventCount;
+  s.events[o] = kind;
+  s.events[o + 1] = t;
+  s.events[o + 2] = x;
+  s.events[o + 3] = y;
+  s.eventCount++;
 }

@@ -30,7 +30,9 @@ const FREE_CELLS_PER_DIAMETER = 2;
  *   oneWayFound: Int32Array, oneWayNormal: Float64Array,
  *   impact: Float64Array, lines: Float64Array, contactTick: Int32Array,
  *   contacts: Float64Array, contactCount: number, contactsOmitted: number,
+ *   events: Float64Array, eventCount: number, eventsOn: boolean,
  *   state: Float64Array }} Scratch
+ *   events: kind t x y per event of the current shot, when it asked for them (state.js)
  *   touchIds: the feature ids of normals (contact.js); kick: a bumper impact's kick vector
  *   contacts: t x y per wall contact of the current shot (state.js, recordContact)
  *   contactTick: discrete solver only: the last tick each segment was in contact
@@ -147,6 +149,9 @@ export function createWorld(definition) {
     contacts: new Float64Array(3 * 64),
     contactCount: 0,
     contactsOmitted: 0,
+    events: new Float64Array(4 * 64),
+    eventCount: 0,
+    eventsOn: false,
     state: new Float64Array(STATE_LENGTH),
   };
 

@@ -81,6 +81,41 @@ describe('node tools/simulate.js < scenario.json', () => {
     const out = JSON.parse(stdout);
     expect(out.x).toBeCloseTo(120, 9);
     expect(out.y).toBeCloseTo(100, 9);
+    expect(out.events).toEqual([{ t: expect.any(Number), kind: 'teleport', x: 0, y: 100 }]);
+    expect(out.events[0].t).toBeCloseTo(1.8, 9);
+  });
+
+  test('zone crossings are events, at the exact time and place (swept)', () => {
+    const { code, stdout } = run(
+      JSON.stringify({
+        ...scenario,
+        rollDecel: 10,
+        cup: undefined,
+        captureSpeed: undefined,
+        segments: [],
+        zones: [
+          {
+            kind: 'sand',
+            polygon: [
+              [100, -50],
+              [200, -50],
+              [200, 50],
+              [100, 50],
+            ],
+          },
+        ],
+        ball: { x: 0, y: 0, vx: 300, vy: 0 },
+        duration: 3,
+      }),
+    );
+    expect(code).toBe(0);
+    const out = JSON.parse(stdout);
+    expect(out.events.map((e) => [e.kind, Math.round(e.x)])).toEqual([
+      ['zone', 100],
+      ['zone', 200],
+    ]);
+    // s(t) = 300 t - 5 t² reaches 100 at t = 30 - sqrt(880).
+    expect(out.events[0].t).toBeCloseTo(30 - Math.sqrt(880), 9);
   });
 
   test('an exit inside a wall exits 2 naming the teleporter', () => {
@@ -120,8 +155,13 @@ describe('node tools/simulate.js < scenario.json', () => {
       'holed',
       'restTime',
       'contacts',
+      'events',
     ]);
     expect(out.contacts.length).toBeGreaterThan(0);
+    // Every contact is an event too, in order.
+    expect(out.events.filter((e) => e.kind === 'contact')).toEqual(
+      out.contacts.map((c) => ({ t: c.t, kind: 'contact', x: c.x, y: c.y })),
+    );
     for (const c of out.contacts) expect(Object.keys(c)).toEqual(['t', 'x', 'y']);
   });
 
@@ -135,7 +175,11 @@ describe('node tools/simulate.js < scenario.json', () => {
       captureSpeed: 0,
       cup: scenario.cup,
     });
-    const result = simulateShot(world, scenario.ball, { dtS: scenario.dt, maxTimeS: 10 });
+    const result = simulateShot(world, scenario.ball, {
+      dtS: scenario.dt,
+      maxTimeS: 10,
+      events: true,
+    });
     expect(out).toEqual({
       outcome: result.outcome,
       x: result.x,
@@ -148,6 +192,7 @@ describe('node tools/simulate.js < scenario.json', () => {
       holed: result.holed,
       restTime: result.restTime,
       contacts: result.contacts,
+      events: result.events,
     });
     expect(out.atRest).toBe(true);
     expect(out.steps * scenario.dt).toBeCloseTo(out.t, 12);
