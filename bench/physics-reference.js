@@ -126,17 +126,11 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
         [x1, y1],
         [x2, y2],
       ]) {
-        const mx = px - ex;
-        const my = py - ey;
-        const b = mx * ux + my * uy;
-        const c = mx * mx + my * my - r * r;
-        const disc = b * b - c;
-        if (b >= 0 || disc <= 0) continue;
-        const s = -b - sqrt(disc);
+        const s = circleHit(px, py, ux, uy, ex, ey, r);
         if (s > eps && s < best) {
           best = s;
           kind = 'wall';
-          normal = [(mx + ux * s) / r, (my + uy * s) / r];
+          normal = [(px + ux * s - ex) / r, (py + uy * s - ey) / r];
           bump = endOf(ex, ey);
           feature = 'end';
         }
@@ -180,20 +174,14 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
         [x1, y1],
         [x2, y2],
       ]) {
-        const mx = px - ex;
-        const my = py - ey;
-        const b = mx * ux + my * uy;
-        const c = mx * mx + my * my - r * r;
-        const disc = b * b - c;
-        if (b >= 0 || disc <= 0) continue;
-        const s = max(0, -b - sqrt(disc));
-        const cx = mx + ux * s;
-        const cy = my + uy * s;
-        if (cx * nx + cy * ny <= 0) continue;
-        if (s < best && s > eps) {
+        const s = circleHit(px, py, ux, uy, ex, ey, r);
+        // Only the half of the end circle on the side n points to.
+        const cx = px + ux * s - ex;
+        const cy = py + uy * s - ey;
+        if (s > eps && s < best && cx * nx + cy * ny > 0) {
           best = s;
           kind = 'wall';
-          normal = [cx / hypot(cx, cy), cy / hypot(cx, cy)];
+          normal = [cx / r, cy / r];
           bump = bumpOf;
           feature = 'end';
         }
@@ -261,6 +249,19 @@ export function referenceShot(def, shot, { maxTimeS, maxEvents = 100000 }) {
     }
   }
   return finish('events');
+}
+
+/**
+ * Distance along the ray p + u s to where the centre first comes within r of the point e,
+ * moving towards it; Infinity if it never does.
+ */
+function circleHit(px, py, ux, uy, ex, ey, r) {
+  const mx = px - ex;
+  const my = py - ey;
+  const b = mx * ux + my * uy;
+  const disc = b * b - (mx * mx + my * my - r * r);
+  if (b >= 0 || disc <= 0) return Infinity;
+  return -b - sqrt(disc);
 }
 
 /** Distance along the ray to the segment (a point crossing), or null. */

@@ -16,8 +16,6 @@ import { shotRefusal } from '@shared/game/shootability.js';
  *   the players who left it since the last snapshot, as scoreboard rows (the snapshot's own
  *   scoreboard carries the earlier ones, marked `left`)
  * @property {number} clockOffsetMs  server time minus local time (Date.now())
- * @property {HoleKept[]} kept  the holes of this course seen to their end here, with the
- *   replay each is kept as and the records it set (by hole index; a reload starts afresh)
  */
 
 /**
@@ -28,7 +26,7 @@ import { shotRefusal } from '@shared/game/shootability.js';
 
 /** @returns {RoomState} */
 export function createRoomState() {
-  return { you: null, room: null, clockOffsetMs: 0, kept: [] };
+  return { you: null, room: null, clockOffsetMs: 0 };
 }
 
 /**
@@ -56,12 +54,10 @@ export function applyMessage(state, msg, localNowMs = Date.now()) {
     case SERVER.WELCOME:
       state.you = { ...msg.you };
       state.room = structuredClone(msg.room);
-      state.kept = keptOf(state.room);
       if (typeof msg.serverTime === 'number') state.clockOffsetMs = msg.serverTime - localNowMs;
       break;
     case SERVER.SNAPSHOT:
       state.room = structuredClone(msg.room);
-      state.kept = keptOf(state.room);
       if (typeof msg.room?.serverTime === 'number') {
         state.clockOffsetMs = msg.room.serverTime - localNowMs;
       }
@@ -124,7 +120,7 @@ export function applyMessage(state, msg, localNowMs = Date.now()) {
       room.nextHoleAt = null;
       // A new course starts without the players who left the last one, and its own replays.
       if (msg.hole.index === 0) {
-        state.kept = [];
+        room.replays = [];
         room.scoreboard = null;
         room.departed = [];
       }
@@ -156,9 +152,10 @@ export function applyMessage(state, msg, localNowMs = Date.now()) {
       break;
     case SERVER.HOLE_END: {
       if (typeof msg.replayId === 'string') {
+        // As the snapshot's `replays` has it (the room remembers it too: `holeKept`).
         const kept = { index: msg.index, replayId: msg.replayId, records: msg.records ?? [] };
-        const others = state.kept.filter((k) => k.index !== msg.index);
-        state.kept = [...others, namedKept(room, kept)].sort((a, b) => a.index - b.index);
+        const others = (room.replays ?? []).filter((/** @type {any} */ k) => k.index !== msg.index);
+        room.replays = [...others, kept].sort((a, b) => a.index - b.index);
       }
       room.phase = PHASE.BETWEEN;
       room.scoreboard = structuredClone(msg.scoreboard);
@@ -209,11 +206,11 @@ function namedKept(room, kept) {
 }
 
 /**
- * The kept holes a snapshot names.
+ * The holes of the course played whose replay is kept (the room's `replays`), named.
  * @param {any} room
  * @returns {HoleKept[]}
  */
-function keptOf(room) {
+export function keptHoles(room) {
   return (room?.replays ?? []).map((/** @type {any} */ k) => namedKept(room, k));
 }
 

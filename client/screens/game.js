@@ -25,7 +25,14 @@ import { createFlagSlot } from '../game/flag-slot.js';
 import { shownScoreboard } from '../game/scoreboard-model.js';
 import { holeToastLines, shotOutcomeText, formatToPar, totalText } from '../game/results.js';
 import { shownAnnouncement } from '../game/announcements.js';
-import { me, findPlayer, shootability, serverNow, leaveNeedsConfirm } from '../game/room-state.js';
+import {
+  me,
+  findPlayer,
+  shootability,
+  serverNow,
+  leaveNeedsConfirm,
+  keptHoles,
+} from '../game/room-state.js';
 import { secondsLeft, formatCountdown } from '../net/clock.js';
 import { getLevel, artworkUrl, getRecords } from '../net/api.js';
 import { CLIENT, SERVER, PHASE, HOLE_STATUS } from '@shared/protocol.js';
@@ -132,7 +139,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
     if (!state.room) return;
     const board = shownScoreboard(state.room, buildScoreboard);
     renderScoreboard(table, board, state.you?.id ?? null);
-    holeReplays.render(state.kept);
+    holeReplays.render(keptHoles(state.room));
     renderFinal(board.rows);
   }
 

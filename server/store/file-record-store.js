@@ -45,17 +45,12 @@ export async function openFileRecordStore(dataDir, { log, bestsKept = BESTS_KEPT
       const written = queue.then(async () => {
         await appendFile(path, `${line}\n`);
         lines += 1;
-        if (lines > 2 * liveLines() + COMPACT_SLACK_LINES) await compact();
+        if (lines > 2 * memory.size() + COMPACT_SLACK_LINES) await compact();
       });
       queue = written.catch(() => {});
       return written;
     },
   });
-
-  const liveLines = () => {
-    const { tables, bests } = memory.entries();
-    return tables.length + bests.length;
-  };
 
   async function compact() {
     const { tables, bests } = memory.entries();
@@ -64,7 +59,7 @@ export async function openFileRecordStore(dataDir, { log, bestsKept = BESTS_KEPT
       ...bests.map(([levelId, who, doc]) => JSON.stringify({ best: [levelId, who], doc })),
     ].join('\n');
     await writeAtomically(path, Buffer.from(text ? `${text}\n` : ''));
-    lines = tables.length + bests.length;
+    lines = tables.length + bests.length; // what was written (later changes append after it)
   }
 
   let text = '';

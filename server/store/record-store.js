@@ -81,6 +81,8 @@ export function createMemoryRecordStore({ persist = async () => {}, bestsKept = 
     kind: 'memory',
     /** Loads a stored change without persisting it again (the file store's replay). */
     load: { tables: setTables, best: setBest },
+    /** How many documents are kept: the lines a compacted log holds. */
+    size: () => tables.size + bests.size,
     /** Everything kept, for a compaction: [levelId, doc] and [levelId, who, best]. */
     entries: () => ({
       tables: [...tables],

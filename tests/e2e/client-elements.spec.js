@@ -7,7 +7,6 @@
 import {
   test,
   expect,
-  collectErrors,
   uploadFixture,
   holeInOne,
   createRoom,
@@ -24,29 +23,62 @@ import {
 const BACK = { dirX: -1, dirY: 0, power: 0.3 };
 
 /**
- * Plays the shot alone on a hole; where the ball rests.
+ * A player alone on a hole, in a browser of their own: the room made, the hole picked and
+ * started, the ball ready to shoot.
+ * @param {import('@playwright/test').Browser} browser
+ * @param {string} levelId
+ * @param {{ width: number, height: number }} viewport
+ */
+async function aloneOn(browser, levelId, viewport) {
+  const player = await openPlayer(browser, viewport);
+  const { page } = player;
+  await createRoom(page, 'Ada');
+  await pickHoles(page, [levelId]);
+  await page.getByTestId('start-game').click();
+  const course = page.getByTestId('course');
+  await expect(course).toHaveAttribute('data-can-shoot', 'true');
+  return { ...player, course };
+}
+
+/**
+ * After the last shot: no replay of it disagreed with the server, no error; the browser closed.
+ * @param {Awaited<ReturnType<typeof aloneOn>>} player
+ */
+async function finish({ page, errors, context }) {
+  expect(await page.evaluate(() => document.body.dataset.desyncs ?? '0')).toBe('0');
+  expect(errors).toEqual([]);
+  await context.close();
+}
+
+/**
+ * Holes out in one with the straight shot at the cup (client-fixtures.js holeInOne).
+ * @param {Awaited<ReturnType<typeof aloneOn>>} player
+ * @param {string} fixtureName
+ */
+async function aceIt(player, fixtureName) {
+  const { page } = player;
+  await dragShot(page, holeInOne(fixtureName));
+  await expect(page.getByTestId('final-results')).toBeVisible({ timeout: 10_000 });
+  await expect(page.getByTestId('stroke-count')).toHaveText('1');
+  await finish(player);
+}
+
+/**
+ * Plays the shot back at the wall behind the tee, alone on a hole; where the ball rests.
  * @param {import('@playwright/test').Browser} browser
  * @param {string} levelId
  * @param {{ width: number, height: number }} viewport
  * @param {string} [shot]  a screenshot's name
  */
 async function putt(browser, levelId, viewport, shot) {
-  const { context, page } = await openPlayer(browser, viewport);
-  const errors = collectErrors(page);
-  await createRoom(page, 'Ada');
-  await pickHoles(page, [levelId]);
-  await page.getByTestId('start-game').click();
-  const course = page.getByTestId('course');
-  await expect(course).toHaveAttribute('data-can-shoot', 'true');
-  const bumpers = course.locator('[data-wall="bumpers"]');
-  const drawn = await bumpers.count();
+  const player = await aloneOn(browser, levelId, viewport);
+  const { page, course } = player;
+  const drawn = await course.locator('[data-wall="bumpers"]').count();
   if (shot) await saveScreenshot(page, shot);
   await dragShot(page, BACK);
   await expect(page.getByTestId('stroke-count')).toHaveText('1');
   const rest = await ballPosition(page, 'Ada');
-  expect(await page.evaluate(() => document.body.dataset.desyncs ?? '0')).toBe('0');
-  expect(errors).toEqual([]);
-  await context.close();
+  await finish(player);
   return { rest, drawn };
 }
 
@@ -75,13 +107,8 @@ test('a teleporter is ringed on the course and carries a putt past the wall into
   server,
 }) => {
   const id = await uploadFixture(server.url, 'e2e-teleport.svg');
-  const { context, page } = await openPlayer(browser, DESKTOP);
-  const errors = collectErrors(page);
-  await createRoom(page, 'Ada');
-  await pickHoles(page, [id]);
-  await page.getByTestId('start-game').click();
-  const course = page.getByTestId('course');
-  await expect(course).toHaveAttribute('data-can-shoot', 'true');
+  const player = await aloneOn(browser, id, DESKTOP);
+  const { page, course } = player;
   // The entry ringed and the exit marked, in the pair's one colour.
   const entry = course.locator('.teleport-entry[data-teleport="0"]');
   const exit = course.locator('.teleport-exit[data-teleport="0"]');
@@ -90,12 +117,7 @@ test('a teleporter is ringed on the course and carries a putt past the wall into
   expect(await entry.getAttribute('stroke')).toBe(await exit.getAttribute('stroke'));
   await saveScreenshot(page, 'teleport');
   // Straight at the cup: into the portal at x = 125, out at (260, 100), on into the cup.
-  await dragShot(page, holeInOne('e2e-teleport.svg'));
-  await expect(page.getByTestId('final-results')).toBeVisible({ timeout: 10_000 });
-  await expect(page.getByTestId('stroke-count')).toHaveText('1');
-  expect(await page.evaluate(() => document.body.dataset.desyncs ?? '0')).toBe('0');
-  expect(errors).toEqual([]);
-  await context.close();
+  await aceIt(player, 'e2e-teleport.svg');
 });
 
 test('a one-way gate shows its way through and lets a putt through it into the cup', async ({
@@ -103,13 +125,8 @@ test('a one-way gate shows its way through and lets a putt through it into the c
   server,
 }) => {
   const id = await uploadFixture(server.url, 'e2e-one-way.svg');
-  const { context, page } = await openPlayer(browser, DESKTOP);
-  const errors = collectErrors(page);
-  await createRoom(page, 'Ada');
-  await pickHoles(page, [id]);
-  await page.getByTestId('start-game').click();
-  const course = page.getByTestId('course');
-  await expect(course).toHaveAttribute('data-can-shoot', 'true');
+  const player = await aloneOn(browser, id, DESKTOP);
+  const { page, course } = player;
   await expect(course.locator('[data-wall="one-way"]')).toHaveCount(1);
   // The arrow points the way through: towards the cup (+x), the gate drawn bottom to top.
   const arrow = course.getByTestId('one-way-arrow');
@@ -118,10 +135,5 @@ test('a one-way gate shows its way through and lets a putt through it into the c
   const [from, to] = [...d.matchAll(/[ML]([-\d.e]+) ([-\d.e]+)/g)].slice(0, 2);
   expect(Number(to[1])).toBeGreaterThan(Number(from[1]));
   await saveScreenshot(page, 'one-way');
-  await dragShot(page, holeInOne('e2e-one-way.svg'));
-  await expect(page.getByTestId('final-results')).toBeVisible({ timeout: 10_000 });
-  await expect(page.getByTestId('stroke-count')).toHaveText('1');
-  expect(await page.evaluate(() => document.body.dataset.desyncs ?? '0')).toBe('0');
-  expect(errors).toEqual([]);
-  await context.close();
+  await aceIt(player, 'e2e-one-way.svg');
 });

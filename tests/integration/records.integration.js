@@ -16,7 +16,7 @@ import { loadConfig } from '../../server/config.js';
 import { startServer } from '../../server/server.js';
 import { systemClock } from '../../server/game/clock.js';
 import { connect, ask } from './helpers/ws-client.js';
-import { FIXTURE_LEVELS, aimAt } from './helpers/game.js';
+import { FIXTURE_LEVELS, aimAt, shortOf } from './helpers/game.js';
 
 jest.setTimeout(120_000);
 
@@ -102,21 +102,6 @@ async function play(players) {
   for (const c of clients) c.ws.close();
   expect(end.results.map((r) => r.strokes)).toEqual(players.map((p) => p.strokes));
   return end;
-}
-
-/**
- * A putt straight at the cup that stops a third of the way there: v0² = 2 a d/3.
- * @param {{ x: number, y: number }} ball
- * @param {any} hole
- */
-function shortOf(ball, hole) {
-  const { cup, rollDecelPerS2 } = hole.world;
-  const dx = cup.x - ball.x;
-  const dy = cup.y - ball.y;
-  const distance = Math.sqrt(dx * dx + dy * dy);
-  const v0 = Math.sqrt((2 * rollDecelPerS2 * distance) / 3);
-  const scale = v0 / hole.maxShotSpeed / distance;
-  return { vx: dx * scale, vy: dy * scale };
 }
 
 const recordsOf = async (levelId) => {

@@ -57,6 +57,21 @@ export function aimAt(ball, hole) {
   return { vx: dx * scale, vy: dy * scale };
 }
 
+/**
+ * The shot vector straight at the cup from `ball` that stops a third of the way there, on a
+ * green with nothing in between: v0² = 2 a d / 3.
+ * @param {{ x: number, y: number }} ball
+ * @param {any} hole  a Hole object of the protocol
+ */
+export function shortOf(ball, hole) {
+  const { cup, rollDecelPerS2 } = hole.world;
+  const dx = cup.x - ball.x;
+  const dy = cup.y - ball.y;
+  const distance = Math.sqrt(dx * dx + dy * dy);
+  const scale = Math.sqrt((2 * rollDecelPerS2 * distance) / 3) / hole.maxShotSpeed / distance;
+  return { vx: dx * scale, vy: dy * scale };
+}
+
 /** A short putt that stops well short of the cup, for straight holes. */
 export const SHORT = { vx: 0.2, vy: 0 };
 

@@ -10,32 +10,13 @@ for (const path of ['game/scoring.js', 'game/replay/verify.js', 'physics/index.j
   mapShared(path);
   await import(`@shared/${path}`);
 }
-const { holePhysics } = await import('../../../shared/game/world.js');
-const { createWorld, simulateShot } = await import('../../../shared/physics/index.js');
 const { ghostOf, loadGhost } = await import('../../../client/game/ghost.js');
 const { createHoleReplay } = await import('../../../client/game/replay.js');
+const { boxHole } = await import('./box-hole.js');
 
 /** A walled 400 × 200 box, the tee at (60, 100), the cup at (340, 100). */
-const physics = holePhysics({
-  viewBox: [0, 0, 400, 200],
-  ball: { x: 60, y: 100, r: 5 },
-  cup: { x: 340, y: 100, r: 10 },
-  walls: [
-    {
-      segments: [
-        [10, 10, 390, 10],
-        [390, 10, 390, 190],
-        [390, 190, 10, 190],
-        [10, 190, 10, 10],
-      ],
-    },
-  ],
-  zones: [],
-});
-const world = createWorld(physics.world);
+const { physics, serverShot } = boxHole();
 const { dtS, maxTimeS, tee } = physics;
-const serverShot = (start, vx, vy) =>
-  simulateShot(world, { x: start.x, y: start.y, vx, vy }, { dtS, maxTimeS, record: true });
 
 // Bob (the record holder, 2 strokes) waits 2 s before his first shot, hits his second 3 s
 // after it; Ada's shot is the other ball of the room.

@@ -12,44 +12,20 @@ for (const path of ['game/scoring.js', 'game/replay/verify.js', 'physics/index.j
   mapShared(path);
   await import(`@shared/${path}`);
 }
-const { holePhysics } = await import('../../../shared/game/world.js');
-const { createWorld, simulateShot } = await import('../../../shared/physics/index.js');
+const { simulateShot } = await import('../../../shared/physics/index.js');
 const { buildTimeline } = await import('../../../client/replay/timeline.js');
 const { createHoleReplay } = await import('../../../client/game/replay.js');
+const { boxHole } = await import('./box-hole.js');
 
 /** A 400 × 200 box, walls 10 in, the tee at (60, 100), the cup at (340, 100), a pond below. */
-const physics = holePhysics({
-  viewBox: [0, 0, 400, 200],
-  ball: { x: 60, y: 100, r: 5 },
-  cup: { x: 340, y: 100, r: 10 },
-  walls: [
-    {
-      segments: [
-        [10, 10, 390, 10],
-        [390, 10, 390, 190],
-        [390, 190, 10, 190],
-        [10, 190, 10, 10],
-      ],
-    },
-  ],
-  zones: [
-    {
-      kind: 'water',
-      polygon: [
-        [150, 140],
-        [250, 140],
-        [250, 185],
-        [150, 185],
-      ],
-    },
-  ],
-});
-const world = createWorld(physics.world);
+const pond = [
+  [150, 140],
+  [250, 140],
+  [250, 185],
+  [150, 185],
+];
+const { physics, world, serverShot } = boxHole({ zones: [{ kind: 'water', polygon: pond }] });
 const { dtS, maxTimeS, tee } = physics;
-
-/** The server's side: one shot simulated as the room does. */
-const serverShot = (start, vx, vy) =>
-  simulateShot(world, { x: start.x, y: start.y, vx, vy }, { dtS, maxTimeS, record: true });
 
 // The shots, by hole tick (of dtS = 1/120 s): Ada into the pond, Bob rolls while Ada's ball
 // is still moving, Ada again from the tee, Bob holes out.

@@ -9,6 +9,7 @@ const {
   shootability,
   serverNow,
   leaveNeedsConfirm,
+  keptHoles,
 } = await import('../../../client/game/room-state.js');
 
 const player = (id, seat, extra = {}) => ({
@@ -270,7 +271,7 @@ describe('room state', () => {
       ...extra,
     });
     applyMessage(state, end(0, {}));
-    expect(state.kept).toEqual([]); // no replay kept: nothing to share
+    expect(keptHoles(state.room)).toEqual([]); // no replay kept: nothing to share
     applyMessage(
       state,
       end(0, {
@@ -278,7 +279,7 @@ describe('room state', () => {
         records: [{ playerId: 'p2', record: 'allTime', personalBest: true }],
       }),
     );
-    expect(state.kept).toEqual([
+    expect(keptHoles(state.room)).toEqual([
       {
         index: 0,
         name: 'Hole 0',
@@ -307,7 +308,7 @@ describe('room state', () => {
     };
     const reloaded = createRoomState();
     applyMessage(reloaded, { type: 'welcome', you: state.you, room });
-    expect(reloaded.kept).toEqual([
+    expect(keptHoles(reloaded.room)).toEqual([
       {
         index: 0,
         name: 'Loop',
@@ -319,14 +320,14 @@ describe('room state', () => {
       },
     ]);
     applyMessage(state, { type: 'snapshot', room });
-    expect(state.kept).toHaveLength(1);
+    expect(keptHoles(state.room)).toHaveLength(1);
     applyMessage(state, {
       type: 'holeStart',
       hole: hole(0),
       players: [player('p1', 0)],
       turn: null,
     });
-    expect(state.kept).toEqual([]);
+    expect(keptHoles(state.room)).toEqual([]);
   });
 
   test('turn-based: the turn that follows holeStart (the same one) changes nothing', () => {

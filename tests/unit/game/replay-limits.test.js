@@ -12,8 +12,8 @@ import { simulateShot, createWorld } from '../../../shared/physics/index.js';
 import { replayProblem } from '../../../shared/game/replay/replay.js';
 import { verifyReplay } from '../../../shared/game/replay/verify.js';
 import { LIMITS, HOLE_STATUS } from '../../../shared/protocol.js';
-import { makeRoom, fakeConnection } from '../server/fake-room-deps.js';
-import { realHole } from './real-hole.js';
+import { fakeConnection } from '../server/fake-room-deps.js';
+import { roomOnRealHole } from './real-hole.js';
 
 for (const path of ['game/scoring.js', 'game/replay/verify.js', 'physics/index.js']) {
   mapShared(path);
@@ -27,16 +27,7 @@ const GAP_MS = 10 * 60_000;
 
 /** The worst case, played once for every test of this file. */
 function playLargestHole() {
-  const def = realHole('01-first-putt.svg');
-  const replays = [];
-  const { room, clock } = makeRoom({
-    course: { id: null, name: 'Long', holes: [def] },
-    simulate: simulateShot,
-    onReplay: (replay) => {
-      replays.push(replay);
-      return null;
-    },
-  });
+  const { def, room, clock, replays } = roomOnRealHole('01-first-putt.svg');
   let n = 0;
   const join = () => {
     const conn = fakeConnection(`c${n}`);

@@ -14,7 +14,7 @@ import { verifyReplay } from '../../../shared/game/replay/verify.js';
 import { levelHash } from '../../../shared/game/replay/level-hash.js';
 import { main } from '../../../tools/verify-replay.js';
 import { makeRoom, fakeConnection, twoHoleCourse } from '../server/fake-room-deps.js';
-import { realHole, classicFile } from './real-hole.js';
+import { roomOnRealHole, classicFile } from './real-hole.js';
 import { memoryEventLog } from '../../../server/game/event-log.js';
 import { rebuild } from '../../../shared/game/match/rebuild.js';
 import { stateHash } from '../../../shared/game/match/hash.js';
@@ -26,16 +26,7 @@ const file = classicFile;
  * @returns {{ replay: any, ended: any, def: any }}
  */
 function playedHole(name = '02-dogleg.svg') {
-  const def = realHole(name);
-  const replays = [];
-  const { room, clock } = makeRoom({
-    course: { id: null, name: 'Real', holes: [def] },
-    simulate: simulateShot,
-    onReplay: (replay) => {
-      replays.push(replay);
-      return null; // kept nowhere: the hole ends at once, naming no replay
-    },
-  });
+  const { def, room, clock, replays } = roomOnRealHole(name);
   const a = fakeConnection('a');
   const b = fakeConnection('b');
   room.join(a, { name: 'Ada' });
@@ -233,16 +224,7 @@ describe('tools/verify-replay.js', () => {
 });
 
 test('a player who left before finishing is in the replay with their shots, and it verifies', () => {
-  const def = realHole('02-dogleg.svg');
-  const replays = [];
-  const { room, clock } = makeRoom({
-    course: { id: null, name: 'Real', holes: [def] },
-    simulate: simulateShot,
-    onReplay: (replay) => {
-      replays.push(replay);
-      return null;
-    },
-  });
+  const { def, room, clock, replays } = roomOnRealHole('02-dogleg.svg');
   const a = fakeConnection('a');
   const b = fakeConnection('b');
   room.join(a, { name: 'Ada' });

@@ -7,46 +7,28 @@
  * the walls they always were, bit for bit; bad values name their field.
  */
 import { createWorld, simulateShot } from '../../../shared/physics/index.js';
-import { referenceShot } from '../../../bench/physics-reference.js';
 import { PhysicsDefinitionError } from '../../../shared/physics/errors.js';
 import { DTS, rectangle } from './helpers.js';
-import { bumperArena, comparableContacts, ARENA_SIZE } from '../../fixtures/physics/arenas.js';
+import { bumperArena } from '../../fixtures/physics/arenas.js';
+import { arenaSuite } from './arena-suite.js';
 
-const SIZE = ARENA_SIZE;
 const SCENARIOS = 200;
 
 describe('the swept solver against the reference, on 200 random bumper arenas', () => {
-  const cases = Array.from({ length: SCENARIOS }, (_, i) => bumperArena(1000 + i));
-  const references = cases.map(({ def, shot }) => referenceShot(def, shot, { maxTimeS: 2 }));
-  /** Contacts compared one by one (arenas.js comparableContacts), 12 at most. */
-  const comparable = (ref) => comparableContacts(ref, 12);
+  // Contacts are compared one by one up to the first on a wall's end (arenas.js), 12 at most.
+  const suite = arenaSuite(bumperArena, { seed: 1000, count: SCENARIOS, maxTimeS: 2, cap: 12 });
+  const { cases, references } = suite;
 
   test('the arenas bounce off bumpers, giving energy and kicks; most are compared to their end', () => {
     const contacts = references.reduce((sum, r) => sum + r.contacts.length, 0);
     expect(contacts).toBeGreaterThan(SCENARIOS * 3);
     const giving = cases.filter(({ def }) => def.walls.some((w) => w.restitution > 1));
     expect(giving.length).toBeGreaterThan(SCENARIOS / 2);
-    const whole = references.filter((ref) => comparable(ref) === ref.contacts.length);
-    expect(whole.length).toBeGreaterThan(SCENARIOS / 2);
+    expect(suite.whole().length).toBeGreaterThan(SCENARIOS / 2);
   });
 
   test.each(DTS)('the same contacts, outcome and end to 1e-9 of the arena, dt = %f', (dtS) => {
-    cases.forEach(({ def, shot }, i) => {
-      const ref = references[i];
-      const result = simulateShot(createWorld(def), shot, { dtS, maxTimeS: 2 });
-      const n = comparable(ref);
-      expect(result.contacts.length).toBeGreaterThanOrEqual(n);
-      for (let c = 0; c < n; c++) {
-        const [got, want] = [result.contacts[c], ref.contacts[c]];
-        expect(Math.hypot(got.x - want.x, got.y - want.y)).toBeLessThan(1e-9 * SIZE);
-        expect(Math.abs(got.t - want.t)).toBeLessThan(1e-9);
-      }
-      if (n === ref.contacts.length) {
-        expect(result.outcome).toBe(ref.outcome);
-        expect(result.contacts).toHaveLength(n);
-        expect(Math.hypot(result.x - ref.x, result.y - ref.y)).toBeLessThan(1e-9 * SIZE);
-      }
-    });
+    suite.expectLikeReference(dtS);
   });
 });
 

@@ -6,19 +6,17 @@
  * grazing crossing; a ball that passed and comes back; the discrete solver; bad values.
  */
 import { createWorld, simulateShot } from '../../../shared/physics/index.js';
-import { referenceShot } from '../../../bench/physics-reference.js';
 import { PhysicsDefinitionError } from '../../../shared/physics/errors.js';
 import { DTS } from './helpers.js';
-import { oneWayArena, comparableContacts, ARENA_SIZE } from '../../fixtures/physics/arenas.js';
+import { oneWayArena } from '../../fixtures/physics/arenas.js';
+import { arenaSuite } from './arena-suite.js';
 
-const SIZE = ARENA_SIZE;
 const SCENARIOS = 200;
 
 describe('the swept solver against the reference, on 200 random one-way arenas', () => {
-  const cases = Array.from({ length: SCENARIOS }, (_, i) => oneWayArena(9000 + i));
-  const references = cases.map(({ def, shot }) => referenceShot(def, shot, { maxTimeS: 4 }));
-  /** Contacts compared one by one: up to the first on a wall's end (arenas.js), 20 at most. */
-  const comparable = (ref) => comparableContacts(ref, 20);
+  // Contacts are compared one by one up to the first on a wall's end (arenas.js), 20 at most.
+  const suite = arenaSuite(oneWayArena, { seed: 9000, count: SCENARIOS, maxTimeS: 4, cap: 20 });
+  const { cases, references } = suite;
 
   test('the arenas cross one-way walls and bounce off them; most are compared to their end', () => {
     const crossing = cases.filter(({ shot }, i) => {
@@ -26,27 +24,11 @@ describe('the swept solver against the reference, on 200 random one-way arenas',
       return Math.sign(ref.y - 155) !== Math.sign(shot.y - 155) || ref.contacts.length > 4;
     });
     expect(crossing.length).toBeGreaterThan(SCENARIOS / 4);
-    const whole = references.filter((ref) => comparable(ref) === ref.contacts.length);
-    expect(whole.length).toBeGreaterThan(SCENARIOS / 2);
+    expect(suite.whole().length).toBeGreaterThan(SCENARIOS / 2);
   });
 
   test.each(DTS)('the same contacts, outcome and end to 1e-9 of the arena, dt = %f', (dtS) => {
-    cases.forEach(({ def, shot }, i) => {
-      const ref = references[i];
-      const result = simulateShot(createWorld(def), shot, { dtS, maxTimeS: 4 });
-      const n = comparable(ref);
-      expect(result.contacts.length).toBeGreaterThanOrEqual(n);
-      for (let c = 0; c < n; c++) {
-        const [got, want] = [result.contacts[c], ref.contacts[c]];
-        expect(Math.hypot(got.x - want.x, got.y - want.y)).toBeLessThan(1e-9 * SIZE);
-        expect(Math.abs(got.t - want.t)).toBeLessThan(1e-9);
-      }
-      if (n === ref.contacts.length) {
-        expect(result.outcome).toBe(ref.outcome);
-        expect(result.contacts).toHaveLength(n);
-        expect(Math.hypot(result.x - ref.x, result.y - ref.y)).toBeLessThan(1e-9 * SIZE);
-      }
-    });
+    suite.expectLikeReference(dtS);
   });
 });
 

@@ -7,45 +7,27 @@
  * definition refuses, naming both elements.
  */
 import { createWorld, simulateShot } from '../../../shared/physics/index.js';
-import { referenceShot } from '../../../bench/physics-reference.js';
 import { PhysicsDefinitionError } from '../../../shared/physics/errors.js';
 import { DTS, rectangle } from './helpers.js';
-import { teleportArena, comparableContacts, ARENA_SIZE } from '../../fixtures/physics/arenas.js';
+import { teleportArena } from '../../fixtures/physics/arenas.js';
+import { arenaSuite } from './arena-suite.js';
 
-const SIZE = ARENA_SIZE;
 const SCENARIOS = 200;
 
 describe('the swept solver against the reference, on 200 random teleporter arenas', () => {
-  const cases = Array.from({ length: SCENARIOS }, (_, i) => teleportArena(5000 + i));
-  const references = cases.map(({ def, shot }) => referenceShot(def, shot, { maxTimeS: 6 }));
-  /** Contacts compared one by one: up to the first in a corner (arenas.js). */
-  const comparable = (ref) => comparableContacts(ref);
+  // Contacts are compared one by one up to the first on a wall's end (arenas.js).
+  const suite = arenaSuite(teleportArena, { seed: 5000, count: SCENARIOS, maxTimeS: 6 });
+  const { references } = suite;
 
   test('the arenas teleport, most shots more than once', () => {
     const jumps = references.map((r) => r.teleports.length);
     expect(jumps.filter((n) => n > 0).length).toBeGreaterThan(SCENARIOS / 2);
     expect(jumps.filter((n) => n > 1).length).toBeGreaterThan(SCENARIOS / 10);
-    const whole = references.filter((ref) => comparable(ref) === ref.contacts.length);
-    expect(whole.length).toBeGreaterThan(SCENARIOS / 2);
+    expect(suite.whole().length).toBeGreaterThan(SCENARIOS / 2);
   });
 
   test.each(DTS)('the same contacts, outcome and end to 1e-9 of the arena, dt = %f', (dtS) => {
-    cases.forEach(({ def, shot }, i) => {
-      const ref = references[i];
-      const result = simulateShot(createWorld(def), shot, { dtS, maxTimeS: 6 });
-      const n = comparable(ref);
-      expect(result.contacts.length).toBeGreaterThanOrEqual(n);
-      for (let c = 0; c < n; c++) {
-        const [got, want] = [result.contacts[c], ref.contacts[c]];
-        expect(Math.hypot(got.x - want.x, got.y - want.y)).toBeLessThan(1e-9 * SIZE);
-        expect(Math.abs(got.t - want.t)).toBeLessThan(1e-9);
-      }
-      if (n === ref.contacts.length) {
-        expect(result.outcome).toBe(ref.outcome);
-        expect(result.contacts).toHaveLength(n);
-        expect(Math.hypot(result.x - ref.x, result.y - ref.y)).toBeLessThan(1e-9 * SIZE);
-      }
-    });
+    suite.expectLikeReference(dtS);
   });
 });
 
