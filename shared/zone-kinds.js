@@ -21,6 +21,7 @@
  *   where the shot started)
  * @property {boolean} keepClear   the tee and the cup may not be inside it (validate.js)
  * @property {boolean} blocksRoute the route checks treat it as the end of a route (reach.js)
+ * @property {boolean} pulls       it carries an acceleration g (a slope; docs/physics.md)
  */
 
 /** @type {Readonly<Record<string, Readonly<ZoneKind>>>} */
@@ -35,6 +36,7 @@ export const ZONE_KIND = Object.freeze({
     penalty: 0,
     keepClear: false,
     blocksRoute: false,
+    pulls: false,
   }),
   water: Object.freeze({
     name: 'water',
@@ -46,6 +48,19 @@ export const ZONE_KIND = Object.freeze({
     penalty: 1,
     keepClear: true,
     blocksRoute: true,
+    pulls: false,
+  }),
+  slope: Object.freeze({
+    name: 'slope',
+    layer: 'slopes',
+    misspellings: Object.freeze(['slope', 'hills', 'ramps']),
+    code: 3,
+    slows: true,
+    outcome: null,
+    penalty: 0,
+    keepClear: false,
+    blocksRoute: false,
+    pulls: true,
   }),
 });
 

@@ -41,9 +41,10 @@ export const MAX_WALL_RESTITUTION = 2;
 /**
  * @typedef {{ x: number, y: number, r: number }} Cup
  * @typedef {{ minX: number, minY: number, maxX: number, maxY: number }} Bounds
- * @typedef {{ kind: string, polygon: Float64Array, decelMultiplier: number }} Zone  kind: shared/zone-kinds.js
+ * @typedef {{ kind: string, polygon: Float64Array, decelMultiplier: number, gx: number, gy: number }} Zone  kind: shared/zone-kinds.js
  *   polygon: x0 y0 x1 y1 ...; decelMultiplier: the zone's multiplier of a (sand: the zone's
- *   own `decelMultiplier`, else the world's sandDecelMultiplier; water: 1, as it ends the shot)
+ *   own `decelMultiplier`, else the world's sandDecelMultiplier; slope: its own, else 1; water:
+ *   1, as it ends the shot); gx, gy: a slope's acceleration (0 for other kinds)
  * @typedef {{ entry: Cup, exit: { x: number, y: number } }} Teleport  entry: x, y, r
  * @typedef {{ segment: [number, number, number, number], restitution: number, kick: number }} OneWayWall
  *   a wall passable along n = (y1 - y2, x2 - x1) / L (one-way.js)
@@ -295,11 +296,29 @@ function normalizeZones(value, sandDecelMultiplier) {
         ? undefined
         : finiteNumber(zone.decelMultiplier, `${field}.decelMultiplier`, { min: 0 });
     const kind = /** @type {string} */ (zone.kind);
+    // A slope's acceleration g (docs/physics.md, "Slopes"); no other kind has one.
+    let gx = 0;
+    let gy = 0;
+    if (ZONE_KIND[kind].pulls) {
+      const g = array(zone.g, `${field}.g`);
+      if (g.length !== 2) {
+        throw new PhysicsDefinitionError(`${field}.g`, `must be [gx, gy] (got ${g.length} items)`);
+      }
+      gx = finiteNumber(g[0], `${field}.g[0]`);
+      gy = finiteNumber(g[1], `${field}.g[1]`);
+    } else if (zone.g !== undefined) {
+      throw new PhysicsDefinitionError(`${field}.g`, `only a slope has g (this zone is ${kind})`);
+    }
     return {
       kind,
       polygon: Float64Array.from(coords),
-      // A kind that slows the ball (shared/zone-kinds.js) by its own multiplier or the world's.
-      decelMultiplier: ZONE_KIND[kind].slows ? (own ?? sandDecelMultiplier) : 1,
+      // A kind that slows the ball (shared/zone-kinds.js) by its own multiplier or the world's
+      // (a slope's own multiplier defaults to 1: it is ground that tilts).
+      decelMultiplier: ZONE_KIND[kind].slows
+        ? (own ?? (ZONE_KIND[kind].pulls ? 1 : sandDecelMultiplier))
+        : 1,
+      gx,
+      gy,
     };
   });
 }
@@ -464,6 +483,13 @@ export function normalizeDefinition(input) {
     throw new PhysicsDefinitionError(
       'solver',
       `must be "swept" or "discrete" (got ${describe(solver)})`,
+    );
+  }
+
+  if (solver === 'discrete' && zones.some((z) => z.gx !== 0 || z.gy !== 0)) {
+    throw new PhysicsDefinitionError(
+      'solver',
+      "slopes need the swept solver: the seed's solver has no model of a ball pressed into a wall",
     );
   }
 

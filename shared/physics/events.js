@@ -35,6 +35,7 @@ const { abs, max, min, sqrt } = Math;
 /** The physics' codes of the zone kinds (shared/zone-kinds.js): water ends the shot, sand slows. */
 export const ZONE_SAND = ZONE_KIND.sand.code;
 export const ZONE_WATER = ZONE_KIND.water.code;
+export const ZONE_SLOPE = ZONE_KIND.slope.code;
 
 /**
  * Zone geometry, built once per world:
@@ -45,12 +46,15 @@ export const ZONE_WATER = ZONE_KIND.water.code;
  *   grid:   the edges in a broadphase grid (inflated by tolLen only: they are crossed, not hit)
  *   free:   free distance of the grid's cells from the edges (free-space.js)
  *   decel:  multiplier of a per zone (definition.js; 1 for water)
- *   minDecel: the smallest multiplier of a anywhere: min(1, every sand zone's)
- *   found:  [0] the multiplier of a at the point zoneAt was last asked about (1 outside sand);
- *           an array slot, so that handing the double back allocates nothing
+ *   g:      gx gy per zone (0 0 but for slopes); slopes: whether any zone has g != 0
+ *   minDecel: the smallest multiplier of a anywhere: min(1, every sand and slope zone's)
+ *   found:  [0] the multiplier of a at the point zoneAt was last asked about (1 outside sand
+ *           and slopes), [1] [2] g there (0 off slopes); array slots, so that handing the
+ *           doubles back allocates nothing
  * @typedef {{ count: number, kind: Uint8Array, edge: Float64Array, start: Int32Array,
  *   box: Float64Array, grid: import('./broadphase.js').Grid, free: Float64Array,
- *   decel: Float64Array, minDecel: number, found: Float64Array }} ZoneGeometry
+ *   decel: Float64Array, g: Float64Array, slopes: boolean, minDecel: number,
+ *   found: Float64Array }} ZoneGeometry
  */
 
 /**
@@ -62,6 +66,8 @@ export function buildZones(zones, tolLen) {
   const count = zones.length;
   const kind = new Uint8Array(count);
   const decel = new Float64Array(count);
+  const g = new Float64Array(2 * count);
+  let slopes = false;
   let minDecel = 1;
   const start = new Int32Array(count + 1);
   const box = new Float64Array(count * 4);
@@ -74,7 +80,10 @@ export function buildZones(zones, tolLen) {
     const n = poly.length / 2;
     kind[z] = ZONE_KIND[zones[z].kind].code;
     decel[z] = zones[z].decelMultiplier;
-    if (kind[z] === ZONE_SAND) minDecel = min(minDecel, decel[z]);
+    g[2 * z] = zones[z].gx;
+    g[2 * z + 1] = zones[z].gy;
+    if (g[2 * z] !== 0 || g[2 * z + 1] !== 0) slopes = true;
+    if (kind[z] !== ZONE_WATER) minDecel = min(minDecel, decel[z]);
     start[z] = e;
     let minX = Infinity;
     let minY = Infinity;
@@ -97,7 +106,8 @@ export function buildZones(zones, tolLen) {
   start[count] = e;
   const grid = buildGrid(edge, 2 * tolLen);
   const free = freeDistances(grid, [{ coords: edge, inflate: 2 * tolLen }], false);
-  return { count, kind, edge, start, box, grid, free, decel, minDecel, found: new Float64Array(1) };
+  const found = new Float64Array(3);
+  return { count, kind, edge, start, box, grid, free, decel, g, slopes, minDecel, found };
 }
 
 /**
@@ -125,9 +135,9 @@ export function insideZone(zg, z, x, y) {
 
 /**
  * Which zones contain the point (q[Q_AT_X], q[Q_AT_Y]): returns ZONE_WATER if any water zone
- * does, else ZONE_SAND if any sand zone does, else 0 (water ends the shot, so it wins where
- * zones overlap). Sets zg.found[0] to the multiplier of a there: that of the last sand zone
- * in the list that contains the point (the one drawn on top), 1 outside sand.
+ * does, else the kind of the last sand or slope zone in the list that does (the one drawn on
+ * top: the surface), else 0 (water ends the shot, so it wins where zones overlap). Sets
+ * zg.found to the surface there: [0] its multiplier of a (1 on plain ground), [1] [2] its g.
  * @param {ZoneGeometry} zg
  * @param {Float64Array} q  path query (broadphase.js)
  */
@@ -136,11 +146,15 @@ export function zoneAt(zg, q) {
   const y = q[Q_AT_Y];
   let found = 0;
   zg.found[0] = 1;
+  zg.found[1] = 0;
+  zg.found[2] = 0;
   for (let z = 0; z < zg.count; z++) {
     if (insideZone(zg, z, x, y)) {
       if (zg.kind[z] === ZONE_WATER) return ZONE_WATER;
-      found = ZONE_SAND;
+      found = zg.kind[z];
       zg.found[0] = zg.decel[z];
+      zg.found[1] = zg.g[2 * z];
+      zg.found[2] = zg.g[2 * z + 1];
     }
   }
   return found;

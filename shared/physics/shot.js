@@ -31,8 +31,11 @@ import {
   X,
   Y,
   ZONE_DECEL,
+  ZONE_GX,
+  ZONE_GY,
   ZONE_STALE,
 } from './state.js';
+import { staysAtRest } from './solver-slope.js';
 import { REL_TOL } from './tolerance.js';
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
@@ -255,6 +258,8 @@ function startEvent(w, st) {
     } else {
       const zone = zoneAt(zg, w.scratch.query);
       st[ZONE_DECEL] = zg.found[0];
+      st[ZONE_GX] = zg.found[1];
+      st[ZONE_GY] = zg.found[2];
       if (zone === ZONE_WATER) return IN_WATER;
     }
   }
@@ -262,5 +267,7 @@ function startEvent(w, st) {
     st[SPEED] = 0;
     return HOLED;
   }
-  return s === 0 ? RESTING : MOVING;
+  // At rest it stays, unless a slope pulls harder than the ground holds it (solver-slope.js).
+  if (s === 0) return w.slope === null || staysAtRest(w, st) ? RESTING : MOVING;
+  return MOVING;
 }

@@ -39,6 +39,7 @@ import * as queryLayout from './broadphase.js';
 import { boundsExitDistance, cupDistance, insideCup, zoneAt, zoneCrossings } from './events.js';
 import * as eventCodes from './events.js';
 import { anchor, recordContact, recordEvent } from './state.js';
+import { slopePiece, SLOPE_CONTINUE } from './solver-slope.js';
 import * as stateLayout from './state.js';
 
 // Constants are bound here once as module-local constants: V8 compiles those into the
@@ -74,6 +75,7 @@ const {
   HOLED,
   IN_WATER,
   LIMITED,
+  MODE,
   MOVING,
   OUT_OF_BOUNDS,
   RESTING,
@@ -84,6 +86,8 @@ const {
   X,
   Y,
   ZONE_DECEL,
+  ZONE_GX,
+  ZONE_GY,
   ZONE_STALE,
   FREE_TO,
   WALL_CLEAR,
@@ -326,7 +330,15 @@ export function stepSwept(w, st, tick) {
   // The clock lives in st[T_NOW], not in a local carried around the loop (state.js).
   st[T_NOW] = tick * dtS;
   let contacts = 0;
+  const slope = w.slope;
   for (let piece = 0; piece < MAX_PIECES; piece++) {
+    if (slope !== null && (st[MODE] !== 0 || st[ZONE_GX] !== 0 || st[ZONE_GY] !== 0)) {
+      // On a slope (solver-slope.js), or on a path begun there.
+      const code = slopePiece(w, st, tEndS, MAX_ELASTIC_CONTACTS - contacts);
+      contacts += slope.contacts;
+      if (code !== SLOPE_CONTINUE) return code;
+      continue;
+    }
     const t = st[T_NOW];
     const px = st[X];
     const py = st[Y];
@@ -367,6 +379,10 @@ export function stepSwept(w, st, tick) {
         st[EVENT_T] = t;
         return IN_WATER;
       }
+      // Onto a slope: its pieces are solver-slope.js's.
+      st[ZONE_GX] = zg.found[1];
+      st[ZONE_GY] = zg.found[2];
+      if (st[ZONE_GX] !== 0 || st[ZONE_GY] !== 0) continue;
     }
     const a = w.rollDecelPerS2 * st[ZONE_DECEL];
     if (a !== st[AA]) {
@@ -580,5 +596,6 @@ export function stepSwept(w, st, tick) {
   st[LIMITED]++;
   st[T_NOW] = tEndS;
   newLine(st);
+  st[MODE] = 0;
   return MOVING;
 }

@@ -21,6 +21,11 @@
  *               event (a contact, a zone change, the start). Free flight is evaluated from
  *               the anchor, p(t) = A + u s(t - AT) and v(t) = AS - AA (t - AT), in one
  *               rounding, so positions do not accumulate a rounding error per step.
+ *   ZONE_GX, ZONE_GY   the slope's acceleration g under the centre (0 off slopes)
+ *   MODE        swept solver on slopes (solver-slope.js): how the ball moves: MODE_FLAT (the
+ *               straight pieces of solver-swept.js), or a slope path begun at the anchor:
+ *               a straight line, the closed-form curve, or rolling around a wall's end
+ *   HELD        solver-slope.js: the wall feature the ball slides along or rolls around, -1
  *   FREE_TO, WALL_CLEAR, WALL_HIT   swept solver only: what is known about the line of flight
  *               from the anchor, as distances from it (solver-swept.js). Nothing at all is met
  *               before FREE_TO (free space; -1: nothing known); no wall before WALL_CLEAR;
@@ -47,7 +52,11 @@ export const FREE_TO = 15;
 export const WALL_CLEAR = 16;
 export const WALL_HIT = 17;
 export const ZONE_DECEL = 18;
-export const STATE_LENGTH = 19;
+export const ZONE_GX = 19;
+export const ZONE_GY = 20;
+export const MODE = 21;
+export const HELD = 22;
+export const STATE_LENGTH = 23;
 
 /**
  * Makes the current position, speed and time (st[T_NOW]) the new anchor; the caller sets the

@@ -13,6 +13,7 @@ import { buildWallGeometry, maxAbs } from './geometry.js';
 import { buildBumpers } from './bumpers.js';
 import { buildTeleports } from './teleports.js';
 import { buildOneWay } from './one-way.js';
+import { buildSlopeScratch } from './solver-slope.js';
 import { STATE_LENGTH } from './state.js';
 import { lengthTolerance } from './tolerance.js';
 
@@ -27,7 +28,7 @@ const FREE_CELLS_PER_DIAMETER = 2;
  *   hitFeature: number,
  *   hitNormal: Float64Array, capNormal: Float64Array,
  *   normals: Float64Array, touchIds: Int32Array, kick: Float64Array, teleportFound: Int32Array,
- *   oneWayFound: Int32Array, oneWayNormal: Float64Array,
+ *   oneWayFound: Int32Array, oneWayNormal: Float64Array, wallTouching: number,
  *   impact: Float64Array, lines: Float64Array, contactTick: Int32Array,
  *   contacts: Float64Array, contactCount: number, contactsOmitted: number,
  *   events: Float64Array, eventCount: number, eventsOn: boolean,
@@ -51,6 +52,7 @@ const FREE_CELLS_PER_DIAMETER = 2;
  *   bumpers: import('./bumpers.js').Bumpers | null, maxBumperSpeed: number,
  *   teleports: import('./teleports.js').Teleports | null,
  *   oneWay: import('./one-way.js').OneWayWalls | null,
+ *   slope: import('./solver-slope.js').SlopeScratch | null,
  *   scratch: Scratch }} World
  *   segments:  the walls as kept (x1 y1 x2 y2 each): what the client should draw
  *   scale:     largest absolute coordinate of the geometry, or the radius (tolerance.js)
@@ -58,6 +60,7 @@ const FREE_CELLS_PER_DIAMETER = 2;
  *   freeGrid:  the cells over which free space is known (finer than the wall grid's)
  *   wallFree:  free distance of freeGrid's cells from the walls (free-space.js)
  *   eventFree: the same from walls, zone edges, cup and bounds (null without walls)
+ *   slope:     the slope solver's scratch (solver-slope.js), null on a world without slopes
  */
 
 /**
@@ -144,6 +147,7 @@ export function createWorld(definition) {
     oneWayNormal: new Float64Array(2),
     kick: new Float64Array(2),
     impact: new Float64Array(3),
+    wallTouching: 0,
     lines: new Float64Array(DISCRETE_LINES_LENGTH),
     contactTick: new Int32Array(walls.segCount),
     contacts: new Float64Array(3 * 64),
@@ -181,6 +185,10 @@ export function createWorld(definition) {
     teleports: def.teleports.length > 0 ? buildTeleports(def.teleports) : null,
     oneWay: def.oneWay.length > 0 ? buildOneWay(def.oneWay) : null,
     maxBumperSpeed: def.maxBumperSpeed,
+    slope:
+      zoneGeometry !== null && zoneGeometry.slopes
+        ? buildSlopeScratch(walls, zoneGeometry.edge.length / 4)
+        : null,
     scratch,
   };
 }
