@@ -1003,12 +1003,17 @@ function findEvent(w, st, tau0, tau1) {
         const cx = px - ax - t * ex;
         const cy = py - ay - t * ey;
         const f = sqrt(cx * cx + cy * cy);
-        const fp = f > 0 ? (cx * vx + cy * vy) / f : -speed;
-        if (f <= tolLen && fp < closing) {
+        // On the edge (just crossed it): leaving it.
+        const fp = f > 0 ? (cx * vx + cy * vy) / f : speed;
+        // An edge within tolLen of where the piece starts is the one it starts on (crossed
+        // by the event that began it): the surface beyond it is already decided.
+        if (f <= tolLen && fp < closing && tau > tau0) {
           sl.eventTau = tau;
           return EV_ZONE;
         }
-        step = min(step, advance(max(f, tolLen), fp, aMax));
+        // Aimed at half the tolerance short of the edge, so that rounding cannot carry the
+        // centre across it unseen (the gap is unsigned).
+        step = min(step, advance(max(f - 0.5 * tolLen, 0.5 * tolLen), fp, aMax));
       }
     }
 
