@@ -11,7 +11,8 @@
  *           rollDecel, captureSpeed?, cup?: { x, y, r }, segments: [[x1, y1, x2, y2], ...],
  *           walls?: [{ segment: [x1, y1, x2, y2], restitution?, kick?, oneWay? }] (bumpers,
  *             one-way walls),
- *           zones?: [{ kind: "sand" | "water", polygon: [[x, y], ...], decelMultiplier? }],
+ *           zones?: [{ kind: "sand" | "water" | "slope", polygon: [[x, y], ...], decelMultiplier?,
+ *                      g?: [gx, gy] }],
  *           bounds?: { minX, minY, maxX, maxY }, maxBumperSpeed?,
  *           teleports?: [{ entry: { x, y, r }, exit: { x, y } }],
  *           ball: { x, y, vx, vy }, duration, record?: boolean }

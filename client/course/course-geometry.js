@@ -23,6 +23,10 @@ export function courseGeometry(hole, viewBox = [0, 0, 1000, 1000]) {
     // bumpers (walls of their own restitution or kick) and one-way walls apart, so they can
     // look it (course-view.js draws a one-way wall's way through as arrows).
     teleports: hole.world.teleports ?? [],
+    // Slopes, so the course can shade them and show which way they pull.
+    slopes: (hole.world.zones ?? [])
+      .filter((/** @type {any} */ z) => z.kind === 'slope' && Array.isArray(z.g))
+      .map((/** @type {any} */ z) => ({ polygon: z.polygon, g: z.g })),
     walls: [
       { id: 'physics', segments: hole.world.segments },
       ...['bumpers', 'one-way'].map((id) => ({

@@ -25,6 +25,7 @@ const AIM_MIN_PX = 60;
  * @property {{ x: number, y: number, r: number }} cup
  * @property {{ id: string, segments: number[][] }[]} walls
  * @property {{ entry: { x: number, y: number, r: number }, exit: { x: number, y: number } }[]} [teleports]
+ * @property {{ polygon: number[][], g: number[] }[]} [slopes]  g in scene units per s²
  */
 
 /** One colour per teleporter, its entry ring and its exit mark alike. */
@@ -65,6 +66,12 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
     if (d) walls.append(s('path', { class: 'wall', d, 'data-wall': wall.id }));
     if (wall.id === 'one-way' && d) walls.append(oneWayArrows(wall.segments, r));
   }
+  // Slopes: shaded, with arrows down the slope (longer for a steeper one).
+  const slopes = s('g', { class: 'slopes', 'aria-hidden': 'true' });
+  for (const slope of level.slopes ?? []) {
+    const d = `M${slope.polygon.map(([x, y]) => `${x} ${y}`).join('L')}Z`;
+    slopes.append(s('path', { class: 'slope', d }), slopeArrows(slope, r));
+  }
   // Teleporters: each entry ringed and its exit marked in the pair's colour.
   const teleports = s('g', { class: 'teleports', 'aria-hidden': 'true' });
   (level.teleports ?? []).forEach(({ entry, exit }, i) => {
@@ -98,7 +105,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
   const aimHead = s('path', { class: 'aim-head' });
   const aim = s('g', { class: 'aim', visibility: 'hidden' }, aimLine, aimHead);
   const balls = s('g', { class: 'balls' });
-  const scene = s('g', { class: 'scene' }, artwork, walls, teleports, cupRing, aim, balls);
+  const scene = s('g', { class: 'scene' }, artwork, slopes, walls, teleports, cupRing, aim, balls);
   const svg = s(
     'svg',
     {
@@ -347,6 +354,63 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
       ballNodes.clear();
     },
   };
+}
+
+/**
+ * Arrows down a slope: one per ten ball radii square of it (at the centres of a grid, where
+ * inside the shape), pointing along g, from 1.2 to 3 ball radii long as g grows to 200 ball
+ * radii per s².
+ * @param {{ polygon: number[][], g: number[] }} slope
+ * @param {number} r  the ball's radius
+ */
+function slopeArrows({ polygon, g }, r) {
+  const G = Math.hypot(g[0], g[1]);
+  const xs = polygon.map((p) => p[0]);
+  const ys = polygon.map((p) => p[1]);
+  const step = 10 * r;
+  const ux = g[0] / G;
+  const uy = g[1] / G;
+  const half = r * (0.6 + 0.9 * Math.min(1, G / (200 * r)));
+  const parts = [];
+  const x0 = Math.min(...xs);
+  const y0 = Math.min(...ys);
+  const nx = Math.max(1, Math.round((Math.max(...xs) - x0) / step));
+  const ny = Math.max(1, Math.round((Math.max(...ys) - y0) / step));
+  const cw = (Math.max(...xs) - x0) / nx;
+  const ch = (Math.max(...ys) - y0) / ny;
+  for (let i = 0; i < nx; i++) {
+    for (let j = 0; j < ny; j++) {
+      const cx = x0 + (i + 0.5) * cw;
+      const cy = y0 + (j + 0.5) * ch;
+      if (!insidePolygon(polygon, cx, cy)) continue;
+      const tipX = cx + ux * half;
+      const tipY = cy + uy * half;
+      const bx = tipX - ux * 0.6 * r;
+      const by = tipY - uy * 0.6 * r;
+      const sx = -uy * 0.45 * r;
+      const sy = ux * 0.45 * r;
+      parts.push(
+        `M${cx - ux * half} ${cy - uy * half}L${tipX} ${tipY}M${bx + sx} ${by + sy}L${tipX} ${tipY}L${bx - sx} ${by - sy}`,
+      );
+    }
+  }
+  return s('path', { class: 'slope-arrow', 'data-testid': 'slope-arrow', d: parts.join('') });
+}
+
+/**
+ * Even-odd point in polygon.
+ * @param {number[][]} polygon
+ * @param {number} x
+ * @param {number} y
+ */
+function insidePolygon(polygon, x, y) {
+  let inside = false;
+  for (let i = 0, j = polygon.length - 1; i < polygon.length; j = i++) {
+    const [ax, ay] = polygon[i];
+    const [bx, by] = polygon[j];
+    if (ay > y !== by > y && x < ax + ((y - ay) * (bx - ax)) / (by - ay)) inside = !inside;
+  }
+  return inside;
 }
 
 /**

@@ -14,7 +14,7 @@ import { GAME_DEFAULTS } from './defaults.js';
  * @property {Array<{ id?: string, segments: Array<[number, number, number, number]>,
  *   restitution?: number, kick?: number, oneWay?: boolean }>} walls  a bumper's restitution
  *   and kick (ball radii per second); a one-way wall's flag
- * @property {Array<{ kind: string, id?: string, polygon: Array<[number, number]>, decelMultiplier?: number }>} zones  kind: shared/zone-kinds.js
+ * @property {Array<{ kind: string, id?: string, polygon: Array<[number, number]>, decelMultiplier?: number, slope?: [number, number] }>} zones  kind: shared/zone-kinds.js
  * @property {{ restitution?: number, rollDecel?: number }} [settings]
  * @property {Array<{ entry: { x: number, y: number, r: number }, exit: { x: number, y: number } }>} [teleports]
  */
@@ -27,7 +27,7 @@ import { GAME_DEFAULTS } from './defaults.js';
  * @property {number} rollDecelPerS2
  * @property {number} captureSpeed
  * @property {{ x: number, y: number, r: number } | null} cup
- * @property {Array<{ kind: string, polygon: Array<[number, number]>, decelMultiplier?: number }>} zones
+ * @property {Array<{ kind: string, polygon: Array<[number, number]>, decelMultiplier?: number, g?: [number, number] }>} zones
  * @property {number} sandDecelMultiplier
  * @property {{ minX: number, minY: number, maxX: number, maxY: number } | null} bounds
  * @property {'swept' | 'discrete'} solver
@@ -90,6 +90,10 @@ export function holePhysics(level, overrides = {}) {
       polygon: zone.polygon.map((p) => /** @type {[number, number]} */ ([p[0], p[1]])),
       // A sand shape's own data-decel-multiplier; otherwise the world's sandDecelMultiplier.
       ...(zone.decelMultiplier === undefined ? {} : { decelMultiplier: zone.decelMultiplier }),
+      // A slope's pull, from ball radii per s² to scene units.
+      ...(zone.slope === undefined
+        ? {}
+        : { g: /** @type {[number, number]} */ ([zone.slope[0] * r, zone.slope[1] * r]) }),
     })),
     sandDecelMultiplier: defaults.sandDecelMultiplier,
     // Leaving the drawing's viewBox ends the shot as "out" (a ball over a gap in the walls).

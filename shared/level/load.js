@@ -18,7 +18,7 @@ import { CODES, capRepeats, problem, quote } from './problems.js';
 import { checkRaw } from './raw.js';
 import { malformed, sanitizeDocument } from './sanitize.js';
 import { circleOf, outlineOf, reportedId, wallSegments, zonePolygons } from './scene.js';
-import { readSettings, readZoneMultiplier, readWallBumper } from './settings.js';
+import { readSettings, readZoneMultiplier, readZoneSlope, readWallBumper } from './settings.js';
 import { createStyles } from './styles.js';
 import { validatePlacement } from './validate.js';
 import { readTeleports } from './teleports.js';
@@ -30,14 +30,16 @@ import { readTeleports } from './teleports.js';
  *   ball: { x: number, y: number, r: number } | null, cup: { x: number, y: number, r: number } | null,
  *   walls: { id: string, segments: number[][], restitution?: number, kick?: number,
  *     oneWay?: true }[],
- *   zones: { kind: string, id: string, polygon: number[][], decelMultiplier?: number }[],
+ *   zones: { kind: string, id: string, polygon: number[][], decelMultiplier?: number,
+ *     slope?: [number, number] }[],
  *   teleports?: { id: string, entry: { x: number, y: number, r: number },
  *     exit: { x: number, y: number }, exitId: string }[],
  *   par: number | null, errors: Problem[], warnings: Problem[], settings: LevelSettings }} Level
  *   teleports: only when the level has any (teleports.js readTeleports)
  *   walls[i].restitution, kick: a bumper's (settings.js readWallBumper; kick in radii / s);
  *   oneWay: a wall of the one-way layer, passable along its way (segments in drawing order)
- *   zones[i].kind: a zone kind of shared/zone-kinds.js
+ *   zones[i].kind: a zone kind of shared/zone-kinds.js; slope: a slope's pull, ball radii / s²
+ *     (settings.js readZoneSlope)
  */
 
 const MAX_NAME_CHARS = 60;
@@ -388,14 +390,19 @@ function run(input, parseXml, limits, state, totalBytes) {
       const multiplier = readZoneMultiplier(obj);
       errors.push(...multiplier.errors);
       warnings.push(...multiplier.warnings);
+      const slope = readZoneSlope(obj);
+      errors.push(...slope.errors);
+      warnings.push(...slope.warnings);
       const id = reportedId(obj, counters);
       const kind = obj.kind;
       for (const polygon of zone.polygons) {
-        state.zones.push(
-          multiplier.value === null
-            ? { kind, id, polygon }
-            : { kind, id, polygon, decelMultiplier: multiplier.value },
-        );
+        state.zones.push({
+          kind,
+          id,
+          polygon,
+          ...(multiplier.value === null ? {} : { decelMultiplier: multiplier.value }),
+          ...(slope.value === null ? {} : { slope: slope.value }),
+        });
       }
     }
   }

@@ -102,6 +102,9 @@ export const CODES = Object.freeze({
     hint: 'Close the outline: with the Node tool select its two end nodes and join them (Path > Join Selected Nodes), or redraw it ending on the first node.',
   },
   ZONE_DEGENERATE: { hint: 'Redraw it as a closed shape with at least three corners.' },
+  SLOPE_MISSING: {
+    hint: 'Select the shape, open the XML editor (Ctrl+Shift+X) and add the attribute data-slope with its pull, e.g. "0 60" (down the page at 60 ball radii per s²).',
+  },
   ZONE_MULTIPLE_OUTLINES: {
     hint: 'Inner outlines are not holes: split the shape (Path > Break Apart) and draw each area separately.',
   },

@@ -13,6 +13,12 @@
  * A sand shape (or its group inside the sand layer) may carry data-decel-multiplier: how many
  * times faster than on the green the ball slows down on it (1..50, default the game's).
  *
+ * A slope shape (or its group inside the slopes layer) must carry data-slope="gx gy": which way
+ * and how hard it pulls the ball, in ball radii per s² along the page's axes (x to the right,
+ * y down the page), so "0 60" pulls down the page at 60 radii/s²; its length is at most 400.
+ * The ground holds a resting ball where the pull is at most the rolling deceleration
+ * (data-roll-decel, 40 by default): a gentler slope only bends the ball's path.
+ *
  * A wall (or its group inside the walls layer) may be a bumper: data-restitution, its own k
  * (0..2: above 1 it gives energy), and data-kick, a push away from it at every contact, in
  * ball radii per second (0..150, a full-power shot's speed at most).
@@ -40,6 +46,7 @@ export const SETTING_RANGES = Object.freeze({
   decelMultiplier: { min: 1, max: 50 },
   wallRestitution: { min: 0, max: 2 },
   wallKickRadiiPerS: { min: 0, max: 150 },
+  slopeRadiiPerS2: { min: 0, max: 400 },
 });
 
 /** The attributes on a wall that make it a bumper (shared/physics/bumpers.js). */
@@ -48,6 +55,9 @@ export const WALL_KICK = 'data-kick';
 
 /** The attribute on a sand shape that sets its own multiplier of the rolling deceleration. */
 export const ZONE_MULTIPLIER = 'data-decel-multiplier';
+
+/** The attribute on a slope shape: its pull, "gx gy" in ball radii per s². */
+export const ZONE_SLOPE = 'data-slope';
 
 const KNOWN = ['data-par', 'data-restitution', 'data-roll-decel', 'data-wind'];
 
@@ -173,6 +183,74 @@ export function readZoneMultiplier(obj) {
     ' times the rolling deceleration',
   );
   return { value, errors, warnings };
+}
+
+/**
+ * A slope shape's pull (data-slope="gx gy", ball radii per s²), read from the shape or the
+ * nearest group above it inside its layer: required on a slope, ignored with a warning on any
+ * other zone.
+ * @param {{ el: Element, layer: { el: Element }, kind: string, id: string | null, describe: string }} obj
+ * @returns {{ value: [number, number] | null, errors: Problem[], warnings: Problem[] }}
+ */
+export function readZoneSlope(obj) {
+  /** @type {Problem[]} */
+  const errors = [];
+  /** @type {Problem[]} */
+  const warnings = [];
+  let text = null;
+  for (let el = obj.el; el; el = /** @type {Element} */ (el.parentNode)) {
+    text = attr(el, ZONE_SLOPE);
+    if (text !== null || el === obj.layer.el) break;
+  }
+  const pulls = ZONE_KIND[obj.kind]?.pulls === true;
+  if (!pulls) {
+    if (text !== null) {
+      warnings.push(
+        problem(
+          'SETTING_UNKNOWN',
+          `${ZONE_SLOPE} on ${obj.describe} is ignored: only a shape in the slopes layer is a slope.`,
+          obj.id,
+        ),
+      );
+    }
+    return { value: null, errors, warnings };
+  }
+  const example = `e.g. ${ZONE_SLOPE}="0 60" pulls down the page at 60 ball radii per s²`;
+  if (text === null) {
+    errors.push(
+      problem(
+        'SLOPE_MISSING',
+        `${obj.describe} is a slope but has no ${ZONE_SLOPE}="gx gy" (which way and how hard it pulls the ball; ${example}).`,
+        obj.id,
+      ),
+    );
+    return { value: null, errors, warnings };
+  }
+  const parts = parseNumberList(text);
+  if (!parts || parts.length !== 2) {
+    errors.push(
+      problem(
+        'SETTING_INVALID',
+        `${ZONE_SLOPE} of ${obj.describe}=${quote(text)} must be two numbers "gx gy" (${example}).`,
+        obj.id,
+      ),
+    );
+    return { value: null, errors, warnings };
+  }
+  const [gx, gy] = parts;
+  const length = Math.sqrt(gx * gx + gy * gy);
+  const range = SETTING_RANGES.slopeRadiiPerS2;
+  if (!(length > range.min && length <= range.max)) {
+    errors.push(
+      problem(
+        'SETTING_OUT_OF_RANGE',
+        `${ZONE_SLOPE} of ${obj.describe}=${quote(text)} is out of range: its length must be above ${range.min} and at most ${range.max} ball radii per s².`,
+        obj.id,
+      ),
+    );
+    return { value: null, errors, warnings };
+  }
+  return { value: [gx, gy], errors, warnings };
 }
 
 /**

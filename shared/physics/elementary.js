@@ -12,7 +12,7 @@
  * - exp(x): x = n ln 2 + r with |r| <= ln 2 / 2 (n an integer, r from the split ln 2), then
  *   exp(r) = 1 + expm1(r), scaled by 2^n exactly.
  *
- * Tested against a 60-digit reference (tests/unit/physics/elementary.test.js): at most 4
+ * Tested against an exact integer reference (tests/unit/physics/elementary.test.js): at most 4
  * units in the last place from the correctly rounded value over the ranges used.
  */
 
