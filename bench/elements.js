@@ -9,12 +9,12 @@
  *    worktree. Both run the same shots in interleaved rounds (process.cpuUsage, each round at
  *    least 25 ms), the least of each kept; the claim is their ratio, measured in one run, and
  *    the two must give the same results bit for bit.
- * 2. Each element's cost and error against dt: the random arenas of
- *    tests/fixtures/physics/arenas.js (bumpers, teleporters, one-way walls), the swept solver
- *    at dt = 1/30 ... 1/960: CPU microseconds per simulated second, and the largest distance
- *    from the independent reference's end (bench/physics-reference.js) over the shots all of
- *    whose contacts two exact solvers can be held to (arenas.js comparableContacts: none on a
- *    wall's end, at most 20) and that the reference finished, relative to the arena's size.
+ * 2. Each element's cost and error against dt (bench/element-tables.js): the random arenas of
+ *    tests/fixtures/physics/arenas.js (bumpers, teleporters, one-way walls, slopes), the swept
+ *    solver at dt = 1/30 ... 1/960: CPU microseconds per simulated second, and the largest
+ *    distance from the independent reference's end (bench/physics-reference.js; for slopes
+ *    the ODE reference, bench/slope-reference.js) over the shots that can be compared to
+ *    their end, relative to the arena's size.
  *
  *   node bench/elements.js [--before REF] [--quick]
  */
@@ -24,42 +24,20 @@ import { cpus, platform, release, tmpdir, totalmem } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import * as current from '../shared/physics/index.js';
-import { referenceShot } from './physics-reference.js';
+import { cpuMs, elementMarkdown, elementTables } from './element-tables.js';
 import {
   COURSES,
   loadScene,
   randomShots,
   worldDefinition,
 } from '../tests/fixtures/physics/scenes.js';
-import {
-  ARENA_SIZE,
-  bumperArena,
-  comparableContacts,
-  oneWayArena,
-  teleportArena,
-} from '../tests/fixtures/physics/arenas.js';
 
 const root = fileURLToPath(new URL('../', import.meta.url));
 const args = process.argv.slice(2);
 const QUICK = args.includes('--quick');
 const before = args.includes('--before') ? args[args.indexOf('--before') + 1] : '8f4153c';
-const DTS = [1 / 30, 1 / 60, 1 / 120, 1 / 240, 1 / 480, 1 / 960];
 const ROUNDS = QUICK ? 2 : 5;
 const ARENAS = QUICK ? 20 : 200;
-
-/** CPU milliseconds of `fn`, repeated until a round has taken at least 25 ms, per repeat. */
-function cpuMs(fn) {
-  const start = process.cpuUsage();
-  let repeats = 0;
-  let used;
-  do {
-    fn();
-    repeats += 1;
-    const u = process.cpuUsage(start);
-    used = (u.user + u.system) / 1000;
-  } while (used < 25);
-  return used / repeats;
-}
 
 /** The walls-only shots of the fixture courses. */
 function wallsOnly() {
@@ -110,54 +88,9 @@ async function baselineCost() {
   }
 }
 
-/**
- * @param {string} label
- * @param {(seed: number) => { def: any, shot: any }} make
- * @param {number} seed0
- * @param {number} maxTimeS
- */
-function element(label, make, seed0, maxTimeS) {
-  const cases = Array.from({ length: ARENAS }, (_, i) => make(seed0 + i));
-  const refs = cases.map(({ def, shot }) => referenceShot(def, shot, { maxTimeS }));
-  // Compared to their end: shots of at most 20 contacts, none on a wall's end, that the
-  // reference finished (one gaining energy between bumpers may run it out of events, where the
-  // solver's elastic budget per step makes later contacts inelastic: docs/physics.md).
-  const whole = refs.map(
-    (ref) => ref.outcome !== 'events' && comparableContacts(ref, 20) === ref.contacts.length,
-  );
-  // Every configuration run once untimed first, so that no row pays the compilation.
-  const measure = () =>
-    DTS.map((dtS) => {
-      let error = 0;
-      let simulated = 0;
-      const worlds = cases.map(({ def }) => current.createWorld(def));
-      const run = () => {
-        simulated = 0;
-        cases.forEach(({ shot }, i) => {
-          const r = current.simulateShot(worlds[i], shot, { dtS, maxTimeS });
-          simulated += r.t;
-          if (whole[i]) {
-            error = Math.max(error, Math.hypot(r.x - refs[i].x, r.y - refs[i].y) / ARENA_SIZE);
-          }
-        });
-      };
-      run();
-      let ms = Infinity;
-      for (let round = 0; round < ROUNDS; round++) ms = Math.min(ms, cpuMs(run));
-      return { dtS, usPerS: (ms * 1000) / simulated, error };
-    });
-  measure();
-  const rows = measure();
-  return { label, rows, compared: whole.filter(Boolean).length };
-}
-
 const started = new Date();
 const cost = await baselineCost();
-const elements = [
-  element('bumpers', bumperArena, 1000, 2),
-  element('teleporters', teleportArena, 5000, 6),
-  element('one-way walls', oneWayArena, 9000, 4),
-];
+const elements = elementTables({ arenas: ARENAS, rounds: ROUNDS });
 const seconds = Math.round((Date.now() - started.getTime()) / 1000);
 
 const lines = [
@@ -178,20 +111,8 @@ const lines = [
   `| ${cost.before.toFixed(2)} | ${cost.after.toFixed(2)} | ${(cost.after / cost.before).toFixed(3)} | ${cost.same ? 'yes, bit for bit' : '**no**'} |`,
   '',
 ];
-for (const { label, rows, compared } of elements) {
-  lines.push(
-    `## ${label[0].toUpperCase()}${label.slice(1)}`,
-    '',
-    `${ARENAS} random arenas (tests/fixtures/physics/arenas.js); the error is over the ${compared} shots compared to their end (at most 20 contacts, none on a wall's end, finished by the reference).`,
-    '',
-    '| dt (s) | CPU µs per simulated s | largest error / arena size |',
-    '| ------ | ---------------------- | -------------------------- |',
-    ...rows.map(
-      (r) =>
-        `| 1/${Math.round(1 / r.dtS)} | ${r.usPerS.toFixed(1)} | ${r.error.toExponential(1)} |`,
-    ),
-    '',
-  );
+for (const t of elements) {
+  lines.push(`## ${t.label[0].toUpperCase()}${t.label.slice(1)}`, '', ...elementMarkdown(t));
 }
 const out = QUICK ? join(tmpdir(), 'elements.md') : join(root, 'docs/bench/elements.md');
 writeFileSync(out, `${lines.join('\n')}\n`);

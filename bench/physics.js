@@ -32,6 +32,7 @@ import { createWorld, simulateShot } from '../shared/physics/index.js';
 import { referenceShot } from './physics-reference.js';
 import { matterRunner, planckRunner } from './physics-peers.js';
 import { logLogChart } from './physics-svg.js';
+import { elementMarkdown, elementTables } from './element-tables.js';
 import {
   crossingLines,
   insidePolygon,
@@ -332,11 +333,30 @@ function main() {
     console.log(
       `build ${row.family} ${row.segments} segments: ${fixed(row.ms)} ms, ${fixed(row.usPerSegment)} us/segment`,
     );
+  // The course elements and slopes, next to the walls-only table (bench/element-tables.js).
+  const elements = elementTables({ arenas: QUICK ? 10 : 200, rounds: OUR_REPEATS });
+  for (const t of elements) {
+    for (const r of t.rows) {
+      console.log(
+        `${t.label.padEnd(16)} dt=${dtLabel(r.dtS).padEnd(6)} ${fixed(r.usPerS).padStart(8)} us/sim-s  error ${fmt(r.error)}`,
+      );
+    }
+  }
   const finished = new Date();
-  writeReport({ started, finished, table, subsets, scaling, build, cases, bounces });
+  writeReport({ started, finished, table, subsets, scaling, build, cases, bounces, elements });
 }
 
-function writeReport({ started, finished, table, subsets, scaling, build, cases, bounces }) {
+function writeReport({
+  started,
+  finished,
+  table,
+  subsets,
+  scaling,
+  build,
+  cases,
+  bounces,
+  elements,
+}) {
   if (!existsSync(OUT_DIR)) mkdirSync(OUT_DIR, { recursive: true });
   const row = (method, dtS) => table.find((r) => r.method === method && r.dtS === dtS);
   const swept = DTS.map((dtS) => row('swept', dtS));
@@ -428,6 +448,21 @@ function writeReport({ started, finished, table, subsets, scaling, build, cases,
   lines.push('');
   lines.push('![Bounce-angle error against cost](physics-angle.svg)');
   lines.push('');
+  lines.push('## Slopes and course elements: cost and error against dt');
+  lines.push('');
+  lines.push(
+    'The swept solver on the random arenas of each element (docs/physics.md: slopes, bumpers, ' +
+      'one-way walls, teleporters), against its independent reference, beside the walls-only ' +
+      'cost of the table above at the same dt (different scenes: the ratio says what an arena ' +
+      'of the element costs per simulated second, not what the element adds; that is ' +
+      '[elements.md](elements.md)).',
+  );
+  lines.push('');
+  const wallsOnly = new Map(swept.map((r) => [r.dtS, r.usPerSimS]));
+  for (const t of elements) {
+    lines.push(`### ${t.label[0].toUpperCase()}${t.label.slice(1)}`, '');
+    lines.push(...elementMarkdown(t, wallsOnly));
+  }
   lines.push('## Broadphase: cost against segment count');
   lines.push('');
   lines.push(

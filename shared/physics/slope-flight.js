@@ -163,10 +163,15 @@ export function curveLambdaAt(c, tau) {
   if (tau <= 0) return 0;
   if (tau >= c[C_TSTOP]) return -Infinity;
   const G = c[C_G];
-  // t(hi) <= tau <= t(lo), lo < hi <= 0.
+  // t(hi) <= tau <= t(lo), lo < hi <= 0. From the last lambda solved for, the first bracket is
+  // twice the Newton step from there (its speed is at hand), widened by doubling as needed.
   let hi = 0;
-  if (c[C_TAU] <= tau) hi = c[C_LAMBDA];
   let width = 1;
+  if (c[C_TAU] <= tau) {
+    hi = c[C_LAMBDA];
+    const guess = ((tau - c[C_TAU]) * G) / curveSpeed(c, hi);
+    if (guess > 0 && guess < 0.5) width = 2 * guess;
+  }
   let lo = hi - width;
   while (curveTime(c, lo) < tau) {
     hi = lo;

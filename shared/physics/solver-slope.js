@@ -255,9 +255,14 @@ export function slopePiece(w, st, tEndS, elasticLeft) {
   }
   let kind = findEvent(w, st, tau0, tau1);
   const tau = sl.eventTau;
-  if (kind === EV_NONE && tau >= tau1) kind = limitKind;
-  pathAt(w, st, tau, sl.at);
   const at = sl.at;
+  if (kind === EV_NONE && tau >= tau1) {
+    kind = limitKind;
+    // The end of the piece, already evaluated by the search.
+    at.set(sl.end);
+  } else {
+    pathAt(w, st, tau, at);
+  }
   st[T_NOW] = st[AT] + tau;
   st[X] = at[0];
   st[Y] = at[1];
@@ -796,7 +801,12 @@ function findEvent(w, st, tau0, tau1) {
   const tolLen = w.tolLen;
   const r = w.radius;
   pathAt(w, st, tau1, sl.end);
-  pathAt(w, st, tau0, at);
+  // Where the piece starts is the ball's state (the anchor, or the end of the last piece).
+  at[0] = st[X];
+  at[1] = st[Y];
+  at[2] = st[UX] * st[SPEED];
+  at[3] = st[UY] * st[SPEED];
+  at[4] = st[SPEED];
   // Along every path here the speed is largest at one of the ends (its rate of change only
   // grows along the path), and the acceleration is at most |g| + a (|alpha| on a line).
   const vMax = max(at[4], sl.end[4], 0);
