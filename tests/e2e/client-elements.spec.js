@@ -137,3 +137,33 @@ test('a one-way gate shows its way through and lets a putt through it into the c
   await saveScreenshot(page, 'one-way');
   await aceIt(player, 'e2e-one-way.svg');
 });
+
+test('a slope is shaded with arrows down it, and bends a straight putt, where the server says', async ({
+  browser,
+  server,
+}) => {
+  const id = await uploadFixture(server.url, 'e2e-slope.svg');
+  for (const [viewport, shot] of [
+    [DESKTOP, 'slope'],
+    [PHONE, 'slope-phone'],
+  ]) {
+    const player = await aloneOn(browser, id, viewport);
+    const { page, course } = player;
+    await expect(course.locator('.slope')).toHaveCount(1);
+    // The arrows point down the page (data-slope="0 30"): every one ends below where it starts.
+    const d = (await course.getByTestId('slope-arrow').getAttribute('d')) ?? '';
+    const shafts = [...d.matchAll(/M([-\d.e]+) ([-\d.e]+)L([-\d.e]+) ([-\d.e]+)M/g)];
+    expect(shafts.length).toBeGreaterThan(3);
+    for (const [, x1, y1, x2, y2] of shafts) {
+      expect(Number(x2)).toBeCloseTo(Number(x1), 6);
+      expect(Number(y2)).toBeGreaterThan(Number(y1));
+    }
+    await saveScreenshot(page, shot);
+    // Straight along the middle line at a third of full power: the slope pulls it down.
+    await dragShot(page, { dirX: 1, dirY: 0, power: 0.35 });
+    await expect(page.getByTestId('stroke-count')).toHaveText('1');
+    const rest = await ballPosition(page, 'Ada');
+    expect(rest.y).toBeGreaterThan(100 + 5);
+    await finish(player);
+  }
+});

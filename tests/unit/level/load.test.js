@@ -765,6 +765,65 @@ describe('zones', () => {
     ]);
   });
 
+  test('a slope shape carries its pull, data-slope="gx gy" in ball radii per s², itself or by its group', () => {
+    const slopes = layer(
+      'slopes',
+      '<rect id="hill" data-slope="0 60" x="100" y="20" width="80" height="60"/>' +
+        '<g data-slope="-30 40"><rect id="bank" x="200" y="20" width="40" height="30"/></g>',
+    );
+    const level = load(hole({ layers: slopes }));
+    expect(level.errors).toEqual([]);
+    expect(level.warnings).toEqual([]);
+    expect(level.zones.map((z) => [z.kind, z.id, z.slope])).toEqual([
+      ['slope', 'hill', [0, 60]],
+      ['slope', 'bank', [-30, 40]],
+    ]);
+    // The world pulls in scene units (times the ball's radius), and the ball curves down it.
+    const { world, tee } = holePhysics(level);
+    const r = level.ball.r;
+    expect(world.zones[0].g).toEqual([0, 60 * r]);
+    expect(world.zones[1].g).toEqual([-30 * r, 40 * r]);
+    expect(createWorld(world).slope).not.toBeNull();
+    expect(tee).toEqual({ x: level.ball.x, y: level.ball.y });
+  });
+
+  test('a slope without data-slope, or a bad one, is an error naming the shape; on sand a warning', () => {
+    const slope = (attrs) =>
+      load(
+        hole({
+          layers: layer(
+            'slopes',
+            `<rect id="hill" ${attrs} x="100" y="20" width="40" height="30"/>`,
+          ),
+        }),
+      );
+    const missing = slope('');
+    expect(errorCodes(missing)).toEqual(['SLOPE_MISSING']);
+    expect(missing.errors[0].message).toMatch(/hill/);
+    expect(missing.errors[0].message).toMatch(/data-slope="gx gy"/);
+    for (const [value, code] of [
+      ['"60"', 'SETTING_INVALID'],
+      ['"0 x"', 'SETTING_INVALID'],
+      ['"0 0"', 'SETTING_OUT_OF_RANGE'],
+      ['"300 300"', 'SETTING_OUT_OF_RANGE'],
+    ]) {
+      const bad = slope(`data-slope=${value}`);
+      expect(errorCodes(bad)).toEqual([code]);
+      expect(bad.errors[0].message).toMatch(/data-slope of .*hill/);
+    }
+    const onSand = load(
+      hole({
+        layers: layer(
+          'sand',
+          '<rect id="bunker" data-slope="0 60" x="100" y="20" width="40" height="30"/>',
+        ),
+      }),
+    );
+    expect(onSand.errors).toEqual([]);
+    expect(warningCodes(onSand)).toEqual(['SETTING_UNKNOWN']);
+    expect(onSand.zones[0].slope).toBeUndefined();
+  });
+
   test('a sand shape sets its own multiplier of the deceleration, itself or by its group', () => {
     const sand = layer(
       'sand',
