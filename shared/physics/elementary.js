@@ -46,14 +46,72 @@ const POW2 = (() => {
 })();
 
 /**
- * x 2^n, exactly when the result is a normal number.
- * @param {number} x
- * @param {number} n  an integer
+ * Scratch of the plain functions below: the work is done in place in a Float64Array, so that
+ * a double never crosses a call the engine might not inline (it would be boxed: state.js).
  */
-function scale2(x, n) {
-  // In two factors, so that neither overflows or underflows on its own.
+const scratch = new Float64Array(2);
+
+/**
+ * b[i] = exp(b[i]).
+ * @param {Float64Array} b
+ * @param {number} i
+ */
+export function expIn(b, i) {
+  const x = b[i];
+  if (x !== x) return;
+  if (x > EXP_MAX) {
+    b[i] = Infinity;
+    return;
+  }
+  if (x < EXP_MIN) {
+    b[i] = 0;
+    return;
+  }
+  const n = floor(x * INV_LN2 + 0.5);
+  const r = x - n * LN2_HI - n * LN2_LO;
+  // expm1(r), |r| <= ln 2 / 2: r + r^2/2! + ... + r^19/19!, by Horner.
+  let s = 1 / 19;
+  for (let k = 18; k >= 2; k--) s = 1 + (r * s) / k;
+  // x 2^n in two factors, so that neither overflows or underflows on its own.
   const half = n >> 1;
-  return x * POW2[POW2_OFFSET + half] * POW2[POW2_OFFSET + (n - half)];
+  b[i] = (1 + r * s) * POW2[POW2_OFFSET + half] * POW2[POW2_OFFSET + (n - half)];
+}
+
+/**
+ * b[i] = exp(b[i]) - 1, accurate for small b[i].
+ * @param {Float64Array} b
+ * @param {number} i
+ */
+export function expm1In(b, i) {
+  const x = b[i];
+  if (x !== x) return;
+  if (x > 0.5 || x < -0.5) {
+    expIn(b, i);
+    b[i] -= 1;
+    return;
+  }
+  let s = 1 / 19;
+  for (let k = 18; k >= 2; k--) s = 1 + (x * s) / k;
+  b[i] = x * s;
+}
+
+/**
+ * b[i] = P(m, lambda) with m = b[i] and lambda = b[i + 1]: the integral of x^(m - 1) from
+ * rho = e^lambda to 1, (1 - e^(m lambda)) / m, and -lambda for m = 0, with no cancellation for
+ * small m or small lambda (slope-flight.js).
+ * @param {Float64Array} b
+ * @param {number} i
+ */
+export function powIntegralIn(b, i) {
+  const m = b[i];
+  const lambda = b[i + 1];
+  if (m === 0) {
+    b[i] = -lambda;
+    return;
+  }
+  b[i] = m * lambda;
+  expm1In(b, i);
+  b[i] = -b[i] / m;
 }
 
 /**
@@ -96,33 +154,28 @@ export function log(x) {
  * @param {number} x
  */
 export function expm1(x) {
-  if (x !== x) return x;
-  if (x > 0.5 || x < -0.5) return exp(x) - 1;
-  // x + x^2/2! + ... + x^19/19!, by Horner.
-  let s = 1 / 19;
-  for (let k = 18; k >= 2; k--) s = 1 + (x * s) / k;
-  return x * s;
+  scratch[0] = x;
+  expm1In(scratch, 0);
+  return scratch[0];
 }
 
 /**
  * @param {number} x
  */
 export function exp(x) {
-  if (x !== x) return x;
-  if (x > EXP_MAX) return Infinity;
-  if (x < EXP_MIN) return 0;
-  const n = floor(x * INV_LN2 + 0.5);
-  const r = x - n * LN2_HI - n * LN2_LO;
-  return scale2(1 + expm1(r), n);
+  scratch[0] = x;
+  expIn(scratch, 0);
+  return scratch[0];
 }
 
 /**
- * The integral of x^(m - 1) from rho = e^lambda to 1: (1 - e^(m lambda)) / m, and -lambda for
- * m = 0, with no cancellation for small m or small lambda (slope-flight.js).
+ * The integral of x^(m - 1) from rho = e^lambda to 1 (powIntegralIn).
  * @param {number} m
  * @param {number} lambda
  */
 export function powIntegral(m, lambda) {
-  if (m === 0) return -lambda;
-  return -expm1(m * lambda) / m;
+  scratch[0] = m;
+  scratch[1] = lambda;
+  powIntegralIn(scratch, 0);
+  return scratch[0];
 }

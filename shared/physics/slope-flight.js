@@ -21,7 +21,7 @@
  * exact up to rounding (a few units in the last place of each term) and bit-identical
  * everywhere. It is evaluated from its anchor at any time, so no error accumulates along it.
  */
-import { exp, powIntegral } from './elementary.js';
+import { expIn, powIntegralIn } from './elementary.js';
 
 // The only Math functions used here (docs/physics.md, determinism), bound once.
 const { abs, max, sqrt } = Math;
@@ -46,7 +46,13 @@ export const C_TSTOP = 13;
 /** The last lambda solved for, and its time: where the next solve starts. */
 export const C_LAMBDA = 14;
 export const C_TAU = 15;
-export const CURVE_LENGTH = 16;
+/** In and out of the functions below (doubles never cross a call: elementary.js). */
+export const C_ASK = 16;
+export const C_L = 17;
+const C_T = 18;
+const C_V = 19;
+const C_S = 20;
+export const CURVE_LENGTH = 24;
 
 /** A half-angle beyond this (theta within about 2^-59 of pi) is straight up the slope. */
 const W_MAX = 1152921504606846976;
@@ -99,48 +105,82 @@ export function curveBegin(c, x, y, ux, uy, v0, gx, gy, a) {
 }
 
 /**
- * Time from the anchor at which the curve reaches lambda.
+ * c[C_T] = the time from the anchor at which the curve reaches lambda = c[C_L].
+ * @param {Float64Array} c
+ */
+function timeIn(c) {
+  const k = c[C_K];
+  const lambda = c[C_L];
+  c[C_S] = k - 1;
+  c[C_S + 1] = lambda;
+  powIntegralIn(c, C_S);
+  c[C_S + 2] = k + 1;
+  c[C_S + 3] = lambda;
+  powIntegralIn(c, C_S + 2);
+  c[C_T] = c[C_Q] * (c[C_S] + c[C_W02] * c[C_S + 2]);
+}
+
+/**
+ * c[C_V] = the speed at lambda = c[C_L].
+ * @param {Float64Array} c
+ */
+function speedIn(c) {
+  const lambda = c[C_L];
+  const w02 = c[C_W02];
+  c[C_S] = (c[C_K] - 1) * lambda;
+  expIn(c, C_S);
+  c[C_S + 1] = 2 * lambda;
+  expIn(c, C_S + 1);
+  c[C_V] = (c[C_V0] * c[C_S] * (1 + w02 * c[C_S + 1])) / (1 + w02);
+}
+
+/**
+ * Time from the anchor at which the curve reaches lambda (for tests and tools).
  * @param {Float64Array} c
  * @param {number} lambda
  */
 export function curveTime(c, lambda) {
-  const k = c[C_K];
-  return c[C_Q] * (powIntegral(k - 1, lambda) + c[C_W02] * powIntegral(k + 1, lambda));
+  c[C_L] = lambda;
+  timeIn(c);
+  return c[C_T];
 }
 
 /**
- * Speed at lambda.
+ * Position and velocity at lambda = c[C_L] into out[0..4]: x, y, vx, vy, speed.
  * @param {Float64Array} c
- * @param {number} lambda
- */
-export function curveSpeed(c, lambda) {
-  const w02 = c[C_W02];
-  const rho2 = exp(2 * lambda);
-  return (c[C_V0] * exp((c[C_K] - 1) * lambda) * (1 + w02 * rho2)) / (1 + w02);
-}
-
-/**
- * Position and velocity at lambda into out[0..4]: x, y, vx, vy, speed.
- * @param {Float64Array} c
- * @param {number} lambda
  * @param {Float64Array} out
  */
-export function curveAt(c, lambda, out) {
+export function curveAt(c, out) {
   const k = c[C_K];
+  const lambda = c[C_L];
   const w0 = c[C_W0];
   const w02 = c[C_W02];
   const kk = c[C_KK];
-  const along = kk * (powIntegral(2 * k - 2, lambda) - w02 * w02 * powIntegral(2 * k + 2, lambda));
-  const across =
-    2 * w0 * kk * (powIntegral(2 * k - 1, lambda) + w02 * powIntegral(2 * k + 1, lambda));
+  c[C_S] = 2 * k - 2;
+  c[C_S + 1] = lambda;
+  powIntegralIn(c, C_S);
+  c[C_S + 2] = 2 * k + 2;
+  c[C_S + 3] = lambda;
+  powIntegralIn(c, C_S + 2);
+  const along = kk * (c[C_S] - w02 * w02 * c[C_S + 2]);
+  c[C_S] = 2 * k - 1;
+  c[C_S + 1] = lambda;
+  powIntegralIn(c, C_S);
+  c[C_S + 2] = 2 * k + 1;
+  c[C_S + 3] = lambda;
+  powIntegralIn(c, C_S + 2);
+  const across = 2 * w0 * kk * (c[C_S] + w02 * c[C_S + 2]);
   const gx = c[C_GX];
   const gy = c[C_GY];
   const ex = c[C_EX];
   const ey = c[C_EY];
   out[0] = c[C_AX] + along * gx + across * ex;
   out[1] = c[C_AY] + along * gy + across * ey;
-  const speed = curveSpeed(c, lambda);
-  const w = w0 * exp(lambda);
+  speedIn(c);
+  const speed = c[C_V];
+  c[C_S] = lambda;
+  expIn(c, C_S);
+  const w = w0 * c[C_S];
   const w2 = w * w;
   const cos = (1 - w2) / (1 + w2);
   const sin = (2 * w) / (1 + w2);
@@ -150,30 +190,41 @@ export function curveAt(c, lambda, out) {
 }
 
 /**
- * The lambda at which the curve is tau seconds past its anchor (tau below the stop time).
- * t(lambda) is monotone (dt/dlambda = -V / G), so the root is bracketed: from the last lambda
- * solved for (or 0), the bracket is widened by doubling steps until it holds the root, then
- * narrowed by Newton's method where a Newton step stays inside it and at least halves it in
- * two steps, and by bisection otherwise (a "safe" Newton: Newton alone creeps where V is
- * small, near the top of a ball's climb).
+ * Sets c[C_L] (and c[C_LAMBDA]) to the lambda at which the curve is tau = c[C_ASK] seconds
+ * past its anchor (-Infinity at or past the stop). t(lambda) is monotone
+ * (dt/dlambda = -V / G), so the root is bracketed: from the last lambda solved for (or 0), the
+ * first bracket is twice the Newton step from there, widened by doubling until it holds the
+ * root, then narrowed by Newton's method where a Newton step stays inside it and at least
+ * halves it in two steps, and by bisection otherwise (a "safe" Newton: Newton alone creeps
+ * where V is small, near the top of a ball's climb).
  * @param {Float64Array} c
- * @param {number} tau
  */
-export function curveLambdaAt(c, tau) {
-  if (tau <= 0) return 0;
-  if (tau >= c[C_TSTOP]) return -Infinity;
+export function curveSolve(c) {
+  const tau = c[C_ASK];
+  if (tau <= 0) {
+    c[C_L] = 0;
+    return;
+  }
+  if (tau >= c[C_TSTOP]) {
+    c[C_L] = -Infinity;
+    return;
+  }
   const G = c[C_G];
-  // t(hi) <= tau <= t(lo), lo < hi <= 0. From the last lambda solved for, the first bracket is
-  // twice the Newton step from there (its speed is at hand), widened by doubling as needed.
+  // t(hi) <= tau <= t(lo), lo < hi <= 0.
   let hi = 0;
   let width = 1;
   if (c[C_TAU] <= tau) {
     hi = c[C_LAMBDA];
-    const guess = ((tau - c[C_TAU]) * G) / curveSpeed(c, hi);
+    c[C_L] = hi;
+    speedIn(c);
+    const guess = ((tau - c[C_TAU]) * G) / c[C_V];
     if (guess > 0 && guess < 0.5) width = 2 * guess;
   }
   let lo = hi - width;
-  while (curveTime(c, lo) < tau) {
+  for (;;) {
+    c[C_L] = lo;
+    timeIn(c);
+    if (c[C_T] >= tau) break;
     hi = lo;
     width *= 2;
     lo = hi - width;
@@ -182,13 +233,15 @@ export function curveLambdaAt(c, tau) {
   let last = hi - lo;
   let before = last;
   for (let it = 0; it < 200; it++) {
-    const t = curveTime(c, lambda);
+    c[C_L] = lambda;
+    timeIn(c);
+    const t = c[C_T];
     if (t === tau) break;
     if (t < tau) hi = lambda;
     else lo = lambda;
     if (hi - lo <= 4.440892098500626e-16 * max(1, abs(lo))) break;
-    const v = curveSpeed(c, lambda);
-    let next = lambda + ((t - tau) * G) / v;
+    speedIn(c);
+    let next = lambda + ((t - tau) * G) / c[C_V];
     if (!(next > lo && next < hi) || abs(next - lambda) > 0.5 * before) next = 0.5 * (lo + hi);
     before = last;
     last = abs(next - lambda);
@@ -200,5 +253,5 @@ export function curveLambdaAt(c, tau) {
   }
   c[C_LAMBDA] = lambda;
   c[C_TAU] = tau;
-  return lambda;
+  c[C_L] = lambda;
 }

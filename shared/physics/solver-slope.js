@@ -31,7 +31,7 @@ import { nextStamp, resolveImpact, MAX_TOUCHING } from './contact.js';
 import { insideCup, nearZoneEdge, zoneAt, ZONE_WATER } from './events.js';
 import * as geometryLayout from './geometry.js';
 import { ONE_WAY_STRIDE } from './one-way.js';
-import { C_TSTOP, curveAt, curveBegin, curveLambdaAt, CURVE_LENGTH } from './slope-flight.js';
+import { C_ASK, C_TSTOP, curveAt, curveBegin, curveSolve, CURVE_LENGTH } from './slope-flight.js';
 import { rollAt, rollBegin, rollEnd, ROLL_LENGTH, R_TAU_MAX } from './roll.js';
 import * as stateLayout from './state.js';
 import { recordContact, recordEvent } from './state.js';
@@ -110,7 +110,7 @@ const L_TEND = 5;
 
 /**
  * @typedef {{ curve: Float64Array, roll: Float64Array, line: Float64Array, at: Float64Array,
- *   end: Float64Array, probe: Float64Array, segs: Int32Array, edges: Int32Array, eventTau: number,
+ *   end: Float64Array, probe: Float64Array, tau: Float64Array, segs: Int32Array, edges: Int32Array, eventTau: number,
  *   eventId: number, contacts: number, cupInside: boolean, left: number }}
  *   SlopeScratch
  *   contacts: the wall contacts of the last piece (0 or 1), for the step's elastic budget
@@ -132,6 +132,7 @@ export function buildSlopeScratch(walls, edgeCount) {
     at: new Float64Array(5),
     end: new Float64Array(5),
     probe: new Float64Array(5),
+    tau: new Float64Array(1),
     segs: new Int32Array(walls.segCount + 1),
     edges: new Int32Array(edgeCount + 1),
     eventTau: 0,
@@ -261,7 +262,8 @@ export function slopePiece(w, st, tEndS, elasticLeft) {
     // The end of the piece, already evaluated by the search.
     at.set(sl.end);
   } else {
-    pathAt(w, st, tau, at);
+    sl.tau[0] = tau;
+    pathAt(w, st, at);
   }
   st[T_NOW] = st[AT] + tau;
   st[X] = at[0];
@@ -741,14 +743,16 @@ function slideEndTime(w, st, held, ux, uy, v0, acc) {
 }
 
 /**
- * The path's position and velocity tau seconds after its anchor, into out (x y vx vy speed).
+ * The path's position and velocity tau = sl.tau[0] seconds after its anchor, into out (x y
+ * vx vy speed). The time comes in through the array, not as an argument: a double that crosses
+ * a call the engine does not inline is boxed (state.js).
  * @param {import('./world.js').World} w
  * @param {Float64Array} st
- * @param {number} tau
  * @param {Float64Array} out
  */
-function pathAt(w, st, tau, out) {
+function pathAt(w, st, out) {
   const sl = /** @type {SlopeScratch} */ (w.slope);
+  const tau = sl.tau[0];
   const mode = st[MODE];
   if (mode === MODE_LINE) {
     const line = sl.line;
@@ -764,7 +768,9 @@ function pathAt(w, st, tau, out) {
     out[3] = line[L_UY] * v;
     out[4] = v;
   } else if (mode === MODE_CURVE) {
-    curveAt(sl.curve, curveLambdaAt(sl.curve, tau), out);
+    sl.curve[C_ASK] = tau;
+    curveSolve(sl.curve);
+    curveAt(sl.curve, out);
   } else {
     rollAt(sl.roll, tau, out);
   }
@@ -800,7 +806,8 @@ function findEvent(w, st, tau0, tau1) {
   const at = sl.at;
   const tolLen = w.tolLen;
   const r = w.radius;
-  pathAt(w, st, tau1, sl.end);
+  sl.tau[0] = tau1;
+  pathAt(w, st, sl.end);
   // Where the piece starts is the ball's state (the anchor, or the end of the last piece).
   at[0] = st[X];
   at[1] = st[Y];
@@ -855,7 +862,8 @@ function findEvent(w, st, tau0, tau1) {
         }
         if (free > 0.125 * cellH) {
           tau += free / vMax;
-          pathAt(w, st, tau, at);
+          sl.tau[0] = tau;
+          pathAt(w, st, at);
           continue;
         }
       }
@@ -1049,7 +1057,8 @@ function findEvent(w, st, tau0, tau1) {
     }
 
     tau = min(tau + step, subEnd);
-    pathAt(w, st, tau, at);
+    sl.tau[0] = tau;
+    pathAt(w, st, at);
   }
   sl.eventTau = tau;
   return EV_NONE;

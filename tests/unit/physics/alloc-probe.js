@@ -2,7 +2,8 @@
  * Child process for allocation.test.js: runs one long shot after warming the JIT up on exactly
  * the paths it takes, and prints markers around it, so that
  * `node --trace-gc` output between them shows every garbage collection the stepping caused.
- *   node --max-semi-space-size=1 --trace-gc alloc-probe.js <swept|discrete> <steps>
+ *   node --max-semi-space-size=1 --trace-gc alloc-probe.js <swept|discrete|slopes> <steps>
+ * ("slopes": the swept solver with the two zones made slopes, solver-slope.js.)
  */
 import { createWorld, simulateShot } from '../../../shared/physics/index.js';
 import { loadScene, worldDefinition } from '../../fixtures/physics/scenes.js';
@@ -13,12 +14,19 @@ const scene = loadScene('classic');
 // The classic hole with both zones made sand (so the shot never ends in water), perfectly
 // elastic and without deceleration, so one shot runs for as many steps as asked while
 // bouncing off faces and vertex circles and crossing zones and the cup.
+// With "slopes" both zones pull instead (frictionless, so the ball never stops there either):
+// curved flight, contacts and crossings between slopes and flat ground.
+const slopes = solver === 'slopes';
 const world = createWorld(
   worldDefinition(scene, {
-    solver,
+    solver: slopes ? 'swept' : solver,
     restitution: 1,
     rollDecelPerS2: 0,
-    zones: scene.zones.map((z) => ({ kind: 'sand', polygon: z.polygon })),
+    zones: scene.zones.map((z, i) =>
+      slopes
+        ? { kind: 'slope', polygon: z.polygon, g: i === 0 ? [40, 70] : [-60, 20] }
+        : { kind: 'sand', polygon: z.polygon },
+    ),
   }),
 );
 const dtS = 1 / 960;

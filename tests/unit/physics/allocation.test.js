@@ -1,5 +1,6 @@
 /**
- * "Nothing is allocated per step" (issue 3), checked where it matters: in the engine. A
+ * "Nothing is allocated per step" (issue 3), checked where it matters: in the engine (and on
+ * slopes, issue 13, nearly nothing). A
  * child Node with a 1 MB young generation and --trace-gc runs 1,200,000 steps of a shot that
  * bounces, crosses zones and passes the cup; allocating even one 16-byte number per step
  * would trigger about 18 garbage collections. What is allocated once (the contact list grows
@@ -14,7 +15,14 @@ const probe = fileURLToPath(new URL('./alloc-probe.js', import.meta.url));
 const STEPS = 1200000;
 
 describe('stepping allocates nothing', () => {
-  test.each(['swept', 'discrete'])('%s: no garbage collection during 1,200,000 steps', (solver) => {
+  // On slopes a few bytes a step remain on average (measured: 9 collections, so the bound is
+  // 12; docs/physics.md "Slopes in the swept solver"); every double of the closed form's
+  // evaluation goes through arrays, without which it was about 90 bytes a step.
+  test.each([
+    ['swept', 4],
+    ['discrete', 4],
+    ['slopes', 12],
+  ])('%s: at most %i garbage collections during 1,200,000 steps', (solver, bound) => {
     const run = spawnSync(
       process.execPath,
       [
@@ -37,6 +45,6 @@ describe('stepping allocates nothing', () => {
     expect(summary.steps).toBe(STEPS);
     expect(summary.contacts).toBeGreaterThan(500);
     const collections = lines.slice(begin, end).filter((l) => /Scavenge|Mark-Compact/.test(l));
-    expect(collections.length).toBeLessThanOrEqual(4);
+    expect(collections.length).toBeLessThanOrEqual(bound);
   });
 });
