@@ -2,15 +2,17 @@
 /**
  * The big soak (issue 3): 10^6 random shots in the closed fixture courses with the swept
  * solver, at all six dts and up to 3000 units/s, counting escapes, NaN and penetrations
- * (tests/fixtures/physics/soak.js; the CI test runs 10^4 of the same). Writes the "Soak"
- * section of docs/bench/physics.md (between its soak markers), leaving the rest as
- * bench/physics.js wrote it.
- *   node bench/physics-soak.js [shots]   (default 1000000; about 10 minutes on one core)
+ * (tests/fixtures/physics/soak.js; the CI test runs 10^4 of the same); then the Funfair course
+ * (issue 13: every element, slopes included): a tenth as many shots from the nine tees
+ * (runHoleSoak). Writes the "Soak" section of docs/bench/physics.md (between its soak
+ * markers), leaving the rest as bench/physics.js wrote it.
+ *   node bench/physics-soak.js [shots]   (default 1000000; about 15 minutes on one core)
  */
 import { cpus, platform, release } from 'node:os';
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { runSoak, SOAK_DTS } from '../tests/fixtures/physics/soak.js';
+import { runHoleSoak, runSoak, SOAK_DTS } from '../tests/fixtures/physics/soak.js';
+import { builtinScenes } from '../tests/fixtures/physics/builtin.js';
 
 const total = Number(process.argv[2] ?? 1000000);
 if (!Number.isInteger(total) || total <= 0) {
@@ -45,6 +47,36 @@ for (let batch = 0; sum.shots < total; batch++) {
       `penetrations ${sum.penetrations}, limited steps ${sum.limitedSteps}`,
   );
 }
+// The Funfair course: a tenth as many shots, from its tees.
+const funfair = builtinScenes()
+  .filter((h) => h.course === 'funfair')
+  .map((h) => h.name);
+const holes = {
+  shots: 0,
+  steps: 0,
+  contacts: 0,
+  limitedSteps: 0,
+  nan: 0,
+  escapes: 0,
+  penetrations: 0,
+};
+/** @type {Record<string, number>} */
+const holeOutcomes = {};
+const holeTotal = Math.max(funfair.length, Math.round(total / 10));
+for (let batch = 0; holes.shots < holeTotal; batch++) {
+  const stats = runHoleSoak({
+    scenes: funfair,
+    shots: Math.min(BATCH / 10, holeTotal - holes.shots),
+    seed: 5000 + batch,
+  });
+  for (const key of Object.keys(holes)) holes[key] += stats[key];
+  for (const [k, v] of Object.entries(stats.outcomes)) holeOutcomes[k] = (holeOutcomes[k] ?? 0) + v;
+  failures.push(...stats.failures.slice(0, 10 - failures.length));
+  console.log(
+    `Funfair: ${holes.shots} shots, ${holes.steps} steps: escapes ${holes.escapes}, NaN ${holes.nan}, ` +
+      `penetrations ${holes.penetrations}, limited steps ${holes.limitedSteps}`,
+  );
+}
 const seconds = (Date.now() - started.getTime()) / 1000;
 
 const section = [
@@ -68,9 +100,22 @@ const section = [
     .map(([k, v]) => `${k} ${v}`)
     .join(', ')}.`,
   '',
+  `The Funfair course (levels/funfair, every course element and slopes): ${holes.shots.toLocaleString('en-US')} ` +
+    'shots from its nine tees in random directions at up to 3000 units/s, the six dts in turn, ' +
+    "at most 8 simulated seconds; an escape is the outcome 'out', a penetration a centre closer " +
+    'than r - 1e-9 of the course to a wall or a bumper.',
+  '',
+  '| shots | steps | contacts | escapes | NaN | penetrations | steps out of work budget |',
+  '| ---: | ---: | ---: | ---: | ---: | ---: | ---: |',
+  `| ${holes.shots} | ${holes.steps} | ${holes.contacts} | ${holes.escapes} | ${holes.nan} | ${holes.penetrations} | ${holes.limitedSteps} |`,
+  '',
+  `Outcomes: ${Object.entries(holeOutcomes)
+    .map(([k, v]) => `${k} ${v}`)
+    .join(', ')}.`,
+  '',
   failures.length === 0
     ? 'No shot failed.'
-    : `First failures: \`${JSON.stringify(failures.map((f) => ({ kind: f.kind, course: f.course, index: f.index, shot: f.shot, dtS: f.dtS })))}\``,
+    : `First failures: \`${JSON.stringify(failures.map((f) => ({ kind: f.kind, course: f.course ?? f.hole, index: f.index, shot: f.shot, dtS: f.dtS })))}\``,
   END,
 ].join('\n');
 
@@ -85,4 +130,6 @@ const next =
     : `${previous.trimEnd()}\n\n${section}\n`;
 writeFileSync(MD, next, 'utf8');
 console.log(`wrote the soak section of ${MD}`);
-process.exitCode = sum.escapes + sum.nan + sum.penetrations === 0 ? 0 : 1;
+const bad =
+  sum.escapes + sum.nan + sum.penetrations + holes.escapes + holes.nan + holes.penetrations;
+process.exitCode = bad === 0 ? 0 : 1;
