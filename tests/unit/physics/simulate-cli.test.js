@@ -85,6 +85,54 @@ describe('node tools/simulate.js < scenario.json', () => {
     expect(out.events[0].t).toBeCloseTo(1.8, 9);
   });
 
+  test('takes slopes: a ball at rest rolls straight down one into the wall, x = (G - a) t^2 / 2', () => {
+    const { code, stdout } = run(
+      JSON.stringify({
+        ...scenario,
+        cup: undefined,
+        captureSpeed: undefined,
+        restitution: 0,
+        zones: [
+          {
+            kind: 'slope',
+            polygon: [
+              [-100, -100],
+              [100, -100],
+              [100, 100],
+              [-100, 100],
+            ],
+            g: [0, 100],
+          },
+        ],
+        ball: { x: 0, y: 0, vx: 0, vy: 0 },
+        duration: 5,
+      }),
+    );
+    expect(code).toBe(0);
+    const out = JSON.parse(stdout);
+    expect(out.outcome).toBe('rest');
+    expect(out.y).toBeCloseTo(95, 9);
+    // Down 95 at G - a = 60 units/s^2, then held against the floor.
+    expect(out.contacts[0].t).toBeCloseTo(Math.sqrt((2 * 95) / 60), 12);
+    expect(out.events.map((e) => e.kind)).toEqual(['contact']);
+  });
+
+  test('a slope without g, or g on sand, exits 2 naming the field', () => {
+    const polygon = [
+      [0, 0],
+      [10, 0],
+      [10, 10],
+    ];
+    const missing = run(JSON.stringify({ ...scenario, zones: [{ kind: 'slope', polygon }] }));
+    expect(missing.code).toBe(2);
+    expect(missing.stderr).toMatch(/zones\[0\]\.g: /);
+    const sand = run(
+      JSON.stringify({ ...scenario, zones: [{ kind: 'sand', polygon, g: [0, 1] }] }),
+    );
+    expect(sand.code).toBe(2);
+    expect(sand.stderr).toMatch(/zones\[0\]\.g: only a slope has g/);
+  });
+
   test('zone crossings are events, at the exact time and place (swept)', () => {
     const { code, stdout } = run(
       JSON.stringify({
