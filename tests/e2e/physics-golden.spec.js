@@ -2,19 +2,24 @@
  * Determinism across engines (issue 3): Chromium, importing shared/physics from the real
  * server exactly as the client does, reproduces the golden hashes recorded in Node
  * (tests/fixtures/physics/golden.json) for every shot of every case: the fixture courses one
- * test each, the nine built-in holes in one per solver.
+ * test each, the nine Classic holes in one per solver, the nine Funfair holes (every course
+ * element, slopes included) in one.
  */
 import { test, expect } from './fixtures.js';
 import { goldenRunner, loadGolden, runnerInput } from '../fixtures/physics/golden.js';
 
 const golden = loadGolden();
 const builtin = golden.cases.filter((c) => c.scene.startsWith('builtin-'));
+const funfair = builtin.filter((c) => c.scene.startsWith('builtin-funfair-'));
+const classic = builtin.filter((c) => !funfair.includes(c));
 const groups = [
   ...golden.cases.filter((c) => !builtin.includes(c)).map((c) => [c.name, [c]]),
   ...['swept', 'discrete'].map((solver) => [
-    `the built-in course (9 holes, ${solver})`,
-    builtin.filter((c) => c.solver === solver),
+    `the Classic course (9 holes, ${solver})`,
+    classic.filter((c) => c.solver === solver),
   ]),
+  // Every course element, slopes included (swept: the discrete solver has no slopes).
+  ['the Funfair course (9 holes, swept)', funfair],
 ];
 
 for (const [title, cases] of groups) {
