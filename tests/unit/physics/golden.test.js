@@ -15,21 +15,25 @@ import { createWorld, hashState, simulateShot } from '../../../shared/physics/in
 const golden = loadGolden();
 
 describe('golden hashes', () => {
-  test('cover 1,000 recorded shots per fixture course and 1,000 per solver on the built-in holes', () => {
+  test('cover 1,000 recorded shots per fixture course, 1,000 per solver on Classic and 1,000 on Funfair', () => {
     const builtin = golden.cases.filter((c) => c.scene.startsWith('builtin-'));
+    const funfair = builtin.filter((c) => c.scene.startsWith('builtin-funfair-'));
+    const classic = builtin.filter((c) => !funfair.includes(c));
     const fixtures = golden.cases.filter((c) => !c.scene.startsWith('builtin-'));
     expect(fixtures.length).toBeGreaterThanOrEqual(3);
-    // The nine holes, with each solver.
-    expect(builtin.filter((c) => c.solver === 'swept')).toHaveLength(9);
-    expect(builtin.filter((c) => c.solver === 'discrete')).toHaveLength(9);
+    // The nine Classic holes with each solver; the nine Funfair holes with the swept solver
+    // (the discrete one has no slopes).
+    expect(classic.filter((c) => c.solver === 'swept')).toHaveLength(9);
+    expect(classic.filter((c) => c.solver === 'discrete')).toHaveLength(9);
+    expect(funfair.filter((c) => c.solver === 'swept')).toHaveLength(9);
+    expect(funfair.filter((c) => c.solver === 'discrete')).toHaveLength(0);
     for (const c of golden.cases) expect(c.hashes).toHaveLength(golden.shots[c.shots].length);
     for (const c of fixtures) expect(golden.shots[c.shots].length).toBeGreaterThanOrEqual(1000);
+    const shots = (cases) => cases.reduce((n, c) => n + golden.shots[c.shots].length, 0);
     for (const solver of ['swept', 'discrete']) {
-      const onBuiltin = builtin
-        .filter((c) => c.solver === solver)
-        .reduce((n, c) => n + golden.shots[c.shots].length, 0);
-      expect(onBuiltin).toBeGreaterThanOrEqual(1000);
+      expect(shots(classic.filter((c) => c.solver === solver))).toBeGreaterThanOrEqual(1000);
     }
+    expect(shots(funfair)).toBeGreaterThanOrEqual(1000);
   });
 
   test.each(golden.cases.map((c) => [c.name, c]))(

@@ -1,9 +1,11 @@
 /**
  * The CI soak (issue 3): 10^4 random shots in the closed courses, 0 escapes, 0 NaN, 0
- * penetrations; and 1,000 fast shots in each kind of element arena (issue 13), never out of its box. The 10^6-shot
- * soak is bench/physics-soak.js.
+ * penetrations; 1,000 fast shots in each kind of element arena (issue 13), never out of its
+ * box; and 2,700 from the tees of the Funfair course (every element, slopes included). The
+ * 10^6-shot soak is bench/physics-soak.js.
  */
-import { runSoak } from '../../fixtures/physics/soak.js';
+import { runHoleSoak, runSoak } from '../../fixtures/physics/soak.js';
+import { builtinScenes } from '../../fixtures/physics/builtin.js';
 import { createWorld, simulateShot } from '../../../shared/physics/index.js';
 import { bumperArena, oneWayArena, teleportArena } from '../../fixtures/physics/arenas.js';
 import { rng } from '../../fixtures/random.js';
@@ -29,6 +31,27 @@ describe('the soak', () => {
     const stats = runSoak({ shots: 2000, seed: 2, solver: 'discrete', maxSpeed: 140 });
     expect(stats.nan).toBe(0);
     expect(stats.escapes).toBe(0);
+  });
+});
+
+describe('the soak of the Funfair course', () => {
+  test('2,700 shots from its nine tees at up to 3000 units/s: 0 escapes, 0 NaN, 0 penetrations', () => {
+    const scenes = builtinScenes()
+      .filter((h) => h.course === 'funfair')
+      .map((h) => h.name);
+    expect(scenes).toHaveLength(9);
+    const stats = runHoleSoak({
+      scenes,
+      shots: 2700,
+      seed: 3,
+      dts: [1 / 30, 1 / 60, 1 / 120],
+      maxTimeS: 4,
+    });
+    expect(stats.shots).toBe(2700);
+    expect(stats.failures).toEqual([]);
+    expect(stats).toMatchObject({ nan: 0, escapes: 0, penetrations: 0 });
+    expect(stats.contacts).toBeGreaterThan(2700);
+    expect(stats.limitedSteps).toBeLessThan(stats.steps * 1e-3);
   });
 });
 
