@@ -1117,27 +1117,8 @@ function wallContact(w, px, py, vx, vy, closing) {
  * @param {number} reach
  */
 function listSegments(w, sl, x, y, reach) {
-  const grid = w.wallGrid;
   if (w.walls.segCount === 0) return 0;
-  const stamp = nextStamp(w);
-  const segStamp = w.scratch.segStamp;
-  const ix0 = max(0, floor((x - reach - grid.x0) * grid.invH));
-  const ix1 = min(grid.nx - 1, floor((x + reach - grid.x0) * grid.invH));
-  const iy0 = max(0, floor((y - reach - grid.y0) * grid.invH));
-  const iy1 = min(grid.ny - 1, floor((y + reach - grid.y0) * grid.invH));
-  let n = 0;
-  for (let iy = iy0; iy <= iy1; iy++) {
-    for (let ix = ix0; ix <= ix1; ix++) {
-      const cell = iy * grid.nx + ix;
-      for (let k = grid.cellStart[cell], end = grid.cellStart[cell + 1]; k < end; k++) {
-        const i = grid.cellItems[k];
-        if (segStamp[i] === stamp) continue;
-        segStamp[i] = stamp;
-        sl.segs[n++] = i;
-      }
-    }
-  }
-  return n;
+  return listNear(w.wallGrid, w.scratch.segStamp, nextStamp(w), x, y, reach, sl.segs);
 }
 
 /**
@@ -1150,8 +1131,21 @@ function listSegments(w, sl, x, y, reach) {
  */
 function listEdges(w, sl, x, y, reach) {
   const grid = /** @type {import('./events.js').ZoneGeometry} */ (w.zoneGeometry).grid;
-  const stamp = nextStamp(w);
-  const edgeStamp = w.scratch.edgeStamp;
+  return listNear(grid, w.scratch.edgeStamp, nextStamp(w), x, y, reach, sl.edges);
+}
+
+/**
+ * The items of a grid's cells that the square of half-side `reach` around (x, y) overlaps,
+ * each once (marked with `stamp`), into `out`. Returns their number.
+ * @param {import('./broadphase.js').Grid} grid
+ * @param {Uint32Array} marks
+ * @param {number} stamp
+ * @param {number} x
+ * @param {number} y
+ * @param {number} reach
+ * @param {Int32Array} out
+ */
+function listNear(grid, marks, stamp, x, y, reach, out) {
   const ix0 = max(0, floor((x - reach - grid.x0) * grid.invH));
   const ix1 = min(grid.nx - 1, floor((x + reach - grid.x0) * grid.invH));
   const iy0 = max(0, floor((y - reach - grid.y0) * grid.invH));
@@ -1161,10 +1155,10 @@ function listEdges(w, sl, x, y, reach) {
     for (let ix = ix0; ix <= ix1; ix++) {
       const cell = iy * grid.nx + ix;
       for (let k = grid.cellStart[cell], end = grid.cellStart[cell + 1]; k < end; k++) {
-        const e = grid.cellItems[k];
-        if (edgeStamp[e] === stamp) continue;
-        edgeStamp[e] = stamp;
-        sl.edges[n++] = e;
+        const item = grid.cellItems[k];
+        if (marks[item] === stamp) continue;
+        marks[item] = stamp;
+        out[n++] = item;
       }
     }
   }
