@@ -23,6 +23,7 @@ import { BIDI_CHARS, CONTROL_CHARS } from '../characters.js';
 export const CODES = Object.freeze({
   // The raw file, before it is parsed.
   INPUT_NOT_TEXT: { hint: 'Pass the file as a string, a Buffer or a Uint8Array.' },
+  FILE_NOT_SVG: { hint: 'Save your hole from Inkscape as SVG.' },
   FILE_TOO_LARGE: {
     hint: 'Remove large embedded images and unused definitions (File > Clean Up Document), or save as Optimized SVG.',
   },

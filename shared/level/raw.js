@@ -1,11 +1,13 @@
 /**
- * Checks on the raw file, before any XML parser sees it: size, strict UTF-8,
+ * Checks on the raw file, before any XML parser sees it: another kind of file (a PNG, a PDF,
+ * plain text: file-type.js), size, strict UTF-8,
  * characters XML forbids, DOCTYPE (which carries XXE, entity expansion and
  * external DTDs), processing instructions, nesting depth, element count and attributes per
  * element.
  * One linear pass each, so a hostile file costs at most a few milliseconds
  * here and never reaches the parser.
  */
+import { binaryNotSvg, textNotSvg } from './file-type.js';
 import { problem, lineOf, quote } from './problems.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
@@ -88,6 +90,9 @@ function tooLarge(bytes, max) {
  * @returns {{ text: string } | { problem: Problem }}
  */
 export function decodeInput(input, limits, totalBytes) {
+  // Before the size: a 3 MB photo is better told it is a photo than that it is too large.
+  const other = input instanceof Uint8Array ? binaryNotSvg(input) : null;
+  if (other) return { problem: other };
   if (totalBytes !== undefined && totalBytes > limits.maxBytes) {
     return { problem: tooLarge(totalBytes, limits.maxBytes) };
   }
@@ -207,6 +212,8 @@ export function scanText(text, limits) {
       `The file contains the character U+${cp.toString(16).toUpperCase().padStart(4, '0')} at ${lineOf(text, bad.index)}, which XML does not allow.`,
     );
   }
+  const plain = textNotSvg(text);
+  if (plain) return plain;
   const declaration = /^<\?xml[\s?]/.test(text);
   if (declaration) {
     const end = text.indexOf('?>');

@@ -1,7 +1,7 @@
 /**
  * The levels API and storage against the real server process.
  */
-import { readdirSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
+import { readdirSync, readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startGameServer } from './helpers/game.js';
@@ -120,6 +120,26 @@ describe('the levels API', () => {
     const json = await res.json();
     if (code) expect(json.error.code).toBe(code);
     expect(typeof json.error.message).toBe('string');
+  });
+
+  test('refuses a PNG or a PDF sent as the SVG with 400, saying in plain words what it is', async () => {
+    const notSvg = (name) => readFileSync(new URL(`../fixtures/not-svg/${name}`, import.meta.url));
+    const raw = await upload(server.url, notSvg('hole.png'));
+    expect(raw.status).toBe(400);
+    const png = await raw.json();
+    expect(png.error).toEqual({
+      code: 'FILE_NOT_SVG',
+      message: 'This is a PNG image, not an SVG drawing. Fix: Save your hole from Inkscape as SVG.',
+      element: null,
+    });
+    expect(png.errors).toEqual([png.error]);
+    // A form whose file is named .svg reaches the loader too.
+    const { body, contentType } = multipart(notSvg('hole.pdf'));
+    const form = await upload(server.url, body, contentType);
+    expect(form.status).toBe(400);
+    expect((await form.json()).error.message).toMatch(
+      /^This is a PDF document, not an SVG drawing\./,
+    );
   });
 
   test('never serves script from a hostile upload', async () => {

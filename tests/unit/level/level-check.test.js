@@ -130,6 +130,18 @@ describe('node tools/level-check.js FILE.svg [--json]', () => {
     });
   });
 
+  test('a PNG saved by mistake is named as a PNG, in the report and in --json', () => {
+    const png = fileURLToPath(new URL('../../fixtures/not-svg/hole.png', import.meta.url));
+    const text = run(png);
+    expect(text.status).toBe(1);
+    expect(text.stdout).toMatch(/hole\.png: INVALID: 1 error, 0 warnings\n/);
+    expect(text.stdout).toContain(
+      '  error FILE_NOT_SVG: This is a PNG image, not an SVG drawing. Fix: Save your hole from Inkscape as SVG.\n',
+    );
+    const json = JSON.parse(run(png, '--json').stdout);
+    expect(json.errors.map((e) => e.code)).toEqual(['FILE_NOT_SVG']);
+  });
+
   test('warnings print too, and keep exit 0', () => {
     const r = run(file('warn.svg', hole({ root: 'data-colour="red"' })));
     expect(r.status).toBe(0);
