@@ -222,6 +222,46 @@ export const CLOSE = Object.freeze({
 export const LEVEL_ID_PATTERN = /^[a-z0-9][a-z0-9-]{0,63}$/;
 
 /**
+ * An uploaded level keeps its id, the content address of its first upload, when its
+ * designer replaces it; each version's content has an address of its own that never
+ * changes: version 1's is the level id itself (so rooms, replays and records made before
+ * levels had versions still name the right content), version N from 2 on `<level id>-vN`.
+ * Everything that plays or shows a hole names a version's address; editing names the level.
+ */
+const VERSION_ADDRESS = /^(u-[a-z0-9-]+?)-v([2-9]|[1-9][0-9]{1,5})$/;
+
+/** The largest version number an address can carry. */
+export const MAX_LEVEL_VERSION = 999_999;
+
+/**
+ * The address of a level's version.
+ * @param {string} levelId
+ * @param {number} version  from 1
+ */
+export function versionAddress(levelId, version) {
+  return version === 1 ? levelId : `${levelId}-v${version}`;
+}
+
+/**
+ * The level and version an address names (any other id is its own level's version 1).
+ * @param {string} address
+ * @returns {{ levelId: string, version: number }}
+ */
+export function parseVersionAddress(address) {
+  const match = VERSION_ADDRESS.exec(address);
+  return match
+    ? { levelId: match[1], version: Number(match[2]) }
+    : { levelId: address, version: 1 };
+}
+
+/**
+ * An edit token: 32 random bytes, base64url, given once by an upload; the uploading browser
+ * keeps it (localStorage) and sends it to replace or delete that level. The server keeps
+ * only its SHA-256.
+ */
+export const EDIT_TOKEN_PATTERN = /^[A-Za-z0-9_-]{43}$/;
+
+/**
  * A device's identity token: a random string the client makes once and keeps (localStorage)
  * to be known again for its personal bests. Only its hash is kept on the server.
  */

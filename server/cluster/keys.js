@@ -3,9 +3,10 @@
  * (`flagstick:` unless a deployment, or a test, picks another), so that one Redis can hold
  * several deployments and an operator can tell Flagstick's keys at a glance:
  *
- *   <prefix>levels                   sorted set: uploaded level ids by upload time
- *   <prefix>level:<id>:meta          string: a level's metadata (JSON)
- *   <prefix>level:<id>:svg           string: a level's bytes as uploaded
+ *   <prefix>levels                   sorted set: the ids of uploaded levels not deleted, by first upload time
+ *   <prefix>level:<id>:meta          string: a level and its versions (JSON, server/store/level-doc.js)
+ *   <prefix>level:<address>:svg      string: a version's bytes as uploaded, by its address (the
+ *                                    level id for version 1, <id>-v<N> from 2: shared/protocol.js)
  *   <prefix>rooms                    hash: every live room's code to its createdAt (its log)
  *   <prefix>room:<CODE>              string: the node that owns a room (a lease)
  *   <prefix>node:<ID>                string: a live node (a lease)
@@ -30,8 +31,8 @@ export function redisKeys(prefix = DEFAULT_PREFIX) {
     levels: `${prefix}levels`,
     /** @param {string} id */
     levelMeta: (id) => `${prefix}level:${id}:meta`,
-    /** @param {string} id */
-    levelSvg: (id) => `${prefix}level:${id}:svg`,
+    /** @param {string} address  a version's (shared/protocol.js `versionAddress`) */
+    levelSvg: (address) => `${prefix}level:${address}:svg`,
     rooms: `${prefix}rooms`,
     /** @param {string} code */
     room: (code) => `${prefix}room:${code}`,

@@ -5,7 +5,7 @@
  */
 import Redis from 'ioredis';
 import { createRedisLevelStore } from '../../server/store/redis-level-store.js';
-import { levelStoreContract, meta } from '../helpers/level-store-contract.js';
+import { content, levelStoreContract, meta } from '../helpers/level-store-contract.js';
 import { useRedis } from '../helpers/use-redis.js';
 
 /** This file's redis-server and a client of it. */
@@ -17,6 +17,12 @@ levelStoreContract('the Redis store', {
   open: async (prefix, log) => createRedisLevelStore({ redis: db.redis, prefix, log }),
   damage: async (prefix, id) => {
     await db.redis.set(`${prefix}level:${id}:meta`, '{ broken');
+  },
+  // What the store wrote before levels had versions: the metadata, the bytes, the index.
+  writeOldLayout: async (prefix, meta, svg) => {
+    await db.redis.set(`${prefix}level:${meta.id}:meta`, JSON.stringify(meta));
+    await db.redis.set(`${prefix}level:${meta.id}:svg`, svg);
+    await db.redis.zadd(`${prefix}levels`, Date.parse(meta.createdAt), meta.id);
   },
   teardown: async () => {},
 });
@@ -57,4 +63,41 @@ test('metadata naming another id is damage too: skipped, naming its key', async 
   expect(await store.list()).toEqual([]);
   expect(await store.get('u-a')).toBeNull();
   expect(warnings.map((w) => w.key)).toEqual(['swap:level:u-a:meta', 'swap:level:u-a:meta']);
+});
+
+test('a version is its own key, by its address; a remove keeps every version and leaves the index', async () => {
+  const store = createRedisLevelStore({ redis: db.redis, prefix: 'versions:' });
+  await store.put(meta('u-a'), Buffer.from('<svg/>'));
+  await store.replace('u-a', content('Two'), Buffer.from('<svg 2/>'));
+  expect((await db.redis.keys('versions:*')).sort()).toEqual([
+    'versions:level:u-a-v2:svg',
+    'versions:level:u-a:meta',
+    'versions:level:u-a:svg',
+    'versions:levels',
+  ]);
+  expect(await db.redis.get('versions:level:u-a-v2:svg')).toBe('<svg 2/>');
+  await store.remove('u-a');
+  expect(await db.redis.zcard('versions:levels')).toBe(0);
+  expect(await db.redis.exists('versions:level:u-a:svg', 'versions:level:u-a-v2:svg')).toBe(2);
+});
+
+test('two processes replacing one level at once each get their own version', async () => {
+  const other = new Redis(db.server.url);
+  try {
+    const mine = createRedisLevelStore({ redis: db.redis, prefix: 'race:' });
+    const theirs = createRedisLevelStore({ redis: other, prefix: 'race:' });
+    await mine.put(meta('u-a'), Buffer.from('<svg/>'));
+    const answers = await Promise.all(
+      Array.from({ length: 6 }, (_, k) =>
+        (k % 2 ? mine : theirs).replace('u-a', content(`V${k}`), Buffer.from(`<svg ${k}/>`)),
+      ),
+    );
+    expect(answers.map((a) => a?.version).sort()).toEqual([2, 3, 4, 5, 6, 7]);
+    for (let version = 2; version <= 7; version += 1) {
+      const got = /** @type {any} */ (await theirs.get('u-a', version));
+      expect(Buffer.from(got.svg).toString()).toBe(`<svg ${got.meta.name.slice(1)}/>`);
+    }
+  } finally {
+    other.disconnect();
+  }
 });

@@ -3,7 +3,7 @@
  * no server: the memory store and the file store. The Redis store runs the same suite
  * against a real redis-server in tests/integration/level-stores.integration.js.
  */
-import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { openFileLevelStore } from '../../../server/store/file-level-store.js';
@@ -15,6 +15,7 @@ levelStoreContract('the memory store', {
   // One store is its own backing: "reopening" it is the same map.
   open: async (store) => store,
   damage: null,
+  writeOldLayout: null,
   teardown: async () => {},
 });
 
@@ -22,5 +23,11 @@ levelStoreContract('the file store', {
   setup: async () => mkdtempSync(join(tmpdir(), 'flagstick-store-')),
   open: (dir, log) => openFileLevelStore(dir, { log }),
   damage: async (dir, id) => writeFileSync(join(dir, 'levels', `${id}.json`), '{ broken'),
+  // What the store wrote before levels had versions: <id>.json (the metadata) and <id>.svg.
+  writeOldLayout: async (dir, meta, svg) => {
+    mkdirSync(join(dir, 'levels'), { recursive: true });
+    writeFileSync(join(dir, 'levels', `${meta.id}.svg`), svg);
+    writeFileSync(join(dir, 'levels', `${meta.id}.json`), JSON.stringify(meta, null, 2));
+  },
   teardown: async (dir) => rmSync(dir, { recursive: true, force: true }),
 });
