@@ -219,7 +219,8 @@ function run(input, parseXml, limits, state, totalBytes) {
   // Layers.
   const rootId = attr(read.root, 'id');
   for (const kind of KINDS) {
-    const found = read.layers.filter((l) => l.kind === kind);
+    // Sublayers that belong to a layer are part of it, not more layers of that name.
+    const found = read.layers.filter((l) => l.kind === kind && l.home === l);
     if (found.length === 0 && (kind === 'walls' || kind === 'tee' || kind === 'cup')) {
       const labels = read.layers.map((l) => quote(l.label || '(unnamed)', 40));
       errors.push(
@@ -241,14 +242,18 @@ function run(input, parseXml, limits, state, totalBytes) {
     }
   }
   for (const layer of read.layers) {
-    if (layer.kind) continue;
+    if (layer.kind && layer.home === layer) continue;
     const meant =
       SUSPICIOUS.get(layer.name) ?? KINDS.find((k) => k.length >= 4 && nearMiss(layer.name, k));
-    if (meant) {
+    // A sublayer named like the layer it is in ("wall" inside "walls") is what it meant to be.
+    if (meant && !(layer.kind && (meant === layer.kind || meant === layer.home.name))) {
+      const treated = layer.kind
+        ? `is inside the ${layer.home.quoted} layer, so it is part of it`
+        : 'is treated as decoration';
       warnings.push(
         problem(
           'LAYER_NAME_SUSPICIOUS',
-          `The layer ${quote(layer.label)} is treated as decoration; did you mean ${quote(meant)}?`,
+          `The layer ${layer.quoted} ${treated}; did you mean ${quote(meant)}?`,
           layer.id,
         ),
       );

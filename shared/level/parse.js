@@ -5,9 +5,12 @@
  * A layer is a <g> with inkscape:groupmode="layer" at any depth, or any <g>
  * directly under the root (Plain SVG drops Inkscape's attributes). Its name is
  * its inkscape:label (read through the Inkscape namespace URI, whatever the
- * prefix), else its id; trimmed and compared case-insensitively. The nearest
- * enclosing layer decides what an object is: an object in a "walls" layer is a
- * wall, one in a sublayer called "flowers" inside "walls" is decoration.
+ * prefix), else its id; trimmed and compared case-insensitively. A layer named
+ * for a role (walls, tee, sand...) holds objects of that role. A sublayer of such
+ * a layer belongs to it: "outer" and "inner" inside "walls" hold walls, however
+ * deep, unless the sublayer is itself named for another role ("water" inside
+ * "walls" holds water). Any other layer is decoration, and so is what it holds,
+ * except sublayers named for a role.
  */
 import { NS, attr, childElements, isSvg, textOf } from './dom.js';
 import { parseNumberList } from './numbers.js';
@@ -28,8 +31,11 @@ import { ZONE_KIND } from '../zone-kinds.js';
  */
 /**
  * @typedef {{ kind: Kind | null, name: string, label: string, id: string | null,
- *   el: Element, hidden: boolean, quoted: string }} Layer
+ *   el: Element, hidden: boolean, quoted: string, home: Layer }} Layer
  *   quoted: the label quoted for messages (problems.js quote), once per layer
+ *   home: the layer named for this one's kind: itself, or for a sublayer that takes its kind
+ *     from the gameplay layer it is in, that layer (the settings a layer carries, such as
+ *     data-restitution, reach the objects of its sublayers through it)
  * @typedef {{ kind: Kind, el: Element, ctm: Matrix, layer: Layer, describe: string,
  *   id: string | null, index: number }} GameplayObject
  */
@@ -219,29 +225,42 @@ export function readDocument(doc, limits, styles = createStyles(limits)) {
     if (name === 'g' && isLayerCandidate(el, root)) {
       const label = (attr(el, 'label', NS.inkscape) ?? id ?? '').trim();
       const layerName = label.toLowerCase();
-      const kind = LAYER_KINDS.get(layerName) ?? null;
       const isLayer = attr(el, 'groupmode', NS.inkscape) === 'layer' || el.parentNode === root;
       if (isLayer) {
         const hidden = Boolean(here.hidden) || here.visibility.value !== 'visible';
-        /** @type {Layer} */
-        const layer = { kind, name: layerName, label, id, el, hidden, quoted: quote(label) };
+        const own = LAYER_KINDS.get(layerName) ?? null;
+        // A sublayer of a gameplay layer is part of it, unless named for another role.
+        const outer = ctx.layer?.kind ? ctx.layer : null;
+        const inherits = outer !== null && (own === null || own === outer.kind);
+        const kind = inherits ? outer.kind : own;
+        const layer = /** @type {Layer} */ ({ kind, name: layerName, label, id, el, hidden });
+        layer.quoted = quote(label);
+        layer.home = inherits ? outer.home : layer;
         layers.push(layer);
         here.layer = layer;
         if (kind && hidden) {
+          rejected.add(kind);
           const why = here.hidden
             ? here.hidden.el === el
               ? here.hidden.reason
               : `${here.hidden.reason} on ${quote(attr(here.hidden.el, 'id') ?? here.hidden.el.localName)}`
             : (here.visibility.why ?? `visibility:${here.visibility.value}`);
+          const which =
+            layer.home === layer
+              ? `The ${layer.quoted} layer`
+              : `The ${layer.quoted} sublayer of ${layer.home.quoted}`;
           errors.push(
             problem(
               'LAYER_HIDDEN',
-              `The ${quote(label)} layer is hidden (${why}); gameplay objects must be visible.`,
+              `${which} is hidden (${why}); gameplay objects must be visible.`,
               id,
             ),
           );
         }
-        if (kind && here.badTransform) reportBadTransform(here, errors, id);
+        // A bad transform above a gameplay layer is reported once, by the outermost one.
+        if (kind && here.badTransform && (ownTransformBad || !outer)) {
+          reportBadTransform(here, errors, id);
+        }
       }
     }
 

@@ -23,6 +23,9 @@
  * (0..2: above 1 it gives energy), and data-kick, a push away from it at every contact, in
  * ball radii per second (0..150, a full-power shot's speed at most).
  *
+ * The nearest of these above a shape counts, up to and including the layer named for its role:
+ * a sublayer that belongs to that layer (parse.js) is one more group on the way.
+ *
  * Wind direction is where the wind blows towards, clockwise from the +x axis
  * of the page (0 = to the right, 90 = down the page), default 0.
  */
@@ -149,7 +152,7 @@ export function readSettings(root) {
 /**
  * A sand or water shape's own multiplier of the rolling deceleration, read from the shape or
  * the nearest group above it inside its layer. On water it means nothing: a warning.
- * @param {{ el: Element, layer: { el: Element }, kind: string, id: string | null, describe: string }} obj
+ * @param {{ el: Element, layer: { home: { el: Element } }, kind: string, id: string | null, describe: string }} obj
  * @returns {{ value: number | null, errors: Problem[], warnings: Problem[] }}
  */
 export function readZoneMultiplier(obj) {
@@ -160,7 +163,7 @@ export function readZoneMultiplier(obj) {
   let text = null;
   for (let el = obj.el; el; el = /** @type {Element} */ (el.parentNode)) {
     text = attr(el, ZONE_MULTIPLIER);
-    if (text !== null || el === obj.layer.el) break;
+    if (text !== null || el === obj.layer.home.el) break;
   }
   if (text === null) return { value: null, errors, warnings };
   if (!ZONE_KIND[obj.kind]?.slows) {
@@ -189,7 +192,7 @@ export function readZoneMultiplier(obj) {
  * A slope shape's pull (data-slope="gx gy", ball radii per s²), read from the shape or the
  * nearest group above it inside its layer: required on a slope, ignored with a warning on any
  * other zone.
- * @param {{ el: Element, layer: { el: Element }, kind: string, id: string | null, describe: string }} obj
+ * @param {{ el: Element, layer: { home: { el: Element } }, kind: string, id: string | null, describe: string }} obj
  * @returns {{ value: [number, number] | null, errors: Problem[], warnings: Problem[] }}
  */
 export function readZoneSlope(obj) {
@@ -200,7 +203,7 @@ export function readZoneSlope(obj) {
   let text = null;
   for (let el = obj.el; el; el = /** @type {Element} */ (el.parentNode)) {
     text = attr(el, ZONE_SLOPE);
-    if (text !== null || el === obj.layer.el) break;
+    if (text !== null || el === obj.layer.home.el) break;
   }
   const pulls = ZONE_KIND[obj.kind]?.pulls === true;
   if (!pulls) {
@@ -256,7 +259,7 @@ export function readZoneSlope(obj) {
 /**
  * A wall's bumper attributes, read from the shape or the nearest group above it inside the
  * walls layer (each attribute on its own: the nearest that has it).
- * @param {{ el: Element, layer: { el: Element }, id: string | null, describe: string }} obj
+ * @param {{ el: Element, layer: { home: { el: Element } }, id: string | null, describe: string }} obj
  * @returns {{ restitution: number | null, kick: number | null, errors: Problem[] }}
  */
 export function readWallBumper(obj) {
@@ -266,7 +269,7 @@ export function readWallBumper(obj) {
   const nearest = (name) => {
     for (let el = obj.el; el; el = /** @type {Element} */ (el.parentNode)) {
       const text = attr(el, name);
-      if (text !== null || el === obj.layer.el) return text;
+      if (text !== null || el === obj.layer.home.el) return text;
     }
     return null;
   };

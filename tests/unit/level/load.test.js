@@ -118,11 +118,11 @@ describe('layers', () => {
     ]);
   });
 
-  test('decide by the nearest layer: a decoration sublayer inside walls adds no walls', () => {
+  test('count a sublayer of walls as walls, whatever its name: decoration has its own layer', () => {
     const walls = `<rect id="border" x="10" y="10" width="380" height="180"/>${layer('flowers', '<circle id="f" cx="200" cy="30" r="4"/>')}`;
     const level = load(hole({ walls }));
     expect(level.ok).toBe(true);
-    expect(level.walls.map((w) => w.id)).toEqual(['border']);
+    expect(level.walls.map((w) => w.id)).toEqual(['border', 'f']);
   });
 
   test('find gameplay sublayers inside decoration layers, with the parent transform', () => {
@@ -169,6 +169,173 @@ describe('layers', () => {
       expect.objectContaining({ code: 'LAYER_NAME_SUSPICIOUS', element: 'oops' }),
     );
     expect(warningCodes(load(hole({ layers: layer('Background', '') })))).toEqual([]);
+  });
+});
+
+describe('sublayers belong to their layer', () => {
+  const POST = '<line id="post" x1="200" y1="10" x2="200" y2="60"/>';
+
+  test('walls sorted into sublayers (walls > outer, inner) are walls, with no other problem', () => {
+    const walls = layer('outer', WALLS, 'id="outer"') + layer('inner', POST, 'id="inner"');
+    const level = load(hole({ walls }));
+    expect(level.errors).toEqual([]);
+    expect(level.warnings).toEqual([]);
+    expect(level.walls.map((w) => w.id)).toEqual(['border', 'post']);
+  });
+
+  test('water, sand and slopes sorted into sublayers are zones of their layer', () => {
+    const layers =
+      layer('water', layer('ponds', '<circle id="pond" cx="200" cy="60" r="15"/>')) +
+      layer(
+        'sand',
+        layer('bunkers', '<rect id="bunker" x="150" y="130" width="40" height="30"/>'),
+      ) +
+      layer(
+        'slopes',
+        layer('ramps', '<rect id="ramp" data-slope="0 30" x="250" y="30" width="40" height="40"/>'),
+      );
+    const level = load(hole({ layers }));
+    expect(level.errors).toEqual([]);
+    expect(level.warnings).toEqual([]);
+    expect(level.zones.map((z) => [z.kind, z.id])).toEqual([
+      ['water', 'pond'],
+      ['sand', 'bunker'],
+      ['slope', 'ramp'],
+    ]);
+  });
+
+  test('the tee and the cup may sit in a sublayer of their layer', () => {
+    const text = hole({ tee: layer('start', '<circle id="t" cx="50" cy="100" r="5"/>') });
+    const level = load(text);
+    expect(level.errors).toEqual([]);
+    expect(level.ball).toEqual({ x: 50, y: 100, r: 5 });
+  });
+
+  test('a sublayer named for another role has that role, even inside a gameplay layer', () => {
+    const walls = WALLS + layer('water', '<circle id="pond" cx="200" cy="60" r="15"/>', 'id="w"');
+    const level = load(hole({ walls }));
+    expect(level.errors).toEqual([]);
+    expect(level.warnings).toEqual([]);
+    expect(level.walls.map((w) => w.id)).toEqual(['border']);
+    expect(level.zones.map((z) => [z.kind, z.id])).toEqual([['water', 'pond']]);
+  });
+
+  test('nested two deep: walls > outer > north holds walls, walls > outer > water holds water', () => {
+    const walls = layer(
+      'outer',
+      layer('north', WALLS) + layer('water', '<circle id="pond" cx="200" cy="60" r="15"/>'),
+    );
+    const level = load(hole({ walls }));
+    expect(level.errors).toEqual([]);
+    expect(level.warnings).toEqual([]);
+    expect(level.walls.map((w) => w.id)).toEqual(['border']);
+    expect(level.zones.map((z) => [z.kind, z.id])).toEqual([['water', 'pond']]);
+  });
+
+  test('a sublayer named like its layer is no second layer of that name', () => {
+    const level = load(hole({ walls: layer('Walls', WALLS) + layer('wall', POST) }));
+    expect(level.errors).toEqual([]);
+    expect(level.warnings).toEqual([]);
+    expect(level.walls.map((w) => w.id)).toEqual(['border', 'post']);
+  });
+
+  test('a misspelt sublayer inside a gameplay layer is part of it, with a warning', () => {
+    const walls = WALLS + layer('watr', '<circle id="pond" cx="200" cy="60" r="15"/>', 'id="oops"');
+    const level = load(hole({ walls }));
+    expect(level.ok).toBe(true);
+    expect(level.walls.map((w) => w.id)).toEqual(['border', 'pond']);
+    expect(level.warnings).toEqual([
+      expect.objectContaining({ code: 'LAYER_NAME_SUSPICIOUS', element: 'oops' }),
+    ]);
+    expect(level.warnings[0].message).toMatch(
+      /^The layer "watr" is inside the "walls" layer, so it is part of it; did you mean "water"\? Fix: /,
+    );
+  });
+
+  test('a hidden sublayer of a gameplay layer is hidden gameplay: one error, naming it', () => {
+    const walls = WALLS + layer('inner', POST, 'id="inner" style="display:none"');
+    const level = load(hole({ walls }));
+    expect(level.errors).toEqual([
+      expect.objectContaining({ code: 'LAYER_HIDDEN', element: 'inner' }),
+    ]);
+    expect(level.errors[0].message).toMatch(
+      /^The "inner" sublayer of "walls" is hidden \(display:none\); gameplay objects must be visible\./,
+    );
+    // Its objects are not reported once more, and the layer it empties is not "empty".
+    const onlyHidden = load(hole({ walls: layer('all', WALLS, 'id="all" opacity="0"') }));
+    expect(errorCodes(onlyHidden)).toEqual(['LAYER_HIDDEN']);
+    const hiddenTee = load(
+      hole({ tee: layer('start', '<circle cx="50" cy="100" r="5"/>', 'visibility="hidden"') }),
+    );
+    expect(errorCodes(hiddenTee)).toEqual(['LAYER_HIDDEN']);
+  });
+
+  test('a hidden sublayer named for a role is that layer hidden; in decoration, nothing', () => {
+    const walls =
+      WALLS + layer('water', '<circle cx="200" cy="60" r="15"/>', 'id="w" display="none"');
+    const level = load(hole({ walls }));
+    expect(level.errors).toEqual([expect.objectContaining({ code: 'LAYER_HIDDEN', element: 'w' })]);
+    expect(level.errors[0].message).toMatch(/^The "water" layer is hidden \(display:none\)/);
+    const art = layer('Trees', layer('old', '<circle cx="1" cy="1" r="1"/>', 'display="none"'));
+    expect(load(hole({ layers: art })).errors).toEqual([]);
+  });
+
+  test('a bad transform on a gameplay layer is reported once, not again for its sublayers', () => {
+    const text = hole({ walls: layer('outer', WALLS) }).replace(
+      'id="layer-walls"',
+      'id="layer-walls" transform="oops"',
+    );
+    expect(load(text).errors).toEqual([
+      expect.objectContaining({ code: 'TRANSFORM_INVALID', element: 'layer-walls' }),
+    ]);
+    const own = load(hole({ walls: WALLS + layer('inner', POST, 'id="inner" transform="oops"') }));
+    expect(own.errors).toEqual([
+      expect.objectContaining({ code: 'TRANSFORM_INVALID', element: 'inner' }),
+    ]);
+  });
+
+  test("the layer's data-restitution and data-kick reach the walls of its sublayers, the nearest first", () => {
+    const walls =
+      layer('outer', WALLS, 'data-kick="20"') +
+      layer('bumpers', layer('round', POST, 'data-restitution="1.6"'));
+    const text = hole({ walls }).replace(
+      'id="layer-walls"',
+      'id="layer-walls" data-restitution="1.2"',
+    );
+    const level = load(text);
+    expect(level.errors).toEqual([]);
+    expect(level.walls.map((w) => [w.id, w.restitution, w.kick])).toEqual([
+      ['border', 1.2, 20],
+      ['post', 1.6, undefined],
+    ]);
+  });
+
+  test("a zone layer's data-slope and data-decel-multiplier reach its sublayers, and stop at another role", () => {
+    const layers =
+      layer(
+        'slopes',
+        layer('ramps', '<rect id="ramp" x="250" y="30" width="40" height="40"/>') +
+          layer('water', '<circle id="pond" cx="200" cy="60" r="15"/>'),
+        'data-slope="0 30"',
+      ) +
+      layer(
+        'sand',
+        layer(
+          'bunkers',
+          '<rect id="bunker" x="150" y="130" width="40" height="30"/>',
+          'data-decel-multiplier="6"',
+        ),
+        'data-decel-multiplier="9"',
+      );
+    const level = load(hole({ layers }));
+    expect(level.errors).toEqual([]);
+    // The pond takes nothing from the slopes layer it sits in: no slope, no warning.
+    expect(level.warnings).toEqual([]);
+    expect(level.zones.map((z) => [z.kind, z.id, z.slope, z.decelMultiplier])).toEqual([
+      ['slope', 'ramp', [0, 30], undefined],
+      ['water', 'pond', undefined, undefined],
+      ['sand', 'bunker', undefined, 6],
+    ]);
   });
 });
 
