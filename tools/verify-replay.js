@@ -36,6 +36,7 @@ import { LEVEL_ID_PATTERN } from '../shared/protocol.js';
 import { loadConfig } from '../server/config.js';
 import { builtinCourses } from '../server/levels/builtin-courses.js';
 import { uploadedLevelFile } from '../server/store/file-level-store.js';
+import { plural } from '../shared/plural.js';
 
 const USAGE = 'usage: node tools/verify-replay.js REPLAY.json [--level LEVEL.svg] [--json]';
 
@@ -183,7 +184,7 @@ export async function main(argv, io, env = process.env) {
  */
 function report(replay, checked, scores) {
   const lines = [
-    `${printable(replay.levelName ?? replay.levelId)} (${replay.levelId}), ${replay.shots.length} shots`,
+    `${printable(replay.levelName ?? replay.levelId)} (${replay.levelId}), ${plural(replay.shots.length, 'shot')}`,
   ];
   for (const s of checked.shots) {
     const at = `(${s.end.x.toFixed(3)}, ${s.end.y.toFixed(3)})`;
@@ -195,7 +196,7 @@ function report(replay, checked, scores) {
   for (const s of scores) {
     const stored = s.stored ? `${s.stored.strokes} ${s.stored.status}` : 'none';
     lines.push(
-      `  ${printable(s.name ?? s.playerId)}: ${s.strokes} strokes (stored: ${stored})${s.ok ? '' : '  DIFFERS'}`,
+      `  ${printable(s.name ?? s.playerId)}: ${plural(s.strokes, 'stroke')} (stored: ${stored})${s.ok ? '' : '  DIFFERS'}`,
     );
   }
   lines.push(checked.ok ? 'OK: the replay is what was played' : 'NOT OK');

@@ -24,6 +24,7 @@
  */
 import { verifyReplay } from '@shared/game/replay/verify.js';
 import { scoreShot } from '@shared/game/scoring.js';
+import { plural } from '@shared/plural.js';
 import { createPlayback, sampleAt } from '../course/playback.js';
 
 /**
@@ -112,7 +113,9 @@ export function buildTimeline(replay, simulate, { maxIdleS = Infinity } = {}) {
     return result;
   });
   if (results.length !== replay.shots.length) {
-    throw new Error(`simulated ${results.length} of the replay's ${replay.shots.length} shots`);
+    throw new Error(
+      `simulated ${results.length} of the replay's ${plural(replay.shots.length, 'shot')}`,
+    );
   }
 
   /** @type {Map<string, { strokes: number, shots: TimelineShot[], playbacks: import('../course/playback.js').Playback[] }>} */

@@ -37,6 +37,7 @@ import { secondsLeft, formatCountdown } from '../net/clock.js';
 import { getLevel, artworkUrl, getRecords } from '../net/api.js';
 import { CLIENT, SERVER, PHASE, HOLE_STATUS } from '@shared/protocol.js';
 import { buildScoreboard, shotVelocity } from '@shared/game/index.js';
+import { plural } from '@shared/plural.js';
 
 /**
  * Sets an element's text only when it changed (the HUD refreshes four times a second).
@@ -487,7 +488,10 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
             const text = shotOutcomeText(msg.outcome);
             if (text) showToast(toasts, text, { kind: msg.outcome });
             if (msg.holeStatus === HOLE_STATUS.CAPPED)
-              showToast(toasts, `That is ${msg.strokes} strokes, the most a hole allows.`);
+              showToast(
+                toasts,
+                `That is ${plural(msg.strokes, 'stroke')}, the most a hole allows.`,
+              );
           }
           syncBalls();
           break;

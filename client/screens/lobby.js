@@ -13,6 +13,7 @@ import { replayPath } from '../ui/hole-replays.js';
 import { CLIENT, LIMITS, PHASE } from '@shared/protocol.js';
 import { DEFAULT_OPTIONS } from '@shared/game/options.js';
 import { modePolicy, MODE_POLICIES } from '@shared/game/modes/index.js';
+import { plural } from '@shared/plural.js';
 
 /** How often the list of uploaded holes is refreshed while the lobby is open. */
 const LEVELS_REFRESH_MS = 15_000;
@@ -181,7 +182,7 @@ export function createLobbyScreen({ getState, send, onLeave }) {
             'span',
             { class: 'course-text' },
             h('strong', {}, c.name),
-            h('span', { class: 'muted' }, ` · ${c.holes.length} holes`),
+            h('span', { class: 'muted' }, ` · ${plural(c.holes.length, 'hole')}`),
             h(
               'span',
               { class: 'course-strip', 'aria-hidden': 'true' },
@@ -200,7 +201,9 @@ export function createLobbyScreen({ getState, send, onLeave }) {
       );
     }
     if (catalogue.courses.length === 0 && course && course.id) {
-      builtins.append(h('p', { class: 'muted' }, `${course.name}, ${course.holes.length} holes`));
+      builtins.append(
+        h('p', { class: 'muted' }, `${course.name}, ${plural(course.holes.length, 'hole')}`),
+      );
     }
 
     const uploads = catalogue.levels.filter((level) => !level.builtin);
@@ -263,7 +266,7 @@ export function createLobbyScreen({ getState, send, onLeave }) {
         clearButton,
       );
     } else if (course) {
-      summary.append(`Playing: ${course.name}, ${course.holes.length} holes.`);
+      summary.append(`Playing: ${course.name}, ${plural(course.holes.length, 'hole')}.`);
     }
   }
 

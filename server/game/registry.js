@@ -9,6 +9,7 @@ import { GameError } from '../../shared/game/game-error.js';
 import { generateJoinCode } from './join-code.js';
 import { newSecret } from './secrets.js';
 import { Room } from './room.js';
+import { plural } from '../../shared/plural.js';
 
 export class Registry {
   /**
@@ -78,7 +79,7 @@ export class Registry {
     if (this.rooms.size >= this.deps.maxRooms) {
       throw new GameError(
         ERROR.SERVER_FULL,
-        `this server holds its maximum of ${this.deps.maxRooms} rooms`,
+        `this server holds its maximum of ${plural(this.deps.maxRooms, 'room')}`,
       );
     }
   }

@@ -15,6 +15,7 @@
  * The worker module speaks server/levels/worker-runtime.js's protocol.
  */
 import { Worker } from 'node:worker_threads';
+import { plural } from '../../shared/plural.js';
 
 /**
  * Why a job did not produce a result.
@@ -240,9 +241,13 @@ export function createWorkerPool(options) {
       if (queue.length >= queueMax + (size - busy)) {
         onSettled?.('busy');
         return Promise.reject(
-          new JobError('busy', `all ${size} workers are busy and ${queueMax} jobs wait`, {
-            retryAfterMs: jobTimeoutMs, // a running job ends, or is stopped, within its limit
-          }),
+          new JobError(
+            'busy',
+            `${size === 1 ? 'the one worker is' : `all ${size} workers are`} busy and ${plural(queueMax, 'job')} ${queueMax === 1 ? 'waits' : 'wait'}`,
+            {
+              retryAfterMs: jobTimeoutMs, // a running job ends, or is stopped, within its limit
+            },
+          ),
         );
       }
       return new Promise((resolve, reject) => {

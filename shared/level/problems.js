@@ -14,6 +14,7 @@
  */
 
 import { BIDI_CHARS, CONTROL_CHARS } from '../characters.js';
+import { plural } from '../plural.js';
 
 /**
  * Every code, with the hint that tells a designer how to fix it. docs/levels.md
@@ -281,10 +282,11 @@ export function capRepeats(problems) {
   }
   for (const [code, n] of seen) {
     if (n > MAX_LISTED_PER_CODE) {
+      const left = n - MAX_LISTED_PER_CODE;
       out.push(
         problem(
           code,
-          `${n - MAX_LISTED_PER_CODE} more ${code} problems like the ones above are not listed.`,
+          `${plural(left, `more ${code} problem`, `more ${code} problems`)} like the ones above ${left === 1 ? 'is' : 'are'} not listed.`,
         ),
       );
     }

@@ -7,6 +7,7 @@
  */
 import { PhysicsDefinitionError } from './errors.js';
 import { ZONE_KIND, ZONE_KINDS } from '../zone-kinds.js';
+import { plural } from '../plural.js';
 
 export const SOLVERS = Object.freeze(['swept', 'discrete']);
 export { ZONE_KINDS };
@@ -211,7 +212,10 @@ function normalizeSegments(value, wallsValue, restitution) {
   for (const { seg: value, field, k, u, oneWay: passable } of list) {
     const seg = array(value, field);
     if (seg.length !== 4) {
-      throw new PhysicsDefinitionError(field, `must be [x1, y1, x2, y2] (got ${seg.length} items)`);
+      throw new PhysicsDefinitionError(
+        field,
+        `must be [x1, y1, x2, y2] (got ${plural(seg.length, 'item')})`,
+      );
     }
     const x1 = finiteNumber(seg[0], `${field}[0]`);
     const y1 = finiteNumber(seg[1], `${field}[1]`);
@@ -274,7 +278,10 @@ function normalizeZones(value, sandDecelMultiplier) {
       const pf = `${field}.polygon[${p}]`;
       const point = array(points[p], pf);
       if (point.length !== 2) {
-        throw new PhysicsDefinitionError(pf, `must be [x, y] (got ${point.length} items)`);
+        throw new PhysicsDefinitionError(
+          pf,
+          `must be [x, y] (got ${plural(point.length, 'item')})`,
+        );
       }
       const x = finiteNumber(point[0], `${pf}[0]`);
       const y = finiteNumber(point[1], `${pf}[1]`);
@@ -302,7 +309,10 @@ function normalizeZones(value, sandDecelMultiplier) {
     if (ZONE_KIND[kind].pulls) {
       const g = array(zone.g, `${field}.g`);
       if (g.length !== 2) {
-        throw new PhysicsDefinitionError(`${field}.g`, `must be [gx, gy] (got ${g.length} items)`);
+        throw new PhysicsDefinitionError(
+          `${field}.g`,
+          `must be [gx, gy] (got ${plural(g.length, 'item')})`,
+        );
       }
       gx = finiteNumber(g[0], `${field}.g[0]`);
       gy = finiteNumber(g[1], `${field}.g[1]`);

@@ -27,6 +27,7 @@ import { TIMER } from './effects.js';
 import { finishedHoles, playerById, recordScore, resetScores } from './state.js';
 import { playerView, snapshotView } from './views.js';
 import { announce, backToLobby, checkHoleEnd, timeOut } from './play.js';
+import { plural } from '../../plural.js';
 
 /** @param {MatchContext} ctx */
 const policy = (ctx) =>
@@ -65,7 +66,7 @@ export function join(ctx, { name, spectator = false, tokenHash, identityHash }) 
   if (state.players.length >= state.options.maxPlayers) {
     throw new GameError(
       ERROR.ROOM_FULL,
-      `room ${state.code} is full (${state.options.maxPlayers} players)`,
+      `room ${state.code} is full (${plural(state.options.maxPlayers, 'player')})`,
     );
   }
   if (typeof tokenHash !== 'string') throw new GameError(ERROR.BAD_MESSAGE, 'join: no tokenHash');

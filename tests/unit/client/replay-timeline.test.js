@@ -8,7 +8,7 @@ import { mapShared } from './import-map.js';
 
 // One at a time, each loaded before the next is mapped: Jest links the modules of mocks
 // loaded at once concurrently, and two of them sharing a module (zone-kinds.js) race.
-for (const path of ['game/scoring.js', 'game/replay/verify.js', 'physics/index.js']) {
+for (const path of ['plural.js', 'game/scoring.js', 'game/replay/verify.js', 'physics/index.js']) {
   mapShared(path);
   await import(`@shared/${path}`);
 }

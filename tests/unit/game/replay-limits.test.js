@@ -15,7 +15,7 @@ import { LIMITS, HOLE_STATUS } from '../../../shared/protocol.js';
 import { fakeConnection } from '../server/fake-room-deps.js';
 import { roomOnRealHole } from './real-hole.js';
 
-for (const path of ['game/scoring.js', 'game/replay/verify.js', 'physics/index.js']) {
+for (const path of ['plural.js', 'game/scoring.js', 'game/replay/verify.js', 'physics/index.js']) {
   mapShared(path);
   await import(`@shared/${path}`);
 }

@@ -166,6 +166,16 @@ describe('tools/verify-replay.js', () => {
     expect(out).toMatch(/shot 2 .* DIFFERS from the replay/);
   });
 
+  test('counts one shot and one stroke in the singular', async () => {
+    // Only Ada's first shot kept: it no longer adds up to the stored results, which is shown.
+    const path = await replayFile((r) => ({ ...r, shots: r.shots.slice(0, 1) }));
+    const { code, out } = await run([path, '--level', file('02-dogleg.svg')]);
+    expect(code).toBe(1);
+    expect(out).toMatch(/^Dogleg \(classic-02-dogleg\.svg\), 1 shot\n/);
+    expect(out).toMatch(/\n {2}Ada: 1 stroke \(stored: 3 holed\) {2}DIFFERS\n/);
+    expect(out).toMatch(/\n {2}Bob: 0 strokes \(stored: 3 capped\) {2}DIFFERS\n/);
+  });
+
   test('a missing level, another level, or a file that is not a replay: exit 1 saying which', async () => {
     const path = await replayFile();
     const missing = await run([path, '--level', join(dir, 'nowhere.svg')]);

@@ -609,7 +609,14 @@ describe('elements in gameplay layers', () => {
       texts.slice(0, 50).map((_, i) => `t${i}`),
     );
     expect(text[50]).toMatchObject({ element: null });
-    expect(text[50].message).toMatch(/^70 more TEXT_IN_GAMEPLAY problems .* Fix: /);
+    expect(text[50].message).toMatch(
+      /^70 more TEXT_IN_GAMEPLAY problems .* are not listed\. Fix: /,
+    );
+    // One over the cap is counted in the singular.
+    const one = load(hole({ walls: `${WALLS_OK}${texts.slice(0, 51).join('')}` }));
+    expect(one.errors.at(-1).message).toMatch(
+      /^1 more TEXT_IN_GAMEPLAY problem like the ones above is not listed\. Fix: /,
+    );
     // Other codes are not crowded out.
     expect(level.errors.filter((e) => e.code === 'CLONE_IN_GAMEPLAY')).toHaveLength(3);
   });

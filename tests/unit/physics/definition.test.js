@@ -147,6 +147,13 @@ describe('createWorld', () => {
     expect(fieldOf(() => createWorld(definition))).toBe(field);
   });
 
+  test('counts the items of a wrong-sized pair or segment in words', () => {
+    expect(() => createWorld({ ...base, segments: [[0]] })).toThrow(
+      'segments[0]: must be [x1, y1, x2, y2] (got 1 item)',
+    );
+    expect(() => createWorld({ ...base, segments: [[0, 0, 1]] })).toThrow('(got 3 items)');
+  });
+
   test('accepts magnitudes up to 1e15 and still collides there', () => {
     const world = createWorld({ segments: [[-1e15, -100, 1e15, -100]], radius: 5 });
     const result = simulateShot(world, { x: 0, y: 0, vx: 0, vy: -300 }, { dtS: 0.01, maxTimeS: 1 });

@@ -45,7 +45,10 @@ describe('Registry', () => {
     const { r } = registry({ maxRooms: 1 });
     r.create(fakeConnection(), { name: 'A' });
     expect(() => r.create(fakeConnection(), { name: 'B' })).toThrow(
-      expect.objectContaining({ code: 'SERVER_FULL' }),
+      expect.objectContaining({
+        code: 'SERVER_FULL',
+        message: 'this server holds its maximum of 1 room',
+      }),
     );
   });
 

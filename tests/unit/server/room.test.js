@@ -57,6 +57,8 @@ describe('Room: joining', () => {
   test('a full room refuses the next player, and a freed seat is reused', () => {
     const { room, conns } = seated(2, { limits: { maxPlayers: 2 } });
     expect(codeOf(() => room.join(fakeConnection(), { name: 'late' }))).toBe('ROOM_FULL');
+    const { room: solo } = seated(1, { limits: { maxPlayers: 1 } });
+    expect(() => solo.join(fakeConnection(), { name: 'late' })).toThrow(/is full \(1 player\)$/);
     room.leave(conns[0]);
     const c = fakeConnection();
     room.join(c, { name: 'late' });

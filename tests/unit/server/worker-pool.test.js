@@ -72,6 +72,7 @@ describe('the worker pool', () => {
     const queued = p.run('echo', 'queued');
     const refused = await p.run('echo', 'refused').catch((e) => e);
     expect(refused).toMatchObject({ reason: 'busy', retryAfterMs: 3000 });
+    expect(refused.message).toBe('the one worker is busy and 1 job waits');
     expect(p.stats()).toEqual({ workers: 1, running: 1, queued: 1 });
     expect(await running).toBe('spun');
     expect(await queued).toBe('queued');
