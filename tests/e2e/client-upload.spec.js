@@ -161,3 +161,46 @@ test('a hole with mistakes, dropped on the page, shows each error by its element
   expect(listed.levels.map((level) => level.name)).not.toContain('Oops');
   expect(consoleErrors).toEqual([]);
 });
+
+test('a PNG, a PDF or a note chosen by mistake is named in plain words, with no console error and no CSP violation', async ({
+  page,
+  server,
+  consoleErrors,
+}) => {
+  // Every violation of the page's Content-Security-Policy, reported or not on the console.
+  await page.addInitScript(() => {
+    const seen = [];
+    Object.defineProperty(window, 'cspViolations', { value: seen });
+    document.addEventListener('securitypolicyviolation', (e) =>
+      seen.push(`${e.violatedDirective} ${e.blockedURI} ${e.sample}`),
+    );
+  });
+  await page.setViewportSize({ width: 1000, height: 650 });
+  const uploads = async () =>
+    (await (await fetch(`${server.url}/api/levels`)).json()).levels.filter((l) => !l.builtin);
+  const before = await uploads();
+  await page.goto('/#/upload');
+  await expect(page.locator('#screen-upload')).toBeVisible();
+  const problems = page.getByTestId('upload-errors').locator('li');
+  for (const [name, what] of [
+    ['hole.png', 'a PNG image'],
+    ['hole.pdf', 'a PDF document'],
+    ['hole.txt', 'plain text'],
+  ]) {
+    await page.getByTestId('upload-input').setInputFiles(fixture(`../not-svg/${name}`));
+    await expect(page.locator('#upload-status')).toHaveText(
+      new RegExp(`^1 problem to fix in ${name.replace('.', '\\.')}\\.`),
+    );
+    await expect(problems).toHaveCount(1);
+    await expect(problems.first()).toHaveAttribute('data-code', 'FILE_NOT_SVG');
+    await expect(problems.first().locator('.problem-message')).toHaveText(
+      `Error 1: This is ${what}, not an SVG drawing. Fix: Save your hole from Inkscape as SVG.`,
+    );
+    // Nothing of the file is put on the page: no picture, no drawing.
+    await expect(page.getByTestId('upload-preview').locator('*')).toHaveCount(0);
+  }
+  await page.waitForTimeout(300); // a late violation (an image failing to load) would show by now
+  expect(await page.evaluate(() => /** @type {any} */ (window).cspViolations)).toEqual([]);
+  expect(consoleErrors).toEqual([]);
+  expect(await uploads()).toEqual(before); // none was sent
+});
