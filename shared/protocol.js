@@ -191,6 +191,12 @@ export const API_ERROR = Object.freeze({
   STORE_FULL: 'STORE_FULL',
   SERVER_BUSY: 'SERVER_BUSY',
   INTERNAL: 'INTERNAL',
+  /** A replace or delete without `Authorization: Bearer <edit token>`. */
+  EDIT_TOKEN_MISSING: 'EDIT_TOKEN_MISSING',
+  /** A replace or delete whose edit token is not the level's (or the level has none). */
+  EDIT_TOKEN_WRONG: 'EDIT_TOKEN_WRONG',
+  /** A replace or delete of a built-in hole: those are the operator's files. */
+  LEVEL_NOT_EDITABLE: 'LEVEL_NOT_EDITABLE',
 });
 
 /** WebSocket close codes the server uses. */

@@ -26,7 +26,7 @@ const REBUILDS_AT_ONCE = 2;
  * @param {ReturnType<typeof import('./stream-event-log.js').createStreamEventLogs>} deps.logs
  * @param {any} deps.log
  * @param {() => { registry: import('../game/registry.js').Registry | null,
- *   catalog: { resolveCourse: (spec: any) => Promise<any> } | null }} deps.parts
+ *   catalog: { resolveCourse: (spec: any, options?: { deleted?: boolean }) => Promise<any> } | null }} deps.parts
  * @param {() => void} deps.adopted  counts a room adopted
  */
 export function createAdoption({ directory, logs, log, parts, adopted }) {
@@ -55,10 +55,12 @@ export function createAdoption({ directory, logs, log, parts, adopted }) {
           throw new RoomLogError(logs.keyOf(code, createdAt), entries[0].entry, 'not this room');
         }
         const course = restored.state.course;
+        // The versions its log names, even of a level deleted since: the room plays on.
         const defs = course
           ? (
               await /** @type {any} */ (parts().catalog).resolveCourse(
                 course.id ? { id: course.id } : { holes: course.holes.map((h) => h.levelId) },
+                { deleted: true },
               )
             ).holes
           : [];

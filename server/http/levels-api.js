@@ -1,10 +1,17 @@
 /**
  * The levels API:
- *   GET  /api/levels          built-in courses and every level, with name and par
- *   GET  /api/levels/:id      the geometry (loadLevel output) and the physics it plays with
- *   GET  /api/levels/:id/svg  the sanitized artwork, image/svg+xml under a sandboxing CSP
- *   POST /api/levels          an upload: raw image/svg+xml, or multipart/form-data with a file
- * Errors are `{ error: { code, message, element } }` (400 adds every `errors` and `warnings`).
+ *   GET    /api/levels          built-in courses and every level, with name and par (and an
+ *                               upload's version and dates)
+ *   GET    /api/levels/:id      the geometry (loadLevel output) and the physics it plays with
+ *   GET    /api/levels/:id/svg  the sanitized artwork, image/svg+xml under a sandboxing CSP
+ *   POST   /api/levels          an upload: raw image/svg+xml, or multipart/form-data with a
+ *                               file; answers the new level's edit token
+ *   PUT    /api/levels/:id      a new version of an upload, with its edit token
+ *   DELETE /api/levels/:id      an upload deleted, with its edit token
+ * `?check=1` on POST and PUT runs every check and stores nothing. The edit token comes as
+ * `Authorization: Bearer TOKEN`. `:id` of the GETs is a version's address (a level id is
+ * its first version's). Errors are `{ error: { code, message, element } }` (400 adds every
+ * `errors` and `warnings`).
  * Levels are checked on worker threads (server/levels/level-jobs.js): a level too heavy for
  * the server's limits is 422 LEVEL_TOO_COMPLEX, a full queue of checks 503 SERVER_BUSY.
  */
@@ -22,6 +29,10 @@ const UPLOAD_RESULT = /** @type {Record<string, string>} */ ({
   [API_ERROR.LEVEL_TOO_COMPLEX]: 'too_complex',
   [API_ERROR.SERVER_BUSY]: 'busy',
   [API_ERROR.STORE_FULL]: 'store_full',
+  [API_ERROR.EDIT_TOKEN_MISSING]: 'forbidden',
+  [API_ERROR.EDIT_TOKEN_WRONG]: 'forbidden',
+  [API_ERROR.LEVEL_NOT_EDITABLE]: 'forbidden',
+  [API_ERROR.LEVEL_NOT_FOUND]: 'not_found',
 });
 
 /** Multipart framing (boundaries, part headers) on top of the file itself. */
@@ -65,6 +76,34 @@ async function answering(res, lookup) {
     sendLevelError(res, err);
     return undefined;
   }
+}
+
+/**
+ * The `check` flag of POST and PUT: check the level and store nothing. Undefined when the
+ * value is neither, answered with 400 BAD_REQUEST.
+ * @param {import('express').Request} req
+ * @param {import('express').Response} res
+ * @returns {boolean | undefined}
+ */
+function checkFlag(req, res) {
+  const value = req.query.check;
+  if (value === undefined || value === '0' || value === 'false') return false;
+  if (value === '1' || value === 'true') return true;
+  sendApiError(
+    res,
+    API_ERROR.BAD_REQUEST,
+    `check: 1 (check the level and store nothing) or 0, not ${JSON.stringify(String(value).slice(0, 20))}`,
+  );
+  return undefined;
+}
+
+/**
+ * The edit token of a request: `Authorization: Bearer TOKEN`; null when it has none.
+ * @param {import('express').Request} req
+ */
+function editTokenOf(req) {
+  const match = /^Bearer +(\S+) *$/i.exec(req.headers.authorization ?? '');
+  return match ? match[1] : null;
 }
 
 /**
@@ -142,28 +181,47 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
     res.send(svg);
   });
 
-  router.post('/api/levels', async (req, res) => {
+  /**
+   * Whether this server takes an upload from this address now; answered when not.
+   * @param {import('express').Request} req
+   * @param {import('express').Response} res
+   */
+  function uploadAllowed(req, res) {
     if (!config.uploadsEnabled) {
       countUpload('disabled');
-      return sendApiError(res, API_ERROR.UPLOADS_DISABLED, 'this server does not accept uploads');
+      sendApiError(res, API_ERROR.UPLOADS_DISABLED, 'this server does not accept uploads');
+      return false;
     }
     const allowed = uploadLimiter.take(clientIp(req));
     if (!allowed.ok) {
       countUpload('rate_limited');
       res.setHeader('Retry-After', String(Math.ceil(allowed.retryAfterMs / 1000)));
-      return sendApiError(res, API_ERROR.RATE_LIMITED, 'too many uploads from this address', {
+      sendApiError(res, API_ERROR.RATE_LIMITED, 'too many uploads from this address', {
         retryAfterMs: allowed.retryAfterMs,
       });
+      return false;
     }
+    return true;
+  }
+
+  /**
+   * The level file of an upload or a replace: the raw body, or a multipart form's file part.
+   * Null when the request was refused (answered).
+   * @param {import('express').Request} req
+   * @param {import('express').Response} res
+   * @returns {Promise<Buffer | null>}
+   */
+  async function readLevelFile(req, res) {
     const type = (req.headers['content-type'] ?? '').split(';')[0].trim().toLowerCase();
     const multipart = type === 'multipart/form-data';
     if (type !== 'image/svg+xml' && !multipart) {
       countUpload('unsupported_type');
-      return sendApiError(
+      sendApiError(
         res,
         API_ERROR.UNSUPPORTED_MEDIA_TYPE,
         `send the level as image/svg+xml or multipart/form-data, not "${type.slice(0, 60) || 'nothing'}"`,
       );
+      return null;
     }
     const limit = config.uploadMaxBytes + (multipart ? MULTIPART_OVERHEAD_BYTES : 0);
     const declared = Number(req.headers['content-length']);
@@ -176,73 +234,163 @@ export function levelsApi({ catalog, config, countUpload, now, clientIp, logger 
         `The file is larger than this server's limit of ${Math.ceil(config.uploadMaxBytes / 1024)} KB (${config.uploadMaxBytes} bytes); it was read no further.`,
       );
       sendApiError(res, p.code, p.message);
+      return null;
     };
-    let body =
+    const body =
       Number.isFinite(declared) && declared > limit * 8 ? null : await readBody(req, limit);
     if (body === null) return tooLarge();
-    if (multipart) {
-      const boundary = boundaryOf(String(req.headers['content-type']));
-      const parts = boundary ? parseParts(body, boundary) : null;
-      if (!parts) {
-        countUpload('invalid');
-        return sendApiError(
-          res,
-          API_ERROR.MULTIPART_INVALID,
-          boundary
-            ? 'the multipart body cannot be read: a part or the closing boundary is missing'
-            : 'the multipart Content-Type has no boundary',
-        );
-      }
-      const part = parts.find(isFile);
-      if (!part) {
-        countUpload('invalid');
-        const names = parts.map((p) => JSON.stringify((p.name ?? '').slice(0, 40))).join(', ');
-        return sendApiError(
-          res,
-          API_ERROR.NO_FILE,
-          `the form has no file: ${parts.length ? `its fields (${names}) hold` : 'it holds'} no file part; send the SVG as a file field, for example "level" (curl -F 'level=@hole.svg')`,
-        );
-      }
-      const svgLike =
-        part.contentType === 'image/svg+xml' ||
-        (part.filename ?? '').toLowerCase().endsWith('.svg');
-      if (!svgLike) {
-        countUpload('unsupported_type');
-        return sendApiError(
-          res,
-          API_ERROR.UNSUPPORTED_MEDIA_TYPE,
-          `the file "${String(part.filename).slice(0, 60)}" must be an SVG file (.svg, image/svg+xml), not ${part.contentType ? `"${part.contentType.slice(0, 60)}"` : 'a file without a type'}`,
-        );
-      }
-      body = part.data;
-      if (body.length > config.uploadMaxBytes) return tooLarge();
+    if (!multipart) return body;
+    const boundary = boundaryOf(String(req.headers['content-type']));
+    const parts = boundary ? parseParts(body, boundary) : null;
+    if (!parts) {
+      countUpload('invalid');
+      sendApiError(
+        res,
+        API_ERROR.MULTIPART_INVALID,
+        boundary
+          ? 'the multipart body cannot be read: a part or the closing boundary is missing'
+          : 'the multipart Content-Type has no boundary',
+      );
+      return null;
     }
+    const part = parts.find(isFile);
+    if (!part) {
+      countUpload('invalid');
+      const names = parts.map((p) => JSON.stringify((p.name ?? '').slice(0, 40))).join(', ');
+      sendApiError(
+        res,
+        API_ERROR.NO_FILE,
+        `the form has no file: ${parts.length ? `its fields (${names}) hold` : 'it holds'} no file part; send the SVG as a file field, for example "level" (curl -F 'level=@hole.svg')`,
+      );
+      return null;
+    }
+    const svgLike =
+      part.contentType === 'image/svg+xml' || (part.filename ?? '').toLowerCase().endsWith('.svg');
+    if (!svgLike) {
+      countUpload('unsupported_type');
+      sendApiError(
+        res,
+        API_ERROR.UNSUPPORTED_MEDIA_TYPE,
+        `the file "${String(part.filename).slice(0, 60)}" must be an SVG file (.svg, image/svg+xml), not ${part.contentType ? `"${part.contentType.slice(0, 60)}"` : 'a file without a type'}`,
+      );
+      return null;
+    }
+    if (part.data.length > config.uploadMaxBytes) return tooLarge();
+    return part.data;
+  }
+
+  /**
+   * Runs a catalog change and answers it: `ok` sends the answer; a LevelError is answered
+   * with its code (a level that does not load lists all its problems), anything else is 500.
+   * @template T
+   * @param {import('express').Response} res
+   * @param {() => Promise<T>} work
+   * @param {(answer: T) => void} ok
+   * @param {(result: string) => void} [count]  where a refusal is counted (uploads by default)
+   */
+  async function changing(res, work, ok, count = countUpload) {
+    let answer;
     try {
-      const stored = await catalog.upload(body);
-      countUpload(stored.created ? 'created' : 'duplicate');
-      res.status(stored.created ? 201 : 200).json({
-        id: stored.id,
-        name: stored.name,
-        par: stored.par,
-        duplicate: !stored.created,
-        warnings: stored.warnings,
-      });
+      answer = await work();
     } catch (err) {
       if (err instanceof LevelError) {
-        countUpload(UPLOAD_RESULT[err.code] ?? 'invalid');
+        count(UPLOAD_RESULT[err.code] ?? 'invalid');
+        const loads = [400, 413].includes(httpStatus(err.code));
         return sendLevelError(
           res,
           err,
-          // A level that does not load lists all its problems.
-          [400, 413].includes(httpStatus(err.code))
-            ? { errors: err.errors, warnings: err.warnings }
+          loads
+            ? {
+                errors: err.errors,
+                warnings: err.warnings,
+                ...(err.analysis === undefined ? {} : { analysis: err.analysis }),
+              }
             : {},
         );
       }
       logger.error({ event: 'upload_failed', err }, 'upload failed');
-      countUpload('error');
-      sendApiError(res, API_ERROR.INTERNAL, 'the level could not be stored');
+      count('error');
+      return sendApiError(res, API_ERROR.INTERNAL, 'the level could not be stored');
     }
+    ok(answer);
+  }
+
+  /**
+   * A check's answer: 200, nothing stored.
+   * @param {import('express').Response} res
+   * @param {import('../levels/catalog.js').CheckAnswer} checked
+   */
+  function sendChecked(res, checked) {
+    countUpload('checked');
+    res.status(200).json(checked);
+  }
+
+  /**
+   * An upload's or a replace's answer, without the catalog's `created`.
+   * @param {import('../levels/catalog.js').UploadAnswer} answer
+   */
+  const stored = ({ created, ...answer }) => ({ ...answer, duplicate: !created });
+
+  router.post('/api/levels', async (req, res) => {
+    const check = checkFlag(req, res);
+    if (check === undefined || !uploadAllowed(req, res)) return;
+    const body = await readLevelFile(req, res);
+    if (body === null) return;
+    await changing(
+      res,
+      () => catalog.upload(body, { check }),
+      (answer) => {
+        if ('checked' in answer) return sendChecked(res, answer);
+        countUpload(answer.created ? 'created' : 'duplicate');
+        res.status(answer.created ? 201 : 200).json(stored(answer));
+      },
+    );
+  });
+
+  router.put('/api/levels/:id', async (req, res) => {
+    const id = req.params.id;
+    const check = checkFlag(req, res);
+    if (check === undefined) return;
+    if (!config.uploadsEnabled) {
+      countUpload('disabled');
+      return sendApiError(res, API_ERROR.UPLOADS_DISABLED, 'this server does not accept uploads');
+    }
+    if (!LEVEL_ID_PATTERN.test(id)) {
+      return sendApiError(res, API_ERROR.LEVEL_NOT_FOUND, `no level "${id.slice(0, 64)}"`);
+    }
+    const token = editTokenOf(req);
+    // The token first: a refused replace costs no body and no check.
+    let authorized = false;
+    await changing(
+      res,
+      () => catalog.authorize(id, token),
+      () => (authorized = true),
+    );
+    if (!authorized || !uploadAllowed(req, res)) return;
+    const body = await readLevelFile(req, res);
+    if (body === null) return;
+    await changing(
+      res,
+      () => catalog.replace(id, token, body, { check }),
+      (answer) => {
+        if ('checked' in answer) return sendChecked(res, answer);
+        countUpload(answer.created ? 'replaced' : 'duplicate');
+        res.status(200).json(stored(answer));
+      },
+    );
+  });
+
+  router.delete('/api/levels/:id', async (req, res) => {
+    const id = req.params.id;
+    if (!LEVEL_ID_PATTERN.test(id)) {
+      return sendApiError(res, API_ERROR.LEVEL_NOT_FOUND, `no level "${id.slice(0, 64)}"`);
+    }
+    await changing(
+      res,
+      () => catalog.remove(id, editTokenOf(req)),
+      (answer) => res.status(200).json(answer),
+      () => {}, // a delete is not an upload
+    );
   });
 
   return router;

@@ -2,7 +2,14 @@
  * The levels the server knows: the built-in courses (LEVELS_DIR/<course>/course.json and
  * its SVG files, loaded at start) and the uploads in the level store (loaded on first use
  * and cached). It turns a level into what a room plays (a HoleDef with the compiled physics
- * world), resolves a host's course choice, and checks and stores uploads.
+ * world), resolves a host's course choice, and checks, stores, replaces and deletes uploads.
+ *
+ * An upload's level id is the content address of its first file; a replace adds a version
+ * under the same id, and every version's content is addressed on its own (shared/protocol.js
+ * `versionAddress`) and never changes, so what rooms play, replays replay and records count
+ * is always one version. Only the edit token an upload answered may replace or delete its
+ * level (server/levels/edit-token.js). A deleted level leaves the list and new courses, but
+ * its versions stay readable: a room playing it plays on, and its replays still verify.
  *
  * Built-in holes are loaded in place at start-up (they are the operator's, and small).
  * Everything that comes from an upload, checking a new file, loading a stored one and
@@ -16,13 +23,14 @@
 import { readFile } from 'node:fs/promises';
 import { basename } from 'node:path';
 import { createHash } from 'node:crypto';
-import { API_ERROR, ERROR } from '../../shared/protocol.js';
+import { API_ERROR, ERROR, parseVersionAddress, versionAddress } from '../../shared/protocol.js';
 import { holeCountRefusal } from '../../shared/game/options.js';
 import { GameError } from '../../shared/game/game-error.js';
 import { checkLevel, sanitizeLevel } from './prepare.js';
 import { JsonText, objectText } from '../game/message-text.js';
 import { inlineLevelJobs } from './level-jobs.js';
 import { builtinCourses } from './builtin-courses.js';
+import { editRefusal, hashEditToken, newEditToken } from './edit-token.js';
 
 /** Parsed uploads and compiled worlds kept in memory, most recently used last. */
 const CACHE_ENTRIES = 256;
@@ -58,7 +66,8 @@ export class LevelError extends Error {
   /**
    * @param {string} code
    * @param {string} message
-   * @param {{ element?: string | null, errors?: any[], warnings?: any[], retryAfterMs?: number }} [details]
+   * @param {{ element?: string | null, errors?: any[], warnings?: any[], retryAfterMs?: number,
+   *   analysis?: unknown }} [details]
    */
   constructor(code, message, details = {}) {
     super(message);
@@ -68,8 +77,40 @@ export class LevelError extends Error {
     this.errors = details.errors ?? [];
     this.warnings = details.warnings ?? [];
     this.retryAfterMs = details.retryAfterMs ?? 0;
+    /** The level check's analysis of the hole, when it made one. */
+    this.analysis = details.analysis;
   }
 }
+
+/**
+ * @typedef {object} UploadAnswer  what an upload or a replace answers
+ * @property {boolean} created   a new level, or a new version, was stored
+ * @property {string} id         the level's id
+ * @property {number} version
+ * @property {string} versionId  that version's address: what rooms and artwork name
+ * @property {string} name
+ * @property {number | null} par
+ * @property {any[]} warnings
+ * @property {string} createdAt  the level's first upload
+ * @property {string} updatedAt  this version's upload
+ * @property {string} [editToken] only in the answer that created the level
+ * @property {unknown} [analysis] the level check's, when it made one
+ *
+ * @typedef {object} CheckAnswer  what a check without storing answers
+ * @property {true} checked
+ * @property {string} name
+ * @property {number | null} par
+ * @property {any[]} warnings
+ * @property {string | null} duplicateOf  the level whose version these bytes already are, if any
+ * @property {unknown} [analysis]
+ */
+
+/**
+ * The analysis of a check result, as a field to spread into an answer (none when it has none).
+ * @param {{ analysis?: unknown }} checked
+ */
+const analysisOf = (checked) =>
+  checked.analysis === undefined ? {} : { analysis: checked.analysis };
 
 /**
  * A level job that gave no result, as the error to answer.
@@ -251,21 +292,22 @@ export async function createCatalog({
   }
 
   /**
-   * A stored upload, loaded and compiled by a level job and cached; null when the id is
-   * not stored or the file no longer loads. Rejects with a LevelError when the server
-   * cannot load it now (SERVER_BUSY) or at all (LEVEL_TOO_COMPLEX); the stored files are
-   * never touched.
-   * @param {string} id
+   * A stored upload's version, by its address, loaded and compiled by a level job and
+   * cached (a version never changes); null when it is not stored or the file no longer
+   * loads. A deleted level's versions load too: rooms playing them go on. Rejects with a
+   * LevelError when the server cannot load it now (SERVER_BUSY) or at all
+   * (LEVEL_TOO_COMPLEX); the stored files are never touched.
+   * @param {string} id  a version's address
    * @returns {Promise<{ entry: LevelEntry, hole: import('../game/room.js').HoleDef } | null>}
    */
   async function loadUpload(id) {
     const cached = uploads.get(id);
     if (cached) return cached;
-    if (!(await store.has(id))) return null;
     const refused = tooComplex.get(id);
     if (refused && refused.until > now()) throw refused.error;
     return once(`load:${id}`, async () => {
-      const stored = await store.get(id);
+      const { levelId, version } = parseVersionAddress(id);
+      const stored = await store.get(levelId, version);
       if (!stored) return null;
       let checked;
       try {
@@ -292,7 +334,7 @@ export async function createCatalog({
   }
 
   /**
-   * @param {string} id
+   * @param {string} id  a version's address
    * @param {{ name: string, par: number | null }} meta
    * @param {Uint8Array} svg
    * @param {import('./prepare.js').CheckedLevel} checked
@@ -330,6 +372,99 @@ export async function createCatalog({
     return builtinHoles.get(id) ?? (await loadUpload(id))?.hole ?? null;
   }
 
+  /**
+   * A file checked as an upload: the loader and the physics, on a level job. Rejects with
+   * the LevelError to answer (the loader's first error, with all of them; too complex;
+   * busy).
+   * @param {Uint8Array} bytes
+   * @returns {Promise<import('./prepare.js').CheckedLevel>}
+   */
+  async function checkUpload(bytes) {
+    let checked;
+    try {
+      checked = await jobs.prepare(bytes, 'upload.svg');
+    } catch (err) {
+      const error = jobFailure(err, jobs.limits, bytes.byteLength);
+      if (error.code === API_ERROR.INTERNAL || error.code === API_ERROR.LEVEL_UNREADABLE) {
+        log?.error({ event: 'loader_failed', err }, 'level check failed');
+      }
+      throw error;
+    }
+    if (!checked.ok) {
+      const first = checked.errors[0] ?? {
+        code: API_ERROR.LEVEL_INVALID,
+        message: 'invalid level',
+      };
+      throw new LevelError(first.code, first.message, {
+        element: first.element ?? null,
+        errors: checked.errors,
+        warnings: checked.warnings,
+        analysis: /** @type {any} */ (checked).analysis,
+      });
+    }
+    return checked;
+  }
+
+  /** Rejects with STORE_FULL when the store holds as many levels as it may. */
+  async function roomForOneMore() {
+    if ((await store.size()) >= maxStoredLevels) {
+      throw new LevelError(
+        API_ERROR.STORE_FULL,
+        `this server stores at most ${maxStoredLevels} levels`,
+      );
+    }
+  }
+
+  /** @param {string} id */
+  const notFound = (id) =>
+    new LevelError(API_ERROR.LEVEL_NOT_FOUND, `no level "${id.slice(0, 64)}"`);
+
+  /**
+   * The answer for bytes that are already a stored version: that version, no token.
+   * @param {import('../store/level-store.js').LevelMeta} meta
+   * @param {{ checked: { warnings: any[] } }} entry
+   * @returns {UploadAnswer}
+   */
+  function duplicateAnswer(meta, { checked }) {
+    return {
+      created: false,
+      id: meta.id,
+      version: meta.version,
+      versionId: versionAddress(meta.id, meta.version),
+      name: meta.name,
+      par: meta.par,
+      warnings: checked.warnings,
+      createdAt: meta.createdAt,
+      updatedAt: meta.updatedAt,
+    };
+  }
+
+  /**
+   * @param {string} id
+   * @param {string | null} token
+   * @returns {Promise<import('../store/level-store.js').LevelMeta>}
+   */
+  async function authorize(id, token) {
+    if (builtins.has(id)) {
+      throw new LevelError(
+        API_ERROR.LEVEL_NOT_EDITABLE,
+        `"${id}" is a built-in hole: it changes with the server's own files (LEVELS_DIR), not through the API`,
+      );
+    }
+    const { levelId, version } = parseVersionAddress(id);
+    if (version !== 1) {
+      throw new LevelError(
+        API_ERROR.LEVEL_NOT_FOUND,
+        `"${id}" is version ${version} of level "${levelId}": a level is replaced or deleted by its id`,
+      );
+    }
+    const stored = await store.get(id);
+    if (!stored || stored.meta.deleted) throw notFound(id);
+    const refusal = editRefusal(token, stored.meta.editTokenHash, id);
+    if (refusal) throw new LevelError(refusal.code, refusal.message);
+    return stored.meta;
+  }
+
   return {
     /** Built-in courses, in LEVELS_DIR order. */
     courses: () => courses.map((c) => ({ ...c, holes: [...c.holes] })),
@@ -344,7 +479,17 @@ export async function createCatalog({
         }
       }
       for (const meta of await store.list()) {
-        list.push({ id: meta.id, name: meta.name, par: meta.par, builtin: false, course: null });
+        list.push({
+          id: meta.id,
+          name: meta.name,
+          par: meta.par,
+          builtin: false,
+          course: null,
+          version: meta.version,
+          versionId: versionAddress(meta.id, meta.version),
+          createdAt: meta.createdAt,
+          updatedAt: meta.updatedAt,
+        });
       }
       return list;
     },
@@ -391,10 +536,14 @@ export async function createCatalog({
     },
 
     /**
-     * A host's `configure.course`: a built-in course id, or a list of level ids.
+     * A host's `configure.course`: a built-in course id, or a list of level ids (an upload's
+     * by a version's address: the room plays that version, whatever replaces it later). A
+     * deleted level is no longer offered to new courses; a room rebuilt from its log, which
+     * chose it before, still gets it (`deleted: true`).
      * @param {{ id?: string, holes?: string[] }} spec
+     * @param {{ deleted?: boolean }} [options]
      */
-    async resolveCourse(spec) {
+    async resolveCourse(spec, { deleted = false } = {}) {
       const hasId = spec.id !== undefined;
       const hasHoles = spec.holes !== undefined;
       if (hasId === hasHoles) {
@@ -422,6 +571,10 @@ export async function createCatalog({
       // One hole after the other: a course of heavy uploads never fills the level queue alone.
       for (const [i, id] of ids.entries()) {
         const field = `course.holes[${i}]`;
+        const upload = !builtins.has(id);
+        if (upload && !deleted && !(await store.has(parseVersionAddress(id).levelId))) {
+          throw new GameError(ERROR.UNKNOWN_LEVEL, `${field}: no level "${id}"`, { field });
+        }
         let def;
         try {
           def = await getHole(id);
@@ -474,78 +627,175 @@ export async function createCatalog({
 
     /**
      * Checks an uploaded file with the level loader and the physics (a level job), and
-     * stores it under its content address. Same bytes, same id: a second upload is
-     * answered as a duplicate.
+     * stores it as a new level under its content address, with a new edit token (answered
+     * this once). Same bytes as a level's first version, same id: a second upload is
+     * answered as a duplicate, without the token. With `check`, runs every check the upload
+     * runs and stores nothing.
      * @param {Uint8Array} bytes
-     * @returns {Promise<{ created: boolean, id: string, name: string, par: number | null, warnings: any[] }>}
+     * @param {{ check?: boolean }} [options]
+     * @returns {Promise<UploadAnswer | CheckAnswer>}
      */
-    async upload(bytes) {
+    async upload(bytes, { check = false } = {}) {
       const sha256 = createHash('sha256').update(bytes).digest('hex');
       let id = `u-${sha256.slice(0, 16)}`;
-      const existing = (await store.get(id))?.meta ?? null;
+      const first = (await store.get(id, 1))?.meta ?? null;
       // 64 bits make a collision of different files practically impossible; if one ever
       // happens, the longer address keeps both.
-      if (existing && existing.sha256 !== sha256) id = `u-${sha256.slice(0, 40)}`;
-      if (await store.has(id)) {
-        const loaded = await loadUpload(id);
-        if (loaded) {
-          const { entry } = loaded;
-          return {
-            created: false,
-            id,
-            name: entry.name,
-            par: entry.par,
-            warnings: entry.checked.warnings,
-          };
-        }
+      if (first && first.sha256 !== sha256) id = `u-${sha256.slice(0, 40)}`;
+      const existing = id === first?.id ? first : ((await store.get(id, 1))?.meta ?? null);
+      const live = existing !== null && !existing.deleted;
+      if (check) {
+        const checked = await checkUpload(bytes);
+        if (!live) await roomForOneMore();
+        return {
+          checked: true,
+          name: checked.name || 'Untitled hole',
+          par: checked.par,
+          warnings: checked.warnings,
+          duplicateOf: live ? id : null,
+          ...analysisOf(checked),
+        };
       }
-      // The same file sent twice at once is checked once; the second answer is the duplicate.
+      if (live) {
+        const loaded = await loadUpload(id);
+        if (loaded) return duplicateAnswer(existing, loaded.entry);
+      }
+      // The same file sent twice at once is checked once; the second answer is the duplicate
+      // (and never carries the edit token).
       const inFlight = pending.get(`upload:${id}`);
-      if (inFlight) return inFlight.then((first) => ({ ...first, created: false }));
+      if (inFlight) {
+        return inFlight.then(({ editToken: _token, ...answer }) => ({ ...answer, created: false }));
+      }
       return once(`upload:${id}`, async () => {
-        let checked;
-        try {
-          checked = await jobs.prepare(bytes, 'upload.svg');
-        } catch (err) {
-          const error = jobFailure(err, jobs.limits, bytes.byteLength);
-          if (error.code === API_ERROR.INTERNAL || error.code === API_ERROR.LEVEL_UNREADABLE) {
-            log?.error({ event: 'loader_failed', err }, 'level check failed');
-          }
-          throw error;
-        }
-        if (!checked.ok) {
-          const first = checked.errors[0] ?? {
-            code: API_ERROR.LEVEL_INVALID,
-            message: 'invalid level',
-          };
-          throw new LevelError(first.code, first.message, {
-            element: first.element ?? null,
-            errors: checked.errors,
-            warnings: checked.warnings,
-          });
-        }
+        const checked = await checkUpload(bytes);
         const name = checked.name || 'Untitled hole';
         const par = checked.par;
-        if (!(await store.has(id)) && (await store.size()) >= maxStoredLevels) {
-          throw new LevelError(
-            API_ERROR.STORE_FULL,
-            `this server stores at most ${maxStoredLevels} levels`,
-          );
+        if (!(await store.has(id))) await roomForOneMore();
+        const editToken = newEditToken();
+        const editTokenHash = hashEditToken(editToken);
+        const createdAt = new Date().toISOString();
+        const content = { sha256, name, par, bytes: bytes.byteLength, createdAt };
+        let version = 1;
+        if (existing?.deleted) {
+          // Its first file again, after its designer deleted it: the level comes back, as a
+          // new version (its old ones are still what its replays name), with a new token.
+          const revived = await store.replace(id, content, bytes, { editTokenHash, revive: true });
+          if (!revived) throw new LevelError(API_ERROR.INTERNAL, 'the level could not be stored');
+          version = revived.version;
+        } else {
+          const { created } = await store.put({ id, ...content, editTokenHash }, bytes);
+          if (!created) {
+            // Another process stored these bytes first: theirs is the upload, this a duplicate.
+            const stored = /** @type {any} */ (await store.get(id, 1)).meta;
+            remember(id, stored, Uint8Array.from(bytes), checked);
+            return duplicateAnswer(stored, { checked });
+          }
         }
-        const meta = {
+        const versionId = versionAddress(id, version);
+        log?.info(
+          { event: 'level_uploaded', id, version, bytes: bytes.byteLength },
+          'level stored',
+        );
+        remember(versionId, { name, par }, Uint8Array.from(bytes), checked);
+        return {
+          created: true,
           id,
-          sha256,
+          version,
+          versionId,
           name,
           par,
-          bytes: bytes.byteLength,
-          createdAt: new Date().toISOString(),
+          warnings: checked.warnings,
+          createdAt: existing?.createdAt ?? createdAt,
+          updatedAt: createdAt,
+          editToken,
+          ...analysisOf(checked),
         };
-        const { created } = await store.put(meta, bytes);
-        if (created)
-          log?.info({ event: 'level_uploaded', id, bytes: bytes.byteLength }, 'level stored');
-        remember(id, meta, Uint8Array.from(bytes), checked);
-        return { created, id, name, par, warnings: checked.warnings };
       });
+    },
+
+    /**
+     * The stored level `id` may be edited with `token`; rejects with a LevelError saying why
+     * not (a built-in hole, no such level, no token or another one).
+     * @param {string} id
+     * @param {string | null} token
+     * @returns {Promise<import('../store/level-store.js').LevelMeta>}  its latest version
+     */
+    authorize,
+
+    /**
+     * Replaces level `id` with a new file, checked as an upload is: a new version under the
+     * same id. Rooms playing an earlier version go on with it. The same bytes as the latest
+     * version change nothing (answered as a duplicate). With `check`, runs every check the
+     * replace runs (the token included) and stores nothing.
+     * @param {string} id
+     * @param {string | null} token
+     * @param {Uint8Array} bytes
+     * @param {{ check?: boolean }} [options]
+     * @returns {Promise<UploadAnswer | CheckAnswer>}
+     */
+    async replace(id, token, bytes, { check = false } = {}) {
+      const latest = await authorize(id, token);
+      const sha256 = createHash('sha256').update(bytes).digest('hex');
+      if (check) {
+        const checked = await checkUpload(bytes);
+        return {
+          checked: true,
+          name: checked.name || 'Untitled hole',
+          par: checked.par,
+          warnings: checked.warnings,
+          duplicateOf: sha256 === latest.sha256 ? id : null,
+          ...analysisOf(checked),
+        };
+      }
+      if (sha256 === latest.sha256) {
+        const loaded = await loadUpload(versionAddress(id, latest.version));
+        if (loaded) return duplicateAnswer(latest, loaded.entry);
+      }
+      const checked = await checkUpload(bytes);
+      const name = checked.name || 'Untitled hole';
+      const updatedAt = new Date().toISOString();
+      const content = {
+        sha256,
+        name,
+        par: checked.par,
+        bytes: bytes.byteLength,
+        createdAt: updatedAt,
+      };
+      const replaced = await store.replace(id, content, bytes);
+      // Deleted between the token check and now.
+      if (!replaced) throw notFound(id);
+      const versionId = versionAddress(id, replaced.version);
+      remember(versionId, { name, par: checked.par }, Uint8Array.from(bytes), checked);
+      log?.info(
+        { event: 'level_replaced', id, version: replaced.version, bytes: bytes.byteLength },
+        'level replaced',
+      );
+      return {
+        created: true,
+        id,
+        version: replaced.version,
+        versionId,
+        name,
+        par: checked.par,
+        warnings: checked.warnings,
+        createdAt: latest.createdAt,
+        updatedAt,
+        ...analysisOf(checked),
+      };
+    },
+
+    /**
+     * Deletes level `id`: out of the list and of new courses at once. Its versions stay
+     * stored, so rooms playing it go on and its replays still verify.
+     * @param {string} id
+     * @param {string | null} token
+     * @returns {Promise<{ id: string, deleted: true }>}
+     */
+    async remove(id, token) {
+      await authorize(id, token);
+      if (!(await store.remove(id))) throw notFound(id);
+      log?.info({ event: 'level_deleted', id }, 'level deleted');
+      return { id, deleted: true };
     },
   };
 }

@@ -78,7 +78,17 @@ describe('the levels API', () => {
     expect(await again.json()).toMatchObject({ id: created.id, duplicate: true });
     const list = await (await fetch(`${server.url}/api/levels`)).json();
     expect(list.levels.filter((l) => l.id === created.id)).toEqual([
-      { id: created.id, name: 'Raw hole', par: 3, builtin: false, course: null },
+      {
+        id: created.id,
+        name: 'Raw hole',
+        par: 3,
+        builtin: false,
+        course: null,
+        version: 1,
+        versionId: created.id,
+        createdAt: created.createdAt,
+        updatedAt: created.createdAt,
+      },
     ]);
     const files = readdirSync(join(server.dataDir, 'levels'));
     expect(files.sort()).toEqual(
@@ -292,7 +302,7 @@ describe('a restart', () => {
       try {
         const list = await (await fetch(`${second.url}/api/levels`)).json();
         expect(list.levels.filter((l) => !l.builtin)).toEqual([
-          { id, name: 'Kept', par: 3, builtin: false, course: null },
+          expect.objectContaining({ id, name: 'Kept', par: 3, builtin: false, course: null }),
         ]);
         expect((await fetch(`${second.url}/api/levels/${id}/svg`)).status).toBe(200);
         expect(second.logs.some((l) => l.event === 'store_skipped')).toBe(true);
