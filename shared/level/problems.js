@@ -170,6 +170,17 @@ export const CODES = Object.freeze({
     hint: 'Play the hole to check it. To let the checker decide, make passages clearly wider than the ball and close gaps clearly narrower; for very long walls, simplify them (Path > Simplify).',
   },
 
+  // The hole analysis (shared/analysis): the machine plays the hole before any person does.
+  ANALYSIS_UNSOLVED: {
+    hint: 'Play the hole to check that it can be finished; if the search should have found a way, make the route to the cup wider or shorter, or report the file so we can look.',
+  },
+  PAR_UNFAIR: {
+    hint: 'Set data-par on the root svg node to the suggested par, or change the hole until it plays to the par you want.',
+  },
+  ACE_TOO_EASY: {
+    hint: 'Guard the cup: put a wall, a bend or a hazard on the straight line, or make the green longer, unless an easy hole in one is what you want.',
+  },
+
   // Level settings and the name.
   SETTING_INVALID: {
     hint: 'Set a plain number in the XML editor, e.g. data-par="3" on the root svg node or data-decel-multiplier="6" on a sand shape.',

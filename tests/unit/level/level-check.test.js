@@ -1,5 +1,5 @@
 import { spawn, spawnSync } from 'node:child_process';
-import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -52,6 +52,7 @@ describe('node tools/level-check.js FILE.svg [--json]', () => {
       'par',
       'errors',
       'warnings',
+      'analysis',
     ]);
     expect(out).toMatchObject({
       ok: true,
@@ -69,6 +70,85 @@ describe('node tools/level-check.js FILE.svg [--json]', () => {
       expect(s).toHaveLength(4);
       for (const v of s) expect(typeof v).toBe('number');
     }
+  });
+
+  test('--json has the analysis: the contract keys, and its proofs as shot vectors', () => {
+    const { analysis } = JSON.parse(run(firstHole, '--json').stdout);
+    expect(Object.keys(analysis)).toEqual([
+      'holeInOne',
+      'minStrokes',
+      'solvable',
+      'expectedStrokes',
+      'suggestedPar',
+      'difficulty',
+      'budget',
+    ]);
+    expect(Object.keys(analysis.holeInOne)).toEqual(['possible', 'fraction', 'shot']);
+    expect(analysis.holeInOne.possible).toBe(true);
+    expect(Object.keys(analysis.holeInOne.shot)).toEqual(['vx', 'vy']);
+    expect(analysis.minStrokes.strokes).toBe(analysis.minStrokes.shots.length);
+    expect(analysis.solvable).toBe('yes');
+    expect(Object.keys(analysis.expectedStrokes)).toEqual(['mean', 'low', 'high']);
+    expect(Number.isInteger(analysis.suggestedPar)).toBe(true);
+    expect([1, 2, 3, 4, 5]).toContain(analysis.difficulty);
+    expect(Object.keys(analysis.budget)).toEqual(['shotsSimulated', 'ms']);
+    expect(analysis.budget.shotsSimulated).toBeGreaterThan(0);
+  });
+
+  test('the readable report has the analysis; --no-analysis leaves it out, in both forms', () => {
+    expect(run(firstHole).stdout).toMatch(
+      /analysis \d+ shots simulated in \d+ ms\n {4}hole in one {2}yes, from [\d.]+ % of the aim space, e\.g\. \(-?[\d.]+, -?[\d.]+\)\n {4}fewest {7}1 /,
+    );
+    const plain = run(firstHole, '--no-analysis');
+    expect(plain.status).toBe(0);
+    expect(plain.stdout).not.toMatch(/analysis/);
+    const json = JSON.parse(run(firstHole, '--json', '--no-analysis').stdout);
+    expect(Object.keys(json)).not.toContain('analysis');
+    expect(json.ok).toBe(true);
+  });
+
+  test('the analysis warns: a par far from the suggestion, with what it found', () => {
+    const path = file('par-9.svg', hole({ root: 'data-par="9"' }));
+    const out = JSON.parse(run(path, '--json').stdout);
+    expect(out.ok).toBe(true);
+    const unfair = out.warnings.find((w) => w.code === 'PAR_UNFAIR');
+    expect(unfair.message).toMatch(/^Par 9 is \d+ strokes from the suggested par \d+: /);
+    expect(unfair.element).toBeNull();
+    const text = run(path);
+    expect(text.status).toBe(0);
+    expect(text.stdout).toMatch(/warning PAR_UNFAIR: Par 9 is/);
+  });
+
+  test('an invalid hole has no analysis (null), unless its cup is proved unreachable', () => {
+    const broken = JSON.parse(run(file('no-cup.svg', hole({ cup: null })), '--json').stdout);
+    expect(broken.analysis).toBeNull();
+    const walls =
+      '<rect id="border" x="10" y="10" width="380" height="180"/>' +
+      '<rect id="box" x="320" y="70" width="60" height="60"/>';
+    const boxed = run(file('boxed.svg', hole({ walls })), '--json');
+    expect(boxed.status).toBe(1);
+    expect(JSON.parse(boxed.stdout).analysis.solvable).toBe('no');
+  });
+
+  test('--heatmap OUT.svg draws the tee scan; a bad path is exit 2 naming it', () => {
+    const out = join(dir, 'heat.svg');
+    const r = run(firstHole, '--heatmap', out);
+    expect(r.status).toBe(0);
+    const svg = readFileSync(out, 'utf8');
+    expect(svg).toMatch(/^<svg xmlns="http:\/\/www\.w3\.org\/2000\/svg"/);
+    // 360 directions by 24 powers: a cell each, the aces outlined again.
+    const chart = svg.match(/<g data-part="chart"[^>]*>(.*?)<\/g>/)[1];
+    expect(chart.match(/<path /g)).toHaveLength(360 * 24);
+    const aces = svg.match(/<g data-part="aces"[^>]*>(.*?)<\/g>/)[1];
+    expect(aces.match(/<path /g).length).toBeGreaterThan(0);
+    expect(svg).not.toMatch(/First Putt/); // nothing from the file
+    const bad = run(firstHole, '--heatmap', join(dir, 'no-such-dir', 'heat.svg'));
+    expect(bad.status).toBe(2);
+    expect(bad.stderr).toMatch(/cannot write .*no-such-dir/);
+    expect(run(firstHole, '--heatmap').status).toBe(2);
+    const both = run(firstHole, '--heatmap', out, '--no-analysis');
+    expect(both.status).toBe(2);
+    expect(both.stderr).toMatch(/--heatmap needs the analysis/);
   });
 
   test('--json may come first', () => {
@@ -243,7 +323,9 @@ describe('node tools/level-check.js FILE.svg [--json]', () => {
   test('--help prints the usage and exits 0', () => {
     const r = run('--help');
     expect(r.status).toBe(0);
-    expect(r.stdout).toMatch(/^Usage: node tools\/level-check\.js FILE\.svg \[--json\]/);
+    expect(r.stdout).toMatch(
+      /^Usage: node tools\/level-check\.js FILE\.svg \[--json\] \[--no-analysis\] \[--heatmap OUT\.svg\]/,
+    );
     expect(r.stdout).toMatch(/0 the hole is valid, 1 it is invalid, 2 usage error/);
   });
 });

@@ -1,0 +1,91 @@
+/**
+ * The analysis plays shots exactly as the server does: the hole's physics from holePhysics
+ * (shared/game/world.js), the swept solver, the game's step and time limit, and the game's
+ * penalties (shared/game/scoring.js). It counts what it simulates against a budget of work,
+ * measured in simulated steps, never in wall-clock time, so that the analysis stops at the same
+ * shot on every machine and its result is the same everywhere.
+ */
+import { holePhysics } from '../game/world.js';
+import { scoreShot } from '../game/scoring.js';
+import { createWorld, simulateShot } from '../physics/index.js';
+
+/**
+ * Work of one step, in units of a step on flat felt. A step on a hole with slopes costs up to
+ * about thirty times as much (the curve is solved in closed form, with its events:
+ * docs/bench/analysis.md), and a shot has a fixed cost besides its steps.
+ */
+export const WORK = Object.freeze({ step: 1, slopeStep: 32, shot: 40 });
+
+/**
+ * @typedef {object} Landing  where one shot leaves the ball, by the game's rules
+ * @property {'rest' | 'holed' | 'water' | 'out' | 'timeout'} outcome
+ * @property {number} x  where the next shot starts (back at the start after a penalty)
+ * @property {number} y
+ * @property {number} strokes  this stroke and its penalty strokes
+ * @property {number} endX  where the ball ended (in the water, off the page: not where it
+ *   plays from)
+ * @property {number} endY
+ */
+
+/**
+ * @typedef {object} Shooter
+ * @property {{ x: number, y: number }} tee
+ * @property {{ x: number, y: number, r: number }} cup
+ * @property {number} radius  the ball's
+ * @property {(x: number, y: number, vx: number, vy: number) => Landing | null} shoot
+ *   a shot vector (length at most 1, as the protocol's) from (x, y); null once the work
+ *   budget is spent
+ * @property {() => number} shots  simulated so far
+ * @property {() => number} work   spent so far
+ * @property {() => boolean} spent
+ * @property {(limit: number) => void} limitWork  a lower ceiling for what follows (a phase's
+ *   share), never above the whole budget
+ */
+
+/**
+ * @param {import('../game/world.js').LoadedLevel} level  a valid loadLevel result
+ * @param {{ work: number }} budget
+ * @returns {Shooter}
+ */
+export function createShooter(level, budget) {
+  const hole = holePhysics(level);
+  const world = createWorld(hole.world);
+  const stepWork = hole.world.zones.some((z) => z.g !== undefined) ? WORK.slopeStep : WORK.step;
+  const options = { dtS: hole.dtS, maxTimeS: hole.maxTimeS };
+  const shot = { x: 0, y: 0, vx: 0, vy: 0 };
+  const total = budget.work;
+  let ceiling = total;
+  let work = 0;
+  let shots = 0;
+  return {
+    tee: hole.tee,
+    cup: { x: level.cup.x, y: level.cup.y, r: level.cup.r },
+    radius: level.ball.r,
+    shoot(x, y, vx, vy) {
+      if (work >= ceiling) return null;
+      shot.x = x;
+      shot.y = y;
+      shot.vx = vx * hole.maxShotSpeed;
+      shot.vy = vy * hole.maxShotSpeed;
+      const result = simulateShot(world, shot, options);
+      shots += 1;
+      work += WORK.shot + stepWork * result.steps;
+      const score = scoreShot({ strokes: 1, maxStrokes: Infinity, outcome: result.outcome });
+      const back = score.backToStart;
+      return {
+        outcome: result.outcome,
+        x: back ? x : result.x,
+        y: back ? y : result.y,
+        strokes: score.strokes,
+        endX: result.x,
+        endY: result.y,
+      };
+    },
+    shots: () => shots,
+    work: () => work,
+    spent: () => work >= ceiling,
+    limitWork(limit) {
+      ceiling = Math.min(total, limit);
+    },
+  };
+}
