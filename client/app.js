@@ -11,6 +11,7 @@
 import { byId } from './ui/dom.js';
 import { createConnection } from './net/connection.js';
 import { createSessionStore } from './net/session.js';
+import { createEditTokens } from './net/edit-tokens.js';
 import { parseLocation, roomPath } from './net/links.js';
 import { reconnectDelayMs, shouldReconnect } from './net/reconnect.js';
 import { createRoomState, applyMessage } from './game/room-state.js';
@@ -61,6 +62,7 @@ export function startApp() {
   const lobby = createLobbyScreen({ getState: () => state, send, onLeave: leave });
   const upload = createUploadScreen({
     onUploaded: () => lobby.refreshLevels(),
+    editTokens: createEditTokens(safeStorage('localStorage')),
     onFile: () => {
       if (current !== 'upload') location.hash = '#/upload';
       route();

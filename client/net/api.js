@@ -1,5 +1,6 @@
 /**
- * The levels API over HTTP (docs/protocol.md, "HTTP endpoints a client uses"). Every
+ * The levels API over HTTP (docs/protocol.md, "HTTP endpoints a client uses"): list, geometry,
+ * artwork, records, and a designer's upload, check, replace and delete. Every
  * function answers a value, never throws: a network failure becomes an error object
  * with a message a player can read.
  */
@@ -53,8 +54,12 @@ function networkError(err) {
 }
 
 /**
+ * Every level: an upload also has its latest `version`, that version's address (`versionId`:
+ * what to show and play it by) and its dates.
  * @returns {Promise<{ ok: true, courses: Array<{ id: string, name: string, holes: string[] }>,
- *   levels: Array<{ id: string, name: string, par: number | null, builtin: boolean, course?: string | null }> }
+ *   levels: Array<{ id: string, name: string, par: number | null, builtin: boolean,
+ *     course?: string | null, version?: number, versionId?: string, createdAt?: string,
+ *     updatedAt?: string }> }
  *   | { ok: false, error: ApiError }>}
  */
 export async function listLevels() {
@@ -72,7 +77,8 @@ export async function listLevels() {
 const levelCache = new Map();
 
 /**
- * The geometry and settings of one level (cached: a level id names immutable content).
+ * The geometry and settings of one level (cached: a level id, or an upload's version
+ * address, names content that never changes).
  * @param {string} id
  * @returns {Promise<any | null>}
  */
@@ -109,17 +115,29 @@ export function artworkUrl(id) {
 }
 
 /**
- * Uploads a hole's raw bytes. A rejection carries every problem the server's loader found.
- * @param {Uint8Array} bytes
- * @returns {Promise<{ ok: true, level: { id: string, name?: string, par?: number | null,
- *     duplicate?: boolean, warnings?: ApiError[] } }
- *   | { ok: false, error: ApiError, errors?: ApiError[], warnings?: ApiError[] }>}
+ * @typedef {{ id: string, version?: number, versionId?: string, name?: string,
+ *   par?: number | null, duplicate?: boolean, warnings?: ApiError[], createdAt?: string,
+ *   updatedAt?: string, editToken?: string, checked?: boolean, duplicateOf?: string | null,
+ *   analysis?: unknown }} LevelAnswer
+ *   what an upload, a replace or a check answers (docs/hosting.md "Levels API")
+ * @typedef {{ ok: true, level: LevelAnswer }
+ *   | { ok: false, error: ApiError, errors?: ApiError[], warnings?: ApiError[] }} SendAnswer
  */
-export async function uploadLevel(bytes) {
+
+/**
+ * Sends a hole's raw bytes (an upload, a replace, or either's check) and reads the answer.
+ * @param {string} method
+ * @param {string} url
+ * @param {Uint8Array} bytes
+ * @param {Record<string, string>} headers
+ * @param {boolean} check  a check answers no id
+ * @returns {Promise<SendAnswer>}
+ */
+async function sendLevel(method, url, bytes, headers, check) {
   try {
-    const res = await fetch('/api/levels', {
-      method: 'POST',
-      headers: { 'Content-Type': 'image/svg+xml', Accept: 'application/json' },
+    const res = await fetch(url, {
+      method,
+      headers: { 'Content-Type': 'image/svg+xml', Accept: 'application/json', ...headers },
       body: bytes,
     });
     let body = null;
@@ -137,17 +155,67 @@ export async function uploadLevel(bytes) {
       };
     }
     const level = body?.level ?? body;
-    if (typeof level?.id !== 'string') {
+    if (check ? level?.checked !== true : typeof level?.id !== 'string') {
       return {
         ok: false,
         error: {
           code: 'BAD_ANSWER',
-          message: 'The server answered without a level id.',
+          message: check
+            ? 'The server answered without checking the hole.'
+            : 'The server answered without a level id.',
           element: null,
         },
       };
     }
     return { ok: true, level };
+  } catch (err) {
+    return { ok: false, error: networkError(err) };
+  }
+}
+
+/**
+ * Uploads a hole's raw bytes. A rejection carries every problem the server's loader found.
+ * With `check`, the server checks it as an upload and stores nothing.
+ * @param {Uint8Array} bytes
+ * @param {{ check?: boolean }} [options]
+ * @returns {Promise<SendAnswer>}
+ */
+export function uploadLevel(bytes, { check = false } = {}) {
+  return sendLevel('POST', `/api/levels${check ? '?check=1' : ''}`, bytes, {}, check);
+}
+
+/**
+ * Replaces an uploaded hole with a new version, with the edit token its upload answered.
+ * @param {string} id  the level's id
+ * @param {string} token
+ * @param {Uint8Array} bytes
+ * @param {{ check?: boolean }} [options]
+ * @returns {Promise<SendAnswer>}
+ */
+export function replaceLevel(id, token, bytes, { check = false } = {}) {
+  return sendLevel(
+    'PUT',
+    `/api/levels/${encodeURIComponent(id)}${check ? '?check=1' : ''}`,
+    bytes,
+    { Authorization: `Bearer ${token}` },
+    check,
+  );
+}
+
+/**
+ * Deletes an uploaded hole, with its edit token.
+ * @param {string} id
+ * @param {string} token
+ * @returns {Promise<{ ok: true } | { ok: false, error: ApiError }>}
+ */
+export async function deleteLevel(id, token) {
+  try {
+    const res = await fetch(`/api/levels/${encodeURIComponent(id)}`, {
+      method: 'DELETE',
+      headers: { Authorization: `Bearer ${token}`, Accept: 'application/json' },
+    });
+    if (!res.ok) return { ok: false, error: await errorOf(res) };
+    return { ok: true };
   } catch (err) {
     return { ok: false, error: networkError(err) };
   }

@@ -1,7 +1,9 @@
 /**
  * The lobby: the room code and share link, the players (host badge, who is away, and
  * announcements of who went away, came back or left), the course picker (built-in courses, and uploaded holes with thumbnails, picked in the order
- * to play), the options, and the start button. Only the host may change anything; the
+ * to play, each with its version and upload date), the options, and the start button. An
+ * uploaded hole is picked by its latest version's address, which the room then plays to its
+ * end; a card stands for its level, whichever version the room holds. Only the host may change anything; the
  * others see the host's choices as they are made (`options` messages).
  */
 import { h, clear, byId } from '../ui/dom.js';
@@ -10,7 +12,8 @@ import { attachCopy } from '../ui/copy.js';
 import { shownAnnouncement } from '../game/announcements.js';
 import { listLevels, artworkUrl, getRecords } from '../net/api.js';
 import { replayPath } from '../ui/hole-replays.js';
-import { CLIENT, LIMITS, PHASE } from '@shared/protocol.js';
+import { CLIENT, LIMITS, PHASE, parseVersionAddress } from '@shared/protocol.js';
+import { versionLabel } from '../ui/level-label.js';
 import { DEFAULT_OPTIONS } from '@shared/game/options.js';
 import { modePolicy, MODE_POLICIES } from '@shared/game/modes/index.js';
 import { plural } from '@shared/plural.js';
@@ -116,12 +119,32 @@ export function createLobbyScreen({ getState, send, onLeave }) {
     return course && course.id === null ? course.holes.map((hole) => hole.levelId) : null;
   }
 
-  /** @param {string} levelId */
-  function toggleHole(levelId) {
-    const holes = [...(customHoles() ?? [])];
-    const at = holes.indexOf(levelId);
+  /**
+   * The level a course's hole is a version of.
+   * @param {string} address
+   */
+  const levelOf = (address) => parseVersionAddress(address).levelId;
+
+  /**
+   * The address to play a level by now: its latest version's (the level id of a built-in
+   * hole, or of one this list does not know).
+   * @param {string} address  any version's
+   */
+  function latest(address) {
+    const level = catalogue.levels.find((l) => !l.builtin && l.id === levelOf(address));
+    return level?.versionId ?? address;
+  }
+
+  /**
+   * Adds a level to the custom course, or takes it out; the holes kept move to their latest
+   * versions, as a host choosing again would pick them.
+   * @param {{ id: string, versionId?: string }} level
+   */
+  function toggleHole(level) {
+    const holes = (customHoles() ?? []).map(latest);
+    const at = holes.findIndex((address) => levelOf(address) === level.id);
     if (at >= 0) holes.splice(at, 1);
-    else if (holes.length < LIMITS.maxHoles) holes.push(levelId);
+    else if (holes.length < LIMITS.maxHoles) holes.push(level.versionId ?? level.id);
     if (holes.length === 0) {
       const first = catalogue.courses[0];
       pendingHoles = null;
@@ -207,13 +230,15 @@ export function createLobbyScreen({ getState, send, onLeave }) {
     }
 
     const uploads = catalogue.levels.filter((level) => !level.builtin);
-    // A custom course may include uploads this list has not caught up with yet.
+    // A custom course may include uploads this list has not caught up with yet (or that
+    // were deleted since the host picked them: the room still plays them).
     for (const id of holes ?? []) {
-      if (!uploads.some((u) => u.id === id)) {
+      if (!uploads.some((u) => u.id === levelOf(id))) {
         const known = course?.holes.find((hole) => hole.levelId === id);
         const builtin = catalogue.levels.find((l) => l.id === id);
         uploads.push({
-          id,
+          id: levelOf(id),
+          versionId: id,
           name: known?.name ?? builtin?.name ?? id,
           par: known?.par ?? builtin?.par ?? null,
         });
@@ -222,7 +247,8 @@ export function createLobbyScreen({ getState, send, onLeave }) {
     uploadsEmpty.hidden = uploads.length > 0;
     clear(uploadList);
     for (const level of uploads) {
-      const order = holes ? holes.indexOf(level.id) : -1;
+      const order = holes ? holes.findIndex((address) => levelOf(address) === level.id) : -1;
+      const version = versionLabel(level);
       const button = h(
         'button',
         {
@@ -231,11 +257,11 @@ export function createLobbyScreen({ getState, send, onLeave }) {
           'aria-pressed': String(order >= 0),
           'data-level-id': level.id,
           'data-level-name': level.name,
-          'aria-label': `${level.name}${typeof level.par === 'number' ? `, par ${level.par}` : ''}${order >= 0 ? `, hole ${order + 1} of the course` : ''}`,
+          'aria-label': `${level.name}${typeof level.par === 'number' ? `, par ${level.par}` : ''}${version ? `, ${version}` : ''}${order >= 0 ? `, hole ${order + 1} of the course` : ''}`,
           disabled: !host,
         },
         h('img', {
-          src: artworkUrl(level.id),
+          src: artworkUrl(level.versionId ?? level.id),
           alt: '',
           loading: 'lazy',
           width: '160',
@@ -247,14 +273,26 @@ export function createLobbyScreen({ getState, send, onLeave }) {
           { class: 'muted' },
           typeof level.par === 'number' ? `Par ${level.par}` : 'No par',
         ),
+        version
+          ? h(
+              'span',
+              { class: 'muted hole-version', 'data-testid': 'hole-version', 'aria-hidden': 'true' },
+              version,
+            )
+          : null,
         order >= 0 ? h('span', { class: 'order', 'aria-hidden': 'true' }, String(order + 1)) : null,
       );
-      button.addEventListener('click', () => toggleHole(level.id));
+      button.addEventListener('click', () => toggleHole(level));
       uploadList.append(h('li', {}, button));
     }
     clear(summary);
     if (holes && holes.length) {
-      const names = holes.map((id) => uploads.find((u) => u.id === id)?.name ?? id);
+      const names = holes.map(
+        (id) =>
+          course?.holes.find((hole) => hole.levelId === id)?.name ??
+          uploads.find((u) => u.id === levelOf(id))?.name ??
+          id,
+      );
       const clearButton = h('button', { type: 'button', disabled: !host }, 'Clear');
       clearButton.addEventListener('click', () => {
         pendingHoles = null;

@@ -5,6 +5,12 @@
  * it names. A file without errors is uploaded at once (POST /api/levels); the server's
  * word is final, and its error, if any, is shown the same way.
  *
+ * The designer's loop: "Check only…" sends the next file to the server's check without
+ * publishing it (`?check=1`), and "Publish it" then uploads those same bytes. An upload's
+ * edit token is kept in this browser (client/net/edit-tokens.js), and "Your holes" lists the
+ * holes it can edit: "Replace…" sends the next file as the hole's new version (PUT), and
+ * "Delete" removes it after asking. A browser without a hole's token shows no such controls.
+ *
  * Nothing from the file is ever inserted as HTML: the preview is the sanitizer's output
  * parsed as XML (an inert document: no script runs, nothing is fetched) and imported
  * node by node; every message is a text node.
@@ -12,7 +18,9 @@
 import { h, s, clear, byId, SVG_NS } from '../ui/dom.js';
 import { isSvg } from '@shared/level/dom.js';
 import { LIMITS as LEVEL_LIMITS } from '@shared/level/limits.js';
-import { uploadLevel, artworkUrl } from '../net/api.js';
+import { uploadLevel, replaceLevel, deleteLevel, listLevels, artworkUrl } from '../net/api.js';
+import { createConfirm } from '../ui/confirm.js';
+import { versionLabel } from '../ui/level-label.js';
 
 /** Style properties that change where a shape is or how big it is (text, mostly). */
 const GEOMETRY_PROPERTIES = new Set([
@@ -41,11 +49,19 @@ const MAX_BYTES = LEVEL_LIMITS.maxBytes;
  */
 
 /**
- * @param {object} hooks
- * @param {(level: { id: string, name: string }) => void} hooks.onUploaded
- * @param {() => void} hooks.onFile  a file was chosen: the screen must be showing
+ * What the next file chosen or dropped is for: an upload, a check that publishes nothing, or
+ * a new version of one of this browser's holes.
+ * @typedef {{ kind: 'upload' } | { kind: 'check' } | { kind: 'replace', id: string, name: string }} Intent
  */
-export function createUploadScreen({ onUploaded, onFile }) {
+
+/**
+ * @param {object} hooks
+ * @param {(level: { id: string, name: string }) => void} hooks.onUploaded  a hole was
+ *   uploaded, replaced or deleted: the lists of levels are out of date
+ * @param {() => void} hooks.onFile  a file was chosen: the screen must be showing
+ * @param {ReturnType<typeof import('../net/edit-tokens.js').createEditTokens>} hooks.editTokens
+ */
+export function createUploadScreen({ onUploaded, onFile, editTokens }) {
   const input = /** @type {HTMLInputElement} */ (byId('upload-input'));
   const dropZone = byId('drop-zone');
   const screen = byId('screen-upload');
@@ -53,7 +69,28 @@ export function createUploadScreen({ onUploaded, onFile }) {
   const list = byId('upload-problems');
   const status = byId('upload-status');
   const done = byId('upload-done');
+  const checkOnly = byId('upload-check-only');
+  const checkedRow = byId('upload-checked');
+  const publish = byId('upload-publish');
+  const myHoles = byId('my-holes');
+  const mineList = byId('my-holes-list');
+  const confirmText = byId('delete-confirm-text');
   let generation = 0;
+  /** @type {Intent} */
+  let intent = { kind: 'upload' };
+  /** The bytes the server last checked without publishing, and the file's name. */
+  let checked =
+    /** @type {{ bytes: Uint8Array, fileName: string, markers: Map<string, any> } | null} */ (null);
+  /** The hole "Delete" asked about. */
+  let deleting = /** @type {{ id: string, name: string } | null} */ (null);
+  const confirmDelete = createConfirm({
+    dialog: byId('delete-confirm'),
+    confirmButton: /** @type {HTMLButtonElement} */ (byId('delete-confirm-yes')),
+    cancelButton: /** @type {HTMLButtonElement} */ (byId('delete-confirm-no')),
+    onConfirm: () => {
+      if (deleting) void remove(deleting);
+    },
+  });
   /** The blob: URL of the preview picture, revoked when replaced. */
   let previewUrl = '';
   /** @type {Promise<any> | null} */
@@ -80,6 +117,33 @@ export function createUploadScreen({ onUploaded, onFile }) {
   input.addEventListener('change', () => {
     const file = input.files?.[0];
     if (file) check(file);
+  });
+  // The picker closed without a file: what it was opened for is off.
+  input.addEventListener('cancel', () => {
+    intent = { kind: 'upload' };
+    setStatus('');
+  });
+
+  /**
+   * Opens the file picker for `next`.
+   * @param {Intent} next
+   * @param {string} prompt  what the status line says meanwhile
+   */
+  function choose(next, prompt) {
+    intent = next;
+    setStatus(prompt);
+    input.value = '';
+    input.click();
+  }
+
+  checkOnly.addEventListener('click', () =>
+    choose({ kind: 'check' }, 'Choose the file to check; nothing will be published.'),
+  );
+  publish.addEventListener('click', () => {
+    if (!checked) return;
+    const { bytes, fileName, markers } = checked;
+    checkedRow.hidden = true;
+    void send(bytes, { kind: 'upload' }, { fileName, markers, level: null, mine: ++generation });
   });
 
   // Dropping works anywhere on the screen; the zone lights up while a file is over it.
@@ -124,8 +188,12 @@ export function createUploadScreen({ onUploaded, onFile }) {
    */
   async function check(file) {
     const mine = ++generation;
+    const purpose = intent;
+    intent = { kind: 'upload' };
     onFile();
     done.hidden = true;
+    checkedRow.hidden = true;
+    checked = null;
     clear(list);
     clear(stage);
     if (file.size > MAX_BYTES) {
@@ -179,29 +247,165 @@ export function createUploadScreen({ onUploaded, onFile }) {
       );
       return;
     }
-    setStatus(`${level.name || file.name} looks good. Uploading…`);
-    const answer = await uploadLevel(bytes);
+    await send(bytes, purpose, { fileName: file.name, markers, level, mine });
+  }
+
+  /**
+   * Sends a file that passed the local check to the server: as an upload, a check that
+   * publishes nothing, or a hole's new version; and shows the server's word on it.
+   * @param {Uint8Array} bytes
+   * @param {Intent} purpose
+   * @param {{ fileName: string, markers: Map<string, any>, level: any, mine: number }} context
+   */
+  async function send(bytes, purpose, { fileName, markers, level, mine }) {
+    const shownName = level?.name || fileName;
+    const token = purpose.kind === 'replace' ? editTokens.get(purpose.id) : null;
+    if (purpose.kind === 'replace' && token === null) {
+      setStatus(`This browser can no longer edit “${purpose.name}”.`, 'bad');
+      return;
+    }
+    setStatus(
+      purpose.kind === 'check'
+        ? `${shownName} looks good here. Checking it on the server…`
+        : purpose.kind === 'replace'
+          ? `${shownName} looks good. Replacing “${purpose.name}”…`
+          : `${shownName} looks good. Uploading…`,
+    );
+    const answer =
+      purpose.kind === 'check'
+        ? await uploadLevel(bytes, { check: true })
+        : purpose.kind === 'replace'
+          ? await replaceLevel(purpose.id, /** @type {string} */ (token), bytes)
+          : await uploadLevel(bytes);
     if (mine !== generation) return;
     // The server's loader has the last word: its problems replace the ones found here.
     if (!answer.ok) {
       const err = answer.error;
       const errors = answer.errors?.length ? answer.errors : [err];
-      showProblems(errors, answer.warnings ?? level.warnings ?? [], markers);
+      showProblems(errors, answer.warnings ?? level?.warnings ?? [], markers);
       setStatus(`The server did not accept it: ${err.message}`, 'bad');
       return;
     }
-    showProblems([], answer.level.warnings ?? level.warnings ?? [], markers);
+    const answered = answer.level;
+    showProblems([], answered.warnings ?? level?.warnings ?? [], markers);
+    const name = answered.name ?? shownName;
+    const par = answered.par ?? level?.par;
+    const parText = typeof par === 'number' ? ` (par ${par})` : '';
+    if (purpose.kind === 'check') {
+      checked = { bytes, fileName, markers };
+      setStatus(
+        `“${name}”${parText} passes every check on the server. Nothing was published.`,
+        'ok',
+      );
+      checkedRow.hidden = false;
+      return;
+    }
     const picture = /** @type {HTMLImageElement | null} */ (stage.querySelector('img.preview-art'));
-    if (picture) picture.src = artworkUrl(answer.level.id);
-    const name = answer.level.name ?? level.name ?? file.name;
-    const par = answer.level.par ?? level.par;
-    const again = answer.level.duplicate ? ' (it was uploaded before)' : '';
-    setStatus(
-      `Uploaded “${name}”${typeof par === 'number' ? ` (par ${par})` : ''}${again}. It is in the course picker now.`,
-      'ok',
-    );
+    if (picture) picture.src = artworkUrl(answered.versionId ?? answered.id);
+    if (answered.editToken) editTokens.keep(answered.id, answered.editToken);
+    if (purpose.kind === 'replace') {
+      setStatus(
+        answered.duplicate
+          ? `“${name}” is already this file: nothing changed.`
+          : `Replaced “${purpose.name}” with “${name}”${parText}: it is version ${answered.version} now. Rooms playing the old version finish with it.`,
+        'ok',
+      );
+    } else {
+      const again = answered.duplicate ? ' (it was uploaded before)' : '';
+      setStatus(`Uploaded “${name}”${parText}${again}. It is in the course picker now.`, 'ok');
+    }
     done.hidden = false;
-    onUploaded({ id: answer.level.id, name });
+    onUploaded({ id: answered.id, name });
+    void showMine();
+  }
+
+  /**
+   * Lists the holes this browser keeps an edit token for, as the server lists them now,
+   * with Replace and Delete; a token whose level the server no longer lists is forgotten.
+   */
+  async function showMine() {
+    const ids = editTokens.levelIds();
+    if (ids.length === 0) {
+      myHoles.hidden = true;
+      return;
+    }
+    const answer = await listLevels();
+    if (!answer.ok) return; // the list stays as it was; the next visit tries again
+    const listed = new Map(answer.levels.filter((l) => !l.builtin).map((l) => [l.id, l]));
+    for (const id of ids) if (!listed.has(id)) editTokens.forget(id);
+    const levels = ids.map((id) => listed.get(id)).filter((l) => l !== undefined);
+    levels.sort((a, b) => (a.createdAt ?? '').localeCompare(b.createdAt ?? ''));
+    clear(mineList);
+    for (const level of levels) {
+      const replace = h(
+        'button',
+        { type: 'button', 'data-action': 'replace', 'aria-label': `Replace ${level.name}` },
+        'Replace…',
+      );
+      replace.addEventListener('click', () =>
+        choose(
+          { kind: 'replace', id: level.id, name: level.name },
+          `Choose the new file for “${level.name}”.`,
+        ),
+      );
+      const del = h(
+        'button',
+        { type: 'button', 'data-action': 'delete', 'aria-label': `Delete ${level.name}` },
+        'Delete',
+      );
+      del.addEventListener('click', () => {
+        deleting = { id: level.id, name: level.name };
+        confirmText.textContent = `Delete “${level.name}” for good? Rooms playing it now finish it, and nobody can pick it again.`;
+        confirmDelete.open();
+      });
+      mineList.append(
+        h(
+          'li',
+          { class: 'my-hole', 'data-level-id': level.id, 'data-level-name': level.name },
+          h('img', {
+            src: artworkUrl(level.versionId ?? level.id),
+            alt: '',
+            loading: 'lazy',
+            width: '64',
+            height: '48',
+          }),
+          h(
+            'span',
+            { class: 'my-hole-text' },
+            h('span', { class: 'hole-name' }, level.name),
+            h(
+              'span',
+              { class: 'muted hole-version', 'data-testid': 'hole-version' },
+              versionLabel(level),
+            ),
+          ),
+          replace,
+          del,
+        ),
+      );
+    }
+    myHoles.hidden = levels.length === 0;
+  }
+
+  /**
+   * Deletes one of this browser's holes (asked first).
+   * @param {{ id: string, name: string }} level
+   */
+  async function remove(level) {
+    deleting = null;
+    const token = editTokens.get(level.id);
+    if (token === null) return;
+    setStatus(`Deleting “${level.name}”…`);
+    const answer = await deleteLevel(level.id, token);
+    if (!answer.ok) {
+      setStatus(`The server did not delete it: ${answer.error.message}`, 'bad');
+      return;
+    }
+    editTokens.forget(level.id);
+    setStatus(`Deleted “${level.name}”. It is gone from the course picker.`, 'ok');
+    onUploaded({ id: level.id, name: level.name });
+    await showMine();
+    checkOnly.focus();
   }
 
   /**
@@ -488,15 +692,20 @@ export function createUploadScreen({ onUploaded, onFile }) {
     /** Called when the screen is shown. */
     show() {
       input.focus({ preventScroll: true });
+      void showMine();
     },
     /** Clears the last result (a new visit starts fresh). */
     reset() {
       generation++;
+      intent = { kind: 'upload' };
+      checked = null;
+      confirmDelete.close(false);
       input.value = '';
       clear(list);
       clear(stage);
       setStatus('');
       done.hidden = true;
+      checkedRow.hidden = true;
     },
   };
 }
