@@ -21,7 +21,7 @@
  * module is tested on its own.
  */
 import { readFile } from 'node:fs/promises';
-import { basename } from 'node:path';
+import { basename, join } from 'node:path';
 import { createHash } from 'node:crypto';
 import { API_ERROR, ERROR, parseVersionAddress, versionAddress } from '../../shared/protocol.js';
 import { holeCountRefusal } from '../../shared/game/options.js';
@@ -30,6 +30,7 @@ import { checkLevel, sanitizeLevel } from './prepare.js';
 import { JsonText, objectText } from '../game/message-text.js';
 import { inlineLevelJobs } from './level-jobs.js';
 import { builtinCourses } from './builtin-courses.js';
+import { analysisFor, readCourseAnalyses } from './builtin-analysis.js';
 import { editRefusal, hashEditToken, newEditToken } from './edit-token.js';
 
 /** Parsed uploads and compiled worlds kept in memory, most recently used last. */
@@ -44,6 +45,9 @@ const TOO_COMPLEX_RETRY_MS = 60_000;
  * @property {(svg: string, options: { parseXml: Function }) => string} sanitizeSvg
  * @property {(text: string) => Document} parseXml
  * @property {(definition: any) => unknown} createWorld
+ * @property {(level: any, options?: { timeLimitMs?: number }) =>
+ *   { analysis: any, problems: any[] } | null} [analyzeHole]  the hole analysis
+ *   (shared/analysis), for uploads and checks; stand-in engines may leave it out
  */
 
 /**
@@ -55,6 +59,8 @@ const TOO_COMPLEX_RETRY_MS = 60_000;
  * @property {string | null} course   built-in course id
  * @property {import('./prepare.js').CheckedLevel} checked  the geometry and physics, partly as text
  * @property {Uint8Array} svg          the file's bytes
+ * @property {any} analysis            its hole analysis (shared/analysis), or null: a built-in
+ *   hole's from its course's analysis.json, an upload's from its upload
  */
 
 /**
@@ -122,6 +128,7 @@ const analysisOf = (checked) =>
 function jobFailure(err, limits, bytes) {
   const progress = err?.progress;
   const world = progress?.stage === 'world';
+  const analysing = progress?.stage === 'analysis';
   const seconds = `${limits.timeoutMs / 1000} s`;
   switch (err?.reason) {
     case 'busy':
@@ -135,7 +142,9 @@ function jobFailure(err, limits, bytes) {
         API_ERROR.LEVEL_TOO_COMPLEX,
         world
           ? `building the physics of ${progress.segments} wall segments took longer than this server allows (${seconds}): use fewer, shorter wall segments (Path > Simplify in Inkscape)`
-          : `reading this ${Math.round(bytes / 1024)} KB level took longer than this server allows (${seconds}): simplify the gameplay layers (Path > Simplify in Inkscape) or remove detail`,
+          : analysing
+            ? `playing this hole to analyse it (${progress.segments} wall segments) took longer than this server allows (${seconds}): use fewer, shorter wall segments (Path > Simplify in Inkscape)`
+            : `reading this ${Math.round(bytes / 1024)} KB level took longer than this server allows (${seconds}): simplify the gameplay layers (Path > Simplify in Inkscape) or remove detail`,
       );
     case 'memory':
       return new LevelError(
@@ -226,7 +235,8 @@ export async function createCatalog({
     for (const course of await builtinCourses(levelsDir, log)) {
       const courseId = course.id;
       const ids = [];
-      for (const [i, { id, path, hole }] of course.holes.entries()) {
+      const analyses = await readCourseAnalyses(join(levelsDir, course.dir), log);
+      for (const [i, { id, path, fileName, hole }] of course.holes.entries()) {
         let bytes;
         try {
           bytes = await readFile(path);
@@ -249,8 +259,24 @@ export async function createCatalog({
         }
         const par = typeof hole?.par === 'number' ? hole.par : checked.par;
         const name = typeof hole?.name === 'string' ? hole.name : checked.name || `Hole ${i + 1}`;
+        const analysis = analysisFor(analyses, fileName, bytes) ?? null;
+        if (!analysis) {
+          log?.warn(
+            { event: 'builtin_not_analysed', path },
+            'built-in hole has no analysis for this file: run node tools/analyse-courses.js',
+          );
+        }
         /** @type {LevelEntry} */
-        const entry = { id, name, par, builtin: true, course: courseId, checked, svg: bytes };
+        const entry = {
+          id,
+          name,
+          par,
+          builtin: true,
+          course: courseId,
+          checked,
+          svg: bytes,
+          analysis,
+        };
         builtins.set(id, entry);
         builtinHoles.set(id, holeDef(entry));
         ids.push(id);
@@ -335,7 +361,7 @@ export async function createCatalog({
 
   /**
    * @param {string} id  a version's address
-   * @param {{ name: string, par: number | null }} meta
+   * @param {{ name: string, par: number | null, analysis?: any }} meta
    * @param {Uint8Array} svg
    * @param {import('./prepare.js').CheckedLevel} checked
    */
@@ -349,6 +375,7 @@ export async function createCatalog({
       course: null,
       checked,
       svg,
+      analysis: meta.analysis ?? checked.analysis ?? null,
     };
     const loaded = { entry, hole: holeDef(entry) };
     uploads.set(id, loaded);
@@ -382,7 +409,7 @@ export async function createCatalog({
   async function checkUpload(bytes) {
     let checked;
     try {
-      checked = await jobs.prepare(bytes, 'upload.svg');
+      checked = await jobs.prepare(bytes, 'upload.svg', { analyse: true });
     } catch (err) {
       const error = jobFailure(err, jobs.limits, bytes.byteLength);
       if (error.code === API_ERROR.INTERNAL || error.code === API_ERROR.LEVEL_UNREADABLE) {
@@ -436,6 +463,7 @@ export async function createCatalog({
       warnings: checked.warnings,
       createdAt: meta.createdAt,
       updatedAt: meta.updatedAt,
+      ...(meta.analysis ? { analysis: meta.analysis } : {}),
     };
   }
 
@@ -475,7 +503,14 @@ export async function createCatalog({
       for (const course of courses) {
         for (const id of course.holes) {
           const e = /** @type {LevelEntry} */ (builtins.get(id));
-          list.push({ id, name: e.name, par: e.par, builtin: true, course: course.id });
+          list.push({
+            id,
+            name: e.name,
+            par: e.par,
+            builtin: true,
+            course: course.id,
+            analysis: e.analysis,
+          });
         }
       }
       for (const meta of await store.list()) {
@@ -489,6 +524,7 @@ export async function createCatalog({
           versionId: versionAddress(meta.id, meta.version),
           createdAt: meta.createdAt,
           updatedAt: meta.updatedAt,
+          analysis: meta.analysis ?? null,
         });
       }
       return list;
@@ -674,7 +710,14 @@ export async function createCatalog({
         const editToken = newEditToken();
         const editTokenHash = hashEditToken(editToken);
         const createdAt = new Date().toISOString();
-        const content = { sha256, name, par, bytes: bytes.byteLength, createdAt };
+        const content = {
+          sha256,
+          name,
+          par,
+          bytes: bytes.byteLength,
+          createdAt,
+          ...analysisOf(checked),
+        };
         let version = 1;
         if (existing?.deleted) {
           // Its first file again, after its designer deleted it: the level comes back, as a
@@ -760,6 +803,7 @@ export async function createCatalog({
         par: checked.par,
         bytes: bytes.byteLength,
         createdAt: updatedAt,
+        ...analysisOf(checked),
       };
       const replaced = await store.replace(id, content, bytes);
       // Deleted between the token check and now.

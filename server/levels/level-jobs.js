@@ -3,7 +3,8 @@
  * threads (the server's default, so a heavy upload never blocks the event loop) or in place
  * (for tests with stand-in engines).
  *
- *   prepare(bytes, fileName): Promise<CheckedLevel | RejectedLevel>  (server/levels/prepare.js)
+ *   prepare(bytes, fileName, { analyse }?): Promise<CheckedLevel | RejectedLevel>
+ *     (server/levels/prepare.js; `analyse`: also the hole analysis, for uploads and checks)
  *   sanitize(bytes): Promise<string>
  *   stats(): { workers, running, queued }
  *   close(): Promise<void>
@@ -16,7 +17,7 @@ import { checkLevel, sanitizeLevel } from './prepare.js';
 
 /**
  * @typedef {object} LevelJobs
- * @property {(bytes: Uint8Array, fileName: string) =>
+ * @property {(bytes: Uint8Array, fileName: string, options?: { analyse?: boolean }) =>
  *   Promise<import('./prepare.js').CheckedLevel | import('./prepare.js').RejectedLevel>} prepare
  * @property {(bytes: Uint8Array) => Promise<string>} sanitize
  * @property {() => { workers: number, running: number, queued: number }} stats
@@ -54,9 +55,13 @@ export function createLevelWorkers({
   /** A private copy, moved to the worker (a request's Buffer may share a larger one). */
   const own = (/** @type {Uint8Array} */ bytes) => new Uint8Array(bytes);
   return {
-    prepare(bytes, fileName) {
+    prepare(bytes, fileName, options = {}) {
       const copy = own(bytes);
-      return pool.run('prepare', { bytes: copy, fileName }, [copy.buffer]);
+      // The analysis may use at most half of a job's time: the rest is the loader's and the
+      // physics' (it stops there with what it has, and says "unknown" if that is nothing).
+      const analysis =
+        options.analyse === true ? { analyse: true, analysisTimeLimitMs: jobTimeoutMs / 2 } : {};
+      return pool.run('prepare', { bytes: copy, fileName, ...analysis }, [copy.buffer]);
     },
     sanitize(bytes) {
       const copy = own(bytes);
@@ -86,7 +91,8 @@ export function inlineLevelJobs(engines) {
     }
   };
   return {
-    prepare: (bytes, fileName) => run(() => checkLevel(engines, bytes, fileName)),
+    prepare: (bytes, fileName, options = {}) =>
+      run(() => checkLevel(engines, bytes, fileName, undefined, options)),
     sanitize: (bytes) => run(() => sanitizeLevel(engines, bytes)),
     stats: () => ({ workers: 0, running: 0, queued: 0 }),
     close: async () => {},

@@ -9,8 +9,8 @@ import { engines } from './engines.js';
 import { checkLevel, sanitizeLevel } from './prepare.js';
 
 serveJobs({
-  prepare({ bytes, fileName }, progress) {
-    const result = checkLevel(engines, bytes, fileName, progress);
+  prepare({ bytes, fileName, analyse, analysisTimeLimitMs }, progress) {
+    const result = checkLevel(engines, bytes, fileName, progress, { analyse, analysisTimeLimitMs });
     return { result, transfer: result.ok ? transferablesOf(result.world) : [] };
   },
   sanitize({ bytes }) {

@@ -18,35 +18,52 @@ import { holePhysics } from '../../shared/game/world.js';
  * @property {any} level    loadLevel output
  * @property {import('../../shared/game/world.js').HolePhysics} physics
  * @property {unknown} world  createWorld(physics.world): plain data, so it crosses threads
+ * @property {any} [analysis]  the hole analysis, when asked for
+ * @property {any[]} [problems]  its warnings
  *
  * @typedef {object} RejectedLevel
  * @property {false} ok
  * @property {'level' | 'world'} stage   the loader refused it, or the physics did
  * @property {Array<{ code: string, message: string, element: string | null }>} errors
  * @property {any[]} warnings
+ * @property {any} [analysis]  a proved "no" (CUP_UNREACHABLE), when the analysis was asked for
  *
- * @typedef {{ stage: 'level', bytes: number } | { stage: 'world', segments: number }} Progress
+ * @typedef {{ stage: 'level', bytes: number } | { stage: 'world' | 'analysis', segments: number }} Progress
  *   what a job was doing when it ran out of time
  */
 
 /**
- * Loads a level file and builds its physics world.
+ * Loads a level file and builds its physics world; with `analyse`, also plays it (the hole
+ * analysis, shared/analysis), whose warnings join the loader's. A hole the route check proved
+ * unreachable is refused with its analysis ("no"); other refused holes have none.
  * @param {import('./catalog.js').Engines} engines
  * @param {Uint8Array} bytes
  * @param {string} fileName  for the loader's messages (a missing title falls back to it)
  * @param {(progress: Progress) => void} [progress]
+ * @param {{ analyse?: boolean, analysisTimeLimitMs?: number }} [options]  the analysis's
+ *   guard against running out of the job's time (shared/analysis/shooter.js `deadline`)
  * @returns {PreparedLevel | RejectedLevel}
  */
-function prepareLevel(engines, bytes, fileName, progress = () => {}) {
+function prepareLevel(engines, bytes, fileName, progress = () => {}, options = {}) {
   progress({ stage: 'level', bytes: bytes.byteLength });
   const level = engines.loadLevel(bytes, { parseXml: engines.parseXml, fileName });
+  const analyse = options.analyse === true && engines.analyzeHole !== undefined;
+  const analysisOptions = { timeLimitMs: options.analysisTimeLimitMs };
   if (!level.ok) {
-    return { ok: false, stage: 'level', errors: level.errors, warnings: level.warnings };
+    const analysed = analyse ? engines.analyzeHole?.(level, analysisOptions) : null;
+    return {
+      ok: false,
+      stage: 'level',
+      errors: level.errors,
+      warnings: level.warnings,
+      ...(analysed ? { analysis: analysed.analysis } : {}),
+    };
   }
   const physics = holePhysics(level);
   progress({ stage: 'world', segments: physics.world.segments.length });
+  let world;
   try {
-    return { ok: true, level, physics, world: engines.createWorld(physics.world) };
+    world = engines.createWorld(physics.world);
   } catch (err) {
     const e = /** @type {any} */ (err);
     return {
@@ -58,6 +75,11 @@ function prepareLevel(engines, bytes, fileName, progress = () => {}) {
       warnings: level.warnings,
     };
   }
+  if (!analyse) return { ok: true, level, physics, world };
+  progress({ stage: 'analysis', segments: physics.world.segments.length });
+  const analysed = engines.analyzeHole?.(level, analysisOptions);
+  if (!analysed) return { ok: true, level, physics, world };
+  return { ok: true, level, physics, world, ...analysed };
 }
 
 /**
@@ -72,6 +94,8 @@ function prepareLevel(engines, bytes, fileName, progress = () => {}) {
  *   maxShotSpeed: number }} physics  holePhysics's small fields
  * @property {string} worldText   JSON of holePhysics's world definition
  * @property {unknown} world      the compiled world
+ * @property {any} [analysis]     the hole analysis, when asked for (its warnings are in
+ *   `warnings`)
  */
 
 /**
@@ -80,23 +104,28 @@ function prepareLevel(engines, bytes, fileName, progress = () => {}) {
  * @param {Uint8Array} bytes
  * @param {string} fileName
  * @param {(progress: Progress) => void} [progress]
+ * @param {{ analyse?: boolean, analysisTimeLimitMs?: number }} [options]  analyse: also the
+ *   hole analysis (uploads, checks), stopped after analysisTimeLimitMs whatever its budget
  * @returns {CheckedLevel | RejectedLevel}
  */
-export function checkLevel(engines, bytes, fileName, progress) {
-  const prepared = prepareLevel(engines, bytes, fileName, progress);
+export function checkLevel(engines, bytes, fileName, progress, options) {
+  const prepared = prepareLevel(engines, bytes, fileName, progress, options);
   if (!prepared.ok) return prepared;
-  const { level, physics, world } = prepared;
+  const { level, physics, world, analysis, problems = [] } = prepared;
   const { name, par, ...rest } = level;
   const { world: definition, ...small } = physics;
   return {
     ok: true,
     name,
     par: par ?? null,
-    warnings: level.warnings,
+    // The loader's, then the analysis's (GET /api/levels/:id keeps the loader's only: the same
+    // whether the version was just uploaded or loaded again from the store).
+    warnings: [...level.warnings, ...problems],
     levelText: JSON.stringify(rest).slice(1, -1),
     physics: small,
     worldText: JSON.stringify(definition),
     world,
+    ...(analysis ? { analysis } : {}),
   };
 }
 

@@ -6,7 +6,11 @@
  *   { "id", "createdAt",            the level: its id and its first upload (ISO 8601)
  *     "editTokenHash",              SHA-256 (hex) of its edit token, or null: nobody may edit it
  *     "deletedAt",                  null, or when its designer deleted it
- *     "versions": [ { "version", "sha256", "name", "par", "bytes", "createdAt" }, … ] }
+ *     "versions": [ { "version", "sha256", "name", "par", "bytes", "createdAt",
+ *                     "analysis"? }, … ] }
+ *
+ * A version's `analysis` is the hole analysis made when it was uploaded (shared/analysis, the
+ * `analysis` of level-check --json); versions stored before the analysis existed have none.
  *
  * Versions are numbered from 1 without gaps and are never changed once written; a replace
  * appends one, a delete sets `deletedAt` and keeps them all (rooms playing the level, and
@@ -24,6 +28,7 @@ import { LEVEL_ID_PATTERN, MAX_LEVEL_VERSION, parseVersionAddress } from '../../
  * @property {number | null} par
  * @property {number} bytes
  * @property {string} createdAt  when this version was uploaded
+ * @property {object} [analysis]  the hole analysis made at its upload
  *
  * @typedef {object} LevelDoc
  * @property {string} id
@@ -60,12 +65,21 @@ export function newLevelDoc(meta) {
 }
 
 /**
- * @param {{ sha256: string, name: string, par: number | null, bytes: number, createdAt: string }} fields
+ * @param {{ sha256: string, name: string, par: number | null, bytes: number, createdAt: string,
+ *   analysis?: object }} fields
  * @param {number} version
  * @returns {LevelVersion}
  */
-function versionOf({ sha256, name, par, bytes, createdAt }, version) {
-  return { version, sha256, name, par, bytes, createdAt };
+function versionOf({ sha256, name, par, bytes, createdAt, analysis }, version) {
+  return {
+    version,
+    sha256,
+    name,
+    par,
+    bytes,
+    createdAt,
+    ...(analysis && typeof analysis === 'object' ? { analysis } : {}),
+  };
 }
 
 /** @param {any} v */
@@ -137,6 +151,7 @@ export function levelMeta(doc, version = doc.versions.length) {
     updatedAt: v.createdAt,
     editTokenHash: doc.editTokenHash,
     deleted: doc.deletedAt !== null,
+    analysis: v.analysis ?? null,
   };
 }
 

@@ -36,6 +36,7 @@
  * @property {number} bytes
  * @property {string} createdAt  ISO 8601
  * @property {string | null} [editTokenHash]  SHA-256 (hex) of its edit token; none: not editable
+ * @property {object} [analysis]  the hole analysis of this file (shared/analysis)
  *
  * @typedef {object} NewVersion  what `replace` is given
  * @property {string} sha256
@@ -43,6 +44,7 @@
  * @property {number | null} par
  * @property {number} bytes
  * @property {string} createdAt  ISO 8601: when this version was uploaded
+ * @property {object} [analysis]  the hole analysis of this file
  *
  * @typedef {object} LevelMeta  one version of a level, as the stores answer it
  * @property {string} id
@@ -55,6 +57,7 @@
  * @property {string} updatedAt  this version's upload
  * @property {string | null} editTokenHash
  * @property {boolean} deleted
+ * @property {object | null} analysis  this version's, made at its upload (null: none)
  *
  * @typedef {object} LevelStore
  * @property {string} kind

@@ -91,10 +91,11 @@ const PROBE_SHOTS = 16;
 
 /**
  * @param {any} level  loadLevel output
- * @param {{ work?: number, seed?: number, maxStrokes?: number,
+ * @param {{ work?: number, seed?: number, maxStrokes?: number, timeLimitMs?: number,
  *   now?: () => number }} [options]
  *   maxStrokes: the cap the search and the player stop at (the room's default);
- *   now: the clock for budget.ms (milliseconds)
+ *   timeLimitMs: a guard, not the budget (shooter.js `deadline`): a server's level job passes
+ *   part of its time limit; now: the clock for budget.ms and the guard (milliseconds)
  * @returns {{ analysis: Analysis, problems: import('../level/problems.js').Problem[],
  *   scan: import('./tee-scan.js').TeeScan | null,
  *   distance: ((x: number, y: number) => number) | null, stats: any } | null}  null for an
@@ -117,7 +118,8 @@ export function analyzeHole(level, options = {}) {
     };
   }
   const work = options.work ?? ANALYSIS.work;
-  const shooter = createShooter(level, { work });
+  const deadline = started + (options.timeLimitMs ?? Infinity);
+  const shooter = createShooter(level, { work, deadline, now });
   const distance = cupDistance(level);
   const hole = holePhysics(level);
 

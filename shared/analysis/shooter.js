@@ -44,7 +44,11 @@ export const WORK = Object.freeze({ step: 1, slopeStep: 32, shot: 40 });
 
 /**
  * @param {import('../game/world.js').LoadedLevel} level  a valid loadLevel result
- * @param {{ work: number }} budget
+ * @param {{ work: number, deadline?: number, now?: () => number }} budget  deadline: a time
+ *   (ms, on `now`'s clock) after which no more shots are played, whatever work is left: a guard
+ *   for a hole far costlier per step than any measured, so a server's level job never runs out
+ *   of time; the analysis is then cut short where the clock says, and may differ between
+ *   machines (it never triggers on the holes of docs/bench/analysis.md)
  * @returns {Shooter}
  */
 export function createShooter(level, budget) {
@@ -54,7 +58,11 @@ export function createShooter(level, budget) {
   const options = { dtS: hole.dtS, maxTimeS: hole.maxTimeS };
   const shot = { x: 0, y: 0, vx: 0, vy: 0 };
   const total = budget.work;
+  const deadline = budget.deadline ?? Infinity;
+  const now = budget.now ?? (() => globalThis.performance.now());
   let ceiling = total;
+  /** The deadline has passed: no more shots. */
+  let late = false;
   let work = 0;
   let shots = 0;
   return {
@@ -62,7 +70,11 @@ export function createShooter(level, budget) {
     cup: { x: level.cup.x, y: level.cup.y, r: level.cup.r },
     radius: level.ball.r,
     shoot(x, y, vx, vy) {
-      if (work >= ceiling) return null;
+      if (work >= ceiling || late) return null;
+      if (deadline < Infinity && (shots & 31) === 0 && now() > deadline) {
+        late = true;
+        return null;
+      }
       shot.x = x;
       shot.y = y;
       shot.vx = vx * hole.maxShotSpeed;
@@ -83,7 +95,7 @@ export function createShooter(level, budget) {
     },
     shots: () => shots,
     work: () => work,
-    spent: () => work >= ceiling,
+    spent: () => late || work >= ceiling,
     limitWork(limit) {
       ceiling = Math.min(total, limit);
     },

@@ -40,6 +40,7 @@ export const meta = (id, createdAt = '2026-01-01T00:00:00.000Z') => ({
  */
 export const stored = (m) => ({
   editTokenHash: null,
+  analysis: null,
   ...m,
   version: 1,
   updatedAt: m.createdAt,
@@ -178,6 +179,7 @@ export function levelStoreContract(name, kind) {
         updatedAt: '2026-04-01T00:00:00.000Z',
         editTokenHash: HASH,
         deleted: false,
+        analysis: null,
       });
       expect(text(latest)).toBe('<svg three/>');
       const first = /** @type {any} */ (await store.get('u-a', 1));
@@ -190,6 +192,21 @@ export function levelStoreContract(name, kind) {
       expect(await store.get('u-a', 4)).toBeNull();
       expect(await store.get('u-a', 0)).toBeNull();
       expect(await store.size()).toBe(1);
+    });
+
+    test('keeps each version’s hole analysis with it, and none where none was given', async () => {
+      const store = await kind.open(backing, log);
+      const one = { solvable: 'yes', suggestedPar: 2, difficulty: 1 };
+      const three = { solvable: 'unknown', suggestedPar: null, difficulty: null };
+      await store.put({ ...meta('u-a'), analysis: one }, Buffer.from('<svg one/>'));
+      await store.replace('u-a', content('Two'), Buffer.from('<svg two/>'));
+      await store.replace('u-a', { ...content('Three'), analysis: three }, Buffer.from('3'));
+      const analyses = [];
+      for (const v of [1, 2, 3]) analyses.push((await store.get('u-a', v))?.meta.analysis);
+      expect(analyses).toEqual([one, null, three]);
+      expect((await store.list())[0].analysis).toEqual(three);
+      const reopened = await kind.open(backing, log);
+      expect((await reopened.get('u-a', 1))?.meta.analysis).toEqual(one);
     });
 
     test('list keeps its order: a replaced level stays where its first upload put it', async () => {

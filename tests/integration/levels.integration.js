@@ -23,9 +23,24 @@ describe('the levels API', () => {
     expect(body.courses).toEqual([
       { id: 'fixture', name: 'Fixture', holes: ['fixture-straight', 'fixture-pond'] },
     ]);
+    // The fixture course has no analysis.json (levels/<course>/analysis.json): no analysis.
     expect(body.levels.slice(0, 2)).toEqual([
-      { id: 'fixture-straight', name: 'Straight', par: 2, builtin: true, course: 'fixture' },
-      { id: 'fixture-pond', name: 'Pond', par: 3, builtin: true, course: 'fixture' },
+      {
+        id: 'fixture-straight',
+        name: 'Straight',
+        par: 2,
+        builtin: true,
+        course: 'fixture',
+        analysis: null,
+      },
+      {
+        id: 'fixture-pond',
+        name: 'Pond',
+        par: 3,
+        builtin: true,
+        course: 'fixture',
+        analysis: null,
+      },
     ]);
   });
 
@@ -73,6 +88,9 @@ describe('the levels API', () => {
     const created = await first.json();
     expect(created).toMatchObject({ name: 'Raw hole', par: 3, duplicate: false });
     expect(created.id).toMatch(/^u-[0-9a-f]{16}$/);
+    // Played by the hole analysis on the level workers, as level-check plays it.
+    expect(created.analysis).toMatchObject({ solvable: 'yes', holeInOne: { possible: true } });
+    expect(created.analysis.budget.shotsSimulated).toBeGreaterThan(1000);
     const again = await upload(server.url, svg);
     expect(again.status).toBe(200);
     expect(await again.json()).toMatchObject({ id: created.id, duplicate: true });
@@ -88,6 +106,7 @@ describe('the levels API', () => {
         versionId: created.id,
         createdAt: created.createdAt,
         updatedAt: created.createdAt,
+        analysis: created.analysis,
       },
     ]);
     const files = readdirSync(join(server.dataDir, 'levels'));

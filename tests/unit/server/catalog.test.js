@@ -1,6 +1,7 @@
 import { mkdtempSync, mkdirSync, writeFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { createHash } from 'node:crypto';
 import { createCatalog, LevelError } from '../../../server/levels/catalog.js';
 import { createMemoryLevelStore } from '../../../server/store/level-store.js';
 import { fakeEngines } from './fake-engines.js';
@@ -53,16 +54,57 @@ describe('the built-in courses', () => {
         par: 2,
         builtin: true,
         course: 'classic-course',
+        analysis: null,
       },
-      { id: 'classic-course-02', name: 'Second', par: 4, builtin: true, course: 'classic-course' },
+      {
+        id: 'classic-course-02',
+        name: 'Second',
+        par: 4,
+        builtin: true,
+        course: 'classic-course',
+        analysis: null,
+      },
     ]);
-    expect(logs.map((l) => l.event).sort()).toEqual(['builtin_invalid', 'builtin_unreadable']);
+    expect(logs.map((l) => l.event).sort()).toEqual([
+      'builtin_invalid',
+      'builtin_not_analysed',
+      'builtin_not_analysed',
+      'builtin_unreadable',
+    ]);
     const course = catalog.defaultCourse();
     expect(course?.holes.map((h) => h.levelId)).toEqual([
       'classic-course-01-start',
       'classic-course-02',
     ]);
     expect(course?.holes[0].physics.tee).toEqual({ x: 50, y: 100 });
+  });
+
+  test("a hole's analysis comes from its course's analysis.json, only for the file it was made of", async () => {
+    const analysis = { solvable: 'yes', suggestedPar: 3, difficulty: 2 };
+    const sha = createHash('sha256').update('<svg><title>Start</title></svg>').digest('hex');
+    writeFileSync(
+      join(dir, 'Classic Course', 'analysis.json'),
+      JSON.stringify({
+        holes: {
+          '01 Start.svg': { sha256: sha, analysis },
+          // Made of another file: stale, so not shown.
+          '02.svg': { sha256: 'ab'.repeat(32), analysis: { ...analysis, suggestedPar: 9 } },
+        },
+      }),
+    );
+    const catalog = await open();
+    const list = await catalog.listLevels();
+    expect(list.map((l) => l.analysis)).toEqual([analysis, null]);
+    expect(logs.filter((l) => l.event === 'builtin_not_analysed')).toEqual([
+      expect.objectContaining({ path: join(dir, 'Classic Course', '02.svg') }),
+    ]);
+  });
+
+  test('an unreadable analysis.json is logged, and the holes play without an analysis', async () => {
+    writeFileSync(join(dir, 'Classic Course', 'analysis.json'), '{ not json');
+    const catalog = await open();
+    expect((await catalog.listLevels()).map((l) => l.analysis)).toEqual([null, null]);
+    expect(logs.map((l) => l.event)).toContain('analysis_unreadable');
   });
 
   test('a missing levels folder gives no course and no crash', async () => {
@@ -118,6 +160,61 @@ describe('upload', () => {
     expect((await catalog.getHole(first.id))?.name).toBe('Mine');
     expect((await catalog.listLevels()).at(-1)).toMatchObject({ id: first.id, builtin: false });
     expect(await catalog.sanitizedSvg(first.id)).toMatch(/^<svg/);
+  });
+
+  test("stores each version's analysis and its warnings; a check answers them and stores nothing", async () => {
+    const store = createMemoryLevelStore();
+    const calls = [];
+    const engines = {
+      ...fakeEngines(),
+      analyzeHole: (level, options) => {
+        calls.push({ name: level.name, options });
+        return {
+          analysis: { solvable: 'yes', suggestedPar: level.name === 'Two' ? 4 : 2 },
+          problems: [{ code: 'PAR_UNFAIR', message: `par of ${level.name}`, element: null }],
+        };
+      },
+    };
+    const catalog = await createCatalog({
+      levelsDir: dir,
+      store,
+      engines,
+      maxStoredLevels: 9,
+      log,
+    });
+    const checked = await catalog.upload(Buffer.from('<svg><title>One</title></svg>'), {
+      check: true,
+    });
+    expect(checked).toMatchObject({ checked: true, analysis: { suggestedPar: 2 } });
+    expect(checked.warnings.map((w) => w.code)).toEqual(['PAR_UNFAIR']);
+    expect(await store.size()).toBe(0);
+    const first = await catalog.upload(Buffer.from('<svg><title>One</title></svg>'));
+    expect(first.analysis).toEqual({ solvable: 'yes', suggestedPar: 2 });
+    const second = await catalog.replace(
+      first.id,
+      first.editToken,
+      Buffer.from('<svg><title>Two</title></svg>'),
+    );
+    expect(second.analysis).toEqual({ solvable: 'yes', suggestedPar: 4 });
+    expect((await catalog.listLevels()).at(-1)?.analysis).toEqual({
+      solvable: 'yes',
+      suggestedPar: 4,
+    });
+    expect((await store.get(first.id, 1))?.meta.analysis).toEqual({
+      solvable: 'yes',
+      suggestedPar: 2,
+    });
+    // Uploads and checks are analysed; loading a stored version to play it is not.
+    const reopened = await createCatalog({
+      levelsDir: dir,
+      store,
+      engines,
+      maxStoredLevels: 9,
+      log,
+    });
+    expect((await reopened.getHole(`${first.id}-v2`))?.name).toBe('Two');
+    expect((await reopened.listLevels()).at(-1)?.analysis).toEqual(second.analysis);
+    expect(calls.map((c) => c.name)).toEqual(['One', 'One', 'Two']);
   });
 
   test('refuses an invalid level with 400 and the loader first error', async () => {
