@@ -81,6 +81,8 @@ export function createUploadScreen({ onUploaded, onFile, editTokens }) {
   /** The bytes the server last checked without publishing, and the file's name. */
   let checked =
     /** @type {{ bytes: Uint8Array, fileName: string, markers: Map<string, any> } | null} */ (null);
+  /** What "Your holes" shows now (ids, versions, names), so an unchanged list is not redrawn. */
+  let mineShown = '';
   /** The hole "Delete" asked about. */
   let deleting = /** @type {{ id: string, name: string } | null} */ (null);
   const confirmDelete = createConfirm({
@@ -327,6 +329,7 @@ export function createUploadScreen({ onUploaded, onFile, editTokens }) {
     const ids = editTokens.levelIds();
     if (ids.length === 0) {
       myHoles.hidden = true;
+      mineShown = '';
       return;
     }
     const answer = await listLevels();
@@ -335,6 +338,10 @@ export function createUploadScreen({ onUploaded, onFile, editTokens }) {
     for (const id of ids) if (!listed.has(id)) editTokens.forget(id);
     const levels = ids.map((id) => listed.get(id)).filter((l) => l !== undefined);
     levels.sort((a, b) => (a.createdAt ?? '').localeCompare(b.createdAt ?? ''));
+    // Redrawn only when it changed: a button being pressed stays the one pressed.
+    const key = JSON.stringify(levels.map((l) => [l.id, l.version, l.name, l.updatedAt]));
+    if (key === mineShown) return;
+    mineShown = key;
     clear(mineList);
     for (const level of levels) {
       const replace = h(
@@ -700,6 +707,10 @@ export function createUploadScreen({ onUploaded, onFile, editTokens }) {
       intent = { kind: 'upload' };
       checked = null;
       confirmDelete.close(false);
+      // Drawn again once the server has listed them.
+      myHoles.hidden = true;
+      mineShown = '';
+      clear(mineList);
       input.value = '';
       clear(list);
       clear(stage);

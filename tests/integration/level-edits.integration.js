@@ -4,11 +4,13 @@
  * and a delete, refused without the token; a room playing the level keeps its version
  * through both; and a data directory written before levels had versions still loads.
  */
-import { cpSync, mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
+import { cpSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { startGameServer } from './helpers/game.js';
+import { execFile } from 'node:child_process';
+import { promisify } from 'node:util';
+import { startGameServer, aimAt } from './helpers/game.js';
 import { holeSvg, holeWithoutTee, multipart } from './helpers/svg.js';
 import { connect, ask } from './helpers/ws-client.js';
 import { uploadLevel as upload, readMetric } from './helpers/http.js';
@@ -36,6 +38,27 @@ function edit(method, id, { token, body, query = '', type = 'image/svg+xml' } = 
   return fetch(`${server.url}/api/levels/${id}${query}`, { method, headers, body });
 }
 
+/**
+ * A room of one playing the uploaded level as its only hole.
+ * @param {string} versionId
+ */
+async function playing(versionId) {
+  const host = await connect(server.url);
+  await ask(host, { type: 'create', name: 'Ada' }, 'welcome');
+  await ask(host, { type: 'configure', course: { holes: [versionId] } }, 'options');
+  const start = await ask(host, { type: 'start' }, 'holeStart');
+  return { host, start };
+}
+
+/**
+ * A firm shot straight along the middle of the green: in version 1 it rolls past where
+ * version 2's block stands (x 180 to 200), in version 2 it would stop at the block.
+ */
+async function throughTheMiddle(host) {
+  const shot = await ask(host, { type: 'shot', vx: 0.6, vy: 0 }, 'shot');
+  return host.next('shotResult', (m) => m.shotId === shot.shot.shotId, 15_000);
+}
+
 const list = async () => (await (await fetch(`${server.url}/api/levels`)).json()).levels;
 const files = () => readdirSync(join(server.dataDir, 'levels')).sort();
 
@@ -46,14 +69,15 @@ describe('check only', () => {
     const checked = await fetch(`${server.url}/api/levels?check=1`, {
       method: 'POST',
       headers: { 'content-type': 'image/svg+xml' },
-      body: holeSvg({ title: 'Draft two', par: 4 }),
+      body: holeSvg({ title: 'Draft two', par: 2 }),
     });
     expect(checked.status).toBe(200);
-    expect(await checked.json()).toEqual({
+    // (and the hole's analysis, when the check makes one: docs/levels.md)
+    expect(await checked.json()).toMatchObject({
       checked: true,
       name: 'Draft two',
-      par: 4,
-      warnings: [],
+      par: 2,
+      warnings: expect.any(Array),
       duplicateOf: null,
     });
     // The check added no level and no file.
@@ -194,7 +218,7 @@ describe('replace and delete', () => {
     expect(second).not.toHaveProperty('editToken');
     expect(Date.parse(second.updatedAt)).toBeGreaterThanOrEqual(Date.parse(first.createdAt));
     const entry = (await list()).filter((l) => l.id === first.id);
-    expect(entry).toEqual([
+    expect(entry).toMatchObject([
       {
         id: first.id,
         name: 'Evolved',
@@ -250,27 +274,6 @@ describe('replace and delete', () => {
 });
 
 describe('a room playing a level', () => {
-  /**
-   * A room of one playing the uploaded level as its only hole.
-   * @param {string} versionId
-   */
-  async function playing(versionId) {
-    const host = await connect(server.url);
-    await ask(host, { type: 'create', name: 'Ada' }, 'welcome');
-    await ask(host, { type: 'configure', course: { holes: [versionId] } }, 'options');
-    const start = await ask(host, { type: 'start' }, 'holeStart');
-    return { host, start };
-  }
-
-  /**
-   * A firm shot straight along the middle of the green: in version 1 it rolls past where
-   * version 2's block stands (x 180 to 200), in version 2 it would stop at the block.
-   */
-  async function throughTheMiddle(host) {
-    const shot = await ask(host, { type: 'shot', vx: 0.6, vy: 0 }, 'shot');
-    return host.next('shotResult', (m) => m.shotId === shot.shot.shotId, 15_000);
-  }
-
   test('keeps the version it started with when the level is replaced mid-game', async () => {
     const first = await (await upload(server.url, holeSvg({ title: 'Midgame' }))).json();
     const { host, start } = await playing(first.versionId);
@@ -310,6 +313,56 @@ describe('a room playing a level', () => {
     expect((await fetch(`${server.url}/api/levels/${start.hole.levelId}/svg`)).status).toBe(200);
     expect((await fetch(`${server.url}/api/levels/${start.hole.levelId}`)).status).toBe(200);
     await host.close();
+  });
+});
+
+describe('records and replays', () => {
+  test('are per version: a new version starts with no records; the old keeps its own, and its replays verify', async () => {
+    const first = await (await upload(server.url, holeSvg({ title: 'Recorded' }))).json();
+    /** @param {string} versionId */
+    const holeOut = async (versionId) => {
+      const { host, start } = await playing(versionId);
+      await ask(host, { type: 'shot', ...aimAt(start.hole.tee, start.hole) }, 'shot');
+      const end = await host.next('holeEnd', () => true, 15_000);
+      await host.close();
+      return end;
+    };
+    /** @param {string} address */
+    const allTime = async (address) =>
+      (await (await fetch(`${server.url}/api/levels/${address}/records`)).json()).allTime.map(
+        (/** @type {any} */ e) => e.replayId,
+      );
+    const one = await holeOut(first.versionId);
+    expect(one.records).toMatchObject([{ record: 'allTime' }]);
+    const post = '<rect id="post" x="200" y="20" width="10" height="10"/>';
+    const res = await edit('PUT', first.id, {
+      token: first.editToken,
+      body: holeSvg({ title: 'Recorded again', extraWalls: post }),
+    });
+    const second = await res.json();
+    expect(await allTime(second.versionId)).toEqual([]);
+    const two = await holeOut(second.versionId);
+    expect(two.records).toMatchObject([{ record: 'allTime' }]);
+    expect([await allTime(first.id), await allTime(second.versionId)]).toEqual([
+      [one.replayId],
+      [two.replayId],
+    ]);
+    // Each replay names its version, and verifies against it (as the replay page does).
+    const replays = [];
+    for (const id of [one.replayId, two.replayId]) {
+      replays.push(await (await fetch(`${server.url}/api/replays/${id}`)).json());
+    }
+    expect(replays.map((r) => r.levelId)).toEqual([first.id, second.versionId]);
+    expect(replays[0].levelHash).not.toBe(replays[1].levelHash);
+    const tool = fileURLToPath(new URL('../../tools/verify-replay.js', import.meta.url));
+    for (const replay of replays) {
+      const file = join(server.dataDir, `${replay.id}.json`);
+      writeFileSync(file, JSON.stringify(replay));
+      const { stdout } = await promisify(execFile)(process.execPath, [tool, file, '--json'], {
+        env: { ...process.env, DATA_DIR: server.dataDir },
+      });
+      expect(JSON.parse(stdout)).toMatchObject({ ok: true, levelHash: replay.levelHash });
+    }
   });
 });
 

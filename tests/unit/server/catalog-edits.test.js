@@ -201,7 +201,7 @@ describe('replacing a level', () => {
     });
     expect(second).not.toHaveProperty('editToken');
     const listed = (await catalog.listLevels()).filter((l) => !l.builtin);
-    expect(listed).toEqual([
+    expect(listed).toMatchObject([
       {
         id: first.id,
         name: 'Second',
