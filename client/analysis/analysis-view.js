@@ -1,11 +1,12 @@
 /**
  * The hole analysis on screen: run in a module worker (worker.js) for the upload preview, and
- * shown as a short panel (what a designer reads) and as labels (what the lobby's hole cards
- * say next to the designer's par). The numbers are shared/analysis's, the same as level-check
+ * shown as a short panel, what a designer reads (the lobby's one-line label of it is
+ * client/ui/level-label.js). The numbers are shared/analysis's, the same as level-check
  * --json and the server's answer.
  */
 import { h } from '../ui/dom.js';
 import { plural } from '@shared/plural.js';
+import { difficultyWord } from '../ui/level-label.js';
 
 /**
  * @typedef {import('@shared/analysis/index.js').Analysis} Analysis
@@ -51,27 +52,6 @@ export function analyse(level) {
 
 /** @param {{ vx: number, vy: number }} s */
 const vector = (s) => `(${s.vx.toFixed(2)}, ${s.vy.toFixed(2)})`;
-
-/**
- * The difficulty in words.
- * @param {number} d  1..5
- */
-export const difficultyWord = (d) =>
-  ['', 'easy', 'fair', 'tricky', 'hard', 'very hard'][d] ?? String(d);
-
-/**
- * What a hole card says of its par and the analysis: "Par 3 · suggested 4 · tricky (3/5)".
- * @param {number | null} par
- * @param {{ suggestedPar: number | null, difficulty: number | null } | null | undefined} analysis
- */
-export function parLabel(par, analysis) {
-  const parts = [typeof par === 'number' ? `Par ${par}` : 'No par'];
-  if (analysis?.suggestedPar) parts.push(`suggested ${analysis.suggestedPar}`);
-  if (analysis?.difficulty) {
-    parts.push(`${difficultyWord(analysis.difficulty)} (${analysis.difficulty}/5)`);
-  }
-  return parts.join(' · ');
-}
 
 /**
  * The analysis as a list a designer reads, with the heatmap when there is one.

@@ -13,7 +13,7 @@ import { shownAnnouncement } from '../game/announcements.js';
 import { listLevels, artworkUrl, getRecords } from '../net/api.js';
 import { replayPath } from '../ui/hole-replays.js';
 import { CLIENT, LIMITS, PHASE, parseVersionAddress } from '@shared/protocol.js';
-import { versionLabel } from '../ui/level-label.js';
+import { parLabel, versionLabel } from '../ui/level-label.js';
 import { DEFAULT_OPTIONS } from '@shared/game/options.js';
 import { modePolicy, MODE_POLICIES } from '@shared/game/modes/index.js';
 import { plural } from '@shared/plural.js';
@@ -257,7 +257,7 @@ export function createLobbyScreen({ getState, send, onLeave }) {
           'aria-pressed': String(order >= 0),
           'data-level-id': level.id,
           'data-level-name': level.name,
-          'aria-label': `${level.name}${typeof level.par === 'number' ? `, par ${level.par}` : ''}${version ? `, ${version}` : ''}${order >= 0 ? `, hole ${order + 1} of the course` : ''}`,
+          'aria-label': `${level.name}, ${parLabel(level.par, level.analysis)}${version ? `, ${version}` : ''}${order >= 0 ? `, hole ${order + 1} of the course` : ''}`,
           disabled: !host,
         },
         h('img', {
@@ -270,8 +270,8 @@ export function createLobbyScreen({ getState, send, onLeave }) {
         h('span', { class: 'hole-name' }, level.name),
         h(
           'span',
-          { class: 'muted' },
-          typeof level.par === 'number' ? `Par ${level.par}` : 'No par',
+          { class: 'muted', 'data-testid': 'hole-par' },
+          parLabel(level.par, level.analysis),
         ),
         version
           ? h(
@@ -327,11 +327,20 @@ export function createLobbyScreen({ getState, send, onLeave }) {
     clear(courseRecords);
     holes.forEach((/** @type {any} */ hole, i) => {
       const best = tables[i]?.allTime?.[0];
+      // The analysis of the version the room plays (the list has every level's latest).
+      const listed = catalogue.levels.find(
+        (/** @type {any} */ l) => (l.versionId ?? l.id) === hole.levelId,
+      );
       courseRecords.append(
         h(
           'li',
           { 'data-level-id': hole.levelId, 'data-record': best ? String(best.strokes) : null },
           h('span', { class: 'record-hole' }, `${i + 1}. ${hole.name}`),
+          h(
+            'span',
+            { class: 'record-par muted', 'data-testid': 'hole-par' },
+            parLabel(hole.par, listed?.analysis),
+          ),
           best
             ? h(
                 'span',

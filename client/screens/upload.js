@@ -19,6 +19,7 @@ import { h, s, clear, byId, SVG_NS } from '../ui/dom.js';
 import { isSvg } from '@shared/level/dom.js';
 import { LIMITS as LEVEL_LIMITS } from '@shared/level/limits.js';
 import { uploadLevel, replaceLevel, deleteLevel, listLevels, artworkUrl } from '../net/api.js';
+import { analyse, analysisPanel } from '../analysis/analysis-view.js';
 import { createConfirm } from '../ui/confirm.js';
 import { versionLabel } from '../ui/level-label.js';
 
@@ -95,6 +96,9 @@ export function createUploadScreen({ onUploaded, onFile, editTokens }) {
   });
   /** The blob: URL of the preview picture, revoked when replaced. */
   let previewUrl = '';
+  /** The blob: URL of the analysis's heatmap, revoked when replaced. */
+  let heatmapUrl = '';
+  const analysisBox = byId('upload-analysis');
   /** @type {Promise<any> | null} */
   let levelModule = null;
 
@@ -198,6 +202,7 @@ export function createUploadScreen({ onUploaded, onFile, editTokens }) {
     checked = null;
     clear(list);
     clear(stage);
+    clearAnalysis();
     if (file.size > MAX_BYTES) {
       const kib = Math.ceil(file.size / 1024);
       showProblems(
@@ -241,6 +246,7 @@ export function createUploadScreen({ onUploaded, onFile, editTokens }) {
       if (safe) markers = drawPreview(safe, level, parseXml, readStyle);
     }
     showProblems(level.errors ?? [], level.warnings ?? [], markers);
+    void showAnalysis(level, mine);
     if (!level.ok) {
       const n = level.errors.length;
       setStatus(
@@ -250,6 +256,52 @@ export function createUploadScreen({ onUploaded, onFile, editTokens }) {
       return;
     }
     await send(bytes, purpose, { fileName: file.name, markers, level, mine });
+  }
+
+  /**
+   * Plays the hole in a worker (the hole analysis, as the server and level-check play it) and
+   * shows what it found, with the heatmap; nothing for a hole too broken to play.
+   * @param {any} level  loadLevel's output
+   * @param {number} mine  the check's generation
+   */
+  async function showAnalysis(level, mine) {
+    clearAnalysis();
+    if (!level.ok && !(level.errors ?? []).some((e) => e.code === 'CUP_UNREACHABLE')) return;
+    analysisBox.append(
+      h(
+        'p',
+        { class: 'muted', 'data-testid': 'analysis-running' },
+        'Playing the hole to analyse it…',
+      ),
+    );
+    let result;
+    try {
+      result = await analyse(level);
+    } catch (err) {
+      if (mine !== generation) return;
+      clearAnalysis();
+      analysisBox.append(
+        h(
+          'p',
+          { class: 'form-error' },
+          `The analysis failed here: ${/** @type {Error} */ (err).message}`,
+        ),
+      );
+      return;
+    }
+    if (mine !== generation) return;
+    clearAnalysis();
+    if (!result.analysis) return;
+    if (result.heatmap) {
+      heatmapUrl = URL.createObjectURL(new Blob([result.heatmap], { type: 'image/svg+xml' }));
+    }
+    analysisBox.append(analysisPanel(result.analysis, heatmapUrl || null));
+  }
+
+  function clearAnalysis() {
+    clear(analysisBox);
+    if (heatmapUrl) URL.revokeObjectURL(heatmapUrl);
+    heatmapUrl = '';
   }
 
   /**
@@ -714,6 +766,7 @@ export function createUploadScreen({ onUploaded, onFile, editTokens }) {
       input.value = '';
       clear(list);
       clear(stage);
+      clearAnalysis();
       setStatus('');
       done.hidden = true;
       checkedRow.hidden = true;
