@@ -59,8 +59,11 @@ export default [
   },
   {
     // Determinism (docs/physics.md): only + - * / and Math.sqrt/abs/min/max/floor,
-    // which IEEE-754 makes bit-exact in every engine. Trig, pow and ** are not.
-    files: ['shared/physics/**'],
+    // which IEEE-754 makes bit-exact in every engine. Trig, pow and ** are not. The hole
+    // analysis is held to it too (the same file, the same analysis everywhere), but for its
+    // drawing (heatmap.js), which is not part of the analysis.
+    files: ['shared/physics/**', 'shared/analysis/**'],
+    ignores: ['shared/analysis/heatmap.js'],
     rules: {
       'no-restricted-properties': [
         'error',
@@ -81,7 +84,8 @@ export default [
         ].map((property) => ({
           object: 'Math',
           property,
-          message: 'Not bit-exact across JS engines; shared/physics must stay deterministic.',
+          message:
+            'Not bit-exact across JS engines; shared/physics and shared/analysis must stay deterministic.',
         })),
       ],
       'no-restricted-syntax': [
