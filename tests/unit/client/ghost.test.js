@@ -6,7 +6,7 @@
 import { jest } from '@jest/globals';
 import { mapShared } from './import-map.js';
 
-for (const path of ['game/scoring.js', 'game/replay/verify.js', 'physics/index.js']) {
+for (const path of ['plural.js', 'game/scoring.js', 'game/replay/verify.js', 'physics/index.js']) {
   mapShared(path);
   await import(`@shared/${path}`);
 }
