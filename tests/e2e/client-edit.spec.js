@@ -38,10 +38,16 @@ async function chooseWith(page, button, { name, text }) {
   await (await chooser).setFiles({ name, mimeType: 'image/svg+xml', buffer: Buffer.from(text) });
 }
 
-/** @param {string} baseUrl */
+/** Uploads the server listed before this file's test: other spec files share the server. */
+let before = new Set();
+
+/**
+ * The uploads the server lists now that it did not list before the test began.
+ * @param {string} baseUrl
+ */
 async function uploadsListed(baseUrl) {
   const { levels } = await (await fetch(`${baseUrl}/api/levels`)).json();
-  return levels.filter((/** @type {any} */ l) => !l.builtin);
+  return levels.filter((/** @type {any} */ l) => !l.builtin && !before.has(l.id));
 }
 
 /** "v2 · 22 Dec 2026" for today, as the page shows it. */
@@ -57,6 +63,7 @@ test('check only, upload, replace and delete a hole; another browser cannot edit
   server,
   consoleErrors,
 }) => {
+  before = new Set((await uploadsListed(server.url)).map((/** @type {any} */ l) => l.id));
   await page.setViewportSize(DESKTOP);
   await createRoom(page, 'Ada');
   await page.locator('#lobby-upload-link').focus();
@@ -195,6 +202,7 @@ test('check only, upload, replace and delete a hole; another browser cannot edit
   await expect(
     page.getByTestId('course-picker').locator(`[data-level-id="${level.id}"]`),
   ).toHaveCount(0);
-  await expect(page.locator('#uploads-empty')).toBeVisible();
+  // No upload is left but those other spec files made (none when this file runs alone).
+  await expect(page.locator('#uploads-empty')).toBeVisible({ visible: before.size === 0 });
   expect(consoleErrors).toEqual([]);
 });
