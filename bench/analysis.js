@@ -20,6 +20,8 @@ import { loadLevel } from '../shared/level/index.js';
 import { parseXml } from '../shared/level/xml-xmldom.js';
 import { createWorld, simulateShot } from '../shared/physics/index.js';
 import { builtinCourses } from '../server/levels/builtin-courses.js';
+import { aimGrid } from '../shared/analysis/aim.js';
+import { EXPLORE_DT_S } from '../shared/analysis/shooter.js';
 
 const QUICK = process.argv.includes('--quick');
 const ROUNDS = QUICK ? 1 : 3;
@@ -52,6 +54,34 @@ function physicsBaseline(/** @type {any} */ level) {
   return (1000 * ms) / 720;
 }
 
+/**
+ * The analysis explores at EXPLORE_DT_S and confirms its proofs at the game's step: on a fan
+ * of 1,080 shots from the tee (90 directions, 12 powers), how many outcomes the two steps
+ * give differently, and the largest distance between their ends where they agree, over the
+ * course's size.
+ * @param {any} level
+ */
+function exploreAgainstGame(level) {
+  const hole = holePhysics(level);
+  const world = createWorld(hole.world);
+  const aims = aimGrid(90, 12);
+  const size = Math.max(level.viewBox[2], level.viewBox[3]);
+  let differing = 0;
+  let furthest = 0;
+  for (let i = 0; 2 * i < aims.length; i += 1) {
+    const shot = {
+      ...hole.tee,
+      vx: aims[2 * i] * hole.maxShotSpeed,
+      vy: aims[2 * i + 1] * hole.maxShotSpeed,
+    };
+    const game = simulateShot(world, shot, { dtS: hole.dtS, maxTimeS: hole.maxTimeS });
+    const coarse = simulateShot(world, shot, { dtS: EXPLORE_DT_S, maxTimeS: hole.maxTimeS });
+    if (game.outcome !== coarse.outcome) differing += 1;
+    else furthest = Math.max(furthest, Math.hypot(game.x - coarse.x, game.y - coarse.y) / size);
+  }
+  return { shots: aims.length / 2, differing, furthest };
+}
+
 const started = new Date();
 const rows = [];
 for (const course of await builtinCourses(levelsDir)) {
@@ -67,7 +97,9 @@ for (const course of await builtinCourses(levelsDir)) {
       result = run.value;
     }
     const a = result.analysis;
+    const agreement = exploreAgainstGame(level);
     const row = {
+      agreement,
       name: `${course.name} ${hole.fileName.replace(/\.svg$/, '')}`,
       par: level.par,
       a,
@@ -97,6 +129,13 @@ const table = rows.map((r) => {
     `${r.a.suggestedPar ?? '–'} | ${r.a.difficulty ?? '–'} |`
   );
 });
+const compared = rows.reduce((n, r) => n + r.agreement.shots, 0);
+const differing = rows.reduce((n, r) => n + r.agreement.differing, 0);
+const furthest = Math.max(...rows.map((r) => r.agreement.furthest));
+const agreementTable = rows.map(
+  (r) =>
+    `| ${r.name} | ${r.agreement.shots} | ${r.agreement.differing} | ${r.agreement.furthest.toExponential(1)} |`,
+);
 const md = `# Hole analysis
 
 Written by \`npm run bench:analysis\` (bench/analysis.js) on ${started.toISOString().slice(0, 10)}:
@@ -115,6 +154,20 @@ many times a flat hole per shot and are analysed on coarser grids.
 | hole | ms | shots | tier | µs/shot | physics µs/shot | ratio | hole in one | fewest | expected (95 %) | par | suggested | difficulty |
 | --- | ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: | --- | ---: | ---: | ---: |
 ${table.join('\n')}
+
+## Exploring at 1/30 s, confirming at the game's step
+
+The analysis plays its shots at a step of ${(1 / EXPLORE_DT_S).toFixed(0)}ths of a second, a quarter of the
+game's, and replays every shot it reports as a proof with the game's own step first
+(shared/analysis/shooter.js). The swept solver is exact within a step, so the step only sets how
+often the path is sampled. On a fan of shots from each tee, played at both steps in this run:
+**${differing} of ${compared} outcomes differ**, and where they agree the ends are at most
+**${furthest.toExponential(1)}** of the course's size apart (slopes, whose curve is solved to the
+last bits at every step, account for the largest).
+
+| hole | shots | outcomes differing | largest end distance / course size |
+| --- | ---: | ---: | ---: |
+${agreementTable.join('\n')}
 `;
 writeFileSync(MD, md);
 console.log(`wrote ${MD}`);

@@ -6,7 +6,8 @@
  * from the same place, a stroke later).
  *
  * What it returns is a proof by construction: the shot vectors, replayed from the tee with the
- * game's physics, hole the ball in that many strokes (tests/unit/analysis replays every one).
+ * game's physics and step, hole the ball in that many strokes (confirmed before it is returned,
+ * shooter.js `confirm`; tests/unit/analysis replays every one).
  * Fewer strokes may exist between the aims it tried; it never claims otherwise.
  */
 import { aimGrid, aimedAt } from './aim.js';
@@ -39,7 +40,9 @@ export function fewestStrokes(shooter, scan, distance, maxStrokes, shape) {
   const holed = SCAN_OUTCOMES.indexOf('holed');
   const rest = SCAN_OUTCOMES.indexOf('rest');
   for (let i = 0; i < outcomes.length; i += 1) {
-    if (outcomes[i] === holed) return { strokes: 1, shots: [shotOf(aims, i)], exhausted: false };
+    if (outcomes[i] === holed && shooter.confirm([shotOf(aims, i)]) === 1) {
+      return { strokes: 1, shots: [shotOf(aims, i)], exhausted: false };
+    }
   }
   /** @type {Place[]} */
   let frontier = [];
@@ -65,11 +68,10 @@ export function fewestStrokes(shooter, scan, distance, maxStrokes, shape) {
           const landing = shooter.shoot(place.x, place.y, aims[2 * i], aims[2 * i + 1]);
           if (!landing) return { strokes: null, shots: [], exhausted: true };
           if (landing.outcome === 'holed' && place.strokes + landing.strokes <= maxStrokes) {
-            return {
-              strokes: place.strokes + landing.strokes,
-              shots: [...place.shots, shotOf(aims, i)],
-              exhausted: false,
-            };
+            const shots = [...place.shots, shotOf(aims, i)];
+            const strokes = shooter.confirm(shots);
+            if (strokes !== null) return { strokes, shots, exhausted: false };
+            continue;
           }
           if (landing.outcome !== 'rest') continue;
           next.push({

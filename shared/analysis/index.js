@@ -35,7 +35,7 @@ import { aceOutOfReach, holeInOne, scanTee } from './tee-scan.js';
  * has a share even when an earlier one is hard: the tee scan up to 30 %, the search up to 65 %,
  * the modelled player the rest. `seed` seeds the modelled player's errors.
  */
-export const ANALYSIS = Object.freeze({ work: 24_000_000, seed: 1, aceWarnFraction: 0.05 });
+export const ANALYSIS = Object.freeze({ work: 60_000_000, seed: 1, aceWarnFraction: 0.05 });
 
 /**
  * The analysis's sizes, finest first. A hole plays the finest whose tee scan costs at most a
@@ -134,7 +134,7 @@ export function analyzeHole(level, options = {}) {
     TIERS[TIERS.length - 1];
   shooter.limitWork(0.3 * work);
   const scan = scanTee(shooter, tier.tee);
-  const ace = holeInOne(scan, aceOutOfReach(hole));
+  const ace = holeInOne(scan, aceOutOfReach(hole), shooter.confirm);
   const afterScan = phase();
 
   shooter.limitWork(0.65 * work);
@@ -163,7 +163,11 @@ export function analyzeHole(level, options = {}) {
   };
 
   let min = { strokes: fewest.strokes, shots: fewest.shots };
-  if (player?.best && (min.strokes === null || player.best.length < min.strokes)) {
+  if (
+    player?.best &&
+    (min.strokes === null || player.best.length < min.strokes) &&
+    shooter.confirm(player.best) === player.best.length
+  ) {
     min = { strokes: player.best.length, shots: player.best };
   }
   const solvable = min.strokes !== null ? 'yes' : 'unknown';

@@ -1,18 +1,32 @@
 /**
- * The analysis plays shots exactly as the server does: the hole's physics from holePhysics
- * (shared/game/world.js), the swept solver, the game's step and time limit, and the game's
- * penalties (shared/game/scoring.js). It counts what it simulates against a budget of work,
- * measured in simulated steps, never in wall-clock time, so that the analysis stops at the same
- * shot on every machine and its result is the same everywhere.
+ * The analysis plays shots as the server does: the hole's physics from holePhysics
+ * (shared/game/world.js), the swept solver, the game's time limit and penalties
+ * (shared/game/scoring.js). It explores at a coarser step than the game's, EXPLORE_DT_S: the
+ * swept solver is exact within a step, so the step only sets how often the path is sampled,
+ * and the outcomes are the game's (docs/bench/analysis.md compares the two on every built-in
+ * hole: no outcome differs, and the ends agree within 2e-11 of its size). Whatever the
+ * analysis reports as a proof (the hole in one's shot, the fewest strokes' shots) is replayed
+ * with the game's own step first (`confirm`), and only reported if the game holes it too.
+ *
+ * It counts what it simulates against a budget of work, measured in simulated steps, never
+ * in wall-clock time, so that the analysis stops at the same shot on every machine and its
+ * result is the same everywhere.
  */
 import { holePhysics } from '../game/world.js';
 import { scoreShot } from '../game/scoring.js';
 import { createWorld, simulateShot } from '../physics/index.js';
 
 /**
- * Work of one step, in units of a step on flat felt. A step on a hole with slopes costs up to
- * about thirty times as much (the curve is solved in closed form, with its events:
- * docs/bench/analysis.md), and a shot has a fixed cost besides its steps.
+ * The step of the shots that explore, seconds: the coarsest the physics' tests hold to the
+ * independent references (tests/unit/physics), a quarter of the game's 1/120 s.
+ */
+export const EXPLORE_DT_S = 1 / 30;
+
+/**
+ * Work of a shot, in units of a step of the game's dt on flat felt: a simulated step counts as
+ * the game's steps it covers. A step on a hole with slopes costs up to about thirty times as
+ * much (the curve is solved in closed form, with its events: docs/bench/analysis.md), and a
+ * shot has a fixed cost besides its steps.
  */
 export const WORK = Object.freeze({ step: 1, slopeStep: 32, shot: 40 });
 
@@ -35,6 +49,10 @@ export const WORK = Object.freeze({ step: 1, slopeStep: 32, shot: 40 });
  * @property {(x: number, y: number, vx: number, vy: number) => Landing | null} shoot
  *   a shot vector (length at most 1, as the protocol's) from (x, y); null once the work
  *   budget is spent
+ * @property {(shots: Array<{ vx: number, vy: number }>) => number | null} confirm  the
+ *   strokes in which the shots, played from the tee one after the other with the game's own
+ *   step, hole the ball with no penalty stroke; null when they do not (always played, so a
+ *   proof is checked even when the budget is spent, and counted as work)
  * @property {() => number} shots  simulated so far
  * @property {() => number} work   spent so far
  * @property {() => boolean} spent
@@ -54,8 +72,13 @@ export const WORK = Object.freeze({ step: 1, slopeStep: 32, shot: 40 });
 export function createShooter(level, budget) {
   const hole = holePhysics(level);
   const world = createWorld(hole.world);
-  const stepWork = hole.world.zones.some((z) => z.g !== undefined) ? WORK.slopeStep : WORK.step;
-  const options = { dtS: hole.dtS, maxTimeS: hole.maxTimeS };
+  const slopes = hole.world.zones.some((z) => z.g !== undefined);
+  const perGameStep = slopes ? WORK.slopeStep : WORK.step;
+  const exploreDtS = Math.max(hole.dtS, EXPLORE_DT_S);
+  const explore = { dtS: exploreDtS, maxTimeS: hole.maxTimeS };
+  const game = { dtS: hole.dtS, maxTimeS: hole.maxTimeS };
+  /** Work of one step at each dt: the game's steps it covers. */
+  const exploreStepWork = (perGameStep * exploreDtS) / hole.dtS;
   const shot = { x: 0, y: 0, vx: 0, vy: 0 };
   const total = budget.work;
   const deadline = budget.deadline ?? Infinity;
@@ -79,9 +102,9 @@ export function createShooter(level, budget) {
       shot.y = y;
       shot.vx = vx * hole.maxShotSpeed;
       shot.vy = vy * hole.maxShotSpeed;
-      const result = simulateShot(world, shot, options);
+      const result = simulateShot(world, shot, explore);
       shots += 1;
-      work += WORK.shot + stepWork * result.steps;
+      work += WORK.shot + exploreStepWork * result.steps;
       const score = scoreShot({ strokes: 1, maxStrokes: Infinity, outcome: result.outcome });
       const back = score.backToStart;
       return {
@@ -92,6 +115,24 @@ export function createShooter(level, budget) {
         endX: result.x,
         endY: result.y,
       };
+    },
+    confirm(list) {
+      let x = hole.tee.x;
+      let y = hole.tee.y;
+      for (const [i, { vx, vy }] of list.entries()) {
+        shot.x = x;
+        shot.y = y;
+        shot.vx = vx * hole.maxShotSpeed;
+        shot.vy = vy * hole.maxShotSpeed;
+        const result = simulateShot(world, shot, game);
+        shots += 1;
+        work += WORK.shot + perGameStep * result.steps;
+        if (result.outcome === 'holed') return i === list.length - 1 ? list.length : null;
+        if (result.outcome !== 'rest') return null;
+        x = result.x;
+        y = result.y;
+      }
+      return null;
     },
     shots: () => shots,
     work: () => work,

@@ -52,41 +52,42 @@ export function scanTee(shooter, grid) {
 
 const HOLED = SCAN_OUTCOMES.indexOf('holed');
 
+/** Aces replayed with the game's step, most surrounded first, before none is taken as proof. */
+const ACES_CONFIRMED_AT_MOST = 16;
+
 /**
- * The hole in one from the scan: whether one exists (true when a shot holed; false only when
- * it is proved impossible; else null), the fraction of the aim space (uniform in direction and
- * in power) that holes, and the ace most surrounded by other aces (the one a player can best
- * repeat), or null.
+ * The hole in one from the scan: whether one exists (true when a shot holes, confirmed with
+ * the game's own step; false only when it is proved impossible; else null), the fraction of
+ * the aim space (uniform in direction and in power) that holes, and the confirmed ace most
+ * surrounded by other aces (the one a player can best repeat), or null.
  * @param {TeeScan} scan
- * @param {boolean} impossible  proved that no shot can hole from the tee (aceBound)
+ * @param {boolean} impossible  proved that no shot can hole from the tee (aceOutOfReach)
+ * @param {(shots: Array<{ vx: number, vy: number }>) => number | null} confirm  shooter.js
  * @returns {{ possible: boolean | null, fraction: number, shot: { vx: number, vy: number } | null }}
  */
-export function holeInOne(scan, impossible) {
+export function holeInOne(scan, impossible, confirm) {
   const { directions, powers, outcomes, aims } = scan;
-  let aces = 0;
-  let best = -1;
-  let bestScore = -1;
   const holed = (/** @type {number} */ d, /** @type {number} */ k) =>
     k >= 0 && k < powers && outcomes[((d + directions) % directions) * powers + k] === HOLED;
+  /** @type {Array<{ i: number, score: number }>} */
+  const aces = [];
   for (let d = 0; d < directions; d += 1) {
     for (let k = 0; k < powers; k += 1) {
       if (!holed(d, k)) continue;
-      aces += 1;
       let score = 0;
       for (let a = -2; a <= 2; a += 1)
         for (let b = -2; b <= 2; b += 1) score += +holed(d + a, k + b);
-      if (score > bestScore) {
-        bestScore = score;
-        best = d * powers + k;
-      }
+      aces.push({ i: d * powers + k, score });
     }
   }
   const played = outcomes.reduce((n, o) => n + +(o !== NOT_PLAYED), 0);
-  return {
-    possible: aces > 0 ? true : impossible ? false : null,
-    fraction: played > 0 ? aces / played : 0,
-    shot: best < 0 ? null : { vx: aims[2 * best], vy: aims[2 * best + 1] },
-  };
+  const fraction = played > 0 ? aces.length / played : 0;
+  const ranked = [...aces].sort((a, b) => b.score - a.score || a.i - b.i);
+  for (const { i } of ranked.slice(0, ACES_CONFIRMED_AT_MOST)) {
+    const shot = { vx: aims[2 * i], vy: aims[2 * i + 1] };
+    if (confirm([shot]) === 1) return { possible: true, fraction, shot };
+  }
+  return { possible: impossible ? false : null, fraction, shot: null };
 }
 
 /**

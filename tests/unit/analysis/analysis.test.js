@@ -4,6 +4,7 @@
  * physics (holePhysics), and must hole the ball in as many strokes as it says.
  */
 import { analyzeHole, analysisProblems } from '../../../shared/analysis/index.js';
+import { createShooter, EXPLORE_DT_S } from '../../../shared/analysis/shooter.js';
 import { holePhysics } from '../../../shared/game/index.js';
 import { createWorld, simulateShot } from '../../../shared/physics/index.js';
 import { checkShotVector } from '../../../shared/game/shot.js';
@@ -183,6 +184,47 @@ describe('crafted holes with known answers', () => {
     const results = replay(level, analysis.minStrokes.shots);
     expect(results.flatMap((r) => r.events.filter((e) => e.kind === 'teleport'))).not.toEqual([]);
     expectProofs(level, analysis);
+  });
+});
+
+describe('proofs are confirmed with the game’s own step', () => {
+  test('confirm: the strokes of a sequence that holes, null for one that does not', () => {
+    const level = load(hole());
+    const shooter = createShooter(level, { work: 1e9 });
+    const { analysis } = analyzeHole(level);
+    const ace = /** @type {{ vx: number, vy: number }} */ (analysis.holeInOne.shot);
+    expect(shooter.confirm([ace])).toBe(1);
+    // A soft putt stops short; a sequence that holes before its last shot proves nothing.
+    const soft = { vx: 0.1, vy: 0 };
+    expect(shooter.confirm([soft])).toBeNull();
+    expect(shooter.confirm([ace, soft])).toBeNull(); // holed before its last shot
+    expect(shooter.confirm([])).toBeNull();
+    // Confirming plays even when the exploring budget is spent.
+    const spent = createShooter(level, { work: 0 });
+    expect(spent.shoot(50, 100, 0.5, 0)).toBeNull();
+    expect(spent.confirm([ace])).toBe(1);
+  });
+
+  test('the exploring step is coarser than the game’s, and gives the game’s outcomes', () => {
+    expect(EXPLORE_DT_S).toBe(1 / 30);
+    const level = load(hole());
+    const physics = holePhysics(level);
+    expect(physics.dtS).toBeLessThan(EXPLORE_DT_S);
+    const world = createWorld(physics.world);
+    for (let d = 0; d < 36; d += 1) {
+      for (const power of [0.3, 0.45, 0.6, 1]) {
+        const a = (2 * Math.PI * d) / 36;
+        const shot = {
+          ...physics.tee,
+          vx: Math.cos(a) * power * physics.maxShotSpeed,
+          vy: Math.sin(a) * power * physics.maxShotSpeed,
+        };
+        const game = simulateShot(world, shot, { dtS: physics.dtS, maxTimeS: physics.maxTimeS });
+        const coarse = simulateShot(world, shot, { dtS: EXPLORE_DT_S, maxTimeS: physics.maxTimeS });
+        expect(coarse.outcome).toBe(game.outcome);
+        expect(Math.hypot(coarse.x - game.x, coarse.y - game.y)).toBeLessThan(1e-9);
+      }
+    }
   });
 });
 
