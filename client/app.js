@@ -19,6 +19,7 @@ import { createHomeScreen } from './screens/home.js';
 import { createLobbyScreen } from './screens/lobby.js';
 import { createUploadScreen } from './screens/upload.js';
 import { createGameScreen } from './screens/game.js';
+import { createAudio } from './audio/audio.js';
 import { CLIENT, SERVER, ERROR, PHASE, CLOSE, SHARE_PATH_PREFIX } from '@shared/protocol.js';
 
 export function startApp() {
@@ -68,9 +69,12 @@ export function startApp() {
       route();
     },
   });
+  // Sound: no AudioContext until the player's first gesture (client/audio/audio.js).
+  const audio = createAudio({ storage: safeStorage('localStorage') });
   const game = createGameScreen({
     getState: () => state,
     send,
+    audio,
     onLeave: leave,
     onNewCourse: () => {
       lobbyAfterFinish = true;

@@ -252,7 +252,9 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
           const group = /** @type {SVGGElement} */ (
             s(
               'g',
-              { class: 'ball', 'data-testid': view.ghost ? 'ghost-ball' : 'ball' },
+              // A named picture: "Ada's ball" (a <g> with a name and no role is one that
+              // screen readers may skip, and axe asks about).
+              { class: 'ball', role: 'img', 'data-testid': view.ghost ? 'ghost-ball' : 'ball' },
               s('circle', { class: 'halo', r: 1, fill: 'none' }),
               s('circle', { class: 'body', r }),
               labelGroup,

@@ -215,6 +215,15 @@ export function createBallMotion({ simulate, onMismatch }) {
       return out;
     },
 
+    /**
+     * Every shot being played back now, by player id: the live motions, to read only (the
+     * sounds follow them). A motion is the same object for as long as its replay plays.
+     * @returns {ReadonlyMap<string, Motion>}
+     */
+    playing() {
+      return motions;
+    },
+
     /** @param {string} playerId */
     isMoving(playerId) {
       return motions.has(playerId);

@@ -18,7 +18,9 @@ export async function createHoleReplay(hole) {
   const { createWorld, simulateShot } = await import('@shared/physics/index.js');
   const world = createWorld(hole.world);
   const jumps = /** @type {any} */ (hole.world).teleports?.length > 0;
-  const options = { dtS: hole.dtS, maxTimeS: hole.maxTimeS, record: true, events: jumps };
+  // The events (contacts, teleports, zone crossings) also say what the shot sounds like
+  // (client/audio/sounds.js); they change nothing in the motion.
+  const options = { dtS: hole.dtS, maxTimeS: hole.maxTimeS, record: true, events: true };
   return (start, velocity) => {
     const result = simulateShot(
       world,

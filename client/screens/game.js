@@ -22,6 +22,8 @@ import { createHoleReplay } from '../game/replay.js';
 import { loadGhost } from '../game/ghost.js';
 import { loadReplay } from '../replay/replay-source.js';
 import { createFlagSlot } from '../game/flag-slot.js';
+import { createCueFollower, shotCues, shotPower, fanfareCue } from '../audio/sounds.js';
+import { bindMuteButton } from '../ui/mute-button.js';
 import { shownScoreboard } from '../game/scoreboard-model.js';
 import { holeToastLines, shotOutcomeText, formatToPar, totalText } from '../game/results.js';
 import { shownAnnouncement } from '../game/announcements.js';
@@ -55,13 +57,21 @@ const GHOST_ID = 'ghost';
 const HUD_REFRESH_MS = 250;
 
 /**
+ * Sounds are scheduled on the audio clock this long before their moment (a few frames, so
+ * a slow frame does not make one late) and dropped when seen this long after it.
+ */
+const SOUND_LOOKAHEAD_MS = 120;
+const SOUND_LATE_MS = 80;
+
+/**
  * @param {object} deps
  * @param {() => import('../game/room-state.js').RoomState} deps.getState
  * @param {(msg: any) => number | null} deps.send
  * @param {() => void} deps.onNewCourse  the host wants to pick another course (lobby)
  * @param {() => void} deps.onLeave
+ * @param {import('../audio/audio.js').Audio} deps.audio  the page's sound
  */
-export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
+export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }) {
   const stage = byId('course-stage');
   const hudHole = byId('hud-hole');
   const hudPar = byId('hud-par');
@@ -89,6 +99,11 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
     confirmButton: /** @type {HTMLButtonElement} */ (byId('confirm-leave-yes')),
     cancelButton: /** @type {HTMLButtonElement} */ (byId('confirm-leave-no')),
     onConfirm: () => onLeave(),
+  });
+  bindMuteButton(/** @type {HTMLButtonElement} */ (byId('mute')), audio);
+  const cueFollower = createCueFollower({
+    lookaheadMs: SOUND_LOOKAHEAD_MS,
+    lateMs: SOUND_LATE_MS,
   });
 
   /** @type {ReturnType<typeof createCourseView> | null} */
@@ -365,9 +380,46 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
   const ghostElapsedS = () =>
     ghostStartMs === null ? 0 : (performance.now() - ghostStartMs) / 1000;
 
+  /**
+   * Schedules the sounds of every shot being played back that come due now: from the same
+   * replay the ball is drawn from, so they play when the ball is seen to make them. Runs
+   * before the frame's motion step, which lets a finished shot go.
+   * @param {number} nowMs
+   */
+  function scheduleSounds(nowMs) {
+    const hole = getState().room?.hole;
+    if (!motion || !hole) return;
+    for (const m of motion.playing().values()) {
+      const cuesOf = () =>
+        shotCues(m.result, {
+          power: shotPower(m.velocity, hole.maxShotSpeed),
+          maxShotSpeed: hole.maxShotSpeed,
+          zones: hole.world.zones,
+        });
+      for (const { cue, atMs } of cueFollower.due(m, cuesOf, m.playback.startMs, nowMs))
+        audio.play(cue, atMs);
+    }
+  }
+
+  /**
+   * A hole in one's fanfare, after the ball has dropped on screen.
+   * @param {any} msg  shotResult
+   * @param {number} nowMs
+   */
+  function celebrate(msg, nowMs) {
+    const m = motion?.playing().get(msg.playerId);
+    const replayed = m && m.shotId === msg.shotId ? m : null;
+    const startMs = replayed ? replayed.playback.startMs : nowMs;
+    const dropS = replayed ? (replayed.result.restTime ?? replayed.playback.durationS) : 0;
+    const cupTS = Math.max(dropS, (nowMs - startMs) / 1000);
+    const cue = fanfareCue(msg.strokes, getState().room?.hole?.par ?? null, cupTS);
+    if (cue) audio.play(cue, startMs + cue.tS * 1000);
+  }
+
   function tick() {
     frame = requestAnimationFrame(tick);
     if (!view || !motion) return;
+    scheduleSounds(performance.now());
     const positions = motion.frame(performance.now());
     let anyMoving = false;
     for (const [id, p] of positions) {
@@ -482,6 +534,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave }) {
           aim?.cancel();
           break;
         case SERVER.SHOT_RESULT: {
+          if (msg.holeStatus === HOLE_STATUS.HOLED) celebrate(msg, now);
           motion?.result(msg);
           if (msg.playerId === state.you?.id) {
             // A hole-out is announced to everyone, this player included (announcement).

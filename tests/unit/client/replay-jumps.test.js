@@ -46,7 +46,8 @@ test('without teleporters the trajectory is the physics own, untouched', async (
   const simulate = await createHoleReplay({ ...hole, world: { ...hole.world, teleports: [] } });
   const result = simulate({ x: 0, y: 0 }, { vx: 100, vy: 0 });
   expect(result.trajectory).toBeInstanceOf(Float64Array);
-  expect(result.events).toBeUndefined();
+  // The events are asked for all the same: the sounds read them (client/audio/sounds.js).
+  expect(result.events.some((e) => e.kind === 'teleport')).toBe(false);
 });
 
 test('withJumps writes each jump at its time, in order, and leaves the rest', () => {
