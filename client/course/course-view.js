@@ -15,7 +15,13 @@ import { fitCourse, screenToSceneDirection } from './layout.js';
 const LABEL_PX = 13;
 const WALL_MIN_PX = 1.6;
 const HALO_MIN_PX = 9;
-const AIM_MIN_PX = 60;
+/**
+ * The aim line's length past the ball's edge: at least AIM_LINE_PX on screen whatever the
+ * power (a 3° turn moves its tip 6 px, so a small turn is plain to see), growing with power
+ * to AIM_LINE_PX + AIM_POWER_PX. The power meter shows the power exactly.
+ */
+const AIM_LINE_PX = 150;
+const AIM_POWER_PX = 90;
 
 /**
  * @typedef {object} LevelGeometry  the shape of GET /api/levels/:id (= level-check --json)
@@ -101,9 +107,11 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
     cy: level.cup.y,
     r: level.cup.r,
   });
+  // A dark outline under a white dashed line: it reads on light and dark artwork alike.
+  const aimOutline = s('line', { class: 'aim-outline' });
   const aimLine = s('line', { class: 'aim-line' });
   const aimHead = s('path', { class: 'aim-head' });
-  const aim = s('g', { class: 'aim', visibility: 'hidden' }, aimLine, aimHead);
+  const aim = s('g', { class: 'aim', visibility: 'hidden' }, aimOutline, aimLine, aimHead);
   const balls = s('g', { class: 'balls' });
   const scene = s('g', { class: 'scene' }, artwork, slopes, walls, teleports, cupRing, aim, balls);
   const svg = s(
@@ -138,7 +146,9 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
     const px = 1 / fit.scale; // one screen pixel in scene units
     walls.setAttribute('stroke-width', String(Math.max(0.3 * r, WALL_MIN_PX * px)));
     cupRing.setAttribute('stroke-width', String(Math.max(0.08 * r, px)));
-    aimLine.setAttribute('stroke-width', String(Math.max(0.25 * r, 2 * px)));
+    aimLine.setAttribute('stroke-width', String(Math.max(0.25 * r, 3 * px)));
+    aimOutline.setAttribute('stroke-width', String(Math.max(0.25 * r, 3 * px) + 4 * px));
+    aimHead.setAttribute('stroke-width', String(2 * px));
     for (const node of ballNodes.values()) styleBall(node);
     labelsDirty = true;
     drawAim();
@@ -198,16 +208,17 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
     }
     const { x, y, dirX, dirY, power } = aimState;
     const px = 1 / fit.scale;
-    // Length grows with power, from the ball's edge to 12 radii (at least AIM_MIN_PX on screen).
-    const full = Math.max(12 * r, AIM_MIN_PX * px * 2.5);
-    const start = 1.4 * r;
-    const length = start + Math.max(0.02, power) * full;
+    // From the ball's edge (and its halo): AIM_LINE_PX on screen, more with power.
+    const start = Math.max(1.4 * r, (HALO_MIN_PX + 2) * px);
+    const length = start + (AIM_LINE_PX + Math.min(1, Math.max(0, power)) * AIM_POWER_PX) * px;
     const ex = x + dirX * length;
     const ey = y + dirY * length;
-    aimLine.setAttribute('x1', String(x + dirX * start));
-    aimLine.setAttribute('y1', String(y + dirY * start));
-    aimLine.setAttribute('x2', String(ex));
-    aimLine.setAttribute('y2', String(ey));
+    for (const line of [aimOutline, aimLine]) {
+      line.setAttribute('x1', String(x + dirX * start));
+      line.setAttribute('y1', String(y + dirY * start));
+      line.setAttribute('x2', String(ex));
+      line.setAttribute('y2', String(ey));
+    }
     aimLine.setAttribute(
       'stroke-dasharray',
       `${Math.max(0.6 * r, 5 * px)} ${Math.max(0.4 * r, 4 * px)}`,

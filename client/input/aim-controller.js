@@ -228,6 +228,10 @@ export function attachAimController(view, hooks) {
     get busy() {
       return drag !== null || chargeStartMs !== null;
     },
+    /** Whether space is held, charging a keyboard shot. */
+    get charging() {
+      return chargeStartMs !== null;
+    },
     /** The keyboard aim being shown, if any. */
     get keyboardAim() {
       return lastKeyAim;

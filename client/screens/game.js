@@ -311,6 +311,9 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     const percent = state ? Math.round(state.power * 100) : 0;
     power.classList.toggle('visible', !!state);
     powerFill.style.width = `${percent}%`;
+    power.setAttribute('aria-valuenow', String(percent));
+    // The HUD's hint says what space does while it is held.
+    if (hudTurn.classList.contains('charging') !== !!aim?.charging) refreshHud();
     const text = state ? `Power ${percent}%` : '';
     // Announce in steps of 10 % so a screen reader is not flooded while dragging.
     const rounded = state ? `Power ${Math.round(percent / 10) * 10}%` : '';
@@ -454,6 +457,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
       if (view.svg.dataset.canShoot !== String(able)) view.svg.dataset.canShoot = String(able);
     }
     hudTurn.classList.toggle('mine', able);
+    hudTurn.classList.toggle('charging', able && !!aim?.charging);
     setText(hudTurn, turnText(state, able));
 
     const now = serverNow(state);
@@ -493,6 +497,8 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
       const who = room.turn?.playerId ? findPlayer(state, room.turn.playerId)?.name : null;
       return who ? `${who}’s turn` : 'Waiting for a player to come back';
     }
+    // The bindings of input/aim-controller.js: space released shoots, Escape cancels.
+    if (able && aim?.charging) return 'Release Space to shoot · Esc to cancel';
     if (able) return room.turn ? 'Your turn: drag back to shoot' : 'Your shot: drag back to shoot';
     return '';
   }

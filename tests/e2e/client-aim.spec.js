@@ -11,6 +11,7 @@ import {
   createRoom,
   pickHoles,
   withoutWebGL,
+  saveScreenshot,
 } from './client-fixtures.js';
 
 const test = base.extend({
@@ -81,6 +82,66 @@ test('arrows turn the aim, space charges and shoots, Escape cancels', async ({ g
   const ball = page.locator('[data-testid="ball"][data-player="Ada"]');
   await expect.poll(async () => Number(await ball.getAttribute('data-x'))).toBeGreaterThan(80);
   expect(Number(await ball.getAttribute('data-y'))).toBeGreaterThan(100);
+  expect(errors).toEqual([]);
+});
+
+/**
+ * The aim line as drawn, in CSS pixels on the page: its endpoints through the course's
+ * screen transform, its angle (clockwise from +x) and length.
+ */
+async function aimOnScreen(course) {
+  return course.locator('.aim-line').evaluate((line) => {
+    const l = /** @type {SVGLineElement} */ (line);
+    const m = l.getScreenCTM();
+    if (!m) throw new Error('the aim line is not drawn');
+    const at = (x, y) => new DOMPoint(x, y).matrixTransform(m);
+    const a = at(l.x1.baseVal.value, l.y1.baseVal.value);
+    const b = at(l.x2.baseVal.value, l.y2.baseVal.value);
+    return {
+      angleDeg: (Math.atan2(b.y - a.y, b.x - a.x) * 180) / Math.PI,
+      lengthPx: Math.hypot(b.x - a.x, b.y - a.y),
+    };
+  });
+}
+
+test('the keyboard aim line is long enough that 21° shows, and the meter fills while space charges', async ({
+  game,
+}) => {
+  const { page, course, errors } = game;
+  const meter = page.getByTestId('power-meter');
+  await course.focus();
+  await page.keyboard.press('ArrowRight');
+  // Before charging: the line, outlined, and the meter at 0.
+  const before = await aimOnScreen(course);
+  expect(before.lengthPx).toBeGreaterThanOrEqual(150);
+  await expect(course.locator('.aim-outline')).toHaveCount(1);
+  await expect(meter).toHaveClass(/visible/);
+  await expect(meter).toHaveAttribute('aria-valuenow', '0');
+  await expect(page.getByTestId('turn')).toHaveText('Your shot: drag back to shoot');
+  for (let i = 0; i < 7; i++) await page.keyboard.press('ArrowLeft');
+  const turned = await aimOnScreen(course);
+  expect(turned.angleDeg - before.angleDeg).toBeCloseTo(-21, 4);
+  expect(turned.lengthPx).toBeGreaterThanOrEqual(150);
+  // The tip moved by about 150 px × 21° in radians: a turn anyone sees.
+  await saveScreenshot(page, 'aim-keyboard');
+
+  // While space is held the meter's value climbs and the HUD says what space and Esc do.
+  await page.keyboard.down(' ');
+  await expect(page.getByTestId('turn')).toHaveText('Release Space to shoot · Esc to cancel');
+  await expect
+    .poll(async () => Number(await meter.getAttribute('aria-valuenow')))
+    .toBeGreaterThan(20);
+  const low = Number(await meter.getAttribute('aria-valuenow'));
+  await expect
+    .poll(async () => Number(await meter.getAttribute('aria-valuenow')))
+    .toBeGreaterThan(low);
+  const charging = await aimOnScreen(course);
+  expect(charging.angleDeg).toBeCloseTo(turned.angleDeg, 4);
+  await saveScreenshot(page, 'aim-charging');
+  await page.keyboard.press('Escape');
+  await page.keyboard.up(' ');
+  await expect(page.getByTestId('turn')).toHaveText('Your shot: drag back to shoot');
+  await expect(page.getByTestId('stroke-count')).toHaveText('0');
   expect(errors).toEqual([]);
 });
 
