@@ -22,6 +22,8 @@ const HALO_MIN_PX = 9;
  */
 const AIM_LINE_PX = 150;
 const AIM_POWER_PX = 90;
+/** How long the note of why aiming did nothing stays, in ms. */
+const NOTE_MS = 2000;
 
 /**
  * @typedef {object} LevelGeometry  the shape of GET /api/levels/:id (= level-check --json)
@@ -113,7 +115,25 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
   const aimHead = s('path', { class: 'aim-head' });
   const aim = s('g', { class: 'aim', visibility: 'hidden' }, aimOutline, aimLine, aimHead);
   const balls = s('g', { class: 'balls' });
-  const scene = s('g', { class: 'scene' }, artwork, slopes, walls, teleports, cupRing, aim, balls);
+  // Why a try to aim did nothing ("it is not your turn"), under the ball for a moment.
+  const noteText = s('text', { class: 'aim-note-text' });
+  const note = s(
+    'g',
+    { class: 'aim-note', 'data-testid': 'aim-refusal', visibility: 'hidden' },
+    noteText,
+  );
+  const scene = s(
+    'g',
+    { class: 'scene' },
+    artwork,
+    slopes,
+    walls,
+    teleports,
+    cupRing,
+    aim,
+    balls,
+    note,
+  );
   const svg = s(
     'svg',
     {
@@ -136,6 +156,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
   let labelsDirty = true;
   /** @type {{ x: number, y: number, dirX: number, dirY: number, power: number } | null} */
   let aimState = null;
+  let noteTimer = /** @type {ReturnType<typeof setTimeout> | undefined} */ (undefined);
 
   function applyFit() {
     fit = fitCourse(level.viewBox, stage.clientWidth, stage.clientHeight);
@@ -330,6 +351,27 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
       return node ? { x: node.x, y: node.y } : null;
     },
 
+    /**
+     * Shows a short note under a ball (scene units) for `forMs`: why aiming did nothing.
+     * @param {string} text
+     * @param {number} x
+     * @param {number} y
+     * @param {number} [forMs]
+     */
+    showNote(text, x, y, forMs = NOTE_MS) {
+      const px = 1 / fit.scale;
+      noteText.textContent = text;
+      noteText.setAttribute('font-size', String(LABEL_PX * px));
+      noteText.setAttribute('stroke-width', String(3 * px));
+      // Below the ball, where no name label is; upright on a turned course.
+      const below = Math.max(1.7 * r, HALO_MIN_PX * px) + (LABEL_PX + 4) * px;
+      noteText.setAttribute('y', String(below));
+      note.setAttribute('transform', `translate(${x} ${y})${fit.rotated ? ' rotate(-90)' : ''}`);
+      note.setAttribute('visibility', 'visible');
+      clearTimeout(noteTimer);
+      noteTimer = setTimeout(() => note.setAttribute('visibility', 'hidden'), forMs);
+    },
+
     /** @param {{ x: number, y: number, dirX: number, dirY: number, power: number } | null} state */
     setAim(state) {
       aimState = state;
@@ -362,6 +404,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
     },
 
     dispose() {
+      clearTimeout(noteTimer);
       resizeObserver.disconnect();
       svg.remove();
       ballNodes.clear();

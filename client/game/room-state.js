@@ -232,18 +232,31 @@ function syncScores(room) {
  * @returns {{ ok: boolean, reason: string }}
  */
 export function shootability(state, local = {}) {
+  const player = me(state);
+  if (!state.room || !player) return { ok: false, reason: 'spectating' };
+  const refusal = refusalNow(state, local);
+  if (!refusal) return { ok: true, reason: 'ready' };
+  if (refusal.code === ERROR.HOLE_DONE) return { ok: false, reason: player.holeStatus };
+  return { ok: false, reason: REASONS[refusal.code] ?? refusal.code };
+}
+
+/**
+ * The server's refusal of a shot by the local player now, with its code and message
+ * (shared/game/shootability.js), on the snapshot: a local animation still rolling counts
+ * as moving. Null when the player may shoot, or is no player here.
+ * @param {RoomState} state
+ * @param {{ moving?: boolean }} [local]
+ * @returns {import('@shared/game/shootability.js').Refusal | null}
+ */
+export function refusalNow(state, local = {}) {
   const room = state.room;
   const player = me(state);
-  if (!room || !player) return { ok: false, reason: 'spectating' };
-  // The server's rule, on the snapshot (a local animation still rolling counts as moving).
-  const refusal = shotRefusal(
+  if (!room || !player) return null;
+  return shotRefusal(
     room,
     { ...player, shot: player.shot || local.moving ? true : null },
     serverNow(state),
   );
-  if (!refusal) return { ok: true, reason: 'ready' };
-  if (refusal.code === ERROR.HOLE_DONE) return { ok: false, reason: player.holeStatus };
-  return { ok: false, reason: REASONS[refusal.code] ?? refusal.code };
 }
 
 /** The HUD's words for the shared rule's refusals. */

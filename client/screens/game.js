@@ -31,6 +31,7 @@ import {
   me,
   findPlayer,
   shootability,
+  refusalNow,
   serverNow,
   leaveNeedsConfirm,
   keptHoles,
@@ -262,7 +263,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
         },
         onAim: showAim,
         onShoot: shoot,
-        onRefused: () => {},
+        onRefused: showRefusal,
       });
       showBanner(hole, levelInfo);
       ghost = null;
@@ -303,6 +304,19 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     const mine = me(state);
     if (!mine || !motion) return false;
     return shootability(state, { moving: motion.isMoving(mine.id) || pendingShotRef !== null }).ok;
+  }
+
+  /** A try to aim that did nothing: the shared rule's reason, under the player's ball. */
+  function showRefusal() {
+    const state = getState();
+    const mine = me(state);
+    if (!mine || !view || !motion) return;
+    const moving = motion.isMoving(mine.id) || pendingShotRef !== null;
+    const refusal = refusalNow(state, { moving });
+    if (!refusal) return;
+    const at = view.ballPosition(mine.id) ?? mine.ball;
+    const text = refusal.message.charAt(0).toUpperCase() + refusal.message.slice(1);
+    view.showNote(text, at.x, at.y);
   }
 
   /** @param {import('../input/aim-controller.js').AimState | null} state */

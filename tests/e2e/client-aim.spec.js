@@ -12,6 +12,8 @@ import {
   pickHoles,
   withoutWebGL,
   saveScreenshot,
+  openPlayer,
+  joinByLink,
 } from './client-fixtures.js';
 
 const test = base.extend({
@@ -145,6 +147,52 @@ test('the keyboard aim line is long enough that 21° shows, and the meter fills 
   expect(errors).toEqual([]);
 });
 
+test("a drag on someone else's turn says it is not your turn, under your ball", async ({
+  browser,
+  server,
+}) => {
+  const id = await uploadFixture(server.url, 'e2e-straight.svg');
+  const ada = await openPlayer(browser);
+  const grace = await openPlayer(browser);
+  const code = await createRoom(ada.page, 'Ada');
+  await joinByLink(grace.page, code, 'Grace');
+  await ada.page.getByTestId('option-mode').selectOption('turns');
+  await expect(grace.page.getByTestId('option-mode')).toHaveValue('turns');
+  await pickHoles(ada.page, [id]);
+  await ada.page.getByTestId('start-game').click();
+  await expect(grace.page.getByTestId('turn')).toHaveText('Ada’s turn');
+
+  const { page } = grace;
+  const course = page.getByTestId('course');
+  await expect(course).toHaveAttribute('data-can-shoot', 'false');
+  const note = page.getByTestId('aim-refusal');
+  await expect(note).toHaveAttribute('visibility', 'hidden');
+  const box = await course.boundingBox();
+  if (!box) throw new Error('no course on screen');
+  const y = box.y + box.height / 2;
+  await page.mouse.move(box.x + box.width / 2, y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 - 150, y);
+  await page.mouse.up();
+  await expect(note).toHaveAttribute('visibility', 'visible');
+  await expect(note).toHaveText('It is not your turn');
+  // Under Grace's own ball, on screen.
+  const ball = await page.locator('[data-testid="ball"][data-player="Grace"] .body').boundingBox();
+  const noteBox = await note.boundingBox();
+  if (!ball || !noteBox) throw new Error('the ball or the note is not drawn');
+  expect(noteBox.y).toBeGreaterThan(ball.y + ball.height);
+  expect(noteBox.y).toBeLessThan(ball.y + ball.height + 60);
+  expect(Math.abs(noteBox.x + noteBox.width / 2 - (ball.x + ball.width / 2))).toBeLessThan(2);
+  await saveScreenshot(page, 'aim-not-your-turn');
+  await expect(page.getByTestId('stroke-count')).toHaveText('0');
+  // The note goes after a moment.
+  await expect(note).toHaveAttribute('visibility', 'hidden', { timeout: 4000 });
+  expect(ada.errors).toEqual([]);
+  expect(grace.errors).toEqual([]);
+  await ada.context.close();
+  await grace.context.close();
+});
+
 test('a drag from the screen edge that ends outside the window shoots at full power', async ({
   game,
 }) => {
@@ -167,6 +215,10 @@ test('a drag from the screen edge that ends outside the window shoots at full po
   await page.mouse.down();
   await page.mouse.move(300, y);
   await expect(course.locator('.aim')).toHaveAttribute('visibility', 'hidden');
+  // Why nothing happens, in the words of shared/game/shootability.js.
+  const note = page.getByTestId('aim-refusal');
+  await expect(note).toHaveAttribute('visibility', 'visible');
+  await expect(note).toHaveText('Your ball is still moving');
   await page.mouse.up();
   await expect(course).toHaveAttribute('data-moving', 'false');
   await expect(page.getByTestId('stroke-count')).toHaveText('1');

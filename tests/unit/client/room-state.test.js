@@ -7,6 +7,7 @@ const {
   me,
   findPlayer,
   shootability,
+  refusalNow,
   serverNow,
   leaveNeedsConfirm,
   keptHoles,
@@ -389,6 +390,18 @@ describe('shootability', () => {
     expect(shootability(state, { moving: true })).toEqual({ ok: false, reason: 'moving' });
     me(state).holeStatus = 'holed';
     expect(shootability(state).reason).toBe('holed');
+  });
+
+  test("says the shared rule's refusal, with its code and message, for the note under the ball", () => {
+    const state = welcomed('playing', { mode: 'turns' });
+    applyMessage(state, { type: 'turn', playerId: 'p2', deadline: null });
+    expect(refusalNow(state)).toEqual({ code: 'NOT_YOUR_TURN', message: 'it is not your turn' });
+    applyMessage(state, { type: 'turn', playerId: 'p1', deadline: null });
+    expect(refusalNow(state)).toBeNull();
+    expect(refusalNow(state, { moving: true })).toEqual({
+      code: 'BALL_MOVING',
+      message: 'your ball is still moving',
+    });
   });
 
   test('in turn-based mode only on my turn', () => {
