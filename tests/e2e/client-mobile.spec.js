@@ -1,7 +1,8 @@
 /**
  * End to end on a phone: aiming by touch (real touch events through the DevTools
  * protocol, which Chromium turns into pointer events), with the course turned a quarter
- * for a phone held upright; a tap is no shot; the landscape layout fits too.
+ * for a phone held upright; a tap is no shot; a drag from a HUD control is none either, and
+ * one that ends off the screen shoots; the landscape layout fits too.
  */
 import {
   test,
@@ -82,6 +83,60 @@ test('aiming by touch on a phone shoots where the finger pulled back from', asyn
   expect(box && box.y + box.height).toBeLessThanOrEqual(390);
   await expect(page.getByTestId('ball')).toBeInViewport();
   await saveScreenshot(page, 'mobile-landscape');
+  expect(errors).toEqual([]);
+  await context.close();
+});
+
+test('by touch, a drag that starts on a HUD control never shoots, and one that leaves the screen still does', async ({
+  browser,
+  server,
+}) => {
+  const id = await uploadFixture(server.url, 'e2e-straight.svg');
+  const context = await browser.newContext({
+    viewport: { width: 390, height: 844 },
+    hasTouch: true,
+    isMobile: true,
+  });
+  const page = await context.newPage();
+  const errors = collectErrors(page);
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, points) =>
+    cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points });
+
+  await createRoom(page, 'Ada');
+  await pickHoles(page, [id]);
+  await page.getByTestId('start-game').tap();
+  const course = page.getByTestId('course');
+  await expect(course).toHaveAttribute('data-can-shoot', 'true');
+  const box = await course.boundingBox();
+  if (!box) throw new Error('no course on screen');
+  const middle = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+
+  // From the Scores button and from the mute switch, down across the course: no aim, no shot.
+  for (const control of [page.getByRole('button', { name: 'Scores' }), page.getByTestId('mute')]) {
+    const at = await control.boundingBox();
+    if (!at) throw new Error('a HUD control is not on screen');
+    const from = { x: at.x + at.width / 2, y: at.y + at.height / 2 };
+    await touch('touchStart', [from]);
+    for (let i = 1; i <= 10; i++) await touch('touchMove', [{ x: from.x, y: from.y + 40 * i }]);
+    await expect(course.locator('.aim')).toHaveAttribute('visibility', 'hidden');
+    await touch('touchEnd', []);
+  }
+  await page.waitForTimeout(300);
+  await expect(page.getByTestId('stroke-count')).toHaveText('0');
+  await expect(page.locator('#scoreboard-panel')).toBeHidden();
+  await expect(course).toHaveAttribute('data-moving', 'false');
+
+  // From the middle of the course to below the bottom of the screen: a shot at full power.
+  await touch('touchStart', [middle]);
+  for (const y of [middle.y + 100, 700, 840, 900, 1100])
+    await touch('touchMove', [{ x: middle.x, y }]);
+  // Off the screen the finger still aims (not cancelled), at full power.
+  await expect(course.locator('.aim')).toHaveAttribute('visibility', 'visible');
+  expect(Number(await course.locator('.aim').getAttribute('data-power'))).toBe(1);
+  await saveScreenshot(page, 'mobile-aim-off-screen');
+  await touch('touchEnd', []);
+  await expect(page.getByTestId('stroke-count')).toHaveText('1');
   expect(errors).toEqual([]);
   await context.close();
 });
