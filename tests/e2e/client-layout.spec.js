@@ -1,0 +1,224 @@
+/**
+ * End to end: a layout that holds still (issue 15). Nothing the game says covers the course
+ * (the toasts, the announcements, the flag banner); the HUD keeps one height when the turn
+ * starts; on a phone on its side everything above the course takes at most a quarter of the
+ * height. Every box is measured in real Chromium with boundingBox().
+ */
+import {
+  test,
+  expect,
+  uploadFixture,
+  createRoom,
+  joinByLink,
+  pickHoles,
+  openPlayer,
+  dragShot,
+  saveScreenshot,
+  DESKTOP,
+  PHONE,
+} from './client-fixtures.js';
+
+const LANDSCAPE = { width: 844, height: 390 };
+const SMALL_LANDSCAPE = { width: 740, height: 360 };
+
+/** Straight at the cup, hard enough to reach the pond across e2e-water.svg's middle. */
+const INTO_THE_POND = { dirX: 1, dirY: 0, power: 0.5 };
+
+/** @param {{ x: number, y: number, width: number, height: number }} a @param {typeof a} b */
+const overlaps = (a, b) =>
+  a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+
+/**
+ * Two players in a room on e2e-water.svg (a pond between the tee and the cup), the game
+ * started: Ada hosts, Grace joined by the link.
+ * @param {import('@playwright/test').Browser} browser
+ * @param {string} baseUrl
+ * @param {{ width: number, height: number }} viewport
+ * @param {{ mode?: string }} [options]
+ */
+async function startPond(browser, baseUrl, viewport, { mode = 'simultaneous' } = {}) {
+  const id = await uploadFixture(baseUrl, 'e2e-water.svg');
+  const ada = await openPlayer(browser, viewport);
+  const grace = await openPlayer(browser, viewport);
+  const code = await createRoom(ada.page, 'Ada');
+  await joinByLink(grace.page, code, 'Grace');
+  await pickHoles(ada.page, [id]);
+  if (mode !== 'simultaneous') await ada.page.getByTestId('option-mode').selectOption(mode);
+  await ada.page.getByTestId('start-game').click();
+  for (const { page } of [ada, grace]) await expect(page.getByTestId('course')).toBeVisible();
+  return { ada, grace };
+}
+
+/**
+ * Every toast, game-screen announcement and the flag banner on screen now: none of their
+ * boxes meets the course's. Returns what was measured, for the caller to check it saw
+ * what it came for.
+ * @param {import('@playwright/test').Page} page
+ */
+async function expectNothingOnCourse(page) {
+  const course = await page.getByTestId('course').boundingBox();
+  if (!course) throw new Error('the course is not on screen');
+  const shown = page.locator(
+    '#flag-banner, #toasts [data-testid="toast"], #announcements [data-testid="announcement"]',
+  );
+  // Measured once the newest line has slid into its lane (game.css news-in).
+  await expect
+    .poll(() => shown.evaluateAll((els) => els.flatMap((el) => el.getAnimations()).length))
+    .toBe(0);
+  const boxes = [];
+  for (const el of await shown.all()) {
+    if (!(await el.isVisible())) continue;
+    const box = await el.boundingBox();
+    if (!box) continue;
+    // What is painted: an older line has moved up out of its lane, which clips it.
+    const lane = await el.evaluate((node) => {
+      const r = (node.parentElement ?? node).getBoundingClientRect();
+      return { top: r.top, bottom: r.bottom };
+    });
+    const top = Math.max(box.y, lane.top);
+    const bottom = Math.min(box.y + box.height, lane.bottom);
+    if (bottom <= top) continue;
+    const what = (await el.getAttribute('data-testid')) ?? 'banner';
+    boxes.push({
+      what,
+      text: (await el.textContent())?.trim(),
+      ...box,
+      y: top,
+      height: bottom - top,
+    });
+  }
+  for (const box of boxes)
+    expect(overlaps(box, course), JSON.stringify({ box, course })).toBe(false);
+  return boxes;
+}
+
+for (const [name, viewport] of [
+  ['a desktop', DESKTOP],
+  ['a phone held upright', PHONE],
+  ['a phone on its side', LANDSCAPE],
+]) {
+  test(`on ${name}, the hole's banner, its toasts and the announcements never cover the course`, async ({
+    browser,
+    server,
+  }) => {
+    const { ada, grace } = await startPond(browser, server.url, viewport);
+    const page = ada.page;
+    const tag = `${viewport.width}x${viewport.height}`;
+
+    // The hole starts: the flag banner and the hole's toast.
+    await expect(page.getByTestId('toast')).toContainText('Hole 1');
+    let seen = await expectNothingOnCourse(page);
+    expect(seen.map((b) => b.what)).toEqual(expect.arrayContaining(['banner', 'toast']));
+    await saveScreenshot(page, `layout-hole-start-${tag}`);
+
+    // A splash: "Splash!" in the toasts, not on the pond it names.
+    await dragShot(page, INTO_THE_POND);
+    const splash = page.locator('[data-testid="toast"].water');
+    await expect(splash).toBeVisible();
+    seen = await expectNothingOnCourse(page);
+    expect(seen.some((b) => b.what === 'toast' && /Splash|water/i.test(b.text ?? ''))).toBe(true);
+    await saveScreenshot(page, `layout-splash-${tag}`);
+
+    // An announcement: Grace leaves.
+    await grace.context.close();
+    await expect(page.locator('#announcements [data-testid="announcement"]')).toBeVisible();
+    seen = await expectNothingOnCourse(page);
+    expect(seen.map((b) => b.what)).toContain('announcement');
+    expect(ada.errors, ada.errors.join('\n')).toEqual([]);
+    await ada.context.close();
+  });
+}
+
+/**
+ * The HUD's height and the course's top, sampled every frame from now on (so a jump that
+ * comes and goes between two measurements is caught too).
+ * @param {import('@playwright/test').Page} page
+ */
+async function sampleLayout(page) {
+  await page.evaluate(() => {
+    const w = /** @type {any} */ (window);
+    w.layoutSamples = [];
+    const sample = () => {
+      const hud = document.querySelector('.hud')?.getBoundingClientRect();
+      const course = document.querySelector('[data-testid="course"]')?.getBoundingClientRect();
+      if (hud && course) w.layoutSamples.push({ hud: hud.height, courseTop: course.top });
+      requestAnimationFrame(sample);
+    };
+    requestAnimationFrame(sample);
+  });
+  return async () => {
+    const samples = await page.evaluate(() => /** @type {any} */ (window).layoutSamples);
+    const range = (key) => {
+      const values = samples.map((s) => s[key]);
+      return { min: Math.min(...values), max: Math.max(...values) };
+    };
+    return { count: samples.length, hud: range('hud'), courseTop: range('courseTop') };
+  };
+}
+
+for (const [name, viewport] of [
+  ['a phone held upright', PHONE],
+  ['a phone on its side', LANDSCAPE],
+  ['a small phone on its side', SMALL_LANDSCAPE],
+]) {
+  test(`on ${name}, the HUD keeps one height and the course stays put when the turn passes`, async ({
+    browser,
+    server,
+  }) => {
+    const { ada, grace } = await startPond(browser, server.url, viewport, { mode: 'turns' });
+    const page = grace.page;
+    const samples = await sampleLayout(page);
+    await expect(page.getByTestId('turn')).toHaveText(/Ada/);
+    const before = {
+      hud: (await page.locator('.hud').boundingBox())?.height,
+      courseTop: (await page.getByTestId('course').boundingBox())?.y,
+    };
+    await saveScreenshot(page, `layout-turn-before-${viewport.width}x${viewport.height}`);
+
+    // Ada splashes; the turn passes to Grace: "Your turn: drag back to shoot" and its timer.
+    await dragShot(ada.page, INTO_THE_POND);
+    await expect(page.getByTestId('turn')).toHaveText(/Your turn/, { timeout: 15_000 });
+    await expect(page.getByTestId('hole-timer')).toBeVisible();
+    const after = {
+      hud: (await page.locator('.hud').boundingBox())?.height,
+      courseTop: (await page.getByTestId('course').boundingBox())?.y,
+    };
+    await saveScreenshot(page, `layout-turn-after-${viewport.width}x${viewport.height}`);
+
+    expect(Math.abs((after.hud ?? 0) - (before.hud ?? -99))).toBeLessThanOrEqual(1);
+    expect(Math.abs((after.courseTop ?? 0) - (before.courseTop ?? -99))).toBeLessThanOrEqual(1);
+    const seen = await samples();
+    expect(seen.count).toBeGreaterThan(10);
+    expect(seen.hud.max - seen.hud.min).toBeLessThanOrEqual(1);
+    expect(seen.courseTop.max - seen.courseTop.min).toBeLessThanOrEqual(1);
+    await ada.context.close();
+    await grace.context.close();
+  });
+}
+
+for (const viewport of [LANDSCAPE, SMALL_LANDSCAPE]) {
+  test(`on a phone on its side (${viewport.width}x${viewport.height}), the banner, the HUD and the news take at most a quarter of the height`, async ({
+    browser,
+    server,
+  }) => {
+    const { ada, grace } = await startPond(browser, server.url, viewport, { mode: 'turns' });
+    // Measured on both pages: Ada's turn (her hint and the turn timer), Grace waiting.
+    for (const { page } of [ada, grace]) {
+      await expect(page.getByTestId('turn')).not.toHaveText('');
+      const quarter = viewport.height / 4;
+      for (const selector of ['#flag-banner', '.hud', '.news']) {
+        const box = await page.locator(selector).boundingBox();
+        expect({ selector, bottom: box && box.y + box.height }).toEqual({
+          selector,
+          bottom: expect.any(Number),
+        });
+        expect(box && box.y + box.height).toBeLessThanOrEqual(quarter);
+      }
+      const course = await page.getByTestId('course').boundingBox();
+      expect(course?.y).toBeLessThanOrEqual(quarter);
+      expect(course && course.y + course.height).toBeLessThanOrEqual(viewport.height + 0.5);
+    }
+    await ada.context.close();
+    await grace.context.close();
+  });
+}
