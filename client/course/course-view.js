@@ -183,7 +183,9 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
    */
   function labelOffset(stack) {
     const px = 1 / fit.scale;
-    return -Math.max(1.7 * r, HALO_MIN_PX * px) - 4 * px - stack * (LABEL_PX + 2) * px;
+    // A label's box is about 1.15 × LABEL_PX high (the font's ascent and descent), so a step
+    // of LABEL_PX + 2 left the boxes touching: + 6 leaves a 4 px gap between them.
+    return -Math.max(1.7 * r, HALO_MIN_PX * px) - 4 * px - stack * (LABEL_PX + 6) * px;
   }
 
   /** Stacks the labels of balls that are closer than a label's width on screen. */

@@ -222,3 +222,33 @@ for (const viewport of [LANDSCAPE, SMALL_LANDSCAPE]) {
     await grace.context.close();
   });
 }
+
+for (const [name, viewport] of [
+  ['a desktop', DESKTOP],
+  ['a phone held upright', PHONE],
+  ['a phone on its side', LANDSCAPE],
+]) {
+  test(`on ${name}, the name labels of two balls on the tee do not print over each other`, async ({
+    browser,
+    server,
+  }) => {
+    const { ada, grace } = await startPond(browser, server.url, viewport);
+    for (const { page } of [ada, grace]) {
+      const labels = page.locator('[data-testid="course"] .ball .label');
+      await expect(labels).toHaveCount(2);
+      const [a, b] = await labels.evaluateAll((els) =>
+        els.map((el) => {
+          const r = el.getBoundingClientRect();
+          return { x: r.x, y: r.y, width: r.width, height: r.height };
+        }),
+      );
+      expect(overlaps(a, b), JSON.stringify({ a, b })).toBe(false);
+      // Apart by more than a text outline's width (3 px, half of it outside the glyphs).
+      const gap = Math.max(b.y - (a.y + a.height), a.y - (b.y + b.height));
+      expect(gap).toBeGreaterThanOrEqual(2);
+    }
+    await saveScreenshot(ada.page, `layout-labels-${viewport.width}x${viewport.height}`);
+    await ada.context.close();
+    await grace.context.close();
+  });
+}
