@@ -14,6 +14,7 @@ import { listLevels, artworkUrl, getRecords } from '../net/api.js';
 import { replayPath } from '../ui/hole-replays.js';
 import { CLIENT, LIMITS, PHASE, parseVersionAddress } from '@shared/protocol.js';
 import { parLabel, versionLabel } from '../ui/level-label.js';
+import { showsItScrolls } from '../ui/scroll-hint.js';
 import { DEFAULT_OPTIONS } from '@shared/game/options.js';
 import { modePolicy, MODE_POLICIES } from '@shared/game/modes/index.js';
 import { plural } from '@shared/plural.js';
@@ -182,6 +183,16 @@ export function createLobbyScreen({ getState, send, onLeave }) {
     playerCount.textContent = `(${room.players.length}/${seats}${watching})`;
   }
 
+  /**
+   * A course's strip of hole pictures, which scrolls sideways and says so where they overflow.
+   * @param {HTMLElement[]} pictures
+   */
+  function stripOf(pictures) {
+    const strip = h('span', { class: 'course-strip', 'aria-hidden': 'true' }, pictures);
+    showsItScrolls(strip);
+    return strip;
+  }
+
   function renderCourses(room, host) {
     const course = room.course;
     const holes = customHoles();
@@ -206,9 +217,7 @@ export function createLobbyScreen({ getState, send, onLeave }) {
             { class: 'course-text' },
             h('strong', {}, c.name),
             h('span', { class: 'muted' }, ` · ${plural(c.holes.length, 'hole')}`),
-            h(
-              'span',
-              { class: 'course-strip', 'aria-hidden': 'true' },
+            stripOf(
               c.holes.map((levelId) =>
                 h('img', {
                   src: artworkUrl(levelId),

@@ -252,3 +252,57 @@ for (const [name, viewport] of [
     await grace.context.close();
   });
 }
+
+/**
+ * The lines a button's label is laid out on: its text's line boxes, by their tops.
+ * @param {import('@playwright/test').Locator} buttons
+ */
+function labelLines(buttons) {
+  return buttons.evaluateAll((els) =>
+    els
+      .filter((el) => el.getClientRects().length > 0)
+      .map((el) => {
+        const range = document.createRange();
+        range.selectNodeContents(el);
+        const tops = new Set(
+          [...range.getClientRects()].filter((r) => r.width > 0).map((r) => Math.round(r.top)),
+        );
+        return { label: (el.textContent ?? '').trim(), lines: tops.size };
+      }),
+  );
+}
+
+test('on a phone, buttons keep their label on one line, and the lobby says its hole strips scroll', async ({
+  page,
+}) => {
+  await page.setViewportSize(PHONE);
+  // A share link makes the join button "Join XXXXXX", the label that used to wrap.
+  await page.goto('/join/8GCKG4');
+  await expect(page.getByTestId('join-button')).toHaveText('Join 8GCKG4');
+  const home = await labelLines(page.locator('#screen-home button:visible'));
+  expect(home.length).toBeGreaterThan(1);
+  expect(home.filter((b) => b.lines !== 1)).toEqual([]);
+
+  await createRoom(page, 'Ada');
+  const lobby = await labelLines(page.locator('#screen-lobby button:not(.hole-card):visible'));
+  expect(lobby.length).toBeGreaterThan(1);
+  expect(lobby.filter((b) => b.lines !== 1)).toEqual([]);
+  // Nine pictures do not fit a phone's strip: it scrolls, and its far edge fades to say so.
+  const strip = page
+    .locator('[data-course-id="classic"]')
+    .locator('xpath=..')
+    .locator('.course-strip');
+  await expect(strip).toHaveAttribute('data-overflows', 'end');
+  const fits = await strip.evaluate((el) => ({
+    more: el.scrollWidth - el.clientWidth,
+    mask: getComputedStyle(el).maskImage || getComputedStyle(el).webkitMaskImage,
+  }));
+  expect(fits.more).toBeGreaterThan(0);
+  expect(fits.mask).toMatch(/linear-gradient/);
+  await strip.evaluate((el) => el.scrollTo({ left: el.scrollWidth }));
+  await expect(strip).toHaveAttribute('data-overflows', 'start');
+  await saveScreenshot(page, 'layout-lobby-strip-phone');
+  // On a desktop the strip holds all nine: nothing to say.
+  await page.setViewportSize(DESKTOP);
+  await expect(strip).toHaveAttribute('data-overflows', 'none');
+});
