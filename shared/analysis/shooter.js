@@ -88,6 +88,25 @@ export function createShooter(level, budget) {
   let late = false;
   let work = 0;
   let shots = 0;
+  /**
+   * One shot vector from (x, y) at a step, counted.
+   * @param {number} x
+   * @param {number} y
+   * @param {number} vx
+   * @param {number} vy
+   * @param {{ dtS: number, maxTimeS: number }} options
+   * @param {number} stepWork  the work of one of its steps
+   */
+  const play = (x, y, vx, vy, options, stepWork) => {
+    shot.x = x;
+    shot.y = y;
+    shot.vx = vx * hole.maxShotSpeed;
+    shot.vy = vy * hole.maxShotSpeed;
+    const result = simulateShot(world, shot, options);
+    shots += 1;
+    work += WORK.shot + stepWork * result.steps;
+    return result;
+  };
   return {
     tee: hole.tee,
     cup: { x: level.cup.x, y: level.cup.y, r: level.cup.r },
@@ -98,13 +117,7 @@ export function createShooter(level, budget) {
         late = true;
         return null;
       }
-      shot.x = x;
-      shot.y = y;
-      shot.vx = vx * hole.maxShotSpeed;
-      shot.vy = vy * hole.maxShotSpeed;
-      const result = simulateShot(world, shot, explore);
-      shots += 1;
-      work += WORK.shot + exploreStepWork * result.steps;
+      const result = play(x, y, vx, vy, explore, exploreStepWork);
       const score = scoreShot({ strokes: 1, maxStrokes: Infinity, outcome: result.outcome });
       const back = score.backToStart;
       return {
@@ -120,13 +133,7 @@ export function createShooter(level, budget) {
       let x = hole.tee.x;
       let y = hole.tee.y;
       for (const [i, { vx, vy }] of list.entries()) {
-        shot.x = x;
-        shot.y = y;
-        shot.vx = vx * hole.maxShotSpeed;
-        shot.vy = vy * hole.maxShotSpeed;
-        const result = simulateShot(world, shot, game);
-        shots += 1;
-        work += WORK.shot + perGameStep * result.steps;
+        const result = play(x, y, vx, vy, game, perGameStep);
         if (result.outcome === 'holed') return i === list.length - 1 ? list.length : null;
         if (result.outcome !== 'rest') return null;
         x = result.x;
