@@ -14,6 +14,7 @@
  * The ace fanfare comes from the game's score names (shared/game: `scoreName` is 'ace').
  */
 import { scoreName } from '@shared/game/announcements.js';
+import { pointInPolygon } from '@shared/level/geometry.js';
 
 /** The sounds, by name (synth.js has one voice for each). */
 export const SOUND = Object.freeze({
@@ -168,22 +169,6 @@ export function impactSpeeds(trajectory, contacts) {
 }
 
 /**
- * Whether (x, y) lies inside a polygon (even-odd rule).
- * @param {number[][]} polygon  [[x, y], ...]
- * @param {number} x
- * @param {number} y
- */
-export function insidePolygon(polygon, x, y) {
-  let inside = false;
-  for (let i = 0, j = polygon.length - 1; i < polygon.length; j = i++) {
-    const [xi, yi] = polygon[i];
-    const [xj, yj] = polygon[j];
-    if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
-  }
-  return inside;
-}
-
-/**
  * The trajectory's samples just before and just after time t (indices in triples).
  * @param {Float64Array | number[]} trajectory
  * @param {number} t
@@ -246,7 +231,7 @@ export function shotCues(shot, { power, maxShotSpeed, zones = [] }) {
   };
   const sand = zones.filter((z) => z.kind === 'sand');
   const inSand = (/** @type {number} */ k) =>
-    sand.some((z) => insidePolygon(z.polygon, tr[3 * k + 1], tr[3 * k + 2]));
+    sand.some((z) => pointInPolygon(tr[3 * k + 1], tr[3 * k + 2], z.polygon));
   const crossings = (shot.events ?? []).filter((e) => e.kind === 'zone');
   if (sand.length > 0) {
     for (const e of crossings) {

@@ -5,8 +5,10 @@
 import { mapShared } from './import-map.js';
 import { boxHole } from './box-hole.js';
 import { simulateShot } from '../../../shared/physics/index.js';
+import { pointInPolygon } from '../../../shared/level/geometry.js';
 
 mapShared('game/announcements.js');
+mapShared('level/geometry.js');
 const {
   SOUND,
   shotCues,
@@ -15,7 +17,6 @@ const {
   wallCue,
   fanfareCue,
   impactSpeeds,
-  insidePolygon,
   createCueFollower,
   WALL_MIN_SPEED_FRACTION,
   FANFARE_DELAY_S,
@@ -197,9 +198,9 @@ describe('the ground and the end of a shot', () => {
   });
 
   test('a point is inside a polygon by the even-odd rule', () => {
-    expect(insidePolygon(SAND.polygon, 200, 100)).toBe(true);
-    expect(insidePolygon(SAND.polygon, 100, 100)).toBe(false);
-    expect(insidePolygon(SAND.polygon, 200, 151)).toBe(false);
+    expect(pointInPolygon(200, 100, SAND.polygon)).toBe(true);
+    expect(pointInPolygon(100, 100, SAND.polygon)).toBe(false);
+    expect(pointInPolygon(200, 151, SAND.polygon)).toBe(false);
   });
 });
 
