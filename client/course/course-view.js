@@ -4,12 +4,15 @@
  *     sanitizer bug could not run script or load anything (SVG as an image is inert);
  *   - the walls, drawn from the physics geometry on top, so what players see is what the
  *     ball hits (a wall is the segment itself: the ball touches it at distance r);
- *   - the cup's capture ring, the aim line, and every player's ball with a name label.
+ *   - the cup's capture ring, the ball's fate (client/course/fate-effects.js: a wall's flash,
+ *     a splash, the sink into the cup), the aim line, and every player's ball with a name label.
  * Balls are positioned in scene units; labels, strokes and the small-ball halo are
  * sized in screen pixels and follow the window size.
  */
 import { s, clear } from '../ui/dom.js';
 import { fitCourse, screenToSceneDirection } from './layout.js';
+import { createFateLayer, momentEffects, EFFECT } from './fate-effects.js';
+import { MOMENT } from '../game/shot-moments.js';
 
 /** Screen sizes, in CSS pixels. */
 const LABEL_PX = 13;
@@ -109,6 +112,12 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
     cy: level.cup.y,
     r: level.cup.r,
   });
+  // The ball's fate: effects over the ground and under the balls, none of them clickable.
+  const fates = /** @type {SVGGElement} */ (s('g', { class: 'fates', 'aria-hidden': 'true' }));
+  const fateLayer = createFateLayer(fates, { r, cupR: level.cup.r });
+  const wallSegments = level.walls.flatMap((wall) => wall.segments);
+  /** Balls that go out of sight at a moment (into the cup, into the water), by start time. */
+  let sinking = /** @type {Array<{ id: string, atMs: number, kind: string }>} */ ([]);
   // A dark outline under a white dashed line: it reads on light and dark artwork alike.
   const aimOutline = s('line', { class: 'aim-outline' });
   const aimLine = s('line', { class: 'aim-line' });
@@ -130,6 +139,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
     walls,
     teleports,
     cupRing,
+    fates,
     aim,
     balls,
     note,
@@ -150,7 +160,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
   );
   clear(stage).append(svg);
 
-  /** @type {Map<string, { group: SVGGElement, label: SVGGElement, view: BallView, x: number, y: number, stack?: number }>} */
+  /** @type {Map<string, { group: SVGGElement, label: SVGGElement, view: BallView, x: number, y: number, stack?: number, sunk?: string | null }>} */
   const ballNodes = new Map();
   let fit = fitCourse(level.viewBox, stage.clientWidth, stage.clientHeight);
   let labelsDirty = true;
@@ -347,6 +357,83 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
       if (labelsDirty) layoutLabels();
     },
 
+    /**
+     * A moment of a ball's shot (client/game/shot-moments.js), due at `atMs`: its effects are
+     * drawn from then on when `animate` (not under prefers-reduced-motion), and a ball that
+     * goes into the cup or the water leaves sight at that moment either way.
+     * @param {string} id  the ball's player id
+     * @param {import('../game/shot-moments.js').Moment} moment
+     * @param {number} atMs  performance.now() time of the moment
+     * @param {{ animate: boolean, maxShotSpeed: number }} options
+     */
+    playFate(id, moment, atMs, { animate, maxShotSpeed }) {
+      const color = ballNodes.get(id)?.view.color ?? '#ffffff';
+      if (animate) {
+        for (const effect of momentEffects(moment, {
+          maxShotSpeed,
+          segments: wallSegments,
+          r,
+          color,
+        }))
+          fateLayer.add(effect, atMs, moment.tS);
+      }
+      if (moment.kind === MOMENT.CUP || moment.kind === MOMENT.WATER)
+        sinking.push({ id, atMs, kind: moment.kind });
+    },
+
+    /**
+     * A big score's burst of gold at the cup, from `atMs`.
+     * @param {number} atMs
+     * @param {number} tS  its time in the shot
+     */
+    playBurst(atMs, tS) {
+      fateLayer.add({ kind: EFFECT.BURST, x: level.cup.x, y: level.cup.y }, atMs, tS);
+    },
+
+    /**
+     * Draws the fate effects of this frame, and takes out of sight the balls whose moment came.
+     * @param {number} nowMs
+     */
+    frameFates(nowMs) {
+      fateLayer.frame(nowMs);
+      if (sinking.length === 0) return;
+      sinking = sinking.filter(({ id, atMs, kind }) => {
+        if (atMs > nowMs) return true;
+        const node = ballNodes.get(id);
+        if (node) {
+          node.sunk = kind;
+          node.group.classList.add('sunk');
+        }
+        return false;
+      });
+    },
+
+    /**
+     * A ball at rest again: one that went into the water is back in sight where it was put
+     * (it fades in, when `animate`). A ball in the cup stays out of sight.
+     * @param {string} id
+     * @param {{ animate: boolean }} options
+     */
+    reviveBall(id, { animate }) {
+      const node = ballNodes.get(id);
+      if (!node || node.sunk !== MOMENT.WATER) return;
+      node.sunk = null;
+      node.group.classList.remove('sunk');
+      if (animate) {
+        node.group.animate([{ opacity: 0 }, { opacity: 1 }], { duration: 350, easing: 'ease-out' });
+      }
+    },
+
+    /** Takes every fate effect down and every ball back in sight (a new hole, a snapshot). */
+    clearFates() {
+      fateLayer.clear();
+      sinking = [];
+      for (const node of ballNodes.values()) {
+        node.sunk = null;
+        node.group.classList.remove('sunk');
+      }
+    },
+
     /** @param {string} id */
     ballPosition(id) {
       const node = ballNodes.get(id);
@@ -407,6 +494,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
 
     dispose() {
       clearTimeout(noteTimer);
+      fateLayer.clear();
       resizeObserver.disconnect();
       svg.remove();
       ballNodes.clear();

@@ -22,10 +22,17 @@ import { createHoleReplay } from '../game/replay.js';
 import { loadGhost } from '../game/ghost.js';
 import { loadReplay } from '../replay/replay-source.js';
 import { createFlagSlot } from '../game/flag-slot.js';
-import { createCueFollower, shotCues, shotPower, fanfareCue } from '../audio/sounds.js';
+import { shotCues, shotPower, fanfareCue } from '../audio/sounds.js';
+import { shotMoments, createMomentFollower, MOMENT } from '../game/shot-moments.js';
 import { bindMuteButton } from '../ui/mute-button.js';
 import { shownScoreboard } from '../game/scoreboard-model.js';
-import { holeToastLines, shotOutcomeText, formatToPar, totalText } from '../game/results.js';
+import {
+  holeToastLines,
+  shotOutcomeText,
+  formatToPar,
+  totalText,
+  isBigScore,
+} from '../game/results.js';
 import { shownAnnouncement } from '../game/announcements.js';
 import {
   me,
@@ -41,6 +48,7 @@ import { getLevel, artworkUrl, getRecords } from '../net/api.js';
 import { CLIENT, SERVER, PHASE, HOLE_STATUS } from '@shared/protocol.js';
 import { buildScoreboard, shotVelocity } from '@shared/game/index.js';
 import { plural } from '@shared/plural.js';
+import { scoreName } from '@shared/game/announcements.js';
 
 /**
  * Sets an element's text only when it changed (the HUD refreshes four times a second).
@@ -63,6 +71,19 @@ const HUD_REFRESH_MS = 250;
  */
 const SOUND_LOOKAHEAD_MS = 120;
 const SOUND_LATE_MS = 80;
+
+/**
+ * The ball's fate effects are handed to the course a little before their moment (they wait
+ * for it there) and dropped when seen more than this after it (a shot seen halfway).
+ */
+const FATE_LOOKAHEAD_MS = 50;
+const FATE_LATE_MS = 250;
+/** A big score's burst follows the cup drop by this much. */
+const BURST_DELAY_MS = 120;
+
+/** Whether the player asked for less motion: the fate effects are not drawn then. */
+const reducedMotion = () =>
+  typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
 
 /**
  * @param {object} deps
@@ -102,9 +123,13 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     onConfirm: () => onLeave(),
   });
   bindMuteButton(/** @type {HTMLButtonElement} */ (byId('mute')), audio);
-  const cueFollower = createCueFollower({
+  const cueFollower = createMomentFollower({
     lookaheadMs: SOUND_LOOKAHEAD_MS,
     lateMs: SOUND_LATE_MS,
+  });
+  const fateFollower = createMomentFollower({
+    lookaheadMs: FATE_LOOKAHEAD_MS,
+    lateMs: FATE_LATE_MS,
   });
 
   /** @type {ReturnType<typeof createCourseView> | null} */
@@ -278,6 +303,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
       }
     }
     motion?.reset(players, performance.now());
+    view?.clearFates();
     syncBalls();
   }
 
@@ -398,24 +424,47 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     ghostStartMs === null ? 0 : (performance.now() - ghostStartMs) / 1000;
 
   /**
-   * Schedules the sounds of every shot being played back that come due now: from the same
-   * replay the ball is drawn from, so they play when the ball is seen to make them. Runs
-   * before the frame's motion step, which lets a finished shot go.
+   * Follows every shot being played back and hands on what comes due now: its sounds to the
+   * audio, its moments to the course (the ball's fate). Both come from the same replay the
+   * ball is drawn from, so they happen when the ball is seen to make them. Runs before the
+   * frame's motion step, which lets a finished shot go.
    * @param {number} nowMs
    */
-  function scheduleSounds(nowMs) {
+  function followShots(nowMs) {
     const hole = getState().room?.hole;
-    if (!motion || !hole) return;
-    for (const m of motion.playing().values()) {
+    if (!motion || !view || !hole) return;
+    const animate = !reducedMotion();
+    const { maxShotSpeed } = hole;
+    const zones = hole.world.zones;
+    for (const [playerId, m] of motion.playing()) {
+      const startMs = m.playback.startMs;
       const cuesOf = () =>
-        shotCues(m.result, {
-          power: shotPower(m.velocity, hole.maxShotSpeed),
-          maxShotSpeed: hole.maxShotSpeed,
-          zones: hole.world.zones,
-        });
-      for (const { cue, atMs } of cueFollower.due(m, cuesOf, m.playback.startMs, nowMs))
-        audio.play(cue, atMs);
+        shotCues(m.result, { power: shotPower(m.velocity, maxShotSpeed), maxShotSpeed, zones });
+      for (const { item, atMs } of cueFollower.due(m, cuesOf, startMs, nowMs))
+        audio.play(item, atMs);
+      const momentsOf = () => shotMoments(m.result, { zones, cup: hole.world.cup });
+      for (const { item, atMs } of fateFollower.due(m, momentsOf, startMs, nowMs)) {
+        view.playFate(playerId, item, atMs, { animate, maxShotSpeed });
+        // An ace, an albatross, an eagle: a burst of gold at the cup, after the drop.
+        if (
+          item.kind === MOMENT.CUP &&
+          animate &&
+          isBigScore(scoreName(strokesAfter(playerId, m), hole.par ?? null))
+        )
+          view.playBurst(atMs + BURST_DELAY_MS, item.tS);
+      }
     }
+  }
+
+  /**
+   * A player's strokes on the hole once the shot being played counts: the room's (a shot
+   * counts from the moment it is accepted), one more while it is the local prediction.
+   * @param {string} playerId
+   * @param {import('../game/ball-motion.js').Motion} m
+   */
+  function strokesAfter(playerId, m) {
+    const strokes = findPlayer(getState(), playerId)?.strokes ?? 0;
+    return m.shotId === null ? strokes + 1 : strokes;
   }
 
   /**
@@ -436,13 +485,17 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
   function tick() {
     frame = requestAnimationFrame(tick);
     if (!view || !motion) return;
-    scheduleSounds(performance.now());
-    const positions = motion.frame(performance.now());
+    const now = performance.now();
+    followShots(now);
+    const positions = motion.frame(now);
     let anyMoving = false;
+    const animate = !reducedMotion();
     for (const [id, p] of positions) {
       view.setBallPosition(id, p.x, p.y);
+      if (!p.moving) view.reviveBall(id, { animate });
       anyMoving ||= p.moving;
     }
+    view.frameFates(now);
     if (ghost) {
       // The ghost does not count as moving: nobody waits for it.
       const at = ghost.positionAt(ghostElapsedS());

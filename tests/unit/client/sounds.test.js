@@ -16,11 +16,10 @@ const {
   puttCue,
   wallCue,
   fanfareCue,
-  impactSpeeds,
-  createCueFollower,
   WALL_MIN_SPEED_FRACTION,
   FANFARE_DELAY_S,
 } = await import('../../../client/audio/sounds.js');
+const { impactSpeeds, createMomentFollower } = await import('../../../client/game/shot-moments.js');
 
 const TEE = { x: 60, y: 100 };
 const R = 5;
@@ -224,7 +223,7 @@ describe('following shots being played', () => {
     { sound: SOUND.WALL, tS: 0.5, gain: 0.5 },
     { sound: SOUND.CUP, tS: 2, gain: 0.9 },
   ];
-  const follower = () => createCueFollower({ lookaheadMs: 100, lateMs: 50 });
+  const follower = () => createMomentFollower({ lookaheadMs: 100, lateMs: 50 });
 
   test('gives each cue once, a lookahead before its moment, at its clock time', () => {
     const f = follower();
@@ -233,9 +232,9 @@ describe('following shots being played', () => {
     const cuesOf = () => (asked++, cues);
     expect(f.due(shot, cuesOf, 1000, 900).map((d) => d.atMs)).toEqual([1000]);
     expect(f.due(shot, cuesOf, 1000, 950)).toEqual([]);
-    expect(f.due(shot, cuesOf, 1000, 1420)).toEqual([{ cue: cues[1], atMs: 1500 }]);
+    expect(f.due(shot, cuesOf, 1000, 1420)).toEqual([{ item: cues[1], atMs: 1500 }]);
     expect(f.due(shot, cuesOf, 1000, 1430)).toEqual([]);
-    expect(f.due(shot, cuesOf, 1000, 2950)).toEqual([{ cue: cues[2], atMs: 3000 }]);
+    expect(f.due(shot, cuesOf, 1000, 2950)).toEqual([{ item: cues[2], atMs: 3000 }]);
     expect(f.due(shot, cuesOf, 1000, 5000)).toEqual([]);
     expect(asked).toBe(1);
   });
@@ -243,9 +242,9 @@ describe('following shots being played', () => {
   test('drops what is already past (a shot seen halfway); a new replay starts over', () => {
     const f = follower();
     const seenLate = {};
-    expect(f.due(seenLate, () => cues, 1000, 1480).map((d) => d.cue.sound)).toEqual([SOUND.WALL]);
+    expect(f.due(seenLate, () => cues, 1000, 1480).map((d) => d.item.sound)).toEqual([SOUND.WALL]);
     expect(f.due(seenLate, () => cues, 1000, 5000)).toEqual([]); // the cup: 2 s late, dropped
     const replaced = {};
-    expect(f.due(replaced, () => cues, 5000, 5000).map((d) => d.cue.sound)).toEqual([SOUND.PUTT]);
+    expect(f.due(replaced, () => cues, 5000, 5000).map((d) => d.item.sound)).toEqual([SOUND.PUTT]);
   });
 });
