@@ -7,9 +7,14 @@
  *   - the cup's capture ring, the aim line, and every player's ball with a name label.
  * Balls are positioned in scene units; labels, strokes and the small-ball halo are
  * sized in screen pixels and follow the window size.
+ *
+ * Where the fit would draw the ball under MIN_BALL_PX across (a small phone, a big hole),
+ * a game's course (`zoomToBall`) is zoomed in until it is not, and shows the part of the
+ * hole around the point it is told to follow (camera.js), unless asked for the whole hole.
  */
 import { s, clear } from '../ui/dom.js';
-import { fitCourse, screenToSceneDirection } from './layout.js';
+import { fitCourse, screenToSceneDirection, sceneToDisplay, zoomForBall } from './layout.js';
+import { createCamera } from './camera.js';
 
 /** Screen sizes, in CSS pixels. */
 const LABEL_PX = 13;
@@ -53,9 +58,16 @@ const TELEPORT_COLORS = ['#b388ff', '#40c4ff', '#ffab40', '#69f0ae', '#ff80ab', 
 
 /**
  * @param {HTMLElement} stage
- * @param {{ level: LevelGeometry, artworkUrl: string, label: string }} options
+ * @param {{ level: LevelGeometry, artworkUrl: string, label: string, zoomToBall?: boolean,
+ *   onFit?: (fit: { needsZoom: boolean }) => void }} options
+ *   zoomToBall: zoom in where the ball would be drawn too small (the game; a replay shows
+ *   the whole hole); onFit: told after every fit, so a "whole hole" switch can show
+ *   only where the hole needs zoom
  */
-export function createCourseView(stage, { level, artworkUrl, label }) {
+export function createCourseView(
+  stage,
+  { level, artworkUrl, label, zoomToBall = false, onFit = () => {} },
+) {
   const [vx, vy, vw, vh] = level.viewBox;
   const r = level.ball.r;
 
@@ -153,18 +165,35 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
   /** @type {Map<string, { group: SVGGElement, label: SVGGElement, view: BallView, x: number, y: number, stack?: number }>} */
   const ballNodes = new Map();
   let fit = fitCourse(level.viewBox, stage.clientWidth, stage.clientHeight);
+  /** The zoom the ball needs (1: none), and the zoom in force (1 while the whole hole shows). */
+  let neededZoom = 1;
+  let zoom = 1;
+  let wholeHole = false;
+  /** Screen px per scene unit as drawn: the fit's scale times the zoom. */
+  let scale = fit.scale;
+  const camera = createCamera();
+  /** The point the camera follows, scene units (kept to turn it anew with a new fit). */
+  let followed = /** @type {{ x: number, y: number } | null} */ (null);
   let labelsDirty = true;
   /** @type {{ x: number, y: number, dirX: number, dirY: number, power: number } | null} */
   let aimState = null;
   let noteTimer = /** @type {ReturnType<typeof setTimeout> | undefined} */ (undefined);
 
   function applyFit() {
-    fit = fitCourse(level.viewBox, stage.clientWidth, stage.clientHeight);
-    svg.setAttribute('viewBox', fit.displayViewBox.join(' '));
+    const widthPx = stage.clientWidth;
+    const heightPx = stage.clientHeight;
+    fit = fitCourse(level.viewBox, widthPx, heightPx);
+    neededZoom = zoomToBall ? zoomForBall(fit.scale, r) : 1;
+    zoom = wholeHole ? 1 : neededZoom;
+    scale = fit.scale * zoom;
+    camera.follow(followed && sceneToDisplay(followed.x, followed.y, fit.rotated));
+    camera.setFit(fit, widthPx, heightPx, zoom);
+    showBox();
     if (fit.transform) scene.setAttribute('transform', fit.transform);
     else scene.removeAttribute('transform');
     svg.dataset.rotated = String(fit.rotated);
-    const px = 1 / fit.scale; // one screen pixel in scene units
+    svg.dataset.zoom = String(zoom);
+    const px = 1 / scale; // one screen pixel in scene units
     walls.setAttribute('stroke-width', String(Math.max(0.3 * r, WALL_MIN_PX * px)));
     cupRing.setAttribute('stroke-width', String(Math.max(0.08 * r, px)));
     aimLine.setAttribute('stroke-width', String(Math.max(0.25 * r, 3 * px)));
@@ -173,6 +202,11 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
     for (const node of ballNodes.values()) styleBall(node);
     labelsDirty = true;
     drawAim();
+    onFit({ needsZoom: neededZoom > 1 });
+  }
+
+  function showBox() {
+    svg.setAttribute('viewBox', camera.box.map((v) => +v.toFixed(3)).join(' '));
   }
 
   /**
@@ -182,7 +216,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
    * @param {number} stack
    */
   function labelOffset(stack) {
-    const px = 1 / fit.scale;
+    const px = 1 / scale;
     // A label's box is about 1.15 × LABEL_PX high (the font's ascent and descent), so a step
     // of LABEL_PX + 2 left the boxes touching: + 6 leaves a 4 px gap between them.
     return -Math.max(1.7 * r, HALO_MIN_PX * px) - 4 * px - stack * (LABEL_PX + 6) * px;
@@ -192,7 +226,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
   function layoutLabels() {
     labelsDirty = false;
     const nodes = [...ballNodes.values()].filter((n) => !n.view.holed);
-    const near = (LABEL_PX * 4) / fit.scale;
+    const near = (LABEL_PX * 4) / scale;
     nodes.forEach((node, i) => {
       let stack = 0;
       for (let j = 0; j < i; j++) {
@@ -208,7 +242,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
 
   /** @param {{ group: SVGGElement, label: SVGGElement, view: BallView, stack?: number }} node */
   function styleBall(node) {
-    const px = 1 / fit.scale;
+    const px = 1 / scale;
     const [halo, body] = /** @type {SVGCircleElement[]} */ ([
       ...node.group.querySelectorAll('circle'),
     ]);
@@ -230,7 +264,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
       return;
     }
     const { x, y, dirX, dirY, power } = aimState;
-    const px = 1 / fit.scale;
+    const px = 1 / scale;
     // From the ball's edge (and its halo): AIM_LINE_PX on screen, more with power.
     const start = Math.max(1.4 * r, (HALO_MIN_PX + 2) * px);
     const length = start + (AIM_LINE_PX + Math.min(1, Math.max(0, power)) * AIM_POWER_PX) * px;
@@ -269,6 +303,43 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
     /** The fit in force (scale = screen px per scene unit; rotated = quarter turn). */
     get fit() {
       return fit;
+    },
+
+    /** Screen px per scene unit as drawn now: the fit's, times the zoom in force. */
+    get scale() {
+      return scale;
+    },
+
+    /** Whether the fit draws the ball under MIN_BALL_PX, so the course is zoomed in. */
+    get needsZoom() {
+      return neededZoom > 1;
+    },
+
+    /**
+     * The whole hole (the fit), or the zoomed view following the ball where it needs zoom.
+     * @param {boolean} whole
+     */
+    showWholeHole(whole) {
+      if (whole === wholeHole) return;
+      wholeHole = whole;
+      applyFit();
+    },
+
+    /**
+     * The point the zoomed view keeps in sight from now on (scene units), or null to stay.
+     * @param {{ x: number, y: number } | null} point
+     */
+    follow(point) {
+      followed = point && { x: point.x, y: point.y };
+      camera.follow(followed && sceneToDisplay(followed.x, followed.y, fit.rotated));
+    },
+
+    /**
+     * Glides the zoomed view one frame after the point it follows (once per frame).
+     * @param {number} nowMs
+     */
+    moveCamera(nowMs) {
+      if (camera.step(nowMs)) showBox();
     },
 
     /**
@@ -361,7 +432,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
      * @param {number} [forMs]
      */
     showNote(text, x, y, forMs = NOTE_MS) {
-      const px = 1 / fit.scale;
+      const px = 1 / scale;
       noteText.textContent = text;
       noteText.setAttribute('font-size', String(LABEL_PX * px));
       noteText.setAttribute('stroke-width', String(3 * px));

@@ -24,6 +24,8 @@ import { loadReplay } from '../replay/replay-source.js';
 import { createFlagSlot } from '../game/flag-slot.js';
 import { createCueFollower, shotCues, shotPower, fanfareCue } from '../audio/sounds.js';
 import { bindMuteButton } from '../ui/mute-button.js';
+import { createZoomToggle } from '../ui/zoom-toggle.js';
+import { followedBall } from '../game/followed-ball.js';
 import { shownScoreboard } from '../game/scoreboard-model.js';
 import { holeToastLines, shotOutcomeText, formatToPar, totalText } from '../game/results.js';
 import { shownAnnouncement } from '../game/announcements.js';
@@ -102,6 +104,10 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     onConfirm: () => onLeave(),
   });
   bindMuteButton(/** @type {HTMLButtonElement} */ (byId('mute')), audio);
+  const zoomToggle = createZoomToggle(
+    /** @type {HTMLButtonElement} */ (byId('zoom-toggle')),
+    (whole) => view?.showWholeHole(whole),
+  );
   const cueFollower = createCueFollower({
     lookaheadMs: SOUND_LOOKAHEAD_MS,
     lateMs: SOUND_LATE_MS,
@@ -235,7 +241,10 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
         level,
         artworkUrl: artworkUrl(hole.levelId),
         label: `Hole ${hole.index + 1} of ${hole.count}: ${hole.name}. Drag back anywhere to aim and release to shoot, or use the arrow keys to aim and hold space to charge.`,
+        zoomToBall: true,
+        onFit: ({ needsZoom }) => zoomToggle.setNeeded(needsZoom),
       });
+      view.showWholeHole(zoomToggle.wholeHole);
       motion = createBallMotion({
         simulate: replay,
         onMismatch: (report) => {
@@ -437,12 +446,15 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     frame = requestAnimationFrame(tick);
     if (!view || !motion) return;
     scheduleSounds(performance.now());
-    const positions = motion.frame(performance.now());
+    const nowMs = performance.now();
+    const positions = motion.frame(nowMs);
     let anyMoving = false;
     for (const [id, p] of positions) {
       view.setBallPosition(id, p.x, p.y);
       anyMoving ||= p.moving;
     }
+    followBall(positions);
+    view.moveCamera(nowMs);
     if (ghost) {
       // The ghost does not count as moving: nobody waits for it.
       const at = ghost.positionAt(ghostElapsedS());
@@ -452,6 +464,27 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     view.layoutLabels();
     const moving = String(anyMoving);
     if (view.svg.dataset.moving !== moving) view.svg.dataset.moving = moving;
+  }
+
+  /**
+   * Points the zoomed course at the ball to watch (game/followed-ball.js).
+   * @param {Map<string, { x: number, y: number, moving: boolean }>} positions
+   */
+  function followBall(positions) {
+    if (!view || !motion) return;
+    const state = getState();
+    const mine = me(state);
+    const playing = motion.playing();
+    const rolling = [];
+    for (const [id, p] of positions) {
+      if (p.moving) rolling.push({ id, startMs: playing.get(id)?.playback.startMs ?? 0 });
+    }
+    const id = followedBall({
+      mine: mine?.id ?? null,
+      minePlaying: !!mine && !mine.holeStatus && state.you?.role !== 'spectator',
+      rolling,
+    });
+    view.follow((id && positions.get(id)) || null);
   }
 
   function refreshHud() {
@@ -671,6 +704,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
       aim?.dispose();
       view?.dispose();
       flag.dispose();
+      zoomToggle.setNeeded(false);
       aim = null;
       view = null;
       motion = null;
