@@ -25,6 +25,8 @@ import { createFlagSlot } from '../game/flag-slot.js';
 import { shotCues, shotPower, fanfareCue } from '../audio/sounds.js';
 import { shotMoments, createMomentFollower, MOMENT } from '../game/shot-moments.js';
 import { bindMuteButton } from '../ui/mute-button.js';
+import { createZoomToggle } from '../ui/zoom-toggle.js';
+import { followedBall } from '../game/followed-ball.js';
 import { shownScoreboard } from '../game/scoreboard-model.js';
 import {
   holeToastLines,
@@ -123,6 +125,10 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     onConfirm: () => onLeave(),
   });
   bindMuteButton(/** @type {HTMLButtonElement} */ (byId('mute')), audio);
+  const zoomToggle = createZoomToggle(
+    /** @type {HTMLButtonElement} */ (byId('zoom-toggle')),
+    (whole) => view?.showWholeHole(whole),
+  );
   const cueFollower = createMomentFollower({
     lookaheadMs: SOUND_LOOKAHEAD_MS,
     lateMs: SOUND_LATE_MS,
@@ -260,7 +266,10 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
         level,
         artworkUrl: artworkUrl(hole.levelId),
         label: `Hole ${hole.index + 1} of ${hole.count}: ${hole.name}. Drag back anywhere to aim and release to shoot, or use the arrow keys to aim and hold space to charge.`,
+        zoomToBall: true,
+        onFit: ({ needsZoom }) => zoomToggle.setNeeded(needsZoom),
       });
+      view.showWholeHole(zoomToggle.wholeHole);
       motion = createBallMotion({
         simulate: replay,
         onMismatch: (report) => {
@@ -496,6 +505,8 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
       anyMoving ||= p.moving;
     }
     view.frameFates(now);
+    followBall(positions);
+    view.moveCamera(now);
     if (ghost) {
       // The ghost does not count as moving: nobody waits for it.
       const at = ghost.positionAt(ghostElapsedS());
@@ -505,6 +516,27 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     view.layoutLabels();
     const moving = String(anyMoving);
     if (view.svg.dataset.moving !== moving) view.svg.dataset.moving = moving;
+  }
+
+  /**
+   * Points the zoomed course at the ball to watch (game/followed-ball.js).
+   * @param {Map<string, { x: number, y: number, moving: boolean }>} positions
+   */
+  function followBall(positions) {
+    if (!view || !motion) return;
+    const state = getState();
+    const mine = me(state);
+    const playing = motion.playing();
+    const rolling = [];
+    for (const [id, p] of positions) {
+      if (p.moving) rolling.push({ id, startMs: playing.get(id)?.playback.startMs ?? 0 });
+    }
+    const id = followedBall({
+      mine: mine?.id ?? null,
+      minePlaying: !!mine && !mine.holeStatus && state.you?.role !== 'spectator',
+      rolling,
+    });
+    view.follow((id && positions.get(id)) || null);
   }
 
   function refreshHud() {
@@ -724,6 +756,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
       aim?.dispose();
       view?.dispose();
       flag.dispose();
+      zoomToggle.setNeeded(false);
       aim = null;
       view = null;
       motion = null;
