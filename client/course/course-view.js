@@ -110,6 +110,8 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
     r: level.cup.r,
   });
   // A dark outline under a white dashed line: it reads on light and dark artwork alike.
+  // The flagstick at the cup (flagstick.js): over the cup ring, under the aim and the balls.
+  const flagLayer = s('g', { class: 'flag-layer' });
   const aimOutline = s('line', { class: 'aim-outline' });
   const aimLine = s('line', { class: 'aim-line' });
   const aimHead = s('path', { class: 'aim-head' });
@@ -130,6 +132,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
     walls,
     teleports,
     cupRing,
+    flagLayer,
     aim,
     balls,
     note,
@@ -265,6 +268,7 @@ export function createCourseView(stage, { level, artworkUrl, label }) {
   return {
     svg,
     level,
+    flagLayer,
 
     /** The fit in force (scale = screen px per scene unit; rotated = quarter turn). */
     get fit() {

@@ -13,71 +13,31 @@
  * or the context is lost). It never runs the CPU cloth. It pauses while off screen.
  */
 import { WebGLRenderer } from 'three';
-import { DEFAULT_PARAMS, resolveParams, windLimitMPerS } from '@shared/flag/params.js';
+import { resolveParams } from '@shared/flag/params.js';
+import { bannerWind } from './banner-wind.js';
 import { clothCanvas, drawBanner } from './banner-art.js';
 import { chooseBannerMode, probeFlagSupport } from './capabilities.js';
 import { fetchFlagShaders, FlagRuntime } from './flag-runtime.js';
 import { FlagView } from './flag-view.js';
 
+export { bannerWind };
+
 /** The banner's cloth: coarser than the lab's default, so it costs little beside the game. */
 const BANNER_GRID = { cols: 24, rows: 16 };
 
-/** Gust strength when the level gives none. */
-const DEFAULT_GUST = 0.35;
-
-/** Azimuth of the default wind: mostly away from the pole, a little toward the viewer [deg]. */
-const DEFAULT_DIRECTION_DEG = 20;
+/**
+ * The camera's framing: a narrow field of view [deg] and the spans it fits, in cloth
+ * widths across and cloth heights up and down. The cloth is never cut off by the canvas's
+ * edge: in the strongest wind the banner's cloth holds (windLimitMPerS with gusts of 1)
+ * from every direction, a CPU run of 4 s takes no particle past 0.82 of the way from the
+ * centre to an edge (at 90°, blowing toward the viewer, where perspective enlarges it
+ * most). The old framing, 30° and 1.15 x 1.6, took it to 1.43, out of the picture.
+ */
+const FRAMING = { fovDeg: 14, span: 1.3, heightSpan: 1.9 };
 
 /**
- * @typedef {number | { speedMps: number, directionDeg?: number, gust?: number }
- *   | { x: number, y?: number, z?: number, gust?: number } | null | undefined} BannerWind
- *   a number: speed [m/s] in the default direction; { speedMps, directionDeg }: directionDeg
- *   is where the wind blows to, 0 = away from the pole (screen right), 90 = toward the
- *   viewer, 180 = screen left; { x, y, z }: the vector [m/s] in the flag's frame (x right,
- *   y up, z toward the viewer). gust: 0 (steady) to 1.
+ * @typedef {import('./banner-wind.js').BannerWind} BannerWind
  */
-
-/**
- * The wind as the simulation wants it, always blowing away from the pole: a wind to the
- * left is simulated mirrored and drawn with the pole on the right.
- * @param {BannerWind} wind
- * @returns {{ windMPerS: [number, number, number], gust: number, mirrored: boolean }}
- */
-export function bannerWind(wind) {
-  /** @type {[number, number, number]} */
-  let vector;
-  let gust = DEFAULT_GUST;
-  const finite = (/** @type {unknown} */ v, /** @type {number} */ fallback) =>
-    typeof v === 'number' && Number.isFinite(v) ? v : fallback;
-  const polar = (/** @type {number} */ speed, /** @type {number} */ deg) => {
-    const a = (deg * Math.PI) / 180;
-    return /** @type {[number, number, number]} */ ([speed * Math.cos(a), 0, speed * Math.sin(a)]);
-  };
-  if (wind === null || wind === undefined) {
-    vector = [...DEFAULT_PARAMS.windMPerS];
-  } else if (typeof wind === 'number') {
-    vector = polar(Math.max(0, finite(wind, 0)), DEFAULT_DIRECTION_DEG);
-  } else if ('speedMps' in wind) {
-    vector = polar(
-      Math.max(0, finite(wind.speedMps, 0)),
-      finite(wind.directionDeg, DEFAULT_DIRECTION_DEG),
-    );
-    gust = finite(wind.gust, gust);
-  } else {
-    vector = [finite(wind.x, 0), finite(wind.y, 0), finite(wind.z, 0)];
-    gust = finite(wind.gust, gust);
-  }
-  gust = Math.min(1, Math.max(0, gust));
-  // Keep within what the lab allows for the banner's cloth and these gusts (params.js
-  // windLimitMPerS), where the stability bound and the cloth's stretch are tested.
-  const limit = windLimitMPerS({ ...DEFAULT_PARAMS, gust });
-  const speed = Math.hypot(...vector);
-  if (speed > limit)
-    vector = /** @type {[number, number, number]} */ (vector.map((c) => (c * limit) / speed));
-  const mirrored = vector[0] < 0;
-  if (mirrored) vector[0] = -vector[0];
-  return { windMPerS: vector, gust, mirrored };
-}
 
 /**
  * @param {HTMLCanvasElement} canvas
@@ -221,12 +181,14 @@ export function mountFlagBanner(container, options = {}) {
       mode: gpuMode,
       integrator: 'nsv',
     });
-    let view = new FlagView(sources, params, {
+    const viewOptions = () => ({
       canvas: art,
       background: null,
       mirrored: wind.mirrored,
       poleBelowM: 0.25,
+      fovDeg: FRAMING.fovDeg,
     });
+    let view = new FlagView(sources, params, viewOptions());
     // A short pre-roll, so the first frame shows a flag already in the wind.
     for (let k = 0; k < 12; k += 1) runtime.frame(1 / 60);
     place(next, gpuMode);
@@ -238,7 +200,11 @@ export function mountFlagBanner(container, options = {}) {
       const width = Math.max(1, next.clientWidth);
       const height = Math.max(1, next.clientHeight);
       renderer.setSize(width, height, false);
-      view.frame({ aspect: width / height, spanM: params.widthM * 1.15 });
+      view.frame({
+        aspect: width / height,
+        spanM: params.widthM * FRAMING.span,
+        heightSpanM: params.heightM * FRAMING.heightSpan,
+      });
     };
     const resizeObserver = new ResizeObserver(size);
     resizeObserver.observe(container);
@@ -276,12 +242,7 @@ export function mountFlagBanner(container, options = {}) {
         runtime.setParams(params);
         if (mirroredBefore !== wind.mirrored) {
           view.dispose();
-          view = new FlagView(sources, params, {
-            canvas: art,
-            background: null,
-            mirrored: wind.mirrored,
-            poleBelowM: 0.25,
-          });
+          view = new FlagView(sources, params, viewOptions());
           size();
         }
       }

@@ -30,6 +30,8 @@ const POLE_RADIUS_M = 0.025;
 /**
  * The cloth's mesh: one vertex per particle, two triangles per face, split along the
  * same diagonal as the wind's (cloth-faces.frag), so what is drawn is what is blown.
+ * Each triangle runs counter-clockwise seen from +z, the side the normal points to at
+ * rest, so that side is the front face (gl_FrontFacing) and the other the back (flag.frag).
  * @param {number} cols @param {number} rows
  */
 function clothGeometry(cols, rows) {
@@ -52,7 +54,7 @@ function clothGeometry(cols, rows) {
       const p10 = p00 + 1;
       const p01 = p00 + cols;
       const p11 = p01 + 1;
-      index.set([p00, p10, p11, p00, p11, p01], n);
+      index.set([p00, p11, p10, p00, p01, p11], n);
       n += 6;
     }
   }
@@ -67,19 +69,30 @@ export class FlagView {
   /**
    * @param {Record<string, string>} sources  shader file name -> text
    * @param {import('@shared/flag/params.js').FlagParams} params
-   * @param {{ canvas: HTMLCanvasElement, background?: number | null, mirrored?: boolean, poleBelowM?: number }} options
+   * @param {{ canvas: HTMLCanvasElement, background?: number | null, mirrored?: boolean, poleBelowM?: number,
+   *   back?: 'readable' | 'through', fovDeg?: number }} options
    *   canvas: the cloth texture; background: scene colour, null for transparent;
-   *   mirrored: pole on the right (the simulation still runs pole-left)
+   *   mirrored: pole on the right (the simulation still runs pole-left); back: 'readable'
+   *   prints the back to read the right way round (a double-sided flag, the default),
+   *   'through' shows the front's print from behind (flag.frag); fovDeg: the camera's
+   *   vertical field of view
    */
   constructor(
     sources,
     params,
-    { canvas, background = 0x1f5f3a, mirrored = false, poleBelowM = 0.6 },
+    {
+      canvas,
+      background = 0x1f5f3a,
+      mirrored = false,
+      poleBelowM = 0.6,
+      back = 'readable',
+      fovDeg = 30,
+    },
   ) {
     this.params = params;
     this.scene = new Scene();
     this.scene.background = background === null ? null : new Color(background);
-    this.camera = new PerspectiveCamera(30, 1, 0.05, 50);
+    this.camera = new PerspectiveCamera(fovDeg, 1, 0.05, 100);
     this.texture = new CanvasTexture(canvas);
     this.texture.minFilter = LinearFilter;
     this.texture.generateMipmaps = false;
@@ -95,6 +108,7 @@ export class FlagView {
         uBanner: { value: this.texture },
         uLightDirection: { value: new Vector3(0.35, 0.55, 0.76).normalize() },
         uAmbient: { value: 0.35 },
+        uBackReadable: { value: back === 'readable' ? 1 : 0 },
       },
     });
     this.geometry = clothGeometry(params.cols, params.rows);
@@ -121,13 +135,18 @@ export class FlagView {
   }
 
   /**
-   * Points the camera at the flag from the front, fitting `spanM` metres across.
-   * @param {{ aspect?: number, spanM?: number }} [options]
+   * Points the camera at the flag from the front, fitting `spanM` metres across and at
+   * least `heightSpanM` up and down (in the plane of the pole).
+   * @param {{ aspect?: number, spanM?: number, heightSpanM?: number }} [options]
    */
-  frame({ aspect = this.camera.aspect, spanM = this.params.widthM * 1.5 } = {}) {
+  frame({
+    aspect = this.camera.aspect,
+    spanM = this.params.widthM * 1.5,
+    heightSpanM = this.params.heightM * 1.6,
+  } = {}) {
     const { widthM, heightM } = this.params;
     this.camera.aspect = aspect;
-    const vertical = Math.max(spanM / aspect, heightM * 1.6);
+    const vertical = Math.max(spanM / aspect, heightSpanM);
     const distance = vertical / 2 / Math.tan((this.camera.fov * Math.PI) / 360);
     const side = this.scene.scale.x;
     this.camera.position.set((side * widthM) / 2, heightM * 0.45, distance);

@@ -302,7 +302,10 @@ async function main() {
       integrator: /** @type {'euler' | 'nsv' | 'rk4'} */ (settings.integrator),
       fixedStepS: settings.stepMode === 'fixed' ? settings.dtMs / 1000 : null,
     });
-    view = new FlagView(sources, params, { canvas: pattern });
+    // The back shows the pattern from behind, as dye soaked through: its stripes and grid
+    // run on unbroken over a fold, which is what the lab is for (the banner prints both
+    // sides to read; docs/flag.md, "The back of the cloth").
+    view = new FlagView(sources, params, { canvas: pattern, back: 'through' });
     runtime.refresh();
     plot.clear();
     status.dataset.mode = mode;

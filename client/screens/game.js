@@ -15,6 +15,7 @@ import { createConfirm } from '../ui/confirm.js';
 import { renderScoreboard } from '../ui/scoreboard.js';
 import { createHoleReplays } from '../ui/hole-replays.js';
 import { createCourseView } from '../course/course-view.js';
+import { mountFlagstick } from '../course/flagstick.js';
 import { courseGeometry } from '../course/course-geometry.js';
 import { attachAimController } from '../input/aim-controller.js';
 import { createBallMotion } from '../game/ball-motion.js';
@@ -111,6 +112,8 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
   let view = null;
   /** @type {ReturnType<typeof attachAimController> | null} */
   let aim = null;
+  /** @type {ReturnType<typeof mountFlagstick> | null} */
+  let flagstick = null;
   /** @type {ReturnType<typeof createBallMotion> | null} */
   let motion = null;
   /** Identifies the hole on screen: level, index and start time. */
@@ -229,6 +232,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
       const replay = await createHoleReplay(hole);
       if (holeKey !== key) return; // A newer hole started meanwhile.
       aim?.dispose();
+      flagstick?.dispose();
       view?.dispose();
       const level = courseGeometry(hole, hole.world.bounds ? undefined : await viewBoxOf(hole));
       view = createCourseView(stage, {
@@ -236,6 +240,10 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
         artworkUrl: artworkUrl(hole.levelId),
         label: `Hole ${hole.index + 1} of ${hole.count}: ${hole.name}. Drag back anywhere to aim and release to shoot, or use the arrow keys to aim and hold space to charge.`,
       });
+      const stick = (flagstick = mountFlagstick(view));
+      levelInfo
+        .then((info) => stick.setWind(info?.settings?.wind))
+        .catch(() => stick.setWind(undefined));
       motion = createBallMotion({
         simulate: replay,
         onMismatch: (report) => {
@@ -450,6 +458,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
       view.setBallPosition(GHOST_ID, at.x, at.y);
     }
     view.layoutLabels();
+    flagstick?.frame(performance.now());
     const moving = String(anyMoving);
     if (view.svg.dataset.moving !== moving) view.svg.dataset.moving = moving;
   }
@@ -669,9 +678,11 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     dispose() {
       this.hide();
       aim?.dispose();
+      flagstick?.dispose();
       view?.dispose();
       flag.dispose();
       aim = null;
+      flagstick = null;
       view = null;
       motion = null;
       ghost = null;

@@ -3,7 +3,7 @@
  * the static banner when WebGL 2 is missing or asked for, update() and dispose().
  */
 import { test, expect } from './fixtures.js';
-import { pixelStats } from './pixels.js';
+import { edgeNotSky, pixelStats } from './pixels.js';
 
 test.use({ viewport: { width: 960, height: 600 } });
 
@@ -110,3 +110,127 @@ test('update() redraws the hole and turns the flag with the wind; dispose() remo
     left: 0,
   });
 });
+
+test('the banner reads the right way round from the back: a left/right print stays left/right', async ({
+  page,
+  consoleErrors,
+}) => {
+  await page.goto('/flag/banner.html?mode=static');
+  const seen = await page.evaluate(async () => {
+    const three = await import('three');
+    const { FlagView } = await import('/flag/flag-view.js');
+    const { fetchFlagShaders } = await import('/flag/flag-runtime.js');
+    const { resolveParams } = await import('/shared/flag/params.js');
+    const { restState } = await import('/shared/flag/grid.js');
+    const sources = await fetchFlagShaders();
+    const params = resolveParams({ cols: 12, rows: 8 });
+    // A print red on its left half (u < 0.5, the pole's side) and blue on its right.
+    const art = document.createElement('canvas');
+    art.width = 64;
+    art.height = 32;
+    const ctx = /** @type {CanvasRenderingContext2D} */ (art.getContext('2d'));
+    ctx.fillStyle = '#ff0000';
+    ctx.fillRect(0, 0, 32, 32);
+    ctx.fillStyle = '#0000ff';
+    ctx.fillRect(32, 0, 32, 32);
+    // The flat cloth at rest, its normals +z.
+    const { position } = restState(params);
+    const normal = new Float32Array(position.length);
+    for (let o = 0; o < normal.length; o += 4) normal[o + 2] = 1;
+    const texture = (/** @type {Float32Array} */ data) => {
+      const t = new three.DataTexture(
+        data,
+        params.cols,
+        params.rows,
+        three.RGBAFormat,
+        three.FloatType,
+      );
+      t.minFilter = three.NearestFilter;
+      t.magFilter = three.NearestFilter;
+      t.needsUpdate = true;
+      return t;
+    };
+    const canvas = document.createElement('canvas');
+    canvas.width = 240;
+    canvas.height = 160;
+    document.body.append(canvas);
+    const renderer = new three.WebGLRenderer({ canvas, preserveDrawingBuffer: true });
+    renderer.setSize(240, 160, false);
+    const read = document.createElement('canvas');
+    read.width = 240;
+    read.height = 160;
+    const readCtx = /** @type {CanvasRenderingContext2D} */ (read.getContext('2d'));
+    /** The colour (red or blue) at the screen's left and right quarters, at mid height. */
+    const sides = (/** @type {any} */ view) => {
+      view.render(renderer);
+      readCtx.clearRect(0, 0, 240, 160);
+      readCtx.drawImage(canvas, 0, 0);
+      const colour = (/** @type {number} */ x) => {
+        const [r, , b] = readCtx.getImageData(x, 80, 1, 1).data;
+        return r > b + 40 ? 'red' : b > r + 40 ? 'blue' : 'neither';
+      };
+      return [colour(84), colour(156)];
+    };
+    /** @type {Record<string, string[]>} */
+    const out = {};
+    for (const back of ['readable', 'through']) {
+      for (const mirrored of [false, true]) {
+        const view = new FlagView(sources, params, {
+          canvas: art,
+          background: 0x000000,
+          mirrored,
+          back,
+        });
+        view.setState(texture(position), texture(normal));
+        view.frame({ aspect: 1.5, spanM: 3 });
+        out[`${back} ${mirrored ? 'mirrored' : 'pole left'} front`] = sides(view);
+        // Walk round to the back: the camera at the same distance behind the cloth.
+        const c = view.camera.position;
+        c.z = -c.z;
+        view.camera.lookAt(c.x, c.y, 0);
+        out[`${back} ${mirrored ? 'mirrored' : 'pole left'} back`] = sides(view);
+        view.dispose();
+      }
+    }
+    renderer.dispose();
+    return out;
+  });
+  // The banner's print (back: 'readable', the default): from behind, what was on the left
+  // is still on the left, so text reads the right way round.
+  expect(seen['readable pole left front']).toEqual(['red', 'blue']);
+  expect(seen['readable pole left back']).toEqual(['red', 'blue']);
+  expect(seen['readable mirrored front']).toEqual(['blue', 'red']);
+  expect(seen['readable mirrored back']).toEqual(['blue', 'red']);
+  // The lab's choice (back: 'through'): the print seen from behind, mirrored.
+  expect(seen['through pole left front']).toEqual(['red', 'blue']);
+  expect(seen['through pole left back']).toEqual(['blue', 'red']);
+  expect(consoleErrors).toEqual([]);
+});
+
+for (const [size, viewport] of [
+  ['a desktop strip', { width: 1000, height: 600 }],
+  ['a phone upright', { width: 390, height: 844 }],
+  ['a phone on its side', { width: 260, height: 400 }],
+]) {
+  test(`in the strongest gusty wind the cloth never touches the canvas's edges, on ${size}`, async ({
+    page,
+    consoleErrors,
+  }) => {
+    await page.setViewportSize(viewport);
+    // Toward the viewer (90°) is where perspective enlarges the cloth most; 160° blows to
+    // the left; the speed is held to what the cloth carries with gusts of 1 (9.9 m/s).
+    for (const dir of [90, 160, 20]) {
+      await page.goto(`/flag/banner.html?hole=8&course=Gale&wind=30&dir=${dir}&gust=1`);
+      const canvas = page.getByTestId('flag-canvas');
+      await expect(canvas).toHaveAttribute('data-mode', 'gpu-float');
+      let worst = 0;
+      for (let k = 0; k < 10; k += 1) {
+        const edge = await edgeNotSky(page, await canvas.screenshot());
+        worst = Math.max(worst, edge.notSky);
+        await page.waitForTimeout(200);
+      }
+      expect({ dir, worst }).toEqual({ dir, worst: 0 });
+    }
+    expect(consoleErrors).toEqual([]);
+  });
+}

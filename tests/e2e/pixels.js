@@ -45,3 +45,38 @@ export async function pixelStats(page, pngs, { stride = 1, colourBits = 8 } = {}
     { encoded: pngs.map((png) => png.toString('base64')), stride, colourBits },
   );
 }
+
+/**
+ * How many pixels in the outer `ring` pixels of a screenshot are not sky: the banner's
+ * sky is a light blue (blue above red by 45 or more in both of its gradients), while the
+ * cloth (red, white), the pole and the knob are not (blue minus red under 25).
+ * @param {import('@playwright/test').Page} page
+ * @param {Buffer} png
+ * @param {{ ring?: number }} [options]
+ * @returns {Promise<{ notSky: number, ringPixels: number, width: number, height: number }>}
+ */
+export async function edgeNotSky(page, png, { ring = 2 } = {}) {
+  return page.evaluate(
+    async ({ b64, ring }) => {
+      const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+      const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+      const { width, height } = bitmap;
+      const canvas = new OffscreenCanvas(width, height);
+      const ctx = /** @type {OffscreenCanvasRenderingContext2D} */ (canvas.getContext('2d'));
+      ctx.drawImage(bitmap, 0, 0);
+      const data = ctx.getImageData(0, 0, width, height).data;
+      let notSky = 0;
+      let ringPixels = 0;
+      for (let y = 0; y < height; y += 1) {
+        for (let x = 0; x < width; x += 1) {
+          if (x >= ring && x < width - ring && y >= ring && y < height - ring) continue;
+          ringPixels += 1;
+          const k = 4 * (y * width + x);
+          if (data[k + 2] - data[k] < 25) notSky += 1;
+        }
+      }
+      return { notSky, ringPixels, width, height };
+    },
+    { b64: png.toString('base64'), ring },
+  );
+}
