@@ -124,12 +124,16 @@ export function createCourseView(
     cy: level.cup.y,
     r: level.cup.r,
   });
-  // The ball's fate: effects over the ground and under the balls, none of them clickable.
+  // The ball's fate: effects over the ground and the flagstick, under the balls, none of them
+  // clickable.
   const fates = /** @type {SVGGElement} */ (s('g', { class: 'fates', 'aria-hidden': 'true' }));
   const fateLayer = createFateLayer(fates, { r, cupR: level.cup.r });
   const wallSegments = level.walls.flatMap((wall) => wall.segments);
   /** Balls that go out of sight at a moment (into the cup, into the water), by start time. */
   let sinking = /** @type {Array<{ id: string, atMs: number, kind: string }>} */ ([]);
+  // The flagstick at the cup (flagstick.js): over the cup ring, under the fates, the aim and
+  // the balls.
+  const flagLayer = s('g', { class: 'flag-layer' });
   // A dark outline under a white dashed line: it reads on light and dark artwork alike.
   const aimOutline = s('line', { class: 'aim-outline' });
   const aimLine = s('line', { class: 'aim-line' });
@@ -151,6 +155,7 @@ export function createCourseView(
     walls,
     teleports,
     cupRing,
+    flagLayer,
     fates,
     aim,
     balls,
@@ -309,6 +314,7 @@ export function createCourseView(
   return {
     svg,
     level,
+    flagLayer,
 
     /** The fit in force (scale = screen px per scene unit; rotated = quarter turn). */
     get fit() {
