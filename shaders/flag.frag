@@ -4,11 +4,11 @@
 //
 // The back: the mesh is wound so that its front faces (gl_FrontFacing) are the side the
 // normal points to at rest (+z, toward the default camera), where the texture reads as
-// drawn. Seen from behind, the cloth's u runs the other way across the screen, so the
+// drawn. Seen from behind, the cloth u runs the other way across the screen, so the
 // print would read mirrored, as on a single-ply flag whose dye soaks through. With
 // uBackReadable = 1 the back samples u mirrored (1 - u): a double-sided printed flag,
 // whose text reads the right way round from both sides (the game banner). With 0 the
-// back shows the front's print from behind (the lab, where the pattern runs on across a
+// back shows the print of the front from behind (the lab, where the pattern runs on across a
 // fold).
 precision highp float;
 
