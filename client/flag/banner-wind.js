@@ -24,10 +24,18 @@ const DEFAULT_DIRECTION_DEG = 20;
 /**
  * The wind as the simulation wants it, always blowing away from the pole: a wind to the
  * left is simulated mirrored and drawn with the pole on the right.
+ *
+ * `maxHeadingDeg` bounds the wind's heading from the fly's axis (0: straight away from the
+ * pole, 90: toward or away from the viewer); a wind beyond it is turned to it, its speed
+ * kept. The banner, seen from the front, asks for 45: a wind at the viewer would blow the
+ * cloth out of its picture and round the pole (gusts turn the heading by up to 34 degrees,
+ * wind.js), so it flies sideways and a little toward or away from the viewer. The flagstick,
+ * seen from above, shows every heading as it is.
  * @param {BannerWind} wind
+ * @param {{ maxHeadingDeg?: number }} [options]
  * @returns {{ windMPerS: [number, number, number], gust: number, mirrored: boolean }}
  */
-export function bannerWind(wind) {
+export function bannerWind(wind, { maxHeadingDeg = 90 } = {}) {
   /** @type {[number, number, number]} */
   let vector;
   let gust = DEFAULT_GUST;
@@ -60,5 +68,11 @@ export function bannerWind(wind) {
     vector = /** @type {[number, number, number]} */ (vector.map((c) => (c * limit) / speed));
   const mirrored = vector[0] < 0;
   if (mirrored) vector[0] = -vector[0];
+  const maxHeading = (Math.min(90, Math.max(0, maxHeadingDeg)) * Math.PI) / 180;
+  const level = Math.hypot(vector[0], vector[2]);
+  if (Math.atan2(Math.abs(vector[2]), vector[0]) > maxHeading) {
+    vector[0] = level * Math.cos(maxHeading);
+    vector[2] = Math.sign(vector[2]) * level * Math.sin(maxHeading);
+  }
   return { windMPerS: vector, gust, mirrored };
 }

@@ -14,6 +14,7 @@
  */
 import { WebGLRenderer } from 'three';
 import { resolveParams } from '@shared/flag/params.js';
+import { BANNER_FRAMING as FRAMING, BANNER_GRID, BANNER_HEADING } from './banner-framing.js';
 import { bannerWind } from './banner-wind.js';
 import { clothCanvas, drawBanner } from './banner-art.js';
 import { chooseBannerMode, probeFlagSupport } from './capabilities.js';
@@ -21,19 +22,6 @@ import { fetchFlagShaders, FlagRuntime } from './flag-runtime.js';
 import { FlagView } from './flag-view.js';
 
 export { bannerWind };
-
-/** The banner's cloth: coarser than the lab's default, so it costs little beside the game. */
-const BANNER_GRID = { cols: 24, rows: 16 };
-
-/**
- * The camera's framing: a narrow field of view [deg] and the spans it fits, in cloth
- * widths across and cloth heights up and down. The cloth is never cut off by the canvas's
- * edge: in the strongest wind the banner's cloth holds (windLimitMPerS with gusts of 1)
- * from every direction, a CPU run of 4 s takes no particle past 0.82 of the way from the
- * centre to an edge (at 90°, blowing toward the viewer, where perspective enlarges it
- * most). The old framing, 30° and 1.15 x 1.6, took it to 1.43, out of the picture.
- */
-const FRAMING = { fovDeg: 14, span: 1.3, heightSpan: 1.9 };
 
 /**
  * @typedef {import('./banner-wind.js').BannerWind} BannerWind
@@ -117,7 +105,7 @@ export function mountFlagBanner(container, options = {}) {
     courseName: options.courseName ?? null,
     wind: options.wind,
   };
-  let wind = bannerWind(info.wind);
+  let wind = bannerWind(info.wind, BANNER_HEADING);
   const baseParams = resolveParams({ ...BANNER_GRID });
   const art = clothCanvas(baseParams);
   drawBanner(art, { ...info, mirrored: wind.mirrored });
@@ -291,7 +279,7 @@ export function mountFlagBanner(container, options = {}) {
       if (disposed) return;
       const windChanged = 'wind' in next;
       info = { ...info, ...next };
-      if (windChanged) wind = bannerWind(info.wind);
+      if (windChanged) wind = bannerWind(info.wind, BANNER_HEADING);
       drawBanner(art, { ...info, mirrored: wind.mirrored });
       canvas.setAttribute('aria-label', label());
       if (gpuUpdate) gpuUpdate(info, windChanged);
