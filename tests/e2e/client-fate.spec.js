@@ -47,9 +47,22 @@ async function watchFates(context) {
       sunk: /** @type {any[]} */ ([]),
       releases: /** @type {number[]} */ ([]),
       canShoot: /** @type {number[]} */ ([]),
+      animations: /** @type {{ name: string, event: string, text: string }[]} */ ([]),
     };
     Object.defineProperty(window, '__fates', { value: log });
     window.addEventListener('pointerup', () => log.releases.push(performance.now()), true);
+    for (const event of ['animationstart', 'animationend']) {
+      window.addEventListener(
+        event,
+        (e) =>
+          log.animations.push({
+            name: /** @type {AnimationEvent} */ (e).animationName,
+            event,
+            text: /** @type {Element} */ (e.target).textContent ?? '',
+          }),
+        true,
+      );
+    }
     const entries = new Map();
     const centre = (/** @type {Element} */ el) => {
       const r = el.getBoundingClientRect();
@@ -242,14 +255,26 @@ test('a hole in one: the ball sinks into the cup with a ripple and a burst, and 
     expect(log.sunk.map((s) => s.player)).toEqual(['Ada']);
     expect(Math.abs(log.sunk[0].at - log.effects[0].shownAt)).toBeLessThan(50);
   }
-  // The ace's announcement: big, with its flourish running on both screens.
+  // The ace's announcement: big, with its flourish on both screens, grown in and shone once,
+  // each animation over (so nothing is left running on it).
   for (const { page } of [ada, /** @type {any} */ (grace)]) {
     const said = announcements(page, /Ada.*hole in one/i);
     await expect(said).toHaveClass(/\bbig\b/);
-    const running = await said.evaluate((el) =>
-      el.getAnimations().map((a) => /** @type {CSSAnimation} */ (a).animationName),
-    );
-    expect(running).toEqual(expect.arrayContaining(['big-shine']));
+    await expect
+      .poll(async () => {
+        const { animations } = await fates(page);
+        return animations
+          .filter((a) => /Ada.*hole in one/i.test(a.text))
+          .map((a) => `${a.name} ${a.event}`)
+          .sort();
+      })
+      .toEqual([
+        'big-in animationend',
+        'big-in animationstart',
+        'big-shine animationend',
+        'big-shine animationstart',
+      ]);
+    expect(await said.evaluate((el) => el.getAnimations().length)).toBe(0);
   }
   expect(ada.errors).toEqual([]);
   expect(/** @type {any} */ (grace).errors).toEqual([]);

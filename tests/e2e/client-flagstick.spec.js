@@ -97,8 +97,19 @@ for (const [label, viewport] of [
     expect(Math.abs(g.top.x - g.foot.x)).toBeLessThan(0.5);
     expect(g.foot.y - g.top.y).toBeGreaterThan(28);
     expect(g.foot.y - g.top.y).toBeLessThan(40);
-    expect(g.cloth.width).toBeGreaterThan(6);
-    expect(g.cloth.height).toBeGreaterThan(6);
+    // The hole's wind blows to the page's right (data-wind="6 0"). On the desktop that is
+    // screen right: the cloth's 1.5 m reach 21 px across. On the turned course it blows down
+    // the screen, toward the viewer: the cloth is drawn foreshortened across and reaches down
+    // past its own 14 px height (the oblique projection, course/flagstick.js).
+    if (rotated === 'true') {
+      expect(g.cloth.width).toBeGreaterThan(3);
+      expect(g.cloth.width).toBeLessThan(12);
+      expect(g.cloth.height).toBeGreaterThan(17);
+    } else {
+      expect(g.cloth.width).toBeGreaterThan(17);
+      expect(g.cloth.height).toBeGreaterThan(10);
+      expect(g.cloth.height).toBeLessThan(20);
+    }
     expect(g.pointerEvents).toBe('none');
     expect(g.ariaHidden).toBe('true');
     await expect(stick).toHaveAttribute('data-testid', 'flagstick');
