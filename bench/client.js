@@ -111,6 +111,8 @@ class Bot {
     /** @type {Set<string>} */
     this.doneIds = new Set();
     this.shotsSeen = 0;
+    /** @type {string[]} who shot, in order */
+    this.shooters = [];
     /** @type {Array<() => void>} */
     this.waiters = [];
     this.ws.on('message', (data) => this.onMessage(JSON.parse(String(data))));
@@ -140,6 +142,7 @@ class Bot {
       this.doneIds.clear();
     } else if (msg.type === 'shot') {
       this.shotsSeen += 1;
+      this.shooters.push(msg.playerId);
     } else if (msg.type === 'shotResult') {
       if (msg.holeStatus !== null) this.doneIds.add(msg.playerId);
       if (msg.playerId === this.me?.id) {
@@ -581,7 +584,17 @@ async function main() {
         for (const bot of bots) if (!bot.shoot()) idle.push(bot);
       });
       if (idle.length) throw new Error(`${idle.length} bots were done with the hole`);
-      await host.until(() => host.shotsSeen - before >= PLAYERS, `${PLAYERS} shots`, 10_000);
+      try {
+        await host.until(() => host.shotsSeen - before >= PLAYERS, `${PLAYERS} shots`, 10_000);
+      } catch (err) {
+        const seen = host.shooters.slice(before);
+        const botIds = bots.map((b) => b.me?.id);
+        const missing = bots.filter((b) => !seen.includes(b.me?.id)).map((b) => b.me?.name);
+        if (!seen.some((id) => !botIds.includes(id))) missing.push('the page');
+        throw new Error(
+          `${err instanceof Error ? err.message : err}: ${seen.length} seen, none from ${missing.join(', ')}; hole ${host.holeIndex + 1}, phase ${host.phase}, ${host.doneIds.size} done; page: ${await pageState(page)}`,
+        );
+      }
       await settle(page);
       if (profiling) profiles.push((await cdp.send('Profiler.stop')).profile);
     };

@@ -13,6 +13,7 @@ import {
   pickHoles,
   DESKTOP,
   PHONE,
+  saveScreenshot,
 } from './client-fixtures.js';
 
 /**
@@ -113,6 +114,7 @@ for (const [label, viewport] of [
     expect(g.pointerEvents).toBe('none');
     expect(g.ariaHidden).toBe('true');
     await expect(stick).toHaveAttribute('data-testid', 'flagstick');
+    await saveScreenshot(page, `flagstick-${rotated === 'true' ? 'phone' : 'desktop'}`);
     expect(consoleErrors).toEqual([]);
   });
 }
