@@ -635,7 +635,10 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
           aim?.resetAim();
           setPanel(false);
           await setupHole(msg.hole, msg.players);
+          // A new hole (the next one, or the first of a rematch) starts clean: the last
+          // hole's toasts and announcements are taken down.
           clearToasts(toasts);
+          announcer.clear();
           showToast(toasts, [
             h('strong', {}, `Hole ${msg.hole.index + 1}`),
             ` · ${msg.hole.name}${typeof msg.hole.par === 'number' ? ` · par ${msg.hole.par}` : ''}`,

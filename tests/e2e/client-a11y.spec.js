@@ -172,6 +172,15 @@ for (const [label, viewport, webgl] of /** @type {const} */ ([
 
     await expect(page.getByTestId('final-results')).toBeVisible();
     await expect(page.getByTestId('final-results')).toContainText('Ada wins with 1');
+    // The ace's flourish (a shine sweeping across the pill, 1.15 s) is a moving gradient that
+    // axe cannot measure; the scan is of the pill as it stays, once the flourish is over.
+    await expect
+      .poll(() =>
+        page
+          .locator('.announcement')
+          .evaluateAll((els) => els.reduce((n, el) => n + el.getAnimations().length, 0)),
+      )
+      .toBe(0);
     await expectNoRefusedViolations(page, `results, ${label}`);
 
     expect(errors).toEqual([]);

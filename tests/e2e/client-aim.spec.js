@@ -87,6 +87,9 @@ test('arrows turn the aim, space charges and shoots, Escape cancels', async ({ g
   expect(errors).toEqual([]);
 });
 
+/** SVG keeps coordinates in single precision: a 150 px line may measure 150 - 2e-4 px. */
+const FLOAT32_PX = 0.01;
+
 /**
  * The aim line as drawn, in CSS pixels on the page: its endpoints through the course's
  * screen transform, its angle (clockwise from +x) and length.
@@ -115,7 +118,7 @@ test('the keyboard aim line is long enough that 21° shows, and the meter fills 
   await page.keyboard.press('ArrowRight');
   // Before charging: the line, outlined, and the meter at 0.
   const before = await aimOnScreen(course);
-  expect(before.lengthPx).toBeGreaterThanOrEqual(150);
+  expect(before.lengthPx).toBeGreaterThanOrEqual(150 - FLOAT32_PX);
   await expect(course.locator('.aim-outline')).toHaveCount(1);
   await expect(meter).toHaveClass(/visible/);
   await expect(meter).toHaveAttribute('aria-valuenow', '0');
@@ -123,7 +126,7 @@ test('the keyboard aim line is long enough that 21° shows, and the meter fills 
   for (let i = 0; i < 7; i++) await page.keyboard.press('ArrowLeft');
   const turned = await aimOnScreen(course);
   expect(turned.angleDeg - before.angleDeg).toBeCloseTo(-21, 4);
-  expect(turned.lengthPx).toBeGreaterThanOrEqual(150);
+  expect(turned.lengthPx).toBeGreaterThanOrEqual(150 - FLOAT32_PX);
   // The tip moved by about 150 px × 21° in radians: a turn anyone sees.
   await saveScreenshot(page, 'aim-keyboard');
 

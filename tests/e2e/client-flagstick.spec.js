@@ -114,6 +114,9 @@ for (const [label, viewport] of [
     expect(g.pointerEvents).toBe('none');
     expect(g.ariaHidden).toBe('true');
     await expect(stick).toHaveAttribute('data-testid', 'flagstick');
+    // The picture with the banner overhead too (it mounts after the hole, then loads).
+    await page.locator('#flag-banner [data-testid="flag-canvas"]').waitFor();
+    await page.waitForTimeout(1500);
     await saveScreenshot(page, `flagstick-${rotated === 'true' ? 'phone' : 'desktop'}`);
     expect(consoleErrors).toEqual([]);
   });

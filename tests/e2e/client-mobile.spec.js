@@ -74,9 +74,11 @@ test('aiming by touch on a phone shoots where the finger pulled back from', asyn
   await expect(page.getByTestId('final-results')).toBeHidden();
   await expect(page.getByTestId('stroke-count')).toHaveText('0');
   await expect(course).toHaveAttribute('data-can-shoot', 'true');
-  // The new round starts clean: only its own hole toast, none left from the last round.
+  // The new round starts clean: only its own hole toast, no toast or announcement left from
+  // the last round (its hole in one).
   await expect(page.getByTestId('toast')).toHaveCount(1);
   await expect(page.getByTestId('toast')).toContainText('Hole 1');
+  await expect(page.getByTestId('announcement')).toHaveCount(0);
   await page.setViewportSize({ width: 844, height: 390 });
   await expect(course).toHaveAttribute('data-rotated', 'false');
   const box = await course.boundingBox();
