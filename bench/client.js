@@ -593,6 +593,7 @@ async function main() {
         if (!seen.some((id) => !botIds.includes(id))) missing.push('the page');
         throw new Error(
           `${err instanceof Error ? err.message : err}: ${seen.length} seen, none from ${missing.join(', ')}; hole ${host.holeIndex + 1}, phase ${host.phase}, ${host.doneIds.size} done; page: ${await pageState(page)}`,
+          { cause: err },
         );
       }
       await settle(page);
