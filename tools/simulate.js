@@ -15,7 +15,13 @@
  *                      g?: [gx, gy] }],
  *           bounds?: { minX, minY, maxX, maxY }, maxBumperSpeed?,
  *           teleports?: [{ entry: { x, y, r }, exit: { x, y } }],
- *           ball: { x, y, vx, vy }, duration, record?: boolean }
+ *           movers?: [{ segments: [[x1, y1, x2, y2], ...],
+ *                       motion: { kind: "rotate", pivot: [x, y], periodS, phase? }
+ *                             | { kind: "slide", offset: [dx, dy], periodS, phase? },
+ *                       restitution? }] (issue 16: moving walls on the hole clock),
+ *           startTick?: n (the hole clock's tick at the shot's start; hole time startTick dt),
+ *           ball: { x, y, vx, vy } (v = 0 is valid: a mover may strike it), duration,
+ *           record?: boolean }
  * output  { outcome, x, y, vx, vy, t, steps, atRest, holed, restTime, contacts: [{ t, x, y }],
  *           events: [{ t, kind: "contact" | "teleport" | "zone", x, y }],
  *           trajectory?: [[t, x, y], ...] (one row per step: the state after it),
@@ -43,6 +49,8 @@ const FIELDS = [
   'bounds',
   'maxBumperSpeed',
   'teleports',
+  'movers',
+  'startTick',
   'ball',
   'duration',
   'record',
@@ -57,6 +65,7 @@ const RENAMES = [
   ['options.dtS', 'dt'],
   ['options.maxTimeS', 'duration'],
   ['options.record', 'record'],
+  ['options.startTick', 'startTick'],
 ];
 
 /** A scenario that cannot be run; `field` is named in the one-line message. */
@@ -170,12 +179,19 @@ export function runScenario(scenario, warn = () => {}) {
       bounds: sc.bounds,
       maxBumperSpeed: sc.maxBumperSpeed,
       teleports: sc.teleports,
+      movers: sc.movers,
       solver: sc.solver,
     });
     const result = simulateShot(
       world,
       { x: sc.ball.x, y: sc.ball.y, vx: sc.ball.vx, vy: sc.ball.vy },
-      { dtS: sc.dt, maxTimeS: sc.duration, record: sc.record, events: true },
+      {
+        dtS: sc.dt,
+        maxTimeS: sc.duration,
+        record: sc.record,
+        events: true,
+        startTick: sc.startTick,
+      },
     );
     /** @type {Record<string, unknown>} */
     const out = {

@@ -8,6 +8,7 @@
 import { PhysicsDefinitionError } from './errors.js';
 import { ZONE_KIND, ZONE_KINDS } from '../zone-kinds.js';
 import { plural } from '../plural.js';
+import { normalizeMovers } from './movers.js';
 
 export const SOLVERS = Object.freeze(['swept', 'discrete']);
 export { ZONE_KINDS };
@@ -56,7 +57,8 @@ export const MAX_WALL_RESTITUTION = 2;
  *   wallProperties: WallProperties | null, oneWay: OneWayWall[],
  *   radius: number, restitution: number, rollDecelPerS2: number, captureSpeed: number,
  *   cup: Cup | null, zones: Zone[], sandDecelMultiplier: number, bounds: Bounds | null,
- *   solver: 'swept' | 'discrete', maxBumperSpeed: number, teleports: Teleport[] }} Definition
+ *   solver: 'swept' | 'discrete', maxBumperSpeed: number, teleports: Teleport[],
+ *   movers: import('./movers.js').Mover[] }} Definition
  *   wallProperties: null when every wall has the world's restitution and no kick (then
  *   nothing of bumpers is computed at all)
  */
@@ -496,6 +498,20 @@ export function normalizeDefinition(input) {
     );
   }
 
+  const movers =
+    def.movers === undefined || def.movers === null
+      ? []
+      : normalizeMovers(def.movers, finiteNumber, restitution);
+  if (movers.length > 0 && solver === 'discrete') {
+    throw new PhysicsDefinitionError(
+      'movers',
+      "need the swept solver: the seed's solver has no moving walls",
+    );
+  }
+  if (movers.length > 0 && zones.some((z) => z.gx !== 0 || z.gy !== 0)) {
+    throw new PhysicsDefinitionError('movers', 'cannot yet share a world with slopes');
+  }
+
   if (solver === 'discrete' && zones.some((z) => z.gx !== 0 || z.gy !== 0)) {
     throw new PhysicsDefinitionError(
       'solver',
@@ -516,5 +532,6 @@ export function normalizeDefinition(input) {
     solver: /** @type {'swept' | 'discrete'} */ (solver),
     maxBumperSpeed,
     teleports,
+    movers,
   };
 }

@@ -36,6 +36,7 @@ import {
   ZONE_STALE,
 } from './state.js';
 import { staysAtRest } from './solver-slope.js';
+import { moverCanReach } from './mover-contact.js';
 import { REL_TOL } from './tolerance.js';
 
 // The only Math functions used here (docs/physics.md, determinism), bound once: a global
@@ -47,7 +48,10 @@ export const MAX_STEPS = 4194304;
 
 /**
  * @typedef {{ x: number, y: number, vx: number, vy: number }} Shot
- * @typedef {{ dtS: number, maxTimeS: number, record?: boolean, events?: boolean }} ShotOptions
+ * @typedef {{ dtS: number, maxTimeS: number, record?: boolean, events?: boolean,
+ *   startTick?: number }} ShotOptions
+ *   startTick: the hole clock's tick at the shot's start (the movers' hole time there is
+ *   startTick dtS; docs/physics.md, "Movers"), default 0
  * @typedef {{ t: number, x: number, y: number }} Contact
  * @typedef {{
  *   x: number, y: number, vx: number, vy: number, t: number, steps: number,
@@ -99,6 +103,10 @@ export function simulateShot(world, shot, options) {
     throw new PhysicsDefinitionError('options.record', 'must be true or false');
   }
   const record = options.record === true;
+  const startTick = options.startTick === undefined ? 0 : options.startTick;
+  if (!Number.isSafeInteger(startTick) || startTick < 0) {
+    throw new PhysicsDefinitionError('options.startTick', 'must be an integer >= 0');
+  }
   if (options.events !== undefined && typeof options.events !== 'boolean') {
     throw new PhysicsDefinitionError('options.events', 'must be true or false');
   }
@@ -141,6 +149,10 @@ export function simulateShot(world, shot, options) {
   world.scratch.eventCount = 0;
   world.scratch.eventsOn = options.events === true;
   if (world.solver === 'discrete') resetOngoingContacts(world);
+  if (world.movers !== null) {
+    world.movers.holeT0 = startTick * dtS;
+    world.movers.ghost.fill(0);
+  }
 
   const step = world.solver === 'swept' ? stepSwept : stepDiscrete;
   let code = startEvent(world, st);
@@ -268,6 +280,10 @@ function startEvent(w, st) {
     return HOLED;
   }
   // At rest it stays, unless a slope pulls harder than the ground holds it (solver-slope.js).
-  if (s === 0) return w.slope === null || staysAtRest(w, st) ? RESTING : MOVING;
+  if (s === 0) {
+    // Where a mover can reach it, the shot waits for the mover (mover-contact.js).
+    if (w.movers !== null && moverCanReach(w, x, y)) return MOVING;
+    return w.slope === null || staysAtRest(w, st) ? RESTING : MOVING;
+  }
   return MOVING;
 }

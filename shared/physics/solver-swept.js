@@ -30,6 +30,8 @@ import { gatherTouching, nextStamp, resolveImpact } from './contact.js';
 import { bumperImpact, kicked } from './bumpers.js';
 import { teleportDistance } from './teleports.js';
 import { oneWayContact } from './one-way.js';
+import { moverCanReach, moverImpact, moverTime, moverToi } from './mover-contact.js';
+import * as moverCodes from './mover-contact.js';
 import * as geometryLayout from './geometry.js';
 import { distanceIn, stopsWithin, timeToCover } from './kinematics.js';
 import * as kinematicsConstants from './kinematics.js';
@@ -63,6 +65,7 @@ const {
   Q_SMIN,
 } = queryLayout;
 const { ZONE_WATER } = eventCodes;
+const { MOVER_HIT, MOVER_NONE } = moverCodes;
 const { EVENT_TELEPORT, EVENT_ZONE } = stateLayout;
 const {
   AA,
@@ -112,6 +115,8 @@ const WALL = 4;
 const CUP = 5;
 const TELEPORT = 6;
 const ONE_WAY = 7;
+const MOVER = 8;
+const MOVER_SAFE = 9;
 
 /**
  * Nearest wall contact along the wall query's path (scratch.wallQuery, broadphase.js): the
@@ -344,8 +349,31 @@ export function stepSwept(w, st, tick) {
     const py = st[Y];
     const s0 = st[SPEED];
     if (s0 === 0) {
-      st[EVENT_T] = t;
-      return w.cup !== null && insideCup(w.cup, px, py) ? HOLED : RESTING;
+      if (w.cup !== null && insideCup(w.cup, px, py)) {
+        st[EVENT_T] = t;
+        return HOLED;
+      }
+      // At rest where a mover can reach it (movers.js): the shot goes on, the ball standing
+      // still until a mover strikes it (mover-contact.js), or to the end of the step.
+      if (w.movers === null || !moverCanReach(w, px, py)) {
+        st[EVENT_T] = t;
+        return RESTING;
+      }
+      const code = moverToi(w, st, t, tEndS, true);
+      if (code === MOVER_NONE) {
+        st[T_NOW] = tEndS;
+        return MOVING;
+      }
+      st[T_NOW] = moverTime(w);
+      if (code === MOVER_HIT) {
+        moverImpact(w, st, contacts < MAX_ELASTIC_CONTACTS);
+        newLine(st);
+        recordContact(w, st);
+        contacts++;
+        if (zg !== null) st[ZONE_STALE] = 1;
+      }
+      if (st[T_NOW] >= tEndS) return MOVING;
+      continue;
     }
     const ux = st[UX];
     const uy = st[UY];
@@ -480,10 +508,33 @@ export function stepSwept(w, st, tick) {
       }
     }
 
+    // Movers (mover-contact.js): a contact before the event found, which the static checks
+    // above cannot see. Ties go to the static event.
+    let tMover = 0;
+    if (w.movers !== null) {
+      let tStatic;
+      if (end === END_OF_STEP) tStatic = tEndS;
+      else if (end === STOP) tStatic = min(tEndS, tA + sA / a);
+      else {
+        const sAt = end === WALL ? max(sigma0, st[WALL_HIT]) : sigma0 + s;
+        tStatic = min(tEndS, tA + timeToCover(sA, a, sAt));
+      }
+      const code = moverToi(w, st, t, tStatic, false);
+      if (code !== MOVER_NONE) {
+        tMover = moverTime(w);
+        end = code === MOVER_HIT ? MOVER : MOVER_SAFE;
+      }
+    }
+
     // Advance exactly to it, from the anchor.
     let sTotal;
     let tEvent;
-    if (end === END_OF_STEP) {
+    if (end === MOVER || end === MOVER_SAFE) {
+      tEvent = tMover;
+      sTotal = stopsWithin(sA, a, tEvent - tA)
+        ? (0.5 * sA * sA) / a
+        : distanceIn(sA, a, tEvent - tA);
+    } else if (end === END_OF_STEP) {
       tEvent = tEndS;
       sTotal = sEnd;
     } else if (end === STOP) {
@@ -504,8 +555,23 @@ export function stepSwept(w, st, tick) {
       case END_OF_STEP:
         return MOVING;
       case STOP:
+        // Stopped where a mover can reach it: the shot goes on (above, s0 = 0).
+        if (w.movers !== null && moverCanReach(w, st[X], st[Y])) {
+          st[SPEED] = 0;
+          break;
+        }
         st[EVENT_T] = tEvent;
         return RESTING;
+      case MOVER_SAFE:
+        // No contact up to here, proved (mover-contact.js): the same line goes on.
+        break;
+      case MOVER:
+        moverImpact(w, st, contacts < MAX_ELASTIC_CONTACTS);
+        newLine(st);
+        recordContact(w, st);
+        contacts++;
+        if (zg !== null) st[ZONE_STALE] = 1;
+        break;
       case ZONE_CROSSING:
         st[ZONE_STALE] = 1;
         if (sc.eventsOn) recordEvent(w, EVENT_ZONE, st[T_NOW], st[X], st[Y]);

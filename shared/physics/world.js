@@ -13,6 +13,7 @@ import { buildWallGeometry, maxAbs } from './geometry.js';
 import { buildBumpers } from './bumpers.js';
 import { buildTeleports } from './teleports.js';
 import { buildOneWay } from './one-way.js';
+import { buildMovers, moverExtent } from './movers.js';
 import { buildSlopeScratch } from './solver-slope.js';
 import { STATE_LENGTH } from './state.js';
 import { lengthTolerance } from './tolerance.js';
@@ -52,6 +53,7 @@ const FREE_CELLS_PER_DIAMETER = 2;
  *   bumpers: import('./bumpers.js').Bumpers | null, maxBumperSpeed: number,
  *   teleports: import('./teleports.js').Teleports | null,
  *   oneWay: import('./one-way.js').OneWayWalls | null,
+ *   movers: import('./movers.js').Movers | null,
  *   slope: import('./solver-slope.js').SlopeScratch | null,
  *   scratch: Scratch }} World
  *   segments:  the walls as kept (x1 y1 x2 y2 each): what the client should draw
@@ -61,6 +63,7 @@ const FREE_CELLS_PER_DIAMETER = 2;
  *   wallFree:  free distance of freeGrid's cells from the walls (free-space.js)
  *   eventFree: the same from walls, zone edges, cup and bounds (null without walls)
  *   slope:     the slope solver's scratch (solver-slope.js), null on a world without slopes
+ *   movers:    the moving walls (movers.js), null on a world without them
  */
 
 /**
@@ -81,6 +84,7 @@ export function createWorld(definition) {
     scale = Math.max(scale, Math.abs(entry.x), Math.abs(entry.y), entry.r);
     scale = Math.max(scale, Math.abs(exit.x), Math.abs(exit.y));
   }
+  if (def.movers.length > 0) scale = Math.max(scale, moverExtent(def.movers));
   if (def.bounds) {
     const b = def.bounds;
     scale = Math.max(scale, Math.abs(b.minX), Math.abs(b.minY), Math.abs(b.maxX), Math.abs(b.maxY));
@@ -184,6 +188,7 @@ export function createWorld(definition) {
     bumpers: def.wallProperties ? buildBumpers(def.wallProperties, walls) : null,
     teleports: def.teleports.length > 0 ? buildTeleports(def.teleports) : null,
     oneWay: def.oneWay.length > 0 ? buildOneWay(def.oneWay) : null,
+    movers: def.movers.length > 0 ? buildMovers(def.movers) : null,
     maxBumperSpeed: def.maxBumperSpeed,
     slope:
       zoneGeometry !== null && zoneGeometry.slopes

@@ -1,0 +1,263 @@
+/**
+ * Where the ball meets a mover (movers.js) in the swept solver: the time of impact by
+ * conservative advancement, the kinematic impulse, and the pinch rule (docs/physics.md,
+ * "Movers").
+ *
+ * Time of impact. Let d_j(t) = |c(t) - q_j(t)| - r, the gap between the ball (centre c, radius
+ * r) and mover segment j (q_j its point nearest c). Each d_j is a minimum over the segment's
+ * points p of |c - p| - r, and each of those changes no faster than |c'| + |p'|, so
+ * |d_j(t) - d_j(t')| <= V |t - t'| with V = the ball's speed at the piece's start (it only
+ * slows down within a piece) plus the largest speed bound of the movers (movers.js). Hence
+ * if d_j(t) - theta_j = g > 0 for every j, no d_j falls below theta_j before t + g / V: a
+ * bracket that is proved, not sampled. The advancement steps by that much from the piece's
+ * start until some d_j is within tolLen of theta_j (a contact, to the length tolerance of the
+ * static walls), the piece's end is passed (no contact), or CA_MAX_ITERATIONS steps have
+ * been taken (then the piece ends there, with no contact: the solver starts a new piece from
+ * that certified time; this only happens on near-tangent approaches).
+ *
+ * theta_j is 0 for a segment more than tolLen away at the piece's start, so the ball never
+ * comes closer than r to it. A segment already touching (within tolLen) and moving towards
+ * the ball is a contact at once; one touching and not closing (just after an impact, or
+ * sliding along) gets theta_j = d_j - 2 tolLen, so that it counts again only once it has come
+ * closer by tolLen than where it was. So each touching contact may let the mover in by tolLen
+ * more; a pinch ends that (below).
+ *
+ * The pinch rule: walls always hold. An impulse can send the ball into a static wall, whose
+ * contact the solver then resolves as any other; if the mover keeps closing (a ball caught
+ * between a blade and a wall, or two movers), the ball stays held by the wall and the mover
+ * comes to overlap it. A mover more than GHOST_DEPTH_TOL_LENS tolLen (2^-30 of the course,
+ * about 1e-9) inside the ball at the start of a piece passes through it (a ghost for that
+ * ball) until they are apart again (more than tolLen). The ball never crosses a wall, and
+ * every step does bounded work, so it can neither tunnel out, hang, nor become NaN.
+ */
+import * as stateLayout from './state.js';
+import { distanceIn, stopsWithin } from './kinematics.js';
+import { inSweptArea, MOTION_STRIDE, pointVelocity, poseAt } from './movers.js';
+
+const { AA, AS, AT, AX, AY, SPEED, UX, UY, X, Y } = stateLayout;
+const { max, min, sqrt } = Math;
+
+/** The advancement's steps per piece before it hands a certified time back to the solver. */
+export const CA_MAX_ITERATIONS = 64;
+/** How deep (in tolLen) a mover may come into the ball before it passes through (above). */
+export const GHOST_DEPTH_TOL_LENS = 1024;
+
+/** moverToi's answers. */
+export const MOVER_NONE = 0;
+export const MOVER_HIT = 1;
+export const MOVER_CLEAR = 2;
+
+// mv.found's slots: the time, the segment, the normal towards the ball, the mover's velocity
+// at the contact point.
+const F_T = 0;
+const F_SEG = 1;
+const F_NX = 2;
+const F_NY = 3;
+const F_UX = 4;
+const F_UY = 5;
+// The ball's centre and speed at the time last evaluated.
+const F_BX = 6;
+const F_BY = 7;
+
+/**
+ * Whether any mover can reach a ball resting at (x, y): it lies in a swept area.
+ * @param {import('./world.js').World} w
+ * @param {number} x
+ * @param {number} y
+ */
+export function moverCanReach(w, x, y) {
+  const mv = /** @type {import('./movers.js').Movers} */ (w.movers);
+  for (let i = 0; i < mv.count; i++) if (inSweptArea(mv, i, w.radius, x, y)) return true;
+  return false;
+}
+
+/**
+ * The ball's centre at shot time t into found[F_BX], found[F_BY]; its speed is returned. A
+ * stationary ball stays at st[X], st[Y].
+ * @param {Float64Array} st
+ * @param {boolean} stationary
+ * @param {number} t
+ * @param {Float64Array} found
+ */
+function ballAt(st, stationary, t, found) {
+  if (stationary) {
+    found[F_BX] = st[X];
+    found[F_BY] = st[Y];
+    return 0;
+  }
+  const tau = t - st[AT];
+  const sA = st[AS];
+  const a = st[AA];
+  const s = stopsWithin(sA, a, tau) ? (0.5 * sA * sA) / a : distanceIn(sA, a, tau);
+  found[F_BX] = st[AX] + st[UX] * s;
+  found[F_BY] = st[AY] + st[UY] * s;
+  const v = sA - a * tau;
+  return v > 0 ? v : 0;
+}
+
+/**
+ * Poses the movers at shot time t and fills mv.dist with every segment's gap d_j (above).
+ * @param {import('./movers.js').Movers} mv
+ * @param {number} r
+ * @param {number} t
+ */
+function gapsAt(mv, r, t) {
+  poseAt(mv, mv.holeT0 + t);
+  const { posed, dist, found } = mv;
+  const x = found[F_BX];
+  const y = found[F_BY];
+  for (let j = 0; j < mv.segCount; j++) {
+    const ax = posed[4 * j];
+    const ay = posed[4 * j + 1];
+    const ex = posed[4 * j + 2] - ax;
+    const ey = posed[4 * j + 3] - ay;
+    const f = max(0, min(1, ((x - ax) * ex + (y - ay) * ey) / (ex * ex + ey * ey)));
+    const dx = x - ax - f * ex;
+    const dy = y - ay - f * ey;
+    dist[j] = sqrt(dx * dx + dy * dy) - r;
+  }
+}
+
+/**
+ * The closing speed (v - u) . n of the ball against segment j at the current pose, with the
+ * normal n (towards the ball) and u into found; negative when they close.
+ * @param {import('./movers.js').Movers} mv
+ * @param {number} j
+ * @param {number} vx
+ * @param {number} vy
+ */
+function closing(mv, j, vx, vy) {
+  const { posed, found } = mv;
+  const x = found[F_BX];
+  const y = found[F_BY];
+  const ax = posed[4 * j];
+  const ay = posed[4 * j + 1];
+  const ex = posed[4 * j + 2] - ax;
+  const ey = posed[4 * j + 3] - ay;
+  const f = max(0, min(1, ((x - ax) * ex + (y - ay) * ey) / (ex * ex + ey * ey)));
+  const qx = ax + f * ex;
+  const qy = ay + f * ey;
+  const dx = x - qx;
+  const dy = y - qy;
+  const m = sqrt(dx * dx + dy * dy);
+  // A centre on the segment itself (only a ghost's) has no normal: the segment's own.
+  const el = sqrt(ex * ex + ey * ey);
+  const nx = m > 0 ? dx / m : -ey / el;
+  const ny = m > 0 ? dy / m : ex / el;
+  pointVelocity(mv, mv.segOf[j], qx, qy, mv.trig);
+  found[F_UX] = mv.trig[0];
+  found[F_UY] = mv.trig[1];
+  found[F_NX] = nx;
+  found[F_NY] = ny;
+  return (vx - found[F_UX]) * nx + (vy - found[F_UY]) * ny;
+}
+
+/**
+ * The first contact of the ball with a mover between shot times t0 and t1, along the ball's
+ * current line of flight (its anchor, state.js), or with the ball standing still at st[X],
+ * st[Y]. Returns MOVER_NONE (none before t1), MOVER_HIT (at mv.found[0], with the segment,
+ * normal and mover velocity there) or MOVER_CLEAR (none before mv.found[0] < t1, where the
+ * advancement stopped).
+ * @param {import('./world.js').World} w
+ * @param {Float64Array} st
+ * @param {number} t0
+ * @param {number} t1
+ * @param {boolean} stationary
+ */
+export function moverToi(w, st, t0, t1, stationary) {
+  const mv = /** @type {import('./movers.js').Movers} */ (w.movers);
+  const { dist, theta, ghost, segOf, found } = mv;
+  const r = w.radius;
+  const tolLen = w.tolLen;
+  const ux = st[UX];
+  const uy = st[UY];
+  let speed = ballAt(st, stationary, t0, found);
+  gapsAt(mv, r, t0);
+  // Ghosts (the pinch rule): decided at the piece's start, from each mover's deepest gap.
+  for (let i = 0; i < mv.count; i++) {
+    let deepest = Infinity;
+    for (let j = 0; j < mv.segCount; j++)
+      if (segOf[j] === i && dist[j] < deepest) deepest = dist[j];
+    if (deepest < -GHOST_DEPTH_TOL_LENS * tolLen) ghost[i] = 1;
+    else if (ghost[i] === 1 && deepest > tolLen) ghost[i] = 0;
+  }
+  const vBound = speed + mv.maxSpeed;
+  for (let j = 0; j < mv.segCount; j++) {
+    if (ghost[segOf[j]] === 1) continue;
+    if (dist[j] > tolLen) {
+      theta[j] = 0;
+    } else if (closing(mv, j, ux * speed, uy * speed) < 0) {
+      found[F_T] = t0;
+      found[F_SEG] = j;
+      return MOVER_HIT;
+    } else {
+      theta[j] = dist[j] - 2 * tolLen;
+    }
+  }
+  let t = t0;
+  for (let it = 0; it < CA_MAX_ITERATIONS; it++) {
+    let gap = Infinity;
+    for (let j = 0; j < mv.segCount; j++) {
+      if (ghost[segOf[j]] === 1) continue;
+      let g = dist[j] - theta[j];
+      if (g <= tolLen) {
+        if (closing(mv, j, ux * speed, uy * speed) < 0) {
+          found[F_T] = t;
+          found[F_SEG] = j;
+          return MOVER_HIT;
+        }
+        // Touching and not closing (passing at a tangent): counts again once closer.
+        theta[j] = dist[j] - 2 * tolLen;
+        g = 2 * tolLen;
+      }
+      if (g < gap) gap = g;
+    }
+    if (gap === Infinity || vBound === 0) return MOVER_NONE;
+    const next = t + gap / vBound;
+    if (next >= t1) return MOVER_NONE;
+    if (!(next > t)) break;
+    t = next;
+    speed = ballAt(st, stationary, t, found);
+    gapsAt(mv, r, t);
+  }
+  found[F_T] = t;
+  return MOVER_CLEAR;
+}
+
+/**
+ * The kinematic impulse of the contact moverToi found (MOVER_HIT), on the ball at speed
+ * st[SPEED] along (st[UX], st[UY]): v' = v - (1 + k)((v - u) . n) n (an infinitely heavy
+ * wall moving at u), with the mover's own k, or 0 when `elastic` is false. Writes the new
+ * direction and speed into st.
+ * @param {import('./world.js').World} w
+ * @param {Float64Array} st
+ * @param {boolean} elastic
+ */
+export function moverImpact(w, st, elastic) {
+  const mv = /** @type {import('./movers.js').Movers} */ (w.movers);
+  const found = mv.found;
+  const j = found[F_SEG];
+  const k = elastic ? mv.motion[MOTION_STRIDE * mv.segOf[j] + 5] : 0;
+  const s = st[SPEED];
+  const vx = st[UX] * s;
+  const vy = st[UY] * s;
+  const nx = found[F_NX];
+  const ny = found[F_NY];
+  const wn = (vx - found[F_UX]) * nx + (vy - found[F_UY]) * ny;
+  const wx = vx - (1 + k) * wn * nx;
+  const wy = vy - (1 + k) * wn * ny;
+  const m = sqrt(wx * wx + wy * wy);
+  st[SPEED] = m;
+  if (m > 0) {
+    st[UX] = wx / m;
+    st[UY] = wy / m;
+  }
+}
+
+/**
+ * The time moverToi stopped at (MOVER_HIT or MOVER_CLEAR).
+ * @param {import('./world.js').World} w
+ */
+export function moverTime(w) {
+  return /** @type {import('./movers.js').Movers} */ (w.movers).found[F_T];
+}
