@@ -201,9 +201,11 @@ export function moverToi(w, st, t0, t1, stationary) {
       if (ghost[segOf[j]] === 1) continue;
       let g = dist[j] - theta[j];
       if (g <= tolLen) {
-        if (closing(mv, j, ux * speed, uy * speed) < 0) {
+        const wn = closing(mv, j, ux * speed, uy * speed);
+        if (wn < 0) {
           found[F_T] = t;
           found[F_SEG] = j;
+          refineHit(w, st, stationary, t, t1, g / -wn, j);
           return MOVER_HIT;
         }
         // Touching and not closing (passing at a tangent): counts again once closer.
@@ -222,6 +224,45 @@ export function moverToi(w, st, t0, t1, stationary) {
   }
   found[F_T] = t;
   return MOVER_CLEAR;
+}
+
+/**
+ * Moves a contact found within tolLen of the touch (moverToi) to the touch itself: one Newton
+ * step on the gap of segment j, whose derivative is the closing speed wn, so h = gap / -wn. A
+ * contact declared up to tolLen early would take the normal of that earlier pose, off by about
+ * tolLen (V / |wn|) / r radians where the mover's point slides by fast (a blade's tip passing
+ * a ball); the step removes that to first order. It is kept only if it stays before t1, every
+ * other gap stays above its theta by more than -tolLen, and the pair still closes; otherwise
+ * the contact stays where it was found.
+ * @param {import('./world.js').World} w
+ * @param {Float64Array} st
+ * @param {boolean} stationary
+ * @param {number} t
+ * @param {number} t1
+ * @param {number} h
+ * @param {number} j
+ */
+function refineHit(w, st, stationary, t, t1, h, j) {
+  const mv = /** @type {import('./movers.js').Movers} */ (w.movers);
+  const { dist, theta, ghost, segOf, found } = mv;
+  const tn = t + h;
+  if (!(tn > t && tn < t1)) return;
+  const speed = ballAt(st, stationary, tn, found);
+  gapsAt(mv, w.radius, tn);
+  let ok = closing(mv, j, st[UX] * speed, st[UY] * speed) < 0;
+  for (let i = 0; ok && i < mv.segCount; i++) {
+    if (ghost[segOf[i]] === 0 && dist[i] - theta[i] < -w.tolLen) ok = false;
+  }
+  if (ok) {
+    found[F_T] = tn;
+    found[F_SEG] = j;
+    return;
+  }
+  const back = ballAt(st, stationary, t, found);
+  gapsAt(mv, w.radius, t);
+  closing(mv, j, st[UX] * back, st[UY] * back);
+  found[F_T] = t;
+  found[F_SEG] = j;
 }
 
 /**
