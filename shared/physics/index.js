@@ -3,8 +3,8 @@
  * The server (authority) and the client (replay) use only this module. See docs/physics.md.
  *
  *   const world = createWorld({ segments, radius, restitution, rollDecelPerS2, captureSpeed,
- *                               cup, zones, sandDecelMultiplier, bounds, solver });
- *   const result = simulateShot(world, { x, y, vx, vy }, { dtS, maxTimeS, record });
+ *                               cup, zones, sandDecelMultiplier, bounds, solver, movers });
+ *   const result = simulateShot(world, { x, y, vx, vy }, { dtS, maxTimeS, record, startTick });
  *   result.hash === hashState(result);
  */
 export { createWorld } from './world.js';
@@ -13,3 +13,5 @@ export { hashState } from './hash.js';
 export { PhysicsDefinitionError } from './errors.js';
 export { DEFAULTS, SOLVERS, ZONE_KINDS } from './definition.js';
 export { MAX_CONTACTS, OUTCOMES } from './state.js';
+// The movers' segments at a hole time, for drawing: moverSegmentsAt(world.movers, tS).
+export { moverSegmentsAt } from './movers.js';

@@ -22,6 +22,10 @@
  * closer by tolLen than where it was. So each touching contact may let the mover in by tolLen
  * more; a pinch ends that (below).
  *
+ * A piece whose whole path stays more than r + 2 tolLen from each mover's bounding circle
+ * (movers.js) meets none: that check comes first, so a ball far from the movers costs two
+ * point-to-segment distances per mover and piece, and no pose.
+ *
  * The pinch rule: walls always hold. An impulse can send the ball into a static wall, whose
  * contact the solver then resolves as any other; if the mover keeps closing (a ball caught
  * between a blade and a wall, or two movers), the ball stays held by the wall and the mover
@@ -32,7 +36,13 @@
  */
 import * as stateLayout from './state.js';
 import { distanceIn, stopsWithin } from './kinematics.js';
-import { inSweptArea, MOTION_STRIDE, pointVelocity, poseAt } from './movers.js';
+import {
+  inSweptArea,
+  MOTION_STRIDE,
+  pointSegmentDistance,
+  pointVelocity,
+  poseAt,
+} from './movers.js';
 
 const { AA, AS, AT, AX, AY, SPEED, UX, UY, X, Y } = stateLayout;
 const { max, min, sqrt } = Math;
@@ -171,7 +181,26 @@ export function moverToi(w, st, t0, t1, stationary) {
   const tolLen = w.tolLen;
   const ux = st[UX];
   const uy = st[UY];
+  // The bounding circles first: the path from t0 to t1 is one straight stretch of the line.
+  ballAt(st, stationary, t1, found);
+  const x1 = found[F_BX];
+  const y1 = found[F_BY];
   let speed = ballAt(st, stationary, t0, found);
+  const bound = mv.bound;
+  let near = false;
+  for (let i = 0; i < mv.count; i++) {
+    const d = pointSegmentDistance(
+      found[F_BX],
+      found[F_BY],
+      x1,
+      y1,
+      bound[3 * i],
+      bound[3 * i + 1],
+    );
+    if (d > bound[3 * i + 2] + r + 2 * tolLen) ghost[i] = 0;
+    else near = true;
+  }
+  if (!near) return MOVER_NONE;
   gapsAt(mv, r, t0);
   // Ghosts (the pinch rule): decided at the piece's start, from each mover's deepest gap.
   for (let i = 0; i < mv.count; i++) {

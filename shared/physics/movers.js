@@ -33,8 +33,11 @@
  *           posed point p' = pivot + R(c, s)(p - pivot) + (tx, ty) and the translation's
  *           velocity (vx, vy) (a slide: c = 1, s = 0, pivot (0, 0))
  *   posed:  x1 y1 x2 y2 per segment at the last poseAt
+ *   bound:  per mover cx cy R, a circle holding every pose (rotate: the pivot and the farthest
+ *           endpoint's distance; slide: around the box of the segments' two extreme poses)
  * @typedef {{ count: number, segCount: number, seg: Float64Array, segOf: Int32Array,
  *   motion: Float64Array, reach: Float64Array, pose: Float64Array, posed: Float64Array,
+ *   bound: Float64Array,
  *   trig: Float64Array, maxSpeed: number, holeT0: number, ghost: Uint8Array,
  *   theta: Float64Array, dist: Float64Array, found: Float64Array }} Movers
  *   maxSpeed: the largest speed bound of all movers; holeT0: the hole time at the shot's start
@@ -139,6 +142,7 @@ export function buildMovers(list) {
   const segOf = new Int32Array(segCount);
   const motion = new Float64Array(MOTION_STRIDE * list.length);
   const reach = new Float64Array(2 * segCount);
+  const bound = new Float64Array(3 * list.length);
   let j = 0;
   let maxSpeed = 0;
   list.forEach((m, i) => {
@@ -157,7 +161,7 @@ export function buildMovers(list) {
       j++;
     }
     const omega = m.kind === 'rotate' ? TWO_PI / m.periodS : 0;
-    const bound =
+    const speed =
       m.kind === 'rotate'
         ? abs(omega) * far * SPEED_MARGIN
         : ((2 * sqrt(m.ax * m.ax + m.ay * m.ay)) / abs(m.periodS)) * SPEED_MARGIN;
@@ -167,9 +171,22 @@ export function buildMovers(list) {
     motion[o + 3] = m.periodS;
     motion[o + 4] = m.phase;
     motion[o + 5] = m.restitution;
-    motion[o + 6] = bound;
+    motion[o + 6] = speed;
     motion[o + 7] = omega;
-    maxSpeed = max(maxSpeed, bound);
+    maxSpeed = max(maxSpeed, speed);
+    if (m.kind === 'rotate') {
+      bound.set([m.ax, m.ay, far * SPEED_MARGIN], 3 * i);
+    } else {
+      // The parallelogram of each segment and its offset lies in the hull of the segments'
+      // endpoints at both extreme poses, whose farthest point from any centre is one of them.
+      const xs = m.segments.flatMap((q) => [q[0], q[2], q[0] + m.ax, q[2] + m.ax]);
+      const ys = m.segments.flatMap((q) => [q[1], q[3], q[1] + m.ay, q[3] + m.ay]);
+      const cx = 0.5 * (Math.min(...xs) + Math.max(...xs));
+      const cy = 0.5 * (Math.min(...ys) + Math.max(...ys));
+      let rr = 0;
+      for (let k = 0; k < xs.length; k++) rr = max(rr, length(xs[k] - cx, ys[k] - cy));
+      bound.set([cx, cy, rr * SPEED_MARGIN], 3 * i);
+    }
   });
   return {
     count: list.length,
@@ -180,6 +197,7 @@ export function buildMovers(list) {
     reach,
     pose: new Float64Array(POSE_STRIDE * list.length),
     posed: new Float64Array(4 * segCount),
+    bound,
     trig: new Float64Array(2),
     maxSpeed,
     holeT0: 0,
@@ -199,7 +217,7 @@ function length(x, y) {
 }
 
 /**
- * Distance from (x, y) to the segment (ax, ay)-(bx, by).
+ * Distance from (x, y) to the segment (ax, ay)-(bx, by), which may have zero length.
  * @param {number} ax
  * @param {number} ay
  * @param {number} bx
@@ -210,7 +228,9 @@ function length(x, y) {
 export function pointSegmentDistance(ax, ay, bx, by, x, y) {
   const ex = bx - ax;
   const ey = by - ay;
-  const f = max(0, min(1, ((x - ax) * ex + (y - ay) * ey) / (ex * ex + ey * ey)));
+  const l2 = ex * ex + ey * ey;
+  // A segment of zero length (a ball standing still) is its point.
+  const f = l2 > 0 ? max(0, min(1, ((x - ax) * ex + (y - ay) * ey) / l2)) : 0;
   const dx = x - ax - f * ex;
   const dy = y - ay - f * ey;
   return sqrt(dx * dx + dy * dy);
