@@ -13,7 +13,7 @@ import {
 } from '../../../shared/physics/movers.js';
 import { finiteNumber } from '../../../shared/physics/definition.js';
 import { rng } from '../../fixtures/random.js';
-import { DTS } from './helpers.js';
+import { DTS, rectangle } from './helpers.js';
 import { referenceGap, referenceShot } from './mover-reference.js';
 
 /** The course size of the scenarios (scene units): agreement is asked to 1e-9 of it. */
@@ -388,5 +388,53 @@ describe('the mover model', () => {
     const b = simulateShot(world, ball, { dtS: 1 / 60, maxTimeS: 1, startTick: 15 });
     expect(a.contacts[0].t).toBeCloseTo(0.45, 12);
     expect(b.contacts[0].t).toBeCloseTo(0.2, 12);
+  });
+});
+
+describe('movers and the rest of the world', () => {
+  test('an empty movers list gives the walls-only results bit for bit', () => {
+    const rand = rng(11);
+    const def = {
+      segments: rectangle(0, 0, 400, 300),
+      radius: 6,
+      restitution: 0.75,
+      rollDecelPerS2: 120,
+    };
+    const plain = createWorld(def);
+    const empty = createWorld({ ...def, movers: [] });
+    expect(empty.movers).toBeNull();
+    for (let n = 0; n < 50; n++) {
+      const shot = {
+        x: 20 + 360 * rand(),
+        y: 20 + 260 * rand(),
+        vx: 1500 * rand() - 750,
+        vy: 1500 * rand() - 750,
+      };
+      const opts = { dtS: DTS[n % DTS.length], maxTimeS: 20 };
+      expect(simulateShot(empty, shot, opts).hash).toBe(simulateShot(plain, shot, opts).hash);
+    }
+  });
+
+  test('a world is reusable: the same shot at the same tick gives the same hash after any other', () => {
+    const world = createWorld({
+      segments: rectangle(0, 0, 400, 400),
+      radius: 5,
+      rollDecelPerS2: 50,
+      movers: [
+        {
+          segments: [
+            [200, 200, 200, 396],
+            [200, 200, 200, 4],
+          ],
+          motion: { kind: 'rotate', pivot: [200, 200], periodS: 1 },
+        },
+      ],
+    });
+    const a = { x: 200, y: 395, vx: 0, vy: 0 };
+    const b = { x: 50, y: 50, vx: 900, vy: 700 };
+    const opts = { dtS: 1 / 60, maxTimeS: 10, startTick: 17 };
+    const first = simulateShot(world, a, opts).hash;
+    simulateShot(world, b, { ...opts, startTick: 3 });
+    expect(simulateShot(world, a, opts).hash).toBe(first);
   });
 });
