@@ -10,21 +10,28 @@
  * slows down within a piece) plus the largest speed bound of the movers (movers.js). Hence
  * if d_j(t) - theta_j = g > 0 for every j, no d_j falls below theta_j before t + g / V: a
  * bracket that is proved, not sampled. The advancement steps by that much from the piece's
- * start until some d_j is within tolLen of theta_j (a contact, to the length tolerance of the
+ * start until some d_j is within tolLen and closing (a contact, to the length tolerance of the
  * static walls), the piece's end is passed (no contact), or CA_MAX_ITERATIONS steps have
  * been taken (then the piece ends there, with no contact: the solver starts a new piece from
  * that certified time; this only happens on near-tangent approaches).
  *
- * theta_j is 0 for a segment more than tolLen away at the piece's start, so the ball never
- * comes closer than r to it. A segment already touching (within tolLen) and moving towards
- * the ball is a contact at once; one touching and not closing (just after an impact, or
- * sliding along) gets theta_j = d_j - 2 tolLen, so that it counts again only once it has come
- * closer by tolLen than where it was. So each touching contact may let the mover in by tolLen
- * more; a pinch ends that (below).
+ * A contact is a gap within tolLen that closes ((v - u) . n < 0). theta_j is 0 for a segment
+ * more than tolLen away at the piece's start, so the ball never comes closer than r to it; a
+ * segment touching (within tolLen) and not closing (just after an impact, or passing at a
+ * tangent) gets theta_j = min(d_j, 0) - tolLen, room to advance, and is a contact again as soon
+ * as it closes within tolLen. A contact found before the touch is moved to the touch (d_j = 0)
+ * by refineHit.
  *
  * A piece whose whole path stays more than r + 2 tolLen from each mover's bounding circle
  * (movers.js) meets none: that check comes first, so a ball far from the movers costs two
  * point-to-segment distances per mover and piece, and no pose.
+ *
+ * Pushing. A ball that a mover pushes along while the ground slows it (a gate with a low k)
+ * would meet it ever more often: after each impact it leaves at -k wn, the deceleration a
+ * brings it back after 2 k |wn| / a, an inelastic collapse without end. So the separation
+ * speed after a mover impact is at least sqrt(2 a h), h = PUSH_GAP_TOL_LENS tolLen: the ball
+ * then rides ahead of the mover in hops of at most h (invisible), a / (2 sqrt(2 a h)) impacts
+ * a second, instead of being passed through when the step's budget runs out.
  *
  * The pinch rule: walls always hold. An impulse can send the ball into a static wall, whose
  * contact the solver then resolves as any other; if the mover keeps closing (a ball caught
@@ -39,18 +46,26 @@ import { distanceIn, stopsWithin } from './kinematics.js';
 import {
   inSweptArea,
   MOTION_STRIDE,
+  POSE_STRIDE,
+  SLIDE,
   pointSegmentDistance,
   pointVelocity,
   poseAt,
 } from './movers.js';
 
-const { AA, AS, AT, AX, AY, SPEED, UX, UY, X, Y } = stateLayout;
-const { max, min, sqrt } = Math;
+const { AA, AS, AT, AX, AY, SPEED, UX, UY, X, Y, ZONE_DECEL } = stateLayout;
+const { ceil, floor, max, min, sqrt } = Math;
 
 /** The advancement's steps per piece before it hands a certified time back to the solver. */
 export const CA_MAX_ITERATIONS = 64;
 /** How deep (in tolLen) a mover may come into the ball before it passes through (above). */
 export const GHOST_DEPTH_TOL_LENS = 1024;
+
+/**
+ * The gap a pushed ball may open in front of a mover, in tolLen (2^20 tolLen = 2^-20 of the
+ * course, about 1e-6): the separation speed's floor is sqrt(2 a h) for this h (above).
+ */
+export const PUSH_GAP_TOL_LENS = 1048576;
 
 /** moverToi's answers. */
 export const MOVER_NONE = 0;
@@ -211,6 +226,11 @@ export function moverToi(w, st, t0, t1, stationary) {
     else if (ghost[i] === 1 && deepest > tolLen) ghost[i] = 0;
   }
   const vBound = speed + mv.maxSpeed;
+  const decel = stationary ? 0 : st[AA];
+  // Each slide's next turn (movers.js), less a margin for its rounding: before it, every point
+  // of the slide moves at one velocity.
+  const turn = mv.turn;
+  for (let i = 0; i < mv.count; i++) turn[i] = slideTurnBefore(mv, i, t0);
   for (let j = 0; j < mv.segCount; j++) {
     if (ghost[segOf[j]] === 1) continue;
     if (dist[j] > tolLen) {
@@ -220,31 +240,47 @@ export function moverToi(w, st, t0, t1, stationary) {
       found[F_SEG] = j;
       return MOVER_HIT;
     } else {
-      theta[j] = dist[j] - 2 * tolLen;
+      theta[j] = min(dist[j], 0) - tolLen;
     }
   }
   let t = t0;
   for (let it = 0; it < CA_MAX_ITERATIONS; it++) {
+    // The shortest time any gap is proved to last (below).
     let gap = Infinity;
     for (let j = 0; j < mv.segCount; j++) {
       if (ghost[segOf[j]] === 1) continue;
-      let g = dist[j] - theta[j];
-      if (g <= tolLen) {
+      const d = dist[j];
+      if (d <= tolLen) {
         const wn = closing(mv, j, ux * speed, uy * speed);
         if (wn < 0) {
           found[F_T] = t;
           found[F_SEG] = j;
-          refineHit(w, st, stationary, t, t1, g / -wn, j);
+          if (d > 0) refineHit(w, st, stationary, t, t1, d / -wn, j);
           return MOVER_HIT;
         }
-        // Touching and not closing (passing at a tangent): counts again once closer.
-        theta[j] = dist[j] - 2 * tolLen;
-        g = 2 * tolLen;
+        // Touching and not closing (after an impact, or passing at a tangent): the advance
+        // goes on, with room to move of at least tolLen.
+        const th = min(d, 0) - tolLen;
+        if (th < theta[j]) theta[j] = th;
       }
-      if (g < gap) gap = g;
+      const g = d - theta[j];
+      // The time this gap is proved to last: g / V in general; for a slide before its turn,
+      // g / (|v - u| + what the deceleration can add over the piece), the relative speed.
+      let step = g / vBound;
+      const i = segOf[j];
+      if (turn[i] > t) {
+        const p = POSE_STRIDE * i;
+        const rx = ux * speed - mv.pose[p + 4];
+        const ry = uy * speed - mv.pose[p + 5];
+        const slow = decel * (t1 - t);
+        const rel = sqrt(rx * rx + ry * ry) + (slow < speed ? slow : speed);
+        const relStep = rel > 0 ? g / rel : Infinity;
+        step = max(step, min(relStep, turn[i] - t));
+      }
+      if (step < gap) gap = step;
     }
-    if (gap === Infinity || vBound === 0) return MOVER_NONE;
-    const next = t + gap / vBound;
+    if (gap === Infinity) return MOVER_NONE;
+    const next = t + gap;
     if (next >= t1) return MOVER_NONE;
     if (!(next > t)) break;
     t = next;
@@ -295,9 +331,32 @@ function refineHit(w, st, stationary, t, t1, h, j) {
 }
 
 /**
+ * The shot time, a little before slide i's next turn after t (a negative number for a rotating
+ * mover): u = (holeT0 + t) / T + phase reaches the next half turn, less 2^-30 of the period
+ * for the rounding of that computation, far above it.
+ * @param {import('./movers.js').Movers} mv
+ * @param {number} i
+ * @param {number} t
+ */
+function slideTurnBefore(mv, i, t) {
+  const o = MOTION_STRIDE * i;
+  const motion = mv.motion;
+  if (motion[o] !== SLIDE) return -1;
+  const T = motion[o + 3];
+  const u = (mv.holeT0 + t) / T + motion[o + 4];
+  const next = T > 0 ? floor(2 * u + 1) / 2 : ceil(2 * u - 1) / 2;
+  const T_abs = T > 0 ? T : -T;
+  return (next - motion[o + 4]) * T - mv.holeT0 - T_abs * TURN_MARGIN;
+}
+
+/** The margin before a slide's turn, in periods (slideTurnBefore). */
+const TURN_MARGIN = 1 / 1073741824;
+
+/**
  * The kinematic impulse of the contact moverToi found (MOVER_HIT), on the ball at speed
  * st[SPEED] along (st[UX], st[UY]): v' = v - (1 + k)((v - u) . n) n (an infinitely heavy
- * wall moving at u), with the mover's own k, or 0 when `elastic` is false. Writes the new
+ * wall moving at u), with the mover's own k, or 0 when `elastic` is false, and a separation
+ * speed of at least sqrt(2 a h) (Pushing, above). Writes the new
  * direction and speed into st.
  * @param {import('./world.js').World} w
  * @param {Float64Array} st
@@ -314,8 +373,11 @@ export function moverImpact(w, st, elastic) {
   const nx = found[F_NX];
   const ny = found[F_NY];
   const wn = (vx - found[F_UX]) * nx + (vy - found[F_UY]) * ny;
-  const wx = vx - (1 + k) * wn * nx;
-  const wy = vy - (1 + k) * wn * ny;
+  // The separation speed, at least the floor (above): -wn k, or sqrt(2 a h).
+  const floor = sqrt(2 * w.rollDecelPerS2 * st[ZONE_DECEL] * PUSH_GAP_TOL_LENS * w.tolLen);
+  const sep = max(-wn * k, floor);
+  const wx = vx + (sep - wn) * nx;
+  const wy = vy + (sep - wn) * ny;
   const m = sqrt(wx * wx + wy * wy);
   st[SPEED] = m;
   if (m > 0) {

@@ -38,10 +38,10 @@
  * @typedef {{ count: number, segCount: number, seg: Float64Array, segOf: Int32Array,
  *   motion: Float64Array, reach: Float64Array, pose: Float64Array, posed: Float64Array,
  *   bound: Float64Array,
- *   trig: Float64Array, maxSpeed: number, holeT0: number, ghost: Uint8Array,
+ *   trig: Float64Array, maxSpeed: number, holeT0: number, ghost: Uint8Array, turn: Float64Array,
  *   theta: Float64Array, dist: Float64Array, found: Float64Array }} Movers
  *   maxSpeed: the largest speed bound of all movers; holeT0: the hole time at the shot's start
- *   ghost, theta, dist, found: mover-contact.js's scratch
+ *   ghost, turn, theta, dist, found: mover-contact.js's scratch
  *
  * @typedef {{ segments: number[][], kind: 'rotate' | 'slide', ax: number, ay: number,
  *   periodS: number, phase: number, restitution: number }} Mover
@@ -202,6 +202,7 @@ export function buildMovers(list) {
     maxSpeed,
     holeT0: 0,
     ghost: new Uint8Array(list.length),
+    turn: new Float64Array(list.length),
     theta: new Float64Array(segCount),
     dist: new Float64Array(segCount),
     found: new Float64Array(8),

@@ -134,6 +134,43 @@ describe('mover hard cases', () => {
   );
 
   test.each(DTS)(
+    'a slide with k = 0 pushes a resting ball ahead of it in hops of at most 1e-6 of the course, never through it (dt %f)',
+    (dtS) => {
+      // Down at 100 units/s for 3 s (to y = 300), the ball 45 ahead, rolling decel 50.
+      const world = createWorld({
+        segments: [],
+        radius: R,
+        rollDecelPerS2: 50,
+        movers: [
+          {
+            segments: [[150, 0, 250, 0]],
+            motion: { kind: 'slide', offset: [0, 300], periodS: 6 },
+            restitution: 0,
+          },
+        ],
+      });
+      const res = simulateShot(
+        world,
+        { x: 200, y: 50, vx: 0, vy: 0 },
+        { dtS, maxTimeS: 20, record: true },
+      );
+      expect(res.limitedSteps).toBe(0);
+      const tr = res.trajectory;
+      for (let i = 0; i < tr.length; i += 3) {
+        const f = tr[i] / 6 - Math.floor(tr[i] / 6);
+        const slideY = 300 * (f < 0.5 ? 2 * f : 2 - 2 * f);
+        // Never behind the slide (within 1e-9), never more than the hop ahead while pushed.
+        expect(tr[i + 2] - slideY).toBeGreaterThanOrEqual(R - 1e-9 * 300);
+        if (tr[i] > 0.45 && tr[i] < 3) expect(tr[i + 2] - slideY - R).toBeLessThan(1e-6 * 300);
+      }
+      // Pushed to the slide's end at 100 units/s (y = 305), then rolls 100 further.
+      expect(res.outcome).toBe('rest');
+      expect(res.y).toBeCloseTo(305 + (100 * 100) / (2 * 50), 0);
+      expect(res.contacts.length).toBeGreaterThan(100);
+    },
+  );
+
+  test.each(DTS)(
     'a fast blade tip (1885 units/s, 63 per step at 1/30 s) never passes through a slow ball (dt %f)',
     (dtS) => {
       const mover = windmill(0.5, { segments: [[200, 200, 350, 200]] });

@@ -95,9 +95,10 @@ export function referenceGap(def, x, y, t) {
  * ball at shot time tEnd (or where it came to rest for good before).
  * @param {{ radius: number, rollDecelPerS2: number, restitution: number, movers: MoverDef[] }} def
  * @param {{ x: number, y: number, vx: number, vy: number }} shot
- * @param {{ holeT0: number, tEnd: number, maxContacts: number }} opts
+ * @param {{ holeT0: number, tEnd: number, maxContacts: number, pushGap?: number }} opts
+ *   pushGap: h of the separation floor sqrt(2 a h) (docs: 2^-20 of the course's scale)
  */
-export function referenceShot(def, shot, { holeT0, tEnd, maxContacts }) {
+export function referenceShot(def, shot, { holeT0, tEnd, maxContacts, pushGap = 0 }) {
   const r = def.radius;
   const a = def.rollDecelPerS2;
   const movers = def.movers;
@@ -172,8 +173,10 @@ export function referenceShot(def, shot, { holeT0, tEnd, maxContacts }) {
     t0 = tHit;
     x0 = b.x;
     y0 = b.y;
-    vx = b.vx - (1 + k) * wn * nx;
-    vy = b.vy - (1 + k) * wn * ny;
+    // Leaves at -k wn, or at the floor sqrt(2 a h) if that is faster.
+    const sep = Math.max(-k * wn, Math.sqrt(2 * a * pushGap));
+    vx = b.vx + (sep - wn) * nx;
+    vy = b.vy + (sep - wn) * ny;
     contacts.push({ t: tHit, x: b.x, y: b.y });
   }
   const end = ballAt(tEnd);

@@ -119,6 +119,7 @@ function compare(kind, seeds) {
         holeT0: startTick * dtS,
         tEnd: res.t,
         maxContacts: MAX_CONTACTS + 1,
+        pushGap: world.scale / 1048576,
       });
       if (ref.graze) {
         grazes++;
