@@ -8,8 +8,9 @@
  * Exit codes: 0 valid, 1 invalid, 2 usage (bad arguments, unreadable file, unwritable heatmap).
  * Without --json: a readable summary, the hole analysis, then every error and warning.
  * With --json: one object on stdout,
- *   { ok, name, viewBox, ball, cup, walls, zones, teleports?, par, errors, warnings, analysis }
- * (teleports only when the hole has any; analysis unless --no-analysis, null when the hole is
+ *   { ok, name, viewBox, ball, cup, walls, zones, teleports?, movers?, par, errors, warnings,
+ *     analysis }
+ * (teleports and movers only when the hole has any; analysis unless --no-analysis, null when the hole is
  * too broken to play) with coordinates in root user units after all transforms
  * (docs/levels.md). The analysis (shared/analysis) plays the hole with the game's physics;
  * its warnings join the loader's.
@@ -140,6 +141,15 @@ export function report(level, file, analysis = null) {
     lines.push(`  walls   ${n(level.walls.length, 'wall')}, ${n(segments, 'segment')}`);
     lines.push(`  zones   ${zoneCounts}`);
     if (level.teleports) lines.push(`  teleports ${n(level.teleports.length, 'teleporter')}`);
+    if (level.movers) {
+      const pieces = level.movers.reduce((sum, m) => sum + m.segments.length, 0);
+      const kinds = ['rotate', 'slide'].map(
+        (kind) => `${level.movers?.filter((m) => m.motion.kind === kind).length} ${kind}`,
+      );
+      lines.push(
+        `  movers  ${n(level.movers.length, 'mover')} (${kinds.join(', ')}), ${n(pieces, 'segment')}`,
+      );
+    }
     const s = level.settings;
     const parts = [];
     if (s.restitution !== undefined) parts.push(`restitution ${s.restitution}`);
@@ -237,10 +247,12 @@ export function main(argv, io) {
     const out = Object.fromEntries(
       JSON_KEYS.flatMap((key) => {
         if (key === 'analysis') return args.analysis ? [[key, analysed?.analysis ?? null]] : [];
-        if (key !== 'zones' || !level.teleports) return [[key, level[key]]];
+        if (key !== 'zones') return [[key, level[key]]];
+        // The optional elements follow the zones, each only when the hole has some.
         return [
           ['zones', level.zones],
-          ['teleports', level.teleports],
+          ...(level.teleports ? [['teleports', level.teleports]] : []),
+          ...(level.movers ? [['movers', level.movers]] : []),
         ];
       }),
     );

@@ -92,7 +92,7 @@ export function holeInOne(scan, impossible, confirm) {
 
 /**
  * Whether a hole in one is proved impossible by distance alone: on a hole without slopes,
- * teleporters or walls that give energy back (restitution above 1, a kick), a ball never rolls
+ * teleporters, movers or walls that give energy back (restitution above 1, a kick), a ball never rolls
  * farther than a full-power shot's stopping distance v² / (2a) on open felt (sand and walls only
  * take speed away), and it must roll at least from the tee to the cup's edge.
  * @param {import('../game/world.js').HolePhysics} hole
@@ -103,6 +103,8 @@ export function aceOutOfReach(hole) {
   if (!world.cup) return true;
   if (world.zones.some((z) => z.g !== undefined)) return false;
   if ((world.teleports ?? []).length > 0) return false;
+  // A mover's blade can push the ball on, farther than the shot alone would roll.
+  if ((world.movers ?? []).length > 0) return false;
   if (world.restitution > 1) return false;
   if ((world.walls ?? []).some((w) => w.restitution > 1 || w.kick > 0)) return false;
   const reach = (maxShotSpeed * maxShotSpeed) / (2 * world.rollDecelPerS2);

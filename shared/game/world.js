@@ -17,6 +17,8 @@ import { GAME_DEFAULTS } from './defaults.js';
  * @property {Array<{ kind: string, id?: string, polygon: Array<[number, number]>, decelMultiplier?: number, slope?: [number, number] }>} zones  kind: shared/zone-kinds.js
  * @property {{ restitution?: number, rollDecel?: number }} [settings]
  * @property {Array<{ entry: { x: number, y: number, r: number }, exit: { x: number, y: number } }>} [teleports]
+ * @property {import('../level/movers.js').LevelMover[]} [movers]  createWorld's movers, in
+ *   scene units and seconds, with the ids of their groups
  */
 
 /**
@@ -36,6 +38,8 @@ import { GAME_DEFAULTS } from './defaults.js';
  *   level has any)
  * @property {number} [maxBumperSpeed]  with bumpers: the fastest they may send the ball
  * @property {Array<{ entry: { x: number, y: number, r: number }, exit: { x: number, y: number } }>} [teleports]
+ * @property {Array<{ segments: number[][], motion: object, restitution?: number }>} [movers]
+ *   the moving walls (shared/physics/movers.js), only when the level has any
  */
 
 /**
@@ -109,6 +113,19 @@ export function holePhysics(level, overrides = {}) {
           teleports: level.teleports.map((t) => ({
             entry: { x: t.entry.x, y: t.entry.y, r: t.entry.r },
             exit: { x: t.exit.x, y: t.exit.y },
+          })),
+        }
+      : {}),
+    // Movers as the level gives them, already in scene units and seconds, without their ids.
+    ...(level.movers?.length
+      ? {
+          movers: level.movers.map((m) => ({
+            segments: m.segments.map((s) => [...s]),
+            motion:
+              m.motion.kind === 'rotate'
+                ? { ...m.motion, pivot: [...m.motion.pivot] }
+                : { ...m.motion, offset: [...m.motion.offset] },
+            ...(m.restitution === undefined ? {} : { restitution: m.restitution }),
           })),
         }
       : {}),

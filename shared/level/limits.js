@@ -35,6 +35,14 @@ export const LIMITS = Object.freeze({
    */
   maxSegmentsPerCurve: 4096,
   /**
+   * Movers (groups of the movers layer) in one hole. Every advance of the swept solver near a
+   * mover measures the ball's gap to every mover segment (shared/physics/mover-contact.js), so
+   * movers are bounded far below walls: a windmill is one mover of 4 to 16 segments.
+   */
+  maxMovers: 16,
+  /** Segments of all movers together (they count towards maxSegments too). */
+  maxMoverSegments: 256,
+  /**
    * Nesting of brackets, blocks and functions in CSS: a <style> sheet, a style attribute, a
    * presentation attribute (`@media all { rect { fill: rgb(0 0 0) } }` is 3). Inkscape writes
    * 2 at most. Bounds the recursion of the CSS parser and of every walk over its tree, so the

@@ -22,6 +22,7 @@ import { readSettings, readZoneMultiplier, readZoneSlope, readWallBumper } from 
 import { createStyles } from './styles.js';
 import { validatePlacement } from './validate.js';
 import { readTeleports } from './teleports.js';
+import { checkMovers, readMovers } from './movers.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
 /** @typedef {import('./settings.js').LevelSettings} LevelSettings */
@@ -34,8 +35,11 @@ import { readTeleports } from './teleports.js';
  *     slope?: [number, number] }[],
  *   teleports?: { id: string, entry: { x: number, y: number, r: number },
  *     exit: { x: number, y: number }, exitId: string }[],
+ *   movers?: import('./movers.js').LevelMover[],
  *   par: number | null, errors: Problem[], warnings: Problem[], settings: LevelSettings }} Level
  *   teleports: only when the level has any (teleports.js readTeleports)
+ *   movers: only when the level has any (movers.js readMovers): createWorld's movers, in root
+ *     user units and seconds, each with the id of its group
  *   walls[i].restitution, kick: a bumper's (settings.js readWallBumper; kick in radii / s);
  *   oneWay: a wall of the one-way layer, passable along its way (segments in drawing order)
  *   zones[i].kind: a zone kind of shared/zone-kinds.js; slope: a slope's pull, ball radii / s²
@@ -103,6 +107,7 @@ export function loadLevel(input, options) {
     walls: /** @type {Level['walls']} */ ([]),
     zones: /** @type {Level['zones']} */ ([]),
     teleports: /** @type {NonNullable<Level['teleports']>} */ ([]),
+    movers: /** @type {NonNullable<Level['movers']>} */ ([]),
     par: /** @type {number | null} */ (null),
     settings: /** @type {LevelSettings} */ ({}),
     errors: /** @type {Problem[]} */ ([]),
@@ -165,6 +170,7 @@ export function loadLevel(input, options) {
     walls: state.walls,
     zones: state.zones,
     ...(state.teleports.length > 0 ? { teleports: state.teleports } : {}),
+    ...(state.movers.length > 0 ? { movers: state.movers } : {}),
     par: state.par,
     errors: capRepeats(state.errors),
     warnings: capRepeats(state.warnings),
@@ -319,6 +325,15 @@ function run(input, parseXml, limits, state, totalBytes) {
   let pathChars = 0;
   /** @type {Map<string, number>} */
   const idUses = new Map();
+  // Each mover's group with the segments of its objects (movers.js readMovers).
+  /** @type {Map<import('./parse.js').MoverGroup, { group: import('./parse.js').MoverGroup,
+   *   segments: number[][], rejected: boolean }>} */
+  const moverParts = new Map(
+    read.moverGroups.map((group) => [group, { group, segments: [], rejected: group.rejected }]),
+  );
+  for (const group of read.moverGroups) {
+    if (group.id) idUses.set(group.id, (idUses.get(group.id) ?? 0) + 1);
+  }
 
   // Walls and zones.
   for (const obj of read.objects) {
@@ -326,6 +341,17 @@ function run(input, parseXml, limits, state, totalBytes) {
       continue;
     }
     if (obj.id) idUses.set(obj.id, (idUses.get(obj.id) ?? 0) + 1);
+    const part = obj.group ? moverParts.get(obj.group) : undefined;
+    if (obj.kind === 'movers' && !part) {
+      errors.push(
+        problem(
+          'MOVER_NOT_IN_GROUP',
+          `${obj.describe} is not in a group; each group of the "movers" layer is one mover, with its motion on the group.`,
+          obj.id,
+        ),
+      );
+      continue;
+    }
     if (obj.el.localName === 'path') {
       pathChars += (attr(obj.el, 'd') ?? '').length;
       if (pathChars > limits.maxPathChars) {
@@ -351,6 +377,22 @@ function run(input, parseXml, limits, state, totalBytes) {
       errors.push(outline.error);
       if (outline.error.code === 'TOO_MANY_SEGMENTS') overBudget = true;
       if (obj.kind === 'walls') wallRejected = true;
+      if (part) part.rejected = true;
+      continue;
+    }
+    if (part) {
+      // A mover's lines and shapes, read as walls are.
+      const segments = wallSegments(outline.polylines);
+      if (segments.length === 0) {
+        warnings.push(
+          problem(
+            'SHAPE_DEGENERATE',
+            `${obj.describe} has no length (${outline.empty ?? 'all its points coincide'}), so it is not part of its mover.`,
+            obj.id,
+          ),
+        );
+      }
+      for (const s of segments) part.segments.push(s);
       continue;
     }
     if (obj.kind === 'walls' || obj.kind === 'one-way') {
@@ -411,6 +453,12 @@ function run(input, parseXml, limits, state, totalBytes) {
       }
     }
   }
+  if (!overBudget) {
+    const movers = readMovers([...moverParts.values()], limits, counters);
+    state.movers = movers.movers;
+    errors.push(...movers.errors);
+    warnings.push(...movers.warnings);
+  }
   for (const [id, n] of idUses) {
     if (n > 1)
       warnings.push(
@@ -444,6 +492,17 @@ function run(input, parseXml, limits, state, totalBytes) {
     });
     errors.push(...placement.errors);
     warnings.push(...placement.warnings);
+    errors.push(
+      ...checkMovers({
+        movers: state.movers,
+        ball: state.ball,
+        cup: state.cup,
+        zones: state.zones,
+        teleports: state.teleports,
+        teeId: circleIds.tee,
+        cupId: circleIds.cup,
+      }),
+    );
   }
 
   warnings.push(...artwork.removed);

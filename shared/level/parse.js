@@ -26,8 +26,8 @@ import { ZONE_KIND } from '../zone-kinds.js';
 /** @typedef {import('./problems.js').Problem} Problem */
 /** @typedef {import('./transform.js').Matrix} Matrix */
 /**
- * @typedef {string} Kind  'walls', 'tee', 'cup', 'one-way', 'teleports', or a zone kind
- *   (shared/zone-kinds.js)
+ * @typedef {string} Kind  'walls', 'tee', 'cup', 'one-way', 'teleports', 'movers', or a zone
+ *   kind (shared/zone-kinds.js)
  */
 /**
  * @typedef {{ kind: Kind | null, name: string, label: string, id: string | null,
@@ -37,12 +37,19 @@ import { ZONE_KIND } from '../zone-kinds.js';
  *     from the gameplay layer it is in, that layer (the settings a layer carries, such as
  *     data-restitution, reach the objects of its sublayers through it)
  * @typedef {{ kind: Kind, el: Element, ctm: Matrix, layer: Layer, describe: string,
- *   id: string | null, index: number }} GameplayObject
+ *   id: string | null, index: number, group: MoverGroup | null }} GameplayObject
+ *   group: the mover an object of the movers layer belongs to (null elsewhere, and for an
+ *     object of the movers layer outside every group)
+ * @typedef {{ el: Element, ctm: Matrix, layer: Layer, id: string | null, describe: string,
+ *   elements: number, rejected: boolean }} MoverGroup  a group directly in the movers layer (or in a sublayer of
+ *   it): one mover (shared/level/movers.js). ctm: the group's own, its transform included, to
+ *   root user units; elements: how many gameplay elements it holds (rejected ones included);
+ *   rejected: one of them was refused here (an error already says so)
  */
 
 /**
- * The gameplay layers, by their names: the three every hole has, the teleporters, then one
- * per zone kind.
+ * The gameplay layers, by their names: the three every hole has, the teleporters, the movers,
+ * then one per zone kind.
  */
 const LAYER_KINDS = new Map([
   ['walls', 'walls'],
@@ -50,6 +57,7 @@ const LAYER_KINDS = new Map([
   ['cup', 'cup'],
   ['one-way', 'one-way'],
   ['teleports', 'teleports'],
+  ['movers', 'movers'],
   ...Object.values(ZONE_KIND).map((k) => /** @type {[string, string]} */ ([k.layer, k.name])),
 ]);
 
@@ -82,7 +90,7 @@ const ORDINAL = ['1st', '2nd', '3rd'];
 const ordinal = (n) => ORDINAL[n - 1] ?? `${n}th`;
 
 /**
- * @typedef {{ ctm: Matrix, layer: Layer | null, depth: number,
+ * @typedef {{ ctm: Matrix, layer: Layer | null, group: MoverGroup | null, depth: number,
  *   hidden: { reason: string, el: Element } | null,
  *   visibility: { value: string, why: string | null },
  *   badTransform: Element | null, transformError?: string, singularAt: Element | null }} Context
@@ -104,6 +112,8 @@ export function readDocument(doc, limits, styles = createStyles(limits)) {
   const layers = [];
   /** @type {GameplayObject[]} */
   const objects = [];
+  /** @type {MoverGroup[]} */
+  const moverGroups = [];
   /** Gameplay kinds with an object that was rejected by an error (so the layer is not "empty"). */
   const rejected = new Set();
   const result = {
@@ -113,6 +123,7 @@ export function readDocument(doc, limits, styles = createStyles(limits)) {
     warnings,
     layers,
     objects,
+    moverGroups,
     viewBox: /** @type {number[] | null} */ (null),
     name: /** @type {string | null} */ (null),
   };
@@ -238,6 +249,8 @@ export function readDocument(doc, limits, styles = createStyles(limits)) {
         layer.home = inherits ? outer.home : layer;
         layers.push(layer);
         here.layer = layer;
+        // A layer of another role inside a mover is not part of that mover.
+        if (kind !== 'movers') here.group = null;
         if (kind && hidden) {
           rejected.add(kind);
           const why = here.hidden
@@ -272,9 +285,11 @@ export function readDocument(doc, limits, styles = createStyles(limits)) {
     }
     if (layer.hidden) return; // reported once, for the layer
     const kind = layer.kind;
+    if (here.group && name !== 'g' && name !== 'a') here.group.elements += 1;
     /** @param {Problem} p */
     const reject = (p) => {
       rejected.add(kind);
+      if (here.group) here.group.rejected = true;
       errors.push(p);
     };
 
@@ -292,10 +307,25 @@ export function readDocument(doc, limits, styles = createStyles(limits)) {
       if (ownTransformBad) {
         reportBadTransform(here, errors, id);
         rejected.add(kind);
+        if (here.group) here.group.rejected = true;
         return;
       }
     }
     if (name === 'g' || name === 'a') {
+      // A group directly in the movers layer (or a sublayer of it) is one mover; groups inside
+      // it are part of it.
+      if (name === 'g' && kind === 'movers' && !here.group && layer.el !== el) {
+        here.group = {
+          el,
+          ctm: here.ctm,
+          layer,
+          id,
+          describe: `${capital(describe(el, layer))} in layer ${layer.quoted}`,
+          elements: 0,
+          rejected: false,
+        };
+        moverGroups.push(here.group);
+      }
       for (const child of childElements(el)) visit(child, here);
       return;
     }
@@ -367,6 +397,7 @@ export function readDocument(doc, limits, styles = createStyles(limits)) {
       describe: where,
       id,
       index: objects.length,
+      group: here.group,
     });
   };
 
@@ -377,6 +408,7 @@ export function readDocument(doc, limits, styles = createStyles(limits)) {
   const top = {
     ctm: /** @type {Matrix} */ ([...IDENTITY]),
     layer: null,
+    group: null,
     depth: 2,
     hidden: rootHides ? { reason: rootHides, el: root } : null,
     visibility: visibilityOf(root, { value: 'visible', why: null }, sheets),

@@ -155,10 +155,42 @@ export const CODES = Object.freeze({
     hint: 'Give the exit circle an id in the XML editor and set data-exit on the entry circle to that id; both circles go in the "teleports" layer.',
   },
   TELEPORT_EXIT_BLOCKED: {
-    hint: 'Move the exit circle onto open green: at least a ball radius from every wall, outside every entry circle and every water shape.',
+    hint: 'Move the exit circle onto open green: at least a ball radius from every wall, outside every entry circle, every water shape and every area a mover sweeps.',
   },
   TELEPORT_UNPAIRED: {
     hint: "Give it data-exit naming its exit circle, name it as another entry's exit, or move it to a decoration layer.",
+  },
+
+  // Movers (shared/level/movers.js).
+  MOVER_NOT_IN_GROUP: {
+    hint: 'Put the shape in a group (select it, Object > Group) and give the group its motion in the XML editor; each group of the "movers" layer is one mover.',
+  },
+  MOVER_EMPTY: {
+    hint: 'Draw the blades or the gate inside the group (enter it with a double-click), or delete the group.',
+  },
+  MOVER_SETTING_MISSING: {
+    hint: 'Select the group, open the XML editor (Ctrl+Shift+X) and add the attribute, e.g. data-motion="rotate", data-pivot="200 100" and data-period="4" for a windmill.',
+  },
+  MOVER_INVALID: {
+    hint: 'Check its shapes and its data-motion, data-pivot or data-offset, data-period and data-phase in the XML editor.',
+  },
+  MOVER_TOO_FAST: {
+    hint: 'Make data-period longer (or the blades shorter, or the slide shorter), so that no part of the mover moves faster than a full-power shot.',
+  },
+  MOVER_SWEEPS_TEE: {
+    hint: 'Move the tee, or the mover (its pivot, its blades or its offset), so that the ball on the tee is clear of every place the mover passes.',
+  },
+  MOVER_SWEEPS_CUP: {
+    hint: 'Move the cup, or the mover (its pivot, its blades or its offset), so that the cup is clear of every place the mover passes.',
+  },
+  MOVERS_WITH_SLOPES: {
+    hint: 'Use movers or slopes on this hole, not both: delete the "movers" or the "slopes" layer.',
+  },
+  TOO_MANY_MOVERS: {
+    hint: 'Use fewer movers: put blades that turn together in one group.',
+  },
+  TOO_MANY_MOVER_SEGMENTS: {
+    hint: 'Draw the movers with fewer nodes: straight blades and rectangles, not curves (Path > Simplify).',
   },
   COURSE_OPEN: {
     hint: 'Close the gap in the walls near that point, or leave it open on purpose (a ball that leaves the page is out of bounds).',

@@ -50,6 +50,12 @@ export const SETTING_RANGES = Object.freeze({
   wallRestitution: { min: 0, max: 2 },
   wallKickRadiiPerS: { min: 0, max: 150 },
   slopeRadiiPerS2: { min: 0, max: 400 },
+  /** A mover's data-period, seconds, in size (a negative period turns anticlockwise). */
+  moverPeriodS: { min: 0.5, max: 3600 },
+  /** A mover's data-phase, a fraction of its period: from 0 to below 1. */
+  moverPhase: { min: 0, max: 1 },
+  /** A mover's own data-restitution (the physics' range for a mover, shared/physics/movers.js). */
+  moverRestitution: { min: 0, max: 1 },
 });
 
 /** The attributes on a wall that make it a bumper (shared/physics/bumpers.js). */

@@ -29,6 +29,8 @@ import { hole, layer } from './svg.js';
 const SVG_OPEN = '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10">';
 const art = (content, parts = {}) => hole({ ...parts, layers: layer('Art', content) });
 const codes = (list) => list.map((p) => p.code);
+/** A mover's motion: a rotor about (200, 100), one turn in 4 s. */
+const MOVING = 'data-motion="rotate" data-pivot="200 100" data-period="4"';
 
 /** The hostile cases written out here; the shared fixtures are added below. */
 /** @type {HostileCase[]} */
@@ -443,6 +445,108 @@ const LOCAL = [
     text: () =>
       hole({
         layers: `<g a0="x > 'y'" ${Array.from({ length: 249 }, (_, i) => `a${i + 1}="1"`).join(' ')}/>`,
+      }),
+  },
+  // The movers layer (issue 16): numbers, counts and nesting bounded like every other layer's.
+  {
+    name: 'a movers layer of 3000 groups, refused by their count',
+    error: 'TOO_MANY_MOVERS',
+    sanitized: { gone: [/data-motion/, /inkscape/], kept: [/<line/] },
+    text: () =>
+      hole({
+        layers: layer(
+          'movers',
+          `<g ${MOVING}><line x1="190" y1="100" x2="210" y2="100"/></g>`.repeat(3000),
+        ),
+      }),
+    level: (level) => {
+      expect(codes(level.errors).filter((c) => c.startsWith('TOO_MANY'))).toEqual([
+        'TOO_MANY_MOVERS',
+      ]);
+      expect(level).not.toHaveProperty('movers');
+    },
+  },
+  {
+    name: 'one mover of 5000 segments, refused by their count',
+    error: 'TOO_MANY_MOVER_SEGMENTS',
+    sanitized: { gone: [/data-motion/], kept: [/<polyline/] },
+    text: () =>
+      hole({
+        layers: layer(
+          'movers',
+          `<g id="z" ${MOVING}><polyline points="${Array.from({ length: 5000 }, (_, i) => `${180 + (i % 2) * 5},${60 + i * 0.01}`).join(' ')}"/></g>`,
+        ),
+      }),
+  },
+  {
+    name: 'mover periods of 1e308, NaN, -Infinity and 1e-320, each named',
+    error: 'SETTING_OUT_OF_RANGE',
+    sanitized: { gone: [/data-period/] },
+    text: () =>
+      hole({
+        layers: layer(
+          'movers',
+          ['1e308', 'NaN', '-Infinity', '1e-320']
+            .map(
+              (period, i) =>
+                `<g id="m${i}" data-motion="rotate" data-pivot="200 100" data-period="${period}"><path d="M 190,100 H 210"/></g>`,
+            )
+            .join(''),
+        ),
+      }),
+    level: (level) => {
+      expect(codes(level.errors)).toEqual([
+        'SETTING_OUT_OF_RANGE',
+        'SETTING_INVALID',
+        'SETTING_INVALID',
+        'SETTING_OUT_OF_RANGE',
+      ]);
+      expect(level.errors.map((e) => e.element)).toEqual(['m0', 'm1', 'm2', 'm3']);
+      for (const e of level.errors) expect(e.message).toContain('data-period');
+    },
+  },
+  {
+    name: 'a mover pivot at 1e308, and a mover group scaled by 1e300',
+    error: 'COORDINATE_OUT_OF_RANGE',
+    sanitized: { gone: [/data-pivot/] },
+    text: () =>
+      hole({
+        layers: layer(
+          'movers',
+          '<g id="far" data-motion="rotate" data-pivot="1e308 -1e308" data-period="4"><path d="M 190,100 H 210"/></g>' +
+            `<g id="huge" transform="scale(1e300)" ${MOVING}><path d="M 190,100 H 210"/></g>`,
+        ),
+      }),
+    level: (level) => {
+      expect(new Set(codes(level.errors))).toEqual(new Set(['COORDINATE_OUT_OF_RANGE']));
+      expect(level.errors.map((e) => e.element)).toContain('far');
+      expect(level.errors.map((e) => e.element)).toContain('huge');
+    },
+  },
+  {
+    name: 'a mover nested 50 deep inside its group is one mover',
+    error: null,
+    sanitized: { gone: [/data-motion/], kept: [/<path/] },
+    text: () =>
+      hole({
+        layers: layer(
+          'movers',
+          `<g id="m" ${MOVING}>${'<g>'.repeat(50)}<path d="M 190,100 H 210"/>${'</g>'.repeat(50)}</g>`,
+        ),
+      }),
+    level: (level) => expect(level.movers).toHaveLength(1),
+  },
+  {
+    name: 'a mover nested past the depth limit, refused before parsing',
+    raw: true,
+    error: 'TOO_DEEP',
+    sanitized: { refused: 'TOO_DEEP' },
+    text: () =>
+      hole({
+        layers: layer(
+          'movers',
+          `<g id="m" ${MOVING}>${'<g>'.repeat(100)}<path d="M 190,100 H 210"/>${'</g>'.repeat(100)}</g>`,
+        ),
       }),
   },
 ];

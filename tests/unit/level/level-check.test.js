@@ -72,6 +72,39 @@ describe('node tools/level-check.js FILE.svg [--json]', () => {
     }
   });
 
+  test('a hole with a windmill: the summary counts the movers, --json lists them after the zones', () => {
+    const windmill = fileURLToPath(
+      new URL('../../fixtures/levels/movers/windmill.svg', import.meta.url),
+    );
+    const text = run(windmill, '--no-analysis');
+    expect(text.status).toBe(0);
+    expect(text.stdout).toMatch(/movers +1 mover \(1 rotate, 0 slide\), 16 segments/);
+    const r = run(windmill, '--json', '--no-analysis');
+    expect(r.status).toBe(0);
+    const out = JSON.parse(r.stdout);
+    expect(Object.keys(out)).toEqual([
+      'ok',
+      'name',
+      'viewBox',
+      'ball',
+      'cup',
+      'walls',
+      'zones',
+      'movers',
+      'par',
+      'errors',
+      'warnings',
+    ]);
+    expect(out.movers).toEqual([
+      {
+        id: 'windmill',
+        segments: expect.any(Array),
+        motion: { kind: 'rotate', pivot: [240, 100], periodS: 4, phase: 0 },
+      },
+    ]);
+    expect(out.movers[0].segments).toHaveLength(16);
+  });
+
   test('--json has the analysis: the contract keys, and its proofs as shot vectors', () => {
     const { analysis } = JSON.parse(run(firstHole, '--json').stdout);
     expect(Object.keys(analysis)).toEqual([
