@@ -161,6 +161,25 @@ describe('the fixture holes', () => {
   });
 });
 
+describe('docs/levels.md', () => {
+  test('the worked windmill of step 6d loads as written, as the fixture does', () => {
+    const docs = readFileSync(new URL('../../../docs/levels.md', import.meta.url), 'utf8');
+    const step = docs.slice(docs.indexOf('### 6d.'));
+    const xml = /```xml\n([\s\S]*?)```/.exec(step)[1];
+    const level = load(
+      hole({
+        walls: '<rect id="border" x="10" y="10" width="580" height="180"/>',
+        tee: '<circle id="tee" cx="60" cy="100" r="5"/>',
+        cup: '<circle id="cup" cx="540" cy="100" r="8"/>',
+        viewBox: '0 0 600 200',
+        layers: xml,
+      }),
+    );
+    expect(level.errors).toEqual([]);
+    expect(level.movers).toEqual(load(fixture('windmill')).movers);
+  });
+});
+
 describe('the movers layer', () => {
   test('a windmill with every attribute, anticlockwise, with a phase', () => {
     const level = withMovers(
@@ -224,6 +243,24 @@ describe('the movers layer', () => {
     );
     expect(nested.errors).toEqual([]);
     expect(nested.movers[0].segments).toEqual([[170, 100, 230, 100]]);
+  });
+
+  test('in Plain SVG the layer is the top-level group with the id "movers"; a near miss of the name is a warning', () => {
+    const plain = load(
+      hole({
+        layers: `<g id="movers">${rotor('data-motion="rotate" data-pivot="200 100" data-period="4"')}</g>`,
+      }),
+    );
+    expect(plain.errors).toEqual([]);
+    expect(plain.movers.map((m) => m.id)).toEqual(['mill']);
+    const near = load(
+      hole({
+        layers: layer('mover', rotor('data-motion="rotate" data-pivot="200 100" data-period="4"')),
+      }),
+    );
+    expect(warningCodes(near)).toEqual(['LAYER_NAME_SUSPICIOUS']);
+    expect(near.warnings[0].message).toContain('"movers"');
+    expect(near).not.toHaveProperty('movers');
   });
 
   test('a group without an id is named by its place', () => {
