@@ -23,6 +23,10 @@
  * (0..2: above 1 it gives energy), and data-kick, a push away from it at every contact, in
  * ball radii per second (0..150, a full-power shot's speed at most).
  *
+ * A mover's group (the movers layer, shared/level/movers.js) carries its motion: data-period
+ * (seconds, 0.5..3600 in size), data-phase (0 to below 1), data-restitution (0..1), with
+ * their ranges here.
+ *
  * The nearest of these above a shape counts, up to and including the layer named for its role:
  * a sublayer that belongs to that layer (parse.js) is one more group on the way.
  *
