@@ -492,17 +492,18 @@ function run(input, parseXml, limits, state, totalBytes) {
     });
     errors.push(...placement.errors);
     warnings.push(...placement.warnings);
-    errors.push(
-      ...checkMovers({
-        movers: state.movers,
-        ball: state.ball,
-        cup: state.cup,
-        zones: state.zones,
-        teleports: state.teleports,
-        teeId: circleIds.tee,
-        cupId: circleIds.cup,
-      }),
-    );
+    const moving = checkMovers({
+      movers: state.movers,
+      ball: state.ball,
+      cup: state.cup,
+      zones: state.zones,
+      walls: state.walls,
+      teleports: state.teleports,
+      teeId: circleIds.tee,
+      cupId: circleIds.cup,
+    });
+    errors.push(...moving.errors);
+    warnings.push(...moving.warnings);
   }
 
   warnings.push(...artwork.removed);

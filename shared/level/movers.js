@@ -34,7 +34,13 @@ import { apply } from './transform.js';
 import { GAME_DEFAULTS } from '../game/defaults.js';
 import { finiteNumber } from '../physics/definition.js';
 import { PhysicsDefinitionError } from '../physics/errors.js';
-import { buildMovers, inSweptArea, normalizeMovers } from '../physics/movers.js';
+import {
+  ROTATE,
+  buildMovers,
+  inSweptArea,
+  normalizeMovers,
+  pointSegmentDistance,
+} from '../physics/movers.js';
 import { ZONE_KIND } from '../zone-kinds.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
@@ -337,19 +343,23 @@ function optionalNumber(errors, group, name, range, belowMax) {
  * shot (the physics' speed bound of each point, movers.js), none sweeping over the ball on the
  * tee, the cup or a teleporter's exit (the physics' swept areas: a circle of radius R at
  * (x, y) is clear when inSweptArea(.., R, x, y) is false), and no slopes beside them (the
- * physics refuses the two together for now).
+ * physics refuses the two together for now). A wall within a ball's diameter of what a mover
+ * sweeps is a warning: a ball there can be caught between them, where the physics' pinch rule
+ * lets the mover pass through it (docs/physics.md, "The pinch rule").
  * @param {{ movers: LevelMover[], ball: { x: number, y: number, r: number },
  *   cup: { x: number, y: number, r: number },
- *   zones: { kind: string, id: string }[],
+ *   zones: { kind: string, id: string }[], walls: { id: string, segments: number[][] }[],
  *   teleports: import('./teleports.js').LevelTeleport[],
  *   teeId: string | null, cupId: string | null }} scene
- * @returns {Problem[]}
+ * @returns {{ errors: Problem[], warnings: Problem[] }}
  */
 export function checkMovers(scene) {
   const { movers, ball, cup } = scene;
   /** @type {Problem[]} */
   const errors = [];
-  if (movers.length === 0) return errors;
+  /** @type {Problem[]} */
+  const warnings = [];
+  if (movers.length === 0) return { errors, warnings };
   const slope = scene.zones.find((z) => ZONE_KIND[z.kind]?.pulls);
   if (slope) {
     errors.push(
@@ -401,6 +411,77 @@ export function checkMovers(scene) {
         );
       }
     }
+    const wall = scene.walls.find((w) => w.segments.some((q) => nearSweep(mv, q, 2 * ball.r)));
+    if (wall) {
+      warnings.push(
+        problem(
+          'MOVER_PINCH',
+          `${label} passes within a ball's diameter (${round6(2 * ball.r)}) of the wall ${quote(wall.id)}: a ball there can be caught between them, and the mover then passes through it.`,
+          mover.id,
+        ),
+      );
+    }
   }
-  return errors;
+  return { errors, warnings };
+}
+
+/**
+ * Whether some point of the wall segment q lies within `gap` of the area the one mover of mv
+ * sweeps (movers.js inSweptArea's areas). Rotate: the distances from the pivot along q cover
+ * [least, largest] continuously, so q meets a segment's annulus grown by gap exactly when the
+ * two ranges overlap. Slide: the parallelogram is convex, so q comes within gap of it exactly
+ * when an end of q does (inSweptArea) or q comes within gap of one of its four edges.
+ * @param {import('../physics/movers.js').Movers} mv
+ * @param {number[]} q  x1 y1 x2 y2
+ * @param {number} gap
+ */
+function nearSweep(mv, q, gap) {
+  const [x1, y1, x2, y2] = q;
+  // mv holds one mover: its motion is motion[0 .. MOTION_STRIDE) (kind, then pivot or offset).
+  const { motion, reach, seg } = mv;
+  const ax = motion[1];
+  const ay = motion[2];
+  if (motion[0] === ROTATE) {
+    const least = pointSegmentDistance(x1, y1, x2, y2, ax, ay);
+    const largest = Math.max(Math.hypot(x1 - ax, y1 - ay), Math.hypot(x2 - ax, y2 - ay));
+    for (let j = 0; j < mv.segCount; j++) {
+      if (least < reach[2 * j + 1] + gap && largest > reach[2 * j] - gap) return true;
+    }
+    return false;
+  }
+  if (inSweptArea(mv, 0, gap, x1, y1) || inSweptArea(mv, 0, gap, x2, y2)) return true;
+  for (let j = 0; j < mv.segCount; j++) {
+    const [px, py, qx, qy] = seg.subarray(4 * j, 4 * j + 4);
+    const edges = [
+      [px, py, qx, qy],
+      [px + ax, py + ay, qx + ax, qy + ay],
+      [px, py, px + ax, py + ay],
+      [qx, qy, qx + ax, qy + ay],
+    ];
+    if (edges.some((e) => segmentDistance(q, e) < gap)) return true;
+  }
+  return false;
+}
+
+/**
+ * Distance between two segments: 0 where they cross, else the least of the distances from
+ * each one's ends to the other.
+ * @param {number[]} a
+ * @param {number[]} b
+ */
+function segmentDistance(a, b) {
+  const cross = (/** @type {number[]} */ s, /** @type {number} */ x, /** @type {number} */ y) =>
+    (s[2] - s[0]) * (y - s[1]) - (s[3] - s[1]) * (x - s[0]);
+  if (
+    cross(a, b[0], b[1]) * cross(a, b[2], b[3]) < 0 &&
+    cross(b, a[0], a[1]) * cross(b, a[2], a[3]) < 0
+  ) {
+    return 0;
+  }
+  return Math.min(
+    pointSegmentDistance(a[0], a[1], a[2], a[3], b[0], b[1]),
+    pointSegmentDistance(a[0], a[1], a[2], a[3], b[2], b[3]),
+    pointSegmentDistance(b[0], b[1], b[2], b[3], a[0], a[1]),
+    pointSegmentDistance(b[0], b[1], b[2], b[3], a[2], a[3]),
+  );
 }

@@ -183,6 +183,9 @@ export const CODES = Object.freeze({
   MOVER_SWEEPS_CUP: {
     hint: 'Move the cup, or the mover (its pivot, its blades or its offset), so that the cup is clear of every place the mover passes.',
   },
+  MOVER_PINCH: {
+    hint: 'Keep what the mover sweeps at least a ball diameter from the walls where a ball can be: shorter blades, a shorter slide, or the walls moved away (on purpose, such as a gate sliding into a slot, it can stay).',
+  },
   MOVERS_WITH_SLOPES: {
     hint: 'Use movers or slopes on this hole, not both: delete the "movers" or the "slopes" layer.',
   },

@@ -69,10 +69,10 @@ describe('the fixture holes', () => {
       {
         id: 'gate',
         segments: [
-          [304, 130, 310, 130],
-          [310, 130, 310, 70],
-          [310, 70, 304, 70],
-          [304, 70, 304, 130],
+          [310, 130, 316, 130],
+          [316, 130, 316, 70],
+          [316, 70, 310, 70],
+          [310, 70, 310, 130],
         ],
         // data-offset="0 45" under matrix(1,0,0,-1,0,200): up the page.
         motion: { kind: 'slide', offset: [0, -45], periodS: 3, phase: 0 },
@@ -140,9 +140,9 @@ describe('the fixture holes', () => {
       dtS: closed.dtS,
       maxTimeS: closed.maxTimeS,
     });
-    // Stopped by the gate's face at x = 304 (not by the fence, which ends at y = 70).
-    expect(shut.contacts[0].x).toBeCloseTo(299, 6);
-    expect(shut.x).toBeLessThan(300);
+    // Stopped by the gate's face at x = 310 (not by the fence, which ends at y = 70).
+    expect(shut.contacts[0].x).toBeCloseTo(305, 6);
+    expect(shut.x).toBeLessThan(310);
 
     const half = fixture('sliding-gate').replace(
       'data-period="3"',
@@ -441,6 +441,33 @@ describe('the movers against the rest of the hole', () => {
     );
     expect(errorCodes(exit)).toEqual(['TELEPORT_EXIT_BLOCKED']);
     expect(exit.errors[0].message).toContain('mover "g"');
+  });
+
+  test('a wall within a ball diameter of what a mover sweeps is a warning (the pinch rule)', () => {
+    const border = withMovers(
+      `<g id="m" data-motion="rotate" data-pivot="200 100" data-period="8"><path d="M 200,100 H 282"/></g>`,
+    );
+    expect(border.errors).toEqual([]);
+    expect(warningCodes(border)).toEqual(['MOVER_PINCH']);
+    expect(border.warnings[0]).toMatchObject({ element: 'm' });
+    expect(border.warnings[0].message).toContain('"border"');
+    const gate = (wall) =>
+      load(
+        hole({
+          walls: `<rect id="border" x="10" y="10" width="380" height="180"/>${wall}`,
+          layers: layer(
+            'movers',
+            '<g id="g" data-motion="slide" data-offset="0 60" data-period="4"><path d="M 150,30 H 250"/></g>',
+          ),
+        }),
+      );
+    // A post inside the gate's path; a fence across it, both ends well outside; one 10 away.
+    expect(warningCodes(gate('<path id="post" d="M 200,60 V 70"/>'))).toEqual(['MOVER_PINCH']);
+    const fence = gate('<path id="fence" d="M 100,60 H 300"/>');
+    expect(warningCodes(fence)).toEqual(['MOVER_PINCH']);
+    expect(fence.warnings[0].message).toContain('"fence"');
+    expect(gate('<path id="clear" d="M 260,30 V 90"/>').warnings).toEqual([]);
+    expect(warningCodes(gate('<path id="near" d="M 259,30 V 90"/>'))).toEqual(['MOVER_PINCH']);
   });
 
   test('movers and slopes together are refused', () => {
