@@ -46,6 +46,9 @@ import { ZONE_KIND } from '../zone-kinds.js';
 /** @typedef {import('./problems.js').Problem} Problem */
 /** @typedef {import('./parse.js').MoverGroup} MoverGroup */
 
+/** @param {string} s */
+const capital = (s) => s.charAt(0).toUpperCase() + s.slice(1);
+
 /** The attributes of a mover's group. */
 export const MOVER_ATTRIBUTES = Object.freeze({
   motion: 'data-motion',
@@ -112,7 +115,7 @@ export function readMovers(groups, limits, counters) {
         errors.push(
           problem(
             'MOVER_EMPTY',
-            `${group.describe} is a mover with ${group.elements === 0 ? 'nothing in it' : 'no lines of any length'}; a mover is the lines and shapes of its group.`,
+            `${capital(group.describe)} is a mover with ${group.elements === 0 ? 'nothing in it' : 'no lines of any length'}; a mover is the lines and shapes of its group.`,
             group.id,
           ),
         );
@@ -136,7 +139,7 @@ export function readMovers(groups, limits, counters) {
       errors.push(
         problem(
           'MOVER_INVALID',
-          `${group.describe} cannot move: ${quote(err.detail, 120)} (${err.field.replace('movers[0]', 'mover')}).`,
+          `${capital(group.describe)} cannot move: ${quote(err.detail, 120)} (${err.field.replace('movers[0]', 'mover')}).`,
           group.id,
         ),
       );
@@ -177,7 +180,7 @@ function readMotion(group, limits) {
     errors.push(
       problem(
         'MOVER_SETTING_MISSING',
-        `${describe} is a mover without ${A.motion} (${quote('rotate')} or ${quote('slide')}).`,
+        `${capital(describe)} is a mover without ${A.motion} (${quote('rotate')} or ${quote('slide')}).`,
         id,
       ),
     );
@@ -188,7 +191,7 @@ function readMotion(group, limits) {
     errors.push(
       problem(
         'SETTING_INVALID',
-        `${A.motion} of ${describe}=${quote(kindText)} must be "rotate" or "slide".`,
+        `${capital(describe)} has ${A.motion}=${quote(kindText)}, which must be "rotate" or "slide".`,
         id,
       ),
     );
@@ -200,7 +203,7 @@ function readMotion(group, limits) {
     warnings.push(
       problem(
         'SETTING_UNKNOWN',
-        `${other} on ${describe} is ignored: a mover that ${kind === 'rotate' ? 'rotates has a pivot' : 'slides has an offset'}.`,
+        `${capital(describe)} has ${other}, which is ignored: a mover that ${kind === 'rotate' ? 'rotates has a pivot' : 'slides has an offset'}.`,
         id,
       ),
     );
@@ -211,7 +214,7 @@ function readMotion(group, limits) {
     errors.push(
       problem(
         'MOVER_SETTING_MISSING',
-        `${describe} ${kind === 'rotate' ? 'rotates but has no' : 'slides but has no'} ${key}="${kind === 'rotate' ? 'px py' : 'dx dy'}".`,
+        `${capital(describe)} ${kind === 'rotate' ? 'rotates but has no' : 'slides but has no'} ${key}="${kind === 'rotate' ? 'px py' : 'dx dy'}".`,
         id,
       ),
     );
@@ -221,7 +224,7 @@ function readMotion(group, limits) {
       errors.push(
         problem(
           'SETTING_INVALID',
-          `${key} of ${describe}=${quote(pairText)} must be two numbers "${kind === 'rotate' ? 'px py' : 'dx dy'}".`,
+          `${capital(describe)} has ${key}=${quote(pairText)}, which must be two numbers "${kind === 'rotate' ? 'px py' : 'dx dy'}".`,
           id,
         ),
       );
@@ -236,7 +239,7 @@ function readMotion(group, limits) {
         errors.push(
           problem(
             'COORDINATE_OUT_OF_RANGE',
-            `${key} of ${describe}=${quote(pairText)} is (${x}, ${y}) after its transforms, beyond ±${limits.maxCoordinate}.`,
+            `${capital(describe)} has ${key}=${quote(pairText)}, which is (${x}, ${y}) after its transforms, beyond ±${limits.maxCoordinate}.`,
             id,
           ),
         );
@@ -244,7 +247,7 @@ function readMotion(group, limits) {
         errors.push(
           problem(
             'SETTING_OUT_OF_RANGE',
-            `${key} of ${describe}=${quote(pairText)} does not move it: a slide needs an offset.`,
+            `${capital(describe)} has ${key}=${quote(pairText)}, which does not move it: a slide needs an offset.`,
             id,
           ),
         );
@@ -259,7 +262,7 @@ function readMotion(group, limits) {
     errors.push(
       problem(
         'MOVER_SETTING_MISSING',
-        `${describe} is a mover without ${A.period} (seconds per ${kind === 'rotate' ? 'turn' : 'slide out and back'}, e.g. ${A.period}="4").`,
+        `${capital(describe)} is a mover without ${A.period} (seconds per ${kind === 'rotate' ? 'turn' : 'slide out and back'}, e.g. ${A.period}="4").`,
         id,
       ),
     );
@@ -270,7 +273,7 @@ function readMotion(group, limits) {
       errors.push(
         problem(
           'SETTING_INVALID',
-          `${A.period} of ${describe}=${quote(periodText)} is not a number.`,
+          `${capital(describe)} has ${A.period}=${quote(periodText)}, which is not a number.`,
           id,
         ),
       );
@@ -278,7 +281,7 @@ function readMotion(group, limits) {
       errors.push(
         problem(
           'SETTING_OUT_OF_RANGE',
-          `${A.period} of ${describe}=${quote(periodText)} is out of range: its size must be from ${range.min} to ${range.max} seconds (negative turns anticlockwise).`,
+          `${capital(describe)} has ${A.period}=${quote(periodText)}, out of range: its size must be from ${range.min} to ${range.max} seconds (negative turns anticlockwise).`,
           id,
         ),
       );
@@ -319,7 +322,7 @@ function optionalNumber(errors, group, name, range, belowMax) {
     errors.push(
       problem(
         'SETTING_INVALID',
-        `${name} of ${group.describe}=${quote(text)} is not a number.`,
+        `${capital(group.describe)} has ${name}=${quote(text)}, which is not a number.`,
         group.id,
       ),
     );
@@ -329,7 +332,7 @@ function optionalNumber(errors, group, name, range, belowMax) {
     errors.push(
       problem(
         'SETTING_OUT_OF_RANGE',
-        `${name} of ${group.describe}=${quote(text)} is out of range: it must be from ${range.min} to ${belowMax ? 'below ' : ''}${range.max}.`,
+        `${capital(group.describe)} has ${name}=${quote(text)}, out of range: it must be from ${range.min} to ${belowMax ? 'below ' : ''}${range.max}.`,
         group.id,
       ),
     );

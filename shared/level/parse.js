@@ -320,7 +320,10 @@ export function readDocument(doc, limits, styles = createStyles(limits)) {
           ctm: here.ctm,
           layer,
           id,
-          describe: `${capital(describe(el, layer))} in layer ${layer.quoted}`,
+          // "the group "mill" in layer "movers"", or "the 2nd group without an id ...".
+          describe: `${describe(el, layer)
+            .replace(/^g /, 'the group ')
+            .replace(/ g without/, ' group without')} in layer ${layer.quoted}`,
           elements: 0,
           rejected: false,
         };

@@ -283,7 +283,7 @@ describe('the movers layer', () => {
       expect(errorCodes(level)).toEqual(['MOVER_SETTING_MISSING']);
       expect(level.errors[0].element).toBe('mill');
       expect(level.errors[0].message).toContain(attribute);
-      expect(level.errors[0].message).toContain('G "mill" in layer "movers"');
+      expect(level.errors[0].message).toContain('The group "mill" in layer "movers"');
       expect(level).not.toHaveProperty('movers');
     }
   });
