@@ -95,6 +95,30 @@ describe('holePhysics', () => {
     expect(b.x - 300).toBeCloseTo((a.x - 300) / 3, 6);
   });
 
+  test("passes the level's movers to createWorld, copied and without their ids; none without", () => {
+    const movers = [
+      {
+        id: 'mill',
+        segments: [[200, 300, 260, 300]],
+        motion: { kind: 'rotate', pivot: [200, 300], periodS: -4, phase: 0.25 },
+      },
+      {
+        id: 'gate',
+        segments: [[500, 250, 500, 350]],
+        motion: { kind: 'slide', offset: [0, -60], periodS: 3, phase: 0 },
+        restitution: 0.4,
+      },
+    ];
+    const { world } = holePhysics({ ...level, movers });
+    expect(world.movers).toEqual(movers.map(({ id: _id, ...m }) => m));
+    world.movers[0].segments[0][0] = 999;
+    world.movers[0].motion.pivot[0] = 999;
+    expect(movers[0].segments[0][0]).toBe(200);
+    expect(movers[0].motion.pivot[0]).toBe(200);
+    expect(holePhysics(level).world).not.toHaveProperty('movers');
+    expect(holePhysics({ ...level, movers: [] }).world).not.toHaveProperty('movers');
+  });
+
   test('copies the geometry, so the level object can be changed or frozen freely', () => {
     const hole = holePhysics(level);
     hole.world.segments[0][0] = 999;
