@@ -11,6 +11,8 @@
  * arrays cost the event loop tens of milliseconds to rebuild, and more to stringify again.
  */
 import { holePhysics } from '../../shared/game/world.js';
+import { problem } from '../../shared/level/problems.js';
+import { plural } from '../../shared/plural.js';
 
 /**
  * @typedef {object} PreparedLevel
@@ -57,6 +59,23 @@ function prepareLevel(engines, bytes, fileName, progress = () => {}, options = {
       errors: level.errors,
       warnings: level.warnings,
       ...(analysed ? { analysis: analysed.analysis } : {}),
+    };
+  }
+  // Movers load and check (level-check shows them), but the game does not play them yet:
+  // the hole clock and the client's drawing of the moving blades are still to come (issue
+  // 16). A server that took the hole would play blades nobody can see move.
+  if (level.movers?.length > 0) {
+    return {
+      ok: false,
+      stage: 'level',
+      errors: [
+        problem(
+          'MOVERS_NOT_PLAYABLE',
+          `This hole has ${plural(level.movers.length, 'mover')} (the "movers" layer), which the game cannot play yet: it does not draw them moving.`,
+          level.movers[0].id ?? null,
+        ),
+      ],
+      warnings: level.warnings,
     };
   }
   const physics = holePhysics(level);

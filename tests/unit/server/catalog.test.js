@@ -1,4 +1,4 @@
-import { mkdtempSync, mkdirSync, writeFileSync, rmSync } from 'node:fs';
+import { mkdtempSync, mkdirSync, readFileSync, writeFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { createHash } from 'node:crypto';
@@ -7,6 +7,7 @@ import { createMemoryLevelStore } from '../../../server/store/level-store.js';
 import { fakeEngines } from './fake-engines.js';
 import { JobError } from '../../../server/levels/worker-pool.js';
 import { checkLevel, sanitizeLevel } from '../../../server/levels/prepare.js';
+import { engines } from '../../../server/levels/engines.js';
 
 let dir;
 const logs = [];
@@ -396,4 +397,31 @@ describe('level jobs (checks of uploads, off the main thread)', () => {
     expect(b.id).toBe(a.id);
     expect(jobs.calls).toBe(1);
   });
+});
+
+describe('a hole with movers', () => {
+  // The real loader and physics: the windmill loads and checks, but the game cannot play it
+  // yet (docs/levels.md 6d), so the server refuses it with a code of its own.
+  test.each(['windmill', 'sliding-gate'])(
+    '%s: refused as MOVERS_NOT_PLAYABLE, naming the mover',
+    (name) => {
+      const bytes = readFileSync(
+        new URL(`../../fixtures/levels/movers/${name}.svg`, import.meta.url),
+      );
+      const loaded = engines.loadLevel(bytes, { parseXml: engines.parseXml });
+      expect(loaded.ok).toBe(true);
+      expect(loaded.movers.length).toBeGreaterThan(0);
+      const checked = checkLevel(engines, new Uint8Array(bytes), `${name}.svg`);
+      expect(checked.ok).toBe(false);
+      expect(/** @type {any} */ (checked).errors).toEqual([
+        expect.objectContaining({
+          code: 'MOVERS_NOT_PLAYABLE',
+          element: loaded.movers[0].id,
+          message: expect.stringMatching(
+            /^This hole has 1 mover \(the "movers" layer\), which the game cannot play yet/,
+          ),
+        }),
+      ]);
+    },
+  );
 });
