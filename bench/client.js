@@ -406,6 +406,9 @@ function component(stack) {
       return 'sounds';
     }
     if (url.endsWith('/game/ball-motion.js')) return 'motion';
+    if (url.endsWith('/course/flagstick.js')) return 'flagstick';
+    if (url.endsWith('/course/fate-effects.js')) return 'fate effects';
+    if (url.endsWith('/course/camera.js')) return 'camera';
     if (fn === 'setBallPosition') return 'ball transforms';
     if (fn === 'layoutLabels') return 'labels';
     if (url.endsWith('/flag/flag-runtime.js') && fn === 'frame')
@@ -424,6 +427,18 @@ const COMPONENTS = {
     ['motion', '`motion.frame` (client/game/ball-motion.js: the replays sampled)'],
     ['ball transforms', '`view.setBallPosition` (client/course/course-view.js: SVG attributes)'],
     ['labels', '`view.layoutLabels` (client/course/course-view.js)'],
+    [
+      'flagstick',
+      "`flagstick.frame` (client/course/flagstick.js: the cup's cloth stepped on the CPU and drawn in the SVG)",
+    ],
+    [
+      'fate effects',
+      '`fateLayer.frame` (client/course/fate-effects.js: the sinks, splashes, flashes)',
+    ],
+    [
+      'camera',
+      '`camera.step`, `camera.follow` (client/course/camera.js: the zoomed view following a ball)',
+    ],
     [
       'sound cues',
       "`shotCues` (client/audio/sounds.js: a shot's sounds, once per shot, from `scheduleSounds`)",
