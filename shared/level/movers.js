@@ -29,18 +29,14 @@ import { attr } from './dom.js';
 import { round6 } from './geometry.js';
 import { parseNumber, parseNumberList } from './numbers.js';
 import { problem, quote } from './problems.js';
+import { segmentDistance } from './route-proof.js';
 import { SETTING_RANGES } from './settings.js';
 import { apply } from './transform.js';
 import { GAME_DEFAULTS } from '../game/defaults.js';
 import { finiteNumber } from '../physics/definition.js';
 import { PhysicsDefinitionError } from '../physics/errors.js';
-import {
-  ROTATE,
-  buildMovers,
-  inSweptArea,
-  normalizeMovers,
-  pointSegmentDistance,
-} from '../physics/movers.js';
+import { segmentDistance as pointToSegment } from '../physics/free-space.js';
+import { ROTATE, buildMovers, inSweptArea, normalizeMovers } from '../physics/movers.js';
 import { ZONE_KIND } from '../zone-kinds.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
@@ -445,7 +441,7 @@ function nearSweep(mv, q, gap) {
   const ax = motion[1];
   const ay = motion[2];
   if (motion[0] === ROTATE) {
-    const least = pointSegmentDistance(x1, y1, x2, y2, ax, ay);
+    const least = pointToSegment(x1, y1, x2, y2, ax, ay);
     const largest = Math.max(Math.hypot(x1 - ax, y1 - ay), Math.hypot(x2 - ax, y2 - ay));
     for (let j = 0; j < mv.segCount; j++) {
       if (least < reach[2 * j + 1] + gap && largest > reach[2 * j] - gap) return true;
@@ -464,27 +460,4 @@ function nearSweep(mv, q, gap) {
     if (edges.some((e) => segmentDistance(q, e) < gap)) return true;
   }
   return false;
-}
-
-/**
- * Distance between two segments: 0 where they cross, else the least of the distances from
- * each one's ends to the other.
- * @param {number[]} a
- * @param {number[]} b
- */
-function segmentDistance(a, b) {
-  const cross = (/** @type {number[]} */ s, /** @type {number} */ x, /** @type {number} */ y) =>
-    (s[2] - s[0]) * (y - s[1]) - (s[3] - s[1]) * (x - s[0]);
-  if (
-    cross(a, b[0], b[1]) * cross(a, b[2], b[3]) < 0 &&
-    cross(b, a[0], a[1]) * cross(b, a[2], a[3]) < 0
-  ) {
-    return 0;
-  }
-  return Math.min(
-    pointSegmentDistance(a[0], a[1], a[2], a[3], b[0], b[1]),
-    pointSegmentDistance(a[0], a[1], a[2], a[3], b[2], b[3]),
-    pointSegmentDistance(b[0], b[1], b[2], b[3], a[0], a[1]),
-    pointSegmentDistance(b[0], b[1], b[2], b[3], a[2], a[3]),
-  );
 }

@@ -43,15 +43,8 @@
  */
 import * as stateLayout from './state.js';
 import { distanceIn, stopsWithin } from './kinematics.js';
-import {
-  inSweptArea,
-  MOTION_STRIDE,
-  POSE_STRIDE,
-  SLIDE,
-  pointSegmentDistance,
-  pointVelocity,
-  poseAt,
-} from './movers.js';
+import { segmentDistance } from './free-space.js';
+import { inSweptArea, MOTION_STRIDE, POSE_STRIDE, SLIDE, pointVelocity, poseAt } from './movers.js';
 
 const { AA, AS, AT, AX, AY, SPEED, UX, UY, X, Y, ZONE_DECEL } = stateLayout;
 const { ceil, floor, max, min, sqrt } = Math;
@@ -204,14 +197,7 @@ export function moverToi(w, st, t0, t1, stationary) {
   const bound = mv.bound;
   let near = false;
   for (let i = 0; i < mv.count; i++) {
-    const d = pointSegmentDistance(
-      found[F_BX],
-      found[F_BY],
-      x1,
-      y1,
-      bound[3 * i],
-      bound[3 * i + 1],
-    );
+    const d = segmentDistance(found[F_BX], found[F_BY], x1, y1, bound[3 * i], bound[3 * i + 1]);
     if (d > bound[3 * i + 2] + r + 2 * tolLen) ghost[i] = 0;
     else near = true;
   }

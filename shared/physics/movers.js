@@ -48,9 +48,10 @@
  */
 import { PhysicsDefinitionError } from './errors.js';
 import { sinCosTurnsIn } from './trig.js';
+import { segmentDistance } from './free-space.js';
 
 // The only Math functions used here (docs/physics.md, determinism), bound once.
-const { abs, floor, max, min, sqrt } = Math;
+const { abs, floor, max, sqrt } = Math;
 
 export const ROTATE = 0;
 export const SLIDE = 1;
@@ -154,7 +155,7 @@ export function buildMovers(list) {
       if (m.kind === 'rotate') {
         const d1 = length(s[0] - m.ax, s[1] - m.ay);
         const d2 = length(s[2] - m.ax, s[3] - m.ay);
-        reach[2 * j] = pointSegmentDistance(s[0], s[1], s[2], s[3], m.ax, m.ay);
+        reach[2 * j] = segmentDistance(s[0], s[1], s[2], s[3], m.ax, m.ay);
         reach[2 * j + 1] = max(d1, d2);
         far = max(far, d1, d2);
       }
@@ -215,26 +216,6 @@ export function buildMovers(list) {
  */
 function length(x, y) {
   return sqrt(x * x + y * y);
-}
-
-/**
- * Distance from (x, y) to the segment (ax, ay)-(bx, by), which may have zero length.
- * @param {number} ax
- * @param {number} ay
- * @param {number} bx
- * @param {number} by
- * @param {number} x
- * @param {number} y
- */
-export function pointSegmentDistance(ax, ay, bx, by, x, y) {
-  const ex = bx - ax;
-  const ey = by - ay;
-  const l2 = ex * ex + ey * ey;
-  // A segment of zero length (a ball standing still) is its point.
-  const f = l2 > 0 ? max(0, min(1, ((x - ax) * ex + (y - ay) * ey) / l2)) : 0;
-  const dx = x - ax - f * ex;
-  const dy = y - ay - f * ey;
-  return sqrt(dx * dx + dy * dy);
 }
 
 /**
@@ -365,10 +346,10 @@ export function inSweptArea(mv, i, reachR, x, y) {
         if (s >= 0 && s <= 1 && w >= 0 && w <= 1) return true;
       }
       if (
-        pointSegmentDistance(ax, ay, bx, by, x, y) < reachR ||
-        pointSegmentDistance(ax + ox, ay + oy, bx + ox, by + oy, x, y) < reachR ||
-        pointSegmentDistance(ax, ay, ax + ox, ay + oy, x, y) < reachR ||
-        pointSegmentDistance(bx, by, bx + ox, by + oy, x, y) < reachR
+        segmentDistance(ax, ay, bx, by, x, y) < reachR ||
+        segmentDistance(ax + ox, ay + oy, bx + ox, by + oy, x, y) < reachR ||
+        segmentDistance(ax, ay, ax + ox, ay + oy, x, y) < reachR ||
+        segmentDistance(bx, by, bx + ox, by + oy, x, y) < reachR
       ) {
         return true;
       }
