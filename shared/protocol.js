@@ -320,6 +320,9 @@ export const CLIENT_SCHEMAS = Object.freeze({
   [CLIENT.SHOT]: {
     vx: { type: 'number', required: true },
     vy: { type: 'number', required: true },
+    // The hole tick the player shot at; which tick is played is the game's rule
+    // (shared/game/hole-clock.js).
+    tick: { type: 'integer', min: 0 },
   },
   [CLIENT.DESYNC]: {
     shotId: { type: 'integer', required: true, min: 1 },

@@ -23,6 +23,12 @@ export function courseGeometry(hole, viewBox = [0, 0, 1000, 1000]) {
     // bumpers (walls of their own restitution or kick) and one-way walls apart, so they can
     // look it (course-view.js draws a one-way wall's way through as arrows).
     teleports: hole.world.teleports ?? [],
+    // Movers: drawn as their segments at u = 0, turned and moved to the pose of the hole
+    // time by course-view.js setMoverPoses (the physics' own pose function).
+    movers: (hole.world.movers ?? []).map((/** @type {any} */ m) => ({
+      segments: m.segments,
+      pivot: m.motion.kind === 'rotate' ? m.motion.pivot : null,
+    })),
     // Slopes, so the course can shade them and show which way they pull.
     slopes: (hole.world.zones ?? [])
       .filter((/** @type {any} */ z) => z.kind === 'slope' && Array.isArray(z.g))

@@ -42,6 +42,8 @@ const NOTE_MS = 2000;
  * @property {{ id: string, segments: number[][] }[]} walls
  * @property {{ entry: { x: number, y: number, r: number }, exit: { x: number, y: number } }[]} [teleports]
  * @property {{ polygon: number[][], g: number[] }[]} [slopes]  g in scene units per s²
+ * @property {{ segments: number[][], pivot: number[] | null }[]} [movers]  each mover's
+ *   segments as drawn (its pose at u = 0) and a rotor's pivot (null: a slide)
  */
 
 /** One colour per teleporter, its entry ring and its exit mark alike. */
@@ -89,6 +91,19 @@ export function createCourseView(
     if (d) walls.append(s('path', { class: 'wall', d, 'data-wall': wall.id }));
     if (wall.id === 'one-way' && d) walls.append(oneWayArrows(wall.segments, r));
   }
+  // Movers: one group per mover, its segments as drawn, moved by setMoverPoses.
+  const movers = s('g', { class: 'movers', 'aria-hidden': 'true' });
+  /** @type {Array<{ group: Element, pivot: number[] | null, transform: string }>} */
+  const moverNodes = (level.movers ?? []).map((m, i) => {
+    const d = m.segments.map(([x1, y1, x2, y2]) => `M${x1} ${y1}L${x2} ${y2}`).join('');
+    const group = s(
+      'g',
+      { class: 'mover', 'data-mover': String(i), 'data-testid': 'mover' },
+      s('path', { class: 'wall mover-wall', d }),
+    );
+    movers.append(group);
+    return { group, pivot: m.pivot, transform: '' };
+  });
   // Slopes: shaded, with arrows down the slope (longer for a steeper one).
   const slopes = s('g', { class: 'slopes', 'aria-hidden': 'true' });
   for (const slope of level.slopes ?? []) {
@@ -153,6 +168,7 @@ export function createCourseView(
     artwork,
     slopes,
     walls,
+    movers,
     teleports,
     cupRing,
     flagLayer,
@@ -210,6 +226,7 @@ export function createCourseView(
     svg.dataset.zoom = String(zoom);
     const px = 1 / scale; // one screen pixel in scene units
     walls.setAttribute('stroke-width', String(Math.max(0.3 * r, WALL_MIN_PX * px)));
+    movers.setAttribute('stroke-width', String(Math.max(0.3 * r, WALL_MIN_PX * px)));
     cupRing.setAttribute('stroke-width', String(Math.max(0.08 * r, px)));
     aimLine.setAttribute('stroke-width', String(Math.max(0.25 * r, 3 * px)));
     aimOutline.setAttribute('stroke-width', String(Math.max(0.25 * r, 3 * px) + 4 * px));
@@ -348,6 +365,28 @@ export function createCourseView(
     follow(point) {
       followed = point && { x: point.x, y: point.y };
       camera.follow(followed && sceneToDisplay(followed.x, followed.y, fit.rotated));
+    },
+
+    /**
+     * Puts every mover where the physics has it: `poses` is shared/physics moverPosesAt's
+     * (`stride` numbers per mover, c s tx ty first: a drawn point p goes to
+     * pivot + R(c, s)(p - pivot) + t), written as each group's SVG matrix (once per frame).
+     * @param {ArrayLike<number>} poses
+     * @param {number} stride  shared/physics POSE_STRIDE
+     */
+    setMoverPoses(poses, stride) {
+      moverNodes.forEach((node, i) => {
+        const o = stride * i;
+        const c = poses[o];
+        const sn = poses[o + 1];
+        const [px, py] = node.pivot ?? [0, 0];
+        const e = px - c * px + sn * py + poses[o + 2];
+        const f = py - sn * px - c * py + poses[o + 3];
+        const transform = `matrix(${c} ${sn} ${-sn} ${c} ${e} ${f})`;
+        if (transform === node.transform) return;
+        node.transform = transform;
+        node.group.setAttribute('transform', transform);
+      });
     },
 
     /**

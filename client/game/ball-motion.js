@@ -5,7 +5,9 @@
  *
  * The life of a shot, for every ball:
  *   shot (or, for the local player, the moment they shoot: "predicted") → simulate the
- *   shot locally and play it back in real time → shotResult: compare the replay's hash
+ *   shot locally from its hole tick and play it back on the hole clock (it starts when its
+ *   tick began, so every screen draws it at the same moment as the movers' blades) →
+ *   shotResult: compare the replay's hash
  *   with the server's; a mismatch snaps the ball to the server's position and is
  *   reported; water/out put the ball back where the shot started once the replay has
  *   reached the splash; a holed ball disappears once it has rolled in.
@@ -26,6 +28,7 @@ import { createPlayback, sampleClock } from '../course/playback.js';
  * @property {number | null} shotId     null while predicted (not yet confirmed by the server)
  * @property {{ x: number, y: number }} start
  * @property {{ vx: number, vy: number }} velocity
+ * @property {number} tick              the hole tick it starts at
  * @property {SimResult} result
  * @property {import('../course/playback.js').Playback} playback
  * @property {{ x: number, y: number } | null} final  where the server says the ball rests
@@ -34,7 +37,8 @@ import { createPlayback, sampleClock } from '../course/playback.js';
 
 /**
  * @param {object} options
- * @param {(start: { x: number, y: number }, velocity: { vx: number, vy: number }) => SimResult} options.simulate
+ * @param {(start: { x: number, y: number }, velocity: { vx: number, vy: number },
+ *   startTick: number) => SimResult} options.simulate  from the shot's hole tick (the movers' clock)
  * @param {(report: { shotId: number, hash: string, x: number, y: number, playerId: string }) => void} options.onMismatch
  */
 export function createBallMotion({ simulate, onMismatch }) {
@@ -48,16 +52,18 @@ export function createBallMotion({ simulate, onMismatch }) {
   /**
    * @param {{ x: number, y: number }} start
    * @param {{ vx: number, vy: number }} velocity
+   * @param {number} tick
    * @param {number} startMs
    * @param {number | null} shotId
    * @returns {Motion}
    */
-  function begin(start, velocity, startMs, shotId) {
-    const result = simulate(start, velocity);
+  function begin(start, velocity, tick, startMs, shotId) {
+    const result = simulate(start, velocity, tick);
     return {
       shotId,
       start: { x: start.x, y: start.y },
       velocity: { vx: velocity.vx, vy: velocity.vy },
+      tick,
       result,
       playback: createPlayback(result.trajectory, startMs),
       final: null,
@@ -68,12 +74,12 @@ export function createBallMotion({ simulate, onMismatch }) {
   return {
     /**
      * Resets to a room's balls (holeStart, welcome, snapshot). Shots in flight in the
-     * snapshot are replayed from where they are now (`elapsedMs`).
+     * snapshot are replayed from where they are now: from the time their tick began.
      * @param {Array<{ id: string, ball: { x: number, y: number }, holeStatus: string | null,
      *   shot: any }>} players
-     * @param {number} nowMs
+     * @param {(tick: number) => number} tickStartMs  when a hole tick began, on the local clock
      */
-    reset(players, nowMs) {
+    reset(players, tickStartMs) {
       motions.clear();
       rest.clear();
       holed.clear();
@@ -84,7 +90,8 @@ export function createBallMotion({ simulate, onMismatch }) {
           const m = begin(
             p.shot.start,
             p.shot.velocity,
-            nowMs - (p.shot.elapsedMs ?? 0),
+            p.shot.tick,
+            tickStartMs(p.shot.tick),
             p.shot.shotId,
           );
           motions.set(p.id, m);
@@ -109,10 +116,11 @@ export function createBallMotion({ simulate, onMismatch }) {
      * @param {string} playerId
      * @param {{ x: number, y: number }} start
      * @param {{ vx: number, vy: number }} velocity
-     * @param {number} nowMs
+     * @param {number} tick     the hole tick it was shot at (sent with it)
+     * @param {number} startMs  when that tick began, on the local clock
      */
-    predict(playerId, start, velocity, nowMs) {
-      motions.set(playerId, begin(start, velocity, nowMs, null));
+    predict(playerId, start, velocity, tick, startMs) {
+      motions.set(playerId, begin(start, velocity, tick, startMs, null));
     },
 
     /**
@@ -128,13 +136,13 @@ export function createBallMotion({ simulate, onMismatch }) {
     },
 
     /**
-     * A `shot` message. A prediction with exactly the same start and velocity is the same
-     * shot: it keeps rolling undisturbed. Anything else is replayed from the message.
+     * A `shot` message. A prediction with exactly the same start, velocity and tick is the
+     * same shot: it keeps rolling undisturbed. Anything else is replayed from the message.
      * @param {{ shotId: number, playerId: string, start: { x: number, y: number },
-     *   velocity: { vx: number, vy: number }, elapsedMs?: number }} shot
-     * @param {number} nowMs
+     *   velocity: { vx: number, vy: number }, tick: number }} shot
+     * @param {number} startMs  when the shot's tick began, on the local clock
      */
-    shot(shot, nowMs) {
+    shot(shot, startMs) {
       const current = motions.get(shot.playerId);
       const same =
         current &&
@@ -142,15 +150,13 @@ export function createBallMotion({ simulate, onMismatch }) {
         current.start.x === shot.start.x &&
         current.start.y === shot.start.y &&
         current.velocity.vx === shot.velocity.vx &&
-        current.velocity.vy === shot.velocity.vy;
+        current.velocity.vy === shot.velocity.vy &&
+        current.tick === shot.tick;
       if (same) {
         current.shotId = shot.shotId;
         return;
       }
-      motions.set(
-        shot.playerId,
-        begin(shot.start, shot.velocity, nowMs - (shot.elapsedMs ?? 0), shot.shotId),
-      );
+      motions.set(shot.playerId, begin(shot.start, shot.velocity, shot.tick, startMs, shot.shotId));
     },
 
     /**

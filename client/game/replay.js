@@ -10,22 +10,37 @@
  */
 
 /**
+ * @typedef {((start: { x: number, y: number }, velocity: { vx: number, vy: number },
+ *   startTick?: number) => any) & { movers: MoverPoses | null }} HoleReplay  one shot from
+ *   its hole tick (startTick, default 0: the movers' clock); movers: null on a hole without
+ *   any
+ * @typedef {{ posesAt: (holeS: number) => Float64Array, stride: number }} MoverPoses  every
+ *   mover's pose at a hole time, for drawing (course-view.js setMoverPoses), from the
+ *   physics' own pose function (shared/physics moverPosesAt, POSE_STRIDE numbers a mover)
+ */
+
+/**
  * @param {{ world: object, dtS: number, maxTimeS: number }} hole  the protocol's Hole object
- * @returns {Promise<(start: { x: number, y: number }, velocity: { vx: number, vy: number }) => any>}
+ * @returns {Promise<HoleReplay>}
  */
 export async function createHoleReplay(hole) {
   // Loaded on first use: the lobby and upload screens never need the physics.
-  const { createWorld, simulateShot } = await import('@shared/physics/index.js');
+  const { createWorld, simulateShot, moverPosesAt, POSE_STRIDE } =
+    await import('@shared/physics/index.js');
   const world = createWorld(hole.world);
   const jumps = /** @type {any} */ (hole.world).teleports?.length > 0;
   // The events (contacts, teleports, zone crossings) also say what the shot sounds like
   // (client/audio/sounds.js); they change nothing in the motion.
   const options = { dtS: hole.dtS, maxTimeS: hole.maxTimeS, record: true, events: true };
-  return (start, velocity) => {
+  const mv = world.movers;
+  /** @type {MoverPoses | null} */
+  const movers = mv ? { posesAt: (holeS) => moverPosesAt(mv, holeS), stride: POSE_STRIDE } : null;
+  /** @type {(start: { x: number, y: number }, velocity: { vx: number, vy: number }, startTick?: number) => any} */
+  const simulate = (start, velocity, startTick = 0) => {
     const result = simulateShot(
       world,
       { x: start.x, y: start.y, vx: velocity.vx, vy: velocity.vy },
-      options,
+      { ...options, startTick },
     );
     if (!jumps) return result;
     const teleports = result.events.filter((/** @type {any} */ e) => e.kind === 'teleport');
@@ -33,6 +48,7 @@ export async function createHoleReplay(hole) {
       ? result
       : { ...result, trajectory: withJumps(result.trajectory, teleports) };
   };
+  return Object.assign(simulate, { movers });
 }
 
 /**

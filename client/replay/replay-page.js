@@ -92,7 +92,7 @@ async function start() {
     });
     return;
   }
-  mountPlayer(replay, level, timeline);
+  mountPlayer(replay, level, timeline, simulate.movers);
 }
 
 /** @param {import('@shared/game/replay/replay.js').HoleReplay} replay */
@@ -138,8 +138,9 @@ function setState(state) {
  * @param {import('@shared/game/replay/replay.js').HoleReplay} replay
  * @param {any} level  GET /api/levels/:id
  * @param {import('./timeline.js').Timeline} timeline
+ * @param {import('../game/replay.js').MoverPoses | null} movers  posed on the hole clock
  */
-function mountPlayer(replay, level, timeline) {
+function mountPlayer(replay, level, timeline, movers) {
   ui.error.hidden = true;
   ui.body.hidden = false; // before the view: it fits the course to the stage's size
   const { durationS } = timeline;
@@ -191,6 +192,8 @@ function mountPlayer(replay, level, timeline) {
       view.setBalls(views.map((v, i) => ({ ...v, holed: positions[i].holed })));
     }
     for (const p of positions) view.setBallPosition(p.playerId, p.x, p.y);
+    // The blades where they were at that moment of the hole (the shots were hit on its clock).
+    if (movers) view.setMoverPoses(movers.posesAt(timeline.holeTimeAt(tS)), movers.stride);
     view.layoutLabels();
     view.svg.dataset.moving = String(positions.some((p) => p.moving));
     if (!dragging) {

@@ -29,10 +29,11 @@ import { createPlayback, sampleAt } from '../course/playback.js';
 
 /**
  * @typedef {{ x: number, y: number }} Point
- * @typedef {(start: Point, velocity: { vx: number, vy: number }) =>
+ * @typedef {(start: Point, velocity: { vx: number, vy: number }, startTick?: number) =>
  *   { x: number, y: number, t: number, outcome: string, hash?: string,
  *     trajectory?: Float64Array | number[] }} Simulate
- *   one shot simulated to its end with `record: true` (client/game/replay.js createHoleReplay)
+ *   one shot simulated to its end with `record: true` (client/game/replay.js createHoleReplay),
+ *   from hole tick startTick (the movers' clock; 0 by default)
  */
 
 /**
@@ -74,23 +75,37 @@ import { createPlayback, sampleAt } from '../course/playback.js';
  * @property {(tS: number) => Map<string, { strokes: number, status: string | null }>} scoresAt
  *   every player's strokes and hole status at that moment; the stored results at the end
  * @property {() => BallPosition[]} finalPositions  where every ball ends (= positionsAt(durationS))
+ * @property {(tS: number) => number} holeTimeAt  the hole time (s from the hole's start: the
+ *   movers' clock) at playback time tS; with the waiting cut, it jumps forward by each cut in
+ *   the middle of the stretch it shortened, while no ball moves
  */
 
 /**
  * When each shot is hit in a playback in which no stretch without a moving ball lasts more
- * than `maxIdleS` (pure).
+ * than `maxIdleS` (pure), and where the playback skips hole time: each cut, at the middle of
+ * the stretch it shortened, with the hole time cut so far from there on.
  * @param {Array<{ startS: number, durationS: number }>} shots  in the order they were hit
  * @param {number} maxIdleS
- * @returns {number[]}  each shot's start in the playback
+ * @returns {{ starts: number[], cuts: Array<{ atS: number, cutS: number }> }}  starts: each
+ *   shot's start in the playback; cuts: in playback time order
  */
 export function withIdleCut(shots, maxIdleS) {
   let busyUntilS = 0; // hole time until which some ball moves
   let cutS = 0; // the waiting cut so far
-  return shots.map(({ startS, durationS }) => {
-    if (startS - busyUntilS > maxIdleS) cutS += startS - busyUntilS - maxIdleS;
+  /** @type {Array<{ atS: number, cutS: number }>} */
+  const cuts = [];
+  const starts = shots.map(({ startS, durationS }) => {
+    if (startS - busyUntilS > maxIdleS) {
+      cuts.push({
+        atS: busyUntilS - cutS + maxIdleS / 2,
+        cutS: startS - busyUntilS - maxIdleS + cutS,
+      });
+      cutS += startS - busyUntilS - maxIdleS;
+    }
     busyUntilS = Math.max(busyUntilS, startS + durationS);
     return startS - cutS;
   });
+  return { starts, cuts };
 }
 
 /**
@@ -106,8 +121,12 @@ export function buildTimeline(replay, simulate, { maxIdleS = Infinity } = {}) {
   const results = [];
   // verifyReplay simulates every shot once, in order, from where its ball then was; the
   // trajectories are kept as it goes (its own options ask for none: `simulate` records).
-  const verified = verifyReplay(replay, null, (_world, state) => {
-    const result = simulate({ x: state.x, y: state.y }, { vx: state.vx, vy: state.vy });
+  const verified = verifyReplay(replay, null, (_world, state, options) => {
+    const result = simulate(
+      { x: state.x, y: state.y },
+      { vx: state.vx, vy: state.vy },
+      options.startTick,
+    );
     if (!result.trajectory) throw new TypeError('simulate must record the trajectory');
     results.push(result);
     return result;
@@ -122,7 +141,7 @@ export function buildTimeline(replay, simulate, { maxIdleS = Infinity } = {}) {
   const byPlayer = new Map(
     replay.players.map((p) => [p.id, { strokes: 0, shots: [], playbacks: [] }]),
   );
-  const starts = withIdleCut(
+  const { starts, cuts } = withIdleCut(
     replay.shots.map((shot, i) => ({ startS: shot.tick * dtS, durationS: results[i].t })),
     maxIdleS,
   );
@@ -229,5 +248,13 @@ export function buildTimeline(replay, simulate, { maxIdleS = Infinity } = {}) {
     positionsAt,
     scoresAt,
     finalPositions: () => positionsAt(durationS),
+    holeTimeAt(tS) {
+      let cutS = 0;
+      for (const cut of cuts) {
+        if (cut.atS > tS) break;
+        cutS = cut.cutS;
+      }
+      return tS + cutS;
+    },
   };
 }

@@ -20,6 +20,7 @@ import { courseGeometry } from '../course/course-geometry.js';
 import { attachAimController } from '../input/aim-controller.js';
 import { createBallMotion } from '../game/ball-motion.js';
 import { createHoleReplay } from '../game/replay.js';
+import { localHoleClock } from '../game/hole-time.js';
 import { loadGhost } from '../game/ghost.js';
 import { loadReplay } from '../replay/replay-source.js';
 import { createFlagSlot } from '../game/flag-slot.js';
@@ -147,6 +148,10 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
   let flagstick = null;
   /** @type {ReturnType<typeof createBallMotion> | null} */
   let motion = null;
+  /** The hole's movers, posed by the physics (null: none on this hole). */
+  let movers = /** @type {import('../game/replay.js').MoverPoses | null} */ (null);
+  /** The hole on screen (its clock: startedAt, dtS). */
+  let shownHole = /** @type {{ startedAt: number, dtS: number } | null} */ (null);
   /** Identifies the hole on screen: level, index and start time. */
   let holeKey = '';
   /** "Race the record": the record holder's ghost on this hole, once loaded. */
@@ -278,6 +283,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
       levelInfo
         .then((info) => stick.setWind(info?.settings?.wind))
         .catch(() => stick.setWind(undefined));
+      movers = replay.movers;
       motion = createBallMotion({
         simulate: replay,
         onMismatch: (report) => {
@@ -319,9 +325,19 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
         });
       }
     }
-    motion?.reset(players, performance.now());
+    shownHole = hole;
+    motion?.reset(players, (tick) => holeClock(hole).tickStartMs(tick));
     view?.clearFates();
     syncBalls();
+  }
+
+  /**
+   * The hole clock read on this screen now (game/hole-time.js), with the latest offset.
+   * @param {{ startedAt: number, dtS: number }} hole
+   */
+  function holeClock(hole) {
+    const offsetMs = getState().clockOffsetMs + Date.now() - performance.now();
+    return localHoleClock(hole, offsetMs);
   }
 
   async function viewBoxOf(hole) {
@@ -387,7 +403,10 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     const mine = me(state);
     const hole = state.room?.hole;
     if (!mine || !hole || !motion || !canShoot()) return;
-    const ref = send({ type: CLIENT.SHOT, vx: vector.vx, vy: vector.vy });
+    // The hole tick now: the movers as the player saw them when they let go.
+    const clock = holeClock(hole);
+    const tick = clock.tickAt(performance.now());
+    const ref = send({ type: CLIENT.SHOT, vx: vector.vx, vy: vector.vy, tick });
     if (ref === null) {
       showToast(toasts, 'Not connected: the shot was not sent.', { kind: 'bad' });
       return;
@@ -397,7 +416,7 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     // The same multiplication the server does (shared/game), so the replay starts from
     // the same numbers and this ball moves at once.
     const velocity = shotVelocity(vector.vx, vector.vy, hole.maxShotSpeed);
-    motion.predict(mine.id, mine.ball, velocity, performance.now());
+    motion.predict(mine.id, mine.ball, velocity, tick, clock.tickStartMs(tick));
     refreshHud();
   }
 
@@ -513,6 +532,10 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
       anyMoving ||= p.moving;
     }
     view.frameFates(now);
+    // The blades on the hole clock, where the physics has them now.
+    if (movers && shownHole) {
+      view.setMoverPoses(movers.posesAt(holeClock(shownHole).holeS(now)), movers.stride);
+    }
     followBall(positions);
     view.moveCamera(now);
     if (ghost) {
@@ -647,7 +670,9 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
           break;
         case SERVER.SHOT:
           if (msg.shot.playerId === state.you?.id) pendingShotRef = null;
-          if (room?.hole && msg.shot.hole === room.hole.index) motion?.shot(msg.shot, now);
+          if (room?.hole && msg.shot.hole === room.hole.index) {
+            motion?.shot(msg.shot, holeClock(room.hole).tickStartMs(msg.shot.tick));
+          }
           aim?.cancel();
           break;
         case SERVER.SHOT_RESULT: {
@@ -774,6 +799,8 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
       flagstick = null;
       view = null;
       motion = null;
+      movers = null;
+      shownHole = null;
       ghost = null;
       holeKey = '';
       pendingShotRef = null;

@@ -262,7 +262,7 @@ export class Room {
         this.log?.info({ event: 'course_started', room: this.code }, 'course started');
         return;
       case 'shot':
-        return this.#shoot(memberId, msg.vx, msg.vy, at);
+        return this.#shoot(memberId, msg.vx, msg.vy, msg.tick, at);
       default:
         throw new GameError(ERROR.UNKNOWN_TYPE, `${msg.type} is not a room message`);
     }
@@ -450,10 +450,11 @@ export class Room {
    * @param {string} playerId
    * @param {number} vx
    * @param {number} vy
+   * @param {number | undefined} tick  the hole tick the player shot at, if they said
    * @param {number} at
    */
-  #shoot(playerId, vx, vy, at) {
-    const plan = shotPlan(this.state, playerId, vx, vy, at);
+  #shoot(playerId, vx, vy, tick, at) {
+    const plan = shotPlan(this.state, playerId, vx, vy, at, tick);
     if (plan.refusal) {
       const { code, message, field } = plan.refusal;
       this.metrics.shotRejected(code);
@@ -466,7 +467,7 @@ export class Room {
         'simulation failed',
       );
     }
-    this.#run({ type: 'shot', at, playerId, vx, vy, result });
+    this.#run({ type: 'shot', at, playerId, vx, vy, tick: plan.tick, result });
     this.metrics.shotAccepted();
   }
 

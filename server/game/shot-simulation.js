@@ -1,6 +1,6 @@
 /**
  * A shot the Match has planned (shared/game/match shotPlan: where it starts, its velocity,
- * the hole's step), simulated to its end in the hole's compiled world. The result is what
+ * the hole's step, the hole tick it starts at), simulated to its end in the hole's compiled world. The result is what
  * the `shot` event carries, so everyone who replays the log gets the server's answer.
  */
 
@@ -10,10 +10,11 @@
 
 /**
  * @param {(world: unknown, state: { x: number, y: number, vx: number, vy: number },
- *   options: { dtS: number, maxTimeS: number, record: boolean }) => any} simulate
+ *   options: { dtS: number, maxTimeS: number, record: boolean, startTick: number }) => any} simulate
  * @param {import('./course-info.js').HoleDef | undefined} def
  * @param {{ levelId: string, start: { x: number, y: number }, velocity: { vx: number, vy: number },
- *   dtS: number, maxTimeS: number }} plan
+ *   dtS: number, maxTimeS: number, tick: number }} plan  tick: the hole tick it starts at (the
+ *   movers' clock)
  * @returns {{ result: ShotResult, error: unknown }}  on a failure of the physics, the ball
  *   stays where it was (a failure must not take the room down) and `error` says why
  */
@@ -23,7 +24,7 @@ export function simulatePlannedShot(simulate, def, plan) {
     const end = simulate(
       def.world,
       { x: plan.start.x, y: plan.start.y, vx: plan.velocity.vx, vy: plan.velocity.vy },
-      { dtS: plan.dtS, maxTimeS: plan.maxTimeS, record: false },
+      { dtS: plan.dtS, maxTimeS: plan.maxTimeS, record: false, startTick: plan.tick },
     );
     const result = { x: end.x, y: end.y, t: end.t, outcome: end.outcome, hash: end.hash ?? null };
     return { result, error: null };

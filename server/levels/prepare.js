@@ -11,8 +11,7 @@
  * arrays cost the event loop tens of milliseconds to rebuild, and more to stringify again.
  */
 import { holePhysics } from '../../shared/game/world.js';
-import { problem } from '../../shared/level/problems.js';
-import { plural } from '../../shared/plural.js';
+import { ANIMATED_LAYERS } from '../../shared/level/parse.js';
 
 /**
  * @typedef {object} PreparedLevel
@@ -59,23 +58,6 @@ function prepareLevel(engines, bytes, fileName, progress = () => {}, options = {
       errors: level.errors,
       warnings: level.warnings,
       ...(analysed ? { analysis: analysed.analysis } : {}),
-    };
-  }
-  // Movers load and check (level-check shows them), but the game does not play them yet:
-  // the hole clock and the client's drawing of the moving blades are still to come (issue
-  // 16). A server that took the hole would play blades nobody can see move.
-  if (level.movers?.length > 0) {
-    return {
-      ok: false,
-      stage: 'level',
-      errors: [
-        problem(
-          'MOVERS_NOT_PLAYABLE',
-          `This hole has ${plural(level.movers.length, 'mover')} (the "movers" layer), which the game cannot play yet: it does not draw them moving.`,
-          level.movers[0].id ?? null,
-        ),
-      ],
-      warnings: level.warnings,
     };
   }
   const physics = holePhysics(level);
@@ -149,12 +131,16 @@ export function checkLevel(engines, bytes, fileName, progress, options) {
 }
 
 /**
- * The artwork rebuilt through the loader's allowlist sanitizer (never the uploaded bytes).
+ * The artwork rebuilt through the loader's allowlist sanitizer (never the uploaded bytes),
+ * without the layers the game draws moving (the movers: shared/level ANIMATED_LAYERS).
  * @param {import('./catalog.js').Engines} engines
  * @param {Uint8Array} bytes
  * @returns {string}
  */
 export function sanitizeLevel(engines, bytes) {
   const text = new TextDecoder('utf-8').decode(bytes);
-  return engines.sanitizeSvg(text, { parseXml: engines.parseXml });
+  return engines.sanitizeSvg(text, {
+    parseXml: engines.parseXml,
+    dropLayers: [...ANIMATED_LAYERS],
+  });
 }

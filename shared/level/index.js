@@ -8,5 +8,6 @@
 export { loadLevel } from './load.js';
 export { sanitizeSvg, sanitizeDocument, LevelSanitizeError } from './sanitize.js';
 export { CODES } from './problems.js';
+export { ANIMATED_LAYERS } from './parse.js';
 export { LIMITS, FLATTEN_TOLERANCE_RADII } from './limits.js';
 export { SETTING_RANGES } from './settings.js';

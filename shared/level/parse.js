@@ -63,6 +63,13 @@ const LAYER_KINDS = new Map([
 
 export const KINDS = /** @type {readonly Kind[]} */ (Object.freeze([...LAYER_KINDS.values()]));
 
+/**
+ * The layers the game draws itself, moving on the hole clock, and so leaves out of a hole's
+ * artwork (server/levels/prepare.js sanitizeLevel): drawn there too, a blade would stand
+ * still at its pose of u = 0 under the one that turns.
+ */
+export const ANIMATED_LAYERS = /** @type {readonly string[]} */ (Object.freeze(['movers']));
+
 /** Elements that draw nothing by themselves: never walked for gameplay. */
 const NOT_RENDERED = new Set([
   'defs',

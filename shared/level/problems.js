@@ -192,9 +192,6 @@ export const CODES = Object.freeze({
   TOO_MANY_MOVERS: {
     hint: 'Use fewer movers: put blades that turn together in one group.',
   },
-  MOVERS_NOT_PLAYABLE: {
-    hint: 'Check the hole with level-check (node tools/level-check.js hole.svg) for now; to play it today, delete the "movers" layer.',
-  },
   TOO_MANY_MOVER_SEGMENTS: {
     hint: 'Draw the movers with fewer nodes: straight blades and rectangles, not curves (Path > Simplify).',
   },

@@ -13,5 +13,6 @@ export { hashState } from './hash.js';
 export { PhysicsDefinitionError } from './errors.js';
 export { DEFAULTS, SOLVERS, ZONE_KINDS } from './definition.js';
 export { MAX_CONTACTS, OUTCOMES } from './state.js';
-// The movers' segments at a hole time, for drawing: moverSegmentsAt(world.movers, tS).
-export { moverSegmentsAt } from './movers.js';
+// The movers at a hole time, for drawing: moverSegmentsAt(world.movers, tS) (rows of
+// segments), moverPosesAt(world.movers, tS) (each mover's rotation and translation).
+export { moverPosesAt, moverSegmentsAt, POSE_STRIDE } from './movers.js';

@@ -379,6 +379,19 @@ export function moverExtent(list) {
 }
 
 /**
+ * Every mover's pose at hole time tS (for drawing, without allocating): mv.pose itself,
+ * POSE_STRIDE numbers per mover, c s tx ty vx vy, so that a drawn point p of mover i is at
+ * pivot + R(c, s)(p - pivot) + (tx, ty) (a slide's pivot is (0, 0)). Valid until the next pose.
+ * @param {Movers} mv
+ * @param {number} tS
+ * @returns {Float64Array}
+ */
+export function moverPosesAt(mv, tS) {
+  poseAt(mv, tS);
+  return mv.pose;
+}
+
+/**
  * The segments of every mover at hole time tS, as [x1, y1, x2, y2] rows (for drawing and
  * tests; allocates).
  * @param {Movers} mv

@@ -12,7 +12,8 @@
  *   leave           { memberId }
  *   configure       { playerId, options, course? }             course: resolved by the server
  *   start           { playerId }
- *   shot            { playerId, vx, vy, result }               result: the server's simulation
+ *   shot            { playerId, vx, vy, tick?, result }        result: the server's simulation,
+ *                   from hole tick `tick` (shared/game/hole-clock.js; none: the clock's at `at`)
  *   holeKept        { index, startedAt, replayId, records }    the shell stored a hole's replay
  *                   and counted its records (server/records): what its end named
  * and the timers the match set (effects.js), with the time they fired:
@@ -37,7 +38,7 @@ const FIELDS = {
   leave: { memberId: 'string' },
   configure: { playerId: 'string', options: 'object?', course: 'course?' },
   start: { playerId: 'string' },
-  shot: { playerId: 'string', vx: 'number', vy: 'number', result: 'result' },
+  shot: { playerId: 'string', vx: 'number', vy: 'number', tick: 'integer?', result: 'result' },
   holeKept: { index: 'integer', startedAt: 'number', replayId: 'string', records: 'records' },
   shotEnd: { playerId: 'string', shotId: 'integer' },
   turnDeadline: { seq: 'integer' },

@@ -23,6 +23,7 @@ import { modePolicy } from '../modes/index.js';
 import { ANNOUNCE, announcementText, scoreName } from '../announcements.js';
 import { TIMER } from './effects.js';
 import { holeReplay } from '../replay/replay.js';
+import { shotRestAt, shotTick } from '../hole-clock.js';
 import { frozenCourse, isWaitedFor, playerById, recordScore, resetScores } from './state.js';
 import { courseView, holeView, playerView, scoreboardView, shotView, turnView } from './views.js';
 
@@ -263,11 +264,13 @@ export function backToLobby(ctx) {
  * @param {number} vx
  * @param {number} vy
  * @param {number} at
+ * @param {number} [requestedTick]  the hole tick the player shot at (shared/game/hole-clock.js)
  * @returns {{ refusal: { code: string, message: string, field?: string } } |
  *   { refusal: null, levelId: string, start: { x: number, y: number },
- *     velocity: { vx: number, vy: number }, dtS: number, maxTimeS: number }}
+ *     velocity: { vx: number, vy: number }, dtS: number, maxTimeS: number, tick: number }}
+ *   tick: the hole tick the shot starts at (the movers' clock: simulateShot's startTick)
  */
-export function shotPlan(state, playerId, vx, vy, at) {
+export function shotPlan(state, playerId, vx, vy, at, requestedTick) {
   const player = playerById(state, playerId);
   if (!player) {
     return {
@@ -284,17 +287,20 @@ export function shotPlan(state, playerId, vx, vy, at) {
     velocity: shotVelocity(vx, vy, hole.maxShotSpeed),
     dtS: hole.dtS,
     maxTimeS: hole.maxTimeS,
+    tick: shotTick(hole, at, requestedTick),
   };
 }
 
 /**
  * @param {MatchContext} ctx
- * @param {{ playerId: string, vx: number, vy: number,
- *   result: import('./state.js').ShotResult }} event
+ * @param {{ playerId: string, vx: number, vy: number, tick?: number,
+ *   result: import('./state.js').ShotResult }} event  tick: the hole tick the shell
+ *   simulated the shot from (shotPlan's); a log written before the hole clock has none, and
+ *   the tick is then the hole clock's at `at`
  */
-export function shot(ctx, { playerId, vx, vy, result }) {
+export function shot(ctx, { playerId, vx, vy, tick, result }) {
   const { state, fx, at } = ctx;
-  const plan = shotPlan(state, playerId, vx, vy, at);
+  const plan = shotPlan(state, playerId, vx, vy, at, tick);
   if (plan.refusal) {
     const { code, message, field } = plan.refusal;
     throw new GameError(code, message, field ? { field } : {});
@@ -309,7 +315,7 @@ export function shot(ctx, { playerId, vx, vy, result }) {
     start: plan.start,
     vector: { x: vx, y: vy },
     velocity: plan.velocity,
-    tick: Math.floor((at - hole.startedAt) / (hole.dtS * 1000)),
+    tick: plan.tick,
     startedAt: at,
     strokes: player.strokes,
     result: {
@@ -331,9 +337,8 @@ export function shot(ctx, { playerId, vx, vy, result }) {
   });
   policy(ctx).shotStarted(ctx, player);
   fx.broadcast({ type: SERVER.SHOT, shot: shotView(shotState) });
-  // The ball comes to rest on every screen when it would in real time.
-  const restMs = Math.max(0, Math.round(result.t * 1000));
-  fx.timer(TIMER.shot(playerId), at + restMs, {
+  // The ball comes to rest on every screen when it would in real time, on the hole clock.
+  fx.timer(TIMER.shot(playerId), shotRestAt(hole, plan.tick, result.t, at), {
     type: 'shotEnd',
     playerId,
     shotId: shotState.shotId,

@@ -25,7 +25,8 @@ import { HOLE_STATUS } from '../../protocol.js';
  * @param {import('./replay.js').HoleReplay} replay  checked (replay.js replayProblem)
  * @param {unknown} world  the level's compiled world (shared/physics createWorld)
  * @param {(world: unknown, state: { x: number, y: number, vx: number, vy: number },
- *   options: { dtS: number, maxTimeS: number, record: boolean }) => any} simulateShot
+ *   options: { dtS: number, maxTimeS: number, record: boolean, startTick: number }) => any} simulateShot
+ *   startTick: the shot's hole tick (the movers' clock)
  * @returns {{ shots: VerifiedShot[], firstMismatch: number | null,
  *   scores: Array<{ playerId: string, strokes: number, status: string | null,
  *     stored: { strokes: number, status: string } | null, ok: boolean }>, ok: boolean }}
@@ -47,7 +48,7 @@ export function verifyReplay(replay, world, simulateShot) {
     const end = simulateShot(
       world,
       { x: start.x, y: start.y, vx: shot.vx, vy: shot.vy },
-      { dtS, maxTimeS, record: false },
+      { dtS, maxTimeS, record: false, startTick: shot.tick },
     );
     const hash = end.hash ?? null;
     const ok = end.outcome === shot.outcome && hash === shot.hash;

@@ -368,3 +368,53 @@ describe('Match: names, colours and hosts', () => {
     expect(changed).toMatchObject({ except: b, message: { hostId: b } });
   });
 });
+
+describe('Match: the hole clock (shared/game/hole-clock.js)', () => {
+  const shotEndAt = (m) => [...m.timers.values()].find((t) => t.event.type === 'shotEnd')?.at;
+
+  test('a shot is played at the tick its player sent, and its ball rests on that clock', () => {
+    const m = match();
+    const a = m.join('Ada');
+    m.run({ type: 'start', playerId: a });
+    const startedAt = m.state.hole.startedAt;
+    m.advance(10_000); // tick 1200 of 1/120 s
+    // Sent at tick 1170 (250 ms ago): 1170 / 120 s = 9750 ms into the hole, resting 1 s later.
+    m.run({ type: 'shot', playerId: a, vx: 1, vy: 0, tick: 1170, result: REST });
+    expect(m.of('shot')[0].shot.tick).toBe(1170);
+    expect(m.state.hole.shots[0].tick).toBe(1170); // the replay's
+    expect(shotEndAt(m)).toBe(startedAt + 10_750);
+    m.advance(749);
+    expect(m.of('shotResult')).toEqual([]);
+    m.advance(1);
+    expect(m.of('shotResult')).toHaveLength(1);
+  });
+
+  test('a tick outside the window is played at its nearest end', () => {
+    const m = match();
+    const a = m.join('Ada');
+    const b = m.join('Bob');
+    m.run({ type: 'start', playerId: a });
+    m.advance(10_000);
+    m.run({ type: 'shot', playerId: a, vx: 1, vy: 0, tick: 0, result: REST });
+    m.run({ type: 'shot', playerId: b, vx: 1, vy: 0, tick: 99_999, result: REST });
+    // 1 s back (tick 1080) and 250 ms ahead (tick 1230).
+    expect(m.of('shot').map((s) => s.shot.tick)).toEqual([1080, 1230]);
+  });
+
+  test('a shot event without a tick (a log from before the hole clock) is at the clock’s tick', () => {
+    const m = match();
+    const a = m.join('Ada');
+    m.run({ type: 'start', playerId: a });
+    const startedAt = m.state.hole.startedAt;
+    m.advance(1000);
+    m.run({ type: 'shot', playerId: a, vx: 1, vy: 0, result: REST });
+    expect(m.of('shot')[0].shot.tick).toBe(120);
+    expect(shotEndAt(m)).toBe(startedAt + 2000);
+  });
+
+  test('a tick that is not a whole number is a broken event, named', () => {
+    expect(
+      eventProblem({ type: 'shot', at: 1, playerId: 'p1', vx: 1, vy: 0, tick: 1.5, result: REST }),
+    ).toBe('shot.tick: expected an integer');
+  });
+});

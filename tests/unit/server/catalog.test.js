@@ -400,28 +400,27 @@ describe('level jobs (checks of uploads, off the main thread)', () => {
 });
 
 describe('a hole with movers', () => {
-  // The real loader and physics: the windmill loads and checks, but the game cannot play it
-  // yet (docs/levels.md 6d), so the server refuses it with a code of its own.
-  test.each(['windmill', 'sliding-gate'])(
-    '%s: refused as MOVERS_NOT_PLAYABLE, naming the mover',
-    (name) => {
-      const bytes = readFileSync(
-        new URL(`../../fixtures/levels/movers/${name}.svg`, import.meta.url),
-      );
-      const loaded = engines.loadLevel(bytes, { parseXml: engines.parseXml });
-      expect(loaded.ok).toBe(true);
-      expect(loaded.movers.length).toBeGreaterThan(0);
-      const checked = checkLevel(engines, new Uint8Array(bytes), `${name}.svg`);
-      expect(checked.ok).toBe(false);
-      expect(/** @type {any} */ (checked).errors).toEqual([
-        expect.objectContaining({
-          code: 'MOVERS_NOT_PLAYABLE',
-          element: loaded.movers[0].id,
-          message: expect.stringMatching(
-            /^This hole has 1 mover \(the "movers" layer\), which the game cannot play yet/,
-          ),
-        }),
-      ]);
-    },
-  );
+  // The real loader and physics: the game plays movers on the hole clock and draws them
+  // itself (docs/levels.md 6d), so their layer is left out of the artwork it serves.
+  test.each([
+    ['windmill', ['blade-east', 'blade-south', 'blade-west', 'blade-north']],
+    ['sliding-gate', ['gate', 'gate-board']],
+  ])('%s: playable, its world has the movers, its artwork not', (name, ids) => {
+    const bytes = new Uint8Array(
+      readFileSync(new URL(`../../fixtures/levels/movers/${name}.svg`, import.meta.url)),
+    );
+    const checked = /** @type {any} */ (checkLevel(engines, bytes, `${name}.svg`));
+    expect(checked.errors).toBeUndefined();
+    expect(checked.ok).toBe(true);
+    const world = JSON.parse(checked.worldText);
+    expect(world.movers.length).toBeGreaterThan(0);
+    const svg = sanitizeLevel(engines, bytes);
+    const text = new TextDecoder().decode(bytes);
+    for (const id of ids) {
+      expect(text).toContain(`id="${id}"`);
+      expect(svg).not.toContain(`id="${id}"`);
+    }
+    // The rest of the artwork is still there.
+    expect(svg).toContain('id="border"');
+  });
 });
