@@ -95,27 +95,64 @@ async function expectBladesOnTheHoleClock(page, startedAt) {
   return pose.angle;
 }
 
+/**
+ * The server played every shot from its tick: its hashes are Node's simulation from that tick,
+ * and the movers decided (the same shots from a quarter of a second later end elsewhere).
+ * @param {any} world  compiled, of the hole
+ * @param {{ dtS: number, maxTimeS: number }} hole
+ * @param {any[]} shots  `shot` messages' shots
+ * @param {any[]} results  `shotResult` messages
+ */
+function expectPlayedFromTheirTicks(world, hole, shots, results) {
+  let fromOtherTicks = 0;
+  for (const shot of shots) {
+    const simulate = (tick) =>
+      simulateShot(
+        world,
+        { ...shot.start, vx: shot.velocity.vx, vy: shot.velocity.vy },
+        { dtS: hole.dtS, maxTimeS: hole.maxTimeS, startTick: tick },
+      );
+    const result = results.find((r) => r.shotId === shot.shotId);
+    expect(result.hash).toBe(simulate(shot.tick).hash);
+    if (simulate(shot.tick + 30).hash !== result.hash) fromOtherTicks++;
+  }
+  expect(fromOtherTicks).toBeGreaterThan(0);
+}
+
+/**
+ * Two players and a spectator in a room with `strokes` strokes a hole, on the given holes,
+ * started by the host with Enter.
+ * @param {import('@playwright/test').Browser} browser
+ * @param {string} url
+ * @param {string[]} levelIds
+ * @param {number} [strokes]  the room's maxStrokes
+ */
+async function twoPlayers(browser, url, levelIds, strokes = 1) {
+  const ada = await openPlayer(browser, DESKTOP);
+  const bob = await openPlayer(browser, PHONE);
+  const code = await createRoom(ada.page, 'Ada');
+  await joinByLink(bob.page, code, 'Bob');
+  const referee = await spectate(url, code);
+  // Few strokes a hole, so a hole ends soon (and its replay is kept).
+  const maxStrokes = ada.page.locator('#opt-max-strokes');
+  await maxStrokes.fill(String(strokes));
+  await maxStrokes.press('Tab');
+  await expect
+    .poll(() => referee.messages.filter((m) => m.type === 'options').at(-1)?.options.maxStrokes)
+    .toBe(strokes);
+  await pickHoles(ada.page, levelIds);
+  await ada.page.getByTestId('start-game').focus();
+  await ada.page.keyboard.press('Enter');
+  return { ada, bob, referee };
+}
+
 test('a windmill turns on the hole clock on two screens, and every shot through it plays as the server computed it', async ({
   browser,
   server,
 }) => {
   test.setTimeout(120_000);
   const levelId = await uploadFixture(server.url, HOLE);
-  const ada = await openPlayer(browser, DESKTOP);
-  const bob = await openPlayer(browser, PHONE);
-  const code = await createRoom(ada.page, 'Ada');
-  await joinByLink(bob.page, code, 'Bob');
-  const referee = await spectate(server.url, code);
-  // One stroke a hole, so the hole ends after a shot each and its replay is kept.
-  const maxStrokes = ada.page.locator('#opt-max-strokes');
-  await maxStrokes.fill('1');
-  await maxStrokes.press('Tab');
-  await expect
-    .poll(() => referee.messages.filter((m) => m.type === 'options').at(-1)?.options.maxStrokes)
-    .toBe(1);
-  await pickHoles(ada.page, [levelId]);
-  await ada.page.getByTestId('start-game').focus();
-  await ada.page.keyboard.press('Enter');
+  const { ada, bob, referee } = await twoPlayers(browser, server.url, [levelId]);
   const { hole } = await referee.waitFor('holeStart');
 
   // The blades turn, on the hole clock, on both screens; the artwork has no still copy of them.
@@ -139,21 +176,7 @@ test('a windmill turns on the hole clock on two screens, and every shot through 
   const results = referee.messages.filter((m) => m.type === 'shotResult');
   expect(shots.map((s) => s.tick)).toEqual([...shots.map((s) => s.tick)].sort((a, b) => a - b));
   expect(shots[1].tick - shots[0].tick).toBeGreaterThan(60); // at least half a second apart
-  let fromOtherTicks = 0;
-  for (const [i, shot] of shots.entries()) {
-    const simulate = (tick) =>
-      simulateShot(
-        world,
-        { ...shot.start, vx: shot.velocity.vx, vy: shot.velocity.vy },
-        { dtS: hole.dtS, maxTimeS: hole.maxTimeS, startTick: tick },
-      );
-    const result = results.find((r) => r.shotId === shot.shotId);
-    expect(result.hash).toBe(simulate(shot.tick).hash);
-    // The blades decide: the same shot from a quarter turn later ends elsewhere.
-    if (simulate(shot.tick + 120).hash !== result.hash) fromOtherTicks++;
-    expect(i).toBeLessThan(2);
-  }
-  expect(fromOtherTicks).toBeGreaterThan(0);
+  expectPlayedFromTheirTicks(world, hole, shots, results);
 
   // Both screens replayed both shots exactly, and rest the balls where the server says.
   for (const { page, errors } of [ada, bob]) {
@@ -190,4 +213,67 @@ test('a windmill turns on the hole clock on two screens, and every shot through 
   expect(viewer.errors).toEqual([]);
   referee.close();
   for (const { context } of [ada, bob, viewer]) await context.close();
+});
+
+test('the Funfair windmill and sliding gates play in the browser exactly as the server computes them', async ({
+  browser,
+  server,
+}) => {
+  test.setTimeout(120_000);
+  // The course's own files, uploaded as a designer would (the lobby picks uploaded holes one
+  // by one; a built-in course only whole).
+  const files = ['10-windmill.svg', '11-sliding-gates.svg'];
+  const ids = [];
+  for (const file of files)
+    ids.push(await uploadFixture(server.url, `../../../levels/funfair/${file}`));
+  // Two strokes: the balls are checked after the first shots, before the hole ends.
+  const { ada, bob, referee } = await twoPlayers(browser, server.url, ids, 2);
+  for (const [index, levelId] of ids.entries()) {
+    await expect
+      .poll(() => referee.messages.filter((m) => m.type === 'holeStart').length)
+      .toBe(index + 1);
+    const { hole } = referee.messages.filter((m) => m.type === 'holeStart')[index];
+    expect(hole.levelId).toBe(levelId);
+    const world = createWorld(hole.world);
+    for (const { page } of [ada, bob]) {
+      await expect(page.getByTestId('mover')).toHaveCount(hole.world.movers.length);
+    }
+    await saveScreenshot(bob.page, `movers-${files[index].replace('.svg', '')}-phone`);
+    // Straight at the cup, at the power of the recorded ace (tests/fixtures/levels/funfair-plays.json).
+    const shot = { dirX: 1, dirY: 0, power: 0.7 };
+    const resultsBefore = referee.messages.filter((m) => m.type === 'shotResult').length;
+    await dragShot(ada.page, shot);
+    await ada.page.waitForTimeout(500);
+    await dragShot(bob.page, shot);
+    await expect
+      .poll(() => referee.messages.filter((m) => m.type === 'shotResult').length)
+      .toBe(resultsBefore + 2);
+    const shots = referee.messages.filter((m) => m.type === 'shot' && m.shot.hole === index);
+    const ended = new Set(shots.map((m) => m.shot.shotId));
+    const results = referee.messages.filter((m) => m.type === 'shotResult' && ended.has(m.shotId));
+    expectPlayedFromTheirTicks(
+      world,
+      hole,
+      shots.map((m) => m.shot),
+      results,
+    );
+    for (const { page } of [ada, bob]) {
+      for (const result of results) {
+        const name = result.playerId === shots[0].shot.playerId ? 'Ada' : 'Bob';
+        expect(await ballPosition(page, name)).toEqual(result.ball);
+      }
+    }
+    // A second putt each (unless holed), and the hole is over.
+    for (const [i, player] of [ada, bob].entries()) {
+      const result = results.find((r) => r.playerId === shots[i].shot.playerId);
+      if (result.holeStatus !== 'holed') await dragShot(player.page, { ...shot, power: 0.2 });
+    }
+  }
+  for (const { page, errors } of [ada, bob]) {
+    await expect(page.getByTestId('final-results')).toBeVisible({ timeout: 15_000 });
+    expect(await page.evaluate(() => document.body.dataset.desyncs ?? '0')).toBe('0');
+    expect(errors).toEqual([]);
+  }
+  referee.close();
+  for (const { context } of [ada, bob]) await context.close();
 });

@@ -24,7 +24,7 @@ const noTime = (a) => ({ ...a, budget: { ...a.budget, ms: 0 } });
 
 test('both built-in courses are analysed, every hole', () => {
   expect(courses.map((c) => c.id)).toEqual(['classic', 'funfair']);
-  expect(cases).toHaveLength(18);
+  expect(cases).toHaveLength(20);
 });
 
 test.each(cases)(

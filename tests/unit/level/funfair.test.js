@@ -1,9 +1,10 @@
 /**
- * The Funfair course (levels/funfair, issue 13): nine holes that show the course elements, each
- * valid for level-check and finished within its par by recorded shots (from a search with the
- * game's physics, tests/fixtures/levels/funfair-plays.json) replayed from the tee; at least two
- * holes with slopes, one with one-way walls, one with teleporters; and the bumper hole aced by
- * banking off its bumper.
+ * The Funfair course (levels/funfair, issues 13 and 16): eleven holes that show the course
+ * elements, each valid for level-check and finished within its par by recorded shots (from a
+ * search with the game's physics, tests/fixtures/levels/funfair-plays.json) replayed from the
+ * tee; at least two holes with slopes, one with one-way walls, one with teleporters, a windmill
+ * and sliding gates; the bumper hole aced by banking off its bumper; and the movers' holes aced
+ * only at the right moment of the hole clock.
  */
 import { readFileSync } from 'node:fs';
 import { shooter } from './planner.js';
@@ -20,9 +21,9 @@ const levels = course.holes.map((h) => ({
   level: load(readFileSync(new URL(h.file, dir)), { fileName: h.file }),
 }));
 
-test('nine holes, each valid with no warnings, with the par of course.json', () => {
+test('eleven holes, each valid with no warnings, with the par of course.json', () => {
   expect(course.name).toBe('Funfair');
-  expect(levels).toHaveLength(9);
+  expect(levels).toHaveLength(11);
   for (const { file, par, level } of levels) {
     expect({ file, errors: level.errors, warnings: level.warnings }).toEqual({
       file,
@@ -41,7 +42,32 @@ test('the elements: slopes on at least two holes, one-way walls, teleporters and
   expect(
     having((l) => l.walls.some((w) => w.restitution !== undefined || w.kick)),
   ).toBeGreaterThanOrEqual(1);
+  for (const kind of ['rotate', 'slide']) {
+    expect(having((l) => (l.movers ?? []).some((m) => m.motion.kind === kind))).toBe(1);
+  }
 });
+
+test.each(['10-windmill.svg', '11-sliding-gates.svg'])(
+  '%s: the recorded ace holes out only at the right moment of the hole clock',
+  (file) => {
+    const { level } = levels.find((h) => h.file === file) ?? {};
+    const [[vx, vy, tick]] = plays[file];
+    const { tee, shoot } = shooter(level);
+    expect(shoot(tee, [vx, vy, tick]).outcome).toBe('holed');
+    // The same shot over one of the movers' periods: most moments it does not hole out.
+    const periodTicks = Math.round(
+      Math.abs(level.movers[0].motion.periodS) / holePhysics(level).dtS,
+    );
+    let holed = 0;
+    const tries = 40;
+    for (let i = 0; i < tries; i++) {
+      if (shoot(tee, [vx, vy, tick + Math.round((i * periodTicks) / tries)]).outcome === 'holed')
+        holed++;
+    }
+    expect(holed).toBeGreaterThan(0);
+    expect(holed).toBeLessThan(tries / 2);
+  },
+);
 
 test.each(levels.map((h) => [h.file, h]))(
   '%s is finished within its par by the recorded shots',

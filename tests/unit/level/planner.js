@@ -22,8 +22,8 @@ export const POWERS = 12;
 export const AIMED_POWERS = 40;
 
 /**
- * A function (from, [vx, vy]) -> simulateShot result, for shot vectors of
- * length ≤ 1 as a player sends them.
+ * A function (from, [vx, vy, tick?]) -> simulateShot result, for shot vectors of
+ * length ≤ 1 as a player sends them, hit at hole tick `tick` (default 0: the movers' clock).
  * @param {object} level  loadLevel output
  */
 export function shooter(level) {
@@ -31,11 +31,11 @@ export function shooter(level) {
   const world = createWorld(hole.world);
   return {
     tee: hole.tee,
-    shoot: (from, [vx, vy]) =>
+    shoot: (from, [vx, vy, tick = 0]) =>
       simulateShot(
         world,
         { x: from.x, y: from.y, vx: vx * hole.maxShotSpeed, vy: vy * hole.maxShotSpeed },
-        { dtS: hole.dtS, maxTimeS: hole.maxTimeS },
+        { dtS: hole.dtS, maxTimeS: hole.maxTimeS, startTick: tick },
       ),
   };
 }
