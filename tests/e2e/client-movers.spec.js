@@ -4,7 +4,8 @@
  * phone, and a spectator on the bare protocol:
  *   - the blades turn on both screens on the hole clock: each page's drawn pose is the
  *     physics' own rotation about the pivot, at the hole time of the moment it is read;
- *   - both players shoot through the turning blades at different moments; the server plays
+ *   - both players shoot through the turning blades at different moments (one of them having
+ *     reloaded the page while the other's ball rolled); the server plays
  *     each shot from its hole tick (the spectator's `shotResult` hashes are those of Node's
  *     simulation from that tick, and the same shots from other ticks end elsewhere), and both
  *     pages replay them exactly (no desync);
@@ -167,9 +168,14 @@ test('a windmill turns on the hole clock on two screens, and every shot through 
   expect(artwork).not.toContain('blade-east');
   await saveScreenshot(ada.page, 'movers-windmill');
 
-  // Ada shoots through the blades; Bob the same shot from his phone, a moment later.
+  // Ada shoots through the blades. Bob reloads his page while her ball rolls: he is back in
+  // his seat from a snapshot, with her shot replayed from its tick and the blades on the clock.
   await dragShot(ada.page, THROUGH);
-  await ada.page.waitForTimeout(700);
+  await bob.page.reload();
+  await expect(bob.page.getByTestId('course')).toHaveAttribute('data-can-shoot', 'true');
+  await expectBladesOnTheHoleClock(bob.page, hole.startedAt);
+  // Bob the same shot from his phone, a moment later.
+  await ada.page.waitForTimeout(300);
   await dragShot(bob.page, THROUGH);
   await expect.poll(() => referee.messages.filter((m) => m.type === 'shotResult').length).toBe(2);
   const shots = referee.messages.filter((m) => m.type === 'shot').map((m) => m.shot);
