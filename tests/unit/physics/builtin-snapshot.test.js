@@ -24,7 +24,7 @@ describe('the built-in hole snapshots', () => {
       .sort();
     expect(snapshots).toEqual(current.map((h) => h.name).sort());
     expect(current.filter((h) => h.course === 'classic')).toHaveLength(9);
-    expect(current.filter((h) => h.course === 'funfair')).toHaveLength(9);
+    expect(current.filter((h) => h.course === 'funfair')).toHaveLength(11);
   });
 
   test.each(current.map((h) => [h.file, h]))(
