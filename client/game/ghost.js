@@ -4,6 +4,8 @@
  * timeline.js, simulated here with the hole's own physics), so it costs the server nothing
  * per frame. It waits on the tee until you take your first shot, then plays the holder's
  * shots at their own pace: each one as long after their first as it was hit in their hole.
+ * On a hole with movers it plays on the hole clock instead, each shot at the hole time it was
+ * hit in the record's hole, so the ghost meets the blades where they are.
  */
 import { buildTimeline } from '../replay/timeline.js';
 
@@ -12,6 +14,7 @@ import { buildTimeline } from '../replay/timeline.js';
  * @property {string} name      the record holder
  * @property {number} strokes   their record
  * @property {number} durationS from their first shot to their ball's rest in the cup
+ * @property {number} firstS    the hole time of their first shot
  * @property {(elapsedS: number) => { x: number, y: number, moving: boolean, holed: boolean }} positionAt
  *   where their ball is `elapsedS` after your first shot (on the tee before it)
  */
@@ -37,6 +40,7 @@ export function ghostOf(replay, record, simulate) {
     name: holder.name,
     strokes: record.strokes,
     durationS: lastS - firstS,
+    firstS,
     positionAt(elapsedS) {
       const at = timeline.positionsAt(firstS + Math.max(0, elapsedS))[index];
       return { x: at.x, y: at.y, moving: at.moving, holed: at.holed };

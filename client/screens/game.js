@@ -456,8 +456,17 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     };
   }
 
-  const ghostElapsedS = () =>
-    ghostStartMs === null ? 0 : (performance.now() - ghostStartMs) / 1000;
+  /**
+   * How far into the record's shots the ghost is: from your first shot, or on a hole with
+   * movers from the hole clock (each of its shots at the hole time it was hit: the blades
+   * are where they were for it).
+   */
+  const ghostElapsedS = () => {
+    if (movers && shownHole && ghost) {
+      return holeClock(shownHole).holeS(performance.now()) - ghost.firstS;
+    }
+    return ghostStartMs === null ? 0 : (performance.now() - ghostStartMs) / 1000;
+  };
 
   /**
    * Follows every shot being played back and hands on what comes due now: its sounds to the

@@ -72,6 +72,8 @@ test("the ghost waits on the tee, then plays the holder's shots at their own pac
     holed: true,
   });
   expect(ghost.durationS).toBeCloseTo(3 + bob2.t, 12);
+  // His first shot was hit 2 s into his hole (tick 240): a mover hole's ghost plays from there.
+  expect(ghost.firstS).toBeCloseTo(2, 12);
   // Negative elapsed (a clock read early) is the start.
   expect(ghost.positionAt(-1)).toEqual(ghost.positionAt(0));
 });
