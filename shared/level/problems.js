@@ -65,7 +65,7 @@ export const CODES = Object.freeze({
   },
   LAYER_DUPLICATE: { hint: 'Merge the layers or rename one of them.' },
   LAYER_NAME_SUSPICIOUS: {
-    hint: 'Rename the layer to exactly walls, tee, cup, sand or water if it holds gameplay objects.',
+    hint: 'Rename the layer to exactly the gameplay layer it means (walls, tee, cup, one-way, teleports, movers, sand, water or slopes) if it holds gameplay objects.',
   },
   LAYER_HIDDEN: {
     hint: 'Show the layer (click its eye icon in Layer > Layers and Objects) or delete it; if a <style> rule or an animation hides it, delete that in Edit > XML Editor.',

@@ -37,6 +37,7 @@ import { attr, attributes } from './dom.js';
 import { parseNumber, parseNumberList } from './numbers.js';
 import { problem, quote } from './problems.js';
 import { ZONE_KIND } from '../zone-kinds.js';
+import { GAME_DEFAULTS } from '../game/defaults.js';
 
 /** @typedef {import('./problems.js').Problem} Problem */
 /**
@@ -52,7 +53,8 @@ export const SETTING_RANGES = Object.freeze({
   windDirectionDeg: { min: 0, max: 360 },
   decelMultiplier: { min: 1, max: 50 },
   wallRestitution: { min: 0, max: 2 },
-  wallKickRadiiPerS: { min: 0, max: 150 },
+  /** A kick is at most a full-power shot (shared/game/defaults.js). */
+  wallKickRadiiPerS: { min: 0, max: GAME_DEFAULTS.maxShotSpeedRadiiPerS },
   slopeRadiiPerS2: { min: 0, max: 400 },
   /** A mover's data-period, seconds, in size (a negative period turns anticlockwise). */
   moverPeriodS: { min: 0.5, max: 3600 },
