@@ -18,6 +18,7 @@ import { fitCourse, screenToSceneDirection, sceneToDisplay, zoomForBall } from '
 import { createCamera } from './camera.js';
 import { createFateLayer, momentEffects, EFFECT } from './fate-effects.js';
 import { MOMENT } from '../game/shot-moments.js';
+import { pointInPolygon } from '@shared/level/geometry.js';
 
 /** Screen sizes, in CSS pixels. */
 const LABEL_PX = 13;
@@ -644,7 +645,7 @@ function slopeArrows({ polygon, g }, r) {
     for (let j = 0; j < ny; j++) {
       const cx = x0 + (i + 0.5) * cw;
       const cy = y0 + (j + 0.5) * ch;
-      if (!insidePolygon(polygon, cx, cy)) continue;
+      if (!pointInPolygon(cx, cy, polygon)) continue;
       const tipX = cx + ux * half;
       const tipY = cy + uy * half;
       const bx = tipX - ux * 0.6 * r;
@@ -657,22 +658,6 @@ function slopeArrows({ polygon, g }, r) {
     }
   }
   return s('path', { class: 'slope-arrow', 'data-testid': 'slope-arrow', d: parts.join('') });
-}
-
-/**
- * Even-odd point in polygon.
- * @param {number[][]} polygon
- * @param {number} x
- * @param {number} y
- */
-function insidePolygon(polygon, x, y) {
-  let inside = false;
-  for (let i = 0, j = polygon.length - 1; i < polygon.length; j = i++) {
-    const [ax, ay] = polygon[i];
-    const [bx, by] = polygon[j];
-    if (ay > y !== by > y && x < ax + ((y - ay) * (bx - ax)) / (by - ay)) inside = !inside;
-  }
-  return inside;
 }
 
 /**
