@@ -16,7 +16,6 @@
  * `budget.ms` differs.
  */
 import { DEFAULT_OPTIONS } from '../game/options.js';
-import { holePhysics } from '../game/world.js';
 import { problem } from '../level/problems.js';
 import { plural } from '../plural.js';
 import { aimedAt } from './aim.js';
@@ -121,7 +120,6 @@ export function analyzeHole(level, options = {}) {
   const deadline = started + (options.timeLimitMs ?? Infinity);
   const shooter = createShooter(level, { work, deadline, now });
   const distance = cupDistance(level);
-  const hole = holePhysics(level);
 
   const phase = () => ({ shots: shooter.shots(), work: shooter.work() });
   const probe = aimedAt(shooter.tee, shooter.cup, PROBE_SHOTS);
@@ -134,7 +132,7 @@ export function analyzeHole(level, options = {}) {
     TIERS[TIERS.length - 1];
   shooter.limitWork(0.3 * work);
   const scan = scanTee(shooter, tier.tee);
-  const ace = holeInOne(scan, aceOutOfReach(hole), shooter.confirm);
+  const ace = holeInOne(scan, aceOutOfReach(shooter.hole), shooter.confirm);
   const afterScan = phase();
 
   shooter.limitWork(0.65 * work);

@@ -43,6 +43,7 @@ export const WORK = Object.freeze({ step: 1, slopeStep: 32, shot: 40 });
 
 /**
  * @typedef {object} Shooter
+ * @property {import('../game/world.js').HolePhysics} hole  the level's physics (holePhysics)
  * @property {{ x: number, y: number }} tee
  * @property {{ x: number, y: number, r: number }} cup
  * @property {number} radius  the ball's
@@ -108,6 +109,7 @@ export function createShooter(level, budget) {
     return result;
   };
   return {
+    hole,
     tee: hole.tee,
     cup: { x: level.cup.x, y: level.cup.y, r: level.cup.r },
     radius: level.ball.r,
