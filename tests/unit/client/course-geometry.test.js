@@ -47,3 +47,23 @@ test('a hole without slopes has none to draw', () => {
   });
   expect(geometry.slopes).toEqual([]);
 });
+
+test('movers come with their segments as drawn and a rotor its pivot', () => {
+  const geometry = courseGeometry({
+    name: 'Mill',
+    tee: { x: 1, y: 1 },
+    world: {
+      radius: 5,
+      segments: [[0, 0, 10, 0]],
+      movers: [
+        { segments: [[40, 10, 40, 30]], motion: { kind: 'rotate', pivot: [40, 20], periodS: 4 } },
+        { segments: [[60, 10, 60, 20]], motion: { kind: 'slide', offset: [0, 20], periodS: 2 } },
+      ],
+      bounds: { minX: 0, minY: 0, maxX: 100, maxY: 50 },
+    },
+  });
+  expect(geometry.movers).toEqual([
+    { segments: [[40, 10, 40, 30]], pivot: [40, 20] },
+    { segments: [[60, 10, 60, 20]], pivot: null },
+  ]);
+});
