@@ -99,7 +99,8 @@ const reducedMotion = () =>
  */
 export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }) {
   const stage = byId('course-stage');
-  const hudHole = byId('hud-hole');
+  const hudHoleCount = byId('hud-hole-count');
+  const hudHoleName = byId('hud-hole-name');
   const hudPar = byId('hud-par');
   const strokeCount = byId('stroke-count');
   const hudTurn = byId('hud-turn');
@@ -587,7 +588,9 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     const hole = room.hole;
     const mine = me(state);
     if (hole) {
-      setText(hudHole, `Hole ${hole.index + 1}/${hole.count} · ${hole.name}`);
+      // "Hole 1/11 · Windmill": the number never cut, the name cut where the HUD is narrow.
+      setText(hudHoleCount, `${hole.index + 1}/${hole.count}`);
+      setText(hudHoleName, ` · ${hole.name}`);
       setText(hudPar, typeof hole.par === 'number' ? ` Par ${hole.par}` : '');
     }
     setText(strokeCount, mine && you?.role !== 'spectator' ? String(mine.strokes) : '–');

@@ -94,6 +94,24 @@ test('on a 320 × 568 phone the ball is drawn 6 px across or more, and the view 
     .evaluate((el) => el.getBoundingClientRect().height);
   expect(labelHeight).toBeGreaterThan(11);
   expect(labelHeight).toBeLessThan(18);
+  // The HUD keeps the hole's number whole even here ("1/1"), only the name is cut; a screen
+  // reader still hears "Hole 1/1".
+  const count = page.locator('#hud-hole-count');
+  await expect(count).toHaveText('1/1');
+  // Whole: its box is as wide as its text, and inside what the HUD's hole item shows.
+  const shown = await count.evaluate((el) => {
+    const box = el.getBoundingClientRect();
+    const range = document.createRange();
+    range.selectNodeContents(el);
+    const text = range.getBoundingClientRect();
+    const clip = /** @type {HTMLElement} */ (el.parentElement).getBoundingClientRect();
+    return {
+      whole: box.width >= text.width - 0.5,
+      inside: box.left >= clip.left - 0.5 && box.right <= clip.right + 0.5,
+    };
+  });
+  expect(shown).toEqual({ whole: true, inside: true });
+  await expect(page.getByTestId('hole-number')).toHaveText(/^Hole 1\/1 · /);
   const firstView = (await course.getAttribute('viewBox'))?.split(' ').map(Number) ?? [];
   await saveScreenshot(page, 'zoom-phone-320x568');
 
