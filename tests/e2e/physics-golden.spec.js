@@ -3,23 +3,30 @@
  * server exactly as the client does, reproduces the golden hashes recorded in Node
  * (tests/fixtures/physics/golden.json) for every shot of every case: the fixture courses one
  * test each, the nine Classic holes in one per solver, the nine Funfair holes (every course
- * element, slopes included) in one.
+ * element, slopes included) in one, the mover holes of issue 16 (a windmill, a sliding gate;
+ * every shot at its own tick of the hole clock) in one.
  */
 import { test, expect } from './fixtures.js';
 import { goldenRunner, loadGolden, runnerInput } from '../fixtures/physics/golden.js';
+import { MOVER_COURSES } from '../fixtures/physics/scenes.js';
 
 const golden = loadGolden();
 const builtin = golden.cases.filter((c) => c.scene.startsWith('builtin-'));
 const funfair = builtin.filter((c) => c.scene.startsWith('builtin-funfair-'));
 const classic = builtin.filter((c) => !funfair.includes(c));
+const movers = golden.cases.filter((c) => MOVER_COURSES.includes(c.scene));
 const groups = [
-  ...golden.cases.filter((c) => !builtin.includes(c)).map((c) => [c.name, [c]]),
+  ...golden.cases
+    .filter((c) => !builtin.includes(c) && !movers.includes(c))
+    .map((c) => [c.name, [c]]),
   ...['swept', 'discrete'].map((solver) => [
     `the Classic course (9 holes, ${solver})`,
     classic.filter((c) => c.solver === solver),
   ]),
   // Every course element, slopes included (swept: the discrete solver has no slopes).
   ['the Funfair course (9 holes, swept)', funfair],
+  // Loaded from their level files as the server would; each shot at its own hole-clock tick.
+  [`the mover holes (${movers.map((c) => c.scene).join(', ')})`, movers],
 ];
 
 for (const [title, cases] of groups) {
