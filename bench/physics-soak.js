@@ -2,16 +2,20 @@
 /**
  * The big soak (issue 3): 10^6 random shots in the closed fixture courses with the swept
  * solver, at all six dts and up to 3000 units/s, counting escapes, NaN and penetrations
- * (tests/fixtures/physics/soak.js; the CI test runs 10^4 of the same); then the Funfair course
- * (issue 13: every element, slopes included): a tenth as many shots from the nine tees
- * (runHoleSoak). Writes the "Soak" section of docs/bench/physics.md (between its soak
- * markers), leaving the rest as bench/physics.js wrote it.
- *   node bench/physics-soak.js [shots]   (default 1000000; about 15 minutes on one core)
+ * (tests/fixtures/physics/soak.js; the CI test runs 10^4 of the same). A tenth of them
+ * (MOVER_SHARE) are in the closed mover holes (issue 16: a windmill, a sliding gate), each at
+ * a random tick of the hole clock, counting also where a mover ended inside the ball. Then the
+ * Funfair course (issue 13: every element, slopes included): a tenth as many shots from the
+ * nine tees (runHoleSoak; a hole with movers at random ticks). Writes the "Soak" section of
+ * docs/bench/physics.md (between its soak markers), leaving the rest as bench/physics.js
+ * wrote it.
+ *   node bench/physics-soak.js [shots]   (default 1000000; about 30 minutes on one core)
  */
 import { cpus, platform, release } from 'node:os';
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { runHoleSoak, runSoak, SOAK_DTS } from '../tests/fixtures/physics/soak.js';
+import { MOVER_SHARE, runHoleSoak, runSoak, SOAK_DTS } from '../tests/fixtures/physics/soak.js';
+import { COURSES, MOVER_COURSES } from '../tests/fixtures/physics/scenes.js';
 import { builtinScenes } from '../tests/fixtures/physics/builtin.js';
 
 const total = Number(process.argv[2] ?? 1000000);
@@ -33,18 +37,33 @@ const sum = {
   nan: 0,
   escapes: 0,
   penetrations: 0,
+  moverOverlaps: 0,
+  unexplainedMoverOverlaps: 0,
 };
 /** @type {Record<string, number>} */
 const outcomes = {};
+/** @type {Record<string, Record<string, number>>} */
+const byCourse = {};
 const failures = [];
+const overlapExamples = [];
 for (let batch = 0; sum.shots < total; batch++) {
   const stats = runSoak({ shots: Math.min(BATCH, total - sum.shots), seed: 1000 + batch });
   for (const key of Object.keys(sum)) sum[key] += stats[key];
   for (const [k, v] of Object.entries(stats.outcomes)) outcomes[k] = (outcomes[k] ?? 0) + v;
+  for (const [course, counts] of Object.entries(stats.byCourse)) {
+    const own = (byCourse[course] ??= {});
+    for (const [k, v] of Object.entries(counts)) own[k] = (own[k] ?? 0) + v;
+  }
   failures.push(...stats.failures.slice(0, 10 - failures.length));
+  overlapExamples.push(
+    ...stats.moverOverlapExamples
+      .slice(0, 3 - overlapExamples.length)
+      .map((o) => ({ batch, ...o })),
+  );
   console.log(
     `${sum.shots} shots, ${sum.steps} steps: escapes ${sum.escapes}, NaN ${sum.nan}, ` +
-      `penetrations ${sum.penetrations}, limited steps ${sum.limitedSteps}`,
+      `penetrations ${sum.penetrations}, limited steps ${sum.limitedSteps}, ` +
+      `mover overlaps ${sum.moverOverlaps} (unexplained ${sum.unexplainedMoverOverlaps})`,
   );
 }
 // The Funfair course: a tenth as many shots, from its tees.
@@ -59,6 +78,8 @@ const holes = {
   nan: 0,
   escapes: 0,
   penetrations: 0,
+  moverOverlaps: 0,
+  unexplainedMoverOverlaps: 0,
 };
 /** @type {Record<string, number>} */
 const holeOutcomes = {};
@@ -74,7 +95,8 @@ for (let batch = 0; holes.shots < holeTotal; batch++) {
   failures.push(...stats.failures.slice(0, 10 - failures.length));
   console.log(
     `Funfair: ${holes.shots} shots, ${holes.steps} steps: escapes ${holes.escapes}, NaN ${holes.nan}, ` +
-      `penetrations ${holes.penetrations}, limited steps ${holes.limitedSteps}`,
+      `penetrations ${holes.penetrations}, limited steps ${holes.limitedSteps}, ` +
+      `mover overlaps ${holes.moverOverlaps} (unexplained ${holes.unexplainedMoverOverlaps})`,
   );
 }
 const seconds = (Date.now() - started.getTime()) / 1000;
@@ -87,10 +109,15 @@ const section = [
     `(${cpus()[0]?.model ?? 'unknown CPU'}, ${platform()} ${release()}, Node ${process.version}; ` +
     `${seconds.toFixed(0)} s).`,
   '',
-  `${sum.shots.toLocaleString('en-US')} random shots with the swept solver in the box, classic ` +
-    'and arena courses (random start, direction and speed up to 3000 units/s; each shot one ' +
+  `${sum.shots.toLocaleString('en-US')} random shots with the swept solver in the ${COURSES.join(', ')} ` +
+    `courses and, a share of ${MOVER_SHARE}, the mover holes ${MOVER_COURSES.join(', ')} ` +
+    '(tests/fixtures/levels/movers through shared/level and holePhysics: a windmill, a sliding ' +
+    'gate, in closed rooms). Random start, direction and speed up to 3000 units/s; each shot one ' +
     `of the six dts ${SOAK_DTS.map((d) => `1/${Math.round(1 / d)}`).join(', ')} and one of ` +
-    "three restitutions, the course's own, 0 and 1; at most 8 simulated seconds).",
+    "three restitutions, the course's own, 0 and 1; at most 8 simulated seconds. In the mover " +
+    'holes each shot starts at its own random tick of the hole clock (0 to 10^7), clear of the ' +
+    'movers as they are then, and every eighth is a ball at rest in a swept area, which the ' +
+    'mover strikes.',
   '',
   '| shots | steps | contacts | escapes | NaN | penetrations | steps out of work budget |',
   '| ---: | ---: | ---: | ---: | ---: | ---: | ---: |',
@@ -100,10 +127,28 @@ const section = [
     .map(([k, v]) => `${k} ${v}`)
     .join(', ')}.`,
   '',
+  'Per course; a mover overlap is a shot that ended with a mover segment closer than r - 1e-9 ' +
+    'of the course to the centre, at the final pose (hole time startTick dt + t). ' +
+    'docs/physics.md allows it only after a step out of its work budget (the pinch rule, and ' +
+    'its Limits: a ball carried or pushed along a turning blade is passed through); one in a ' +
+    'shot that came to rest or had no such step is counted as unexplained, a failure.',
+  '',
+  '| course | shots | steps | contacts | steps out of work budget | mover overlaps |',
+  '| --- | ---: | ---: | ---: | ---: | ---: |',
+  ...Object.entries(byCourse).map(
+    ([course, c]) =>
+      `| ${course} | ${c.shots} | ${c.steps} | ${c.contacts} | ${c.limitedSteps} | ${c.moverOverlaps} |`,
+  ),
+  '',
+  `Mover overlaps: ${sum.moverOverlaps}, unexplained ${sum.unexplainedMoverOverlaps}` +
+    (overlapExamples.length === 0
+      ? '.'
+      : `; the first (batch seed 1000 + batch): \`${JSON.stringify(overlapExamples)}\`.`),
+  '',
   `The Funfair course (levels/funfair, every course element and slopes): ${holes.shots.toLocaleString('en-US')} ` +
-    'shots from its nine tees in random directions at up to 3000 units/s, the six dts in turn, ' +
-    "at most 8 simulated seconds; an escape is the outcome 'out', a penetration a centre closer " +
-    'than r - 1e-9 of the course to a wall or a bumper.',
+    `shots from its ${funfair.length} tees in random directions at up to 3000 units/s, the six dts in turn, ` +
+    "at most 8 simulated seconds (on a hole with movers, each at a random tick of the hole clock); an escape is the outcome 'out', a penetration a centre closer " +
+    `than r - 1e-9 of the course to a wall or a bumper. Mover overlaps: ${holes.moverOverlaps}, unexplained ${holes.unexplainedMoverOverlaps}.`,
   '',
   '| shots | steps | contacts | escapes | NaN | penetrations | steps out of work budget |',
   '| ---: | ---: | ---: | ---: | ---: | ---: | ---: |',
@@ -115,7 +160,7 @@ const section = [
   '',
   failures.length === 0
     ? 'No shot failed.'
-    : `First failures: \`${JSON.stringify(failures.map((f) => ({ kind: f.kind, course: f.course ?? f.hole, index: f.index, shot: f.shot, dtS: f.dtS })))}\``,
+    : `First failures: \`${JSON.stringify(failures.map((f) => ({ kind: f.kind, course: f.course ?? f.hole, index: f.index, shot: f.shot, startTick: f.startTick, dtS: f.dtS })))}\``,
   END,
 ].join('\n');
 
@@ -131,5 +176,12 @@ const next =
 writeFileSync(MD, next, 'utf8');
 console.log(`wrote the soak section of ${MD}`);
 const bad =
-  sum.escapes + sum.nan + sum.penetrations + holes.escapes + holes.nan + holes.penetrations;
+  sum.escapes +
+  sum.nan +
+  sum.penetrations +
+  sum.unexplainedMoverOverlaps +
+  holes.escapes +
+  holes.nan +
+  holes.penetrations +
+  holes.unexplainedMoverOverlaps;
 process.exitCode = bad === 0 ? 0 : 1;

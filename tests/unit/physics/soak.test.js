@@ -1,34 +1,89 @@
 /**
- * The CI soak (issue 3): 10^4 random shots in the closed courses, 0 escapes, 0 NaN, 0
- * penetrations; 1,000 fast shots in each kind of element arena (issue 13), never out of its
- * box; and 2,700 from the tees of the Funfair course (every element, slopes included). The
- * 10^6-shot soak is bench/physics-soak.js.
+ * The CI soak (issue 3): 10^4 random shots in the closed courses, a tenth of them in the mover
+ * holes (issue 16) at random ticks of the hole clock, 0 escapes, 0 NaN, 0 penetrations, and a
+ * mover inside the ball at the end only where docs/physics.md allows it; 1,000 fast shots in
+ * each kind of element arena (issue 13), never out of its box; and 2,700 from the tees of the
+ * Funfair course (every element, slopes included). The 10^6-shot soak is
+ * bench/physics-soak.js.
  */
-import { runHoleSoak, runSoak } from '../../fixtures/physics/soak.js';
+import { readFileSync } from 'node:fs';
+import { MOVER_SHARE, runHoleSoak, runSoak } from '../../fixtures/physics/soak.js';
+import { COURSES, loadScene, MOVER_COURSES } from '../../fixtures/physics/scenes.js';
+import { MOVER_HOLES } from '../../fixtures/physics/level-scenes.js';
+import { loadLevel } from '../../../shared/level/index.js';
+import { parseXml } from '../../../shared/level/xml-xmldom.js';
 import { builtinScenes } from '../../fixtures/physics/builtin.js';
 import { createWorld, simulateShot } from '../../../shared/physics/index.js';
 import { bumperArena, oneWayArena, teleportArena } from '../../fixtures/physics/arenas.js';
 import { rng } from '../../fixtures/random.js';
 
 describe('the soak', () => {
-  test('swept: 10^4 random shots at up to 3000 units/s: 0 escapes, 0 NaN, 0 penetrations', () => {
+  test('swept: 10^4 random shots at up to 3000 units/s, a tenth in the mover holes: 0 escapes, 0 NaN, 0 penetrations', () => {
     // The three coarser dts and 4 s per shot keep it to about 2 million steps; the bench soak
     // runs all six dts for 8 s each.
     const stats = runSoak({ shots: 10000, seed: 1, dts: [1 / 30, 1 / 60, 1 / 120], maxTimeS: 4 });
     expect(stats.shots).toBe(10000);
     expect(stats.failures).toEqual([]);
     expect(stats).toMatchObject({ nan: 0, escapes: 0, penetrations: 0 });
-    // Shots ended at rest, in water and on time, and the work budget was (nearly) never hit.
+    expect(Object.keys(stats.byCourse)).toEqual([...COURSES, ...MOVER_COURSES]);
+    for (const name of MOVER_COURSES) {
+      expect(stats.byCourse[name].shots).toBe((10000 * MOVER_SHARE) / MOVER_COURSES.length);
+    }
+    // Shots ended at rest, in water and on time, and the work budget was never hit in the
+    // walls-only courses; in the mover holes, at most in one step in 100 (the pushed and
+    // pinched balls of docs/physics.md; measured 95 of 77,487 steps at the windmill, 563 of
+    // 70,791 at the gate).
     expect(Object.keys(stats.outcomes)).toEqual(
-      expect.arrayContaining(['rest', 'timeout', 'water']),
+      expect.arrayContaining(['rest', 'timeout', 'water', 'holed']),
     );
-    expect(stats.limitedSteps).toBeLessThan(stats.steps * 1e-4);
+    for (const name of COURSES) expect(stats.byCourse[name].limitedSteps).toBe(0);
+    for (const name of MOVER_COURSES) {
+      const own = stats.byCourse[name];
+      expect(own.contacts).toBeGreaterThan(own.shots);
+      expect(own.limitedSteps).toBeLessThan(own.steps * 1e-2);
+    }
+    // A mover ended inside the ball only after a step out of its budget, in a shot that ran
+    // to the time limit (the pass-through of docs/physics.md, "Limits"; measured 7 of the
+    // 1,000 mover shots), never in one that came to rest.
+    expect(stats.unexplainedMoverOverlaps).toBe(0);
+    expect(stats.moverOverlaps).toBeLessThan(0.03 * 10000 * MOVER_SHARE);
+  });
+
+  test("the mover holes are closed rooms: every edge of the soak's enclosure is a wall of the level", () => {
+    for (const name of MOVER_COURSES) {
+      const hole = MOVER_HOLES[name];
+      const path = new URL(`../../fixtures/levels/movers/${hole.file}`, import.meta.url);
+      const level = loadLevel(readFileSync(path, 'utf8'), { parseXml, fileName: hole.file });
+      const walls = level.walls.flatMap((w) => w.segments).map((seg) => seg.join(' '));
+      const { enclosure } = loadScene(name);
+      expect(enclosure).toHaveLength(4);
+      enclosure.forEach((p, i) => {
+        const q = enclosure[(i + 1) % enclosure.length];
+        const edge = [...p, ...q].join(' ');
+        const reversed = [...q, ...p].join(' ');
+        expect(walls.includes(edge) || walls.includes(reversed)).toBe(true);
+      });
+      // And the movers stay inside it, so a ball they strike is counted where it ends.
+      const { world } = loadScene(name);
+      for (const m of world.movers) {
+        for (const [x1, y1, x2, y2] of m.segments) {
+          for (const [x, y] of [
+            [x1, y1],
+            [x2, y2],
+          ]) {
+            expect(x > 10 && x < 590 && y > 10 && y < 190).toBe(true);
+          }
+        }
+      }
+    }
   });
 
   test('discrete: 2,000 shots slower than r per step: 0 escapes, 0 NaN', () => {
     // The seed's algorithm detects a wall only while the ball is within r of it at the end of
-    // a step, so it is soaked where it is meant to work (under r = 5 per 1/30 s step).
+    // a step, so it is soaked where it is meant to work (under r = 5 per 1/30 s step); it has
+    // no movers, so only the walls-only courses.
     const stats = runSoak({ shots: 2000, seed: 2, solver: 'discrete', maxSpeed: 140 });
+    expect(Object.keys(stats.byCourse)).toEqual([...COURSES]);
     expect(stats.nan).toBe(0);
     expect(stats.escapes).toBe(0);
   });
