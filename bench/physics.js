@@ -18,6 +18,14 @@
  *     (one pass at a coarse step takes a few ms, the size of a scheduler tick or of a
  *     background compilation that the process clock also counts), and every claim is a ratio
  *     measured in the same run;
+ *   - movers (issue 16): the cost per simulated second of the windmill and sliding-gate holes
+ *     (tests/fixtures/levels/movers, loaded through shared/level and holePhysics) against the
+ *     same holes with their movers removed (walls only), the same shots from the tee (each at
+ *     a random tick of the hole clock) at every dt, the two timed in interleaved rounds. They
+ *     run last: once a process has simulated a world with movers, V8 recompiles the swept
+ *     step more generally and walls-only worlds cost more (docs/physics.md, Movers, Limits),
+ *     so every other measurement here is taken before the first mover shot; the walls-only
+ *     twins are timed both then (in the main rounds) and at the end, beside the movers;
  *   - the broadphase: cost per simulated second on pillar fields of 104 to 10,004 segments;
  *   - world build: CPU time of createWorld against the segment count, on the pillar fields
  *     (short walls) and on pages of long crossing walls at r = 0.5 (up to 19,904 segments).
@@ -37,8 +45,11 @@ import {
   crossingLines,
   insidePolygon,
   loadScene,
+  MOVER_COURSES,
+  moverStartTick,
   pillarField,
   randomShots,
+  rng,
   worldDefinition,
 } from '../tests/fixtures/physics/scenes.js';
 
@@ -207,6 +218,89 @@ function measureBounce(method, dtS, cases) {
   return { angleMedian: quantile(errors, 0.5), angleMax: Math.max(...errors) };
 }
 
+/**
+ * The mover holes, each against itself without its movers: the same shots from the tee (a
+ * random direction, 5 to 100 % of full power, each at its own tick of the hole clock, which
+ * the walls-only world ignores). Here only the walls-only twin runs (untimed, at every dt: the
+ * warm-up), so the process has still simulated no mover; `warmMovers` runs the movers' worlds
+ * once (the warm-up, and how many shots the movers change); the caller times both
+ * (`time('walls' | 'movers')`) in its interleaved rounds.
+ */
+function moverCases() {
+  const shotsPerHole = QUICK ? 6 : 60;
+  return MOVER_COURSES.flatMap((name, h) => {
+    const scene = loadScene(name);
+    const definition = worldDefinition(scene);
+    const random = rng(300 + h);
+    const shots = Array.from({ length: shotsPerHole }, () => {
+      const angle = 2 * Math.PI * random();
+      const speed = scene.maxShotSpeed * (0.05 + 0.95 * random());
+      const shot = {
+        x: scene.tee.x,
+        y: scene.tee.y,
+        vx: speed * Math.cos(angle),
+        vy: speed * Math.sin(angle),
+      };
+      return { shot, startTick: moverStartTick(random) };
+    });
+    const worlds = {
+      movers: createWorld(definition),
+      walls: createWorld({ ...definition, movers: undefined }),
+    };
+    return DTS.map((dtS) => {
+      const run = (/** @type {'movers' | 'walls'} */ which) =>
+        shots.map(({ shot, startTick }) =>
+          simulateShot(worlds[which], shot, { dtS, maxTimeS: MAX_TIME_S, startTick }),
+        );
+      const wallsOnly = run('walls');
+      const time = (/** @type {'movers' | 'walls'} */ which) => {
+        let simulated = 0;
+        const t0 = cpuUs();
+        do {
+          for (const { shot, startTick } of shots) {
+            simulated += simulateShot(worlds[which], shot, {
+              dtS,
+              maxTimeS: MAX_TIME_S,
+              startTick,
+            }).t;
+          }
+        } while (cpuUs() - t0 < MIN_ROUND_US);
+        return (cpuUs() - t0) / simulated;
+      };
+      return {
+        name,
+        title: scene.description.match(/\("([^"]*)"\)/)?.[1] ?? name,
+        dtS,
+        shots: shots.length,
+        wallsOnly,
+        changed: 0,
+        simS: { movers: NaN, walls: sumT(wallsOnly) / shots.length },
+        limitedSteps: 0,
+        run,
+        time,
+        /** walls: at the end, beside the movers; wallsFirst: before any mover shot */
+        us: { movers: Infinity, walls: Infinity, wallsFirst: Infinity },
+      };
+    });
+  });
+}
+
+/**
+ * The first mover shots of the process: each case's shots once in its world with movers.
+ * @param {ReturnType<typeof moverCases>} movers
+ */
+function warmMovers(movers) {
+  for (const m of movers) {
+    const withMovers = m.run('movers');
+    m.changed = withMovers.filter((r, i) => r.hash !== m.wallsOnly[i].hash).length;
+    m.simS.movers = sumT(withMovers) / m.shots;
+    m.limitedSteps = withMovers.reduce((n, r) => n + r.limitedSteps, 0);
+  }
+}
+
+/** @param {{ t: number }[]} results */
+const sumT = (results) => results.reduce((t, r) => t + r.t, 0);
+
 function measureScaling() {
   const rows = [];
   for (const k of QUICK ? [5, 25] : [5, 12, 25, 50]) {
@@ -303,12 +397,15 @@ function main() {
       discrete: measureRest(METHODS[1], dtS, subset),
     };
   });
+  const movers = moverCases();
   for (let round = 0; round < OUR_REPEATS; round++) {
     for (const r of table) if (r.ours) r.usPerSimS = Math.min(r.usPerSimS, r.time());
     for (const s of subsets) {
       s.swept.usPerSimS = Math.min(s.swept.usPerSimS, s.swept.time());
       s.discrete.usPerSimS = Math.min(s.discrete.usPerSimS, s.discrete.time());
     }
+    // The mover holes' walls-only twins, before the process has simulated any mover.
+    for (const m of movers) m.us.wallsFirst = Math.min(m.us.wallsFirst, m.time('walls'));
   }
   for (const r of table) {
     console.log(
@@ -342,8 +439,92 @@ function main() {
       );
     }
   }
+  // Last, the movers (see the header): each mover hole and its walls-only twin one after the
+  // other in every round.
+  warmMovers(movers);
+  for (let round = 0; round < OUR_REPEATS; round++) {
+    for (const m of movers) {
+      m.us.movers = Math.min(m.us.movers, m.time('movers'));
+      m.us.walls = Math.min(m.us.walls, m.time('walls'));
+    }
+  }
+  for (const m of movers) {
+    console.log(
+      `${m.name.padEnd(20)} dt=${dtLabel(m.dtS).padEnd(6)} movers ${fixed(m.us.movers).padStart(7)}, ` +
+        `walls only ${fixed(m.us.walls).padStart(7)} us/sim-s: x${(m.us.movers / m.us.walls).toFixed(2)}` +
+        `  (${m.changed} of ${m.shots} shots changed; walls only before any mover shot ${fixed(m.us.wallsFirst)})`,
+    );
+  }
   const finished = new Date();
-  writeReport({ started, finished, table, subsets, scaling, build, cases, bounces, elements });
+  writeReport({
+    started,
+    finished,
+    table,
+    subsets,
+    scaling,
+    build,
+    cases,
+    bounces,
+    elements,
+    movers,
+  });
+}
+
+/**
+ * The section of the mover holes against themselves without their movers.
+ * @param {ReturnType<typeof moverCases>} movers
+ */
+function moverMarkdown(movers) {
+  const lines = [
+    '## Movers: a windmill and a sliding gate against the same holes without them',
+    '',
+  ];
+  const names = [...new Set(movers.map((m) => m.name))];
+  lines.push(
+    `The mover holes of issue 16 (${names.map((n) => `\`${n}\``).join(', ')}: ` +
+      '`tests/fixtures/levels/movers`, loaded through `shared/level` and `holePhysics` as the ' +
+      `server would), ${movers[0].shots} shots each from the tee (random directions, 5 to 100 % ` +
+      'of full power, each at its own random tick of the hole clock), against the same holes ' +
+      'with their movers removed (walls only), the same shots, the two timed one after the ' +
+      'other in 5 rounds (the least kept) at the end of the run, after every other ' +
+      'measurement: once a process has simulated a world with movers, V8 recompiles the swept ' +
+      'step more generally and a walls-only world costs more (docs/physics.md, Movers, ' +
+      'Limits). The last column is the walls-only twin timed in the main rounds, before the ' +
+      'first mover shot. Cost is CPU us per simulated second; "changed" counts the shots whose ' +
+      'end the movers change.',
+  );
+  lines.push('');
+  lines.push(
+    '| hole | dt (s) | with movers | walls only | ratio | simulated s per shot (with / without) | changed | steps out of work budget | walls only, before any mover shot |',
+  );
+  lines.push('| --- | --- | ---: | ---: | ---: | --- | ---: | ---: | ---: |');
+  for (const m of movers) {
+    lines.push(
+      `| ${m.title} | ${dtLabel(m.dtS)} | ${fixed(m.us.movers)} | ${fixed(m.us.walls)} | ` +
+        `${(m.us.movers / m.us.walls).toFixed(2)}x | ${m.simS.movers.toFixed(2)} / ${m.simS.walls.toFixed(2)} | ` +
+        `${m.changed} of ${m.shots} | ${m.limitedSteps} | ${fixed(m.us.wallsFirst)} |`,
+    );
+  }
+  lines.push('');
+  for (const name of names) {
+    const rows = movers.filter((m) => m.name === name);
+    const ratios = rows.map((m) => m.us.movers / m.us.walls);
+    const game = rows.find((m) => Math.round(1 / m.dtS) === 120);
+    lines.push(
+      `- ${rows[0].title}: ${ratios.map((q, i) => `${dtLabel(rows[i].dtS)} ${q.toFixed(2)}x`).join(', ')}` +
+        (game
+          ? `; at the game's dt of 1/120 s, ${fixed(game.us.movers)} against ${fixed(game.us.walls)} us per simulated second (${(game.us.movers / game.us.walls).toFixed(2)}x).`
+          : '.'),
+    );
+  }
+  const late = movers.map((m) => m.us.walls / m.us.wallsFirst);
+  lines.push(
+    `- The walls-only twins after the first mover shots against before them: ` +
+      `x${Math.min(...late).toFixed(2)} to x${Math.max(...late).toFixed(2)} ` +
+      `(${movers.map((m, i) => `${m.title} ${dtLabel(m.dtS)} x${late[i].toFixed(2)}`).join(', ')}).`,
+  );
+  lines.push('');
+  return lines;
 }
 
 function writeReport({
@@ -356,6 +537,7 @@ function writeReport({
   cases,
   bounces,
   elements,
+  movers,
 }) {
   if (!existsSync(OUT_DIR)) mkdirSync(OUT_DIR, { recursive: true });
   const row = (method, dtS) => table.find((r) => r.method === method && r.dtS === dtS);
@@ -463,6 +645,7 @@ function writeReport({
     lines.push(`### ${t.label[0].toUpperCase()}${t.label.slice(1)}`, '');
     lines.push(...elementMarkdown(t, wallsOnly));
   }
+  lines.push(...moverMarkdown(movers));
   lines.push('## Broadphase: cost against segment count');
   lines.push('');
   lines.push(

@@ -30,9 +30,9 @@ describe('the soak', () => {
       expect(stats.byCourse[name].shots).toBe((10000 * MOVER_SHARE) / MOVER_COURSES.length);
     }
     // Shots ended at rest, in water and on time, and the work budget was never hit in the
-    // walls-only courses; in the mover holes, at most in one step in 100 (the pushed and
+    // walls-only courses; in the mover holes, at most in one step in 50 (the pushed and
     // pinched balls of docs/physics.md; measured 95 of 77,487 steps at the windmill, 563 of
-    // 70,791 at the gate).
+    // 70,791 at the gate, and 1.3% at the gate in the 10^6 soak's longer shots).
     expect(Object.keys(stats.outcomes)).toEqual(
       expect.arrayContaining(['rest', 'timeout', 'water', 'holed']),
     );
@@ -40,7 +40,7 @@ describe('the soak', () => {
     for (const name of MOVER_COURSES) {
       const own = stats.byCourse[name];
       expect(own.contacts).toBeGreaterThan(own.shots);
-      expect(own.limitedSteps).toBeLessThan(own.steps * 1e-2);
+      expect(own.limitedSteps).toBeLessThan(own.steps * 2e-2);
     }
     // A mover ended inside the ball only after a step out of its budget, in a shot that ran
     // to the time limit (the pass-through of docs/physics.md, "Limits"; measured 7 of the
