@@ -6,7 +6,7 @@
  * (MOVER_SHARE) are in the closed mover holes (issue 16: a windmill, a sliding gate), each at
  * a random tick of the hole clock, counting also where a mover ended inside the ball. Then the
  * Funfair course (issue 13: every element, slopes included): a tenth as many shots from the
- * nine tees (runHoleSoak; a hole with movers at random ticks). Writes the "Soak" section of
+ * eleven tees (runHoleSoak; a hole with movers at random ticks). Writes the "Soak" section of
  * docs/bench/physics.md (between its soak markers), leaving the rest as bench/physics.js
  * wrote it.
  *   node bench/physics-soak.js [shots]   (default 1000000; about 30 minutes on one core)

@@ -2,7 +2,7 @@
  * Determinism across engines (issue 3): Chromium, importing shared/physics from the real
  * server exactly as the client does, reproduces the golden hashes recorded in Node
  * (tests/fixtures/physics/golden.json) for every shot of every case: the fixture courses one
- * test each, the nine Classic holes in one per solver, the nine Funfair holes (every course
+ * test each, the nine Classic holes in one per solver, the eleven Funfair holes (every course
  * element, slopes included) in one, the mover holes of issue 16 (a windmill, a sliding gate;
  * every shot at its own tick of the hole clock) in one.
  */
@@ -24,7 +24,7 @@ const groups = [
     classic.filter((c) => c.solver === solver),
   ]),
   // Every course element, slopes included (swept: the discrete solver has no slopes).
-  ['the Funfair course (9 holes, swept)', funfair],
+  [`the Funfair course (${funfair.length} holes, swept)`, funfair],
   // Loaded from their level files as the server would; each shot at its own hole-clock tick.
   [`the mover holes (${movers.map((c) => c.scene).join(', ')})`, movers],
 ];

@@ -1,6 +1,6 @@
 /**
  * Determinism (issue 3): recorded random shots (1,000 per fixture course case, 1,008 from the
- * tees of the nine built-in holes with each solver, 1,000 on each mover hole of issue 16, every
+ * tees of the built-in holes (nine Classic with each solver, eleven Funfair swept), 1,000 on each mover hole of issue 16, every
  * one at its own tick of the hole clock) give exactly the recorded final-state hashes.
  * tests/e2e/physics-golden.spec.js checks the same hashes in Chromium, so Node and the browser
  * agree bit for bit.
@@ -25,11 +25,11 @@ describe('golden hashes', () => {
     const classic = builtin.filter((c) => !funfair.includes(c));
     const fixtures = golden.cases.filter((c) => !c.scene.startsWith('builtin-'));
     expect(fixtures.length).toBeGreaterThanOrEqual(5);
-    // The nine Classic holes with each solver; the nine Funfair holes with the swept solver
+    // The nine Classic holes with each solver; the eleven Funfair holes with the swept solver
     // (the discrete one has no slopes).
     expect(classic.filter((c) => c.solver === 'swept')).toHaveLength(9);
     expect(classic.filter((c) => c.solver === 'discrete')).toHaveLength(9);
-    expect(funfair.filter((c) => c.solver === 'swept')).toHaveLength(9);
+    expect(funfair.filter((c) => c.solver === 'swept')).toHaveLength(11);
     expect(funfair.filter((c) => c.solver === 'discrete')).toHaveLength(0);
     for (const c of golden.cases) expect(c.hashes).toHaveLength(golden.shots[c.shots].length);
     for (const c of fixtures) expect(golden.shots[c.shots].length).toBeGreaterThanOrEqual(1000);

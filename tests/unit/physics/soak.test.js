@@ -2,7 +2,7 @@
  * The CI soak (issue 3): 10^4 random shots in the closed courses, a tenth of them in the mover
  * holes (issue 16) at random ticks of the hole clock, 0 escapes, 0 NaN, 0 penetrations, and a
  * mover inside the ball at the end only where docs/physics.md allows it; 1,000 fast shots in
- * each kind of element arena (issue 13), never out of its box; and 2,700 from the tees of the
+ * each kind of element arena (issue 13), never out of its box; and 3,300 from the tees of the
  * Funfair course (every element, slopes included). The 10^6-shot soak is
  * bench/physics-soak.js.
  */
@@ -90,22 +90,22 @@ describe('the soak', () => {
 });
 
 describe('the soak of the Funfair course', () => {
-  test('2,700 shots from its nine tees at up to 3000 units/s: 0 escapes, 0 NaN, 0 penetrations', () => {
+  test('3,300 shots from its eleven tees at up to 3000 units/s, the movers at random ticks: 0 escapes, 0 NaN, 0 penetrations', () => {
     const scenes = builtinScenes()
       .filter((h) => h.course === 'funfair')
       .map((h) => h.name);
-    expect(scenes).toHaveLength(9);
+    expect(scenes).toHaveLength(11);
     const stats = runHoleSoak({
       scenes,
-      shots: 2700,
+      shots: 3300,
       seed: 3,
       dts: [1 / 30, 1 / 60, 1 / 120],
       maxTimeS: 4,
     });
-    expect(stats.shots).toBe(2700);
+    expect(stats.shots).toBe(3300);
     expect(stats.failures).toEqual([]);
     expect(stats).toMatchObject({ nan: 0, escapes: 0, penetrations: 0 });
-    expect(stats.contacts).toBeGreaterThan(2700);
+    expect(stats.contacts).toBeGreaterThan(3300);
     expect(stats.limitedSteps).toBeLessThan(stats.steps * 1e-3);
   });
 });
