@@ -114,15 +114,30 @@ function triangleScale(ax, ay, az, rx, ry, rz, speed, aero) {
 const force = new Float64Array(3);
 
 /**
- * Adds the spring and damper between particle 1 (at o1) and its neighbour at (i2, j2)
+ * The twelve springs of a particle, in grid.js NEIGHBOURS order: the neighbour's offset
+ * (SPRING_DI, SPRING_DJ) and, filled per particle, [rest length m, stiffness N/m, damping
+ * N s/m] at 3k in `spring`. addSpring takes the spring's index, not the three numbers: a
+ * double passed to a call the JIT does not inline is boxed as a heap number, and the
+ * kernel then allocated some 4 KB per step of a 7 x 5 cloth (the flagstick's garbage).
+ */
+const SPRING_DI = Int8Array.from([1, -1, 0, 0, 1, -1, 1, -1, 2, -2, 0, 0]);
+const SPRING_DJ = Int8Array.from([0, 0, 1, -1, 1, -1, -1, 1, 0, 0, 2, -2]);
+const SPRINGS = SPRING_DI.length;
+const spring = new Float64Array(3 * SPRINGS);
+
+/**
+ * Adds spring k (of `spring`) between particle 1 (at o1) and its neighbour at (i2, j2)
  * to `force` (cloth-accel.frag's spring()).
  * @param {Float32Array} pos @param {Float32Array} vel
  * @param {number} o1 @param {number} i2 @param {number} j2
  * @param {number} cols @param {number} rows
- * @param {number} restLength @param {number} stiffness @param {number} damping
+ * @param {number} k
  */
-function addSpring(pos, vel, o1, i2, j2, cols, rows, restLength, stiffness, damping) {
+function addSpring(pos, vel, o1, i2, j2, cols, rows, k) {
   if (i2 < 0 || j2 < 0 || i2 >= cols || j2 >= rows) return;
+  const restLength = spring[3 * k];
+  const stiffness = spring[3 * k + 1];
+  const damping = spring[3 * k + 2];
   const o2 = 4 * (j2 * cols + i2);
   const dx = pos[o2] - pos[o1];
   const dy = pos[o2 + 1] - pos[o1 + 1];
@@ -188,6 +203,14 @@ export function accelKernel(out, pos, vel, faces, u) {
   const air = fround(/** @type {number} */ (u.uAirDamping));
   const faceCols = cols - 1;
   const faceRows = rows - 1;
+  // The rest lengths, and the shear springs (k 4-7), the same for every particle.
+  for (let k = 0; k < SPRINGS; k += 1) {
+    spring[3 * k] = k < 2 ? rx : k < 4 ? ry : k < 8 ? rd : k < 10 ? rx2 : ry2;
+    if (k >= 4 && k < 8) {
+      spring[3 * k + 1] = kh;
+      spring[3 * k + 2] = ch;
+    }
+  }
   for (let j = 0; j < rows; j += 1) {
     // Row springs in the top and bottom rows run along the border (grid.js boundaryFactor).
     const rowEdge = j === 0 || j === rows - 1 ? 0.5 : 1;
@@ -205,22 +228,18 @@ export function accelKernel(out, pos, vel, faces, u) {
       force[0] = 0;
       force[1] = 0;
       force[2] = 0;
-      const ksxEdge = rowEdge * ksx;
-      const csxEdge = rowEdge * csx;
-      const ksyEdge = columnEdge * ksy;
-      const csyEdge = columnEdge * csy;
-      addSpring(pos, vel, o, i + 1, j, cols, rows, rx, ksxEdge, csxEdge);
-      addSpring(pos, vel, o, i - 1, j, cols, rows, rx, ksxEdge, csxEdge);
-      addSpring(pos, vel, o, i, j + 1, cols, rows, ry, ksyEdge, csyEdge);
-      addSpring(pos, vel, o, i, j - 1, cols, rows, ry, ksyEdge, csyEdge);
-      addSpring(pos, vel, o, i + 1, j + 1, cols, rows, rd, kh, ch);
-      addSpring(pos, vel, o, i - 1, j - 1, cols, rows, rd, kh, ch);
-      addSpring(pos, vel, o, i + 1, j - 1, cols, rows, rd, kh, ch);
-      addSpring(pos, vel, o, i - 1, j + 1, cols, rows, rd, kh, ch);
-      addSpring(pos, vel, o, i + 2, j, cols, rows, rx2, rowEdge * kbx, rowEdge * cbx);
-      addSpring(pos, vel, o, i - 2, j, cols, rows, rx2, rowEdge * kbx, rowEdge * cbx);
-      addSpring(pos, vel, o, i, j + 2, cols, rows, ry2, columnEdge * kby, columnEdge * cby);
-      addSpring(pos, vel, o, i, j - 2, cols, rows, ry2, columnEdge * kby, columnEdge * cby);
+      // The edge factors of the structural and bend springs (k 0-3 and 8-11), written
+      // in place: a call taking them would box them.
+      spring[1] = spring[4] = rowEdge * ksx;
+      spring[2] = spring[5] = rowEdge * csx;
+      spring[7] = spring[10] = columnEdge * ksy;
+      spring[8] = spring[11] = columnEdge * csy;
+      spring[25] = spring[28] = rowEdge * kbx;
+      spring[26] = spring[29] = rowEdge * cbx;
+      spring[31] = spring[34] = columnEdge * kby;
+      spring[32] = spring[35] = columnEdge * cby;
+      for (let k = 0; k < SPRINGS; k += 1)
+        addSpring(pos, vel, o, i + SPRING_DI[k], j + SPRING_DJ[k], cols, rows, k);
       // A quarter of each adjacent face's wind force (faces (i-1, j-1), (i, j-1),
       // (i-1, j), (i, j) where they exist): at an edge or a corner a particle has only
       // two or one faces, so the shares of every face still sum to its force exactly.
