@@ -60,6 +60,11 @@ const PRE_ROLL_FRAMES = 30;
 
 /** Steps of brightness between the ambient share and full light. */
 const SHADES = 24;
+/** The fill of each step of light, 0 (ambient only) to SHADES (full light): made once. */
+const SHADE_FILLS = Array.from({ length: SHADES + 1 }, (_, n) => {
+  const shade = AMBIENT + ((1 - AMBIENT) * n) / SHADES;
+  return `rgb(${CLOTH_RGB.map((c) => Math.round(c * shade)).join(',')})`;
+});
 
 /** @param {number} v  rounded to a tenth of a pixel, for the path data */
 const tenth = (v) => Math.round(v * 10) / 10;
@@ -175,6 +180,9 @@ export function mountFlagstick(view) {
   const order = Array.from({ length: faces }, (_, f) => f);
   /** The fill last set on each path. @type {string[]} */
   const fills = new Array(faces).fill('');
+  /** The path data each face's path was last given. */
+  const paths = new Array(faces).fill('');
+  const byDepth = (/** @type {number} */ a, /** @type {number} */ b) => depth[a] - depth[b];
 
   /** Builds the cloth in the wind for the course's current turn, and draws it. */
   function start() {
@@ -255,7 +263,7 @@ export function mountFlagstick(view) {
         depth[j * (cols - 1) + i] = d;
       }
     }
-    order.sort((a, b) => depth[a] - depth[b]);
+    order.sort(byDepth);
     for (let k = 0; k < faces; k += 1) {
       const f = order[k];
       const i = f % (cols - 1);
@@ -276,10 +284,13 @@ export function mountFlagstick(view) {
       const length = Math.hypot(nx, ny, nz) || 1;
       const lit = Math.abs((nx * LIGHT[0] * side + ny * LIGHT[1] + nz * LIGHT[2]) / length);
       // SHADES steps of light: a face's colour changes (and is set) less often than it moves.
-      const shade = AMBIENT + ((1 - AMBIENT) * Math.round(lit * SHADES)) / SHADES;
+      const fill = SHADE_FILLS[Math.min(SHADES, Math.round(lit * SHADES))];
       const path = clothPaths[k];
-      path.setAttribute('d', `${d}Z`);
-      const fill = `rgb(${CLOTH_RGB.map((c) => Math.round(c * shade)).join(',')})`;
+      d += 'Z';
+      if (paths[k] !== d) {
+        paths[k] = d;
+        path.setAttribute('d', d);
+      }
       if (fills[k] !== fill) {
         fills[k] = fill;
         path.setAttribute('fill', fill);
