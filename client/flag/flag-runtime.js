@@ -123,14 +123,27 @@ export class FlagRuntime {
   frame(frameDtS) {
     const plan = this.plan(frameDtS);
     if (plan.integrator !== this.sim.integrator) this.sim.setIntegrator(plan.integrator);
-    for (let s = 0; s < plan.substeps; s += 1) this.sim.step(plan.stepS);
-    this.refresh();
+    // One batch for the frame's passes (some 30 substeps of 4 at 60 fps, twice that after
+    // a slow frame): the renderer's target is put back once, not after every pass.
+    this.backend.begin?.();
+    try {
+      for (let s = 0; s < plan.substeps; s += 1) this.sim.step(plan.stepS);
+      this.sim.computeNormals();
+    } finally {
+      this.backend.end?.();
+    }
+    this.upload();
     return plan;
   }
 
   /** Computes normals and, on the CPU, uploads the state for drawing. */
   refresh() {
     this.sim.computeNormals();
+    this.upload();
+  }
+
+  /** On the CPU, uploads the state for drawing. */
+  upload() {
     if (this.cpuTextures) {
       this.sim.readPositions(/** @type {Float32Array} */ (this.cpuTextures.position.image.data));
       this.sim.readNormals(/** @type {Float32Array} */ (this.cpuTextures.normal.image.data));

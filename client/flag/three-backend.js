@@ -79,24 +79,48 @@ export function createThreeBackend(renderer, sources, { halfFloat = false } = {}
   }
 
   /**
-   * Draws `mat` into `renderTarget`, leaving the renderer as it was.
+   * The renderer's state that the passes change, saved by begin() (or by a lone draw) and
+   * put back by end(); null outside a batch.
+   * @type {{ target: import('three').WebGLRenderTarget | null, autoClear: boolean, xr: boolean } | null}
+   */
+  let saved = null;
+
+  function save() {
+    saved = {
+      target: renderer.getRenderTarget(),
+      autoClear: renderer.autoClear,
+      xr: renderer.xr.enabled,
+    };
+    renderer.autoClear = false;
+    renderer.xr.enabled = false;
+  }
+
+  function restore() {
+    if (!saved) return;
+    renderer.setRenderTarget(saved.target);
+    renderer.autoClear = saved.autoClear;
+    renderer.xr.enabled = saved.xr;
+    saved = null;
+  }
+
+  /** Whether a begin() is open: the passes then leave the state to end(). */
+  let batched = false;
+
+  /**
+   * Draws `mat` into `renderTarget`, leaving the renderer as it was (at end(), in a batch:
+   * a frame's hundred-odd passes then bind the canvas's framebuffer, viewport and scissor
+   * once, not after every pass).
    * @param {RawShaderMaterial} mat @param {WebGLRenderTarget} renderTarget
    */
   function draw(mat, renderTarget) {
-    const previousTarget = renderer.getRenderTarget();
-    const previousAutoClear = renderer.autoClear;
-    const previousXr = renderer.xr.enabled;
-    renderer.autoClear = false;
-    renderer.xr.enabled = false;
+    if (!batched) save();
     quad.material = mat;
     // The same material may draw twice in a row with new values (two axpy passes):
     // without this flag three.js uploads uniforms only when the material changes.
     mat.uniformsNeedUpdate = true;
     renderer.setRenderTarget(renderTarget);
     renderer.render(scene, camera);
-    renderer.setRenderTarget(previousTarget);
-    renderer.autoClear = previousAutoClear;
-    renderer.xr.enabled = previousXr;
+    if (!batched) restore();
   }
 
   /**
@@ -188,10 +212,25 @@ export function createThreeBackend(renderer, sources, { halfFloat = false } = {}
     texture(name) {
       return target(name).texture;
     },
+    /** Opens a batch of passes (a frame's substeps): the renderer is put back by end(). */
+    begin() {
+      if (batched) return;
+      save();
+      batched = true;
+    },
+    end() {
+      if (!batched) return;
+      batched = false;
+      restore();
+    },
     finish() {
       renderer.getContext().finish();
     },
     dispose() {
+      if (batched) {
+        batched = false;
+        restore();
+      }
       for (const t of targets.values()) t.dispose();
       targets.clear();
       for (const mat of Object.values(materials)) mat.dispose();

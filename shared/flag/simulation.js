@@ -26,6 +26,9 @@ import { windAt } from './wind.js';
  * @property {(name: string, out?: Float32Array) => Float32Array} read
  * @property {(pass: import('./passes.js').Pass, uniforms: Record<string, number | number[]>) => void} run
  * @property {(a: string, b: string) => void} swap
+ * @property {() => void} [begin]  opens a batch of runs (a frame's steps): a GPU backend may
+ *   then keep its render state between passes and put it back only at end()
+ * @property {() => void} [end]  closes the batch
  * @property {() => void} [finish]  wait for the GPU (timing)
  * @property {() => void} dispose
  */

@@ -112,6 +112,50 @@ test('K steps on the GPU, read back, match the in-page CPU oracle for every inte
   }
 });
 
+test('steps in a batch (begin, end) read back bit for bit as lone steps, and the renderer is put back', async ({
+  page,
+}) => {
+  await page.goto('/flag/');
+  await expect(page.getByTestId('flag-status')).toHaveAttribute('data-mode', 'gpu-float');
+  await page.getByRole('button', { name: 'Pause' }).click();
+  const result = await page.evaluate(async () => {
+    const { WebGLRenderer, WebGLRenderTarget } = await import('three');
+    const { createThreeBackend } = await import('/flag/three-backend.js');
+    const { fetchFlagShaders } = await import('/flag/flag-runtime.js');
+    const { FlagSimulation } = await import('@shared/flag/simulation.js');
+    const { resolveParams } = await import('@shared/flag/params.js');
+    const { planFrame } = await import('@shared/flag/stability.js');
+    const sources = await fetchFlagShaders();
+    const renderer = new WebGLRenderer({ canvas: document.createElement('canvas') });
+    const p = resolveParams({ cols: 24, rows: 16, gust: 0.5 });
+    const { stepS } = planFrame('nsv', p, 1 / 60);
+    const lone = new FlagSimulation(createThreeBackend(renderer, sources), p);
+    const backend = createThreeBackend(renderer, sources);
+    const batched = new FlagSimulation(backend, p);
+    const elsewhere = new WebGLRenderTarget(4, 4);
+    renderer.setRenderTarget(elsewhere);
+    renderer.autoClear = true;
+    for (let frame = 0; frame < 5; frame += 1) {
+      for (let s = 0; s < 30; s += 1) lone.step(stepS);
+      backend.begin();
+      for (let s = 0; s < 30; s += 1) batched.step(stepS);
+      backend.end();
+    }
+    const put = renderer.getRenderTarget() === elsewhere && renderer.autoClear === true;
+    const a = lone.readState();
+    const b = batched.readState();
+    let same = true;
+    for (const key of ['position', 'velocity'])
+      for (let i = 0; i < a[key].length; i += 1) same &&= Object.is(a[key][i], b[key][i]);
+    lone.dispose();
+    batched.dispose();
+    elsewhere.dispose();
+    renderer.dispose();
+    return { same, put };
+  });
+  expect(result).toEqual({ same: true, put: true });
+});
+
 test('the half-float fallback runs the same passes, within its precision of the oracle', async ({
   page,
 }) => {
