@@ -12,7 +12,7 @@
  * (detail: { sound, gain, atMs }), which is how the end-to-end tests and a curious developer
  * hear what was played.
  */
-import { playVoice } from './synth.js';
+import { createVoiceCache } from './voice-cache.js';
 
 /** localStorage key of the mute switch: '1' muted, absent not. */
 export const MUTE_KEY = 'flagstick.muted';
@@ -36,6 +36,8 @@ export function createAudio({ storage, win = window, now = () => performance.now
   let ctx = null;
   /** @type {GainNode | null} */
   let master = null;
+  /** The context's voices, rendered once (voice-cache.js). @type {ReturnType<typeof createVoiceCache> | null} */
+  let voices = null;
   /** @type {Set<(muted: boolean) => void>} */
   const listeners = new Set();
 
@@ -54,6 +56,7 @@ export function createAudio({ storage, win = window, now = () => performance.now
     master = ctx.createGain();
     master.gain.value = MASTER_GAIN;
     master.connect(ctx.destination);
+    voices = createVoiceCache(ctx);
   }
 
   function wake() {
@@ -104,9 +107,9 @@ export function createAudio({ storage, win = window, now = () => performance.now
      * @returns {boolean}  whether it was scheduled
      */
     play(cue, atMs) {
-      if (muted || !ctx || !master || ctx.state === 'closed') return false;
+      if (muted || !ctx || !master || !voices || ctx.state === 'closed') return false;
       const at = ctx.currentTime + Math.max(0, (atMs - now()) / 1000);
-      playVoice(ctx, master, cue.sound, cue.gain, at);
+      voices.play(master, cue.sound, cue.gain, at);
       win.dispatchEvent(
         new CustomEvent('flagstick-sound', { detail: { sound: cue.sound, gain: cue.gain, atMs } }),
       );
@@ -119,6 +122,7 @@ export function createAudio({ storage, win = window, now = () => performance.now
       ctx?.close().catch(() => {});
       ctx = null;
       master = null;
+      voices = null;
     },
   };
 }

@@ -30,6 +30,15 @@ function noiseBuffer(ctx) {
 }
 
 /**
+ * Gives `to` the noise of `from` (an AudioBuffer plays in any context of its sample rate):
+ * a voice rendered in `to` (voice-cache.js) is then the one `from` would synthesize.
+ * @param {BaseAudioContext} from @param {BaseAudioContext} to
+ */
+export function shareNoise(from, to) {
+  noiseBuffers.set(to, noiseBuffer(from));
+}
+
+/**
  * A gain node with a percussive envelope: up to `peak` in `attackS`, down to silence by
  * `decayS` after the start.
  * @param {BaseAudioContext} ctx
