@@ -155,6 +155,9 @@ export function effectShape(kind, p) {
   }
 }
 
+/** Finished effects kept per kind for reuse (createFateLayer). */
+const POOL_SIZE = 24;
+
 /** Puff grains, splash drops and burst sparks: evenly round, the same on every screen. */
 const PUFF_GRAINS = 7;
 const SPLASH_DROPS = 8;
@@ -166,8 +169,15 @@ const BURST_COLORS = ['#ffd34d', '#fff3b0', '#ff9f1c', '#ffffff'];
  * @param {{ r: number, cupR: number }} sizes  the ball's and the cup's radius, scene units
  */
 export function createFateLayer(group, { r, cupR }) {
-  /** @type {Array<{ effect: Effect, atMs: number, tS: number, node: SVGElement, parts: SVGElement[] }>} */
+  /** @type {Array<{ effect: Effect, atMs: number, tS: number, node: SVGElement, parts: SVGElement[], shown: boolean }>} */
   let live = [];
+  /**
+   * Effects that are over, out of the page, by kind, to be used again: eight balls off the
+   * walls make a flash every few frames, and building its three elements was most of the
+   * cost of such a frame. At most POOL_SIZE of a kind are kept.
+   * @type {Map<string, Array<{ node: SVGElement, parts: SVGElement[] }>>}
+   */
+  const pool = new Map();
 
   /** @param {Effect} effect */
   function build(effect) {
@@ -278,6 +288,17 @@ export function createFateLayer(group, { r, cupR }) {
     parts[0].parentElement?.setAttribute('opacity', String(opacity));
   }
 
+  /**
+   * Takes an effect out of the page, into the pool.
+   * @param {{ effect: Effect, node: SVGElement, parts: SVGElement[] }} e
+   */
+  function retire({ effect, node, parts }) {
+    node.remove();
+    let kept = pool.get(effect.kind);
+    if (!kept) pool.set(effect.kind, (kept = []));
+    if (kept.length < POOL_SIZE) kept.push({ node, parts });
+  }
+
   return {
     /**
      * Adds an effect that starts at `atMs` (it is not drawn before).
@@ -286,6 +307,30 @@ export function createFateLayer(group, { r, cupR }) {
      * @param {number} tS    the moment's time in its shot (for tests: `data-t`)
      */
     add(effect, atMs, tS) {
+      const reused = pool.get(effect.kind)?.pop();
+      if (reused) {
+        // As build() and s() would make it: hidden, its moment's time, and the attributes
+        // build() gives from the effect (draw() sets the rest before it is shown).
+        const { node, parts } = reused;
+        node.setAttribute('data-t', String(Math.round(tS * 1e6) / 1e6));
+        node.setAttribute('visibility', 'hidden');
+        node.removeAttribute('opacity');
+        delete node.dataset.shownAtMs;
+        if (effect.kind === EFFECT.FLASH) {
+          const [x1, y1, x2, y2] = /** @type {number[]} */ (effect.line);
+          for (const line of parts) {
+            line.setAttribute('x1', String(x1));
+            line.setAttribute('y1', String(y1));
+            line.setAttribute('x2', String(x2));
+            line.setAttribute('y2', String(y2));
+          }
+        } else if (effect.kind === EFFECT.SINK) {
+          parts[0].setAttribute('fill', effect.color ?? '#fff');
+        }
+        group.append(node);
+        live.push({ effect, atMs, tS, node, parts, shown: false });
+        return;
+      }
       const parts = build(effect);
       const node = s(
         'g',
@@ -299,7 +344,7 @@ export function createFateLayer(group, { r, cupR }) {
         ...parts,
       );
       group.append(node);
-      live.push({ effect, atMs, tS, node, parts });
+      live.push({ effect, atMs, tS, node, parts, shown: false });
     },
 
     /**
@@ -308,21 +353,24 @@ export function createFateLayer(group, { r, cupR }) {
      */
     frame(nowMs) {
       if (live.length === 0) return;
-      live = live.filter((e) => {
+      let kept = 0;
+      for (const e of live) {
         const p =
           (nowMs - e.atMs) / EFFECT_MS[/** @type {keyof typeof EFFECT_MS} */ (e.effect.kind)];
         if (p >= 1) {
-          e.node.remove();
-          return false;
+          retire(e);
+          continue;
         }
-        if (p < 0) return true;
-        if (e.node.getAttribute('visibility') === 'hidden') {
+        live[kept++] = e;
+        if (p < 0) continue;
+        if (!e.shown) {
+          e.shown = true;
           e.node.setAttribute('visibility', 'visible');
           e.node.dataset.shownAtMs = String(Math.round(nowMs));
         }
         draw(e.effect, e.parts, p);
-        return true;
-      });
+      }
+      live.length = kept;
     },
 
     /** How many effects are waiting or on screen. */
@@ -332,7 +380,7 @@ export function createFateLayer(group, { r, cupR }) {
 
     /** Takes every effect down (a new hole, a snapshot). */
     clear() {
-      for (const e of live) e.node.remove();
+      for (const e of live) retire(e);
       live = [];
     },
   };

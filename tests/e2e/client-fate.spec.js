@@ -423,3 +423,49 @@ test('with prefers-reduced-motion no effect is drawn: the ball just leaves sight
   expect(ada.errors).toEqual([]);
   await ada.context.close();
 });
+
+test('an effect that is over is used again, drawn exactly as a new one of the same moment', async ({
+  page,
+  server,
+}) => {
+  await page.goto(server.url);
+  const html = await page.evaluate(async () => {
+    const { createFateLayer, EFFECT } = await import('/course/fate-effects.js');
+    const SVG = 'http://www.w3.org/2000/svg';
+    const layer = (/** @type {SVGGElement} */ group) => createFateLayer(group, { r: 4, cupR: 6 });
+    const groupA = document.createElementNS(SVG, 'g');
+    const groupB = document.createElementNS(SVG, 'g');
+    const a = layer(groupA);
+    const b = layer(groupB);
+    const effects = [
+      { kind: EFFECT.FLASH, x: 10, y: 20, line: [1, 2, 3, 4] },
+      { kind: EFFECT.SINK, x: 5, y: 6, color: '#abcdef' },
+      { kind: EFFECT.SPLASH, x: 7, y: 8 },
+    ];
+    // a: each kind played once and over, then again with other numbers; b: only the second.
+    for (const e of effects) a.add(e, 0, 0.5);
+    a.frame(100);
+    a.frame(5000);
+    const first = groupA.childElementCount;
+    const again = [
+      { kind: EFFECT.FLASH, x: 30, y: 40, line: [9, 8, 7, 6] },
+      { kind: EFFECT.SINK, x: 1, y: 2, color: '#123456' },
+      { kind: EFFECT.SPLASH, x: 3, y: 4 },
+    ];
+    const out = [];
+    for (const [layerOf, group] of [
+      [a, groupA],
+      [b, groupB],
+    ]) {
+      for (const e of again) layerOf.add(e, 6000, 1.25);
+      const hidden = group.innerHTML;
+      layerOf.frame(6100);
+      out.push({ hidden, drawn: group.innerHTML });
+    }
+    return { first, a: out[0], b: out[1] };
+  });
+  expect(html.first).toBe(0);
+  expect(html.a.drawn).toBe(html.b.drawn);
+  expect(html.a.drawn).toContain('x1="9"');
+  expect(html.a.drawn).toContain('fill="#123456"');
+});
