@@ -47,6 +47,10 @@ export function createThreeBackend(renderer, sources, { halfFloat = false } = {}
   const quad = new Mesh(geometry);
   quad.frustumCulled = false;
   scene.add(quad);
+  // quad.vert ignores every matrix: three.js need not update them before each pass.
+  scene.matrixWorldAutoUpdate = false;
+  quad.matrixAutoUpdate = false;
+  camera.matrixWorldAutoUpdate = false;
 
   /** @param {string} file */
   function material(file) {
@@ -57,8 +61,12 @@ export function createThreeBackend(renderer, sources, { halfFloat = false } = {}
       vertexShader: sources[QUAD_VERTEX_SHADER],
       fragmentShader: sources[file],
       uniforms: {},
-      depthTest: false,
-      depthWrite: false,
+      // The targets have no depth buffer, so the depth test always passes and nothing is
+      // written (the GL ES rule for a framebuffer without one): the output is the same as
+      // with both off. On, they match the state three.js leaves after every render(), so
+      // a pass does not switch DEPTH_TEST and the depth mask off and on again.
+      depthTest: true,
+      depthWrite: true,
     });
   }
   /** @type {Record<string, RawShaderMaterial>} */
