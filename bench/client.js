@@ -399,10 +399,14 @@ const ratio = (/** @type {number} */ a, /** @type {number} */ b) =>
  */
 function component(stack) {
   for (const [i, { functionName: fn, url }] of stack.entries()) {
-    if (fn === 'scheduleSounds') {
+    // game.js followShots: a shot's sounds and its fate effects, as their moments come due.
+    if (fn === 'followShots') {
       const inner = stack.slice(i + 1);
       if (inner.some((f) => f.functionName === 'shotCues')) return 'sound cues';
-      if (inner.some((f) => /\/audio\/(audio|synth)\.js$/.test(f.url))) return 'sound synthesis';
+      if (inner.some((f) => /\/audio\/(audio|synth|voice-cache)\.js$/.test(f.url)))
+        return 'sound synthesis';
+      if (inner.some((f) => f.functionName === 'playFate' || f.url.endsWith('/fate-effects.js')))
+        return 'fate effects';
       return 'sounds';
     }
     if (url.endsWith('/game/ball-motion.js')) return 'motion';
@@ -433,7 +437,7 @@ const COMPONENTS = {
     ],
     [
       'fate effects',
-      '`fateLayer.frame` (client/course/fate-effects.js: the sinks, splashes, flashes)',
+      '`view.playFate`, `fateLayer.frame` (client/course/fate-effects.js: the sinks, splashes, flashes, made from `followShots` and drawn)',
     ],
     [
       'camera',
@@ -441,13 +445,13 @@ const COMPONENTS = {
     ],
     [
       'sound cues',
-      "`shotCues` (client/audio/sounds.js: a shot's sounds, once per shot, from `scheduleSounds`)",
+      "`shotCues` (client/audio/sounds.js: a shot's sounds, once per shot, from `followShots`)",
     ],
     [
       'sound synthesis',
-      '`audio.play` (client/audio/audio.js, synth.js: Web Audio nodes per sound, from `scheduleSounds`)',
+      "`audio.play` (client/audio/audio.js, voice-cache.js, synth.js: a rendered voice's buffer source, or the nodes of one synthesized live, from `followShots`)",
     ],
-    ['sounds', 'the rest of `scheduleSounds` (client/screens/game.js)'],
+    ['sounds', 'the rest of `followShots` (client/screens/game.js: the moments due)'],
   ],
   flag: [
     [
