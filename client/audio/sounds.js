@@ -105,13 +105,19 @@ export function fanfareCue(strokes, par, cupTS) {
  * @param {number} context.power  the shot vector's length, 0 to 1 (shotPower)
  * @param {number} context.maxShotSpeed  scene units / s
  * @param {Array<{ kind: string, polygon: number[][] }>} [context.zones]  the hole's world zones
+ * @param {import('../game/shot-moments.js').Moment[]} [context.moments]  the shot's moments,
+ *   when they are made already (the game makes them once per shot, for its fate too): only
+ *   their kinds, times and speeds are heard
  * @returns {Cue[]}
  */
-export function shotCues(shot, { power, maxShotSpeed, zones = [] }) {
+export function shotCues(
+  shot,
+  { power, maxShotSpeed, zones = [], moments = shotMoments(shot, { zones }) },
+) {
   /** @type {Cue[]} */
   const cues = [];
   const fraction = (/** @type {number} */ speed) => (maxShotSpeed > 0 ? speed / maxShotSpeed : 0);
-  for (const moment of shotMoments(shot, { zones })) {
+  for (const moment of moments) {
     switch (moment.kind) {
       case MOMENT.PUTT:
         cues.push(puttCue(power));

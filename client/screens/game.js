@@ -138,6 +138,8 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     lookaheadMs: FATE_LOOKAHEAD_MS,
     lateMs: FATE_LATE_MS,
   });
+  /** Each shot's moments (shotMoments), by the motion playing it. @type {WeakMap<object, import('../game/shot-moments.js').Moment[]>} */
+  const shotMomentsOf = new WeakMap();
 
   /** @type {ReturnType<typeof createCourseView> | null} */
   let view = null;
@@ -455,11 +457,24 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     const zones = hole.world.zones;
     for (const [playerId, m] of motion.playing()) {
       const startMs = m.playback.startMs;
+      // One shotMoments per shot, for its sounds and its fate alike.
+      const momentsOf = () => {
+        let moments = shotMomentsOf.get(m);
+        if (!moments) {
+          moments = shotMoments(m.result, { zones, cup: hole.world.cup });
+          shotMomentsOf.set(m, moments);
+        }
+        return moments;
+      };
       const cuesOf = () =>
-        shotCues(m.result, { power: shotPower(m.velocity, maxShotSpeed), maxShotSpeed, zones });
+        shotCues(m.result, {
+          power: shotPower(m.velocity, maxShotSpeed),
+          maxShotSpeed,
+          zones,
+          moments: momentsOf(),
+        });
       for (const { item, atMs } of cueFollower.due(m, cuesOf, startMs, nowMs))
         audio.play(item, atMs);
-      const momentsOf = () => shotMoments(m.result, { zones, cup: hole.world.cup });
       for (const { item, atMs } of fateFollower.due(m, momentsOf, startMs, nowMs)) {
         view.playFate(playerId, item, atMs, { animate, maxShotSpeed });
         // An ace, an albatross, an eagle: a burst of gold at the cup, after the drop.

@@ -19,7 +19,8 @@ const {
   WALL_MIN_SPEED_FRACTION,
   FANFARE_DELAY_S,
 } = await import('../../../client/audio/sounds.js');
-const { impactSpeeds, createMomentFollower } = await import('../../../client/game/shot-moments.js');
+const { impactSpeeds, createMomentFollower, shotMoments } =
+  await import('../../../client/game/shot-moments.js');
 
 const TEE = { x: 60, y: 100 };
 const R = 5;
@@ -194,6 +195,29 @@ describe('the ground and the end of a shot', () => {
     const { result, cues } = replayIn().shoot(100, 0);
     expect(result.outcome).toBe('rest');
     expect(cues.map((c) => c.sound)).toEqual([SOUND.PUTT]);
+  });
+
+  test("the cues made from the shot's moments (made once, with the cup, for its fate too) are the ones it makes itself", () => {
+    const { physics, world } = boxHole({ zones: [SAND] });
+    const cup = { x: 340, y: 100 };
+    for (const [vx, vy, start] of [
+      [700, 0, TEE],
+      [360, 0, TEE],
+      [-500, 300, { x: 200, y: 100 }],
+    ]) {
+      const result = simulateShot(
+        world,
+        { x: start.x, y: start.y, vx, vy },
+        { dtS: physics.dtS, maxTimeS: physics.maxTimeS, record: true, events: true },
+      );
+      const context = {
+        power: shotPower({ vx, vy }, physics.maxShotSpeed),
+        maxShotSpeed: physics.maxShotSpeed,
+        zones: physics.world.zones,
+      };
+      const moments = shotMoments(result, { zones: physics.world.zones, cup });
+      expect(shotCues(result, { ...context, moments })).toEqual(shotCues(result, context));
+    }
   });
 
   test('a point is inside a polygon by the even-odd rule', () => {
