@@ -254,6 +254,20 @@ export const VOICES = {
 };
 
 /**
+ * How long each voice sounds [s], from its start to the end of its last source (its start
+ * offset plus its decay): a rendered voice (voice-cache.js) is this long.
+ * @type {Readonly<Record<string, number>>}
+ */
+export const VOICE_LENGTH_S = Object.freeze({
+  [SOUND.PUTT]: 0.09,
+  [SOUND.WALL]: 0.12,
+  [SOUND.CUP]: 0.37,
+  [SOUND.SPLASH]: 0.55,
+  [SOUND.SAND]: 0.25,
+  [SOUND.FANFARE]: 0.93,
+});
+
+/**
  * Plays one cue's sound into `out` at audio-clock time `at`.
  * @param {BaseAudioContext} ctx
  * @param {AudioNode} out

@@ -15,12 +15,10 @@
  * has been rendered (the render is set up in a task of its own, after the frame, and runs on
  * the audio rendering thread), it is synthesized live, exactly as before.
  */
-import { playVoice, shareNoise } from './synth.js';
+import { playVoice, shareNoise, VOICE_LENGTH_S } from './synth.js';
 
 /** The step the gains of cached voices are rounded to [dB]. */
 export const GAIN_STEP_DB = 0.25;
-/** The longest voice (the fanfare's last note ends at 0.93 s) fits in this [s]. */
-const MAX_VOICE_S = 1;
 /** Voices kept per context at most; past it, a new sound and gain is synthesized live. */
 const MAX_VOICES = 600;
 /** Gains below this (-40 dB; no cue is so quiet) are always synthesized live. */
@@ -35,16 +33,6 @@ const MIN_GAIN = 0.01;
 export function roundedGain(gain) {
   const step = Math.round((20 * Math.log10(gain)) / GAIN_STEP_DB);
   return { step, gain: 10 ** ((step * GAIN_STEP_DB) / 20) };
-}
-
-/**
- * The length of `data` without its trailing silence (at least one sample).
- * @param {Float32Array} data
- */
-export function soundingLength(data) {
-  let n = data.length;
-  while (n > 1 && data[n - 1] === 0) n -= 1;
-  return n;
 }
 
 /**
@@ -70,22 +58,20 @@ export function createVoiceCache(ctx, { later = (render) => setTimeout(render, 0
 
   /** @param {string} key @param {string} sound @param {number} gain */
   function render(key, sound, gain) {
-    if (!Offline) return;
+    const lengthS = VOICE_LENGTH_S[sound];
+    if (!Offline || !lengthS) return;
     let offline;
     try {
-      offline = new Offline(1, Math.ceil(MAX_VOICE_S * ctx.sampleRate), ctx.sampleRate);
+      // One sample more than the voice, for its last source's stop to fall inside.
+      offline = new Offline(1, Math.ceil(lengthS * ctx.sampleRate) + 1, ctx.sampleRate);
       shareNoise(ctx, offline);
       playVoice(offline, offline.destination, sound, gain, 0);
     } catch {
       return; // stays null: this sound and gain is synthesized live
     }
+    // An AudioBuffer plays in any context of its sample rate.
     offline.startRendering().then(
-      (full) => {
-        const length = soundingLength(full.getChannelData(0));
-        const buffer = ctx.createBuffer(1, length, ctx.sampleRate);
-        buffer.copyToChannel(full.getChannelData(0).subarray(0, length), 0);
-        voices.set(key, buffer);
-      },
+      (buffer) => voices.set(key, buffer),
       () => {},
     );
   }

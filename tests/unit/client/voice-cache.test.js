@@ -7,9 +7,10 @@ import { mapShared } from './import-map.js';
 
 mapShared('game/announcements.js');
 mapShared('level/geometry.js');
-const { createVoiceCache, roundedGain, soundingLength, GAIN_STEP_DB } =
+const { createVoiceCache, roundedGain, GAIN_STEP_DB } =
   await import('../../../client/audio/voice-cache.js');
 const { SOUND } = await import('../../../client/audio/sounds.js');
+const { playVoice, VOICE_LENGTH_S } = await import('../../../client/audio/synth.js');
 
 const param = () => ({ value: 0, setValueAtTime() {}, exponentialRampToValueAtTime() {} });
 
@@ -22,6 +23,8 @@ class FakeContext {
     this.made = {};
     /** @type {any[]} */
     this.started = [];
+    /** @type {number[]} */
+    this.stopped = [];
     this.destination = this.node('destination');
   }
 
@@ -36,7 +39,9 @@ class FakeContext {
       start(/** @type {number} */ at) {
         ctx.started.push({ node: this, at });
       },
-      stop() {},
+      stop(/** @type {number} */ at) {
+        ctx.stopped.push(at);
+      },
       ...extra,
     };
   }
@@ -97,10 +102,13 @@ describe('roundedGain', () => {
   });
 });
 
-describe('soundingLength', () => {
-  test('drops the trailing silence and keeps at least one sample', () => {
-    expect(soundingLength(Float32Array.from([0, 1, 0, 2, 0, 0]))).toBe(4);
-    expect(soundingLength(new Float32Array(5))).toBe(1);
+describe('VOICE_LENGTH_S', () => {
+  test("is when each voice's last source stops, so a render of that length holds it all", () => {
+    for (const sound of Object.values(SOUND)) {
+      const ctx = new FakeContext();
+      playVoice(/** @type {any} */ (ctx), /** @type {any} */ (ctx.destination), sound, 1, 0);
+      expect(Math.max(...ctx.stopped)).toBeCloseTo(VOICE_LENGTH_S[sound], 9);
+    }
   });
 });
 
@@ -131,6 +139,7 @@ describe('createVoiceCache', () => {
     expect(FakeOffline.made).toHaveLength(1);
     const offline = FakeOffline.made[0];
     expect(offline.sampleRate).toBe(ctx.sampleRate);
+    expect(offline.length).toBe(Math.ceil(VOICE_LENGTH_S[SOUND.WALL] * ctx.sampleRate) + 1);
     expect(offline.made.oscillator).toBe(1); // the same voice, rendered once
     expect(voices.size).toBe(1);
   });
@@ -148,8 +157,9 @@ describe('createVoiceCache', () => {
     expect(ctx.made.bufferSource).toBe(before.bufferSource + 1);
     expect(ctx.started).toHaveLength(1);
     expect(ctx.started[0].at).toBe(4.5);
-    // The render without its silence: three samples.
-    expect(Array.from(ctx.started[0].node.buffer.getChannelData())).toEqual([0.5, 0.25, 0.125]);
+    expect(Array.from(ctx.started[0].node.buffer.getChannelData().slice(0, 4))).toEqual([
+      0.5, 0.25, 0.125, 0,
+    ]);
   });
 
   test('renders each sound and rounded gain apart', async () => {
