@@ -403,8 +403,7 @@ function component(stack) {
     if (fn === 'followShots') {
       const inner = stack.slice(i + 1);
       if (inner.some((f) => f.functionName === 'shotCues')) return 'sound cues';
-      if (inner.some((f) => /\/audio\/(audio|synth|voice-cache)\.js$/.test(f.url)))
-        return 'sound synthesis';
+      if (inner.some((f) => /\/audio\/(audio|synth)\.js$/.test(f.url))) return 'sound synthesis';
       if (inner.some((f) => f.functionName === 'playFate' || f.url.endsWith('/fate-effects.js')))
         return 'fate effects';
       return 'sounds';
@@ -449,7 +448,7 @@ const COMPONENTS = {
     ],
     [
       'sound synthesis',
-      "`audio.play` (client/audio/audio.js, voice-cache.js, synth.js: a rendered voice's buffer source, or the nodes of one synthesized live, from `followShots`)",
+      '`audio.play` (client/audio/audio.js, synth.js: Web Audio nodes per sound, from `followShots`)',
     ],
     ['sounds', 'the rest of `followShots` (client/screens/game.js: the moments due)'],
   ],

@@ -12,7 +12,7 @@
  * (detail: { sound, gain, atMs }), which is how the end-to-end tests and a curious developer
  * hear what was played.
  */
-import { createVoiceCache } from './voice-cache.js';
+import { playVoice } from './synth.js';
 
 /** localStorage key of the mute switch: '1' muted, absent not. */
 export const MUTE_KEY = 'flagstick.muted';
@@ -36,8 +36,6 @@ export function createAudio({ storage, win = window, now = () => performance.now
   let ctx = null;
   /** @type {GainNode | null} */
   let master = null;
-  /** The context's voices, rendered once (voice-cache.js). @type {ReturnType<typeof createVoiceCache> | null} */
-  let voices = null;
   /** @type {Set<(muted: boolean) => void>} */
   const listeners = new Set();
 
@@ -56,7 +54,6 @@ export function createAudio({ storage, win = window, now = () => performance.now
     master = ctx.createGain();
     master.gain.value = MASTER_GAIN;
     master.connect(ctx.destination);
-    voices = createVoiceCache(ctx);
   }
 
   function wake() {
@@ -107,9 +104,9 @@ export function createAudio({ storage, win = window, now = () => performance.now
      * @returns {boolean}  whether it was scheduled
      */
     play(cue, atMs) {
-      if (muted || !ctx || !master || !voices || ctx.state === 'closed') return false;
+      if (muted || !ctx || !master || ctx.state === 'closed') return false;
       const at = ctx.currentTime + Math.max(0, (atMs - now()) / 1000);
-      voices.play(master, cue.sound, cue.gain, at);
+      playVoice(ctx, master, cue.sound, cue.gain, at);
       win.dispatchEvent(
         new CustomEvent('flagstick-sound', { detail: { sound: cue.sound, gain: cue.gain, atMs } }),
       );
@@ -122,7 +119,6 @@ export function createAudio({ storage, win = window, now = () => performance.now
       ctx?.close().catch(() => {});
       ctx = null;
       master = null;
-      voices = null;
     },
   };
 }

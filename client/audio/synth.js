@@ -30,15 +30,6 @@ function noiseBuffer(ctx) {
 }
 
 /**
- * Gives `to` the noise of `from` (an AudioBuffer plays in any context of its sample rate):
- * a voice rendered in `to` (voice-cache.js) is then the one `from` would synthesize.
- * @param {BaseAudioContext} from @param {BaseAudioContext} to
- */
-export function shareNoise(from, to) {
-  noiseBuffers.set(to, noiseBuffer(from));
-}
-
-/**
  * A gain node with a percussive envelope: up to `peak` in `attackS`, down to silence by
  * `decayS` after the start.
  * @param {BaseAudioContext} ctx
@@ -252,20 +243,6 @@ export const VOICES = {
     });
   },
 };
-
-/**
- * How long each voice sounds [s], from its start to the end of its last source (its start
- * offset plus its decay): a rendered voice (voice-cache.js) is this long.
- * @type {Readonly<Record<string, number>>}
- */
-export const VOICE_LENGTH_S = Object.freeze({
-  [SOUND.PUTT]: 0.09,
-  [SOUND.WALL]: 0.12,
-  [SOUND.CUP]: 0.37,
-  [SOUND.SPLASH]: 0.55,
-  [SOUND.SAND]: 0.25,
-  [SOUND.FANFARE]: 0.93,
-});
 
 /**
  * Plays one cue's sound into `out` at audio-clock time `at`.
