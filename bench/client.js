@@ -142,7 +142,7 @@ class Bot {
       this.doneIds.clear();
     } else if (msg.type === 'shot') {
       this.shotsSeen += 1;
-      this.shooters.push(msg.playerId);
+      this.shooters.push(msg.shot.playerId);
     } else if (msg.type === 'shotResult') {
       if (msg.holeStatus !== null) this.doneIds.add(msg.playerId);
       if (msg.playerId === this.me?.id) {
@@ -292,7 +292,10 @@ const pageState = (page) =>
     const text = (/** @type {string} */ id) =>
       document.querySelector(`#${id}`)?.textContent?.trim() ?? '(none)';
     const course = document.querySelector('[data-testid="course"]');
-    return `HUD "${text('hud-hole')}", turn "${text('hud-turn')}", strokes ${text('stroke-count')}, can-shoot ${course?.getAttribute('data-can-shoot')}, moving ${course?.getAttribute('data-moving')}`;
+    const toasts = [...document.querySelectorAll('[data-testid="toast"]')]
+      .map((t) => t.textContent?.trim())
+      .slice(-3);
+    return `HUD "${text('hud-hole')}", turn "${text('hud-turn')}", strokes ${text('stroke-count')}, can-shoot ${course?.getAttribute('data-can-shoot')}, moving ${course?.getAttribute('data-moving')}, last toasts ${JSON.stringify(toasts)}`;
   });
 
 /**
@@ -518,6 +521,34 @@ async function main() {
     const context = await browser.newContext({ viewport: VIEWPORT });
     await context.addInitScript(instrument);
     const page = await context.newPage();
+    // What the page did with its drags and which shots it sent: named when a round stalls.
+    /** @type {string[]} */
+    const pageLog = [];
+    const note = (/** @type {string} */ line) => pageLog.push(line) > 40 && pageLog.shift();
+    page.on('websocket', (ws) =>
+      ws.on('framesent', (f) => {
+        const text = String(f.payload);
+        if (text.includes('"type":"shot"')) note(`sent ${text.slice(0, 120)}`);
+      }),
+    );
+    page.on('console', (m) => {
+      if (m.text().startsWith('bench-input ')) note(m.text());
+    });
+    await page.addInitScript(() => {
+      for (const type of ['pointerdown', 'pointerup']) {
+        window.addEventListener(
+          type,
+          (e) => {
+            const c = document.querySelector('[data-testid="course"]');
+            const n = document.querySelector('[data-testid="aim-refusal"]');
+            console.debug(
+              `bench-input ${type} at ${Math.round(e.clientX)},${Math.round(e.clientY)}: can-shoot ${c?.getAttribute('data-can-shoot')}, ${c?.getAttribute('aria-label')?.slice(0, 14)}, note ${n?.getAttribute('visibility')} ${n?.textContent ?? ''}`,
+            );
+          },
+          true,
+        );
+      }
+    });
     /** @type {string[]} */
     const errors = [];
     page.on('pageerror', (err) => errors.push(err.message));
@@ -610,7 +641,7 @@ async function main() {
         const missing = bots.filter((b) => !seen.includes(b.me?.id)).map((b) => b.me?.name);
         if (!seen.some((id) => !botIds.includes(id))) missing.push('the page');
         throw new Error(
-          `${err instanceof Error ? err.message : err}: ${seen.length} seen, none from ${missing.join(', ')}; hole ${host.holeIndex + 1}, phase ${host.phase}, ${host.doneIds.size} done; page: ${await pageState(page)}`,
+          `${err instanceof Error ? err.message : err}: ${seen.length} seen, none from ${missing.join(', ')}; hole ${host.holeIndex + 1}, phase ${host.phase}, ${host.doneIds.size} done; page: ${await pageState(page)}; the page's last input and shots: ${pageLog.slice(-6).join(' | ')}`,
           { cause: err },
         );
       }

@@ -700,7 +700,10 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
           if (room?.hole && msg.shot.hole === room.hole.index) {
             motion?.shot(msg.shot, holeClock(room.hole).tickStartMs(msg.shot.tick));
           }
-          aim?.cancel();
+          // Your own ball is on its way (a shot from another tab of yours, say): stop aiming.
+          // Someone else's shot leaves your aim alone: where everyone shoots at once, a drag
+          // held while a friend shoots must still shoot when it is let go.
+          if (msg.shot.playerId === state.you?.id) aim?.cancel();
           break;
         case SERVER.SHOT_RESULT: {
           if (msg.holeStatus === HOLE_STATUS.HOLED) celebrate(msg, now);

@@ -196,6 +196,45 @@ test("a drag on someone else's turn says it is not your turn, under your ball", 
   await grace.context.close();
 });
 
+test('where everyone shoots at once, a drag held while a friend shoots still shoots when let go', async ({
+  browser,
+  server,
+}) => {
+  const id = await uploadFixture(server.url, 'e2e-straight.svg');
+  const ada = await openPlayer(browser);
+  const grace = await openPlayer(browser);
+  const code = await createRoom(ada.page, 'Ada');
+  await joinByLink(grace.page, code, 'Grace');
+  await pickHoles(ada.page, [id]);
+  await ada.page.getByTestId('start-game').click();
+  for (const { page } of [ada, grace]) {
+    await expect(page.getByTestId('course')).toHaveAttribute('data-can-shoot', 'true');
+  }
+  // Ada holds a drag; Grace shoots; Ada sees Grace's ball roll, then lets go.
+  const box = await ada.page.getByTestId('course').boundingBox();
+  if (!box) throw new Error('no course on screen');
+  const y = box.y + box.height / 2;
+  await ada.page.mouse.move(box.x + box.width / 2, y);
+  await ada.page.mouse.down();
+  await ada.page.mouse.move(box.x + box.width / 2 - 120, y, { steps: 4 });
+  const gBox = await grace.page.getByTestId('course').boundingBox();
+  if (!gBox) throw new Error('no course on screen');
+  const gy = gBox.y + gBox.height / 2;
+  await grace.page.mouse.move(gBox.x + gBox.width / 2, gy);
+  await grace.page.mouse.down();
+  await grace.page.mouse.move(gBox.x + gBox.width / 2 - 60, gy, { steps: 4 });
+  await grace.page.mouse.up();
+  await expect(grace.page.getByTestId('stroke-count')).toHaveText('1');
+  await expect(ada.page.getByTestId('course')).toHaveAttribute('data-moving', 'true');
+  await ada.page.mouse.move(box.x + box.width / 2 - 130, y);
+  await ada.page.mouse.up();
+  await expect(ada.page.getByTestId('stroke-count')).toHaveText('1');
+  expect(ada.errors).toEqual([]);
+  expect(grace.errors).toEqual([]);
+  await ada.context.close();
+  await grace.context.close();
+});
+
 test('a drag from the screen edge that ends outside the window shoots at full power', async ({
   game,
 }) => {
