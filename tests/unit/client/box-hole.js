@@ -7,9 +7,10 @@ import { holePhysics } from '../../../shared/game/world.js';
 import { createWorld, simulateShot } from '../../../shared/physics/index.js';
 
 /**
- * @param {{ zones?: Array<{ kind: string, polygon: number[][] }> }} [options]
+ * @param {{ zones?: Array<{ kind: string, polygon: number[][] }>, movers?: any[] }} [options]
+ *   movers: the level's (shared/level: id, segments, motion), on the hole clock
  */
-export function boxHole({ zones = [] } = {}) {
+export function boxHole({ zones = [], movers = undefined } = {}) {
   const physics = holePhysics({
     viewBox: [0, 0, 400, 200],
     ball: { x: 60, y: 100, r: 5 },
@@ -25,6 +26,7 @@ export function boxHole({ zones = [] } = {}) {
       },
     ],
     zones: /** @type {any} */ (zones),
+    ...(movers ? { movers } : {}),
   });
   const world = createWorld(physics.world);
   const { dtS, maxTimeS } = physics;

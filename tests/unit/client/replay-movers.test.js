@@ -9,27 +9,13 @@ for (const path of ['plural.js', 'game/scoring.js', 'game/replay/verify.js', 'ph
   mapShared(path);
   await import(`@shared/${path}`);
 }
-const { createWorld, simulateShot } = await import('../../../shared/physics/index.js');
-const { holePhysics } = await import('../../../shared/game/world.js');
+const { simulateShot } = await import('../../../shared/physics/index.js');
 const { buildTimeline } = await import('../../../client/replay/timeline.js');
 const { createHoleReplay } = await import('../../../client/game/replay.js');
+const { boxHole } = await import('./box-hole.js');
 
-/** A 400 × 200 box with a two-bladed rotor about (200, 100), once every 2 s, across the way. */
-const physics = holePhysics({
-  viewBox: [0, 0, 400, 200],
-  ball: { x: 60, y: 100, r: 5 },
-  cup: { x: 340, y: 100, r: 10 },
-  walls: [
-    {
-      segments: [
-        [10, 10, 390, 10],
-        [390, 10, 390, 190],
-        [390, 190, 10, 190],
-        [10, 190, 10, 10],
-      ],
-    },
-  ],
-  zones: [],
+/** The replay tests' 400 × 200 box with a two-bladed rotor about (200, 80), once every 2 s. */
+const { physics, world } = boxHole({
   movers: [
     {
       id: 'rotor',
@@ -38,7 +24,6 @@ const physics = holePhysics({
     },
   ],
 });
-const world = createWorld(physics.world);
 const { dtS, maxTimeS, tee } = physics;
 const serverShot = (start, vx, vy, tick) =>
   simulateShot(world, { ...start, vx, vy }, { dtS, maxTimeS, startTick: tick });
