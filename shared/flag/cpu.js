@@ -10,6 +10,8 @@
  * No kernel allocates; module-level scratch holds the running sums.
  */
 
+import { NEIGHBOURS } from './grid.js';
+
 // Captured once: a global lookup of `Math` per call is slow in some hosts (Jest's vm
 // contexts make it a hundred times slower than a local binding).
 const { fround, sqrt, max, min } = Math;
@@ -120,8 +122,8 @@ const force = new Float64Array(3);
  * double passed to a call the JIT does not inline is boxed as a heap number, and the
  * kernel then allocated some 4 KB per step of a 7 x 5 cloth (the flagstick's garbage).
  */
-const SPRING_DI = Int8Array.from([1, -1, 0, 0, 1, -1, 1, -1, 2, -2, 0, 0]);
-const SPRING_DJ = Int8Array.from([0, 0, 1, -1, 1, -1, -1, 1, 0, 0, 2, -2]);
+const SPRING_DI = Int8Array.from(NEIGHBOURS, (n) => n.di);
+const SPRING_DJ = Int8Array.from(NEIGHBOURS, (n) => n.dj);
 const SPRINGS = SPRING_DI.length;
 const spring = new Float64Array(3 * SPRINGS);
 
