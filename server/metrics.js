@@ -147,6 +147,7 @@ export function createServerMetrics(sources) {
   );
   m.gauge('flagstick_spectators', 'Spectators watching.', () => sources.stats().spectators);
   m.gauge('flagstick_ws_connections', 'Open WebSocket connections.', () => sources.connections());
+  const created = m.counter('flagstick_rooms_created_total', 'Rooms created here.');
   const shots = m.counter('flagstick_shots_total', 'Shots accepted and simulated.');
   const rejected = m.counter(
     'flagstick_shots_rejected_total',
@@ -249,6 +250,7 @@ export function createServerMetrics(sources) {
   return {
     registry: m,
     room: {
+      roomCreated: () => created.inc(),
       shotAccepted: () => shots.inc(),
       /** @param {string} code */
       shotRejected: (code) => rejected.inc(code),

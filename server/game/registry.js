@@ -98,6 +98,7 @@ export class Registry {
       course: this.deps.defaultCourse(),
     });
     this.deps.log?.info({ event: 'room_created', room: code }, 'room created');
+    this.deps.metrics?.roomCreated?.();
     const you = room.join(conn, who, ref);
     return { room, you };
   }

@@ -53,6 +53,7 @@ import { simulatePlannedShot } from './shot-simulation.js';
  * @property {() => void} shotAccepted
  * @property {(code: string) => void} shotRejected
  * @property {() => void} replayMismatch
+ * @property {() => void} [roomCreated]  the registry opened a new room (not one adopted)
  */
 
 const noMetrics = /** @type {RoomMetrics} */ ({

@@ -28,11 +28,14 @@ import {
   PHONE,
 } from './client-fixtures.js';
 
-/** Rooms open on the server, from /metrics. */
-async function openRooms(baseUrl) {
+/**
+ * Rooms the server has created, from /metrics: a count that only grows, so that rooms of
+ * other tests closing meanwhile do not change it (the open-rooms gauge would).
+ */
+async function roomsCreated(baseUrl) {
   const text = await (await fetch(`${baseUrl}/metrics`)).text();
-  const match = /^flagstick_rooms (\d+)$/m.exec(text);
-  if (!match) throw new Error('no flagstick_rooms in /metrics');
+  const match = /^flagstick_rooms_created_total (\d+)$/m.exec(text);
+  if (!match) throw new Error('no flagstick_rooms_created_total in /metrics');
   return Number(match[1]);
 }
 
@@ -44,7 +47,7 @@ test('a share link joins its room with Enter, as does a code typed on the home s
   const grace = await openPlayer(browser);
   const lin = await openPlayer(browser);
   const code = await createRoom(ada.page, 'Ada');
-  const rooms = await openRooms(server.url);
+  const rooms = await roomsCreated(server.url);
 
   // Grace opens the link: the code is filled in, the name field has the focus; she types
   // her name and presses Enter (the form's first button is "Create room").
@@ -68,7 +71,7 @@ test('a share link joins its room with Enter, as does a code typed on the home s
   for (const { page } of [ada, grace, lin]) {
     await expect(page.getByTestId('player-list').locator('li')).toHaveCount(3);
   }
-  expect(await openRooms(server.url)).toBe(rooms);
+  expect(await roomsCreated(server.url)).toBe(rooms);
 
   // With no code typed, Enter in the name field still creates a room of one's own.
   const solo = await openPlayer(browser);
@@ -77,7 +80,7 @@ test('a share link joins its room with Enter, as does a code typed on the home s
   await solo.page.getByTestId('player-name').press('Enter');
   await expect(solo.page.getByTestId('room-code')).not.toHaveText(code);
   await expect(solo.page.getByTestId('room-code')).toHaveText(/^[2-9A-HJKMNP-TV-Z]{6}$/);
-  expect(await openRooms(server.url)).toBe(rooms + 1);
+  expect(await roomsCreated(server.url)).toBe(rooms + 1);
 
   for (const p of [ada, grace, lin, solo]) {
     expect(p.errors).toEqual([]);

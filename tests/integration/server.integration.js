@@ -37,6 +37,7 @@ describe('npm start (server/index.js)', () => {
       const text = await res.text();
       for (const name of [
         'flagstick_rooms',
+        'flagstick_rooms_created_total',
         'flagstick_players',
         'flagstick_shots_total',
         'flagstick_simulation_seconds_count',
