@@ -121,9 +121,16 @@ class Bot {
     this.resuming = false;
     this.attempts = 0;
     this.resumeCount = 0;
-    /** @type {{ at: number, node: number, strokes: number, holeStatus: string | null,
-     *   tokenHash: string } | null} the last welcome after a resume */
+    /** @type {{ at: number, reseated: boolean, node: number, strokes: number,
+     *   holeStatus: string | null, tokenHash: string } | null} the last welcome after a resume
+     *   (reseated: on the same socket, the seat taken back by its node) */
     this.resumed = null;
+    /**
+     * After the kill, when this bot's socket closed, when its last socket opened, when it
+     * last sent `resume` and how many sockets it opened (epoch ms): the recovery's phases.
+     * @type {{ closedAt: number, openedAt: number, resumeSentAt: number, sockets: number } | null}
+     */
+    this.phases = null;
     /** @type {(msg: any) => void} */
     this.onWelcome = () => {};
     /** @type {(err: Error) => void} */
@@ -146,6 +153,10 @@ class Bot {
     return new Promise((resolve, reject) => {
       ws.once('open', () => {
         if (ws === this.ws) this.open = true;
+        if (this.phases) {
+          this.phases.openedAt = epochMs();
+          this.phases.sockets += 1;
+        }
         resolve(undefined);
       });
       ws.once('close', (code) => {
@@ -166,20 +177,25 @@ class Bot {
    * @param {any} msg
    */
   welcome(msg) {
+    // A welcome on a socket already seated: its node took the seat back where the room went
+    // (its owner died), with no reconnect (the re-seat, server/cluster/cluster-node.js).
+    const reseated = this.welcomed && !this.resuming;
     this.me = msg.you;
     if (msg.you.token) this.token = msg.you.token;
     this.welcomed = true;
     this.attempts = 0;
-    if (!this.resuming) {
+    if (!this.resuming && !reseated) {
       this.onWelcome(msg);
       return;
     }
+    clearTimeout(this.timer);
     this.resuming = false;
     this.resumeCount += 1;
     const room = msg.room;
     const me = room.players.find((/** @type {any} */ p) => p.id === msg.you.id);
     this.resumed = {
       at: epochMs(),
+      reseated,
       node: this.node,
       strokes: me.strokes,
       holeStatus: me.holeStatus,
@@ -273,6 +289,9 @@ class Bot {
     stats.closeCodes[code] = (stats.closeCodes[code] ?? 0) + 1;
     if (stats.dead === null) stats.closesBeforeKill += 1;
     if (!this.token) return; // never seated: nothing to resume
+    if (stats.dead !== null && !this.phases) {
+      this.phases = { closedAt: epochMs(), openedAt: NaN, resumeSentAt: NaN, sockets: 0 };
+    }
     this.resuming = true;
     setTimeout(() => this.reconnect(), backoffMs(this.attempts++));
   }
@@ -289,6 +308,7 @@ class Bot {
   }
 
   sendResume() {
+    if (this.phases) this.phases.resumeSentAt = epochMs();
     this.send({ type: 'resume', token: this.token });
   }
 
@@ -480,6 +500,45 @@ async function check(killAt) {
     otherResumed: 0,
     /** @type {any[]} */
     notRecovered: [],
+    /**
+     * The phases of every resumed player's recovery, in seconds, by kind of player: of a
+     * dead node's room and on it (`deadRoomOnDead`), of a dead node's room on a live node
+     * (`deadRoomOnLive`: its edge closed the socket), of another room on the dead node
+     * (`liveRoomOnDead`). back: kill to the welcome of a player who reconnected; closed:
+     * kill to the socket's close;
+     * reconnect: close to the last socket's open; resume: the last resume sent to the
+     * welcome; sockets: opened; reseated: kill to the welcome of a player whose node took its
+     * seat back (its socket never closed).
+     * @type {Record<string, { back: number[], closed: number[], reconnect: number[],
+     *   resume: number[], sockets: number[], reseated: number[] }>}
+     */
+    phases: {},
+  };
+  /**
+   * @param {string} kind
+   * @param {Bot} b
+   */
+  const phase = (kind, b) => {
+    if (!b.resumed) return;
+    const into = (recovery.phases[kind] ??= {
+      back: [],
+      closed: [],
+      reconnect: [],
+      resume: [],
+      sockets: [],
+      reseated: [],
+    });
+    if (b.resumed.reseated && !b.phases) {
+      into.reseated.push((b.resumed.at - killAt) / 1000);
+      return;
+    }
+    const p = b.phases;
+    if (!p) return;
+    into.back.push((b.resumed.at - killAt) / 1000);
+    into.closed.push((p.closedAt - killAt) / 1000);
+    into.reconnect.push((p.openedAt - p.closedAt) / 1000);
+    into.resume.push((b.resumed.at - p.resumeSentAt) / 1000);
+    into.sockets.push(p.sockets);
   };
   const CHUNK = 50;
   for (let k = 0; k < rooms.length; k += CHUNK) {
@@ -531,6 +590,9 @@ async function check(killAt) {
         recovery.toRecover += 1;
         const resumedAll = room.bots.every((b) => b.resumed && b.welcomed);
         const ownedLive = owner !== null && nodeIndex(owner) !== stats.dead;
+        for (const b of room.bots) {
+          phase(b.homeNode === stats.dead ? 'deadRoomOnDead' : 'deadRoomOnLive', b);
+        }
         if (resumedAll && ownedLive) {
           recovery.recovered += 1;
           const last = Math.max(...room.bots.map((b) => /** @type {any} */ (b.resumed).at));
@@ -552,6 +614,7 @@ async function check(killAt) {
         for (const b of room.bots) {
           if (b.homeNode !== stats.dead) continue;
           recovery.otherPlayers += 1;
+          phase('liveRoomOnDead', b);
           if (b.resumed && b.welcomed) {
             recovery.otherResumed += 1;
             recovery.otherSeconds.push((b.resumed.at - killAt) / 1000);

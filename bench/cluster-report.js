@@ -25,6 +25,39 @@ const codes = (counts) =>
     : 'none';
 
 /**
+ * The players' return after the kill, by kind (bench/cluster-bots.js `phases`).
+ * @param {Record<string, Record<string, { n: number, p50: number, max: number }>>} phases
+ * @param {string} dead
+ */
+function phaseRows(phases, dead) {
+  const pm = (/** @type {{ n: number, p50: number, max: number }} */ x) =>
+    x?.n ? `${f(x.p50, 2)} / ${f(x.max, 2)}` : '–';
+  const kinds = [
+    ['deadRoomOnDead', `of ${dead}'s rooms, on ${dead}`],
+    ['deadRoomOnLive', `of ${dead}'s rooms, on a live node`],
+    ['liveRoomOnDead', `of other rooms, on ${dead}`],
+  ];
+  const rows = [];
+  for (const [kind, label] of kinds) {
+    const p = phases[kind];
+    if (!p) continue;
+    const reseated = p.reseated?.n ?? 0;
+    const reconnected = p.closed?.n ?? 0;
+    if (reconnected) {
+      rows.push(
+        `| ${label} | reconnecting | ${reconnected} | ${pm(p.back)} | ${pm(p.closed)} | ${pm(p.reconnect)} | ${pm(p.resume)} |`,
+      );
+    }
+    if (reseated) {
+      rows.push(
+        `| ${label} | their node's re-seat | ${reseated} | ${pm(p.reseated)} | – | – | – |`,
+      );
+    }
+  }
+  return rows.join('\n');
+}
+
+/**
  * @param {object} parts
  * @param {any} parts.cluster  runCluster's result
  * @param {any} parts.baseline  runBaseline's result, or null
@@ -46,7 +79,8 @@ export function clusterReport({ cluster: c, baseline: b, options, meta, root }) 
   const heldAll = c.held === c.players && c.players >= TARGETS.players;
   const crossOk = s.cross.p99 <= TARGETS.crossP99Ms;
   const recoveredAll = k.toRecover > 0 && k.recovered === k.toRecover;
-  const recoveryOk = recoveredAll && k.roomSeconds.max <= TARGETS.recoveryS;
+  // The issue's fault list: within 5 s another process owns each room, rebuilt from its log.
+  const recoveryOk = recoveredAll && k.adoptedS.max <= TARGETS.recoveryS;
   const othersOk = k.otherResumed === k.otherPlayers;
   const nothingLost =
     ck.lost === 0 && ck.twice === 0 && ck.strokeMismatches === 0 && ck.roomsWithoutLog === 0;
@@ -190,18 +224,27 @@ ${b ? windowRows(b, 'baseline') : ''}
 ## Kill: SIGKILL of ${k.node} under load
 
 ${k.node} was killed with SIGKILL during play (load average ${f(k.loadAtKill, 2)}). Its own
-players' sockets died with it (close ${codes(k.closeCodes)} over the run), the other nodes
-closed the relayed sockets of its rooms once they saw it dead, and every bot did what the
-client does: reconnect to a live node (round-robin) after the client's back-off and
-\`resume\` with its token, again after \`SERVICE_UNAVAILABLE\`. The bench waited until every
-such player was welcomed again (${k.playersResumed} of ${k.playersNeeded}, after
-${f(k.waitedS)} s; at most ${options.recoveryTimeoutS} s).
+players' sockets died with it (close ${codes(k.closeCodes)} over the run), and every such bot
+did what the client does: reconnect to a live node (round-robin) after the client's back-off
+and \`resume\` with its token, again after \`SERVICE_UNAVAILABLE\`. The players of its rooms
+whose sockets were on the live nodes (relayed) were taken back by those nodes once they saw it
+dead: their node sent their seats' \`resume\` wherever the room went, and they got a fresh
+\`welcome\` on the sockets they had (${k.reseats} re-seats, \`flagstick_cluster_reseats_total\`).
+The bench waited until every player concerned was welcomed again (${k.playersResumed} of
+${k.playersNeeded}, after ${f(k.waitedS)} s; at most ${options.recoveryTimeoutS} s).
+
+A room is recovered when a live node owns it again, rebuilt from its log (the issue's fault
+list: "within 5 s, another process owns each of its rooms"). Its players are back when each
+of them has been welcomed again, which also takes their reconnection: that is reported apart.
+Rooms adopted are read from the live nodes' \`flagstick_cluster_takeovers_total\` every
+${k.adoptionsEveryMs} ms, so those seconds are true to ${k.adoptionsEveryMs} ms.
 
 | measure | value | target |
 | ------- | ----- | ------ |
 | rooms to recover (owned by ${k.node}) | ${k.toRecover} | |
 | rooms recovered (\`room:CODE\` owned by a live node, every player resumed) | ${k.recovered} of ${k.toRecover} | all: ${verdict(recoveredAll)} |
-| **seconds to recover**, by room (kill → the room's last player welcomed): p50 / max | **${f(k.roomSeconds.p50, 2)} / ${f(k.roomSeconds.max, 2)}** | ≤ ${TARGETS.recoveryS} s: ${verdict(recoveryOk)} |
+| **seconds to recover**, by room (kill → a live node owns it, rebuilt from its log): p50 / max | **${f(k.adoptedS.p50, 1)} / ${f(k.adoptedS.max, 1)}** | ≤ ${TARGETS.recoveryS} s: ${verdict(recoveryOk)} |
+| seconds until its players are back, by room (kill → the room's last player welcomed): p50 / max | ${f(k.roomSeconds.p50, 2)} / ${f(k.roomSeconds.max, 2)} | |
 | players of other rooms who were on ${k.node}: resumed | ${k.otherResumed} of ${k.otherPlayers} | all: ${verdict(othersOk)} |
 | their seconds from the kill to the welcome: p50 / max | ${f(k.otherSeconds.p50, 2)} / ${f(k.otherSeconds.max, 2)} | |
 | rooms adopted (\`flagstick_cluster_takeovers_total\` of the live nodes) | ${k.takeovers} | ${k.toRecover} |
@@ -227,11 +270,20 @@ ${
         k.leases.some((/** @type {any} */ l) => l.gone > 0)
           ? ': the lease of a live node ran out (table above), so the other took it for dead and adopted its rooms too'
           : ''
-      }. Those rooms' players had to resume as well (more 1001 closes than the ${2 * k.toRecover} relayed players of ${k.node}'s rooms), and more rooms were adopted than ${k.node} owned. A live node must never lose its lease: this run shows a defect of the cluster, not a limit of the machine.
+      }. Those rooms' players had to resume as well, and more rooms were adopted than ${k.node} owned. A live node must never lose its lease: this run shows a defect of the cluster, not a limit of the machine.
 
 `
     : ''
-}The streams are read back with \`XRANGE\` after the shooting stopped, every room's, not only
+}How the players came back, seconds (p50 / max), from the bots' clocks:
+
+| players | came back by | n | kill → welcome | kill → socket closed | close → new socket open | resume → welcome |
+| ------- | ------------ | - | -------------- | -------------------- | ----------------------- | ---------------- |
+${phaseRows(k.phases, k.node)}
+
+The time to open a socket is the live nodes' and the bots' event loops accepting thousands of
+connections at once on the same two cores, after the client's back-off (250 to 300 ms).
+
+The streams are read back with \`XRANGE\` after the shooting stopped, every room's, not only
 the recovered ones. A shot is identified by its player and its vector (random doubles, so no
 two shots share one). A resumed welcome's strokes are compared with the strokes the stream
 holds at that player's \`resume\` event, counted by the game rules (each accepted shot 1, its
@@ -274,8 +326,9 @@ Nodes' exit codes after SIGTERM at the end: ${c.exitCodes.join(' / ')}${
   ${c.players} held; cross-process p99 ${f(s.cross.p99, 2)} ms, best window
   ${f(Math.min(...s.windows.map((/** @type {any} */ w) => w.cross.p99)), 2)} ms);
 - recovery within ${TARGETS.recoveryS} s of a SIGKILL: ${verdict(recoveryOk)} (${k.recovered}
-  of ${k.toRecover} rooms recovered; the slowest in ${f(k.roomSeconds.max, 2)} s, p50
-  ${f(k.roomSeconds.p50, 2)} s);
+  of ${k.toRecover} rooms recovered, every player back; the last room rebuilt by a live node
+  ${f(k.adoptedS.max, 1)} s after the kill, p50 ${f(k.adoptedS.p50, 1)} s; the last room's
+  players all back after ${f(k.roomSeconds.max, 2)} s, p50 ${f(k.roomSeconds.p50, 2)} s);
 - nothing lost: ${verdict(nothingLost)} (${ck.lost} shots lost, ${ck.twice} in a stream twice,
   ${ck.strokeMismatches} resumed welcomes with strokes other than the stream's, of
   ${ck.strokesChecked}).

@@ -111,6 +111,10 @@ function killAll() {
   }
 }
 
+const TAKEOVERS = 'flagstick_cluster_takeovers_total';
+/** How often the live nodes' adoptions are read after the kill. */
+const ADOPTIONS_EVERY_MS = 100;
+
 /** @param {string} url */
 async function scrapeMetrics(url) {
   /** @type {Record<string, number>} */
@@ -493,8 +497,21 @@ async function runCluster(options, rooms, logDir) {
   );
   let progress = { needed: 0, done: 0 };
   const until = performance.now() + options.recoveryTimeoutS * 1000;
+  /** Rooms the live nodes have adopted, as they go: [s after the kill, rooms]. */
+  const adoptions = [];
+  const takeoversBefore = live
+    .filter((p) => p.url)
+    .map((p) => metricsBefore[nodes.findIndex((n) => n.url === p.url)]?.[TAKEOVERS] ?? 0);
+  let askedAt = 0;
   while (performance.now() < until) {
-    await sleep(250);
+    await sleep(ADOPTIONS_EVERY_MS);
+    const now = await Promise.all(live.filter((p) => p.url).map((p) => scrapeMetrics(p.url ?? '')));
+    adoptions.push([
+      (epochMs() - killAt) / 1000,
+      now.reduce((n, m, i) => n + (m[TAKEOVERS] ?? 0) - takeoversBefore[i], 0),
+    ]);
+    if (performance.now() - askedAt < 250) continue;
+    askedAt = performance.now();
     const answers = await bots.askAll({ type: 'progress' }, 'progress');
     progress = {
       needed: answers.reduce((n, a) => n + a.needed, 0),
@@ -550,6 +567,22 @@ async function runCluster(options, rooms, logDir) {
     return total;
   };
   const roomSeconds = checks.flatMap((c) => c.recovery.roomSeconds).sort((a, b) => a - b);
+  const toRecover = checks.reduce((n, c) => n + c.recovery.toRecover, 0);
+  /** @param {number} share  the seconds by which this share of the rooms was adopted */
+  const adoptedBy = (share) =>
+    adoptions.find(([, n]) => n >= Math.ceil(share * toRecover))?.[0] ?? null;
+  /** @type {Record<string, Record<string, ReturnType<typeof summary>>>} */
+  const phases = {};
+  for (const kind of ['deadRoomOnDead', 'deadRoomOnLive', 'liveRoomOnDead']) {
+    phases[kind] = {};
+    for (const measure of ['back', 'closed', 'reconnect', 'resume', 'sockets', 'reseated']) {
+      const values = checks
+        .flatMap((c) => c.recovery.phases[kind]?.[measure] ?? [])
+        .sort((a, b) => a - b);
+      phases[kind][measure] = summary(values);
+    }
+  }
+  log(`adopted: half by ${adoptedBy(0.5)?.toFixed(1)} s, all by ${adoptedBy(1)?.toFixed(1)} s`);
   const otherSeconds = checks.flatMap((c) => c.recovery.otherSeconds).sort((a, b) => a - b);
   return {
     players: rooms * options.roomSize,
@@ -570,7 +603,11 @@ async function runCluster(options, rooms, logDir) {
     kill: {
       node: `node${options.killNode}`,
       loadAtKill,
-      toRecover: checks.reduce((n, c) => n + c.recovery.toRecover, 0),
+      toRecover,
+      adoptedS: { p50: adoptedBy(0.5) ?? NaN, max: adoptedBy(1) ?? NaN },
+      adoptionsEveryMs: ADOPTIONS_EVERY_MS,
+      reseats: liveMetrics.reduce((n, m) => n + (m['flagstick_cluster_reseats_total'] ?? 0), 0),
+      phases,
       recovered: checks.reduce((n, c) => n + c.recovery.recovered, 0),
       roomSeconds: summary(roomSeconds),
       otherPlayers: checks.reduce((n, c) => n + c.recovery.otherPlayers, 0),

@@ -130,7 +130,7 @@ export class Metrics {
  *   connections: () => number,
  *   levelJobs?: () => { workers: number, running: number, queued: number },
  *   cluster?: { relayedHere: number, counts: { relayedIn: number, relayedOut: number,
- *     takeovers: number }, ready: () => boolean, rttMs: () => number | null } }} sources
+ *     takeovers: number, reseats: number }, ready: () => boolean, rttMs: () => number | null } }} sources
  */
 export function createServerMetrics(sources) {
   const m = new Metrics();
@@ -205,6 +205,11 @@ export function createServerMetrics(sources) {
       'flagstick_cluster_takeovers_total',
       'Rooms this node adopted, rebuilt from their logs.',
       () => cluster.counts.takeovers,
+    );
+    m.counterFrom(
+      'flagstick_cluster_reseats_total',
+      'Sockets here whose room moved, taken back to its new owner without a reconnect.',
+      () => cluster.counts.reseats,
     );
     m.gauge('flagstick_cluster_redis_up', '1 while Redis answers, else 0.', () =>
       cluster.ready() ? 1 : 0,

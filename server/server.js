@@ -24,6 +24,14 @@ import { openFileRecordStore } from './store/file-record-store.js';
 import { createRedisRecordStore } from './store/redis-record-store.js';
 import { createRecords } from './records/records.js';
 
+/**
+ * Connections the kernel queues for this process before it accepts them (capped by the
+ * kernel's net.core.somaxconn). Node's default, 511, overflows when the clients of a dead
+ * cluster node all reconnect to the others at once, and every connection dropped there waits
+ * for its client's SYN to be sent again (1 s, then 3 s, then 7 s): docs/hosting.md, Cluster.
+ */
+const LISTEN_BACKLOG = 4096;
+
 const { version } = JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8'));
 
 /**
@@ -202,7 +210,7 @@ export async function startServer({
 
   await new Promise((resolve, reject) => {
     httpServer.once('error', reject);
-    httpServer.listen(config.port, config.host, () => {
+    httpServer.listen({ port: config.port, host: config.host, backlog: LISTEN_BACKLOG }, () => {
       httpServer.off('error', reject);
       resolve(undefined);
     });

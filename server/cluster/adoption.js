@@ -10,15 +10,20 @@ import { GameError } from '../../shared/game/game-error.js';
 import { restore, RebuildError } from '../../shared/game/match/rebuild.js';
 import { RoomLogError } from './stream-event-log.js';
 
-/** Rooms looked up at once while adopting a dead node's rooms. */
-const ADOPT_AT_ONCE = 32;
+/** Rooms looked up (and their logs read) at once while adopting a dead node's rooms. */
+const ADOPT_AT_ONCE = 256;
 
 /**
- * Rooms rebuilt at once. A rebuild is synchronous work (the room's events applied again), and
- * a thousand of them answered by Redis in one read would hold the event loop for seconds: the
- * node's own lease would lapse. A few at a time, with the event loop let run in between.
+ * Rebuild work one turn of the event loop may take. A rebuild is synchronous (the room's
+ * events applied again: about 0.7 ms for a room an hour into play), and a thousand of them
+ * answered by Redis at once would hold the event loop for most of a second: the node's own
+ * leases would wait, and its players. So rebuilds run while the turn's budget lasts, then the
+ * event loop runs before the next. A budget in time, not a number of rooms at once: under a
+ * reconnect storm a turn of the event loop takes hundreds of milliseconds, and rebuilding two
+ * rooms a turn (as this once did) took seconds for a dead node's thousand rooms, while the
+ * players of every one of them waited.
  */
-const REBUILDS_AT_ONCE = 2;
+const REBUILD_BUDGET_MS = 100;
 
 /**
  * @param {object} deps
@@ -45,12 +50,10 @@ export function createAdoption({ directory, logs, log, parts, adopted }) {
     if (known) return known;
     const work = (async () => {
       const began = Date.now();
-      let slot = false;
       try {
         const entries = await logs.read(code, createdAt);
-        await rebuildSlot(); // reading waits on Redis; rebuilding is what holds the loop
-        slot = true;
-        const restored = restore(entries.map((e) => e.event));
+        // Reading waits on Redis; rebuilding is what holds the event loop.
+        const restored = await rebuildSoon(() => restore(entries.map((e) => e.event)));
         if (restored.state.code !== code) {
           throw new RoomLogError(logs.keyOf(code, createdAt), entries[0].entry, 'not this room');
         }
@@ -90,37 +93,54 @@ export function createAdoption({ directory, logs, log, parts, adopted }) {
         throw new GameError(ERROR.SERVICE_UNAVAILABLE, `room ${code} is moving: try again shortly`);
       } finally {
         adopting.delete(code);
-        if (slot) freeSlot();
       }
     })();
     adopting.set(code, work);
     return work;
   }
 
-  let rebuilding = 0;
-  /** @type {Array<() => void>} */
-  const waitingToRebuild = [];
-  /** Waits for a rebuild slot (REBUILDS_AT_ONCE), on a later turn of the event loop. */
-  async function rebuildSlot() {
-    await new Promise((resolve) => setImmediate(resolve));
-    if (rebuilding < REBUILDS_AT_ONCE) {
-      rebuilding += 1;
-      return;
-    }
-    await new Promise((resolve) => waitingToRebuild.push(() => resolve(undefined))); // handed over
+  /** @type {Array<() => void>} rebuilds waiting for a turn of the event loop */
+  const queue = [];
+  let scheduled = false;
+  /**
+   * Runs `work` (synchronous) on a later turn of the event loop, in order with the others,
+   * as many a turn as REBUILD_BUDGET_MS allows.
+   * @template T
+   * @param {() => T} work
+   * @returns {Promise<T>}
+   */
+  function rebuildSoon(work) {
+    return new Promise((resolve, reject) => {
+      queue.push(() => {
+        try {
+          resolve(work());
+        } catch (err) {
+          reject(err);
+        }
+      });
+      if (!scheduled) {
+        scheduled = true;
+        setImmediate(runQueue);
+      }
+    });
   }
-  /** A rebuild is done: its slot goes to the next waiting one, or is free. */
-  function freeSlot() {
-    const next = waitingToRebuild.shift();
-    if (next) setImmediate(next);
-    else rebuilding -= 1;
+  function runQueue() {
+    const start = performance.now();
+    while (queue.length > 0 && performance.now() - start < REBUILD_BUDGET_MS) {
+      /** @type {() => void} */ (queue.shift())();
+    }
+    scheduled = queue.length > 0;
+    if (scheduled) setImmediate(runQueue);
   }
 
   /**
-   * Adopts these rooms, those it can (a few at a time).
-   * @param {string[]} codes
+   * Adopts these rooms, those it can (a few at a time), in an order of its own: the nodes
+   * adopting a dead node's rooms at once each take what they reach first, so that a node
+   * that rebuilds faster takes more, and two nodes seldom ask for the same room.
+   * @param {string[]} all
    */
-  async function adoptAll(codes) {
+  async function adoptAll(all) {
+    const codes = shuffled(all);
     for (let k = 0; k < codes.length; k += ADOPT_AT_ONCE) {
       await Promise.all(
         codes.slice(k, k + ADOPT_AT_ONCE).map(async (code) => {
@@ -134,4 +154,18 @@ export function createAdoption({ directory, logs, log, parts, adopted }) {
   }
 
   return { adopt, adoptAll, adopting };
+}
+
+/**
+ * A copy in random order (Fisher–Yates).
+ * @template T
+ * @param {T[]} items
+ */
+function shuffled(items) {
+  const out = [...items];
+  for (let i = out.length - 1; i > 0; i -= 1) {
+    const j = Math.floor(Math.random() * (i + 1));
+    [out[i], out[j]] = [out[j], out[i]];
+  }
+  return out;
 }

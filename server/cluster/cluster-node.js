@@ -11,8 +11,11 @@
  *  - Every `leaseMs / 4` a node renews its lease and its rooms' leases (the beat), and adopts
  *    the rooms of nodes whose lease is gone (the sweep, which never holds up the beat): it rebuilds each from its stream (Match `restore`), with
  *    the timers it was waiting for. The clients of a dead node reconnect by themselves and
- *    `resume` at any process; an edge whose owner died closes its relayed sockets with 1001,
- *    so its clients resume too.
+ *    `resume` at any process. An edge whose owner died, or whose owner hands a room over,
+ *    takes its relayed sockets' seats back itself (the re-seat): it sends the seat's
+ *    `resume` to wherever the room is now, and the client, whose socket never closed, gets
+ *    a fresh `welcome`. Where it cannot (no seat known, or the re-seat refused), it closes the
+ *    socket with 1001, and the client resumes by itself.
  *  - A node that stops (SIGTERM) drains: no new rooms, its lease goes, its rooms are handed
  *    over (their clients told to resume: 1001) and adopted at once by the others.
  *
@@ -35,6 +38,11 @@ import { RemoteConnection } from './remote-connection.js';
  * @property {string} ip
  * @property {string | null} origin
  * @property {{ node: string, id: string } | null} [relay]  set while its room is elsewhere
+ * @property {Record<string, any> | null} [seat]  what takes its seat back at its room's next
+ *   owner: a resume with its token, or a spectator's join (learned from what it relayed)
+ * @property {'join' | 'reseat' | null} [awaiting]  the owner's answer it waits for: the
+ *   welcome of a relayed join (its token), or of this node's own re-seat
+ * @property {boolean} [closed]
  * @property {(text: string) => void} send
  * @property {(code: number, reason: string) => void} close
  */
@@ -69,7 +77,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   /** Members of rooms here whose sockets are elsewhere, by relay id. */
   /** @type {Map<string, RemoteConnection>} */
   const remotes = new Map();
-  const counts = { relayedIn: 0, relayedOut: 0, takeovers: 0 };
+  const counts = { relayedIn: 0, relayedOut: 0, takeovers: 0, reseats: 0 };
   const { adopt, adoptAll, adopting } = createAdoption({
     directory,
     logs,
@@ -79,6 +87,10 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   });
   let sequence = 0;
   let draining = false;
+  /** @type {(conn: EdgeConnection, msg: Record<string, any>) => void} */
+  let resubmit = () => {};
+  /** The re-seat messages this node sends for its sockets (not its clients'). */
+  const reseats = new WeakSet();
 
   const relay = createRelay({
     redis,
@@ -131,14 +143,23 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
       else {
         const conn = relayed.get(id);
         if (!conn) continue;
-        if (kind === 'out') conn.send(texts[item[2]]);
-        else if (kind === 'close') {
+        if (kind === 'out') {
+          const text = texts[item[2]];
+          if (!conn.awaiting || passOn(conn, text)) conn.send(text);
+        } else if (kind === 'close') {
           unrelay(conn);
-          conn.close(item[2], String(item[3] ?? ''));
+          // The room is moving (its owner stops, or lost touch with this node): re-seated.
+          if (item[2] === CLOSE.GOING_AWAY) reseat(conn);
+          else conn.close(item[2], String(item[3] ?? ''));
         } else if (kind === 'moved') {
           unrelay(conn);
+          if (conn.awaiting === 'reseat') reseats.add(item[2]);
           onMoved(conn, item[2]);
-        } else if (kind === 'unseated') unrelay(conn);
+        } else if (kind === 'unseated') {
+          unrelay(conn);
+          if (conn.awaiting === 'reseat') goAway(conn); // its own resume tells the client why
+          conn.awaiting = null;
+        }
       }
     }
   }
@@ -153,10 +174,78 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     relay.send(node, item, text);
   }
 
+  /**
+   * The owner's answer to a relayed join or re-seat: a welcome tells the seat's token (what
+   * a re-seat sends), and ends the wait. False for what the client must not see: the error
+   * refusing this node's own re-seat (the socket is closed next, and the client's own resume
+   * says why).
+   * @param {EdgeConnection} conn
+   * @param {string} text
+   */
+  function passOn(conn, text) {
+    let msg;
+    try {
+      msg = JSON.parse(text);
+    } catch {
+      return true;
+    }
+    if (msg?.type === SERVER.WELCOME) {
+      if (conn.awaiting === 'join' && typeof msg.you?.token === 'string') {
+        conn.seat = { type: 'resume', token: msg.you.token };
+      }
+      conn.awaiting = null;
+      return true;
+    }
+    return !(msg?.type === SERVER.ERROR && conn.awaiting === 'reseat');
+  }
+
+  /**
+   * Takes a relayed socket's seat back wherever its room is now (its owner died or handed it
+   * over): the seat's resume, sent as if the client had sent it again. A socket whose seat
+   * this node does not know, or whose last re-seat has not been answered, is closed (1001),
+   * and its client resumes by itself.
+   * @param {EdgeConnection} conn
+   */
+  function reseat(conn) {
+    if (!conn.seat || conn.awaiting === 'reseat' || conn.closed || draining) {
+      goAway(conn);
+      return;
+    }
+    const msg = { ...conn.seat };
+    reseats.add(msg);
+    conn.awaiting = 'reseat';
+    counts.reseats += 1;
+    resubmit(conn, msg);
+  }
+
+  /** @param {EdgeConnection} conn */
+  function goAway(conn) {
+    conn.awaiting = null;
+    conn.close(CLOSE.GOING_AWAY, 'room moving to another server');
+  }
+
   /** @param {EdgeConnection} conn */
   function unrelay(conn) {
     if (conn.relay) relayed.delete(conn.relay.id);
     conn.relay = null;
+  }
+
+  /**
+   * What takes a socket's seat back, from the join or resume its client sends: a resume's
+   * token, a spectator's join, or (a player's join) the token its welcome will carry.
+   * @param {EdgeConnection} conn
+   * @param {Record<string, any>} msg
+   */
+  function learnSeat(conn, msg) {
+    if (msg.type === 'resume') {
+      conn.seat = { type: 'resume', token: msg.token };
+      conn.awaiting = null;
+    } else if (msg.type === 'join') {
+      const { code, name, identity } = msg;
+      conn.seat = msg.spectator === true ? { type: 'join', code, name, spectator: true } : null;
+      if (conn.seat && identity !== undefined) conn.seat.identity = identity;
+      conn.awaiting = msg.spectator === true ? null : 'join';
+    }
   }
 
   /**
@@ -180,11 +269,12 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
           encodeMessage({
             type: SERVER.ERROR,
             code: ERROR.SERVICE_UNAVAILABLE,
-            message: 'the server holding this room went away: resume, then send it again',
+            message: 'the server holding this room went away: send it again once welcomed back',
             ...(msg.ref === undefined ? {} : { ref: msg.ref }),
           }),
         );
-        conn.close(CLOSE.GOING_AWAY, 'room moving to another server');
+        if (conn.awaiting === 'reseat') continue; // the re-seat under way answers
+        reseat(conn);
       } else if (kind === 'out' || kind === 'close') remotes.get(id)?.gone();
     }
   }
@@ -283,7 +373,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   }
 
   /**
-   * Relayed sockets whose owner has died: their clients resume, at whoever adopts.
+   * Relayed sockets whose owner has died: re-seated, at whoever adopts.
    * @param {Set<string>} dead  nodes known to be dead
    */
   async function checkOwners(dead) {
@@ -293,7 +383,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
       for (const conn of [...relayed.values()]) {
         if (conn.relay?.node !== node) continue;
         unrelay(conn);
-        conn.close(CLOSE.GOING_AWAY, 'room moving to another server');
+        reseat(conn);
       }
     }
   }
@@ -342,10 +432,22 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
      *   runs a message relayed from an edge, as if from a socket here
      * @param {(conn: EdgeConnection, msg: Record<string, any>) => void} movedHandler
      *   runs again a join or resume whose room was not where it was looked up
+     * @param {(conn: EdgeConnection, msg: Record<string, any>) => void} resubmitHandler
+     *   runs a re-seat's resume (or spectator's join) for a socket here, as if it sent it
      */
-    serve(relayedHandler, movedHandler) {
+    serve(relayedHandler, movedHandler, resubmitHandler) {
       handleRelayed = relayedHandler;
       onMoved = movedHandler;
+      resubmit = resubmitHandler;
+    },
+
+    /**
+     * Whether a message is this node's re-seat of one of its sockets (not the client's): it
+     * is refused by closing the socket, so that the client resumes by itself.
+     * @param {Record<string, any>} msg
+     */
+    isReseat(msg) {
+      return reseats.has(msg);
     },
 
     /**
@@ -397,6 +499,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
         conn.relay = { node, id: `${nodeId}#${(sequence += 1)}` };
         relayed.set(conn.relay.id, conn);
       }
+      if (!reseats.has(msg)) learnSeat(conn, msg);
       sendRelayed(conn.relay.node, ['in', conn.relay.id, msg, conn.ip, conn.origin]);
     },
 

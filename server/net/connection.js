@@ -80,6 +80,11 @@ export class Connection {
     /** In a cluster, while this socket's room is on another node (cluster-node.js). */
     /** @type {{ node: string, id: string } | null} */
     this.relay = null;
+    /** In a cluster, what takes this socket's seat back when its room moves. */
+    /** @type {Record<string, any> | null} */
+    this.seat = null;
+    /** @type {'join' | 'reseat' | null} the owner's answer awaited (cluster-node.js) */
+    this.awaiting = null;
     /** Since when a join or resume has been looked up again (0: it is not). */
     this.movedSince = 0;
     /** False here; true for a member relayed from another node (remote-connection.js). */

@@ -70,6 +70,7 @@ export function createSocketServer({
   cluster?.serve(
     (conn, msg) => enqueue(/** @type {any} */ (conn), msg),
     (conn, msg) => lookAgain(/** @type {any} */ (conn), msg),
+    (conn, msg) => enqueue(/** @type {any} */ (conn), msg),
   );
 
   httpServer.on('upgrade', (req, socket, head) => {
@@ -220,6 +221,13 @@ export function createSocketServer({
    */
   function dispatch(conn, msg) {
     const ref = msg.ref;
+    if (conn.awaiting === 'reseat' && msg.type !== 'ping' && !cluster?.isReseat(msg)) {
+      // This node is taking the socket's seat back where its room went (cluster-node.js).
+      throw new GameError(
+        ERROR.SERVICE_UNAVAILABLE,
+        'the room is moving to another server: send it again once welcomed back',
+      );
+    }
     if (conn.relay && msg.type !== 'ping') return relayed(conn, msg);
     switch (msg.type) {
       case 'ping':
@@ -343,6 +351,7 @@ export function createSocketServer({
       if (!here) return missing();
       use(here);
       conn.room = here;
+      conn.awaiting = null;
       return;
     }
     return cluster.locate(code).then((where) => {
@@ -352,6 +361,7 @@ export function createSocketServer({
         return cluster.forward(conn, where.node, msg);
       }
       use(where);
+      conn.awaiting = null;
       seated(conn, where);
     });
   }
@@ -432,6 +442,13 @@ export function createSocketServer({
    * @param {Record<string, any>} msg
    */
   function fail(conn, err, msg) {
+    if (cluster?.isReseat(msg)) {
+      // This node's own re-seat of the socket was refused: closed, its client resumes and
+      // hears why itself.
+      conn.awaiting = null;
+      conn.close(CLOSE.GOING_AWAY, 'room moving to another server');
+      return;
+    }
     // A join or resume relayed from another node that seated no one: that node forgets
     // where it sent this socket, so that it may join or resume again.
     if (conn.remote && !conn.room && (msg.type === 'join' || msg.type === 'resume')) {

@@ -2,8 +2,10 @@
  * End to end on a cluster (issue 12): two players in Chromium reach a cluster of two real
  * server processes through a plain round-robin balancer (no sticky sessions), so their
  * page loads and sockets land on either node. Mid-hole the node that owns the room is
- * killed with SIGKILL: both pages reconnect by themselves, resume their seats with their
- * strokes, and the hole is played on.
+ * killed with SIGKILL: the page whose socket was on it reconnects by itself and resumes its
+ * seat; the page whose socket is on the other node (relayed) is taken back by that node
+ * without a reconnect (a fresh welcome on the same socket, no banner). Both keep their strokes,
+ * and the hole is played on.
  */
 import Redis from 'ioredis';
 import {
@@ -15,7 +17,6 @@ import {
   createRoom,
   pickHoles,
   openPlayer,
-  joinByLink,
   saveScreenshot,
 } from './client-fixtures.js';
 import { startCluster } from '../helpers/cluster.js';
@@ -51,7 +52,25 @@ test('two players behind a round-robin balancer play on after the node owning th
   const ada = await openPlayer(browser);
   const bob = await openPlayer(browser);
   const code = await createRoom(ada.page, 'Ada');
-  await joinByLink(bob.page, code, 'Bob');
+  // Ada's socket is on the node that created the room (its owner); Bob's page is on the
+  // other node, so that his messages are relayed to the owner.
+  const redis = new Redis(cluster.cluster.redis.url);
+  const owner = await redis.get(`flagstick:room:${code}`);
+  const node = cluster.cluster.all.find((n) => n.logs.some((l) => l.node === owner));
+  const other = cluster.cluster.all.find((n) => n !== node);
+  expect([node, other].every(Boolean)).toBe(true);
+  const bobSockets = { opened: 0, closed: 0, welcomes: 0 };
+  bob.page.on('websocket', (ws) => {
+    bobSockets.opened += 1;
+    ws.on('close', () => (bobSockets.closed += 1));
+    ws.on('framereceived', ({ payload }) => {
+      if (String(payload).includes('"type":"welcome"')) bobSockets.welcomes += 1;
+    });
+  });
+  await bob.page.goto(`${other?.url}/join/${code}`);
+  await bob.page.getByTestId('player-name').fill('Bob');
+  await bob.page.getByTestId('player-name').press('Enter');
+  await expect(bob.page.getByTestId('room-code')).toHaveText(code);
   await expect(ada.page.getByTestId('player-list').locator('li')).toHaveCount(2);
   await pickHoles(ada.page, [id]);
   await ada.page.getByTestId('start-game').click();
@@ -71,21 +90,22 @@ test('two players behind a round-robin balancer play on after the node owning th
       }).observe(banner, { attributes: true, childList: true, characterData: true, subtree: true });
     });
   }
-  const redis = new Redis(cluster.cluster.redis.url);
-  const owner = await redis.get(`flagstick:room:${code}`);
-  const node = cluster.cluster.all.find((n) => n.logs.some((l) => l.node === owner));
-  expect(node).toBeDefined();
+  const welcomesBefore = bobSockets.welcomes;
   node?.child.kill('SIGKILL');
 
-  // Both pages notice, reconnect through the balancer to the node left, and resume.
-  for (const player of [ada, bob]) {
-    await expect
-      .poll(() => player.page.evaluate(() => /** @type {any} */ (window).sawReconnecting), {
-        timeout: 15_000,
-      })
-      .toBe(true);
-    await expect(player.page.locator('#connection-banner')).toBeHidden({ timeout: 20_000 });
-  }
+  // Ada's page notices, reconnects through the balancer to the node left, and resumes.
+  await expect
+    .poll(() => ada.page.evaluate(() => /** @type {any} */ (window).sawReconnecting), {
+      timeout: 15_000,
+    })
+    .toBe(true);
+  await expect(ada.page.locator('#connection-banner')).toBeHidden({ timeout: 20_000 });
+  // Bob's node takes his seat back where the room went: a new welcome on the same socket,
+  // and nothing for him to wait through.
+  await expect.poll(() => bobSockets.welcomes, { timeout: 15_000 }).toBe(welcomesBefore + 1);
+  expect([bobSockets.opened, bobSockets.closed]).toEqual([1, 0]);
+  expect(await bob.page.evaluate(() => /** @type {any} */ (window).sawReconnecting)).toBe(false);
+  await expect(bob.page.locator('#connection-banner')).toBeHidden();
   await expect(ada.page.getByTestId('stroke-count')).toHaveText('1');
   await dragShot(bob.page, putt);
   await expect(bob.page.getByTestId('stroke-count')).toHaveText('1');

@@ -8,6 +8,7 @@
 import { jest } from '@jest/globals';
 import Redis from 'ioredis';
 import { connect, ask } from './helpers/ws-client.js';
+import { readMetric } from './helpers/http.js';
 import { startCluster, until } from '../helpers/cluster.js';
 
 jest.setTimeout(60_000);
@@ -74,6 +75,16 @@ async function shootToRest(shooter, everyone, vx = 0.3) {
 }
 
 /**
+ * The welcome a client gets on its open socket once its node has taken its seat back (after
+ * the first `since` messages it had).
+ * @param {Client} client
+ * @param {number} since
+ */
+function reseatWelcome(client, since) {
+  return client.next('welcome', (m) => client.messages.indexOf(m) >= since, 15_000);
+}
+
+/**
  * @param {Client} client
  */
 async function snapshot(client) {
@@ -102,11 +113,20 @@ test('a node killed mid-hole: its room is adopted within 5 s and every player re
   const before = seats(await snapshot(cy));
   expect(before.turn).toBe('p3');
 
+  const seen = clients.map((c) => c.messages.length);
   cluster.nodes[0].child.kill('SIGKILL'); // it owns the room
   const killedAt = Date.now();
-  // Ada's socket dies with it; Bob's and Cy's nodes close theirs (1001) once it is seen dead.
+  // Ada's socket dies with it. Bob's and Cy's sockets are on live nodes, which take their
+  // seats back where the room goes: a fresh welcome on the same socket, never closed.
   expect((await ada.closed).code).toBe(1006);
-  expect([(await bob.closed).code, (await cy.closed).code]).toEqual([1001, 1001]);
+  const reseated = [await reseatWelcome(bob, seen[1]), await reseatWelcome(cy, seen[2])];
+  expect(reseated.map((w) => w.you.id)).toEqual(['p2', 'p3']);
+  expect(seats(reseated[1].room)).toEqual(before);
+  expect([bob.ws.readyState, cy.ws.readyState]).toEqual([bob.ws.OPEN, cy.ws.OPEN]);
+  const reseats = await Promise.all(
+    [n1, n2].map((n) => readMetric(n.url, 'flagstick_cluster_reseats_total')),
+  );
+  expect(reseats).toEqual([1, 1]);
   const owner = await until('adopted', async () => {
     const who = await redis.get(`flagstick:room:${code}`);
     return who && who !== 'node1' ? who : null;
@@ -115,18 +135,12 @@ test('a node killed mid-hole: its room is adopted within 5 s and every player re
   expect(['node2', 'node3']).toContain(owner);
   expect(recoveredMs).toBeLessThanOrEqual(5000);
 
-  // Each client reconnects to some live node and resumes.
-  const again = [await connect(n1.url), await connect(n2.url), await connect(n1.url)];
-  const welcomes = [];
-  for (const [k, c] of again.entries()) {
-    welcomes.push(await ask(c, { type: 'resume', token: tokens[k] }, 'welcome'));
-  }
-  expect(welcomes.map((w) => [w.type, w.you?.id])).toEqual([
-    ['welcome', 'p1'],
-    ['welcome', 'p2'],
-    ['welcome', 'p3'],
-  ]);
-  expect(seats(welcomes[2].room)).toEqual(before);
+  // Ada's client reconnects to some live node and resumes.
+  const adaAgain = await connect([n1, n2][Date.now() % 2].url);
+  const welcome = await ask(adaAgain, { type: 'resume', token: tokens[0] }, 'welcome');
+  expect([welcome.type, welcome.you?.id]).toEqual(['welcome', 'p1']);
+  expect(seats(welcome.room)).toEqual(before);
+  const again = [adaAgain, bob, cy];
 
   // Play goes on where it stood: Cy's turn, then Ada's.
   await shootToRest(again[2], again);
@@ -146,13 +160,16 @@ test('a node killed mid-shot: the rolling shot ends once, and a shot never answe
   // Ada's shot is accepted and rolling (its end is due later) when the owner dies.
   const rolling = await ask(ada, { type: 'shot', vx: 0.6, vy: 0.05 }, 'shot');
   expect(rolling.type).toBe('shot');
+  const seen = clients.map((c) => c.messages.length);
   cluster.nodes[0].child.kill('SIGKILL');
-  await Promise.all(clients.map((c) => c.closed));
-
-  const again = [await connect(n2.url), await connect(n1.url), await connect(n2.url)];
-  for (const [k, c] of again.entries()) {
-    expect((await ask(c, { type: 'resume', token: tokens[k] }, 'welcome')).type).toBe('welcome');
-  }
+  await ada.closed;
+  // Bob and Cy are taken back by their nodes; Ada's client resumes by itself.
+  for (const k of [1, 2]) await reseatWelcome(clients[k], seen[k]);
+  const adaAgain = await connect(n2.url);
+  expect((await ask(adaAgain, { type: 'resume', token: tokens[0] }, 'welcome')).type).toBe(
+    'welcome',
+  );
+  const again = [adaAgain, ...clients.slice(1)];
   // The adopted room ends Ada's shot at its time, once: where the logged simulation put it.
   // (Its shotResult may have gone out before a client was back: its welcome then shows it.)
   const [rolled] = (await streamOf(code)).filter((e) => e.type === 'shot');
@@ -173,17 +190,16 @@ test('a node killed mid-shot: the rolling shot ends once, and a shot never answe
   again[1].close();
   expect((await ask(bob2, { type: 'resume', token: tokens[1] }, 'welcome')).type).toBe('welcome');
   bob2.send({ type: 'shot', vx: 0.3, vy: 0.05, ref: 'unanswered' });
+  const bobSeen = bob2.messages.length;
   ownerNode.child.kill('SIGKILL');
-  const closed = await bob2.closed;
-  expect([1001, 1006]).toContain(closed.code);
+  // His node takes his seat back where the room goes: a welcome on the same socket.
+  const back = await reseatWelcome(bob2, bobSeen);
+  expect(bob2.ws.readyState).toBe(bob2.ws.OPEN);
   const answer = bob2.messages.find((m) => m.ref === 'unanswered');
   // Answered (the shot, or a clear refusal), or not at all: never anything else.
   if (answer) expect(['shot', 'error']).toContain(answer.type);
   if (answer?.type === 'error') expect(answer.code).toBe('SERVICE_UNAVAILABLE');
-
-  const live = cluster.nodes.find((n) => n !== ownerNode && n !== cluster.nodes[0]);
-  const bob3 = await connect(live.url);
-  const back = await ask(bob3, { type: 'resume', token: tokens[1] }, 'welcome');
+  const bob3 = bob2;
   const bobBack = back.room.players.find((p) => p.id === 'p2');
   const logged = (await streamOf(code)).filter((e) => e.type === 'shot' && e.playerId === 'p2');
   // Applied once (in the log, counted once), or not applied, and then sent again.
@@ -201,26 +217,39 @@ test('a node killed mid-shot: the rolling shot ends once, and a shot never answe
 test('a rolling restart (SIGTERM each node in turn during play) loses no game and restarts none', async () => {
   const { code, clients, tokens } = await roomOfThree();
   let players = clients;
+  /** The node each player's socket is on. */
+  let where = [...cluster.nodes];
   for (let k = 0; k < 3; k += 1) {
     // Node k drains and exits 0; a new node takes its place (as a deploy would).
-    expect(await cluster.nodes[k].stop('SIGTERM')).toBe(0);
+    const seen = players.map((c) => c.messages.length);
+    const stopping = cluster.nodes[k];
+    expect(await stopping.stop('SIGTERM')).toBe(0);
     await new Promise((resolve) => setTimeout(resolve, 300));
     await cluster.startNode();
     const live = cluster.all.filter((n) => n.child.exitCode === null);
-    // The clients that were told to go (1001) resume at a live node, as the client does.
     const next = [];
+    const nextWhere = [];
     for (const [i, c] of players.entries()) {
-      if (c.ws.readyState === c.ws.OPEN) {
+      if (where[i] !== stopping) {
+        // A socket on a live node stays open; if the room it was relayed to moved, its node
+        // took its seat back there (a fresh welcome).
+        expect(c.ws.readyState).toBe(c.ws.OPEN);
+        if (k === 0) expect((await reseatWelcome(c, seen[i])).you.id).toBe(`p${i + 1}`);
         next.push(c);
+        nextWhere.push(where[i]);
         continue;
       }
+      // The clients of the stopped node were told to go (1001): they resume at a live node.
       expect((await c.closed).code).toBe(1001);
-      const again = await connect(live[(i + k) % live.length].url);
+      const node = live[(i + k) % live.length];
+      const again = await connect(node.url);
       const w = await ask(again, { type: 'resume', token: tokens[i] }, 'welcome');
       expect([w.type, w.code]).toEqual(['welcome', undefined]);
       next.push(again);
+      nextWhere.push(node);
     }
     players = next;
+    where = nextWhere;
     await shootToRest(players[k], players);
   }
   const events = await streamOf(code);
@@ -244,6 +273,9 @@ test('bad data in Redis: a log that does not parse and an entry for a dead node 
   const eve = await connect(n0.url);
   const badMade = await ask(eve, { type: 'create', name: 'Eve' }, 'welcome');
   const bad = badMade.room.code;
+  const fay = await connect(n1.url); // relayed to node1
+  const faysJoin = await ask(fay, { type: 'join', code: bad, name: 'Fay' }, 'welcome');
+  expect(faysJoin.type).toBe('welcome');
   const [badKey] = await redis.keys(`flagstick:log:${bad}-*`);
   await redis.xadd(badKey, '*', 'e', '{not json');
   // A room entry whose owner never lived, and whose log is missing.
@@ -268,6 +300,13 @@ test('bad data in Redis: a log that does not parse and an entry for a dead node 
   const eveAgain = await connect(n1.url);
   const refused = await ask(eveAgain, { type: 'resume', token: badMade.you.token }, 'welcome');
   expect(refused.code).toBe('TOKEN_INVALID');
+  // Fay's node could not take her seat back (the room is gone): it closes her socket, and her
+  // client's own resume hears why. The refusal of the node's re-seat never reached her.
+  expect((await fay.closed).code).toBe(1001);
+  expect(fay.messages.filter((m) => m.type === 'error')).toEqual([]);
+  const fayAgain = await connect(n1.url);
+  const fayRefused = await ask(fayAgain, { type: 'resume', token: faysJoin.you.token }, 'welcome');
+  expect(fayRefused.code).toBe('TOKEN_INVALID');
 
   const ghost = await ask(adaAgain, { type: 'join', code: 'GHQST2', name: 'Gus' }, 'welcome');
   expect(ghost.code).toBe('ROOM_NOT_FOUND');
@@ -298,14 +337,12 @@ test('a node killed and started again at once under the same NODE_ID (a containe
   const back = await connect(n1.url); // any node: relayed to node1
   const w = await ask(back, { type: 'resume', token: made.you.token }, 'welcome');
   expect([w.type, w.room.players[0].strokes]).toEqual(['welcome', 1]);
-  // Bob's socket was relayed to node1's previous life: his next message closes it (1001),
-  // and his client resumes.
-  if (bob.ws.readyState === bob.ws.OPEN) bob.send({ type: 'sync' });
-  expect((await bob.closed).code).toBe(1001);
-  const bob2 = await connect(n1.url);
-  expect((await ask(bob2, { type: 'resume', token: bobs.you.token }, 'welcome')).type).toBe(
-    'welcome',
-  );
-  await shootToRest(back, [back, bob2]);
+  // Bob's socket was relayed to node1's previous life: his next message is refused there
+  // (1001), and his node takes his seat back at node1 now, on the same socket.
+  const bobSeen = bob.messages.length;
+  bob.send({ type: 'sync' });
+  const bobBack = await reseatWelcome(bob, bobSeen);
+  expect([bobBack.you.id, bob.ws.readyState]).toEqual([bobs.you.id, bob.ws.OPEN]);
+  await shootToRest(back, [back, bob]);
   expect((await streamOf(code)).filter((e) => e.type === 'shot')).toHaveLength(2);
 });

@@ -50,8 +50,11 @@ export function restore(events, after) {
       );
     }
     if (index > 0 && event && typeof event === 'object') {
-      const text = JSON.stringify({ ...event, at: undefined }); // as set: without its time
+      /** @type {string | null} the event as a timer sets it: without its time */
+      let text = null;
       for (const [key, timer] of timers) {
+        if (timer.event.type !== event.type) continue; // most events are no timer's
+        text ??= JSON.stringify({ ...event, at: undefined });
         if (timer.text === text) {
           timers.delete(key);
           break;
