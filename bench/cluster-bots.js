@@ -131,6 +131,8 @@ class Bot {
      * @type {{ closedAt: number, openedAt: number, resumeSentAt: number, sockets: number } | null}
      */
     this.phases = null;
+    /** @type {string[]} error codes answered while it was resuming */
+    this.errorsWhileResuming = [];
     /** @type {(msg: any) => void} */
     this.onWelcome = () => {};
     /** @type {(err: Error) => void} */
@@ -266,6 +268,7 @@ class Bot {
       case 'error':
         if (this.resuming && !this.welcomed) {
           stats.resumeErrors[msg.code] = (stats.resumeErrors[msg.code] ?? 0) + 1;
+          this.errorsWhileResuming.push(msg.code);
           if (msg.code === 'SERVICE_UNAVAILABLE') {
             const ws = this.ws;
             setTimeout(() => {
@@ -500,6 +503,8 @@ async function check(killAt) {
     otherResumed: 0,
     /** @type {any[]} */
     notRecovered: [],
+    /** @type {any[]} the slowest players back, with what they went through */
+    slowest: [],
     /**
      * The phases of every resumed player's recovery, in seconds, by kind of player: of a
      * dead node's room and on it (`deadRoomOnDead`), of a dead node's room on a live node
@@ -535,6 +540,21 @@ async function check(killAt) {
     const p = b.phases;
     if (!p) return;
     into.back.push((b.resumed.at - killAt) / 1000);
+    const rel = (/** @type {number} */ t) => Math.round(t - killAt);
+    recovery.slowest.push({
+      kind,
+      backMs: rel(b.resumed.at),
+      home: b.homeNode,
+      node: b.node,
+      sockets: p.sockets,
+      closedMs: rel(p.closedAt),
+      openedMs: rel(p.openedAt),
+      resumeSentMs: rel(p.resumeSentAt),
+      resumes: b.resumeCount,
+      errors: b.errorsWhileResuming,
+    });
+    recovery.slowest.sort((x, y) => y.backMs - x.backMs);
+    recovery.slowest.length = Math.min(recovery.slowest.length, 5);
     into.closed.push((p.closedAt - killAt) / 1000);
     into.reconnect.push((p.openedAt - p.closedAt) / 1000);
     into.resume.push((b.resumed.at - p.resumeSentAt) / 1000);

@@ -282,6 +282,12 @@ ${phaseRows(k.phases, k.node)}
 
 The time to open a socket is the live nodes' and the bots' event loops accepting thousands of
 connections at once on the same two cores, after the client's back-off (250 to 300 ms).
+The slowest players back, in ms after the kill (home: the node the player first joined on;
+node: the one it came back through; errors: answers to its resumes other than a welcome):
+
+\`\`\`json
+${JSON.stringify(k.slowest ?? [], null, 1)}
+\`\`\`
 
 The streams are read back with \`XRANGE\` after the shooting stopped, every room's, not only
 the recovered ones. A shot is identified by its player and its vector (random doubles, so no

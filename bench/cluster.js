@@ -582,6 +582,14 @@ async function runCluster(options, rooms, logDir) {
       phases[kind][measure] = summary(values);
     }
   }
+  log(
+    `slowest: ${JSON.stringify(
+      checks
+        .flatMap((c) => c.recovery.slowest)
+        .sort((x, y) => y.backMs - x.backMs)
+        .slice(0, 5),
+    )}`,
+  );
   log(`adopted: half by ${adoptedBy(0.5)?.toFixed(1)} s, all by ${adoptedBy(1)?.toFixed(1)} s`);
   const otherSeconds = checks.flatMap((c) => c.recovery.otherSeconds).sort((a, b) => a - b);
   return {
@@ -629,6 +637,10 @@ async function runCluster(options, rooms, logDir) {
       ),
       liveNames: live.map((p) => p.name),
       notRecovered: checks.flatMap((c) => c.recovery.notRecovered).slice(0, 5),
+      slowest: checks
+        .flatMap((c) => c.recovery.slowest)
+        .sort((x, y) => y.backMs - x.backMs)
+        .slice(0, 5),
       takeovers: liveMetrics.reduce((n, m) => n + (m['flagstick_cluster_takeovers_total'] ?? 0), 0),
       resumeErrors: counts((r) => r.resumeErrors),
       closeCodes: counts((r) => r.closeCodes),

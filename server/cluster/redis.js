@@ -7,8 +7,6 @@
  * `rttMs()` the last round trip of a PING (for /metrics).
  *
  * An outage is logged once when it starts and once when it ends, not at every reconnect.
- * Commands are pipelined automatically: those issued in one turn of the event loop are
- * written together, in order.
  */
 import Redis from 'ioredis';
 
@@ -27,9 +25,6 @@ export function connectRedis(url, { log, pingEveryMs = PING_EVERY_MS } = {}) {
     retryStrategy: (times) => Math.min(100 * times, 1000),
     // A connection that cannot be made in this time counts as failed, and is retried.
     connectTimeout: 2000,
-    // The commands of one turn of the event loop go out in one write (in the order they were
-    // issued): a socket write per command was the largest single cost of a loaded node.
-    enableAutoPipelining: true,
   });
   let ready = false;
   let down = false;

@@ -25,8 +25,17 @@ export class LoggedEffects {
    * @param {() => void} work
    */
   after(logged, work) {
-    if (this.lost) return;
     const later = typeof (/** @type {any} */ (logged)?.then) === 'function';
+    // Its outcome is taken now, whether the work before it has run or not: an append that
+    // fails while an earlier one still waits must not be a rejection nobody handles (it
+    // would end the process), and one made after the room is lost neither.
+    const outcome = later
+      ? Promise.resolve(logged).then(
+          () => null,
+          (err) => ({ err }),
+        )
+      : null;
+    if (this.lost) return;
     if (!later && this.waiting === 0) {
       work();
       return;
@@ -34,24 +43,22 @@ export class LoggedEffects {
     this.waiting += 1;
     const previous = this.tail ?? Promise.resolve();
     this.tail = previous
-      .then(() => logged)
-      .then(
-        () => {
-          if (this.lost) return;
-          try {
-            work();
-          } catch (err) {
-            // An effect that cannot be carried out leaves the room in no known state.
-            this.lost = true;
-            this.onLost(err);
-          }
-        },
-        (err) => {
-          if (this.lost) return;
+      .then(() => outcome)
+      .then((failed) => {
+        if (this.lost) return;
+        if (failed) {
+          this.lost = true;
+          this.onLost(failed.err);
+          return;
+        }
+        try {
+          work();
+        } catch (err) {
+          // An effect that cannot be carried out leaves the room in no known state.
           this.lost = true;
           this.onLost(err);
-        },
-      )
+        }
+      })
       .finally(() => {
         this.waiting -= 1;
         if (this.waiting === 0) this.tail = null;

@@ -54,6 +54,32 @@ describe('LoggedEffects', () => {
     expect([ran, lost]).toEqual([[1], ['redis went away']]);
   });
 
+  test('an append that fails while an earlier one still waits, or after the loss, is no unhandled rejection', async () => {
+    const unhandled = [];
+    const onUnhandled = (/** @type {unknown} */ reason) => unhandled.push(reason);
+    process.on('unhandledRejection', onUnhandled);
+    try {
+      const lost = [];
+      const ran = [];
+      const effects = new LoggedEffects((err) => lost.push(err.message));
+      let ackFirst = () => {};
+      effects.after(new Promise((resolve) => (ackFirst = resolve)), () => ran.push(1));
+      // Refused at once (Redis: NOTOWNER), while the first append still waits.
+      effects.after(Promise.reject(new Error('NOTOWNER')), () => ran.push(2));
+      await settle();
+      await settle();
+      ackFirst();
+      await effects.idle();
+      // One made once the room is lost: nobody waits for it, its refusal is dropped.
+      effects.after(Promise.reject(new Error('NOTOWNER again')), () => ran.push(3));
+      await settle();
+      await settle();
+      expect([ran, lost, unhandled]).toEqual([[1], ['NOTOWNER'], []]);
+    } finally {
+      process.off('unhandledRejection', onUnhandled);
+    }
+  });
+
   test('an effect that throws while queued ends the room too, with no unhandled rejection', async () => {
     const lost = [];
     const effects = new LoggedEffects((err) => lost.push(err.message));
