@@ -113,7 +113,7 @@ function killAll() {
 
 const TAKEOVERS = 'flagstick_cluster_takeovers_total';
 /** How often the live nodes' adoptions are read after the kill. */
-const ADOPTIONS_EVERY_MS = 100;
+const ADOPTIONS_EVERY_MS = 200;
 
 /** @param {string} url */
 async function scrapeMetrics(url) {

@@ -58,8 +58,13 @@ import { RemoteConnection } from './remote-connection.js';
 export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   const main = connectRedis(url, { log });
   const sub = connectRedis(url, { log, pingEveryMs: 0 });
+  // The leases have a connection of their own: Redis answers a connection's commands in
+  // order, and a renewal queued behind a thousand rooms' logs being read for an adoption
+  // (megabytes) came back after the leases had run out.
+  const lease = connectRedis(url, { log, pingEveryMs: 0 });
   const redis = main.redis;
   const directory = createRoomDirectory({ redis, nodeId, prefix, leaseMs });
+  const leases = createRoomDirectory({ redis: lease.redis, nodeId, prefix, leaseMs });
   const logs = createStreamEventLogs({ redis, prefix, owner: { nodeId, leaseMs } });
 
   /** @type {import('../game/registry.js').Registry | null} */
@@ -103,11 +108,12 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     onResubscribed: resubscribed,
   });
 
-  const ready = () => main.ready() && sub.ready();
+  const connections = [main, sub, lease];
+  const ready = () => connections.every((c) => c.ready());
   // After an outage every lease may have run out: a node waits one lease before it takes
   // any other node for dead, so that every live node has renewed its own by then.
   const stable = () =>
-    ready() && Date.now() - Math.max(main.readySince(), sub.readySince()) >= leaseMs;
+    ready() && Date.now() - Math.max(...connections.map((c) => c.readySince())) >= leaseMs;
 
   /**
    * @param {string} from
@@ -336,10 +342,10 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   function beat() {
     if (beating || draining || !registry || !ready()) return;
     beating = (async () => {
-      await directory.heartbeat();
+      await leases.heartbeat();
       const reg = /** @type {import('../game/registry.js').Registry} */ (registry);
       // Rooms being rebuilt are this node's too: their leases are renewed as well.
-      const lost = await directory.renew([...new Set([...reg.codes(), ...adopting.keys()])]);
+      const lost = await leases.renew([...new Set([...reg.codes(), ...adopting.keys()])]);
       for (const code of lost) {
         log.warn({ event: 'room_lost', room: code }, 'another node owns this room now');
         reg.get(code)?.dispose('handover');
@@ -388,9 +394,9 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     }
   }
 
-  await Promise.all([main.whenReady(), sub.whenReady()]);
+  await Promise.all(connections.map((c) => c.whenReady()));
   await relay.listen();
-  await directory.heartbeat();
+  await leases.heartbeat();
   const timer = setInterval(
     () => {
       beat();
@@ -406,7 +412,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     directory,
     /** The command connection, for the level store. */
     redis,
-    /** Whether Redis answers (both connections). */
+    /** Whether Redis answers (every connection). */
     ready,
     get draining() {
       return draining;
@@ -549,7 +555,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
       const reg = /** @type {any} */ (registry);
       const rooms = reg ? reg.codes().map((/** @type {string} */ c) => reg.get(c)) : [];
       await Promise.all(rooms.map((/** @type {any} */ room) => room?.effects.idle()));
-      await directory.leave().catch(() => {});
+      await leases.leave().catch(() => {});
       for (const room of rooms) room?.dispose('handover');
       log.info({ event: 'drained', rooms: rooms.length }, 'rooms handed over');
       await new Promise((resolve) => setTimeout(resolve, 50)); // the last relayed batches
@@ -557,7 +563,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
 
     async close() {
       clearInterval(timer);
-      await Promise.all([main.close(), sub.close()]);
+      await Promise.all(connections.map((c) => c.close()));
     },
   };
 }
