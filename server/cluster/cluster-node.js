@@ -342,9 +342,8 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   function beat() {
     if (beating || draining || !registry || !ready()) return;
     beating = (async () => {
-      await leases.heartbeat();
       const reg = /** @type {import('../game/registry.js').Registry} */ (registry);
-      // Rooms being rebuilt are this node's too: their leases are renewed as well.
+      // One round trip: this node's lease and its rooms' (rooms being rebuilt are its too).
       const lost = await leases.renew([...new Set([...reg.codes(), ...adopting.keys()])]);
       for (const code of lost) {
         log.warn({ event: 'room_lost', room: code }, 'another node owns this room now');

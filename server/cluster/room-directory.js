@@ -25,24 +25,27 @@ return 1
 `;
 
 /**
- * KEYS: owned:me; ARGV: me, lease, room key prefix, codes... Per code 1 when it is still
- * this node's (renewed, or taken back if its lease ran out while nobody else took it: Redis
- * was away), else 0 (and it leaves the owned set).
+ * KEYS: owned:me, node:me, nodes; ARGV: me, lease, room key prefix, now, codes... Renews this
+ * node's own lease (its heartbeat) and its rooms' in one round trip. Per code 1 when it is
+ * still this node's (renewed, or taken back if its lease ran out while nobody else took it:
+ * Redis was away), else 0 (and it leaves the owned set).
  */
 const RENEW = `
+redis.call('SET', KEYS[2], ARGV[4], 'PX', ARGV[2])
+redis.call('SADD', KEYS[3], ARGV[1])
 local kept = {}
-for i = 4, #ARGV do
+for i = 5, #ARGV do
   local key = ARGV[3] .. ARGV[i]
   local owner = redis.call('GET', key)
   if owner == ARGV[1] then
     redis.call('PEXPIRE', key, ARGV[2])
-    kept[i - 3] = 1
+    kept[i - 4] = 1
   elseif (not owner) and redis.call('SISMEMBER', KEYS[1], ARGV[i]) == 1 then
     redis.call('SET', key, ARGV[1], 'PX', ARGV[2])
-    kept[i - 3] = 1
+    kept[i - 4] = 1
   else
     redis.call('SREM', KEYS[1], ARGV[i])
-    kept[i - 3] = 0
+    kept[i - 4] = 0
   end
 end
 return kept
@@ -132,7 +135,7 @@ export class DirectoryError extends Error {
 export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 3000 }) {
   const keys = redisKeys(prefix);
   const r = /** @type {any} */ (redis);
-  const scripts = { CLAIM: [4, CLAIM], RENEW: [1, RENEW], RELEASE: [3, RELEASE] };
+  const scripts = { CLAIM: [4, CLAIM], RENEW: [3, RENEW], RELEASE: [3, RELEASE] };
   Object.assign(scripts, { LOCATE: [3, LOCATE], DEAD: [1, DEAD] });
   for (const [name, [numberOfKeys, lua]] of Object.entries(scripts)) {
     if (!r[`flagstick${name}`]) redis.defineCommand(`flagstick${name}`, { numberOfKeys, lua });
@@ -191,14 +194,23 @@ export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 3000 }) {
     },
 
     /**
-     * Renews the leases of these codes; returns the codes this node no longer owns.
+     * Renews this node's lease and the leases of these codes, in one round trip (the beat);
+     * returns the codes this node no longer owns.
      * @param {string[]} codes
      * @returns {Promise<string[]>}
      */
     async renew(codes) {
-      if (codes.length === 0) return [];
       const kept = /** @type {number[]} */ (
-        await r.flagstickRENEW(keys.owned(nodeId), nodeId, leaseMs, roomPrefix, ...codes)
+        await r.flagstickRENEW(
+          keys.owned(nodeId),
+          keys.node(nodeId),
+          keys.nodes,
+          nodeId,
+          leaseMs,
+          roomPrefix,
+          String(Date.now()),
+          ...codes,
+        )
       );
       return codes.filter((_, k) => kept[k] !== 1);
     },

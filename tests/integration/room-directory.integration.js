@@ -38,9 +38,11 @@ test('a code is not claimed again while its room lives, even with its lease run 
   await pause(400); // the lease ran out (Redis away, say) but the room was never released
   expect(await a.owner('AAAAAA')).toBeNull();
   expect(await b.claim('AAAAAA', 12)).toBe(false);
-  // The owner renews it again, since nobody else took it.
+  // The owner renews it again, since nobody else took it, and its own lease in the same beat.
+  expect(await b.alive('node-a')).toBe(false);
   expect(await a.renew(['AAAAAA'])).toEqual([]);
   expect(await a.owner('AAAAAA')).toBe('node-a');
+  expect(await b.alive('node-a')).toBe(true);
   expect(await a.release('AAAAAA')).toBe(true);
   expect(await b.claim('AAAAAA', 13)).toBe(true);
 });
