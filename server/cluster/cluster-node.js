@@ -500,6 +500,9 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
      */
     forward(conn, node, msg) {
       if (!ready()) throw unavailable();
+      // A socket that closed while its room was looked up: nothing to seat (nobody would
+      // ever tell the owner that it went).
+      if (conn.closed && !conn.relay) return;
       if (!conn.relay) {
         conn.relay = { node, id: `${nodeId}#${(sequence += 1)}` };
         relayed.set(conn.relay.id, conn);
