@@ -17,7 +17,8 @@
  *    a fresh `welcome`. Where it cannot (no seat known, or the re-seat refused), it closes the
  *    socket with 1001, and the client resumes by itself.
  *  - A node that stops (SIGTERM) drains: no new rooms, its lease goes, its rooms are handed
- *    over (their clients told to resume: 1001) and adopted at once by the others.
+ *    over and adopted at once by the others (its own clients told to resume, 1001; the
+ *    others' edges re-seat theirs).
  *
  * Relayed items (relay.js): edge to owner ['in', conn, message, ip, origin] and
  * ['gone', conn]; owner to edge ['out', conn, text], ['close', conn, code, reason] and
@@ -162,8 +163,11 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
           if (conn.awaiting === 'reseat') reseats.add(item[2]);
           onMoved(conn, item[2]);
         } else if (kind === 'unseated') {
+          // A join or resume refused: the socket holds no seat (a re-seat's refusal closes it,
+          // and the client's own resume tells it why).
           unrelay(conn);
-          if (conn.awaiting === 'reseat') goAway(conn); // its own resume tells the client why
+          conn.seat = null;
+          if (conn.awaiting === 'reseat') goAway(conn);
           conn.awaiting = null;
         }
       }
