@@ -27,7 +27,7 @@
  */
 import { ERROR, CLOSE, SERVER, encodeMessage } from '../../shared/protocol.js';
 import { GameError } from '../../shared/game/game-error.js';
-import { connectRedis } from './redis.js';
+import { connectRedis, inOneWrite } from './redis.js';
 import { createRoomDirectory, DirectoryError } from './room-directory.js';
 import { createStreamEventLogs } from './stream-event-log.js';
 import { createAdoption } from './adoption.js';
@@ -123,6 +123,16 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
    */
   function received(from, items, texts) {
     counts.relayedIn += items.length;
+    // The appends of the batch's shots (and the rest) go out in one write.
+    inOneWrite(redis, () => receivedAll(from, items, texts));
+  }
+
+  /**
+   * @param {string} from
+   * @param {any[][]} items
+   * @param {string[]} texts
+   */
+  function receivedAll(from, items, texts) {
     for (const item of items) {
       const [kind, id] = item;
       if (kind === 'in') {

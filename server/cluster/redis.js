@@ -84,3 +84,24 @@ export function connectRedis(url, { log, pingEveryMs = PING_EVERY_MS } = {}) {
     },
   };
 }
+
+/**
+ * Runs `fn`, whose commands on this connection go out in one socket write (the socket corked
+ * while it runs, so no command waits: unlike ioredis's auto-pipelining, which holds them to
+ * the end of the event loop's turn). For a burst of commands made at once: a relayed batch of
+ * shots, each appended to its room's log, or a batch published to every node.
+ * @template T
+ * @param {import('ioredis').Redis} redis
+ * @param {() => T} fn
+ * @returns {T}
+ */
+export function inOneWrite(redis, fn) {
+  const stream = /** @type {any} */ (redis).stream;
+  if (redis.status !== 'ready' || typeof stream?.cork !== 'function') return fn();
+  stream.cork();
+  try {
+    return fn();
+  } finally {
+    stream.uncork();
+  }
+}

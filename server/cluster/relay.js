@@ -12,6 +12,7 @@
  * the cluster then makes the clients concerned resume, which sends them the whole state.
  */
 import { redisKeys } from './keys.js';
+import { inOneWrite } from './redis.js';
 
 /**
  * @typedef {Array<any>} Item  [kind, connection id, ...]; an item sent with a text gets the
@@ -68,6 +69,11 @@ export function createRelay({
   function flush() {
     const boxes = outbox;
     outbox = new Map();
+    inOneWrite(redis, () => publishAll(boxes));
+  }
+
+  /** @param {typeof outbox} boxes */
+  function publishAll(boxes) {
     for (const [node, box] of boxes) {
       published += 1;
       const text = JSON.stringify({ from: nodeId, t: box.texts, m: box.items });

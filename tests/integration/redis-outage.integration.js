@@ -1,9 +1,10 @@
 /**
  * A process's connection to Redis (server/cluster/redis.js) while the real redis-server is
  * stopped and started again: commands fail at once instead of waiting, `ready()` says so,
- * the outage is logged once each way, and the connection comes back by itself.
+ * the outage is logged once each way, and the connection comes back by itself. And a burst of
+ * commands made in `inOneWrite` goes out in one socket write, each answered in order.
  */
-import { connectRedis } from '../../server/cluster/redis.js';
+import { connectRedis, inOneWrite } from '../../server/cluster/redis.js';
 import { startRedis } from '../helpers/redis-server.js';
 
 /** @type {Awaited<ReturnType<typeof startRedis>>} */
@@ -24,6 +25,32 @@ async function until(what, check, timeoutMs = 5000) {
   }
   return Date.now() - start;
 }
+
+test('commands made in inOneWrite go out in one socket write, in order, each answered', async () => {
+  const conn = connectRedis(server.url, { pingEveryMs: 0 });
+  try {
+    await conn.whenReady();
+    const stream = /** @type {any} */ (conn.redis).stream;
+    const writes = { one: 0, many: 0 };
+    const write = stream._write.bind(stream);
+    const writev = stream._writev.bind(stream);
+    stream._write = (...args) => ((writes.one += 1), write(...args));
+    stream._writev = (...args) => ((writes.many += 1), writev(...args));
+    const replies = inOneWrite(conn.redis, () =>
+      Array.from({ length: 5 }, (_, k) => conn.redis.rpush('burst', String(k))),
+    );
+    expect(await Promise.all(replies)).toEqual([1, 2, 3, 4, 5]);
+    expect(writes).toEqual({ one: 0, many: 1 });
+    expect(await conn.redis.lrange('burst', 0, -1)).toEqual(['0', '1', '2', '3', '4']);
+    // Made one by one, each is a write of its own.
+    writes.one = 0;
+    writes.many = 0;
+    await Promise.all([conn.redis.del('burst'), conn.redis.del('other')]);
+    expect(writes).toEqual({ one: 2, many: 0 });
+  } finally {
+    await conn.close();
+  }
+});
 
 test('while Redis is away commands fail at once; it comes back by itself', async () => {
   const events = [];
