@@ -3,16 +3,7 @@
  * each shot from its hole tick, so the replay verifies, and the page draws the blades at the
  * replayed moment of the hole (`holeTimeAt`), jumping over a cut wait while no ball moves.
  */
-import { mapShared } from './import-map.js';
-
-for (const path of ['plural.js', 'game/scoring.js', 'game/replay/verify.js', 'physics/index.js']) {
-  mapShared(path);
-  await import(`@shared/${path}`);
-}
-const { simulateShot } = await import('../../../shared/physics/index.js');
-const { buildTimeline } = await import('../../../client/replay/timeline.js');
-const { createHoleReplay } = await import('../../../client/game/replay.js');
-const { boxHole } = await import('./box-hole.js');
+import { simulateShot, buildTimeline, createHoleReplay, boxHole } from './replay-modules.js';
 
 /** The replay tests' 400 × 200 box with a two-bladed rotor about (200, 80), once every 2 s. */
 const { physics, world } = boxHole({

@@ -4,18 +4,7 @@
  * whose shots overlap in time, a shot into the water that puts the ball back on the tee,
  * strokes with their penalty, a hole-out, and the stored results at the end.
  */
-import { mapShared } from './import-map.js';
-
-// One at a time, each loaded before the next is mapped: Jest links the modules of mocks
-// loaded at once concurrently, and two of them sharing a module (zone-kinds.js) race.
-for (const path of ['plural.js', 'game/scoring.js', 'game/replay/verify.js', 'physics/index.js']) {
-  mapShared(path);
-  await import(`@shared/${path}`);
-}
-const { simulateShot } = await import('../../../shared/physics/index.js');
-const { buildTimeline } = await import('../../../client/replay/timeline.js');
-const { createHoleReplay } = await import('../../../client/game/replay.js');
-const { boxHole } = await import('./box-hole.js');
+import { simulateShot, buildTimeline, createHoleReplay, boxHole } from './replay-modules.js';
 
 /** A 400 × 200 box, walls 10 in, the tee at (60, 100), the cup at (340, 100), a pond below. */
 const pond = [
