@@ -494,6 +494,8 @@ async function check(killAt) {
   };
   const recovery = {
     toRecover: 0,
+    /** @type {string[]} the codes of the dead node's rooms */
+    deadRooms: [],
     recovered: 0,
     /** @type {number[]} seconds from the kill to the last player's welcome, by room */
     roomSeconds: [],
@@ -608,6 +610,7 @@ async function check(killAt) {
       const owner = owners[k + j];
       if (room.owner0 === stats.dead) {
         recovery.toRecover += 1;
+        recovery.deadRooms.push(room.code);
         const resumedAll = room.bots.every((b) => b.resumed && b.welcomed);
         const ownedLive = owner !== null && nodeIndex(owner) !== stats.dead;
         for (const b of room.bots) {

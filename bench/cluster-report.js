@@ -236,18 +236,21 @@ ${k.playersNeeded}, after ${f(k.waitedS)} s; at most ${options.recoveryTimeoutS}
 A room is recovered when a live node owns it again, rebuilt from its log (the issue's fault
 list: "within 5 s, another process owns each of its rooms"). Its players are back when each
 of them has been welcomed again, which also takes their reconnection: that is reported apart.
-Rooms adopted are read from the live nodes' \`flagstick_cluster_takeovers_total\` every
-${k.adoptionsEveryMs} ms, so those seconds are true to ${k.adoptionsEveryMs} ms.
+When a room was rebuilt is read from the live nodes' logs: the time (pino's, epoch ms on this
+machine's clock, as the kill's) of its \`room_adopted\` line, which a node writes once the room
+is rebuilt and in its registry. The first room was rebuilt ${f(k.adoptedS.first, 2)} s after the
+kill: with the default lease (3000 ms, renewed every 750 ms) a killed node's lease runs out
+2.25 to 3 s after the kill, and only then may another node take its rooms.
 
 | measure | value | target |
 | ------- | ----- | ------ |
 | rooms to recover (owned by ${k.node}) | ${k.toRecover} | |
 | rooms recovered (\`room:CODE\` owned by a live node, every player resumed) | ${k.recovered} of ${k.toRecover} | all: ${verdict(recoveredAll)} |
-| **seconds to recover**, by room (kill → a live node owns it, rebuilt from its log): p50 / max | **${f(k.adoptedS.p50, 1)} / ${f(k.adoptedS.max, 1)}** | ≤ ${TARGETS.recoveryS} s: ${verdict(recoveryOk)} |
+| **seconds to recover**, by room (kill → a live node owns it, rebuilt from its log): p50 / max | **${f(k.adoptedS.p50, 2)} / ${f(k.adoptedS.max, 2)}** | ≤ ${TARGETS.recoveryS} s: ${verdict(recoveryOk)} |
 | seconds until its players are back, by room (kill → the room's last player welcomed): p50 / max | ${f(k.roomSeconds.p50, 2)} / ${f(k.roomSeconds.max, 2)} | |
 | players of other rooms who were on ${k.node}: resumed | ${k.otherResumed} of ${k.otherPlayers} | all: ${verdict(othersOk)} |
 | their seconds from the kill to the welcome: p50 / max | ${f(k.otherSeconds.p50, 2)} / ${f(k.otherSeconds.max, 2)} | |
-| rooms adopted (\`flagstick_cluster_takeovers_total\` of the live nodes) | ${k.takeovers} | ${k.toRecover} |
+| rooms adopted (\`flagstick_cluster_takeovers_total\` of the live nodes; of the dead node's, with a \`room_adopted\` line) | ${k.takeovers}; ${k.adoptedRooms} | ${k.toRecover} |
 | rooms a live node lost to the other (\`room_lost\` in their logs) | ${k.roomsLostBetweenLive} | 0 |
 | live nodes' leases (\`node:ID\`, ${k.leases[0]?.samples ?? 0} samples each from the kill to the last welcome): least time left, samples with none | ${k.leases
     .map(
@@ -333,7 +336,7 @@ Nodes' exit codes after SIGTERM at the end: ${c.exitCodes.join(' / ')}${
   ${f(Math.min(...s.windows.map((/** @type {any} */ w) => w.cross.p99)), 2)} ms);
 - recovery within ${TARGETS.recoveryS} s of a SIGKILL: ${verdict(recoveryOk)} (${k.recovered}
   of ${k.toRecover} rooms recovered, every player back; the last room rebuilt by a live node
-  ${f(k.adoptedS.max, 1)} s after the kill, p50 ${f(k.adoptedS.p50, 1)} s; the last room's
+  ${f(k.adoptedS.max, 2)} s after the kill, p50 ${f(k.adoptedS.p50, 2)} s; the last room's
   players all back after ${f(k.roomSeconds.max, 2)} s, p50 ${f(k.roomSeconds.p50, 2)} s);
 - nothing lost: ${verdict(nothingLost)} (${ck.lost} shots lost, ${ck.twice} in a stream twice,
   ${ck.strokeMismatches} resumed welcomes with strokes other than the stream's, of

@@ -28,8 +28,9 @@
  *
  * `--server-root DIR` runs the server of another checkout (e.g. a clean `git worktree` of
  * HEAD while this one has changes); the report names the version it ran. The nodes' logs
- * (LOG_LEVEL=warn) are kept in a temporary directory named at the end, and the report
- * counts their warnings and errors by event.
+ * (LOG_LEVEL=info, the default) are kept in a temporary directory named at the end: the
+ * report counts their warnings and errors by event, and reads when each room was adopted
+ * (`room_adopted`).
  */
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, writeFileSync } from 'node:fs';
@@ -43,7 +44,7 @@ import { redisKeys } from '../server/cluster/keys.js';
 import { processStats, scheduling } from './proc-stats.js';
 import { summary } from './percentiles.js';
 import { startRedisServer } from './redis-process.js';
-import { startServerProcess, logProblems } from './server-process.js';
+import { startServerProcess, logEvents, logProblems } from './server-process.js';
 import { clusterReport } from './cluster-report.js';
 
 const root = fileURLToPath(new URL('../', import.meta.url));
@@ -110,10 +111,6 @@ function killAll() {
     if (child.exitCode === null && child.signalCode === null) child.kill('SIGKILL');
   }
 }
-
-const TAKEOVERS = 'flagstick_cluster_takeovers_total';
-/** How often the live nodes' adoptions are read after the kill. */
-const ADOPTIONS_EVERY_MS = 200;
 
 /** @param {string} url */
 async function scrapeMetrics(url) {
@@ -380,7 +377,8 @@ function summarize(windows) {
 /** Server environment shared by the baseline and the nodes. */
 function serverEnv(options, rooms) {
   return {
-    LOG_LEVEL: 'warn',
+    // The default level: it logs each room adopted, when it is rebuilt (the recovery's times).
+    LOG_LEVEL: 'info',
     LEVELS_DIR: options.levelsDir,
     WS_MAX_PER_IP: '0',
     ROOMS_PER_IP_PER_MIN: '0',
@@ -497,21 +495,8 @@ async function runCluster(options, rooms, logDir) {
   );
   let progress = { needed: 0, done: 0 };
   const until = performance.now() + options.recoveryTimeoutS * 1000;
-  /** Rooms the live nodes have adopted, as they go: [s after the kill, rooms]. */
-  const adoptions = [];
-  const takeoversBefore = live
-    .filter((p) => p.url)
-    .map((p) => metricsBefore[nodes.findIndex((n) => n.url === p.url)]?.[TAKEOVERS] ?? 0);
-  let askedAt = 0;
   while (performance.now() < until) {
-    await sleep(ADOPTIONS_EVERY_MS);
-    const now = await Promise.all(live.filter((p) => p.url).map((p) => scrapeMetrics(p.url ?? '')));
-    adoptions.push([
-      (epochMs() - killAt) / 1000,
-      now.reduce((n, m, i) => n + (m[TAKEOVERS] ?? 0) - takeoversBefore[i], 0),
-    ]);
-    if (performance.now() - askedAt < 250) continue;
-    askedAt = performance.now();
+    await sleep(250);
     const answers = await bots.askAll({ type: 'progress' }, 'progress');
     progress = {
       needed: answers.reduce((n, a) => n + a.needed, 0),
@@ -568,9 +553,19 @@ async function runCluster(options, rooms, logDir) {
   };
   const roomSeconds = checks.flatMap((c) => c.recovery.roomSeconds).sort((a, b) => a - b);
   const toRecover = checks.reduce((n, c) => n + c.recovery.toRecover, 0);
-  /** @param {number} share  the seconds by which this share of the rooms was adopted */
-  const adoptedBy = (share) =>
-    adoptions.find(([, n]) => n >= Math.ceil(share * toRecover))?.[0] ?? null;
+  // When each of the dead node's rooms was rebuilt by a live node: its `room_adopted` line.
+  /** @type {Map<string, number>} */
+  const adoptedAt = new Map();
+  for (const [i, node] of nodes.entries()) {
+    if (i === dead) continue;
+    for (const line of logEvents(node.logFile, 'room_adopted')) {
+      if (line.time >= killAt && !adoptedAt.has(line.room)) adoptedAt.set(line.room, line.time);
+    }
+  }
+  const deadRooms = checks.flatMap((c) => c.recovery.deadRooms);
+  const adoptedSeconds = deadRooms
+    .map((code) => ((adoptedAt.get(code) ?? Infinity) - killAt) / 1000)
+    .sort((a, b) => a - b);
   /** @type {Record<string, Record<string, ReturnType<typeof summary>>>} */
   const phases = {};
   for (const kind of ['deadRoomOnDead', 'deadRoomOnLive', 'liveRoomOnDead']) {
@@ -590,7 +585,10 @@ async function runCluster(options, rooms, logDir) {
         .slice(0, 5),
     )}`,
   );
-  log(`adopted: half by ${adoptedBy(0.5)?.toFixed(1)} s, all by ${adoptedBy(1)?.toFixed(1)} s`);
+  const adopted = summary(adoptedSeconds);
+  log(
+    `adopted: first ${adoptedSeconds[0]?.toFixed(2)} s, p50 ${adopted.p50.toFixed(2)} s, max ${adopted.max.toFixed(2)} s after the kill`,
+  );
   const otherSeconds = checks.flatMap((c) => c.recovery.otherSeconds).sort((a, b) => a - b);
   return {
     players: rooms * options.roomSize,
@@ -612,8 +610,8 @@ async function runCluster(options, rooms, logDir) {
       node: `node${options.killNode}`,
       loadAtKill,
       toRecover,
-      adoptedS: { p50: adoptedBy(0.5) ?? NaN, max: adoptedBy(1) ?? NaN },
-      adoptionsEveryMs: ADOPTIONS_EVERY_MS,
+      adoptedS: { first: adoptedSeconds[0] ?? NaN, p50: adopted.p50, max: adopted.max },
+      adoptedRooms: adoptedSeconds.filter(Number.isFinite).length,
       reseats: liveMetrics.reduce((n, m) => n + (m['flagstick_cluster_reseats_total'] ?? 0), 0),
       phases,
       recovered: checks.reduce((n, c) => n + c.recovery.recovered, 0),

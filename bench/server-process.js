@@ -76,6 +76,34 @@ export async function startServerProcess({ root, env, logFile, startTimeoutMs = 
 }
 
 /**
+ * The lines of a server's log file (pino JSON lines) with this `event`, in order.
+ * @param {string} logFile
+ * @param {string} event
+ * @returns {Array<Record<string, any>>}
+ */
+export function logEvents(logFile, event) {
+  let text;
+  try {
+    text = readFileSync(logFile, 'utf8');
+  } catch {
+    return [];
+  }
+  const needle = `"event":"${event}"`;
+  /** @type {Array<Record<string, any>>} */
+  const found = [];
+  for (const line of text.split('\n')) {
+    if (!line.includes(needle)) continue;
+    try {
+      const entry = JSON.parse(line);
+      if (entry.event === event) found.push(entry);
+    } catch {
+      // not a line of pino's: logProblems counts it
+    }
+  }
+  return found;
+}
+
+/**
  * The warnings and errors in a server's log file (pino JSON lines, level 40 and above),
  * counted by their `event`, with the first line of each kind.
  * @param {string} logFile

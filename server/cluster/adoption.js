@@ -10,20 +10,22 @@ import { GameError } from '../../shared/game/game-error.js';
 import { restore, RebuildError } from '../../shared/game/match/rebuild.js';
 import { RoomLogError } from './stream-event-log.js';
 
-/** Rooms looked up (and their logs read) at once while adopting a dead node's rooms. */
+/** Rooms taken in one step (and their logs read at once) while adopting a dead node's. */
 const ADOPT_AT_ONCE = 256;
 
 /**
  * Rebuild work one turn of the event loop may take. A rebuild is synchronous (the room's
- * events applied again: about 0.7 ms for a room an hour into play), and a thousand of them
- * answered by Redis at once would hold the event loop for most of a second: the node's own
- * leases would wait, and its players. So rebuilds run while the turn's budget lasts, then the
- * event loop runs before the next. A budget in time, not a number of rooms at once: under a
- * reconnect storm a turn of the event loop takes hundreds of milliseconds, and rebuilding two
- * rooms a turn (as this once did) took seconds for a dead node's thousand rooms, while the
- * players of every one of them waited.
+ * events applied again: about 0.15 ms on an idle core for a room of 30 to 40 events, and up
+ * to several times that on a starved one), so a thousand rooms answered by Redis at once
+ * would hold the event loop for a second or more, and every other player of this node would
+ * wait (its leases do not: lease-keeper.js). So a room is rebuilt as soon as its log is read
+ * while the turn's budget lasts, and the rest wait for the next turns. A budget in time, not
+ * a number of rooms, and a large one: the rooms rebuilt are what the dead node's players all
+ * wait for, and under their reconnect storm a turn of the event loop takes 0.2 to 1.6 s
+ * (seen in bench:cluster at 15,000 players); with 100 ms a turn, a thousand rooms took
+ * seconds.
  */
-const REBUILD_BUDGET_MS = 100;
+const REBUILD_BUDGET_MS = 500;
 
 /**
  * @param {object} deps
@@ -101,71 +103,102 @@ export function createAdoption({ directory, logs, log, parts, adopted }) {
 
   /** @type {Array<() => void>} rebuilds waiting for a turn of the event loop */
   const queue = [];
-  let scheduled = false;
+  /** Rebuild time spent in this turn of the event loop, ms. */
+  let spent = 0;
+  let turnEnds = false;
   /**
-   * Runs `work` (synchronous) on a later turn of the event loop, in order with the others,
-   * as many a turn as REBUILD_BUDGET_MS allows.
+   * Runs `work` (synchronous) now if this turn's budget lasts and nothing waits, else on a
+   * later turn, in order with the others, as many a turn as REBUILD_BUDGET_MS allows.
    * @template T
    * @param {() => T} work
    * @returns {Promise<T>}
    */
   function rebuildSoon(work) {
     return new Promise((resolve, reject) => {
-      queue.push(() => {
+      const run = () => {
+        const start = performance.now();
         try {
           resolve(work());
         } catch (err) {
           reject(err);
+        } finally {
+          spent += performance.now() - start;
         }
-      });
-      if (!scheduled) {
-        scheduled = true;
-        setImmediate(runQueue);
+      };
+      if (queue.length === 0 && spent < REBUILD_BUDGET_MS) run();
+      else queue.push(run);
+      if (!turnEnds) {
+        turnEnds = true;
+        setImmediate(nextTurn);
       }
     });
   }
-  function runQueue() {
-    const start = performance.now();
-    while (queue.length > 0 && performance.now() - start < REBUILD_BUDGET_MS) {
+  /** The end of a turn of the event loop: a new budget, for the rebuilds that wait first. */
+  function nextTurn() {
+    spent = 0;
+    while (queue.length > 0 && spent < REBUILD_BUDGET_MS)
       /** @type {() => void} */ (queue.shift())();
-    }
-    scheduled = queue.length > 0;
-    if (scheduled) setImmediate(runQueue);
+    turnEnds = queue.length > 0 || spent > 0;
+    if (turnEnds) setImmediate(nextTurn);
+  }
+
+  /** @param {string} code */
+  const held = (code) => Boolean(parts().registry?.get(code)) || adopting.has(code);
+
+  /**
+   * Rebuilds rooms this node owns in the directory and does not hold (taken from a dead
+   * node, or its own whose rebuild or log failed); one whose directory entry is broken is
+   * closed, logged with its key. Resolves with how many it rebuilt.
+   * @param {import('./room-directory.js').Claimed[]} rooms
+   */
+  async function rebuild(rooms) {
+    let count = 0;
+    await Promise.all(
+      rooms.map(async ({ code, createdAt, error }) => {
+        if (error) {
+          log.error(
+            { event: 'room_unrecoverable', room: code, key: error.key, err: error },
+            error.message,
+          );
+          await directory.forget(code).catch(() => {});
+        } else if (!held(code) && (await adopt(code, createdAt).catch(() => null))) {
+          count += 1;
+        }
+      }),
+    );
+    return count;
   }
 
   /**
-   * Adopts these rooms, those it can (a few at a time), in an order of its own: the nodes
-   * adopting a dead node's rooms at once each take what they reach first, so that a node
-   * that rebuilds faster takes more, and two nodes seldom ask for the same room.
-   * @param {string[]} all
+   * Adopts a dead node's rooms, ADOPT_AT_ONCE at a time (one step in Redis takes them, their
+   * logs are read at once, then rebuilt): the nodes adopting a dead node's rooms each take
+   * what they reach, so that a node that rebuilds faster takes more, and no room is asked
+   * for twice. Logs what it did.
+   * @param {string} dead
+   * @param {number} rooms  how many the dead node owns
    */
-  async function adoptAll(all) {
-    const codes = shuffled(all);
-    for (let k = 0; k < codes.length; k += ADOPT_AT_ONCE) {
-      await Promise.all(
-        codes.slice(k, k + ADOPT_AT_ONCE).map(async (code) => {
-          const where = await directory.locate(code, true).catch(() => null);
-          if (where && (where.status === 'adopted' || where.status === 'mine')) {
-            if (!parts().registry?.get(code)) await adopt(code, where.createdAt).catch(() => null);
-          }
-        }),
-      );
+  async function adoptFrom(dead, rooms) {
+    const began = Date.now();
+    let taken = 0;
+    let rebuilt = 0;
+    for (;;) {
+      const claimed = await directory.adoptFrom(dead, ADOPT_AT_ONCE);
+      if (claimed.length === 0) break;
+      if (taken === 0) {
+        log.warn(
+          { event: 'node_dead', node: dead, rooms },
+          `node ${dead} is gone: adopting its rooms`,
+        );
+      }
+      taken += claimed.length;
+      rebuilt += await rebuild(claimed);
     }
+    if (taken === 0) return;
+    log.warn(
+      { event: 'rooms_adopted', node: dead, rooms: taken, rebuilt, ms: Date.now() - began },
+      `adopted ${rebuilt} of ${taken} rooms taken from node ${dead}`,
+    );
   }
 
-  return { adopt, adoptAll, adopting };
-}
-
-/**
- * A copy in random order (Fisher–Yates).
- * @template T
- * @param {T[]} items
- */
-function shuffled(items) {
-  const out = [...items];
-  for (let i = out.length - 1; i > 0; i -= 1) {
-    const j = Math.floor(Math.random() * (i + 1));
-    [out[i], out[j]] = [out[j], out[i]];
-  }
-  return out;
+  return { adopt, adoptFrom, rebuild, adopting };
 }

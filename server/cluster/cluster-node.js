@@ -8,9 +8,11 @@
  *  - A player may reach any process (the edge). For a room it does not own, the edge relays
  *    the player's messages to the owner and the owner's messages back (relay.js), so a
  *    round-robin load balancer in front needs no sticky sessions.
- *  - Every `leaseMs / 4` a node renews its lease and its rooms' leases (the beat), and adopts
- *    the rooms of nodes whose lease is gone (the sweep, which never holds up the beat): it rebuilds each from its stream (Match `restore`), with
- *    the timers it was waiting for. The clients of a dead node reconnect by themselves and
+ *  - Every `leaseMs / 4` a node's lease thread renews its lease and its rooms' leases
+ *    (lease-keeper.js: however long this event loop's turns take, so long as it says which
+ *    rooms it holds once a lease), and the node adopts the rooms of nodes whose lease is gone
+ *    (the sweep): it rebuilds each from its stream (Match `restore`), with the timers it was
+ *    waiting for, and rebuilds any room it owns and does not hold. The clients of a dead node reconnect by themselves and
  *    `resume` at any process. An edge whose owner died, or whose owner hands a room over,
  *    takes its relayed sockets' seats back itself (the re-seat): it sends the seat's
  *    `resume` to wherever the room is now, and the client, whose socket never closed, gets
@@ -31,6 +33,7 @@ import { connectRedis, inOneWrite } from './redis.js';
 import { createRoomDirectory, DirectoryError } from './room-directory.js';
 import { createStreamEventLogs } from './stream-event-log.js';
 import { createAdoption } from './adoption.js';
+import { startLeaseKeeper } from './lease-keeper.js';
 import { createRelay } from './relay.js';
 import { RemoteConnection } from './remote-connection.js';
 
@@ -59,13 +62,13 @@ import { RemoteConnection } from './remote-connection.js';
 export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   const main = connectRedis(url, { log });
   const sub = connectRedis(url, { log, pingEveryMs: 0 });
-  // The leases have a connection of their own: Redis answers a connection's commands in
-  // order, and a renewal queued behind a thousand rooms' logs being read for an adoption
-  // (megabytes) came back after the leases had run out.
-  const lease = connectRedis(url, { log, pingEveryMs: 0 });
+  // The leases have a thread and a connection of their own: Redis answers a connection's
+  // commands in order, and a renewal queued behind a thousand rooms' logs being read for an
+  // adoption (megabytes) came back after the leases had run out; and renewals made by this
+  // event loop waited for its turns, which take seconds in a reconnect storm.
+  const leases = startLeaseKeeper({ url, nodeId, prefix, leaseMs, log, onRenewed: renewed });
   const redis = main.redis;
   const directory = createRoomDirectory({ redis, nodeId, prefix, leaseMs });
-  const leases = createRoomDirectory({ redis: lease.redis, nodeId, prefix, leaseMs });
   const logs = createStreamEventLogs({ redis, prefix, owner: { nodeId, leaseMs } });
 
   /** @type {import('../game/registry.js').Registry | null} */
@@ -84,7 +87,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   /** @type {Map<string, RemoteConnection>} */
   const remotes = new Map();
   const counts = { relayedIn: 0, relayedOut: 0, takeovers: 0, reseats: 0 };
-  const { adopt, adoptAll, adopting } = createAdoption({
+  const { adopt, adoptFrom, rebuild, adopting } = createAdoption({
     directory,
     logs,
     log,
@@ -93,6 +96,8 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   });
   let sequence = 0;
   let draining = false;
+  /** Codes whose claim or release is on its way: held here, though not in the registry. */
+  const pending = new Set();
   /** @type {(conn: EdgeConnection, msg: Record<string, any>) => void} */
   let resubmit = () => {};
   /** The re-seat messages this node sends for its sockets (not its clients'). */
@@ -109,7 +114,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     onResubscribed: resubscribed,
   });
 
-  const connections = [main, sub, lease];
+  const connections = [main, sub, leases];
   const ready = () => connections.every((c) => c.ready());
   // After an outage every lease may have run out: a node waits one lease before it takes
   // any other node for dead, so that every live node has renewed its own by then.
@@ -344,46 +349,52 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   const unavailable = () =>
     new GameError(ERROR.SERVICE_UNAVAILABLE, 'the cluster cannot reach Redis: try again shortly');
 
-  // Two loops on one period, each never running twice at once: the beat (this node's lease
-  // and its rooms' leases, which nothing may hold up: a node that adopts many rooms must not
-  // let its own leases lapse) and the sweep (adopting, and relayed sockets of dead owners).
-  /** @type {Promise<void> | null} */
-  let beating = null;
+  // Two loops on one period: the beat (this node says which rooms it holds, and its lease
+  // thread renews their leases and its own: lease-keeper.js) and the sweep (adopting, and
+  // relayed sockets of dead owners), which never runs twice at once.
   /** @type {Promise<void> | null} */
   let sweeping = null;
-  let leftoversAdopted = false;
+  /** Rooms the last renewal found this node owns and does not hold: the sweep rebuilds them. */
+  /** @type {import('./room-directory.js').Claimed[]} */
+  let unheld = [];
 
   function beat() {
-    if (beating || draining || !registry || !ready()) return;
-    beating = (async () => {
-      const reg = /** @type {import('../game/registry.js').Registry} */ (registry);
-      // One round trip: this node's lease and its rooms' (rooms being rebuilt are its too).
-      const lost = await leases.renew([...new Set([...reg.codes(), ...adopting.keys()])]);
-      for (const code of lost) {
-        log.warn({ event: 'room_lost', room: code }, 'another node owns this room now');
-        reg.get(code)?.dispose('handover');
-      }
-    })()
-      .catch((err) => log.warn({ event: 'cluster_beat_failed', err }, 'cluster heartbeat failed'))
-      .finally(() => {
-        beating = null;
-      });
+    if (draining || !registry || !ready()) return;
+    // Rooms being rebuilt, claimed or released are this node's too.
+    leases.hold([...new Set([...registry.codes(), ...adopting.keys(), ...pending])]);
+  }
+
+  /**
+   * What the lease thread's last renewal found.
+   * @param {{ lost: string[], unheld: import('./room-directory.js').Claimed[] }} found
+   */
+  function renewed({ lost, unheld: mine }) {
+    if (draining || !registry) return;
+    for (const code of lost) {
+      const room = registry.get(code);
+      if (!room) continue;
+      log.warn({ event: 'room_lost', room: code }, 'another node owns this room now');
+      room.dispose('handover');
+    }
+    unheld = mine;
   }
 
   function sweep() {
     if (sweeping || draining || !registry || !ready()) return;
     sweeping = (async () => {
-      if (!leftoversAdopted) {
-        // A node started again under the same NODE_ID (a container restarted) still owns
-        // the rooms of its previous life: it rebuilds them.
-        await adoptAll(await directory.owned());
-        leftoversAdopted = true;
-      }
+      // Rooms this node owns and does not hold: a room claimed in bulk whose answer came
+      // late, one whose rebuild or log failed, or (started again under the same NODE_ID,
+      // as a container restarts) the rooms of its previous life.
+      const mine = unheld.filter(({ code }) => !pending.has(code));
+      unheld = [];
+      if (mine.length > 0) await rebuild(mine);
       const dead = stable() ? await directory.deadNodes() : new Map();
-      // First the relayed sockets of dead owners (their clients resume, and a resume adopts
-      // its room at once), then the rooms nobody has asked for yet.
+      // First the rooms, a share at a time, so that the live nodes share them out: each
+      // takes what it reaches (a re-seat would adopt its room on the spot, and one node's
+      // relayed sockets reach every room of a dead node). Then the relayed sockets of dead
+      // owners, re-seated wherever their rooms went.
+      await Promise.all([...dead].map(([node, rooms]) => adoptFrom(node, rooms)));
       await checkOwners(new Set(dead.keys()));
-      await adoptAll([...dead.values()].flat());
     })()
       .catch((err) => log.warn({ event: 'cluster_sweep_failed', err }, 'cluster sweep failed'))
       .finally(() => {
@@ -409,7 +420,10 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
 
   await Promise.all(connections.map((c) => c.whenReady()));
   await relay.listen();
-  await leases.heartbeat();
+  // This node's lease, before it claims any room: another node takes a room whose owner has
+  // no lease for dead.
+  leases.hold([]);
+  await leases.started;
   const timer = setInterval(
     () => {
       beat();
@@ -477,10 +491,14 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     async claim(code, createdAt) {
       if (draining) throw new GameError(ERROR.SERVICE_UNAVAILABLE, 'this server is restarting');
       if (!ready()) throw unavailable();
+      pending.add(code);
       try {
         return await directory.claim(code, createdAt);
       } catch {
         throw unavailable();
+      } finally {
+        // The registry holds the room before any reply from Redis is read again.
+        pending.delete(code);
       }
     },
 
@@ -498,8 +516,10 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
      * @param {number} createdAt
      */
     ended(code, createdAt) {
+      pending.add(code);
       directory
         .release(code)
+        .finally(() => pending.delete(code))
         .then(() => logs.remove(code, createdAt))
         .catch((err) => log.warn({ event: 'room_release_failed', room: code, err }, 'release'));
     },
@@ -566,7 +586,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
       if (draining) return;
       draining = true;
       clearInterval(timer);
-      await Promise.all([beating, sweeping]); // rooms being adopted are here before the hand-over
+      await sweeping; // rooms being adopted are here before the hand-over
       await Promise.all([...adopting.values()].map((p) => p.catch(() => null)));
       const reg = /** @type {any} */ (registry);
       const rooms = reg ? reg.codes().map((/** @type {string} */ c) => reg.get(c)) : [];

@@ -25,16 +25,22 @@ return 1
 `;
 
 /**
- * KEYS: owned:me, node:me, nodes; ARGV: me, lease, room key prefix, now, codes... Renews this
- * node's own lease (its heartbeat) and its rooms' in one round trip. Per code 1 when it is
- * still this node's (renewed, or taken back if its lease ran out while nobody else took it:
- * Redis was away), else 0 (and it leaves the owned set).
+ * KEYS: owned:me, node:me, nodes, rooms; ARGV: me, lease, room key prefix, now, codes...
+ * Renews this node's own lease (its heartbeat) and its rooms' in one round trip. The codes
+ * are the rooms the node holds: per code 1 when it is still this node's (renewed, or taken
+ * back if its lease ran out while nobody else took it: Redis was away), else 0 (and it leaves
+ * the owned set). Every other code of the owned set is renewed as well (a room claimed in
+ * bulk whose claim the node has not heard back yet, or one whose rebuild failed) and
+ * returned, with its creation time, so that the node rebuilds it; one whose room has ended
+ * leaves the set.
  */
 const RENEW = `
 redis.call('SET', KEYS[2], ARGV[4], 'PX', ARGV[2])
 redis.call('SADD', KEYS[3], ARGV[1])
 local kept = {}
+local held = {}
 for i = 5, #ARGV do
+  held[ARGV[i]] = true
   local key = ARGV[3] .. ARGV[i]
   local owner = redis.call('GET', key)
   if owner == ARGV[1] then
@@ -48,7 +54,22 @@ for i = 5, #ARGV do
     kept[i - 4] = 0
   end
 end
-return kept
+local unheld = {}
+for _, code in ipairs(redis.call('SMEMBERS', KEYS[1])) do
+  if not held[code] then
+    local key = ARGV[3] .. code
+    local owner = redis.call('GET', key)
+    local createdAt = redis.call('HGET', KEYS[4], code)
+    if (owner and owner ~= ARGV[1]) or not createdAt then
+      redis.call('SREM', KEYS[1], code)
+    else
+      redis.call('SET', key, ARGV[1], 'PX', ARGV[2])
+      table.insert(unheld, code)
+      table.insert(unheld, createdAt)
+    end
+  end
+end
+return {kept, unheld}
 `;
 
 /** KEYS: room, rooms, owned:me; ARGV: code, me. The room has ended: 1 if it was ours. */
@@ -86,20 +107,47 @@ return {'adopted', createdAt}
 
 /**
  * KEYS: nodes; ARGV: me, node prefix, owned prefix. The dead nodes that still own rooms,
- * flattened as id, count, codes...; a dead node that owns none is forgotten.
+ * flattened as id, rooms...; a dead node that owns none is forgotten.
  */
 const DEAD = `
 local out = {}
 for _, id in ipairs(redis.call('SMEMBERS', KEYS[1])) do
   if id ~= ARGV[1] and redis.call('EXISTS', ARGV[2] .. id) == 0 then
-    local codes = redis.call('SMEMBERS', ARGV[3] .. id)
-    if #codes == 0 then
+    local count = redis.call('SCARD', ARGV[3] .. id)
+    if count == 0 then
       redis.call('SREM', KEYS[1], id)
     else
       table.insert(out, id)
-      table.insert(out, #codes)
-      for _, code in ipairs(codes) do table.insert(out, code) end
+      table.insert(out, count)
     end
+  end
+end
+return out
+`;
+
+/**
+ * KEYS: owned:dead, owned:me, rooms, node:dead; ARGV: me, lease, room key prefix, node prefix,
+ * count. Takes up to `count` rooms of a dead node in one step (an adoption in bulk): each
+ * leaves the dead node's owned set, and one whose lease is gone or held by a dead node is this
+ * node's now (flattened as code, createdAt...). One that a live node took meanwhile (a resume
+ * adopted it) stays that node's; one whose room has ended is only dropped. Nothing while the
+ * node is alive again.
+ */
+const ADOPT = `
+if redis.call('EXISTS', KEYS[4]) == 1 then return {} end
+local out = {}
+for _, code in ipairs(redis.call('SPOP', KEYS[1], ARGV[5])) do
+  local key = ARGV[3] .. code
+  local owner = redis.call('GET', key)
+  local free = (not owner) or redis.call('EXISTS', ARGV[4] .. owner) == 0
+  local createdAt = redis.call('HGET', KEYS[3], code)
+  if free and createdAt then
+    redis.call('SET', key, ARGV[1], 'PX', ARGV[2])
+    redis.call('SADD', KEYS[2], code)
+    table.insert(out, code)
+    table.insert(out, createdAt)
+  elseif free and owner then
+    redis.call('DEL', key)
   end
 end
 return out
@@ -109,6 +157,13 @@ return out
  * @typedef {{ status: 'none' } |
  *   { status: 'mine' | 'orphan' | 'adopted', createdAt: number } |
  *   { status: 'remote', createdAt: number, owner: string }} Location
+ */
+
+/**
+ * A room this node owns and must rebuild, with its creation time, or the error that its
+ * directory entry is (the room cannot be rebuilt: it is forgotten).
+ * @typedef {{ code: string, createdAt: number, error?: undefined } |
+ *   { code: string, createdAt?: undefined, error: DirectoryError }} Claimed
  */
 
 /**
@@ -135,8 +190,8 @@ export class DirectoryError extends Error {
 export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 3000 }) {
   const keys = redisKeys(prefix);
   const r = /** @type {any} */ (redis);
-  const scripts = { CLAIM: [4, CLAIM], RENEW: [3, RENEW], RELEASE: [3, RELEASE] };
-  Object.assign(scripts, { LOCATE: [3, LOCATE], DEAD: [1, DEAD] });
+  const scripts = { CLAIM: [4, CLAIM], RENEW: [4, RENEW], RELEASE: [3, RELEASE] };
+  Object.assign(scripts, { LOCATE: [3, LOCATE], DEAD: [1, DEAD], ADOPT: [4, ADOPT] });
   for (const [name, [numberOfKeys, lua]] of Object.entries(scripts)) {
     if (!r[`flagstick${name}`]) redis.defineCommand(`flagstick${name}`, { numberOfKeys, lua });
   }
@@ -194,25 +249,27 @@ export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 3000 }) {
     },
 
     /**
-     * Renews this node's lease and the leases of these codes, in one round trip (the beat);
-     * returns the codes this node no longer owns.
-     * @param {string[]} codes
-     * @returns {Promise<string[]>}
+     * Renews this node's lease and its rooms' leases, in one round trip (the beat). `held`
+     * are the rooms it holds; it learns which of them it no longer owns (`lost`), and which
+     * rooms it owns but does not hold (`unheld`: to rebuild).
+     * @param {string[]} held
+     * @returns {Promise<{ lost: string[], unheld: Claimed[] }>}
      */
-    async renew(codes) {
-      const kept = /** @type {number[]} */ (
+    async renew(held) {
+      const [kept, flat] = /** @type {[number[], string[]]} */ (
         await r.flagstickRENEW(
           keys.owned(nodeId),
           keys.node(nodeId),
           keys.nodes,
+          keys.rooms,
           nodeId,
           leaseMs,
           roomPrefix,
           String(Date.now()),
-          ...codes,
+          ...held,
         )
       );
-      return codes.filter((_, k) => kept[k] !== 1);
+      return { lost: held.filter((_, k) => kept[k] !== 1), unheld: claimed(flat) };
     },
 
     /**
@@ -263,31 +320,57 @@ export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 3000 }) {
     },
 
     /**
-     * The codes this node owns in the directory (after a restart under the same NODE_ID,
-     * rooms it has no longer rebuilt).
-     * @returns {Promise<string[]>}
-     */
-    owned() {
-      return redis.smembers(keys.owned(nodeId));
-    },
-
-    /**
-     * The dead nodes that still own rooms, with their codes.
-     * @returns {Promise<Map<string, string[]>>}
+     * The dead nodes that still own rooms, with how many.
+     * @returns {Promise<Map<string, number>>}
      */
     async deadNodes() {
       const flat = /** @type {Array<string | number>} */ (
         await r.flagstickDEAD(keys.nodes, nodeId, keys.node(''), keys.ownedPrefix)
       );
-      /** @type {Map<string, string[]>} */
+      /** @type {Map<string, number>} */
       const dead = new Map();
-      for (let k = 0; k < flat.length;) {
-        const id = String(flat[k]);
-        const count = Number(flat[k + 1]);
-        dead.set(id, flat.slice(k + 2, k + 2 + count).map(String));
-        k += 2 + count;
-      }
+      for (let k = 0; k + 1 < flat.length; k += 2) dead.set(String(flat[k]), Number(flat[k + 1]));
       return dead;
     },
+
+    /**
+     * Takes up to `count` rooms of a dead node, in one step: those this node owns now, to
+     * rebuild (none once the dead node has none left, or is alive again).
+     * @param {string} dead
+     * @param {number} count
+     * @returns {Promise<Claimed[]>}
+     */
+    async adoptFrom(dead, count) {
+      const args = [keys.owned(dead), keys.owned(nodeId), keys.rooms, keys.node(dead)];
+      const flat = await r.flagstickADOPT(
+        ...args,
+        nodeId,
+        leaseMs,
+        roomPrefix,
+        keys.node(''),
+        count,
+      );
+      return claimed(flat);
+    },
   };
+
+  /**
+   * Codes with their creation times, as the scripts flatten them; a time that does not read
+   * as one is the DirectoryError naming the field.
+   * @param {string[]} flat
+   * @returns {Claimed[]}
+   */
+  function claimed(flat) {
+    /** @type {Claimed[]} */
+    const out = [];
+    for (let k = 0; k + 1 < flat.length; k += 2) {
+      const code = String(flat[k]);
+      try {
+        out.push({ code, createdAt: createdAtOf(code, String(flat[k + 1])) });
+      } catch (err) {
+        out.push({ code, error: /** @type {DirectoryError} */ (err) });
+      }
+    }
+    return out;
+  }
 }

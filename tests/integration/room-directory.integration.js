@@ -40,7 +40,7 @@ test('a code is not claimed again while its room lives, even with its lease run 
   expect(await b.claim('AAAAAA', 12)).toBe(false);
   // The owner renews it again, since nobody else took it, and its own lease in the same beat.
   expect(await b.alive('node-a')).toBe(false);
-  expect(await a.renew(['AAAAAA'])).toEqual([]);
+  expect(await a.renew(['AAAAAA'])).toEqual({ lost: [], unheld: [] });
   expect(await a.owner('AAAAAA')).toBe('node-a');
   expect(await b.alive('node-a')).toBe(true);
   expect(await a.release('AAAAAA')).toBe(true);
@@ -51,13 +51,16 @@ test('only the owner renews or releases; renew names the codes it has lost', asy
   const [a, b] = nodes();
   await a.claim('AAAAAA', 1);
   await b.claim('BBBBBB', 1);
-  expect(await a.renew(['AAAAAA', 'BBBBBB', 'CCCCCC'])).toEqual(['BBBBBB', 'CCCCCC']);
+  expect(await a.renew(['AAAAAA', 'BBBBBB', 'CCCCCC'])).toEqual({
+    lost: ['BBBBBB', 'CCCCCC'],
+    unheld: [],
+  });
   expect(await b.release('AAAAAA')).toBe(false);
   expect(await a.owner('AAAAAA')).toBe('node-a');
   expect(await a.release('AAAAAA')).toBe(true);
   expect(await a.owner('AAAAAA')).toBeNull();
   expect(await b.claim('AAAAAA', 2)).toBe(true);
-  expect(await a.renew([])).toEqual([]);
+  expect(await a.renew([])).toEqual({ lost: [], unheld: [] });
 });
 
 test('a room lease that is renewed does not run out', async () => {
@@ -67,7 +70,7 @@ test('a room lease that is renewed does not run out', async () => {
   for (let i = 0; i < 6; i += 1) {
     await pause(200);
     await a.heartbeat();
-    expect(await a.renew(['AAAAAA'])).toEqual([]);
+    expect(await a.renew(['AAAAAA'])).toEqual({ lost: [], unheld: [] });
   }
   expect(await b.locate('AAAAAA', true)).toEqual({
     status: 'remote',
@@ -88,9 +91,7 @@ test("a dead node's rooms are adopted at once, by one node; a live node's are no
   // node-a dies: its node lease ends (as when it expires); its room leases are still 5 s.
   await a.leave();
   expect(await b.alive('node-a')).toBe(false);
-  expect(await b.deadNodes()).toEqual(
-    new Map([['node-a', expect.arrayContaining(['AAAAAA', 'AAAAA2'])]]),
-  );
+  expect(await b.deadNodes()).toEqual(new Map([['node-a', 2]]));
   expect(await b.locate('AAAAAA', false)).toEqual({ status: 'orphan', createdAt: 7 });
   const both = await Promise.all([b.locate('AAAAAA', true), c.locate('AAAAAA', true)]);
   expect(both.map((w) => w.status).sort()).toEqual(['adopted', 'remote']);
@@ -101,8 +102,74 @@ test("a dead node's rooms are adopted at once, by one node; a live node's are no
   expect(await b.deadNodes()).toEqual(new Map());
   // node-a comes back: it has lost the rooms, and cannot take them back from a live node.
   await a.heartbeat();
-  expect(await a.renew(['AAAAAA', 'AAAAA2'])).toEqual(['AAAAAA', 'AAAAA2']);
+  expect(await a.renew(['AAAAAA', 'AAAAA2'])).toEqual({ lost: ['AAAAAA', 'AAAAA2'], unheld: [] });
   expect(await a.locate('AAAAAA', true)).toMatchObject({ status: 'remote', owner: adopter });
+});
+
+test("a dead node's rooms are taken in bulk, each by one node, with their creation times", async () => {
+  const [a, b] = nodes(5000);
+  const prefix = `dir${runs}:`;
+  const c = createRoomDirectory({ redis: db.redis, prefix, nodeId: 'node-c', leaseMs: 5000 });
+  await Promise.all([a.heartbeat(), b.heartbeat(), c.heartbeat()]);
+  const codes = Array.from({ length: 40 }, (_, k) => `ROOM${String(k).padStart(2, '0')}`);
+  for (const [k, code] of codes.entries()) await a.claim(code, 1000 + k);
+  // While node-a lives, nothing is taken.
+  expect(await b.adoptFrom('node-a', 10)).toEqual([]);
+  await a.leave();
+  // A resume adopted one room meanwhile: it stays with the node that took it.
+  expect(await c.locate('ROOM00', true)).toEqual({ status: 'adopted', createdAt: 1000 });
+  // An ended room's leftovers are dropped, not adopted.
+  await db.redis.hdel(`${prefix}rooms`, 'ROOM01');
+  const takes = [];
+  for (;;) {
+    const [byB, byC] = await Promise.all([b.adoptFrom('node-a', 7), c.adoptFrom('node-a', 7)]);
+    if (byB.length + byC.length === 0) break;
+    takes.push(
+      ...byB.map((r) => ({ ...r, by: 'node-b' })),
+      ...byC.map((r) => ({ ...r, by: 'node-c' })),
+    );
+  }
+  const taken = takes.map((t) => t.code).sort();
+  expect(taken).toEqual(codes.slice(2));
+  for (const t of takes) {
+    expect(t.createdAt).toBe(1000 + Number(t.code.slice(4)));
+    expect(await a.owner(t.code)).toBe(t.by);
+  }
+  expect(await a.owner('ROOM00')).toBe('node-c');
+  expect(await a.owner('ROOM01')).toBeNull();
+  expect(await b.deadNodes()).toEqual(new Map());
+  // Each adopter renews what it took as rooms it owns and does not hold yet: to rebuild.
+  const { unheld } = await b.renew([]);
+  expect(unheld.map((r) => r.code).sort()).toEqual(
+    takes
+      .filter((t) => t.by === 'node-b')
+      .map((t) => t.code)
+      .sort(),
+  );
+  expect((await b.renew(unheld.map((r) => r.code))).unheld).toEqual([]);
+});
+
+test('renew keeps every room the node owns, and names those it does not hold', async () => {
+  const [a, b] = nodes(400);
+  await a.claim('HELD01', 5);
+  await a.claim('ASLEEP', 6);
+  await a.claim('ENDED1', 7);
+  await db.redis.hdel(`dir${runs}:rooms`, 'ENDED1'); // its room has ended (leftovers)
+  // Held or not, a room this node owns does not run out while it beats.
+  for (let i = 0; i < 4; i += 1) {
+    await pause(200);
+    const { lost, unheld } = await a.renew(['HELD01']);
+    expect(lost).toEqual([]);
+    expect(unheld).toEqual([{ code: 'ASLEEP', createdAt: 6 }]);
+  }
+  expect(await b.locate('ASLEEP', true)).toMatchObject({ status: 'remote', owner: 'node-a' });
+  // An entry whose time does not read as one is named, with its field.
+  await db.redis.hset(`dir${runs}:rooms`, 'ASLEEP', 'soon');
+  const [broken] = (await a.renew(['HELD01'])).unheld;
+  expect(broken.code).toBe('ASLEEP');
+  expect(broken.error?.message).toBe(
+    `dir${runs}:rooms field ASLEEP: the room's creation time "soon" is not a time in ms`,
+  );
 });
 
 test('a directory entry for a node that never had a lease is a dead node', async () => {

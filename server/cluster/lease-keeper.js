@@ -1,0 +1,99 @@
+/**
+ * A cluster node's leases, kept by a thread of their own (lease-worker.js): the main thread
+ * says which rooms it holds at each of its beats, and hears back which of them it has lost
+ * and which rooms it owns without holding them (room-directory.js `renew`). The lease is
+ * renewed every `leaseMs / 4` by that thread, whatever the main event loop is doing, for as
+ * long as the main thread says what it holds at least once a lease.
+ */
+import { Worker } from 'node:worker_threads';
+import { DirectoryError } from './room-directory.js';
+
+/**
+ * @param {object} options
+ * @param {string} options.url
+ * @param {string} options.nodeId
+ * @param {string} [options.prefix]
+ * @param {number} options.leaseMs
+ * @param {any} options.log
+ * @param {(renewed: { lost: string[], unheld: import('./room-directory.js').Claimed[] }) => void} options.onRenewed
+ */
+export function startLeaseKeeper({ url, nodeId, prefix, leaseMs, log, onRenewed }) {
+  const worker = new Worker(new URL('./lease-worker.js', import.meta.url), {
+    workerData: { url, nodeId, prefix, leaseMs },
+  });
+  let ready = false;
+  let since = 0;
+  let closed = false;
+  /** @type {Array<() => void>} */
+  const waitingReady = [];
+  /** @type {(() => void) | null} */
+  let firstRenewal = null;
+  const started = new Promise((resolve) => {
+    firstRenewal = () => resolve(undefined);
+  });
+  /** @type {(() => void) | null} */
+  let left = null;
+
+  worker.on('message', (msg) => {
+    if (msg.type === 'status') {
+      ready = msg.ready;
+      since = msg.since;
+      if (ready) for (const resolve of waitingReady.splice(0)) resolve();
+    } else if (msg.type === 'renewed') {
+      firstRenewal?.();
+      firstRenewal = null;
+      onRenewed({
+        lost: msg.lost,
+        unheld: msg.unheld.map((/** @type {any} */ u) =>
+          u.error ? { code: u.code, error: new DirectoryError(u.error.key, u.error.message) } : u,
+        ),
+      });
+    } else if (msg.type === 'left') {
+      left?.();
+    } else if (msg.type === 'log') {
+      log[msg.level]?.(msg.obj, msg.msg);
+    }
+  });
+  worker.on('error', (err) => {
+    ready = false;
+    log.error({ event: 'lease_keeper_failed', err }, 'the lease thread failed: leases lapse');
+  });
+  worker.on('exit', () => {
+    ready = false;
+  });
+
+  return {
+    /** Whether the lease connection answers now. */
+    ready: () => ready,
+    /** When the lease connection last became ready (epoch ms; 0 before it ever did). */
+    readySince: () => since,
+    whenReady: () =>
+      ready
+        ? Promise.resolve()
+        : new Promise((resolve) => waitingReady.push(() => resolve(undefined))),
+    /**
+     * The rooms the node holds now (and that its event loop runs); the first call renews at
+     * once, and `started` settles with that renewal.
+     * @param {string[]} codes
+     */
+    hold(codes) {
+      if (!closed) worker.postMessage({ type: 'hold', codes });
+    },
+    started,
+    /** The node stops: its lease goes now. */
+    leave() {
+      return new Promise((resolve) => {
+        left = () => resolve(undefined);
+        worker.postMessage({ type: 'leave' });
+      });
+    },
+    async close() {
+      if (closed) return;
+      closed = true;
+      const exited = new Promise((resolve) => worker.once('exit', resolve));
+      worker.postMessage({ type: 'close' });
+      await Promise.race([exited, new Promise((resolve) => setTimeout(resolve, 2000).unref())]);
+      await worker.terminate();
+    },
+  };
+}
