@@ -34,6 +34,8 @@ import { createRoomDirectory, DirectoryError } from './room-directory.js';
 import { createStreamEventLogs } from './stream-event-log.js';
 import { createAdoption } from './adoption.js';
 import { startLeaseKeeper } from './lease-keeper.js';
+import { createPresence } from './presence.js';
+import { redisKeys } from './keys.js';
 import { createRelay } from './relay.js';
 import { RemoteConnection } from './remote-connection.js';
 
@@ -60,15 +62,19 @@ import { RemoteConnection } from './remote-connection.js';
  * @param {any} options.log
  */
 export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
-  const main = connectRedis(url, { log });
-  const sub = connectRedis(url, { log, pingEveryMs: 0 });
+  // Every connection is named after this node's lease key: presence.js.
+  const nameOf = (/** @type {string} */ id) => redisKeys(prefix).node(id);
+  const name = nameOf(nodeId);
+  const main = connectRedis(url, { log, name });
+  const sub = connectRedis(url, { log, pingEveryMs: 0, name });
   // The leases have a thread and a connection of their own: Redis answers a connection's
   // commands in order, and a renewal queued behind a thousand rooms' logs being read for an
   // adoption (megabytes) came back after the leases had run out; and renewals made by this
   // event loop waited for its turns, which take seconds in a reconnect storm.
-  const leases = startLeaseKeeper({ url, nodeId, prefix, leaseMs, log, onRenewed: renewed });
+  const leases = startLeaseKeeper({ url, nodeId, prefix, leaseMs, name, log, onRenewed: renewed });
   const redis = main.redis;
   const directory = createRoomDirectory({ redis, nodeId, prefix, leaseMs });
+  const presence = createPresence({ redis, directory, nodeId, nameOf, log });
   const logs = createStreamEventLogs({ redis, prefix, owner: { nodeId, leaseMs } });
 
   /** @type {import('../game/registry.js').Registry | null} */
@@ -388,6 +394,8 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
       const mine = unheld.filter(({ code }) => !pending.has(code));
       unheld = [];
       if (mine.length > 0) await rebuild(mine);
+      // A node whose connections to Redis are all gone is dead before its lease runs out.
+      if (stable()) await presence.sweep();
       const dead = stable() ? await directory.deadNodes() : new Map();
       // First the rooms, a share at a time, so that the live nodes share them out: each
       // takes what it reaches (a re-seat would adopt its room on the spot, and one node's

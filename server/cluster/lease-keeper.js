@@ -14,12 +14,13 @@ import { DirectoryError } from './room-directory.js';
  * @param {string} options.nodeId
  * @param {string} [options.prefix]
  * @param {number} options.leaseMs
+ * @param {string} [options.name]  the connection's name in Redis (presence.js)
  * @param {any} options.log
  * @param {(renewed: { lost: string[], unheld: import('./room-directory.js').Claimed[] }) => void} options.onRenewed
  */
-export function startLeaseKeeper({ url, nodeId, prefix, leaseMs, log, onRenewed }) {
+export function startLeaseKeeper({ url, nodeId, prefix, leaseMs, name, log, onRenewed }) {
   const worker = new Worker(new URL('./lease-worker.js', import.meta.url), {
-    workerData: { url, nodeId, prefix, leaseMs },
+    workerData: { url, nodeId, prefix, leaseMs, name },
   });
   let ready = false;
   let since = 0;

@@ -19,14 +19,14 @@ import { connectRedis } from './redis.js';
 import { createRoomDirectory } from './room-directory.js';
 
 const port = /** @type {import('node:worker_threads').MessagePort} */ (parentPort);
-const { url, nodeId, prefix, leaseMs } = /** @type {any} */ (workerData);
+const { url, nodeId, prefix, leaseMs, name } = /** @type {any} */ (workerData);
 
 /** @param {'info' | 'warn'} level */
 const logAt = (level) => (/** @type {any} */ obj, /** @type {string} */ msg) =>
   port.postMessage({ type: 'log', level, obj: { ...obj, err: obj?.err && String(obj.err) }, msg });
 const log = { info: logAt('info'), warn: logAt('warn') };
 
-const conn = connectRedis(url, { log, pingEveryMs: 0 });
+const conn = connectRedis(url, { log, pingEveryMs: 0, name });
 const leases = createRoomDirectory({ redis: conn.redis, nodeId, prefix, leaseMs });
 
 const status = () =>

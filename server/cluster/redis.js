@@ -15,11 +15,13 @@ const PING_EVERY_MS = 5000;
 
 /**
  * @param {string} url  redis://host:port[/db]
- * @param {{ log?: { info: Function, warn: Function }, pingEveryMs?: number }} [options]
- *   pingEveryMs 0: no round trips measured (a subscriber connection)
+ * @param {{ log?: { info: Function, warn: Function }, pingEveryMs?: number, name?: string }}
+ *   [options]  pingEveryMs 0: no round trips measured (a subscriber connection); name: the
+ *   connection's name in Redis (CLIENT SETNAME: a cluster node's, presence.js)
  */
-export function connectRedis(url, { log, pingEveryMs = PING_EVERY_MS } = {}) {
+export function connectRedis(url, { log, pingEveryMs = PING_EVERY_MS, name } = {}) {
   const redis = new Redis(url, {
+    ...(name ? { connectionName: name } : {}),
     enableOfflineQueue: false,
     maxRetriesPerRequest: 0,
     retryStrategy: (times) => Math.min(100 * times, 1000),

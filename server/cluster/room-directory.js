@@ -154,6 +154,16 @@ return out
 `;
 
 /**
+ * KEYS: node:id; ARGV: its lease's value when it was last seen. Ends a node's lease, unless
+ * it has renewed it since (presence.js: a node with no connection to Redis left).
+ */
+const FENCE = `
+if redis.call('GET', KEYS[1]) ~= ARGV[1] then return 0 end
+redis.call('DEL', KEYS[1])
+return 1
+`;
+
+/**
  * @typedef {{ status: 'none' } |
  *   { status: 'mine' | 'orphan' | 'adopted', createdAt: number } |
  *   { status: 'remote', createdAt: number, owner: string }} Location
@@ -192,6 +202,7 @@ export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 3000 }) {
   const r = /** @type {any} */ (redis);
   const scripts = { CLAIM: [4, CLAIM], RENEW: [4, RENEW], RELEASE: [3, RELEASE] };
   Object.assign(scripts, { LOCATE: [3, LOCATE], DEAD: [1, DEAD], ADOPT: [4, ADOPT] });
+  Object.assign(scripts, { FENCE: [1, FENCE] });
   for (const [name, [numberOfKeys, lua]] of Object.entries(scripts)) {
     if (!r[`flagstick${name}`]) redis.defineCommand(`flagstick${name}`, { numberOfKeys, lua });
   }
@@ -228,6 +239,31 @@ export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 3000 }) {
     /** This node stops: its lease goes now, so that the others adopt its rooms at once. */
     async leave() {
       await redis.del(keys.node(nodeId));
+    },
+
+    /**
+     * The leases of these nodes: the value each was last renewed with (its time), or null
+     * where it has none.
+     * @param {string[]} ids
+     * @returns {Promise<Array<string | null>>}
+     */
+    async leasesOf(ids) {
+      return ids.length === 0 ? [] : redis.mget(ids.map((id) => keys.node(id)));
+    },
+
+    /**
+     * Ends a node's lease as it was last seen (`lease`, its value): false if it has been
+     * renewed since. The node is dead from then on, and its rooms are adopted.
+     * @param {string} id
+     * @param {string} lease
+     */
+    async fence(id, lease) {
+      return (await r.flagstickFENCE(keys.node(id), lease)) === 1;
+    },
+
+    /** Every node that may still own rooms (live or not). */
+    nodes() {
+      return redis.smembers(keys.nodes);
     },
 
     /**
