@@ -239,8 +239,9 @@ of them has been welcomed again, which also takes their reconnection: that is re
 When a room was rebuilt is read from the live nodes' logs: the time (pino's, epoch ms on this
 machine's clock, as the kill's) of its \`room_adopted\` line, which a node writes once the room
 is rebuilt and in its registry. The first room was rebuilt ${f(k.adoptedS.first, 2)} s after the
-kill: with the default lease (3000 ms, renewed every 750 ms) a killed node's lease runs out
-2.25 to 3 s after the kill, and only then may another node take its rooms.
+kill. A killed node's connections to Redis close with it, and the live nodes take it for dead
+once it has had none for 1 s (server/cluster/presence.js), or when its lease runs out (the
+default 3000 ms, renewed every 750 ms: 2.25 to 3 s after the kill), whichever comes first.
 
 | measure | value | target |
 | ------- | ----- | ------ |

@@ -57,7 +57,8 @@ const repoRoot = fileURLToPath(new URL('../', import.meta.url));
  * @property {string} nodeId             NODE_ID: this process's name in the cluster.
  * @property {string} redisPrefix        REDIS_PREFIX: what every key in Redis starts with.
  * @property {number} clusterLeaseMs     How long a node and its rooms stay owned unrenewed:
- *   a dead node's rooms are adopted by the others after about this long.
+ *   a hung node's rooms are adopted by the others after about this long (a killed node's
+ *   sooner: server/cluster/presence.js).
  */
 
 /** The largest level file the loader reads: the upload limit's default and its ceiling. */

@@ -10,9 +10,11 @@
  *    round-robin load balancer in front needs no sticky sessions.
  *  - Every `leaseMs / 4` a node's lease thread renews its lease and its rooms' leases
  *    (lease-keeper.js: however long this event loop's turns take, so long as it says which
- *    rooms it holds once a lease), and the node adopts the rooms of nodes whose lease is gone
- *    (the sweep): it rebuilds each from its stream (Match `restore`), with the timers it was
- *    waiting for, and rebuilds any room it owns and does not hold. The clients of a dead node reconnect by themselves and
+ *    rooms it holds once a lease), and the node adopts the rooms of dead nodes (the sweep):
+ *    a node whose lease is gone, or that has had no connection to Redis for a second
+ *    (presence.js). It takes them a share at a time and rebuilds each from its stream
+ *    (Match `restore`), with the timers it was waiting for; it also rebuilds any room it
+ *    owns and does not hold. The clients of a dead node reconnect by themselves and
  *    `resume` at any process. An edge whose owner died, or whose owner hands a room over,
  *    takes its relayed sockets' seats back itself (the re-seat): it sends the seat's
  *    `resume` to wherever the room is now, and the client, whose socket never closed, gets

@@ -5,7 +5,7 @@
  * (CLIENT SETNAME `<prefix>node:<ID>`), and every sweep lists Redis's clients: a node that
  * holds a lease and has had no connection at all for GRACE_MS, while its lease was not
  * renewed, is dead, and its lease is ended (room-directory.js `fence`) so that its rooms are
- * adopted now rather than when the lease runs out (about 1 s after a kill instead of 2.25 to
+ * adopted now rather than when the lease runs out (1 to 2 s after a kill instead of 2.25 to
  * 3 s, with the default lease).
  *
  * Nothing is taken for dead on this alone when it cannot be told: where Redis refuses CLIENT
