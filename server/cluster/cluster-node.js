@@ -65,7 +65,7 @@ import { RemoteConnection } from './remote-connection.js';
  */
 export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   // Every connection is named after this node's lease key: presence.js.
-  const nameOf = (/** @type {string} */ id) => redisKeys(prefix).node(id);
+  const nameOf = redisKeys(prefix).node;
   const name = nameOf(nodeId);
   const main = connectRedis(url, { log, name });
   const sub = connectRedis(url, { log, pingEveryMs: 0, name });

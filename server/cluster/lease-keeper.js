@@ -27,13 +27,24 @@ export function startLeaseKeeper({ url, nodeId, prefix, leaseMs, name, log, onRe
   let closed = false;
   /** @type {Array<() => void>} */
   const waitingReady = [];
-  /** @type {(() => void) | null} */
+  /** @type {{ resolve: () => void, reject: (err: Error) => void } | null} */
   let firstRenewal = null;
-  const started = new Promise((resolve) => {
-    firstRenewal = () => resolve(undefined);
+  /** @type {Promise<void>} */
+  const started = new Promise((resolve, reject) => {
+    firstRenewal = { resolve: () => resolve(), reject };
   });
+  started.catch(() => {}); // a thread gone before anyone waits is no unhandled rejection
   /** @type {(() => void) | null} */
   let left = null;
+  let exited = false;
+  /** The thread is gone: nothing waits for it any longer (its leases lapse). */
+  const gone = (/** @type {Error} */ err) => {
+    ready = false;
+    exited = true;
+    firstRenewal?.reject(err);
+    firstRenewal = null;
+    left?.();
+  };
 
   worker.on('message', (msg) => {
     if (msg.type === 'status') {
@@ -41,7 +52,7 @@ export function startLeaseKeeper({ url, nodeId, prefix, leaseMs, name, log, onRe
       since = msg.since;
       if (ready) for (const resolve of waitingReady.splice(0)) resolve();
     } else if (msg.type === 'renewed') {
-      firstRenewal?.();
+      firstRenewal?.resolve();
       firstRenewal = null;
       onRenewed({
         lost: msg.lost,
@@ -56,12 +67,10 @@ export function startLeaseKeeper({ url, nodeId, prefix, leaseMs, name, log, onRe
     }
   });
   worker.on('error', (err) => {
-    ready = false;
     log.error({ event: 'lease_keeper_failed', err }, 'the lease thread failed: leases lapse');
+    gone(err);
   });
-  worker.on('exit', () => {
-    ready = false;
-  });
+  worker.on('exit', () => gone(new Error('the lease thread has stopped')));
 
   return {
     /** Whether the lease connection answers now. */
@@ -81,8 +90,9 @@ export function startLeaseKeeper({ url, nodeId, prefix, leaseMs, name, log, onRe
       if (!closed) worker.postMessage({ type: 'hold', codes });
     },
     started,
-    /** The node stops: its lease goes now. */
+    /** The node stops: its lease goes now (or has lapsed already, the thread gone). */
     leave() {
+      if (exited) return Promise.resolve();
       return new Promise((resolve) => {
         left = () => resolve(undefined);
         worker.postMessage({ type: 'leave' });
@@ -91,9 +101,9 @@ export function startLeaseKeeper({ url, nodeId, prefix, leaseMs, name, log, onRe
     async close() {
       if (closed) return;
       closed = true;
-      const exited = new Promise((resolve) => worker.once('exit', resolve));
+      const ended = exited ? null : new Promise((resolve) => worker.once('exit', resolve));
       worker.postMessage({ type: 'close' });
-      await Promise.race([exited, new Promise((resolve) => setTimeout(resolve, 2000).unref())]);
+      await Promise.race([ended, new Promise((resolve) => setTimeout(resolve, 2000).unref())]);
       await worker.terminate();
     },
   };

@@ -227,15 +227,6 @@ export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 3000 }) {
     nodeId,
     leaseMs,
 
-    /** Renews this node's own lease: it is alive (and may own rooms). */
-    async heartbeat() {
-      await redis
-        .multi()
-        .set(keys.node(nodeId), String(Date.now()), 'PX', leaseMs)
-        .sadd(keys.nodes, nodeId)
-        .exec();
-    },
-
     /** This node stops: its lease goes now, so that the others adopt its rooms at once. */
     async leave() {
       await redis.del(keys.node(nodeId));
@@ -346,7 +337,7 @@ export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 3000 }) {
     async locate(code, mayAdopt) {
       const args = [keys.room(code), keys.rooms, keys.owned(nodeId), code, nodeId, leaseMs];
       const reply = /** @type {string[]} */ (
-        await r.flagstickLOCATE(...args, keys.node(''), keys.ownedPrefix, mayAdopt ? '1' : '0')
+        await r.flagstickLOCATE(...args, keys.nodePrefix, keys.ownedPrefix, mayAdopt ? '1' : '0')
       );
       const [status, createdAt, owner] = reply;
       if (status === 'none') return { status };
@@ -361,7 +352,7 @@ export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 3000 }) {
      */
     async deadNodes() {
       const flat = /** @type {Array<string | number>} */ (
-        await r.flagstickDEAD(keys.nodes, nodeId, keys.node(''), keys.ownedPrefix)
+        await r.flagstickDEAD(keys.nodes, nodeId, keys.nodePrefix, keys.ownedPrefix)
       );
       /** @type {Map<string, number>} */
       const dead = new Map();
@@ -383,7 +374,7 @@ export function createRoomDirectory({ redis, nodeId, prefix, leaseMs = 3000 }) {
         nodeId,
         leaseMs,
         roomPrefix,
-        keys.node(''),
+        keys.nodePrefix,
         count,
       );
       return claimed(flat);

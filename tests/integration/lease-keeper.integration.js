@@ -123,4 +123,6 @@ test('a stuck event loop lets its lease go; leaving ends it at once', async () =
   await keeps.leave();
   expect(await db.redis.exists(key)).toBe(0);
   await keeps.close();
+  // With the thread gone, leaving waits for nothing (a drain must not hang on it).
+  await keeps.leave();
 });

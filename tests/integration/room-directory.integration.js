@@ -65,11 +65,11 @@ test('only the owner renews or releases; renew names the codes it has lost', asy
 
 test('a room lease that is renewed does not run out', async () => {
   const [a, b] = nodes(1000);
-  await a.heartbeat();
+  await a.renew([]);
   await a.claim('AAAAAA', 1);
   for (let i = 0; i < 6; i += 1) {
     await pause(200);
-    await a.heartbeat();
+    await a.renew([]);
     expect(await a.renew(['AAAAAA'])).toEqual({ lost: [], unheld: [] });
   }
   expect(await b.locate('AAAAAA', true)).toEqual({
@@ -83,7 +83,7 @@ test("a dead node's rooms are adopted at once, by one node; a live node's are no
   const [a, b] = nodes(5000);
   const prefix = `dir${runs}:`;
   const c = createRoomDirectory({ redis: db.redis, prefix, nodeId: 'node-c', leaseMs: 5000 });
-  await Promise.all([a.heartbeat(), b.heartbeat(), c.heartbeat()]);
+  await Promise.all([a.renew([]), b.renew([]), c.renew([])]);
   await a.claim('AAAAAA', 7);
   await a.claim('AAAAA2', 8);
   expect(await b.locate('AAAAAA', true)).toMatchObject({ status: 'remote', owner: 'node-a' });
@@ -101,7 +101,7 @@ test("a dead node's rooms are adopted at once, by one node; a live node's are no
   // Once every room of node-a is adopted, it is forgotten.
   expect(await b.deadNodes()).toEqual(new Map());
   // node-a comes back: it has lost the rooms, and cannot take them back from a live node.
-  await a.heartbeat();
+  await a.renew([]);
   expect(await a.renew(['AAAAAA', 'AAAAA2'])).toEqual({ lost: ['AAAAAA', 'AAAAA2'], unheld: [] });
   expect(await a.locate('AAAAAA', true)).toMatchObject({ status: 'remote', owner: adopter });
 });
@@ -110,7 +110,7 @@ test("a dead node's rooms are taken in bulk, each by one node, with their creati
   const [a, b] = nodes(5000);
   const prefix = `dir${runs}:`;
   const c = createRoomDirectory({ redis: db.redis, prefix, nodeId: 'node-c', leaseMs: 5000 });
-  await Promise.all([a.heartbeat(), b.heartbeat(), c.heartbeat()]);
+  await Promise.all([a.renew([]), b.renew([]), c.renew([])]);
   const codes = Array.from({ length: 40 }, (_, k) => `ROOM${String(k).padStart(2, '0')}`);
   for (const [k, code] of codes.entries()) await a.claim(code, 1000 + k);
   // While node-a lives, nothing is taken.

@@ -87,8 +87,8 @@ test('a node appends only to the logs of rooms it owns: one that lost a room can
   const [a, b] = [dirOf('node-a'), dirOf('node-b')];
   const logsOf = (nodeId) =>
     createStreamEventLogs({ redis: db.redis, prefix, owner: { nodeId, leaseMs: 5000 } });
-  await a.heartbeat();
-  await b.heartbeat();
+  await a.renew([]);
+  await b.renew([]);
   await a.claim('FENCE1', 9);
   const logA = logsOf('node-a').open('FENCE1', 9);
   await logA.append({ type: 'create', n: 1 });
