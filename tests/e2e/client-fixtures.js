@@ -401,6 +401,35 @@ export function announcements(page, text) {
 }
 
 /**
+ * Records every announcement shown on the game screen from now on, however soon it goes away
+ * (each lasts a few seconds): `count(text)` says how many were shown with that text.
+ * @param {import('@playwright/test').Page} page
+ */
+export async function recordAnnouncements(page) {
+  await page.evaluate(() => {
+    const w = /** @type {any} */ (window);
+    w.announced = [];
+    const strip = /** @type {HTMLElement} */ (document.getElementById('announcements'));
+    new MutationObserver((records) => {
+      for (const r of records) {
+        for (const node of r.addedNodes) w.announced.push(node.textContent ?? '');
+      }
+    }).observe(strip, { childList: true });
+  });
+  return {
+    /** @param {string} text */
+    count: (text) =>
+      page.evaluate(
+        (t) =>
+          /** @type {string[]} */ (/** @type {any} */ (window).announced).filter((a) =>
+            a.includes(t),
+          ).length,
+        text,
+      ),
+  };
+}
+
+/**
  * Every announcement on the game screen stays off the course: no box overlaps the
  * course's, and the newest is shown whole inside its strip, inside the window.
  * @param {import('@playwright/test').Page} page

@@ -18,7 +18,7 @@ import {
   withoutWebGL,
   openPlayer,
   joinByLink,
-  announcements,
+  recordAnnouncements,
   spectate,
 } from './client-fixtures.js';
 
@@ -172,6 +172,7 @@ test('a quick reload during your own turn keeps the turn, and its deadline does 
     return Number(m) * 60 + Number(s);
   };
   const before = await secondsLeft(ada.page);
+  const told = await recordAnnouncements(grace.page);
 
   await ada.page.reload();
   await expect(ada.page.getByTestId('course')).toBeVisible();
@@ -180,9 +181,11 @@ test('a quick reload during your own turn keeps the turn, and its deadline does 
   await expect(ada.page.getByTestId('course')).toHaveAttribute('data-can-shoot', 'true');
   await expect(timer).toHaveAttribute('data-turn-deadline', deadline ?? '');
   expect(await secondsLeft(ada.page)).toBeLessThanOrEqual(before);
-  // Grace was told, and never had the turn meanwhile.
-  await expect(announcements(grace.page, 'Ada disconnected')).toHaveCount(1);
-  await expect(announcements(grace.page, 'Ada is back')).toHaveCount(1);
+  // Grace was told, once each (an announcement goes after 6 s: on a loaded machine the reload
+  // may take longer), and never had the turn meanwhile.
+  await expect.poll(() => told.count('Ada disconnected')).toBe(1);
+  await expect.poll(() => told.count('Ada is back')).toBe(1);
+  expect(await told.count('Ada disconnected')).toBe(1);
   await expect(grace.page.getByTestId('turn')).toHaveText('Ada’s turn');
   await expect(grace.page.getByTestId('hole-timer')).toHaveAttribute(
     'data-turn-deadline',
