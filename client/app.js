@@ -172,6 +172,8 @@ export function startApp() {
   /** @param {any} msg @param {number} receivedAtMs */
   function onMessage(msg, receivedAtMs) {
     if (msg.type === SERVER.ERROR && intent && msg.ref === intentRef) return intentFailed(msg);
+    // Leaving while a cluster moved the room: the seat is taken back, then given up (`left`).
+    if (leaving && msg.type === SERVER.WELCOME) return;
     if (msg.type === SERVER.WELCOME) welcomed(msg);
     if (msg.type === SERVER.LEFT) {
       finishLeaving();

@@ -50,6 +50,8 @@ import { RemoteConnection } from './remote-connection.js';
  *   owner: a resume with its token, or a spectator's join (learned from what it relayed)
  * @property {'join' | 'reseat' | null} [awaiting]  the owner's answer it waits for: the
  *   welcome of a relayed join (its token), or of this node's own re-seat
+ * @property {Record<string, any> | null} [leaveAfterReseat]  a `leave` its client sent while
+ *   the seat was being taken back (or that its dead owner never heard): sent once it is
  * @property {boolean} [closed]
  * @property {(text: string) => void} send
  * @property {(code: number, reason: string) => void} close
@@ -175,7 +177,9 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
         if (!conn) continue;
         if (kind === 'out') {
           const text = texts[item[2]];
+          const reseating = conn.awaiting === 'reseat';
           if (!conn.awaiting || passOn(conn, text)) conn.send(text);
+          if (reseating && !conn.awaiting) reseated(conn);
         } else if (kind === 'close') {
           unrelay(conn);
           // The room is moving (its owner stops, or lost touch with this node): re-seated.
@@ -251,6 +255,18 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     resubmit(conn, msg);
   }
 
+  /**
+   * A socket's seat is taken back (its re-seat welcomed, here or at another node): a leave
+   * its client sent meanwhile is carried out now, at the room's new owner.
+   * @param {EdgeConnection} conn
+   */
+  function reseated(conn) {
+    const leave = conn.leaveAfterReseat;
+    if (!leave) return;
+    conn.leaveAfterReseat = null;
+    queueMicrotask(() => resubmit(conn, leave));
+  }
+
   /** @param {EdgeConnection} conn */
   function goAway(conn) {
     conn.awaiting = null;
@@ -296,6 +312,12 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
         unrelay(conn);
         if (msg.type === 'join' || msg.type === 'resume') {
           onMoved(conn, msg); // looked up again: its owner died, the room will be adopted
+          continue;
+        }
+        if (msg.type === 'leave') {
+          // The seat is given up where the room goes, once it is taken back there.
+          conn.leaveAfterReseat = msg;
+          if (conn.awaiting !== 'reseat') reseat(conn);
           continue;
         }
         conn.send(
@@ -492,6 +514,12 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     isReseat(msg) {
       return reseats.has(msg);
     },
+
+    /**
+     * This node's re-seat of a socket here was welcomed by a room this node holds.
+     * @param {EdgeConnection} conn
+     */
+    reseated,
 
     /**
      * A new room's code, unique in the cluster: true once claimed.

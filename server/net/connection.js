@@ -85,6 +85,9 @@ export class Connection {
     this.seat = null;
     /** @type {'join' | 'reseat' | null} the owner's answer awaited (cluster-node.js) */
     this.awaiting = null;
+    /** A `leave` sent while the seat was being taken back: carried out once it is. */
+    /** @type {Record<string, any> | null} */
+    this.leaveAfterReseat = null;
     /** Since when a join or resume has been looked up again (0: it is not). */
     this.movedSince = 0;
     /** False here; true for a member relayed from another node (remote-connection.js). */

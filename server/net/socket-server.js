@@ -222,7 +222,12 @@ export function createSocketServer({
   function dispatch(conn, msg) {
     const ref = msg.ref;
     if (conn.awaiting === 'reseat' && msg.type !== 'ping' && !cluster?.isReseat(msg)) {
-      // This node is taking the socket's seat back where its room went (cluster-node.js).
+      // This node is taking the socket's seat back where its room went (cluster-node.js): a
+      // leave is carried out once it has, anything else is to be sent again then.
+      if (msg.type === 'leave') {
+        conn.leaveAfterReseat = msg;
+        return;
+      }
       throw new GameError(
         ERROR.SERVICE_UNAVAILABLE,
         'the room is moving to another server: send it again once welcomed back',
@@ -351,7 +356,7 @@ export function createSocketServer({
       if (!here) return missing();
       use(here);
       conn.room = here;
-      conn.awaiting = null;
+      settled(conn, msg);
       return;
     }
     return cluster.locate(code).then((where) => {
@@ -361,9 +366,21 @@ export function createSocketServer({
         return cluster.forward(conn, where.node, msg);
       }
       use(where);
-      conn.awaiting = null;
+      settled(conn, msg);
       seated(conn, where);
     });
+  }
+
+  /**
+   * A join or resume has seated a connection in a room here: nothing more is awaited (a
+   * re-seat of this node's is done: cluster-node.js carries out a leave sent meanwhile).
+   * @param {Connection} conn
+   * @param {Record<string, any>} msg
+   */
+  function settled(conn, msg) {
+    const reseat = conn.awaiting === 'reseat' && cluster?.isReseat(msg);
+    conn.awaiting = null;
+    if (reseat) cluster?.reseated(conn);
   }
 
   /**

@@ -214,6 +214,62 @@ test('a node killed mid-shot: the rolling shot ends once, and a shot never answe
   expect(shots.map((e) => e.playerId)).toEqual(['p1', 'p2']);
 });
 
+test('a leave sent while the owner is dead gives the seat up once the room is adopted, never back', async () => {
+  const { code, clients } = await roomOfThree();
+  const [ada, bob, cy] = clients;
+  const seen = cy.messages.length;
+  cluster.nodes[0].child.kill('SIGKILL'); // it owns the room
+  await ada.closed;
+  // Bob gives his seat up before his node knows the owner is gone: the relayed leave is
+  // heard by nobody. It is carried out once his seat is taken back, and he hears `left`.
+  bob.send({ type: 'leave', ref: 'bye' });
+  const left = await bob.next('left', () => true, 15_000);
+  expect(left.type).toBe('left');
+  expect((await bob.closed).code).toBe(1000);
+  expect(bob.messages.filter((m) => m.type === 'error')).toEqual([]);
+  // Cy, taken back on his own socket, sees Bob leave (or is welcomed back after it), and
+  // the room has two players.
+  const back = await reseatWelcome(cy, seen);
+  if (back.room.players.some((p) => p.id === 'p2')) {
+    const gone = await cy.next('playerLeft', (m) => m.playerId === 'p2', 15_000);
+    expect(gone.reason).toBe('left');
+  }
+  const room = await snapshot(cy);
+  expect(room.players.map((p) => p.id)).toEqual(['p1', 'p3']);
+  const events = await streamOf(code);
+  expect(events.filter((e) => e.type === 'leave').map((e) => e.memberId)).toEqual(['p2']);
+});
+
+test('a leave sent while the seat is being taken back waits for it, then gives the seat up', async () => {
+  const [, , n2] = cluster.nodes;
+  const { code, clients } = await roomOfThree();
+  const [ada, , cy] = clients;
+  // The room is taken by a node that is alive (its lease) and never answers (nothing
+  // listens on its channel): its owner hands it over, and Cy's node, taking his seat back,
+  // looks for it again and again.
+  await redis
+    .multi()
+    .set('flagstick:node:ghost', '1', 'PX', 30_000)
+    .sadd('flagstick:nodes', 'ghost')
+    .sadd('flagstick:owned:ghost', code)
+    .set(`flagstick:room:${code}`, 'ghost')
+    .exec();
+  expect((await ada.closed).code).toBe(1001);
+  await until('Cy re-seated', async () =>
+    (await readMetric(n2.url, 'flagstick_cluster_reseats_total')) >= 1 ? true : null,
+  );
+  cy.send({ type: 'leave', ref: 'bye' });
+  await new Promise((resolve) => setTimeout(resolve, 300));
+  expect(cy.messages.filter((m) => m.type === 'error' || m.type === 'left')).toEqual([]);
+  // The ghost dies: its room is adopted, Cy's seat is taken back, and his leave carried out.
+  await redis.del('flagstick:node:ghost');
+  expect((await cy.next('left', () => true, 15_000)).type).toBe('left');
+  expect((await cy.closed).code).toBe(1000);
+  expect(cy.messages.filter((m) => m.type === 'error')).toEqual([]);
+  const events = await streamOf(code);
+  expect(events.filter((e) => e.type === 'leave').map((e) => e.memberId)).toEqual(['p3']);
+});
+
 test('a rolling restart (SIGTERM each node in turn during play) loses no game and restarts none', async () => {
   const { code, clients, tokens } = await roomOfThree();
   let players = clients;
