@@ -41,6 +41,8 @@ export function attachAimController(view, hooks) {
   let chargeStartMs = /** @type {number | null} */ (null);
   let chargeFrame = 0;
   let lastKeyAim = /** @type {AimState | null} */ (null);
+  /** What the player last aimed with: the HUD's hint speaks of it. */
+  let input = /** @type {'pointer' | 'keyboard'} */ ('pointer');
 
   function ballOrNull() {
     return hooks.canShoot() ? hooks.ballPosition() : null;
@@ -55,6 +57,7 @@ export function attachAimController(view, hooks) {
       return;
     }
     event.preventDefault();
+    input = 'pointer';
     cancelCharge();
     svg.focus({ preventScroll: true });
     try {
@@ -168,6 +171,7 @@ export function attachAimController(view, hooks) {
     if (turn) {
       event.preventDefault();
       if (!ballOrNull()) return hooks.onRefused?.('not-now');
+      input = 'keyboard';
       if (keyAngle === null) keyAngle = hooks.defaultAngle();
       else keyAngle = rotateAim(keyAngle, turn.steps, turn.stepRad);
       const power = chargeStartMs === null ? 0 : chargePower(performance.now() - chargeStartMs);
@@ -179,6 +183,7 @@ export function attachAimController(view, hooks) {
       event.preventDefault();
       if (event.repeat || chargeStartMs !== null || drag) return;
       if (!ballOrNull()) return hooks.onRefused?.('not-now');
+      input = 'keyboard';
       chargeStartMs = performance.now();
       chargeTick();
     }
@@ -231,6 +236,10 @@ export function attachAimController(view, hooks) {
     /** Whether space is held, charging a keyboard shot. */
     get charging() {
       return chargeStartMs !== null;
+    },
+    /** What the player last aimed with ('pointer' until a key aims). */
+    get input() {
+      return input;
     },
     /** The keyboard aim being shown, if any. */
     get keyboardAim() {

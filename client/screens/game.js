@@ -657,7 +657,9 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     }
     // The bindings of input/aim-controller.js: space released shoots, Escape cancels.
     if (able && aim?.charging) return 'Release Space to shoot · Esc to cancel';
-    if (able) return room.turn ? 'Your turn: drag back to shoot' : 'Your shot: drag back to shoot';
+    // The way the player last aimed: a phone with a keyboard is told of the keys.
+    const how = aim?.input === 'keyboard' ? 'arrows to aim · hold Space' : 'drag back to shoot';
+    if (able) return room.turn ? `Your turn: ${how}` : `Your shot: ${how}`;
     return '';
   }
 

@@ -114,6 +114,7 @@ test('the keyboard aim line is long enough that 21° shows, and the meter fills 
 }) => {
   const { page, course, errors } = game;
   const meter = page.getByTestId('power-meter');
+  await expect(page.getByTestId('turn')).toHaveText('Your shot: drag back to shoot');
   await course.focus();
   await page.keyboard.press('ArrowRight');
   // Before charging: the line, outlined, and the meter at 0.
@@ -122,7 +123,8 @@ test('the keyboard aim line is long enough that 21° shows, and the meter fills 
   await expect(course.locator('.aim-outline')).toHaveCount(1);
   await expect(meter).toHaveClass(/visible/);
   await expect(meter).toHaveAttribute('aria-valuenow', '0');
-  await expect(page.getByTestId('turn')).toHaveText('Your shot: drag back to shoot');
+  // Aimed with the keys, the hint speaks of the keys (it said "drag back" to keyboards too).
+  await expect(page.getByTestId('turn')).toHaveText('Your shot: arrows to aim · hold Space');
   for (let i = 0; i < 7; i++) await page.keyboard.press('ArrowLeft');
   const turned = await aimOnScreen(course);
   expect(turned.angleDeg - before.angleDeg).toBeCloseTo(-21, 4);
@@ -145,6 +147,11 @@ test('the keyboard aim line is long enough that 21° shows, and the meter fills 
   await saveScreenshot(page, 'aim-charging');
   await page.keyboard.press('Escape');
   await page.keyboard.up(' ');
+  await expect(page.getByTestId('turn')).toHaveText('Your shot: arrows to aim · hold Space');
+  // A press on the course (too short to be a shot) and the hint speaks of dragging again.
+  await course.hover();
+  await page.mouse.down();
+  await page.mouse.up();
   await expect(page.getByTestId('turn')).toHaveText('Your shot: drag back to shoot');
   await expect(page.getByTestId('stroke-count')).toHaveText('0');
   expect(errors).toEqual([]);

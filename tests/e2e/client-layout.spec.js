@@ -174,6 +174,19 @@ for (const [name, viewport] of [
       courseTop: (await page.getByTestId('course').boundingBox())?.y,
     };
     await saveScreenshot(page, `layout-turn-before-${viewport.width}x${viewport.height}`);
+    // The hole as painted: its words keep their spaces ("Hole1/1· E…" was a flex box's
+    // trimming), and a phone held upright leaves the name, which had a few pixels at most,
+    // to the news row.
+    const hole = await page.getByTestId('hole-number').evaluate((el) => ({
+      text: /** @type {HTMLElement} */ (el).innerText.replace(/\n/g, ''),
+      nameWidth: el.querySelector('#hud-hole-name')?.getBoundingClientRect().width ?? -1,
+    }));
+    expect(hole.text).toMatch(/^Hole 1\/1/);
+    if (viewport.width < 480) expect(hole.nameWidth).toBeLessThanOrEqual(1);
+    else {
+      expect(hole.text).toBe('Hole 1/1 · E2E Pond');
+      expect(hole.nameWidth).toBeGreaterThan(40);
+    }
 
     // Ada splashes; the turn passes to Grace: "Your turn: drag back to shoot" and its timer.
     await dragShot(ada.page, INTO_THE_POND);
