@@ -30,6 +30,9 @@ redis.call('DECRBY', KEYS[5], size)
 return 1
 `;
 
+/** The oldest replays looked at at once while the size in all is over. */
+const BYTES_BATCH = 64;
+
 /**
  * @param {object} options
  * @param {import('ioredis').Redis} options.redis
@@ -60,41 +63,102 @@ export function createRedisReplayStore({ redis, retention, prefix, log }) {
       id,
     );
 
+  /** Levels put since the last pass began, with the ids put. */
+  /** @type {Map<string, Set<string>>} */
+  const due = new Map();
+  /** @type {Promise<void>} */
+  let tail = Promise.resolve();
+
   /**
+   * The retention after a put. A hole ends in a thousand rooms at once, and their puts come
+   * together: they share passes, one at a time in each process, each over every level put
+   * since the last (the first pass may cover several puts, the next covers all that came
+   * while it ran), instead of each put pruning by itself (a thousand puts each forgetting
+   * the same thousand oldest replays, one after the other: a million commands, and every
+   * hole's end waited on them). A pass forgets a level's surplus in one burst of commands.
+   * A replay just put is never forgotten by the pass that follows it.
    * @param {string} levelId
    * @param {string} justPut
    */
-  async function prune(levelId, justPut) {
+  function prune(levelId, justPut) {
+    const puts = due.get(levelId) ?? new Set();
+    puts.add(justPut);
+    due.set(levelId, puts);
+    const link = tail.then(() => (due.size > 0 ? pass() : undefined));
+    // A pass that fails (Redis away) leaves the surplus to the next put's.
+    tail = link.catch((err) => {
+      log?.warn({ event: 'replay_prune_failed', err }, 'replays not pruned');
+    });
+    return tail;
+  }
+  async function pass() {
+    const levels = [...due.entries()];
+    due.clear();
+    const justPut = new Set(levels.flatMap(([, ids]) => [...ids]));
+    for (const [levelId] of levels) await pruneLevel(levelId, justPut);
+    await pruneBytes(justPut);
+  }
+
+  /**
+   * @param {string[]} ids
+   * @param {ReadonlySet<string>} justPut
+   */
+  async function keptAmong(ids, justPut) {
+    const kept = new Set(await keptOf(retention, ids));
+    for (const id of justPut) kept.add(id);
+    return kept;
+  }
+
+  /**
+   * At most perLevel of one level: the oldest go, but kept ones.
+   * @param {string} levelId
+   * @param {ReadonlySet<string>} justPut
+   */
+  async function pruneLevel(levelId, justPut) {
     const ofLevel = keys.replaysOfLevel(levelId);
     const over = (await redis.zcard(ofLevel)) - perLevel;
-    if (over > 0) {
-      const oldest = await redis.zrange(ofLevel, 0, over - 1 + 1000);
-      const kept = await keptOf(retention, oldest, justPut);
-      let left = over;
-      for (const id of oldest) {
-        if (left === 0) break;
-        if (kept.has(id)) continue;
-        await forget(id, levelId);
-        left -= 1;
-      }
-    }
-    // Then the oldest, whatever their level, while the size in all is over; kept ones stay
-    // at the front of the order and are stepped over.
+    if (over <= 0) return;
+    const oldest = await redis.zrange(ofLevel, 0, over - 1 + 1000);
+    const kept = await keptAmong(oldest, justPut);
+    const doomed = oldest.filter((id) => !kept.has(id)).slice(0, over);
+    await Promise.all(doomed.map((id) => forget(id, levelId)));
+  }
+
+  /**
+   * Then the oldest, whatever their level, while the size in all is over; kept ones stay
+   * at the front of the order and are stepped over.
+   * @param {ReadonlySet<string>} justPut
+   */
+  async function pruneBytes(justPut) {
     let skip = 0;
-    while ((Number(await redis.get(keys.replayBytes)) || 0) > maxBytes) {
-      const [id] = await redis.zrange(keys.replaysByTime, skip, skip);
-      if (id === undefined) break;
-      if ((await keptOf(retention, [id], justPut)).has(id)) {
-        skip += 1;
-        continue;
+    for (;;) {
+      let bytes = Number(await redis.get(keys.replayBytes)) || 0;
+      if (bytes <= maxBytes) return;
+      const ids = await redis.zrange(keys.replaysByTime, skip, skip + BYTES_BATCH - 1);
+      if (ids.length === 0) return;
+      const kept = await keptAmong(ids, justPut);
+      const doomed = ids.filter((id) => !kept.has(id));
+      skip += ids.length - doomed.length;
+      if (doomed.length === 0) continue;
+      const sizes = await redis.hmget(keys.replaySizes, ...doomed);
+      const chosen = [];
+      for (const [k, id] of doomed.entries()) {
+        if (bytes <= maxBytes) break;
+        chosen.push(id);
+        bytes -= Number(sizes[k]) || 0;
       }
-      let level = '';
-      try {
-        level = JSON.parse((await redis.get(keys.replay(id))) ?? '{}').levelId ?? '';
-      } catch {
-        // a damaged entry: removed all the same
-      }
-      await forget(id, level);
+      const levels = await Promise.all(chosen.map(levelOf));
+      await Promise.all(chosen.map((id, k) => forget(id, levels[k])));
+      if (chosen.length < doomed.length) return;
+    }
+  }
+
+  /** @param {string} id  the level a stored replay is of ('' when it does not read) */
+  async function levelOf(id) {
+    try {
+      return JSON.parse((await redis.get(keys.replay(id))) ?? '{}').levelId ?? '';
+    } catch {
+      return ''; // a damaged entry: removed all the same
     }
   }
 

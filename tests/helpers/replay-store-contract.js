@@ -96,6 +96,29 @@ export function replayStoreContract(name, kind) {
       expect(await left()).toEqual([1, 3]); // no record took 2
     });
 
+    test('a burst of puts at once (a hole ends in many rooms) is back to perLevel, the kept one included, after the next put', async () => {
+      const kept = new Set([storedReplay(3, 'a', 3).id]);
+      const store = await kind.open(backing, {
+        perLevel: 5,
+        maxBytes: 1e9,
+        kept: async (ids) => new Set(ids.filter((id) => kept.has(id))),
+      });
+      // 40 replays of one level, put at once and in no order of age.
+      const burst = Array.from({ length: 40 }, (_, k) => ((k * 17) % 40) + 1);
+      const answers = await Promise.all(burst.map((n) => store.put(storedReplay(n, 'a', n))));
+      expect(answers.every((a) => a.created)).toBe(true);
+      await store.put(storedReplay(41, 'a', 41));
+      const left = [];
+      for (let n = 1; n <= 41; n += 1) if (await store.get(storedReplay(n, '', 0).id)) left.push(n);
+      // Which of the burst stay depends on which puts shared a prune (each keeps what was
+      // just put, which the records have not seen yet); the count, the kept one and the
+      // last put do not.
+      expect(left).toHaveLength(5);
+      expect(left).toContain(3);
+      expect(left).toContain(41);
+      expect((await store.stats()).count).toBe(5);
+    });
+
     test('at most maxBytes in all: the oldest go first, whatever their level; kept ones stay', async () => {
       const one = Buffer.byteLength(JSON.stringify(storedReplay(1, 'a', 10)));
       const kept = new Set([storedReplay(1, 'a', 1).id]);
