@@ -7,7 +7,7 @@
 import { mkdir, readdir, readFile, rm } from 'node:fs/promises';
 import { join } from 'node:path';
 import { writeAtomically } from './file-level-store.js';
-import { checkReplayId, replaysToForget, keptOf } from './replay-store.js';
+import { checkReplayId, replaysToForget, keptOf, prunePasses, idsOf } from './replay-store.js';
 import { REPLAY_ID_PATTERN } from '../../shared/protocol.js';
 
 /**
@@ -46,20 +46,21 @@ export async function openFileReplayStore(dataDir, retention, { log } = {}) {
   }
   const file = (/** @type {string} */ id) => join(dir, `${id}.json`);
 
-  /** @param {string | null} [justPut] */
-  async function prune(justPut = null) {
+  /** @param {Map<string, Set<string>>} puts  the replays put since the last pass */
+  async function pass(puts) {
     const entries = [...index.values()];
     const kept = await keptOf(
       retention,
       entries.map((e) => e.id),
-      justPut,
+      idsOf(puts),
     );
     for (const id of replaysToForget(entries, retention, kept)) {
       index.delete(id);
       await rm(file(id), { force: true });
     }
   }
-  await prune();
+  await pass(new Map());
+  const prune = prunePasses(pass, log);
 
   return {
     kind: 'file',
@@ -74,7 +75,7 @@ export async function openFileReplayStore(dataDir, retention, { log } = {}) {
         at: replay.startedAt,
         bytes: Buffer.byteLength(text),
       });
-      await prune(replay.id);
+      await prune(replay.levelId, replay.id);
       return { created: true };
     },
     async get(id) {

@@ -5,7 +5,7 @@
  * (replay-store.js) reads the oldest ids from the sorted sets instead of the whole index.
  */
 import { redisKeys } from '../cluster/keys.js';
-import { checkReplayId, keptOf } from './replay-store.js';
+import { checkReplayId, keptOf, prunePasses, idsOf } from './replay-store.js';
 import { REPLAY_ID_PATTERN } from '../../shared/protocol.js';
 
 /** KEYS: replay, byTime, ofLevel, sizes, bytes; ARGV: json, at, id, size. 1 when created. */
@@ -63,63 +63,30 @@ export function createRedisReplayStore({ redis, retention, prefix, log }) {
       id,
     );
 
-  /** Levels put since the last pass began, with the ids put. */
-  /** @type {Map<string, Set<string>>} */
-  const due = new Map();
-  /** @type {Promise<void>} */
-  let tail = Promise.resolve();
-
   /**
-   * The retention after a put. A hole ends in a thousand rooms at once, and their puts come
-   * together: they share passes, one at a time in each process, each over every level put
-   * since the last (the first pass may cover several puts, the next covers all that came
-   * while it ran), instead of each put pruning by itself (a thousand puts each forgetting
-   * the same thousand oldest replays, one after the other: a million commands, and every
-   * hole's end waited on them). A pass forgets a level's surplus in one burst of commands.
-   * A replay just put is never forgotten by the pass that follows it.
-   * @param {string} levelId
-   * @param {string} justPut
+   * A pass of the retention (replay-store.js `prunePasses`: the puts of a burst share it):
+   * each level put has its surplus forgotten in one burst of commands, then the oldest go
+   * while the size in all is over.
+   * @param {Map<string, Set<string>>} puts
    */
-  function prune(levelId, justPut) {
-    const puts = due.get(levelId) ?? new Set();
-    puts.add(justPut);
-    due.set(levelId, puts);
-    const link = tail.then(() => (due.size > 0 ? pass() : undefined));
-    // A pass that fails (Redis away) leaves the surplus to the next put's.
-    tail = link.catch((err) => {
-      log?.warn({ event: 'replay_prune_failed', err }, 'replays not pruned');
-    });
-    return tail;
-  }
-  async function pass() {
-    const levels = [...due.entries()];
-    due.clear();
-    const justPut = new Set(levels.flatMap(([, ids]) => [...ids]));
-    for (const [levelId] of levels) await pruneLevel(levelId, justPut);
+  async function pass(puts) {
+    const justPut = idsOf(puts);
+    for (const levelId of puts.keys()) await pruneLevel(levelId, justPut);
     await pruneBytes(justPut);
   }
-
-  /**
-   * @param {string[]} ids
-   * @param {ReadonlySet<string>} justPut
-   */
-  async function keptAmong(ids, justPut) {
-    const kept = new Set(await keptOf(retention, ids));
-    for (const id of justPut) kept.add(id);
-    return kept;
-  }
+  const prune = prunePasses(pass, log);
 
   /**
    * At most perLevel of one level: the oldest go, but kept ones.
    * @param {string} levelId
-   * @param {ReadonlySet<string>} justPut
+   * @param {string[]} justPut
    */
   async function pruneLevel(levelId, justPut) {
     const ofLevel = keys.replaysOfLevel(levelId);
     const over = (await redis.zcard(ofLevel)) - perLevel;
     if (over <= 0) return;
     const oldest = await redis.zrange(ofLevel, 0, over - 1 + 1000);
-    const kept = await keptAmong(oldest, justPut);
+    const kept = await keptOf(retention, oldest, justPut);
     const doomed = oldest.filter((id) => !kept.has(id)).slice(0, over);
     await Promise.all(doomed.map((id) => forget(id, levelId)));
   }
@@ -127,7 +94,7 @@ export function createRedisReplayStore({ redis, retention, prefix, log }) {
   /**
    * Then the oldest, whatever their level, while the size in all is over; kept ones stay
    * at the front of the order and are stepped over.
-   * @param {ReadonlySet<string>} justPut
+   * @param {string[]} justPut
    */
   async function pruneBytes(justPut) {
     let skip = 0;
@@ -136,7 +103,7 @@ export function createRedisReplayStore({ redis, retention, prefix, log }) {
       if (bytes <= maxBytes) return;
       const ids = await redis.zrange(keys.replaysByTime, skip, skip + BYTES_BATCH - 1);
       if (ids.length === 0) return;
-      const kept = await keptAmong(ids, justPut);
+      const kept = await keptOf(retention, ids, justPut);
       const doomed = ids.filter((id) => !kept.has(id));
       skip += ids.length - doomed.length;
       if (doomed.length === 0) continue;

@@ -60,19 +60,56 @@ export function replaysToForget(entries, { perLevel, maxBytes }, keptIds = new S
 }
 
 /**
- * The kept ones among `ids` (none without a `kept`), and the replay just put, if any: a put
- * never forgets its own replay, which the records have not seen yet (they count a hole once
- * its replay is stored); the next put forgets it if no record points at it by then.
+ * The kept ones among `ids` (none without a `kept`), and the replays just put: a put never
+ * forgets its own replay, which the records have not seen yet (they count a hole once its
+ * replay is stored); a later put forgets it if no record points at it by then.
  * @param {Retention} retention
  * @param {string[]} ids
- * @param {string | null} [justPut]
- * @returns {Promise<ReadonlySet<string>>}
+ * @param {Iterable<string>} [justPut]
+ * @returns {Promise<Set<string>>}
  */
-export async function keptOf(retention, ids, justPut = null) {
+export async function keptOf(retention, ids, justPut = []) {
   const kept = new Set(retention.kept ? await retention.kept(ids) : []);
-  if (justPut !== null) kept.add(justPut);
+  for (const id of justPut) kept.add(id);
   return kept;
 }
+
+/**
+ * When a store prunes: after its puts, in passes, one at a time, each for every put made
+ * since the last pass began. A hole ends in a thousand rooms at once, and their puts come
+ * together: they share a pass or two instead of pruning a thousand times over (each prune
+ * reading the whole index, or forgetting the same oldest replays again). A put's promise
+ * waits for the pass after it, so that the retention holds once a put has resolved; a pass
+ * that fails is logged and the next put's catches up, and the put still counts.
+ * @param {(justPut: Map<string, Set<string>>) => Promise<void>} pass  prunes, given the
+ *   replays put since the last pass (never forgotten by it), by level
+ * @param {{ warn: Function }} [log]
+ * @returns {(levelId: string, id: string) => Promise<void>}  the prune after a put
+ */
+export function prunePasses(pass, log) {
+  /** @type {Map<string, Set<string>>} */
+  let due = new Map();
+  /** @type {Promise<void>} */
+  let tail = Promise.resolve();
+  const next = () => {
+    if (due.size === 0) return undefined;
+    const puts = due;
+    due = new Map();
+    return pass(puts);
+  };
+  return (levelId, id) => {
+    const ids = due.get(levelId) ?? new Set();
+    ids.add(id);
+    due.set(levelId, ids);
+    tail = tail.then(next).catch((err) => {
+      log?.warn({ event: 'replay_prune_failed', err }, 'replays not pruned');
+    });
+    return tail;
+  };
+}
+
+/** @param {Map<string, Set<string>>} puts  a pass's puts, by level: their ids */
+export const idsOf = (puts) => [...puts.values()].flatMap((ids) => [...ids]);
 
 /** @param {string} id */
 export function checkReplayId(id) {
@@ -87,6 +124,15 @@ export function checkReplayId(id) {
 export function createMemoryReplayStore(retention) {
   /** @type {Map<string, { text: string, entry: ReplayEntry }>} */
   const replays = new Map();
+  const prune = prunePasses(async (puts) => {
+    const entries = [...replays.values()].map((r) => r.entry);
+    const kept = await keptOf(
+      retention,
+      entries.map((e) => e.id),
+      idsOf(puts),
+    );
+    for (const id of replaysToForget(entries, retention, kept)) replays.delete(id);
+  });
   return {
     kind: 'memory',
     async put(replay) {
@@ -100,13 +146,7 @@ export function createMemoryReplayStore(retention) {
         bytes: Buffer.byteLength(text),
       };
       replays.set(replay.id, { text, entry });
-      const entries = [...replays.values()].map((r) => r.entry);
-      const kept = await keptOf(
-        retention,
-        entries.map((e) => e.id),
-        replay.id,
-      );
-      for (const id of replaysToForget(entries, retention, kept)) replays.delete(id);
+      await prune(replay.levelId, replay.id);
       return { created: true };
     },
     async get(id) {

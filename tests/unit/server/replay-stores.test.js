@@ -5,7 +5,11 @@
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { createMemoryReplayStore, replaysToForget } from '../../../server/store/replay-store.js';
+import {
+  createMemoryReplayStore,
+  prunePasses,
+  replaysToForget,
+} from '../../../server/store/replay-store.js';
 import { openFileReplayStore } from '../../../server/store/file-replay-store.js';
 import { replayStoreContract, storedReplay } from '../../helpers/replay-store-contract.js';
 
@@ -52,4 +56,49 @@ test('the retention forgets per level, then by size, the oldest first, never a k
     'a2',
     'a3',
   ]);
+});
+
+describe('prunePasses: the puts of a burst share passes', () => {
+  test('a thousand puts at once prune in two passes, and each waits for one that covered it', async () => {
+    /** @type {Array<Map<string, Set<string>>>} */
+    const passes = [];
+    let release = () => {};
+    const prune = prunePasses(async (puts) => {
+      passes.push(puts);
+      // The first pass is slow (Redis under load): the rest of the burst comes meanwhile.
+      if (passes.length === 1) await new Promise((resolve) => (release = resolve));
+    });
+    /** @type {number[]} */
+    const done = [];
+    const first = prune('a', 'r0').then(() => done.push(0));
+    await new Promise((resolve) => setImmediate(resolve));
+    expect(passes.map((p) => [...(p.get('a') ?? [])])).toEqual([['r0']]);
+    const rest = Array.from({ length: 999 }, (_, k) =>
+      prune(k % 2 ? 'a' : 'b', `r${k + 1}`).then(() => done.push(k + 1)),
+    );
+    expect(done).toEqual([]);
+    release();
+    await Promise.all([first, ...rest]);
+    expect(passes).toHaveLength(2);
+    expect(passes[1].get('a')?.size).toBe(499);
+    expect(passes[1].get('b')?.size).toBe(500);
+    expect(done[0]).toBe(0);
+    expect(done).toHaveLength(1000);
+  });
+
+  test('a pass that fails is logged, the put still resolves, and the next put prunes again', async () => {
+    const warnings = [];
+    let calls = 0;
+    const prune = prunePasses(
+      async () => {
+        calls += 1;
+        if (calls === 1) throw new Error('Redis is away');
+      },
+      { warn: (fields) => warnings.push(fields.event) },
+    );
+    await prune('a', 'r1');
+    await prune('a', 'r2');
+    expect(calls).toBe(2);
+    expect(warnings).toEqual(['replay_prune_failed']);
+  });
 });
