@@ -98,7 +98,9 @@ async function expectBladesOnTheHoleClock(page, startedAt) {
 
 /**
  * The server played every shot from its tick: its hashes are Node's simulation from that tick,
- * and the movers decided (the same shots from a quarter of a second later end elsewhere).
+ * and the movers decided (the same shots from some later tick, an eighth of a second to a
+ * second on, end elsewhere: from one offset alone, a shot that found a gate open both times
+ * made this fail now and then).
  * @param {any} world  compiled, of the hole
  * @param {{ dtS: number, maxTimeS: number }} hole
  * @param {any[]} shots  `shot` messages' shots
@@ -115,7 +117,8 @@ function expectPlayedFromTheirTicks(world, hole, shots, results) {
       );
     const result = results.find((r) => r.shotId === shot.shotId);
     expect(result.hash).toBe(simulate(shot.tick).hash);
-    if (simulate(shot.tick + 30).hash !== result.hash) fromOtherTicks++;
+    const later = [15, 30, 60, 90, 120];
+    if (later.some((ticks) => simulate(shot.tick + ticks).hash !== result.hash)) fromOtherTicks++;
   }
   expect(fromOtherTicks).toBeGreaterThan(0);
 }
