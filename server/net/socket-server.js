@@ -356,7 +356,7 @@ export function createSocketServer({
       if (!here) return missing();
       use(here);
       conn.room = here;
-      settled(conn, msg);
+      settled(conn);
       return;
     }
     return cluster.locate(code).then((where) => {
@@ -366,19 +366,19 @@ export function createSocketServer({
         return cluster.forward(conn, where.node, msg);
       }
       use(where);
-      settled(conn, msg);
+      settled(conn);
       seated(conn, where);
     });
   }
 
   /**
    * A join or resume has seated a connection in a room here: nothing more is awaited (a
-   * re-seat of this node's is done: cluster-node.js carries out a leave sent meanwhile).
+   * re-seat of this node's is done, the only message let through while it is awaited:
+   * cluster-node.js carries out a leave sent meanwhile).
    * @param {Connection} conn
-   * @param {Record<string, any>} msg
    */
-  function settled(conn, msg) {
-    const reseat = conn.awaiting === 'reseat' && cluster?.isReseat(msg);
+  function settled(conn) {
+    const reseat = conn.awaiting === 'reseat';
     conn.awaiting = null;
     if (reseat) cluster?.reseated(conn);
   }
