@@ -46,6 +46,8 @@ const keys = redisKeys();
 
 /** Milliseconds since the epoch, to the microsecond; comparable across threads. */
 const epochMs = () => performance.timeOrigin + performance.now();
+/** How long the ramp-up waits for a create or join to be answered: the run fails after. */
+const ASK_TIMEOUT_MS = 30_000;
 
 /** client/net/reconnect.js: 250 ms doubling up to 4 s, with up to 20 % jitter. */
 const backoffMs = (/** @type {number} */ attempt) =>
@@ -345,8 +347,18 @@ class Bot {
    */
   ask(msg) {
     const answer = new Promise((resolve, reject) => {
-      this.onWelcome = resolve;
-      this.onRefused = reject;
+      const timer = setTimeout(
+        () => reject(new Error(`no answer to ${msg.type} from node${this.node + 1} in 30 s`)),
+        ASK_TIMEOUT_MS,
+      );
+      this.onWelcome = (/** @type {any} */ welcome) => {
+        clearTimeout(timer);
+        resolve(welcome);
+      };
+      this.onRefused = (/** @type {Error} */ err) => {
+        clearTimeout(timer);
+        reject(err);
+      };
     });
     this.send(msg);
     return answer;

@@ -106,8 +106,13 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   });
   let sequence = 0;
   let draining = false;
-  /** Codes whose claim or release is on its way: held here, though not in the registry. */
-  const pending = new Set();
+  /**
+   * Codes whose claim is on its way: not held (a renewal that reached Redis first would find
+   * the room nobody's and call it lost), nor rebuilt by the sweep.
+   */
+  const claiming = new Set();
+  /** Codes whose release is on its way: held here, though not in the registry. */
+  const releasing = new Set();
   /** @type {(conn: EdgeConnection, msg: Record<string, any>) => void} */
   let resubmit = () => {};
   /** The re-seat messages this node sends for its sockets (not its clients'). */
@@ -390,8 +395,9 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
 
   function beat() {
     if (draining || !registry || !ready()) return;
-    // Rooms being rebuilt, claimed or released are this node's too.
-    leases.hold([...new Set([...registry.codes(), ...adopting.keys(), ...pending])]);
+    // Rooms being rebuilt or released are this node's too (their entries in Redis say so);
+    // a room being claimed is held from the first beat after its claim is answered.
+    leases.hold([...new Set([...registry.codes(), ...adopting.keys(), ...releasing])]);
   }
 
   /**
@@ -415,7 +421,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
       // Rooms this node owns and does not hold: a room claimed in bulk whose answer came
       // late, one whose rebuild or log failed, or (started again under the same NODE_ID,
       // as a container restarts) the rooms of its previous life.
-      const mine = unheld.filter(({ code }) => !pending.has(code));
+      const mine = unheld.filter(({ code }) => !claiming.has(code) && !releasing.has(code));
       unheld = [];
       if (mine.length > 0) await rebuild(mine);
       // A node whose connections to Redis are all gone is dead before its lease runs out.
@@ -529,14 +535,14 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     async claim(code, createdAt) {
       if (draining) throw new GameError(ERROR.SERVICE_UNAVAILABLE, 'this server is restarting');
       if (!ready()) throw unavailable();
-      pending.add(code);
+      claiming.add(code);
       try {
         return await directory.claim(code, createdAt);
       } catch {
         throw unavailable();
       } finally {
         // The registry holds the room before any reply from Redis is read again.
-        pending.delete(code);
+        claiming.delete(code);
       }
     },
 
@@ -554,10 +560,10 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
      * @param {number} createdAt
      */
     ended(code, createdAt) {
-      pending.add(code);
+      releasing.add(code);
       directory
         .release(code)
-        .finally(() => pending.delete(code))
+        .finally(() => releasing.delete(code))
         .then(() => logs.remove(code, createdAt))
         .catch((err) => log.warn({ event: 'room_release_failed', room: code, err }, 'release'));
     },
