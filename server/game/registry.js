@@ -56,7 +56,12 @@ export class Registry {
           const code = this.newCode();
           const createdAt = this.deps.clock.now();
           if (this.rooms.has(code) || !(await cluster.claim(code, createdAt))) continue;
-          this.#checkFull();
+          try {
+            this.#checkFull(); // other rooms may have been made while the claim was on its way
+          } catch (err) {
+            cluster.ended(code, createdAt); // the code is free again, not left claimed
+            throw err;
+          }
           return this.#open(code, createdAt, cluster.openLog(code, createdAt), conn, who, {
             shareOrigin,
             ref,

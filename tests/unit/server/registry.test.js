@@ -1,4 +1,5 @@
 import { Registry } from '../../../server/game/registry.js';
+import { memoryEventLog } from '../../../server/game/event-log.js';
 import { createManualClock } from './manual-clock.js';
 import { fakeConnection, limits, twoHoleCourse, scriptedSimulate } from './fake-room-deps.js';
 
@@ -50,6 +51,36 @@ describe('Registry', () => {
         message: 'this server holds its maximum of 1 room',
       }),
     );
+  });
+
+  test('in a cluster, a code claimed for a room the server no longer has room for is released', async () => {
+    const claimed = [];
+    const ended = [];
+    const r = new Registry({
+      clock: createManualClock(),
+      limits,
+      maxRooms: 1,
+      simulate: scriptedSimulate,
+      defaultCourse: twoHoleCourse,
+      newCode: () => (claimed.length === 0 ? 'AAAAAA' : 'BBBBBB'),
+      cluster: {
+        claim: async (code) => {
+          claimed.push(code);
+          await Promise.resolve();
+          return true;
+        },
+        openLog: () => memoryEventLog(),
+        ended: (code) => ended.push(code),
+      },
+    });
+    // Both pass the check before their claims are answered; the second is one room too many.
+    const first = r.create(fakeConnection(), { name: 'A' });
+    const second = r.create(fakeConnection(), { name: 'B' });
+    expect((await first).room.code).toBe('AAAAAA');
+    await expect(second).rejects.toMatchObject({ code: 'SERVER_FULL' });
+    expect(claimed).toEqual(['AAAAAA', 'BBBBBB']);
+    expect(ended).toEqual(['BBBBBB']);
+    expect(r.get('BBBBBB')).toBeUndefined();
   });
 
   test('forgets a room once it is disposed, and sums stats over rooms', () => {
