@@ -348,7 +348,12 @@ class Bot {
   ask(msg) {
     const answer = new Promise((resolve, reject) => {
       const timer = setTimeout(
-        () => reject(new Error(`no answer to ${msg.type} from node${this.node + 1} in 30 s`)),
+        () =>
+          reject(
+            new Error(
+              `no answer to ${msg.type} from node${this.node + 1} in ${ASK_TIMEOUT_MS / 1000} s`,
+            ),
+          ),
         ASK_TIMEOUT_MS,
       );
       this.onWelcome = (/** @type {any} */ welcome) => {

@@ -7,7 +7,7 @@
 import { mkdir, readdir, readFile, rm } from 'node:fs/promises';
 import { join } from 'node:path';
 import { writeAtomically } from './file-level-store.js';
-import { checkReplayId, replaysToForget, keptOf, prunePasses, idsOf } from './replay-store.js';
+import { checkReplayId, forgottenInPass, prunePasses } from './replay-store.js';
 import { REPLAY_ID_PATTERN } from '../../shared/protocol.js';
 
 /**
@@ -48,13 +48,7 @@ export async function openFileReplayStore(dataDir, retention, { log } = {}) {
 
   /** @param {Map<string, Set<string>>} puts  the replays put since the last pass */
   async function pass(puts) {
-    const entries = [...index.values()];
-    const kept = await keptOf(
-      retention,
-      entries.map((e) => e.id),
-      idsOf(puts),
-    );
-    for (const id of replaysToForget(entries, retention, kept)) {
+    for (const id of await forgottenInPass([...index.values()], retention, puts)) {
       index.delete(id);
       await rm(file(id), { force: true });
     }

@@ -111,6 +111,22 @@ export function prunePasses(pass, log) {
 /** @param {Map<string, Set<string>>} puts  a pass's puts, by level: their ids */
 export const idsOf = (puts) => [...puts.values()].flatMap((ids) => [...ids]);
 
+/**
+ * A pass over a whole index (the memory and file stores): the ids it forgets, never one that
+ * is kept or was put since the last pass.
+ * @param {ReplayEntry[]} entries
+ * @param {Retention} retention
+ * @param {Map<string, Set<string>>} puts
+ */
+export async function forgottenInPass(entries, retention, puts) {
+  const kept = await keptOf(
+    retention,
+    entries.map((e) => e.id),
+    idsOf(puts),
+  );
+  return replaysToForget(entries, retention, kept);
+}
+
 /** @param {string} id */
 export function checkReplayId(id) {
   if (!REPLAY_ID_PATTERN.test(id)) throw new Error(`bad replay id "${id}"`);
@@ -126,12 +142,7 @@ export function createMemoryReplayStore(retention) {
   const replays = new Map();
   const prune = prunePasses(async (puts) => {
     const entries = [...replays.values()].map((r) => r.entry);
-    const kept = await keptOf(
-      retention,
-      entries.map((e) => e.id),
-      idsOf(puts),
-    );
-    for (const id of replaysToForget(entries, retention, kept)) replays.delete(id);
+    for (const id of await forgottenInPass(entries, retention, puts)) replays.delete(id);
   });
   return {
     kind: 'memory',
