@@ -24,5 +24,6 @@ USER node
 HEALTHCHECK --interval=30s --timeout=5s --start-period=10s --retries=3 \
   CMD ["node", "-e", "fetch('http://127.0.0.1:' + process.env.PORT + '/healthz').then((r) => process.exit(r.ok ? 0 : 1), () => process.exit(1))"]
 
-# node as PID 1 receives SIGTERM from `docker stop` and shuts down gracefully.
-CMD ["node", "server/index.js"]
+# node as PID 1 receives SIGTERM from `docker stop` and shuts down gracefully. Its flags are
+# server/node-flags.js's, as `npm start`'s are.
+CMD ["node", "--v8-pool-size=1", "server/index.js"]

@@ -44,7 +44,7 @@ import { redisKeys } from '../server/cluster/keys.js';
 import { processStats, scheduling } from './proc-stats.js';
 import { summary } from './percentiles.js';
 import { startRedisServer } from './redis-process.js';
-import { startServerProcess, logEvents, logProblems } from './server-process.js';
+import { startServerProcess, serverNodeArgs, logEvents, logProblems } from './server-process.js';
 import { clusterReport } from './cluster-report.js';
 
 const root = fileURLToPath(new URL('../', import.meta.url));
@@ -721,6 +721,7 @@ async function main() {
     loadBefore,
     loadAfter: loadavg(),
     serverVersion: checkoutVersion(options.serverRoot),
+    serverNodeArgs: serverNodeArgs(),
     benchScheduling: scheduling('self'),
     logDir,
   };

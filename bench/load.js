@@ -1,7 +1,7 @@
 /**
  * Load benchmark of the game server: `npm run bench:load`.
  *
- * Starts the real server (`node server/index.js`) in its own process on loopback, opens N
+ * Starts the real server (`node server/index.js`, with `npm start`'s flags) in its own process on loopback, opens N
  * bot players over real WebSockets in rooms of 4 on the built-in course, and lets each bot
  * shoot about every 8 s (6 to 10 s after its previous shot, whenever its ball is at rest).
  * It measures, over a steady window after the ramp-up:
@@ -45,6 +45,7 @@ import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { performance } from 'node:perf_hooks';
 import { freePort, processStats, scheduling } from './proc-stats.js';
+import { serverNodeArgs } from './server-process.js';
 import { summary, countAtMost } from './percentiles.js';
 
 const root = fileURLToPath(new URL('../', import.meta.url));
@@ -91,8 +92,7 @@ let serverChild = null;
 
 async function startServer(port, env, ownSession, extraNodeArgs, serverRoot) {
   const dataDir = mkdtempSync(join(tmpdir(), 'flagstick-bench-'));
-  const extraArgs = process.env.BENCH_SERVER_NODE_ARGS?.split(' ').filter(Boolean) ?? [];
-  const nodeArgs = [...extraNodeArgs, ...extraArgs]; // later flags win
+  const nodeArgs = serverNodeArgs(extraNodeArgs);
   const child = spawn(process.execPath, [...nodeArgs, join(serverRoot, 'server/index.js')], {
     env: { ...process.env, PORT: String(port), HOST: '127.0.0.1', DATA_DIR: dataDir, ...env },
     stdio: ['ignore', process.env.BENCH_SERVER_STDOUT ? 'inherit' : 'ignore', 'inherit'],

@@ -1,5 +1,6 @@
 /**
- * One game server process for bench/cluster.js: `node server/index.js` of a checkout, in a
+ * One game server process for bench/cluster.js: `node server/index.js` of a checkout (with
+ * `npm start`'s flags, server/node-flags.js), in a
  * session of its own (setsid, as systemd or Docker start a service: Linux then shares the
  * cores between it, the bots and the other services), its JSON log lines (pino, stdout and
  * stderr) written to a file, with a temporary DATA_DIR.
@@ -9,8 +10,21 @@ import { mkdtempSync, openSync, closeSync, readFileSync, rmSync } from 'node:fs'
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { freePort } from './proc-stats.js';
+import { SERVER_NODE_FLAGS } from '../server/node-flags.js';
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+/**
+ * The node flags a bench's server runs with: `npm start`'s, then `extra` (a run's own),
+ * then diagnostics: BENCH_SERVER_NODE_ARGS (e.g. "--cpu-prof", or "--v8-pool-size=4" to
+ * compare) go to node in every run. Later flags win.
+ * @param {string[]} [extra]
+ * @returns {string[]}
+ */
+export function serverNodeArgs(extra = []) {
+  const diagnostics = (process.env.BENCH_SERVER_NODE_ARGS ?? '').split(/\s+/).filter(Boolean);
+  return [...SERVER_NODE_FLAGS, ...extra, ...diagnostics];
+}
 
 /**
  * @param {object} options
@@ -23,9 +37,7 @@ export async function startServerProcess({ root, env, logFile, startTimeoutMs = 
   const port = await freePort();
   const dataDir = mkdtempSync(join(tmpdir(), 'flagstick-bench-data-'));
   const out = openSync(logFile, 'a');
-  // Diagnostics, as in bench/load.js: BENCH_SERVER_NODE_ARGS (e.g. "--cpu-prof") go to node.
-  const nodeArgs = (process.env.BENCH_SERVER_NODE_ARGS ?? '').split(/\s+/).filter(Boolean);
-  const child = spawn(process.execPath, [...nodeArgs, join(root, 'server/index.js')], {
+  const child = spawn(process.execPath, [...serverNodeArgs(), join(root, 'server/index.js')], {
     env: { ...process.env, PORT: String(port), HOST: '127.0.0.1', DATA_DIR: dataDir, ...env },
     stdio: ['ignore', out, out],
     detached: true, // a session of its own (setsid), hence its own scheduling group

@@ -1,7 +1,7 @@
 /**
- * Starts the real server (`node server/index.js`) as a child process on a free
- * port and resolves once it logs that it is listening. Shared by the integration
- * and browser suites. Without a DATA_DIR it gets a fresh temporary one, removed when
+ * Starts the real server (`node server/index.js`, with `npm start`'s flags) as a child
+ * process on a free port and resolves once it logs that it is listening. Shared by the
+ * integration and browser suites. Without a DATA_DIR it gets a fresh temporary one, removed when
  * it exits, so tests never write into the checkout.
  */
 import { spawn } from 'node:child_process';
@@ -9,6 +9,7 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { SERVER_NODE_FLAGS } from '../../server/node-flags.js';
 
 const entry = fileURLToPath(new URL('../../server/index.js', import.meta.url));
 
@@ -26,7 +27,7 @@ export function spawnServer(env = {}, { timeoutMs = 15000 } = {}) {
     );
   }
   const ownDataDir = env.DATA_DIR ? null : mkdtempSync(join(tmpdir(), 'flagstick-data-'));
-  const child = spawn(process.execPath, [entry], {
+  const child = spawn(process.execPath, [...SERVER_NODE_FLAGS, entry], {
     env: {
       ...process.env,
       PORT: '0',
