@@ -1,9 +1,10 @@
 /**
  * Load benchmark of the game server: `npm run bench:load`.
  *
- * Starts the real server (`node server/index.js`, with `npm start`'s flags) in its own process on loopback, opens N
- * bot players over real WebSockets in rooms of 4 on the built-in course, and lets each bot
- * shoot about every 8 s (6 to 10 s after its previous shot, whenever its ball is at rest).
+ * Starts the real server (`node server/index.js`, with `npm start`'s flags) in its own
+ * process on loopback, opens N bot players over real WebSockets in rooms of 4 on the
+ * built-in course, and lets each bot shoot about every 8 s (6 to 10 s after its previous
+ * shot, whenever its ball is at rest).
  * It measures, over a steady window after the ramp-up:
  *   - players held (bots whose socket is open, and the server's own gauge);
  *   - accepted shots per second;
