@@ -330,6 +330,7 @@ async function measure(options, extraNodeArgs, serverRoot) {
     windows,
     scheduling: { server: serverScheduling, bots: scheduling('self') },
     serverNodeArgs: server.nodeArgs,
+    extraNodeArgs,
     serverVersion: checkoutVersion(serverRoot),
   };
   log(JSON.stringify({ ...result, windows: undefined }));
@@ -359,7 +360,7 @@ function baselineSection(r, b, f) {
   const what =
     b.serverVersion !== r.serverVersion
       ? `the server at ${b.serverVersion}`
-      : `a server run with \`${b.serverNodeArgs.join(' ')}\``;
+      : `a server run with \`${b.extraNodeArgs.join(' ')}\` after \`npm start\`'s flags`;
   const perThousand = (x) => (1000 * x.serverCpuPct) / x.held;
   return `## Baseline: the same load on ${what}
 
@@ -499,8 +500,12 @@ V8's default (\`--baseline-node-args --max-semi-space-size=64\`) the server paus
 times less often (17 against 72 pauses in 60 s) but only 1.2 times less in all (499 against
 583 ms), and over two back-to-back pairs p99 followed the machine's load, not the flag
 (587 ms with the default then 31.6 ms with the flag; 634 ms with the flag then 10.9 ms with
-the default; 2026-12-14). The server therefore keeps V8's defaults. The GC column of the
-window table shows, run by run, what collection costs the server.
+the default; 2026-12-14). The server therefore keeps V8's heap sizes. It does run with one V8
+background thread instead of node's four (\`--v8-pool-size=1\`, server/node-flags.js): a
+major collection's four helpers starve a server that shares its cores (docs/hosting.md,
+"Garbage collection threads"); \`node bench/load.js --baseline-node-args --v8-pool-size=4\`
+compares the two. The GC column of the window table shows, run by run, what collection costs
+the server.
 
 ## Targets
 
