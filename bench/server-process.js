@@ -1,9 +1,9 @@
 /**
  * One game server process for bench/cluster.js: `node server/index.js` of a checkout (with
- * `npm start`'s flags, server/node-flags.js), in a
- * session of its own (setsid, as systemd or Docker start a service: Linux then shares the
- * cores between it, the bots and the other services), its JSON log lines (pino, stdout and
- * stderr) written to a file, with a temporary DATA_DIR.
+ * `npm start`'s flags, server/node-flags.js), in a session of its own (setsid, as systemd or
+ * Docker start a service: Linux then shares the cores between it, the bots and the other
+ * services), its JSON log lines (pino, stdout and stderr) written to a file, with a
+ * temporary DATA_DIR.
  */
 import { spawn } from 'node:child_process';
 import { mkdtempSync, openSync, closeSync, readFileSync, rmSync } from 'node:fs';

@@ -1,8 +1,8 @@
 /**
  * Starts the real server (`node server/index.js`, with `npm start`'s flags) as a child
  * process on a free port and resolves once it logs that it is listening. Shared by the
- * integration and browser suites. Without a DATA_DIR it gets a fresh temporary one, removed when
- * it exits, so tests never write into the checkout.
+ * integration and browser suites. Without a DATA_DIR it gets a fresh temporary one, removed
+ * when it exits, so tests never write into the checkout.
  */
 import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
