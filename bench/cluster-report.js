@@ -207,10 +207,11 @@ room's owner), p50 / p99 / max in ms and samples:
 | on the owner (no relay in) | ${lat(s.paths[3])} (${s.paths[3].n}) | ${lat(s.paths[2])} (${s.paths[2].n}) |
 | on another process (relayed in) | ${lat(s.paths[1])} (${s.paths[1].n}) | ${lat(s.paths[0])} (${s.paths[0].n}) |
 
-A shot from a player on another process crosses Redis pub/sub to the owner (which appends
-it to the room's stream, then broadcasts), and the broadcast crosses it again to every
-receiver not on the owner; a shot and a receiver both on the owner touch Redis once, for the
-append.
+A shot from a player on another process crosses Redis pub/sub to the owner, which appends it
+to the room's stream; the broadcast to receivers on other processes rides on the append (the
+script that stores the shot publishes it), and the owner sends its own receivers theirs once
+Redis has answered. So every shot touches Redis once on the owner, for the append, and once
+more on the way in when its shooter is on another process.
 
 ## Window by window
 

@@ -551,7 +551,28 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
      * @param {number} createdAt
      */
     openLog(code, createdAt) {
-      return { ...logs.open(code, createdAt), rebuildable: true };
+      const roomLog = logs.open(code, createdAt);
+      return {
+        ...roomLog,
+        rebuildable: true,
+        /**
+         * The sends to sockets on other processes ride on the append (relay.js `capture`):
+         * Redis publishes them once the event is stored; the sends here wait for it.
+         * @param {Record<string, any>} event
+         * @param {import('../game/event-log.js').Send[]} sends
+         */
+        appendSending(event, sends) {
+          /** @type {import('../game/event-log.js').Send[]} */
+          const later = [];
+          const riders = relay.capture(() => {
+            for (const [conn, text] of sends) {
+              if (conn instanceof RemoteConnection) conn.send(text);
+              else later.push([conn, text]);
+            }
+          });
+          return { logged: roomLog.append(event, riders), later };
+        },
+      };
     },
 
     /**

@@ -6,10 +6,13 @@
  *
  * Items for one node are batched until the end of the current task and published as one
  * message; a text sent to several connections on one node (a broadcast) travels once.
- * Published messages arrive in order. Delivery is at most once: a batch that Redis refuses,
- * or that no process hears (its node is dead), is handed to `onUndelivered`, and a
- * subscriber that had to reconnect (it may have missed messages) calls `onResubscribed`;
- * the cluster then makes the clients concerned resume, which sends them the whole state.
+ * Published messages arrive in order. An owner's sends made at the moment it appends an event
+ * to a room's log are not queued but ride on the append (`capture`, stream-event-log.js):
+ * Redis publishes them itself just after storing the event, saving the owner a round trip.
+ * Delivery is at most once: a batch that Redis refuses, or that no process hears (its node
+ * is dead), is handed to `onUndelivered`, and a subscriber that had to reconnect (it may have
+ * missed messages) calls `onResubscribed`; the cluster then makes the clients concerned
+ * resume, which sends them the whole state.
  */
 import { redisKeys } from './keys.js';
 import { inOneWrite } from './redis.js';
@@ -46,6 +49,8 @@ export function createRelay({
   let outbox = new Map();
   let published = 0;
   let subscribedOnce = false;
+  /** While `capture` runs: items go to its boxes, with no flush queued. */
+  let capturing = false;
 
   subscriber.on('message', (channel, text) => {
     if (channel !== own) return;
@@ -72,11 +77,14 @@ export function createRelay({
     inOneWrite(redis, () => publishAll(boxes));
   }
 
+  /** @param {{ items: Item[], texts: string[] }} box */
+  const encode = (box) => JSON.stringify({ from: nodeId, t: box.texts, m: box.items });
+
   /** @param {typeof outbox} boxes */
   function publishAll(boxes) {
     for (const [node, box] of boxes) {
       published += 1;
-      const text = JSON.stringify({ from: nodeId, t: box.texts, m: box.items });
+      const text = encode(box);
       redis.publish(channelOf(node), text).then(
         (heard) => {
           if (heard === 0) onUndelivered(node, box.items);
@@ -102,7 +110,7 @@ export function createRelay({
     send(node, item, text) {
       let box = outbox.get(node);
       if (!box) {
-        if (outbox.size === 0) queueMicrotask(flush);
+        if (outbox.size === 0 && !capturing) queueMicrotask(flush);
         box = { items: [], texts: [], index: new Map() };
         outbox.set(node, box);
       }
@@ -115,6 +123,35 @@ export function createRelay({
         item.push(at);
       }
       box.items.push(item);
+    },
+
+    /**
+     * Runs `fn`, whose items are not queued but returned, one message a node, for the caller
+     * to publish on its append (stream-event-log.js riders). What was queued before goes out
+     * first, so that nothing sent earlier arrives after them.
+     * @param {() => void} fn
+     * @returns {import('./stream-event-log.js').Rider[]}
+     */
+    capture(fn) {
+      if (outbox.size > 0) flush();
+      capturing = true;
+      let boxes;
+      try {
+        fn();
+      } finally {
+        // Taken whatever happens: a throw leaves nothing in the outbox with no flush queued.
+        capturing = false;
+        boxes = outbox;
+        outbox = new Map();
+      }
+      published += boxes.size;
+      return [...boxes].map(([node, box]) => ({
+        channel: channelOf(node),
+        text: encode(box),
+        heard: (/** @type {number} */ heard) => {
+          if (heard === 0) onUndelivered(node, box.items);
+        },
+      }));
     },
 
     /** Batches published so far (for /metrics). */

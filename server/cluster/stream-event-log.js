@@ -5,18 +5,34 @@
  * read a room's log back and rebuild the room (tools/replay-room.js `rebuild`).
  *
  * `append` resolves once Redis has the event: the owner of a room carries out an event's
- * effects only then (an event is logged before anyone hears of it). Appends made one after
- * another on one connection are stored in that order, awaited or not. A log that cannot be
- * read back (an entry without the field, or not JSON) is an error naming the key and the
- * entry, never a room rebuilt from part of its log.
+ * effects only then (an event is logged before anyone hears of it), but for the messages
+ * that ride on the append (`riders`): Redis publishes them itself, in the same script, just
+ * after storing the event. Appends made one after another on one connection are stored in
+ * that order, awaited or not. A log that cannot be read back (an entry without the field, or
+ * not JSON) is an error naming the key and the entry, never a room rebuilt from part of its
+ * log.
  */
 
 import { redisKeys } from './keys.js';
 
 /**
- * KEYS: room, owned:me, log; ARGV: me, lease, code, event. Appends only while this node owns
- * the room (taking a lapsed lease back if nobody else took the room), so that a node that has
- * lost a room can never write to its log after the new owner has read it.
+ * What an append publishes once the event is in the log (ARGV from `first` on: channel,
+ * message, ...): the messages that ride on it (a cluster's sends to other processes,
+ * cluster-node.js), published in the same step, so that they go out only if the event was
+ * stored. Returns the entry id, then how many subscribers heard each message.
+ */
+const PUBLISH_AFTER = (/** @type {number} */ first) => `
+if #ARGV < ${first} then return id end
+local out = { id }
+for i = ${first}, #ARGV, 2 do out[#out + 1] = redis.call('PUBLISH', ARGV[i], ARGV[i + 1]) end
+return out
+`;
+
+/**
+ * KEYS: room, owned:me, log; ARGV: me, lease, code, event, then what rides on it. Appends
+ * only while this node owns the room (taking a lapsed lease back if nobody else took the
+ * room), so that a node that has lost a room can never write to its log after the new owner
+ * has read it.
  */
 const FENCED_APPEND = `
 local owner = redis.call('GET', KEYS[1])
@@ -26,8 +42,22 @@ if owner ~= ARGV[1] then
   end
   redis.call('SET', KEYS[1], ARGV[1], 'PX', ARGV[2])
 end
-return redis.call('XADD', KEYS[3], '*', 'e', ARGV[4])
-`;
+local id = redis.call('XADD', KEYS[3], '*', 'e', ARGV[4])
+${PUBLISH_AFTER(5)}`;
+
+/** KEYS: log; ARGV: event, then what rides on it (a log with no owner: tests, tools). */
+const PLAIN_APPEND = `
+local id = redis.call('XADD', KEYS[1], '*', 'e', ARGV[1])
+${PUBLISH_AFTER(2)}`;
+
+/**
+ * A message that rides on an append.
+ * @typedef {object} Rider
+ * @property {string} channel
+ * @property {string} text
+ * @property {(heard: number) => void} heard  once the append has been stored: how many
+ *   subscribers heard the message (never called if the append failed: nothing was sent)
+ */
 
 /** Entries read at once. */
 const PAGE = 1000;
@@ -59,8 +89,9 @@ export function createStreamEventLogs({ redis, prefix, owner }) {
   const keys = redisKeys(prefix);
   const keyOf = keys.log;
   const r = /** @type {any} */ (redis);
-  if (owner && !r.flagstickAPPEND) {
+  if (!r.flagstickAPPEND) {
     redis.defineCommand('flagstickAPPEND', { numberOfKeys: 3, lua: FENCED_APPEND });
+    redis.defineCommand('flagstickPLAINAPPEND', { numberOfKeys: 1, lua: PLAIN_APPEND });
   }
 
   return {
@@ -78,16 +109,22 @@ export function createStreamEventLogs({ redis, prefix, owner }) {
         ready,
         /**
          * @param {Record<string, any>} event
+         * @param {Rider[]} [riders]  published once the event is stored, in the same step
          * @returns {Promise<string>}  the entry's id
          */
-        async append(event) {
+        async append(event, riders = []) {
           const text = JSON.stringify(event);
-          if (!owner) return /** @type {string} */ (await redis.xadd(key, '*', 'e', text));
-          const { nodeId, leaseMs } = owner;
-          const fence = [keys.room(code), keys.owned(nodeId), key];
-          return /** @type {string} */ (
-            await r.flagstickAPPEND(...fence, nodeId, leaseMs, code, text)
-          );
+          const rides = riders.flatMap(({ channel, text: message }) => [channel, message]);
+          let answer;
+          if (!owner) answer = await r.flagstickPLAINAPPEND(key, text, ...rides);
+          else {
+            const { nodeId, leaseMs } = owner;
+            const fence = [keys.room(code), keys.owned(nodeId), key];
+            answer = await r.flagstickAPPEND(...fence, nodeId, leaseMs, code, text, ...rides);
+          }
+          if (riders.length === 0) return /** @type {string} */ (answer);
+          riders.forEach((rider, i) => rider.heard(Number(answer[i + 1])));
+          return /** @type {string} */ (answer[0]);
         },
       };
     },

@@ -13,10 +13,20 @@ import { join } from 'node:path';
  * @typedef {object} EventLog
  * @property {(event: Record<string, any>) => unknown} append  nothing, or a promise that
  *   settles once the event is stored (the room's effects wait for it: logged-effects.js)
+ * @property {(event: Record<string, any>, sends: Send[]) => { logged: unknown, later: Send[] }}
+ *   [appendSending]  an append that carries out, in the same step, what it can of the
+ *   event's sends (a cluster's log: the sends to sockets on other processes ride on it, and
+ *   Redis publishes them once the event is stored; stream-event-log.js); `later` is what is
+ *   left, to send once `logged` settles
  * @property {() => boolean} [ready]  false while the log cannot take events (log-gate.js)
  * @property {boolean} [rebuildable]  another process can rebuild the room from this log (a
  *   cluster's stream): a room whose append failed hands itself over instead of closing
  * @property {() => void} [close]
+ */
+
+/**
+ * A text for a connection (members.js).
+ * @typedef {[import('./members.js').Connection, string]} Send
  */
 
 /** @returns {EventLog & { lines: string[], text: () => string }} */

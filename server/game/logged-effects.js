@@ -65,6 +65,11 @@ export class LoggedEffects {
       });
   }
 
+  /** Nothing waits (an event's effects would run at once, were its log synchronous). */
+  get settled() {
+    return this.waiting === 0 && !this.lost;
+  }
+
   /** Settles once every queued work has run (tests, shutdown). */
   async idle() {
     while (this.tail) await this.tail;

@@ -13,6 +13,14 @@
  * @property {(text: string) => void} send
  * @property {(code: number, reason: string) => void} close
  */
+
+/**
+ * A text sent on its connection at once.
+ * @param {Connection} conn
+ * @param {string} text
+ */
+export const sendNow = (conn, text) => conn.send(text);
+
 export class Members {
   constructor() {
     /** @type {Map<Connection, string>} */
@@ -69,11 +77,12 @@ export class Members {
    * The same text to every attached connection, but the member `except`'s.
    * @param {string} text
    * @param {string} [except]
+   * @param {(conn: Connection, text: string) => void} [send]  how (at once by default)
    */
-  sendAll(text, except) {
+  sendAll(text, except, send = sendNow) {
     const skip = except === undefined ? undefined : this.conns.get(except);
     for (const conn of this.ids.keys()) {
-      if (conn !== skip && !this.waiting.has(conn)) conn.send(text);
+      if (conn !== skip && !this.waiting.has(conn)) send(conn, text);
     }
   }
 

@@ -30,7 +30,7 @@ import { MatchTimers } from './match-timers.js';
 import { EmptyTimer } from './empty-timer.js';
 import { LogGate } from './log-gate.js';
 import { LoggedEffects } from './logged-effects.js';
-import { Members } from './members.js';
+import { Members, sendNow } from './members.js';
 import { ReplayReports } from './replay-reports.js';
 import { simulatePlannedShot } from './shot-simulation.js';
 
@@ -38,6 +38,7 @@ import { simulatePlannedShot } from './shot-simulation.js';
 /** @typedef {import('./course-info.js').HoleDef} HoleDef */
 /** @typedef {import('./course-info.js').Course} Course */
 /** @typedef {import('./event-log.js').EventLog} EventLog */
+/** @typedef {import('./event-log.js').Send} Send */
 /**
  * A hole's replay once kept: its id, and what its finishes set (server/records/records.js).
  * @typedef {{ replayId: string, records: import('../records/records.js').RecordNews[] }} HoleKept
@@ -345,13 +346,20 @@ export class Room {
    * Applies one event, logs it and, once it is logged, carries out what the match asks
    * (logged-effects.js). The reply (welcome, left) goes to `from.conn`, which a join or
    * resume attaches at once, to hear nothing before its welcome (members.js).
+   *
+   * With a log that can send (a cluster's, event-log.js `appendSending`), nothing waiting
+   * before this event, and no replay to store first, the effects are carried out at once
+   * and only the sends wait: those to other processes ride on the append (published once
+   * the event is stored), the rest go once it is.
    * @param {Record<string, any>} event
    * @param {{ conn?: Connection, ref?: unknown, token?: string }} [from]
    * @returns {string | undefined}  the member the reply is for
    */
   #run(event, from = {}) {
     const { out } = apply(this.state, event); // a GameError leaves the state as it was
-    const logged = this.eventLog?.append(event);
+    const appendSending = this.eventLog?.appendSending;
+    const sending = appendSending && this.effects.settled && !out.some((e) => e.kind === 'replay');
+    const logged = sending ? undefined : this.eventLog?.append(event);
     const reply = out.find((e) => e.kind === 'send' && e.reply);
     const replyTo = reply?.kind === 'send' ? reply.to : undefined;
     const seats = event.type === 'join' || event.type === 'resume';
@@ -360,12 +368,24 @@ export class Room {
       replaced?.close(CLOSE.REPLACED, 'seat resumed on another connection');
       this.#updateEmpty();
     }
-    this.effects.after(logged, () => {
+    const carryOut = (/** @type {(conn: Connection, text: string) => void} */ send) => {
       if (this.disposed) return;
       if (from.conn) this.members.welcomed(from.conn);
       // A welcome goes only to a connection still attached (it may have dropped meanwhile).
       if (seats && from.conn && this.members.idOf(from.conn) !== replyTo) from = {};
-      this.#carryOut(out, from, 0, null);
+      this.#carryOut(out, from, 0, null, send);
+    };
+    if (!sending) {
+      this.effects.after(logged, () => carryOut(sendNow));
+      return replyTo;
+    }
+    /** @type {Send[]} */
+    const sends = [];
+    carryOut((conn, text) => sends.push([conn, text]));
+    const done = appendSending.call(this.eventLog, event, sends);
+    this.effects.after(done.logged, () => {
+      if (this.disposed) return;
+      for (const [conn, text] of done.later) conn.send(text);
     });
     return replyTo;
   }
@@ -378,8 +398,9 @@ export class Room {
    * @param {{ conn?: Connection, ref?: unknown, token?: string }} from
    * @param {number} start
    * @param {HoleKept | null} kept  the replay stored for this event, if any
+   * @param {(conn: Connection, text: string) => void} [send]  how its texts go (at once)
    */
-  #carryOut(out, from, start, kept) {
+  #carryOut(out, from, start, kept, send = sendNow) {
     for (let k = start; k < out.length; k += 1) {
       const effect = out[k];
       if (effect.kind === 'timer') this.timers.set(effect.key, effect.at, effect.event);
@@ -413,8 +434,8 @@ export class Room {
       } else if (kept && effect.message.type === SERVER.HOLE_END) {
         // The hole's end names its replay and the records it set.
         this.#broadcast({ ...effect.message, replayId: kept.replayId, records: kept.records });
-      } else if (effect.reply) this.#reply(from, effect.message);
-      else this.#broadcast(effect.message, effect.except);
+      } else if (effect.reply) this.#reply(from, effect.message, send);
+      else this.#broadcast(effect.message, effect.except, send);
     }
   }
 
@@ -423,27 +444,29 @@ export class Room {
    * the request's `ref`, and in a player's welcome the reconnect token.
    * @param {{ conn?: Connection, ref?: unknown, token?: string }} from
    * @param {Record<string, any>} message
+   * @param {(conn: Connection, text: string) => void} [send]
    */
-  #reply(from, message) {
+  #reply(from, message, send = sendNow) {
     if (!from.conn) return;
     const reply = { ...message, ref: from.ref ?? undefined };
     if (message.type === SERVER.WELCOME && from.token && message.you.role === ROLE.PLAYER) {
       reply.you = { ...message.you, token: from.token };
     }
-    from.conn.send(this.#text(reply));
+    send(from.conn, this.#text(reply));
   }
 
   /**
    * Encodes once and sends the same text to every attached connection.
    * @param {Record<string, any>} message
    * @param {string} [except]  a member id
+   * @param {(conn: Connection, text: string) => void} [send]
    */
-  #broadcast(message, except) {
+  #broadcast(message, except, send = sendNow) {
     if (message.type === SERVER.SHOT_RESULT) this.reports.remember(message.shotId, message.hash);
     if (message.type === SERVER.COURSE_END) {
       this.log?.info({ event: 'course_finished', room: this.code }, 'course finished');
     }
-    if (this.members.size > 0) this.members.sendAll(this.#text(message), except);
+    if (this.members.size > 0) this.members.sendAll(this.#text(message), except, send);
   }
 
   /**

@@ -2,7 +2,8 @@
  * Rooms' event logs in Redis Streams (server/cluster/stream-event-log.js) against a real
  * redis-server: a played room's log reads back event for event and rebuilds the room to the
  * live room's state hash; appends not awaited one by one keep their order; a damaged entry
- * is an error naming the key and the entry.
+ * is an error naming the key and the entry; messages riding on an append are published only
+ * once it is stored.
  */
 import { createStreamEventLogs, RoomLogError } from '../../server/cluster/stream-event-log.js';
 import { createRoomDirectory } from '../../server/cluster/room-directory.js';
@@ -10,6 +11,7 @@ import { memoryEventLog } from '../../server/game/event-log.js';
 import { rebuild } from '../../shared/game/match/rebuild.js';
 import { stateHash } from '../../shared/game/match/index.js';
 import { makeRoom, fakeConnection } from '../unit/server/fake-room-deps.js';
+import Redis from 'ioredis';
 import { useRedis } from '../helpers/use-redis.js';
 
 /** This file's redis-server and a client of it. */
@@ -104,4 +106,109 @@ test('a node appends only to the logs of rooms it owns: one that lost a room can
     { type: 'create', n: 1 },
     { type: 'next', n: 2 },
   ]);
+});
+
+/**
+ * A subscriber of its own on this file's redis-server, and what it heard by channel.
+ * @param {string[]} channels
+ */
+async function listener(channels) {
+  const sub = new Redis(db.server.url);
+  /** @type {Array<[string, string]>} */
+  const heard = [];
+  sub.on('message', (channel, text) => heard.push([channel, text]));
+  await sub.subscribe(...channels);
+  return {
+    heard,
+    /** @param {number} count  waits (up to 0.5 s) until it heard that many */
+    async hears(count) {
+      for (let k = 0; k < 50 && heard.length < count; k += 1)
+        await new Promise((r) => setTimeout(r, 10));
+    },
+    close: () => sub.disconnect(),
+  };
+}
+
+/**
+ * A room claimed by `owner`, and its log as `writer` appends to it.
+ * @param {string} prefix
+ * @param {string} code
+ * @param {number} createdAt
+ * @param {string} owner
+ * @param {string} writer
+ */
+async function claimedLog(prefix, code, createdAt, owner, writer) {
+  const dir = createRoomDirectory({ redis: db.redis, prefix, nodeId: owner, leaseMs: 5000 });
+  await dir.renew([]);
+  await dir.claim(code, createdAt);
+  return createStreamEventLogs({
+    redis: db.redis,
+    prefix,
+    owner: { nodeId: writer, leaseMs: 5000 },
+  }).open(code, createdAt);
+}
+
+test('messages riding on an append are published once the event is stored, in order', async () => {
+  const prefix = 'riders:';
+  const log = await claimedLog(prefix, 'RIDE22', 5, 'node-r', 'node-r');
+  const sub = await listener(['to:a', 'to:b']);
+  /** @type {Array<[string, number]>} */
+  const counts = [];
+  const rider = (/** @type {string} */ channel, /** @type {string} */ text) => ({
+    channel,
+    text,
+    heard: (/** @type {number} */ n) => counts.push([text, n]),
+  });
+  const id = await log.append({ type: 'shot', n: 1 }, [
+    rider('to:a', 'one'),
+    rider('to:nobody', 'two'),
+    rider('to:b', 'three'),
+  ]);
+  // The id is the stored entry's; each rider heard how many subscribers got it.
+  const read = await createStreamEventLogs({ redis: db.redis, prefix }).read('RIDE22', 5);
+  expect(read.map((r) => [r.entry, r.event])).toEqual([[id, { type: 'shot', n: 1 }]]);
+  expect(counts).toEqual([
+    ['one', 1],
+    ['two', 0],
+    ['three', 1],
+  ]);
+  await log.append({ type: 'shot', n: 2 }, [rider('to:a', 'four')]);
+  await sub.hears(3);
+  expect(sub.heard).toEqual([
+    ['to:a', 'one'],
+    ['to:b', 'three'],
+    ['to:a', 'four'],
+  ]);
+  sub.close();
+});
+
+test('an append refused (not the owner) publishes nothing that rides on it', async () => {
+  const prefix = 'refused:';
+  const intruder = await claimedLog(prefix, 'RIDE33', 6, 'node-x', 'node-y');
+  const sub = await listener(['to:c']);
+  let heardCalled = false;
+  await expect(
+    intruder.append({ type: 'shot' }, [
+      { channel: 'to:c', text: 'never', heard: () => (heardCalled = true) },
+    ]),
+  ).rejects.toThrow('NOTOWNER');
+  // A message published after it arrives alone: the refused one never went out.
+  await db.redis.publish('to:c', 'after');
+  await sub.hears(1);
+  expect(sub.heard).toEqual([['to:c', 'after']]);
+  expect(heardCalled).toBe(false);
+  expect(await createStreamEventLogs({ redis: db.redis, prefix }).read('RIDE33', 6)).toEqual([]);
+  sub.close();
+});
+
+test('a log with no owner carries riders too', async () => {
+  const log = createStreamEventLogs({ redis: db.redis, prefix: 'plainriders:' }).open('RIDE44', 7);
+  const sub = await listener(['to:d']);
+  let count = -1;
+  await log.append({ type: 'create' }, [
+    { channel: 'to:d', text: 'hi', heard: (n) => (count = n) },
+  ]);
+  await sub.hears(1);
+  expect([sub.heard, count]).toEqual([[['to:d', 'hi']], 1]);
+  sub.close();
 });
