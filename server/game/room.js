@@ -357,9 +357,10 @@ export class Room {
    */
   #run(event, from = {}) {
     const { out } = apply(this.state, event); // a GameError leaves the state as it was
-    const appendSending = this.eventLog?.appendSending;
-    const sending = appendSending && this.effects.settled && !out.some((e) => e.kind === 'replay');
-    const logged = sending ? undefined : this.eventLog?.append(event);
+    const log = this.eventLog;
+    const sending =
+      log?.appendSending && this.effects.settled && !out.some((e) => e.kind === 'replay');
+    const logged = sending ? undefined : log?.append(event);
     const reply = out.find((e) => e.kind === 'send' && e.reply);
     const replyTo = reply?.kind === 'send' ? reply.to : undefined;
     const seats = event.type === 'join' || event.type === 'resume';
@@ -382,7 +383,7 @@ export class Room {
     /** @type {Send[]} */
     const sends = [];
     carryOut((conn, text) => sends.push([conn, text]));
-    const done = appendSending.call(this.eventLog, event, sends);
+    const done = /** @type {Required<EventLog>} */ (log).appendSending(event, sends);
     this.effects.after(done.logged, () => {
       if (this.disposed) return;
       for (const [conn, text] of done.later) conn.send(text);

@@ -7,6 +7,7 @@
 import Redis from 'ioredis';
 import { createRelay } from '../../server/cluster/relay.js';
 import { useRedis } from '../helpers/use-redis.js';
+import { until } from '../helpers/cluster.js';
 
 const db = useRedis();
 
@@ -40,10 +41,6 @@ async function relayOf(nodeId) {
   return { relay, redis, received, undelivered };
 }
 
-const until = async (/** @type {() => boolean} */ done) => {
-  for (let k = 0; k < 100 && !done(); k += 1) await new Promise((r) => setTimeout(r, 10));
-};
-
 test('captured items come back as rides, after what was queued, and are not published', async () => {
   const a = await relayOf('node-a');
   const b = await relayOf('node-b');
@@ -64,13 +61,13 @@ test('captured items come back as rides, after what was queued, and are not publ
     ],
   });
   // What was queued went out already; the rides go only when their caller publishes them.
-  await until(() => b.received.length >= 1);
+  await until('1 batch(es) received', () => b.received.length >= 1);
   await new Promise((r) => setTimeout(r, 50));
   expect(b.received).toEqual([
     { from: 'node-a', items: [['out', 'c1', 0]], texts: ['queued first'] },
   ]);
   for (const ride of rides) ride.heard(await a.redis.publish(ride.channel, ride.text));
-  await until(() => b.received.length >= 2);
+  await until('2 batch(es) received', () => b.received.length >= 2);
   expect(b.received[1].items).toEqual([
     ['out', 'c1', 0],
     ['out', 'c2', 0],
@@ -79,7 +76,7 @@ test('captured items come back as rides, after what was queued, and are not publ
   expect(a.undelivered).toEqual([{ node: 'node-c', items: [['out', 'c9', 0]] }]);
   // Items sent after the capture are queued (and flushed) again as before.
   a.relay.send('node-b', ['close', 'c2', 1000, 'bye']);
-  await until(() => b.received.length >= 3);
+  await until('3 batch(es) received', () => b.received.length >= 3);
   expect(b.received[2].items).toEqual([['close', 'c2', 1000, 'bye']]);
   expect(b.received).toHaveLength(3);
 });
@@ -94,7 +91,7 @@ test('a capture that throws leaves nothing behind', async () => {
     }),
   ).toThrow('effect failed');
   a.relay.send('node-e', ['out', 'y'], 'next');
-  await until(() => b.received.length >= 1);
+  await until('1 batch(es) received', () => b.received.length >= 1);
   await new Promise((r) => setTimeout(r, 50));
   expect(b.received).toEqual([{ from: 'node-d', items: [['out', 'y', 0]], texts: ['next'] }]);
 });

@@ -13,6 +13,7 @@ import { stateHash } from '../../shared/game/match/index.js';
 import { makeRoom, fakeConnection } from '../unit/server/fake-room-deps.js';
 import Redis from 'ioredis';
 import { useRedis } from '../helpers/use-redis.js';
+import { until } from '../helpers/cluster.js';
 
 /** This file's redis-server and a client of it. */
 const db = useRedis();
@@ -120,11 +121,8 @@ async function listener(channels) {
   await sub.subscribe(...channels);
   return {
     heard,
-    /** @param {number} count  waits (up to 0.5 s) until it heard that many */
-    async hears(count) {
-      for (let k = 0; k < 50 && heard.length < count; k += 1)
-        await new Promise((r) => setTimeout(r, 10));
-    },
+    /** @param {number} count  waits until it heard that many */
+    hears: (count) => until(`${count} message(s) heard`, () => heard.length >= count),
     close: () => sub.disconnect(),
   };
 }
