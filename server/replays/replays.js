@@ -15,6 +15,18 @@ import { levelHashText } from '../../shared/game/replay/level-hash.js';
  */
 export function createReplays({ store, log }) {
   const sha256 = (/** @type {string} */ text) => createHash('sha256').update(text).digest('hex');
+  /** @type {WeakMap<object, string>} a hole's level hash, made once (its world does not change) */
+  const levelHashes = new WeakMap();
+  /** @param {import('../game/course-info.js').HoleDef} def */
+  const levelHashOf = (def) => {
+    let hash = levelHashes.get(def);
+    if (hash === undefined) {
+      const world = def.physics.world ?? JSON.parse(/** @type {string} */ (def.worldText));
+      hash = sha256(levelHashText({ ...def.physics, world }));
+      levelHashes.set(def, hash);
+    }
+    return hash;
+  };
   return {
     store,
     /**
@@ -25,8 +37,7 @@ export function createReplays({ store, log }) {
      */
     record(replay, def) {
       if (!def) return null;
-      const world = def.physics.world ?? JSON.parse(/** @type {string} */ (def.worldText));
-      const levelHash = sha256(levelHashText({ ...def.physics, world }));
+      const levelHash = levelHashOf(def);
       const content = { ...replay, levelHash };
       const id = `r-${sha256(canonicalJson(content)).slice(0, 16)}`;
       return store.put({ id, ...content }).then(

@@ -7,7 +7,8 @@
  *   tables(levelId): Promise<TablesDoc | null>
  *   updateTables(levelId, change): Promise<TablesDoc>    change(doc | null) -> doc, atomic:
  *       a change made meanwhile elsewhere (another node) is never lost; `change` may run
- *       again on the newer document, so it is pure
+ *       again on the newer document, so it is pure; a change that changes nothing (most
+ *       finishes, once a level's tables are full) writes nothing
  *   updateBest(levelId, who, change): Promise<{ before: Best | null, after: Best }>  the same
  *   keptAmong(replayIds): Promise<Set<string>>   those a stored table points at: the replay
  *       retention (replay-store.js) never forgets them
@@ -92,7 +93,10 @@ export function createMemoryRecordStore({ persist = async () => {}, bestsKept = 
       return tables.get(levelId) ?? null;
     },
     async updateTables(levelId, change) {
-      const doc = change(tables.get(levelId) ?? null);
+      const before = tables.get(levelId) ?? null;
+      const doc = change(before);
+      // A change that changes nothing (a finish that places in no table) is not written.
+      if (before !== null && JSON.stringify(doc) === JSON.stringify(before)) return doc;
       setTables(levelId, doc);
       await persist({ tables: [levelId, doc] });
       return doc;

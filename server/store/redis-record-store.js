@@ -70,6 +70,10 @@ export function createRedisRecordStore({ redis, prefix, log }) {
           log?.warn({ event: 'record_unreadable', key }, 'damaged record replaced');
       }
       const after = change(before);
+      const next = JSON.stringify(after);
+      // A change that changes nothing (a finish that places in no table) is not written: as
+      // if written now. A document that expires is written all the same, which renews it.
+      if (ttlS === 0 && next === text) return { before, after };
       const was = replays(before);
       const now = replays(after);
       const removed = [...was].filter((id) => !now.has(id));
@@ -78,7 +82,7 @@ export function createRedisRecordStore({ redis, prefix, log }) {
         key,
         keys.recordedReplays,
         text,
-        JSON.stringify(after),
+        next,
         ttlS,
         removed.length,
         ...removed,

@@ -33,6 +33,9 @@ return 1
 /** The oldest replays looked at at once while the size in all is over. */
 const BYTES_BATCH = 64;
 
+/** Replays of a level looked at beyond those it has too many of, for the kept among them. */
+const LEVEL_MARGIN = 64;
+
 /**
  * @param {object} options
  * @param {import('ioredis').Redis} options.redis
@@ -77,18 +80,26 @@ export function createRedisReplayStore({ redis, retention, prefix, log }) {
   const prune = prunePasses(pass, log);
 
   /**
-   * At most perLevel of one level: the oldest go, but kept ones.
+   * At most perLevel of one level: the oldest go, but kept ones, which stay at the front of
+   * the order and are stepped over. The oldest are read a page at a time, those to forget and
+   * a few more (a record points at few replays of a level), not the whole index.
    * @param {string} levelId
    * @param {string[]} justPut
    */
   async function pruneLevel(levelId, justPut) {
     const ofLevel = keys.replaysOfLevel(levelId);
-    const over = (await redis.zcard(ofLevel)) - perLevel;
-    if (over <= 0) return;
-    const oldest = await redis.zrange(ofLevel, 0, over - 1 + 1000);
-    const kept = await keptOf(retention, oldest, justPut);
-    const doomed = oldest.filter((id) => !kept.has(id)).slice(0, over);
-    await Promise.all(doomed.map((id) => forget(id, levelId)));
+    let over = (await redis.zcard(ofLevel)) - perLevel;
+    let skip = 0;
+    while (over > 0) {
+      const ids = await redis.zrange(ofLevel, skip, skip + over + LEVEL_MARGIN - 1);
+      if (ids.length === 0) return;
+      const kept = await keptOf(retention, ids, justPut);
+      const doomed = ids.filter((id) => !kept.has(id)).slice(0, over);
+      await Promise.all(doomed.map((id) => forget(id, levelId)));
+      over -= doomed.length;
+      // Short of them: every replay of the page that is not kept has gone, the kept stay first.
+      skip += ids.length - doomed.length;
+    }
   }
 
   /**

@@ -8,6 +8,7 @@
  *   open(backing): a store on it (called again for a second store or a reopen: the same
  *     backing; for Redis, on a connection of its own, as another node would be)
  *   persists: whether a reopened store still has what was stored
+ *   writes(backing): a count that grows with every write the store makes to its backing
  *   teardown(backing)
  */
 import { withFinish } from '../../server/records/tables.js';
@@ -27,7 +28,8 @@ const placing = (entry) => (doc) => withFinish(doc, entry).doc;
 /**
  * @param {string} name
  * @param {{ setup: () => Promise<any>, open: (backing: any) => Promise<any>,
- *   persists: boolean, teardown: (backing: any) => Promise<void> }} kind
+ *   persists: boolean, writes: (backing: any) => Promise<number>,
+ *   teardown: (backing: any) => Promise<void> }} kind
  */
 export function recordStoreContract(name, kind) {
   describe(`the record-store contract: ${name}`, () => {
@@ -73,6 +75,23 @@ export function recordStoreContract(name, kind) {
         new Set([better.replayId]),
       );
       expect(await store.keptAmong([])).toEqual(new Set());
+    });
+
+    test('a change that changes nothing (a finish placing in no table) writes nothing', async () => {
+      const store = await open();
+      for (let k = 0; k < 10; k += 1) {
+        await store.updateTables('full', placing(finish(`P${k}`, 2, 1000 + k)));
+      }
+      const full = await store.tables('full');
+      const writes = await kind.writes(backing);
+      const doc = await store.updateTables('full', placing(finish('Slow', 7, 2000)));
+      expect(doc).toEqual(full);
+      expect(await kind.writes(backing)).toBe(writes);
+      // One that places is written, as ever.
+      const ace = await store.updateTables('full', placing(finish('Ace', 1, 3000)));
+      expect(ace.allTime[0].name).toBe('Ace');
+      expect(await kind.writes(backing)).toBeGreaterThan(writes);
+      expect(await store.tables('full')).toEqual(ace);
     });
 
     test('changes made at once, by two stores on one backing, are all kept', async () => {

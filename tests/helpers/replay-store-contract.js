@@ -119,6 +119,24 @@ export function replayStoreContract(name, kind) {
       expect((await store.stats()).count).toBe(5);
     });
 
+    test('many kept replays at the front of a level (more than a store reads at once) are stepped over: the oldest others go', async () => {
+      // 150 kept (the oldest), then 4 more: a level of perLevel 100 keeps the 150 and the
+      // last put, whatever the store reads at a time.
+      const keptCount = 150;
+      const store = await kind.open(backing, {
+        perLevel: 100,
+        maxBytes: 1e9,
+        kept: async (ids) => new Set(ids.filter((id) => parseInt(id.slice(2), 16) <= keptCount)),
+      });
+      for (let n = 1; n <= keptCount + 4; n += 1) await store.put(storedReplay(n, 'a', n));
+      const left = [];
+      for (let n = 1; n <= keptCount + 4; n += 1) {
+        if (await store.get(storedReplay(n, '', 0).id)) left.push(n);
+      }
+      expect(left).toEqual([...Array.from({ length: keptCount }, (_, k) => k + 1), 154]);
+      expect((await store.stats()).count).toBe(keptCount + 1);
+    });
+
     test('at most maxBytes in all: the oldest go first, whatever their level; kept ones stay', async () => {
       const one = Buffer.byteLength(JSON.stringify(storedReplay(1, 'a', 10)));
       const kept = new Set([storedReplay(1, 'a', 1).id]);

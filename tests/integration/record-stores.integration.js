@@ -18,5 +18,8 @@ recordStoreContract('redis', {
     return { ...store, close: async () => redis.disconnect() };
   },
   persists: true,
+  // Redis counts every write to its data (the one server is this file's alone).
+  writes: async () =>
+    Number(/rdb_changes_since_last_save:(\d+)/.exec(await db.redis.info('persistence'))?.[1]),
   teardown: async () => {},
 });

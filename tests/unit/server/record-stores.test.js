@@ -12,9 +12,15 @@ import { recordStoreContract, finish } from '../../helpers/record-store-contract
 
 /** Memory stores "on one backing" are one store: the backing is the store itself. */
 recordStoreContract('memory', {
-  setup: async () => ({ store: null }),
-  open: async (backing) => (backing.store ??= createMemoryRecordStore()),
+  setup: async () => ({ store: null, writes: 0 }),
+  open: async (backing) =>
+    (backing.store ??= createMemoryRecordStore({
+      persist: async () => {
+        backing.writes += 1;
+      },
+    })),
   persists: true,
+  writes: async (backing) => backing.writes,
   teardown: async () => {},
 });
 
@@ -33,6 +39,8 @@ recordStoreContract('file', {
     return store;
   },
   persists: true,
+  // Every change is a line appended to the log (a compaction rewrites it smaller).
+  writes: async (backing) => readFileSync(join(backing.dir, 'records.jsonl')).length,
   teardown: async (backing) => rmSync(backing.dir, { recursive: true, force: true }),
 });
 
