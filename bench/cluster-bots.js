@@ -13,9 +13,10 @@
  * same back-off. It keeps the vectors of its own shots that it saw broadcast (accepted) and
  * what its welcome after a resume said, for the checks against the rooms' logs in Redis.
  *
- * workerData: { urls, firstRoom, rooms, roomSize, intervalS, probesPerNode, redisUrl }
- *   (one url per node; firstRoom: the global number of this worker's first room; redisUrl
- *   null for a single process)
+ * workerData: { urls, firstRoom, rooms, roomSize, intervalS, startSpreadS, probesPerNode,
+ *   redisUrl } (one url per node; firstRoom: the global number of this worker's first room;
+ *   startSpreadS: a room's game starts within it of the room filling; redisUrl null for a
+ *   single process)
  * messages in → out:
  *   (start) → ready {players};  measure {on};  report → report (since the last report);
  *   kill {node} → killReady (the node is about to die: reconnect elsewhere);
@@ -37,6 +38,7 @@ const {
   rooms: roomCount,
   roomSize,
   intervalS,
+  startSpreadS,
   probesPerNode,
   redisUrl,
 } = workerData;
@@ -378,7 +380,9 @@ class Bot {
 
 /**
  * The first bot creates the room on its node, the others join by code on theirs, then
- * the host starts.
+ * the host starts, at a moment drawn at random within `startSpreadS` (as hosts of a real
+ * population start their games whenever they like: the rooms' holes then start and end at
+ * every moment, not all together).
  * @param {number} index  global room number
  */
 async function openRoom(index) {
@@ -404,7 +408,7 @@ async function openRoom(index) {
       await bot.ask({ type: 'join', code: room.code, name: `bot-${bot.seat}` });
     }),
   );
-  host.send({ type: 'start' });
+  setTimeout(() => host.send({ type: 'start' }), Math.random() * startSpreadS * 1000);
   return room;
 }
 

@@ -22,9 +22,15 @@
  * log's). A last window measures the two nodes left with every player.
  *
  *   node bench/cluster.js [--players 15000] [--duration-s 40] [--warmup-s 15] [--windows 2]
- *                         [--after-s 10] [--recovery-timeout-s 30] [--interval-s 8]
+ *                         [--start-spread-s 60] [--after-s 10] [--recovery-timeout-s 30]
+ *                         [--interval-s 8]
  *                         [--workers 4] [--probes 6] [--kill-node 3] [--baseline yes|no]
  *                         [--server-root DIR] [--levels-dir levels] [--out docs/bench/cluster.md]
+ *
+ * Each room's host starts its game at a random moment within `--start-spread-s` of the room
+ * filling (about one hole's length by default), so that in the windows the rooms are at every
+ * point of their holes, as a real population's are; `--start-spread-s 0` starts them all at
+ * once, and their holes then end in step.
  *
  * `--server-root DIR` runs the server of another checkout (e.g. a clean `git worktree` of
  * HEAD while this one has changes); the report names the version it ran. The nodes' logs
@@ -56,6 +62,7 @@ function parseArgs(argv) {
     players: 15000,
     roomSize: 4,
     intervalS: 8,
+    startSpreadS: 60,
     durationS: 40,
     warmupS: 15,
     windows: 2,
@@ -96,6 +103,14 @@ function parseArgs(argv) {
 }
 
 const sleep = (/** @type {number} */ ms) => new Promise((r) => setTimeout(r, ms));
+
+/**
+ * From the end of the ramp-up to the first window: every room has started by the end of the
+ * spread (a room starts within `startSpreadS` of filling, and the last filled at the end of
+ * the ramp-up), then the warm-up.
+ * @param {{ startSpreadS: number, warmupS: number }} options
+ */
+const warmupMs = ({ startSpreadS, warmupS }) => (startSpreadS + warmupS) * 1000;
 const epochMs = () => performance.timeOrigin + performance.now();
 
 /** @param {string} text */
@@ -148,6 +163,7 @@ async function startBots(options, urls, rooms, redisUrl) {
         rooms: share,
         roomSize: options.roomSize,
         intervalS: options.intervalS,
+        startSpreadS: options.startSpreadS,
         probesPerNode: Math.ceil(options.probes / count),
         redisUrl,
       },
@@ -403,7 +419,7 @@ async function runBaseline(options, rooms, logDir) {
   log(`baseline: one server (pid ${server.pid}), ${rooms * options.roomSize} players`);
   const bots = await startBots(options, [server.url], rooms, null);
   log(`baseline: ${bots.connected} players connected in ${bots.rampS.toFixed(1)} s`);
-  await sleep(options.warmupS * 1000);
+  await sleep(warmupMs(options));
   const procs = [{ name: 'server', pid: server.pid, url: server.url }];
   const measured = await measureWindows(
     { bots, procs, redis: null },
@@ -463,7 +479,7 @@ async function runCluster(options, rooms, logDir) {
     redisServer.url,
   );
   log(`cluster: ${bots.connected} players connected in ${bots.rampS.toFixed(1)} s`);
-  await sleep(options.warmupS * 1000);
+  await sleep(warmupMs(options));
   const procs = [
     ...nodes.map((n, i) => ({ name: `node${i + 1}`, pid: n.pid, url: n.url })),
     { name: 'redis', pid: redisServer.pid },
