@@ -619,19 +619,25 @@ export function createGameScreen({ getState, send, onNewCourse, onLeave, audio }
     setText(hudTurn, turnText(state, able));
 
     const now = serverNow(state);
-    let timer = '';
+    /** @type {string[]} */
+    const timers = [];
     if (room.phase === PHASE.BETWEEN && room.nextHoleAt) {
-      timer = `Next hole in ${formatCountdown(secondsLeft(room.nextHoleAt, now))}`;
+      timers.push(`Next hole in ${formatCountdown(secondsLeft(room.nextHoleAt, now))}`);
     } else if (room.phase === PHASE.PLAYING && hole?.deadline) {
-      timer = `Time left ${formatCountdown(secondsLeft(hole.deadline, now))}`;
+      timers.push(`Time left ${formatCountdown(secondsLeft(hole.deadline, now))}`);
     }
     const turnDeadline = room.phase === PHASE.PLAYING ? (room.turn?.deadline ?? null) : null;
-    if (turnDeadline) {
-      const turnLeft = `Turn ${formatCountdown(secondsLeft(turnDeadline, now))}`;
-      timer = timer ? `${timer} · ${turnLeft}` : turnLeft;
-    }
+    if (turnDeadline) timers.push(`Turn ${formatCountdown(secondsLeft(turnDeadline, now))}`);
+    const timer = timers.join(' · ');
     if (hudTimer.hidden !== !timer) hudTimer.hidden = !timer;
-    setText(hudTimer, timer);
+    // Each countdown whole (a phone held upright breaks the line between two, never in one).
+    if (hudTimer.textContent !== timer) {
+      clear(hudTimer);
+      timers.forEach((text, i) => {
+        if (i > 0) hudTimer.append(' · ');
+        hudTimer.append(h('span', { class: 'hud-countdown' }, text));
+      });
+    }
     // When the turn passes on, in server time: a countdown alone cannot show that a
     // reload kept the turn's deadline where it was.
     const deadlineText = turnDeadline ? String(turnDeadline) : '';

@@ -319,3 +319,61 @@ test('on a phone, buttons keep their label on one line, and the lobby says its h
   await page.setViewportSize(DESKTOP);
   await expect(strip).toHaveAttribute('data-overflows', 'none');
 });
+
+for (const viewport of [PHONE, { width: 320, height: 640 }]) {
+  test(`on a phone held upright (${viewport.width} px), the longest hints beside the longest timers are whole, and the HUD keeps its height`, async ({
+    browser,
+    server,
+  }) => {
+    const { ada, grace } = await startPond(browser, server.url, viewport, { mode: 'turns' });
+    const page = ada.page;
+    await expect(page.getByTestId('turn')).toHaveText(/Your turn/);
+    // The game's own longest texts (client/screens/game.js turnText and its countdowns),
+    // each set and measured in one task, before the HUD's next refresh writes its own.
+    const cases = [
+      ['In the cup! Waiting for the others', ['Time left 0:45']],
+      ['Done with this hole. Waiting for the others', ['Time left 0:45']],
+      ['Your shot: drag back to shoot', ['Time left 0:45']],
+      ['Your turn: drag back to shoot', ['Time left 0:45', 'Turn 0:20']],
+      ['Your turn: arrows to aim · hold Space', ['Turn 0:20']],
+      ['Release Space to shoot · Esc to cancel', ['Turn 0:20']],
+      ['Rolling…', []],
+    ];
+    const seen = await page.evaluate((list) => {
+      const turn = /** @type {HTMLElement} */ (document.getElementById('hud-turn'));
+      const timer = /** @type {HTMLElement} */ (document.getElementById('hud-timer'));
+      const hud = /** @type {HTMLElement} */ (document.querySelector('.hud'));
+      return list.map(([text, countdowns]) => {
+        turn.textContent = /** @type {string} */ (text);
+        timer.replaceChildren();
+        /** @type {string[]} */ (countdowns).forEach((c, i) => {
+          if (i > 0) timer.append(' · ');
+          const part = document.createElement('span');
+          part.className = 'hud-countdown';
+          part.textContent = c;
+          timer.append(part);
+        });
+        timer.hidden = countdowns.length === 0;
+        const box = timer.getBoundingClientRect();
+        return {
+          text,
+          cut: turn.scrollWidth > turn.clientWidth + 1 || turn.scrollHeight > turn.clientHeight + 1,
+          timerCut: timer.scrollWidth > timer.clientWidth + 1,
+          timerInside: box.right <= window.innerWidth + 0.5,
+          hud: Math.round(hud.getBoundingClientRect().height),
+        };
+      });
+    }, cases);
+    for (const s of seen) {
+      expect(s).toEqual({
+        text: s.text,
+        cut: false,
+        timerCut: false,
+        timerInside: true,
+        hud: seen[0].hud,
+      });
+    }
+    await ada.context.close();
+    await grace.context.close();
+  });
+}
