@@ -11,8 +11,9 @@
  *  - Every `leaseMs / 4` a node's lease thread renews its lease and its rooms' leases
  *    (lease-keeper.js: however long this event loop's turns take, so long as it says which
  *    rooms it holds once a lease), and the node adopts the rooms of dead nodes (the sweep):
- *    a node whose lease is gone, or that has had no connection to Redis for a second
- *    (presence.js). It takes them a share at a time and rebuilds each from its stream
+ *    a node whose lease is gone, or that has had no connection to Redis for a second (the
+ *    lease thread watches for those, presence.js, and the sweep runs as soon as it has
+ *    fenced one). It takes them a share at a time and rebuilds each from its stream
  *    (Match `restore`), with the timers it was waiting for; it also rebuilds any room it
  *    owns and does not hold. The clients of a dead node reconnect by themselves and
  *    `resume` at any process. An edge whose owner died, or whose owner hands a room over,
@@ -36,7 +37,6 @@ import { createRoomDirectory, DirectoryError } from './room-directory.js';
 import { createStreamEventLogs } from './stream-event-log.js';
 import { createAdoption } from './adoption.js';
 import { startLeaseKeeper } from './lease-keeper.js';
-import { createPresence } from './presence.js';
 import { redisKeys } from './keys.js';
 import { createRelay } from './relay.js';
 import { RemoteConnection } from './remote-connection.js';
@@ -75,10 +75,18 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   // commands in order, and a renewal queued behind a thousand rooms' logs being read for an
   // adoption (megabytes) came back after the leases had run out; and renewals made by this
   // event loop waited for its turns, which take seconds in a reconnect storm.
-  const leases = startLeaseKeeper({ url, nodeId, prefix, leaseMs, name, log, onRenewed: renewed });
+  const leases = startLeaseKeeper({
+    url,
+    nodeId,
+    prefix,
+    leaseMs,
+    name,
+    log,
+    onRenewed: renewed,
+    onDead: () => sweepNow(),
+  });
   const redis = main.redis;
   const directory = createRoomDirectory({ redis, nodeId, prefix, leaseMs });
-  const presence = createPresence({ redis, directory, nodeId, nameOf, log });
   const logs = createStreamEventLogs({ redis, prefix, owner: { nodeId, leaseMs } });
 
   /** @type {import('../game/registry.js').Registry | null} */
@@ -389,6 +397,8 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   // relayed sockets of dead owners), which never runs twice at once.
   /** @type {Promise<void> | null} */
   let sweeping = null;
+  /** A sweep is asked for while one runs (a node just taken for dead): another follows it. */
+  let sweepAgain = false;
   /** Rooms the last renewal found this node owns and does not hold: the sweep rebuilds them. */
   /** @type {import('./room-directory.js').Claimed[]} */
   let unheld = [];
@@ -424,8 +434,6 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
       const mine = unheld.filter(({ code }) => !claiming.has(code) && !releasing.has(code));
       unheld = [];
       if (mine.length > 0) await rebuild(mine);
-      // A node whose connections to Redis are all gone is dead before its lease runs out.
-      if (stable()) await presence.sweep();
       const dead = stable() ? await directory.deadNodes() : new Map();
       // First the rooms, a share at a time, so that the live nodes share them out: each
       // takes what it reaches (a re-seat would adopt its room on the spot, and one node's
@@ -437,7 +445,17 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
       .catch((err) => log.warn({ event: 'cluster_sweep_failed', err }, 'cluster sweep failed'))
       .finally(() => {
         sweeping = null;
+        if (sweepAgain) {
+          sweepAgain = false;
+          sweep();
+        }
       });
+  }
+
+  /** A node was just taken for dead (the lease thread fenced it): its rooms are adopted now. */
+  function sweepNow() {
+    if (sweeping) sweepAgain = true;
+    else sweep();
   }
 
   /**

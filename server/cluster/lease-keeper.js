@@ -3,7 +3,8 @@
  * says which rooms it holds at each of its beats, and hears back which of them it has lost
  * and which rooms it owns without holding them (room-directory.js `renew`). The lease is
  * renewed every `leaseMs / 4` by that thread, whatever the main event loop is doing, for as
- * long as the main thread says what it holds at least once a lease.
+ * long as the main thread says what it holds at least once a lease. The same thread watches
+ * which nodes are still connected to Redis (presence.js), and says which it took for dead.
  */
 import { Worker } from 'node:worker_threads';
 import { DirectoryError } from './room-directory.js';
@@ -17,8 +18,10 @@ import { DirectoryError } from './room-directory.js';
  * @param {string} [options.name]  the connection's name in Redis (presence.js)
  * @param {any} options.log
  * @param {(renewed: { lost: string[], unheld: import('./room-directory.js').Claimed[] }) => void} options.onRenewed
+ * @param {(nodes: string[]) => void} [options.onDead]  nodes just taken for dead (their leases
+ *   fenced): their rooms are to be adopted
  */
-export function startLeaseKeeper({ url, nodeId, prefix, leaseMs, name, log, onRenewed }) {
+export function startLeaseKeeper({ url, nodeId, prefix, leaseMs, name, log, onRenewed, onDead }) {
   const worker = new Worker(new URL('./lease-worker.js', import.meta.url), {
     workerData: { url, nodeId, prefix, leaseMs, name },
   });
@@ -60,6 +63,8 @@ export function startLeaseKeeper({ url, nodeId, prefix, leaseMs, name, log, onRe
           u.error ? { code: u.code, error: new DirectoryError(u.error.key, u.error.message) } : u,
         ),
       });
+    } else if (msg.type === 'dead') {
+      onDead?.(msg.nodes);
     } else if (msg.type === 'left') {
       left?.();
     } else if (msg.type === 'log') {

@@ -5,6 +5,12 @@
  * storm after another node died takes 0.2 to 2.4 s a turn, and renewals that waited for
  * those turns let a live node's lease run out: the other nodes took all its rooms).
  *
+ * It also watches which nodes are still connected to Redis (presence.js), every
+ * PRESENCE_EVERY_MS, whatever the node's event loop is doing: a killed node is fenced
+ * GRACE_MS after its connections closed, give or take a watch, and the main thread hears of
+ * it at once, to adopt its rooms (it used to be watched on the main thread's sweep, every
+ * `leaseMs / 4`, late in a busy turn: 1.5 to 2.7 s after a kill instead of 1 to 1.3 s).
+ *
  * It renews only while the node's main thread has said within one lease which rooms it
  * holds: a node whose event loop is stuck for longer lets its leases go, and the other
  * nodes adopt its rooms, as they would a dead node's.
@@ -12,9 +18,12 @@
  * Messages from the main thread: { type: 'hold', codes } (the rooms it holds, now; the first
  * renews at once, as soon as Redis answers), 'leave' (the node stops: its lease goes now),
  * 'close'. To it: { type: 'status', ready, since }, { type: 'renewed', lost, unheld }
- * (room-directory.js `renew`), { type: 'left' }, { type: 'log', level, obj, msg }.
+ * (room-directory.js `renew`), { type: 'dead', nodes } (nodes just fenced for having no
+ * connection left: presence.js), { type: 'left' }, { type: 'log', level, obj, msg }.
  */
 import { parentPort, workerData } from 'node:worker_threads';
+import { redisKeys } from './keys.js';
+import { createPresence, PRESENCE_EVERY_MS } from './presence.js';
 import { connectRedis } from './redis.js';
 import { createRoomDirectory } from './room-directory.js';
 
@@ -28,6 +37,13 @@ const log = { info: logAt('info'), warn: logAt('warn') };
 
 const conn = connectRedis(url, { log, pingEveryMs: 0, name });
 const leases = createRoomDirectory({ redis: conn.redis, nodeId, prefix, leaseMs });
+const presence = createPresence({
+  redis: conn.redis,
+  directory: leases,
+  nodeId,
+  nameOf: redisKeys(prefix).node,
+  log,
+});
 
 const status = () =>
   port.postMessage({ type: 'status', ready: conn.ready(), since: conn.readySince() });
@@ -63,6 +79,30 @@ async function renew() {
 const timer = setInterval(renew, Math.max(50, Math.floor(leaseMs / 4)));
 
 let started = false;
+let watching = false;
+
+/**
+ * Fences the nodes that have had no connection to Redis for GRACE_MS, and tells the main
+ * thread. Only while this node renews (its main thread has said what it holds within a
+ * lease), and once this connection has been up for a lease: after an outage every live
+ * node must have had the time to come back before any is taken for dead.
+ */
+async function watch() {
+  const now = Date.now();
+  if (watching || !started || now - heardAt > leaseMs) return;
+  if (!conn.ready() || now - conn.readySince() < leaseMs) return;
+  watching = true;
+  try {
+    const fenced = await presence.sweep();
+    if (fenced.length > 0) port.postMessage({ type: 'dead', nodes: fenced });
+  } catch (err) {
+    log.warn({ event: 'presence_failed', err }, 'could not tell which nodes are connected');
+  } finally {
+    watching = false;
+  }
+}
+
+const watcher = setInterval(watch, PRESENCE_EVERY_MS);
 
 port.on('message', async (msg) => {
   if (msg.type === 'hold') {
@@ -75,10 +115,12 @@ port.on('message', async (msg) => {
     }
   } else if (msg.type === 'leave') {
     clearInterval(timer);
+    clearInterval(watcher);
     await leases.leave().catch(() => {});
     port.postMessage({ type: 'left' });
   } else if (msg.type === 'close') {
     clearInterval(timer);
+    clearInterval(watcher);
     await conn.close();
     port.close();
   }

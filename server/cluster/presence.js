@@ -2,11 +2,11 @@
  * Which nodes of a cluster are still connected to Redis: a node that is killed (SIGKILL, an
  * out-of-memory kill, a machine gone) loses its connections at once (the kernel closes
  * them), long before its lease runs out. Each node names its connections after its lease key
- * (CLIENT SETNAME `<prefix>node:<ID>`), and every sweep lists Redis's clients: a node that
- * holds a lease and has had no connection at all for GRACE_MS, while its lease was not
- * renewed, is dead, and its lease is ended (room-directory.js `fence`) so that its rooms are
- * adopted now rather than when the lease runs out (1 to 2 s after a kill instead of 2.25 to
- * 3 s, with the default lease).
+ * (CLIENT SETNAME `<prefix>node:<ID>`), and each node's lease thread (lease-worker.js) lists
+ * Redis's clients every PRESENCE_EVERY_MS: a node that holds a lease and has had no
+ * connection at all for GRACE_MS, while its lease was not renewed, is dead, and its lease is
+ * ended (room-directory.js `fence`) so that its rooms are adopted now rather than when the
+ * lease runs out (1 to 1.3 s after a kill instead of 2.25 to 3 s, with the default lease).
  *
  * Nothing is taken for dead on this alone when it cannot be told: where Redis refuses CLIENT
  * LIST, or does not show this node's own connections by name (a proxy in between), only
@@ -18,6 +18,9 @@
 
 /** How long a node with a lease must have had no connection to Redis before it is dead. */
 export const GRACE_MS = 1000;
+
+/** How often a node lists Redis's clients: a dead node is fenced within GRACE_MS and this. */
+export const PRESENCE_EVERY_MS = GRACE_MS / 4;
 
 /**
  * @param {object} deps

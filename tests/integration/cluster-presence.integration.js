@@ -4,8 +4,11 @@
  * the others adopt its rooms well before its lease would have run out; a node whose
  * connections are cut and come straight back is not taken for dead.
  *
- * The cluster runs with a long lease (8 s, renewed every 2 s), so that a room adopted in
- * less than 6 s after the kill was adopted before the killed node's lease ran out.
+ * The cluster runs with a long lease (12 s, renewed every 3 s, and the nodes sweep for dead
+ * ones as often), so that a room adopted in less than 3 s after the kill was adopted before
+ * the killed node's lease ran out (9 to 12 s after the kill), and before two sweeps could
+ * have noticed its connections gone: a node's lease thread watches for that every quarter
+ * of a second, and its sweep runs as soon as it has fenced the dead node.
  */
 import { jest } from '@jest/globals';
 import Redis from 'ioredis';
@@ -14,7 +17,7 @@ import { startCluster, until } from '../helpers/cluster.js';
 
 jest.setTimeout(60_000);
 
-const LEASE_MS = 8000;
+const LEASE_MS = 12_000;
 
 /** @type {Awaited<ReturnType<typeof startCluster>>} */
 let cluster;
@@ -72,8 +75,9 @@ test("every connection of a node carries its name; a killed node's rooms are ado
     LEASE_MS,
   );
   const adoptedMs = Date.now() - killedAt;
-  // The lease is renewed every 2 s and lasts 8: it runs out 6 to 8 s after the kill.
-  expect(adoptedMs).toBeLessThan(LEASE_MS - LEASE_MS / 4);
+  // A second without connections (presence.js GRACE_MS), then the sweep: well within one
+  // sweep period.
+  expect(adoptedMs).toBeLessThan(LEASE_MS / 4);
   expect(await redis.exists('flagstick:node:node1')).toBe(0);
   // The room plays on at node2, from its log.
   const back = await connect(n2.url);
@@ -106,7 +110,7 @@ test('a node whose connections are cut and come straight back keeps its rooms', 
   await until('node1 reconnected', async () =>
     (await clientNames()).filter((n) => n === 'flagstick:node:node1').length === 3 ? true : null,
   );
-  // Three sweeps later (2 s each), node1 still owns its room and still has its lease.
+  // Three sweeps later (3 s each), node1 still owns its room and still has its lease.
   await new Promise((resolve) => setTimeout(resolve, 3 * (LEASE_MS / 4)));
   expect(await redis.get(`flagstick:room:${code}`)).toBe('node1');
   expect(await redis.exists('flagstick:node:node1')).toBe(1);

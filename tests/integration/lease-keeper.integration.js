@@ -2,7 +2,8 @@
  * A node's leases, kept by a thread of their own (server/cluster/lease-keeper.js), against a
  * real redis-server: they do not run out while the node's event loop is busy for most of a
  * lease at a time (as it is in a reconnect storm), they do run out once it is stuck for
- * longer than a lease, and they go at once when the node leaves.
+ * longer than a lease, and they go at once when the node leaves. The same thread takes a
+ * node whose connections to Redis are gone for dead while the event loop is busy.
  *
  * The lease is watched from another process, whose event loop the blocked one does not hold
  * up: it reads the lease's time left every 20 ms and prints what it saw.
@@ -70,21 +71,31 @@ function watch(key) {
 }
 
 let runs = 0;
-async function keeper() {
-  const prefix = `lease${(runs += 1)}:`;
+/**
+ * A lease keeper, renewing once it has started.
+ * @param {{ nodeId?: string, leaseMs?: number, prefix?: string, named?: boolean }} [options]
+ *   named: its connection carries the node's name, as a cluster node's do (presence.js)
+ */
+async function keeper({ nodeId = 'node-a', leaseMs = LEASE_MS, prefix, named = false } = {}) {
+  prefix ??= `lease${(runs += 1)}:`;
+  const key = `${prefix}node:${nodeId}`;
   const renewals = [];
+  /** @type {string[][]} */
+  const dead = [];
   const keeps = startLeaseKeeper({
     url: db.server.url,
-    nodeId: 'node-a',
+    nodeId,
     prefix,
-    leaseMs: LEASE_MS,
+    leaseMs,
+    ...(named ? { name: key } : {}),
     log: { info() {}, warn() {}, error() {} },
     onRenewed: (found) => renewals.push(found),
+    onDead: (nodes) => dead.push(nodes),
   });
   await keeps.whenReady();
   keeps.hold([]);
   await keeps.started;
-  return { keeps, key: `${prefix}node:node-a`, renewals };
+  return { keeps, key, renewals, dead };
 }
 
 test("a busy event loop keeps its node's lease: the lease thread renews it", async () => {
@@ -125,4 +136,41 @@ test('a stuck event loop lets its lease go; leaving ends it at once', async () =
   await keeps.close();
   // With the thread gone, leaving waits for nothing (a drain must not hang on it).
   await keeps.leave();
+});
+
+test('a busy event loop still hears of a dead node at once: the lease thread fences it', async () => {
+  // A long lease, so that a lease fenced is told from one run out: renewed every 2 s, it
+  // lasts 8 s after the last renewal.
+  const leaseMs = 8000;
+  const prefix = `presence${(runs += 1)}:`;
+  const startedAt = Date.now();
+  const a = await keeper({ nodeId: 'node-a', leaseMs, prefix, named: true });
+  const b = await keeper({ nodeId: 'node-b', leaseMs, prefix, named: true });
+  // node-b renews for most of a lease, then its connection closes (as a killed node's do):
+  // its lease has 6 to 8 s left. node-a takes no node for dead before its own connection
+  // has been up for a lease.
+  for (let held = 0; Date.now() - startedAt < 0.85 * leaseMs; held += 1) {
+    a.keeps.hold([]);
+    b.keeps.hold([]);
+    await new Promise((resolve) => setTimeout(resolve, leaseMs / 8));
+  }
+  await b.keeps.close();
+  const closedAt = Date.now();
+  const leftMs = await db.redis.pttl(b.key);
+  expect(leftMs).toBeGreaterThan(leaseMs / 2);
+  expect(a.dead).toEqual([]);
+  // node-a's event loop is busy for half a lease, saying what it holds before: its thread
+  // fences node-b a second after its connection closed (give or take a watch), long before
+  // its lease would have run out.
+  a.keeps.hold([]);
+  busy(Math.max(0, startedAt + 1.45 * leaseMs - Date.now()));
+  expect(Date.now() - closedAt).toBeLessThan(leftMs); // it would not have run out yet
+  expect(await db.redis.exists(b.key)).toBe(0);
+  expect(await db.redis.exists(a.key)).toBe(1);
+  // The event loop hears of it as soon as it is free, once.
+  await new Promise((resolve) => setTimeout(resolve, 50));
+  expect(a.dead).toEqual([['node-b']]);
+  await new Promise((resolve) => setTimeout(resolve, 1000));
+  expect(a.dead).toEqual([['node-b']]);
+  await a.keeps.close();
 });
