@@ -252,8 +252,10 @@ When a room was rebuilt is read from the live nodes' logs: the time (pino's, epo
 machine's clock, as the kill's) of its \`room_adopted\` line, which a node writes once the room
 is rebuilt and in its registry. The first room was rebuilt ${f(k.adoptedS.first, 2)} s after the
 kill. A killed node's connections to Redis close with it, and the live nodes take it for dead
-once it has had none for 1 s (server/cluster/presence.js), or when its lease runs out (the
-default 3000 ms, renewed every 750 ms: 2.25 to 3 s after the kill), whichever comes first.
+once it has had none for 1 s (server/cluster/presence.js: each node's lease thread lists
+Redis's clients every 250 ms, and the node's sweep adopts as soon as it has fenced the dead
+node), or when its lease runs out (the default 3000 ms, renewed every 750 ms: 2.25 to 3 s
+after the kill), whichever comes first.
 
 | measure | value | target |
 | ------- | ----- | ------ |
