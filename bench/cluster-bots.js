@@ -31,6 +31,7 @@ import WebSocket from 'ws';
 import Redis from 'ioredis';
 import { redisKeys } from '../server/cluster/keys.js';
 import { checkRoomLog } from './stream-check.js';
+import { reconnectDelayMs } from '../client/net/reconnect.js';
 
 const {
   urls,
@@ -51,9 +52,8 @@ const epochMs = () => performance.timeOrigin + performance.now();
 /** How long the ramp-up waits for a create or join to be answered: the run fails after. */
 const ASK_TIMEOUT_MS = 30_000;
 
-/** client/net/reconnect.js: 250 ms doubling up to 4 s, with up to 20 % jitter. */
-const backoffMs = (/** @type {number} */ attempt) =>
-  Math.round(Math.min(4000, 250 * 2 ** Math.min(attempt, 10)) * (1 + 0.2 * Math.random()));
+/** The client's own back-off (250 ms doubling up to 4 s, with up to 20 % jitter). */
+const backoffMs = reconnectDelayMs;
 
 /** Latency samples by path: index 2 × (shooter on the owner) + (receiver on the owner). */
 const PATHS = 4;

@@ -34,7 +34,7 @@ const REBUILD_BUDGET_MS = 500;
  * @param {any} deps.log
  * @param {() => { registry: import('../game/registry.js').Registry | null,
  *   catalog: { resolveCourse: (spec: any, options?: { deleted?: boolean }) => Promise<any> } | null }} deps.parts
- * @param {() => void} deps.adopted  counts a room adopted
+ * @param {(code: string) => void} deps.adopted  a room adopted: in the registry, rebuilt
  */
 export function createAdoption({ directory, logs, log, parts, adopted }) {
   /** Rooms being rebuilt here, by code. */
@@ -73,7 +73,7 @@ export function createAdoption({ directory, logs, log, parts, adopted }) {
           ...restored,
           defs,
         });
-        adopted();
+        adopted(code);
         log.info(
           { event: 'room_adopted', room: code, events: entries.length, ms: Date.now() - began },
           'room adopted',

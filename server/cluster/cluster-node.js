@@ -45,7 +45,8 @@ import { RemoteConnection } from './remote-connection.js';
  * @typedef {object} EdgeConnection  what the cluster needs of a socket's Connection
  * @property {string} ip
  * @property {string | null} origin
- * @property {{ node: string, id: string } | null} [relay]  set while its room is elsewhere
+ * @property {{ node: string, id: string, code: string } | null} [relay]  set while its room
+ *   (code) is elsewhere (node)
  * @property {Record<string, any> | null} [seat]  what takes its seat back at its room's next
  *   owner: a resume with its token, or a spectator's join (learned from what it relayed)
  * @property {'join' | 'reseat' | null} [awaiting]  the owner's answer it waits for: the
@@ -101,6 +102,9 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
   /** Sockets here whose room is elsewhere, by relay id. */
   /** @type {Map<string, EdgeConnection>} */
   const relayed = new Map();
+  /** The same sockets by their room's code: re-seated here once this node adopts the room. */
+  /** @type {Map<string, Set<EdgeConnection>>} */
+  const relayedByRoom = new Map();
   /** Members of rooms here whose sockets are elsewhere, by relay id. */
   /** @type {Map<string, RemoteConnection>} */
   const remotes = new Map();
@@ -110,7 +114,10 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     logs,
     log,
     parts: () => ({ registry, catalog }),
-    adopted: () => (counts.takeovers += 1),
+    adopted: (code) => {
+      counts.takeovers += 1;
+      reseatHere(code);
+    },
   });
   let sequence = 0;
   let draining = false;
@@ -288,8 +295,26 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
 
   /** @param {EdgeConnection} conn */
   function unrelay(conn) {
-    if (conn.relay) relayed.delete(conn.relay.id);
+    if (conn.relay) {
+      relayed.delete(conn.relay.id);
+      const room = relayedByRoom.get(conn.relay.code);
+      room?.delete(conn);
+      if (room?.size === 0) relayedByRoom.delete(conn.relay.code);
+    }
     conn.relay = null;
+  }
+
+  /**
+   * A room this node has just adopted (its owner died, or handed it over): the sockets here
+   * that were relayed to its old owner take their seats back here at once, not after every
+   * room of a dead node has been adopted (checkOwners).
+   * @param {string} code
+   */
+  function reseatHere(code) {
+    for (const conn of [...(relayedByRoom.get(code) ?? [])]) {
+      unrelay(conn);
+      reseat(conn);
+    }
   }
 
   /**
@@ -612,17 +637,19 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
     /**
      * The edge relays a message of a socket here to its room's owner.
      * @param {EdgeConnection} conn
-     * @param {string} node
+     * @param {{ node: string, code: string }} room  where its room is (node), and which
      * @param {Record<string, any>} msg
      */
-    forward(conn, node, msg) {
+    forward(conn, { node, code }, msg) {
       if (!ready()) throw unavailable();
       // A socket that closed while its room was looked up: nothing to seat (nobody would
       // ever tell the owner that it went).
       if (conn.closed && !conn.relay) return;
       if (!conn.relay) {
-        conn.relay = { node, id: `${nodeId}#${(sequence += 1)}` };
+        conn.relay = { node, id: `${nodeId}#${(sequence += 1)}`, code };
         relayed.set(conn.relay.id, conn);
+        const room = relayedByRoom.get(code) ?? new Set();
+        relayedByRoom.set(code, room.add(conn));
       }
       if (!reseats.has(msg)) learnSeat(conn, msg);
       sendRelayed(conn.relay.node, ['in', conn.relay.id, msg, conn.ip, conn.origin]);

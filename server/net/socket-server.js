@@ -363,7 +363,7 @@ export function createSocketServer({
       if (!where) return missing();
       if ('node' in where) {
         if (conn.remote) return cluster.moved(/** @type {any} */ (conn), msg);
-        return cluster.forward(conn, where.node, msg);
+        return cluster.forward(conn, { node: where.node, code }, msg);
       }
       use(where);
       settled(conn);
@@ -415,7 +415,7 @@ export function createSocketServer({
         });
       }
     }
-    c.forward(conn, /** @type {{ node: string }} */ (conn.relay).node, msg);
+    c.forward(conn, /** @type {{ node: string, code: string }} */ (conn.relay), msg);
   }
 
   /**
