@@ -13,7 +13,7 @@
  *    rooms it holds once a lease), and the node adopts the rooms of dead nodes (the sweep):
  *    a node whose lease is gone, or that has had no connection to Redis for a second (the
  *    lease thread watches for those, presence.js, and the sweep runs as soon as it has
- *    fenced one). It takes them a share at a time and rebuilds each from its stream
+ *    seen one die). It takes them a share at a time and rebuilds each from its stream
  *    (Match `restore`), with the timers it was waiting for; it also rebuilds any room it
  *    owns and does not hold. The clients of a dead node reconnect by themselves and
  *    `resume` at any process. An edge whose owner died, or whose owner hands a room over,
@@ -477,7 +477,7 @@ export async function startClusterNode({ url, nodeId, leaseMs, prefix, log }) {
       });
   }
 
-  /** A node was just taken for dead (the lease thread fenced it): its rooms are adopted now. */
+  /** A node was just taken for dead (the lease thread saw it go): its rooms are adopted now. */
   function sweepNow() {
     if (sweeping) sweepAgain = true;
     else sweep();

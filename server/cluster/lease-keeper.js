@@ -19,7 +19,7 @@ import { DirectoryError } from './room-directory.js';
  * @param {any} options.log
  * @param {(renewed: { lost: string[], unheld: import('./room-directory.js').Claimed[] }) => void} options.onRenewed
  * @param {(nodes: string[]) => void} [options.onDead]  nodes just taken for dead (their leases
- *   fenced): their rooms are to be adopted
+ *   fenced, here or by another node): their rooms are to be adopted
  */
 export function startLeaseKeeper({ url, nodeId, prefix, leaseMs, name, log, onRenewed, onDead }) {
   const worker = new Worker(new URL('./lease-worker.js', import.meta.url), {

@@ -8,7 +8,8 @@
  * It also watches which nodes are still connected to Redis (presence.js), every
  * PRESENCE_EVERY_MS, whatever the node's event loop is doing: a killed node is fenced
  * GRACE_MS after its connections closed, give or take a watch, and the main thread hears of
- * it at once, to adopt its rooms (it used to be watched on the main thread's sweep, every
+ * it at once (on every live node: the one that fenced it and those that then see its lease
+ * gone), to adopt its rooms (it used to be watched on the main thread's sweep, every
  * `leaseMs / 4`, late in a busy turn: 1.5 to 2.7 s after a kill instead of 1 to 1.3 s).
  *
  * It renews only while the node's main thread has said within one lease which rooms it
@@ -18,7 +19,7 @@
  * Messages from the main thread: { type: 'hold', codes } (the rooms it holds, now; the first
  * renews at once, as soon as Redis answers), 'leave' (the node stops: its lease goes now),
  * 'close'. To it: { type: 'status', ready, since }, { type: 'renewed', lost, unheld }
- * (room-directory.js `renew`), { type: 'dead', nodes } (nodes just fenced for having no
+ * (room-directory.js `renew`), { type: 'dead', nodes } (nodes just taken for dead, having no
  * connection left: presence.js), { type: 'left' }, { type: 'log', level, obj, msg }.
  */
 import { parentPort, workerData } from 'node:worker_threads';
@@ -93,8 +94,8 @@ async function watch() {
   if (!conn.ready() || now - conn.readySince() < leaseMs) return;
   watching = true;
   try {
-    const fenced = await presence.sweep();
-    if (fenced.length > 0) port.postMessage({ type: 'dead', nodes: fenced });
+    const dead = await presence.sweep();
+    if (dead.length > 0) port.postMessage({ type: 'dead', nodes: dead });
   } catch (err) {
     log.warn({ event: 'presence_failed', err }, 'could not tell which nodes are connected');
   } finally {

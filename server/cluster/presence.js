@@ -39,7 +39,9 @@ export function createPresence({ redis, directory, nodeId, nameOf, log }) {
   return {
     /**
      * Ends the leases of the nodes that have had a lease and no connection to Redis for
-     * GRACE_MS; returns them.
+     * GRACE_MS; returns them, with those seen without a connection whose lease has gone
+     * meanwhile (another node ended it first, or it ran out): every node that has just died,
+     * once, so that each live node adopts its share of the rooms now, not at its next sweep.
      * @returns {Promise<string[]>}
      */
     async sweep() {
@@ -68,26 +70,29 @@ export function createPresence({ redis, directory, nodeId, nameOf, log }) {
       const leases = await directory.leasesOf(others);
       const now = Date.now();
       /** @type {string[]} */
-      const fenced = [];
+      const dead = [];
       for (const [k, id] of others.entries()) {
         const lease = leases[k];
         const seen = absent.get(id);
         if (lease === null) {
-          absent.delete(id); // dead already: its lease ran out
+          // Dead already: its lease was ended by another node, or ran out.
+          if (absent.delete(id)) dead.push(id);
         } else if (!seen || seen.lease !== lease) {
           absent.set(id, { since: now, lease });
         } else if (now - seen.since >= GRACE_MS) {
-          absent.delete(id);
+          // Not ended: renewed meanwhile (the next sweep watches it afresh), or ended by
+          // another node (the next sweep finds it without a lease).
           if (await directory.fence(id, lease)) {
+            absent.delete(id);
             log.warn(
               { event: 'node_disconnected', node: id, ms: now - seen.since },
               `node ${id} has no connection to Redis left: taken for dead`,
             );
-            fenced.push(id);
+            dead.push(id);
           }
         }
       }
-      return fenced;
+      return dead;
     },
   };
 }

@@ -138,7 +138,7 @@ test('a stuck event loop lets its lease go; leaving ends it at once', async () =
   await keeps.leave();
 });
 
-test('a busy event loop still hears of a dead node at once: the lease thread fences it', async () => {
+test('a busy event loop still hears of a dead node at once: one lease thread fences it, and every live node hears', async () => {
   // A long lease, so that a lease fenced is told from one run out: renewed every 2 s, it
   // lasts 8 s after the last renewal.
   const leaseMs = 8000;
@@ -146,31 +146,34 @@ test('a busy event loop still hears of a dead node at once: the lease thread fen
   const startedAt = Date.now();
   const a = await keeper({ nodeId: 'node-a', leaseMs, prefix, named: true });
   const b = await keeper({ nodeId: 'node-b', leaseMs, prefix, named: true });
+  const c = await keeper({ nodeId: 'node-c', leaseMs, prefix, named: true });
   // node-b renews for most of a lease, then its connection closes (as a killed node's do):
-  // its lease has 6 to 8 s left. node-a takes no node for dead before its own connection
-  // has been up for a lease.
-  for (let held = 0; Date.now() - startedAt < 0.85 * leaseMs; held += 1) {
-    a.keeps.hold([]);
-    b.keeps.hold([]);
+  // its lease has 6 to 8 s left. No node is taken for dead before the watching node's own
+  // connection has been up for a lease.
+  while (Date.now() - startedAt < 0.85 * leaseMs) {
+    for (const k of [a, b, c]) k.keeps.hold([]);
     await new Promise((resolve) => setTimeout(resolve, leaseMs / 8));
   }
   await b.keeps.close();
   const closedAt = Date.now();
   const leftMs = await db.redis.pttl(b.key);
   expect(leftMs).toBeGreaterThan(leaseMs / 2);
-  expect(a.dead).toEqual([]);
-  // node-a's event loop is busy for half a lease, saying what it holds before: its thread
-  // fences node-b a second after its connection closed (give or take a watch), long before
-  // its lease would have run out.
+  expect([a.dead, c.dead]).toEqual([[], []]);
+  // The event loop (node-a's and node-c's) is busy for half a lease, saying what it holds
+  // before: a lease thread fences node-b a second after its connection closed (give or take
+  // a watch), long before its lease would have run out, and the other sees its lease gone.
   a.keeps.hold([]);
+  c.keeps.hold([]);
   busy(Math.max(0, startedAt + 1.45 * leaseMs - Date.now()));
   expect(Date.now() - closedAt).toBeLessThan(leftMs); // it would not have run out yet
   expect(await db.redis.exists(b.key)).toBe(0);
   expect(await db.redis.exists(a.key)).toBe(1);
-  // The event loop hears of it as soon as it is free, once.
+  expect(await db.redis.exists(c.key)).toBe(1);
+  // Each live node hears of it as soon as its event loop is free, once.
   await new Promise((resolve) => setTimeout(resolve, 50));
-  expect(a.dead).toEqual([['node-b']]);
+  expect([a.dead, c.dead]).toEqual([[['node-b']], [['node-b']]]);
   await new Promise((resolve) => setTimeout(resolve, 1000));
-  expect(a.dead).toEqual([['node-b']]);
+  expect([a.dead, c.dead]).toEqual([[['node-b']], [['node-b']]]);
   await a.keeps.close();
+  await c.keeps.close();
 });
