@@ -274,7 +274,7 @@ after the kill), whichever comes first.
     )
     .join('; ')} | never gone |
 | resume answers other than \`welcome\` | ${codes(k.resumeErrors)} | |
-| CPU from the kill to the last welcome, % of one core (${k.liveNames.join(' / ')}) | ${k.recoveryCpuPct.map((/** @type {number} */ x) => f(x)).join(' / ')} | |
+| CPU from the kill to the last welcome, % of one core (${k.liveNames.join(' / ')} / bots) | ${[...k.recoveryCpuPct, k.recoveryBotCpuPct].map((/** @type {number} */ x) => f(x)).join(' / ')} | |
 | shots accepted over the whole run (seen broadcast by their shooter) | ${ck.accepted} | |
 | shots in the rooms' streams | ${ck.shots} | |
 | **shots lost** (accepted, missing from the room's stream) | **${ck.lost}** | 0: ${verdict(ck.lost === 0)} |
@@ -299,7 +299,8 @@ ${
 ${phaseRows(k.phases, k.node)}
 
 The time to open a socket is the live nodes' and the bots' event loops accepting thousands of
-connections at once on the same two cores, after the client's back-off (250 to 300 ms).
+connections at once on the same two cores, after the client's back-off (250 to 300 ms): the
+bots' own CPU over the recovery is in the table above.
 The slowest players back, in ms after the kill (home: the node the player first joined on;
 node: the one it came back through; errors: answers to its resumes other than a welcome):
 

@@ -499,6 +499,7 @@ async function runCluster(options, rooms, logDir) {
   await bots.askAll({ type: 'kill', node: dead }, 'killReady');
   const live = procs.filter((p) => p.name !== `node${options.killNode}`);
   const liveBefore = live.map((p) => processStats(p.pid));
+  const botsBefore = processStats(process.pid);
   const loadAtKill = loadavg()[0];
   const leases = watchLeases(
     redis,
@@ -522,6 +523,7 @@ async function runCluster(options, rooms, logDir) {
   }
   const recoveredAfterS = (epochMs() - killAt) / 1000;
   const liveAfter = live.map((p) => processStats(p.pid));
+  const botsAfter = processStats(process.pid);
   const leaseSamples = await leases.stop();
   log(
     `${progress.done} of ${progress.needed} players resumed after ${recoveredAfterS.toFixed(1)} s`,
@@ -529,6 +531,8 @@ async function runCluster(options, rooms, logDir) {
   const recoveryCpuPct = live.map(
     (p, i) => (100 * (liveAfter[i].cpuS - liveBefore[i].cpuS)) / recoveredAfterS,
   );
+  // The bots' (this process's threads): thousands of them reconnecting at once.
+  const recoveryBotCpuPct = (100 * (botsAfter.cpuS - botsBefore.cpuS)) / recoveredAfterS;
 
   // The nodes left, with every player, classified by the rooms' new owners.
   await sleep(2000);
@@ -639,6 +643,7 @@ async function runCluster(options, rooms, logDir) {
       playersResumed: progress.done,
       waitedS: recoveredAfterS,
       recoveryCpuPct,
+      recoveryBotCpuPct,
       leases: leaseSamples,
       roomsLostBetweenLive: nodes.reduce(
         (n, node, i) =>
