@@ -10,7 +10,7 @@
  * GRACE_MS after its connections closed, give or take a watch, and the main thread hears of
  * it at once (on every live node: the one that fenced it and those that then see its lease
  * gone), to adopt its rooms (it used to be watched on the main thread's sweep, every
- * `leaseMs / 4`, late in a busy turn: 1.5 to 2.7 s after a kill instead of 1 to 1.3 s).
+ * `leaseMs / 4`, late in a busy turn: 1.5 to 2.7 s after a kill instead of 1 to 1.5 s).
  *
  * It renews only while the node's main thread has said within one lease which rooms it
  * holds: a node whose event loop is stuck for longer lets its leases go, and the other

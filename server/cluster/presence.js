@@ -6,7 +6,7 @@
  * Redis's clients every PRESENCE_EVERY_MS: a node that holds a lease and has had no
  * connection at all for GRACE_MS, while its lease was not renewed, is dead, and its lease is
  * ended (room-directory.js `fence`) so that its rooms are adopted now rather than when the
- * lease runs out (1 to 1.3 s after a kill instead of 2.25 to 3 s, with the default lease).
+ * lease runs out (1 to 1.5 s after a kill instead of 2.25 to 3 s, with the default lease).
  *
  * Nothing is taken for dead on this alone when it cannot be told: where Redis refuses CLIENT
  * LIST, or does not show this node's own connections by name (a proxy in between), only
