@@ -1,12 +1,18 @@
 /**
  * A replay and the level it was played on, fetched and checked before anything is simulated:
- * the replay is a replay (replayProblem), of the physics this code runs (PHYSICS_VERSION),
+ * the replay is a replay (replayProblem), of the physics this code runs (PHYSICS_VERSION, or
+ * an earlier version that rolled the level's world the same: physicsRollsSame),
  * and the level the server has under its id is still the one it was played on: the same
  * content hash (levelHash, over the world and the hole's parameters) and the same hole
  * parameters, as tools/verify-replay.js checks. Every failure is an error with a stable code
  * and a sentence for a person, never a throw.
  */
-import { replayProblem, PHYSICS_VERSION } from '@shared/game/replay/replay.js';
+import {
+  replayProblem,
+  physicsKnown,
+  physicsRollsSame,
+  PHYSICS_VERSION,
+} from '@shared/game/replay/replay.js';
 import { levelHash } from '@shared/game/replay/level-hash.js';
 import { API_ERROR, REPLAY_ID_PATTERN } from '@shared/protocol.js';
 
@@ -93,16 +99,16 @@ export async function loadReplay(id, { fetch = globalThis.fetch } = {}) {
       error: { code: REPLAY_ERROR.REPLAY_INVALID, message: `This replay is damaged: ${problem}.` },
     };
   }
-  if (replay.physics !== PHYSICS_VERSION) {
-    return {
-      ok: false,
-      replay,
-      error: {
-        code: REPLAY_ERROR.OTHER_PHYSICS,
-        message: `This replay was played with another version of the game's physics (${replay.physics}; this page runs ${PHYSICS_VERSION}), so its shots would not roll the same.`,
-      },
-    };
-  }
+  /** @type {{ ok: false, replay: any, error: ReplayError }} */
+  const otherPhysics = {
+    ok: false,
+    replay,
+    error: {
+      code: REPLAY_ERROR.OTHER_PHYSICS,
+      message: `This replay was played with another version of the game's physics (${replay.physics}; this page runs ${PHYSICS_VERSION}), so its shots would not roll the same.`,
+    },
+  };
+  if (!physicsKnown(replay.physics)) return otherPhysics;
   const levelGot = await getJson(fetch, `/api/levels/${encodeURIComponent(replay.levelId)}`);
   if (!levelGot.ok) {
     if (levelGot.status === 404) {
@@ -130,6 +136,8 @@ export async function loadReplay(id, { fetch = globalThis.fetch } = {}) {
   }
   const mismatch = levelMismatch(replay, level.physics, await levelHash(level.physics));
   if (mismatch) return { ok: false, replay, error: mismatch };
+  // An earlier version's replay: only where that version rolled as this one does.
+  if (!physicsRollsSame(replay.physics, level.physics.world)) return otherPhysics;
   return { ok: true, replay, level };
 }
 

@@ -15,6 +15,14 @@
  * been taken (then the piece ends there, with no contact: the solver starts a new piece from
  * that certified time; this only happens on near-tangent approaches).
  *
+ * Relative bounds, which make a ball that moves with a mover cheap: a slide's points all move at
+ * one velocity u until its next turn, so its gaps change no faster than |v - u| (plus what the
+ * deceleration adds); a rotating mover's segments stand still in the frame turning with it,
+ * where the ball's centre moves at w = v - u(c), so its gaps change no faster than |w| (which
+ * grows no faster than a + |omega| |v|), and no faster than the part of w along a segment's
+ * normal changes the distance from its line, a lower bound of the gap (docs/physics.md, "Time
+ * of impact"). Each gap's proved time is the longest of the bounds'.
+ *
  * A contact is a gap within tolLen that closes ((v - u) . n < 0). theta_j is 0 for a segment
  * more than tolLen away at the piece's start, so the ball never comes closer than r to it; a
  * segment touching (within tolLen) and not closing (just after an impact, or passing at a
@@ -44,10 +52,19 @@
 import * as stateLayout from './state.js';
 import { distanceIn, stopsWithin } from './kinematics.js';
 import { segmentDistance } from './free-space.js';
-import { inSweptArea, MOTION_STRIDE, POSE_STRIDE, SLIDE, pointVelocity, poseAt } from './movers.js';
+import {
+  inSweptArea,
+  MOTION_STRIDE,
+  POSE_STRIDE,
+  ROTATE,
+  SLIDE,
+  SPEED_MARGIN,
+  pointVelocity,
+  poseAt,
+} from './movers.js';
 
 const { AA, AS, AT, AX, AY, SPEED, UX, UY, X, Y, ZONE_DECEL } = stateLayout;
-const { ceil, floor, max, min, sqrt } = Math;
+const { abs, ceil, floor, max, min, sqrt } = Math;
 
 /** The advancement's steps per piece before it hands a certified time back to the solver. */
 export const CA_MAX_ITERATIONS = 64;
@@ -250,11 +267,56 @@ export function moverToi(w, st, t0, t1, stationary) {
         if (th < theta[j]) theta[j] = th;
       }
       const g = d - theta[j];
-      // The time this gap is proved to last: g / V in general; for a slide before its turn,
-      // g / (|v - u| + what the deceleration can add over the piece), the relative speed.
+      // The time this gap is proved to last: g / V in general; for a rotating mover, the
+      // turning frame's (below); for a slide before its turn, g / (|v - u| + what the
+      // deceleration can add over the piece), the relative speed.
       let step = g / vBound;
       const i = segOf[j];
-      if (turn[i] > t) {
+      const o = MOTION_STRIDE * i;
+      if (mv.motion[o] === ROTATE) {
+        // In the frame turning with the mover the segment stands still and the ball's centre
+        // moves at w = v - u(c) (u(c): the mover's velocity at the centre), so the gap changes
+        // no faster than |w|; and |w| grows no faster than K = a + |omega| |v| (w' = v' -
+        // omega J v, |v'| <= a). The gap falls by at most |w| h + K h^2 / 2 in time h: it is
+        // proved to last while that stays below g.
+        const omega = mv.motion[o + 7];
+        const wx = ux * speed + omega * (found[F_BY] - mv.motion[o + 2]);
+        const wy = uy * speed - omega * (found[F_BX] - mv.motion[o + 1]);
+        const w0 = sqrt(wx * wx + wy * wy) * SPEED_MARGIN;
+        const k = (decel + abs(omega) * speed) * SPEED_MARGIN;
+        const root = w0 + sqrt(w0 * w0 + 2 * k * g);
+        step = max(step, root > 0 ? (2 * g) / root : Infinity);
+        // The segment's line, fixed in that frame too: the gap is at least the centre's
+        // distance from it on its side, less r, which changes at the normal part of w, vn,
+        // and whose rate changes no faster than the centre's acceleration in that frame,
+        // |w' - omega J w| <= K + |omega| (|w| + K (t1 - t)) = K2. So it stays above
+        // theta_j while (K2 h^2) / 2 - vn h < gl (gl: that distance less r, above theta_j).
+        const ax = mv.posed[4 * j];
+        const ay = mv.posed[4 * j + 1];
+        const ex = mv.posed[4 * j + 2] - ax;
+        const ey = mv.posed[4 * j + 3] - ay;
+        const el = sqrt(ex * ex + ey * ey);
+        let nx = -ey / el;
+        let ny = ex / el;
+        let side = (found[F_BX] - ax) * nx + (found[F_BY] - ay) * ny;
+        if (side < 0) {
+          nx = -nx;
+          ny = -ny;
+          side = -side;
+        }
+        const gl = side - r - theta[j];
+        if (gl > 0) {
+          const rawVn = wx * nx + wy * ny;
+          // Rounded towards closing.
+          const vn = rawVn >= 0 ? rawVn / SPEED_MARGIN : rawVn * SPEED_MARGIN;
+          const k2 = (k + abs(omega) * (w0 + k * (t1 - t))) * SPEED_MARGIN;
+          const disc = sqrt(vn * vn + 2 * k2 * gl);
+          let lineStep;
+          if (vn < 0) lineStep = (2 * gl) / (disc - vn);
+          else lineStep = k2 > 0 ? (vn + disc) / k2 : Infinity;
+          step = max(step, lineStep);
+        }
+      } else if (turn[i] > t) {
         const p = POSE_STRIDE * i;
         const rx = ux * speed - mv.pose[p + 4];
         const ry = uy * speed - mv.pose[p + 5];

@@ -58,7 +58,7 @@ export const SLIDE = 1;
 export const MOTION_STRIDE = 8;
 export const POSE_STRIDE = 6;
 /** The speed bounds' safety factor (above). */
-const SPEED_MARGIN = 1 + 1 / 1048576;
+export const SPEED_MARGIN = 1 + 1 / 1048576;
 const TWO_PI = 6.283185307179586;
 
 /**

@@ -20,7 +20,7 @@ export function storedReplay(n, levelId, at) {
   return {
     id: `r-${n.toString(16).padStart(16, '0')}`,
     v: 1,
-    physics: 'swept-1',
+    physics: 'swept-2',
     levelId,
     levelName: 'Hole',
     par: 3,

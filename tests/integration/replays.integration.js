@@ -50,7 +50,7 @@ test('a hole played to its end is a replay: named by holeEnd, served, kept, and 
       id: end.replayId,
       levelId: start.hole.levelId,
       levelHash: expect.stringMatching(/^[0-9a-f]{64}$/),
-      physics: 'swept-1',
+      physics: 'swept-2',
       players: [
         { id: 'p1', name: 'Ada' },
         { id: 'p2', name: 'Bob' },

@@ -15,9 +15,42 @@ export const REPLAY_VERSION = 1;
 
 /**
  * The physics a replay was simulated with: the swept solver of shared/physics, whose results
- * are bit-exact in every engine. A change of the physics that moves any ball is a new version.
+ * are bit-exact in every engine. A change of the physics that moves any ball is a new version
+ * (swept-2: a rotating mover's gaps are bounded in the frame that turns with it, which changes
+ * some shots that meet a windmill: a blade now carries on a ball it used to pass through;
+ * docs/physics.md, "Movers").
  */
-export const PHYSICS_VERSION = 'swept-1';
+export const PHYSICS_VERSION = 'swept-2';
+
+/**
+ * The earlier physics versions whose replays this code still rolls the same, and on which
+ * worlds (a level's physics world definition): a version's change moves only some balls.
+ * swept-2 changed only what a rotating mover does.
+ * @type {Readonly<Record<string, (world: any) => boolean>>}
+ */
+const SAME_ROLL_AS_NOW = Object.freeze({
+  'swept-1': (world) => !(world?.movers ?? []).some((m) => m?.motion?.kind === 'rotate'),
+});
+
+/**
+ * Whether a replay simulated with `physics` may roll the same here: this version, or an
+ * earlier one that some worlds roll the same under (then `physicsRollsSame` decides, given
+ * the world).
+ * @param {string} physics
+ */
+export function physicsKnown(physics) {
+  return physics === PHYSICS_VERSION || Object.hasOwn(SAME_ROLL_AS_NOW, physics);
+}
+
+/**
+ * Whether a replay simulated with `physics` rolls the same here on this world.
+ * @param {string} physics
+ * @param {any} world  the level's physics world definition (its `movers` decide)
+ */
+export function physicsRollsSame(physics, world) {
+  if (physics === PHYSICS_VERSION) return true;
+  return Object.hasOwn(SAME_ROLL_AS_NOW, physics) && SAME_ROLL_AS_NOW[physics](world);
+}
 
 /**
  * @typedef {object} HoleReplay

@@ -30,7 +30,7 @@ const shots = [
 ];
 const replay = {
   v: 1,
-  physics: 'swept-1',
+  physics: 'swept-2',
   levelId: 'u-0123456789abcdef',
   levelName: 'Box',
   par: 2,

@@ -24,7 +24,7 @@ const ada = serverShot(tee, 300, 0, 0);
 const bob = serverShot(tee, 300, 0, 1200 + 37);
 const replay = {
   v: 1,
-  physics: 'swept-1',
+  physics: 'swept-2',
   levelId: 'u-0123456789abcdef',
   levelName: 'Rotor',
   par: 2,

@@ -33,7 +33,7 @@ const plan = [
 function replayOf({ maxStrokes = 5, results = undefined } = {}) {
   return {
     v: 1,
-    physics: 'swept-1',
+    physics: 'swept-2',
     levelId: 'u-0123456789abcdef',
     levelName: 'Pond',
     par: 2,

@@ -9,7 +9,17 @@ import { mkdtempSync, writeFileSync, mkdirSync, copyFileSync, rmSync } from 'nod
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { createWorld, simulateShot } from '../../../shared/physics/index.js';
-import { replayProblem, REPLAY_VERSION } from '../../../shared/game/replay/replay.js';
+import {
+  replayProblem,
+  REPLAY_VERSION,
+  PHYSICS_VERSION,
+  physicsKnown,
+  physicsRollsSame,
+} from '../../../shared/game/replay/replay.js';
+import { readFileSync } from 'node:fs';
+import { loadLevel } from '../../../shared/level/index.js';
+import { parseXml } from '../../../shared/level/xml-xmldom.js';
+import { holePhysics } from '../../../shared/game/index.js';
 import { verifyReplay } from '../../../shared/game/replay/verify.js';
 import { levelHash } from '../../../shared/game/replay/level-hash.js';
 import { main } from '../../../tools/verify-replay.js';
@@ -375,4 +385,39 @@ describe('the room and its replay store', () => {
     expect(a.last('holeEnd').replayId).toBeUndefined();
     expect(room.disposed).toBe(false);
   });
+});
+
+/** A level file's physics world definition, as the server sends it. */
+function worldOf(path) {
+  const loaded = loadLevel(readFileSync(new URL(path, import.meta.url)), {
+    parseXml,
+    fileName: 'level.svg',
+  });
+  return holePhysics(loaded.level ?? loaded).world;
+}
+
+test('a replay of an earlier physics rolls the same only where its change did not reach', () => {
+  const walls = worldOf('../../../levels/classic/02-dogleg.svg');
+  const windmill = worldOf('../../fixtures/levels/movers/windmill.svg');
+  const gate = worldOf('../../fixtures/levels/movers/sliding-gate.svg');
+  const funfairWindmill = worldOf('../../../levels/funfair/10-windmill.svg');
+  expect(windmill.movers.some((m) => m.motion.kind === 'rotate')).toBe(true);
+  expect(gate.movers.every((m) => m.motion.kind === 'slide')).toBe(true);
+
+  // This version rolls every world as itself.
+  expect(physicsKnown(PHYSICS_VERSION)).toBe(true);
+  for (const world of [walls, windmill, gate, funfairWindmill]) {
+    expect(physicsRollsSame(PHYSICS_VERSION, world)).toBe(true);
+  }
+  // swept-2 changed only the rotating movers: a swept-1 replay of a hole without one plays.
+  expect(physicsKnown('swept-1')).toBe(true);
+  expect(physicsRollsSame('swept-1', walls)).toBe(true);
+  expect(physicsRollsSame('swept-1', gate)).toBe(true);
+  expect(physicsRollsSame('swept-1', windmill)).toBe(false);
+  expect(physicsRollsSame('swept-1', funfairWindmill)).toBe(false);
+  // Any other version is unknown, on any world (a name of Object's own included).
+  for (const other of ['swept-0', 'swept-3', 'discrete-1', '', 'constructor', '__proto__']) {
+    expect(physicsKnown(other)).toBe(false);
+    expect(physicsRollsSame(other, walls)).toBe(false);
+  }
 });
