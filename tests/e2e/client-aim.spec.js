@@ -254,7 +254,9 @@ test('a drag from the screen edge that ends outside the window shoots at full po
   await page.mouse.move(box.x + box.width - 4, y);
   await page.mouse.down();
   for (const x of [800, 400, 0, -200, -600]) await page.mouse.move(x, y);
-  expect(Number(await course.locator('.aim').getAttribute('data-power'))).toBe(1);
+  await expect
+    .poll(async () => Number(await course.locator('.aim').getAttribute('data-power')))
+    .toBe(1);
   await page.mouse.up();
   await expect(page.getByTestId('stroke-count')).toHaveText('1');
 

@@ -59,8 +59,12 @@ test('aiming by touch on a phone shoots where the finger pulled back from', asyn
   }
   await expect(page.locator('.power')).toHaveClass(/visible/);
   await expect(course.locator('.aim')).toHaveAttribute('visibility', 'visible');
-  const power = Number(await course.locator('.aim').getAttribute('data-power'));
-  expect(power).toBeCloseTo(shot.power, 2);
+  // Chromium hands a page its touch moves at the next animation frame (rAF-aligned input), so
+  // the last move may still be on its way when the first is drawn: the meter reaches the
+  // finger's power once it has come.
+  await expect
+    .poll(async () => Number(await course.locator('.aim').getAttribute('data-power')))
+    .toBeCloseTo(shot.power, 2);
   await saveScreenshot(page, 'mobile-aim');
   await touch('touchEnd', []);
 
@@ -135,7 +139,9 @@ test('by touch, a drag that starts on a HUD control never shoots, and one that l
     await touch('touchMove', [{ x: middle.x, y }]);
   // Off the screen the finger still aims (not cancelled), at full power.
   await expect(course.locator('.aim')).toHaveAttribute('visibility', 'visible');
-  expect(Number(await course.locator('.aim').getAttribute('data-power'))).toBe(1);
+  await expect
+    .poll(async () => Number(await course.locator('.aim').getAttribute('data-power')))
+    .toBe(1);
   await saveScreenshot(page, 'mobile-aim-off-screen');
   await touch('touchEnd', []);
   await expect(page.getByTestId('stroke-count')).toHaveText('1');
