@@ -128,7 +128,9 @@ test('check only, upload, replace and delete a hole; another browser cannot edit
     (await fetch(`${server.url}/api/levels/${address}/svg`)).text();
   expect(await artwork(`${level.id}-v2`)).toContain('#2f5fa0');
   expect(await artwork(level.id)).toContain('#3b9150');
-  await card.scrollIntoViewIfNeeded();
+  // The lobby draws its cards afresh each time it renders (the room changes, the list of holes
+  // comes back): a card replaced in between is scrolled to once it is drawn again.
+  await expect(async () => card.scrollIntoViewIfNeeded({ timeout: 1000 })).toPass();
   await page.screenshot({
     path: join(SCREENSHOTS, 'lobby-hole-version.png'),
     animations: 'disabled',
