@@ -250,6 +250,14 @@ export function moverToi(w, st, t0, t1, stationary) {
   for (let it = 0; it < CA_MAX_ITERATIONS; it++) {
     // The shortest time any gap is proved to last (below).
     let gap = Infinity;
+    // A rotating mover's own numbers for the bounds below, made once an advance for all its
+    // segments (a mover's segments are consecutive).
+    let rotating = -1;
+    let wx = 0;
+    let wy = 0;
+    let w0 = 0;
+    let k = 0;
+    let k2 = 0;
     for (let j = 0; j < mv.segCount; j++) {
       if (ghost[segOf[j]] === 1) continue;
       const d = dist[j];
@@ -279,11 +287,15 @@ export function moverToi(w, st, t0, t1, stationary) {
         // no faster than |w|; and |w| grows no faster than K = a + |omega| |v| (w' = v' -
         // omega J v, |v'| <= a). The gap falls by at most |w| h + K h^2 / 2 in time h: it is
         // proved to last while that stays below g.
-        const omega = mv.motion[o + 7];
-        const wx = ux * speed + omega * (found[F_BY] - mv.motion[o + 2]);
-        const wy = uy * speed - omega * (found[F_BX] - mv.motion[o + 1]);
-        const w0 = sqrt(wx * wx + wy * wy) * SPEED_MARGIN;
-        const k = (decel + abs(omega) * speed) * SPEED_MARGIN;
+        if (i !== rotating) {
+          rotating = i;
+          const omega = mv.motion[o + 7];
+          wx = ux * speed + omega * (found[F_BY] - mv.motion[o + 2]);
+          wy = uy * speed - omega * (found[F_BX] - mv.motion[o + 1]);
+          w0 = sqrt(wx * wx + wy * wy) * SPEED_MARGIN;
+          k = (decel + abs(omega) * speed) * SPEED_MARGIN;
+          k2 = (k + abs(omega) * (w0 + k * (t1 - t))) * SPEED_MARGIN;
+        }
         const root = w0 + sqrt(w0 * w0 + 2 * k * g);
         step = max(step, root > 0 ? (2 * g) / root : Infinity);
         // The segment's line, fixed in that frame too: the gap is at least the centre's
@@ -309,7 +321,6 @@ export function moverToi(w, st, t0, t1, stationary) {
           const rawVn = wx * nx + wy * ny;
           // Rounded towards closing.
           const vn = rawVn >= 0 ? rawVn / SPEED_MARGIN : rawVn * SPEED_MARGIN;
-          const k2 = (k + abs(omega) * (w0 + k * (t1 - t))) * SPEED_MARGIN;
           const disc = sqrt(vn * vn + 2 * k2 * gl);
           let lineStep;
           if (vn < 0) lineStep = (2 * gl) / (disc - vn);

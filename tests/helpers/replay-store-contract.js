@@ -9,6 +9,7 @@
  *   persists: whether a reopened store still has what was put
  *   teardown(backing)
  */
+import { PHYSICS_VERSION } from '../../shared/game/replay/replay.js';
 
 /**
  * A replay of `levelId` whose hole started at `at`, about `size` bytes as JSON.
@@ -20,7 +21,7 @@ export function storedReplay(n, levelId, at) {
   return {
     id: `r-${n.toString(16).padStart(16, '0')}`,
     v: 1,
-    physics: 'swept-2',
+    physics: PHYSICS_VERSION,
     levelId,
     levelName: 'Hole',
     par: 3,

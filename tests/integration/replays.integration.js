@@ -13,6 +13,7 @@ import { fileURLToPath } from 'node:url';
 import { promisify } from 'node:util';
 import { connect, ask } from './helpers/ws-client.js';
 import { spawnServer } from '../helpers/spawn-server.js';
+import { PHYSICS_VERSION } from '../../shared/game/replay/replay.js';
 
 jest.setTimeout(60_000);
 const root = fileURLToPath(new URL('../../', import.meta.url));
@@ -50,7 +51,7 @@ test('a hole played to its end is a replay: named by holeEnd, served, kept, and 
       id: end.replayId,
       levelId: start.hole.levelId,
       levelHash: expect.stringMatching(/^[0-9a-f]{64}$/),
-      physics: 'swept-2',
+      physics: PHYSICS_VERSION,
       players: [
         { id: 'p1', name: 'Ada' },
         { id: 'p2', name: 'Bob' },

@@ -5,6 +5,7 @@
  */
 import { jest } from '@jest/globals';
 import { mapShared } from './import-map.js';
+import { PHYSICS_VERSION } from '../../../shared/game/replay/replay.js';
 
 for (const path of ['plural.js', 'game/scoring.js', 'game/replay/verify.js', 'physics/index.js']) {
   mapShared(path);
@@ -30,7 +31,7 @@ const shots = [
 ];
 const replay = {
   v: 1,
-  physics: 'swept-2',
+  physics: PHYSICS_VERSION,
   levelId: 'u-0123456789abcdef',
   levelName: 'Box',
   par: 2,

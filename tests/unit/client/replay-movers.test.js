@@ -4,6 +4,7 @@
  * replayed moment of the hole (`holeTimeAt`), jumping over a cut wait while no ball moves.
  */
 import { simulateShot, buildTimeline, createHoleReplay, boxHole } from './replay-modules.js';
+import { PHYSICS_VERSION } from '../../../shared/game/replay/replay.js';
 
 /** The replay tests' 400 × 200 box with a two-bladed rotor about (200, 80), once every 2 s. */
 const { physics, world } = boxHole({
@@ -24,7 +25,7 @@ const ada = serverShot(tee, 300, 0, 0);
 const bob = serverShot(tee, 300, 0, 1200 + 37);
 const replay = {
   v: 1,
-  physics: 'swept-2',
+  physics: PHYSICS_VERSION,
   levelId: 'u-0123456789abcdef',
   levelName: 'Rotor',
   par: 2,

@@ -5,6 +5,7 @@
  * strokes with their penalty, a hole-out, and the stored results at the end.
  */
 import { simulateShot, buildTimeline, createHoleReplay, boxHole } from './replay-modules.js';
+import { PHYSICS_VERSION } from '../../../shared/game/replay/replay.js';
 
 /** A 400 × 200 box, walls 10 in, the tee at (60, 100), the cup at (340, 100), a pond below. */
 const pond = [
@@ -33,7 +34,7 @@ const plan = [
 function replayOf({ maxStrokes = 5, results = undefined } = {}) {
   return {
     v: 1,
-    physics: 'swept-2',
+    physics: PHYSICS_VERSION,
     levelId: 'u-0123456789abcdef',
     levelName: 'Pond',
     par: 2,
